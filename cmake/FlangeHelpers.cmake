@@ -1,0 +1,24 @@
+# Shared build helpers for flange.
+
+# Warnings for every flange target.
+function(flange_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+    -Wconversion -Wno-sign-conversion)
+  if(FLANGE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# flange_add_test(<name> SOURCES <files...> LIBS <targets...>)
+# Builds one GoogleTest binary and registers its cases with CTest.
+function(flange_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FLANGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLANGE_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-data")
+  flange_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "FLANGE_DATA_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()

@@ -1,0 +1,11 @@
+# flange::formats — on-disk layouts (profile text, HDF5). No physics here.
+add_library(flange_formats
+  src/error.cc
+  src/text_fields.cc
+  src/atomic_file.cc
+  src/profile_file.cc
+  src/h5file.cc)
+add_library(flange::formats ALIAS flange_formats)
+target_include_directories(flange_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flange_formats PUBLIC hdf5::hdf5)
+flange_warnings(flange_formats)

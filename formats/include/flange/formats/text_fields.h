@@ -1,0 +1,28 @@
+// Small helpers shared by the text readers: splitting a line into fields
+// and parsing numbers strictly (the whole field must be a finite number).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flange {
+
+// Splits on spaces, tabs, commas and semicolons; empty fields are dropped.
+std::vector<std::string_view> SplitFields(std::string_view line);
+
+// The whole field as a double, or nullopt (text, empty, trailing garbage).
+// NaN and infinities parse as numbers; callers reject them where needed.
+std::optional<double> ParseNumber(std::string_view field);
+
+// Trims ASCII white space (and a trailing '\r') from both ends.
+std::string_view Trim(std::string_view s);
+
+// Splits text into lines (handles \n and \r\n).
+std::vector<std::string_view> SplitLines(std::string_view text);
+
+// Lower-case copy.
+std::string ToLower(std::string_view s);
+
+}  // namespace flange

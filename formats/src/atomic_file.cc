@@ -1,0 +1,58 @@
+#include "flange/formats/atomic_file.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "flange/formats/error.h"
+
+namespace flange {
+namespace fs = std::filesystem;
+
+void WriteAtomically(const fs::path& target,
+                     const std::function<void(const fs::path&)>& write) {
+  fs::path dir = target.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir)) {
+    throw InputError(target.string(), "", "output directory does not exist");
+  }
+  fs::path tmp = target;
+  tmp += ".part-" + std::to_string(::getpid());
+  try {
+    write(tmp);
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) {
+      throw InputError(target.string(), "", "cannot rename output into place: " + ec.message());
+    }
+  } catch (...) {
+    std::error_code ignore;
+    fs::remove(tmp, ignore);
+    throw;
+  }
+}
+
+void WriteTextAtomically(const fs::path& target, const std::string& text) {
+  WriteAtomically(target, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError(target.string(), "", "cannot open for writing");
+    out << text;
+    out.close();
+    if (!out) throw InputError(target.string(), "", "write failed");
+  });
+}
+
+std::string ReadTextFile(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw InputError(file.string(), "", "no such file (expected a readable regular file)");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "cannot open for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace flange

@@ -1,0 +1,286 @@
+#include "flange/formats/h5file.h"
+
+#include <unistd.h>
+
+#include <system_error>
+
+#include "flange/formats/error.h"
+
+namespace flange::h5 {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Silences HDF5's own stack printing; errors are reported by us.
+struct QuietErrors {
+  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const QuietErrors kQuiet;
+
+void CloseId(hid_t id) {
+  if (id < 0) return;
+  switch (H5Iget_type(id)) {
+    case H5I_FILE: H5Fclose(id); break;
+    case H5I_GROUP: H5Gclose(id); break;
+    case H5I_DATASET: H5Dclose(id); break;
+    case H5I_DATASPACE: H5Sclose(id); break;
+    case H5I_DATATYPE: H5Tclose(id); break;
+    case H5I_ATTR: H5Aclose(id); break;
+    case H5I_GENPROP_LST: H5Pclose(id); break;
+    default: break;
+  }
+}
+
+Handle Check(hid_t id, const std::string& file, const std::string& what) {
+  if (id < 0) throw InputError(file, what, "HDF5 operation failed");
+  return Handle(id);
+}
+
+void CheckStatus(herr_t status, const std::string& file, const std::string& what) {
+  if (status < 0) throw InputError(file, what, "HDF5 operation failed");
+}
+
+void WriteStringAttr(hid_t obj, const std::string& name, const std::string& value,
+                     const std::string& file) {
+  Handle type = Check(H5Tcopy(H5T_C_S1), file, "attribute " + name);
+  H5Tset_size(type.get(), value.empty() ? 1 : value.size());
+  H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
+  Handle space = Check(H5Screate(H5S_SCALAR), file, "attribute " + name);
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  Handle attr = Check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                 H5P_DEFAULT), file, "attribute " + name);
+  const std::string buf = value.empty() ? std::string(1, '\0') : value;
+  CheckStatus(H5Awrite(attr.get(), type.get(), buf.c_str()), file, "attribute " + name);
+}
+
+std::string ReadStringAttr(hid_t obj, const std::string& name, const std::string& file,
+                           const std::string& where) {
+  if (H5Aexists(obj, name.c_str()) <= 0) {
+    throw InputError(file, where, "missing attribute '" + name + "'");
+  }
+  Handle attr = Check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), file, where);
+  Handle type = Check(H5Aget_type(attr.get()), file, where);
+  if (H5Tget_class(type.get()) != H5T_STRING) {
+    throw InputError(file, where, "attribute '" + name + "' is not a string");
+  }
+  if (H5Tis_variable_str(type.get()) > 0) {
+    Handle mem = Check(H5Tcopy(H5T_C_S1), file, where);
+    H5Tset_size(mem.get(), H5T_VARIABLE);
+    char* ptr = nullptr;
+    CheckStatus(H5Aread(attr.get(), mem.get(), &ptr), file, where);
+    std::string s = ptr ? ptr : "";
+    H5free_memory(ptr);
+    return s;
+  }
+  const std::size_t n = H5Tget_size(type.get());
+  std::string s(n, '\0');
+  Handle mem = Check(H5Tcopy(H5T_C_S1), file, where);
+  H5Tset_size(mem.get(), n);
+  CheckStatus(H5Aread(attr.get(), mem.get(), s.data()), file, where);
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+Handle::~Handle() { CloseId(id_); }
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    CloseId(id_);
+    id_ = o.id_;
+    o.id_ = H5I_INVALID_HID;
+  }
+  return *this;
+}
+
+Writer::Writer(const fs::path& target, const std::string& format_kind, int version)
+    : target_(target) {
+  fs::path dir = target.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir)) {
+    throw InputError(target.string(), "", "output directory does not exist");
+  }
+  tmp_ = target;
+  tmp_ += ".part-" + std::to_string(::getpid());
+  file_ = Handle(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (!file_.valid()) throw InputError(target.string(), "", "cannot create HDF5 file");
+  SetAttribute("/", "flange_format", format_kind);
+  SetAttribute("/", "flange_format_version", static_cast<long long>(version));
+}
+
+Writer::~Writer() {
+  if (!committed_) {
+    file_ = Handle();
+    std::error_code ec;
+    fs::remove(tmp_, ec);
+  }
+}
+
+void Writer::EnsureGroups(const std::string& path) {
+  std::size_t pos = 1;
+  while ((pos = path.find('/', pos)) != std::string::npos) {
+    const std::string group = path.substr(0, pos);
+    if (H5Lexists(file_.get(), group.c_str(), H5P_DEFAULT) <= 0) {
+      Check(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            target_.string(), "group " + group);
+    }
+    ++pos;
+  }
+}
+
+void Writer::WriteDataset(const std::string& path, const std::vector<double>& values,
+                          const std::vector<std::size_t>& shape, const std::string& units,
+                          const std::string& description) {
+  std::size_t count = 1;
+  std::vector<hsize_t> dims;
+  for (std::size_t d : shape) {
+    count *= d;
+    dims.push_back(d);
+  }
+  if (count != values.size()) {
+    throw std::logic_error("h5::Writer: dataset " + path + " shape does not match " +
+                           std::to_string(values.size()) + " values");
+  }
+  EnsureGroups(path);
+  const std::string what = "dataset " + path;
+  Handle space = Check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                       target_.string(), what);
+  Handle set = Check(H5Dcreate2(file_.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
+                                H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), target_.string(), what);
+  if (!values.empty()) {
+    CheckStatus(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                         values.data()), target_.string(), what);
+  }
+  WriteStringAttr(set.get(), "units", units, target_.string());
+  WriteStringAttr(set.get(), "description", description, target_.string());
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name,
+                          const std::string& value) {
+  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
+  WriteStringAttr(obj.get(), name, value, target_.string());
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name, double value) {
+  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
+  Handle space = Check(H5Screate(H5S_SCALAR), target_.string(), name);
+  if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
+  Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_IEEE_F64LE, space.get(),
+                                 H5P_DEFAULT, H5P_DEFAULT), target_.string(), name);
+  CheckStatus(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), target_.string(), name);
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name, long long value) {
+  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
+  Handle space = Check(H5Screate(H5S_SCALAR), target_.string(), name);
+  if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
+  Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_STD_I64LE, space.get(),
+                                 H5P_DEFAULT, H5P_DEFAULT), target_.string(), name);
+  CheckStatus(H5Awrite(attr.get(), H5T_NATIVE_LLONG, &value), target_.string(), name);
+}
+
+void Writer::Commit() {
+  CheckStatus(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), target_.string(), "flush");
+  file_ = Handle();
+  std::error_code ec;
+  fs::rename(tmp_, target_, ec);
+  if (ec) {
+    fs::remove(tmp_, ec);
+    throw InputError(target_.string(), "", "cannot rename output into place");
+  }
+  committed_ = true;
+}
+
+std::string PeekFormatKind(const fs::path& file) {
+  if (H5Fis_hdf5(file.c_str()) <= 0) return {};
+  Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid() || H5Aexists(f.get(), "flange_format") <= 0) return {};
+  try {
+    return ReadStringAttr(f.get(), "flange_format", file.string(), "/");
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
+Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_version)
+    : file_name_(file.string()) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError(file_name_, "", "no such file");
+  if (H5Fis_hdf5(file.c_str()) <= 0) {
+    throw InputError(file_name_, "", "not an HDF5 file (expected a flange " + expected_kind +
+                                         " file)");
+  }
+  file_ = Handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file_.valid()) throw InputError(file_name_, "", "cannot open HDF5 file");
+  if (H5Aexists(file_.get(), "flange_format") <= 0) {
+    throw InputError(file_name_, "/", "no flange_format attribute (not a flange file; expected " +
+                                          expected_kind + ")");
+  }
+  const std::string kind = ReadStringAttr(file_.get(), "flange_format", file_name_, "/");
+  if (kind != expected_kind) {
+    throw InputError(file_name_, "/", "is a '" + kind + "' file (expected '" + expected_kind + "')");
+  }
+  version_ = static_cast<int>(ReadNumberAttribute("/", "flange_format_version"));
+  if (version_ > max_version) {
+    throw InputError(file_name_, "/", "format version " + std::to_string(version_) +
+                                          " is newer than this flange reads (<= " +
+                                          std::to_string(max_version) + ")");
+  }
+}
+
+bool Reader::HasObject(const std::string& path) const {
+  return H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0;
+}
+
+Dataset Reader::ReadDataset(const std::string& path) const {
+  const std::string what = "dataset " + path;
+  if (!HasObject(path)) throw InputError(file_name_, what, "missing");
+  Handle set = Check(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), file_name_, what);
+  Handle space = Check(H5Dget_space(set.get()), file_name_, what);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) throw InputError(file_name_, what, "unreadable shape");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  Dataset d;
+  std::size_t count = 1;
+  for (hsize_t v : dims) {
+    d.shape.push_back(static_cast<std::size_t>(v));
+    count *= static_cast<std::size_t>(v);
+  }
+  Handle type = Check(H5Dget_type(set.get()), file_name_, what);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
+    throw InputError(file_name_, what, "is not numeric (expected floating point values)");
+  }
+  d.values.resize(count);
+  if (count > 0) {
+    CheckStatus(H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                        d.values.data()), file_name_, what);
+  }
+  d.units = ReadStringAttr(set.get(), "units", file_name_, what);
+  d.description = ReadStringAttr(set.get(), "description", file_name_, what);
+  return d;
+}
+
+std::string Reader::ReadStringAttribute(const std::string& object, const std::string& name) const {
+  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), file_name_, object);
+  return ReadStringAttr(obj.get(), name, file_name_, object);
+}
+
+double Reader::ReadNumberAttribute(const std::string& object, const std::string& name) const {
+  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), file_name_, object);
+  if (H5Aexists(obj.get(), name.c_str()) <= 0) {
+    throw InputError(file_name_, object, "missing attribute '" + name + "'");
+  }
+  Handle attr = Check(H5Aopen(obj.get(), name.c_str(), H5P_DEFAULT), file_name_, object);
+  Handle type = Check(H5Aget_type(attr.get()), file_name_, object);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
+    throw InputError(file_name_, object, "attribute '" + name + "' is not a number");
+  }
+  double v = 0.0;
+  CheckStatus(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), file_name_, object);
+  return v;
+}
+
+}  // namespace flange::h5

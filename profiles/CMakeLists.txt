@@ -1,0 +1,25 @@
+# flange::profiles — profile geometry, standard profiles, generators, importers.
+add_library(flange_profiles
+  src/smoothing_spline.cc
+  src/validate.cc
+  src/profile.cc
+  src/thin.cc
+  src/piecewise.cc
+  src/rail_generator.cc
+  src/line_arc.cc
+  src/line_arc_spec.cc
+  src/flange_dimensions.cc
+  src/standard/s1002.cc
+  src/standard/rails_e1.cc
+  src/standard/coned_wheel.cc
+  src/standard/catalogue.cc
+  src/import/miniprof.cc
+  src/import/simpack.cc
+  src/import/import.cc)
+add_library(flange::profiles ALIAS flange_profiles)
+target_include_directories(flange_profiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flange_profiles PUBLIC flange::formats Eigen3::Eigen
+  PRIVATE tomlplusplus::tomlplusplus)
+flange_warnings(flange_profiles)
+
+install(DIRECTORY data/ DESTINATION share/flange/profiles)

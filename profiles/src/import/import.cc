@@ -1,0 +1,312 @@
+#include "flange/profiles/import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "flange/formats/atomic_file.h"
+#include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
+#include "flange/profiles/standard.h"
+#include "flange/profiles/thin.h"
+#include "flange/profiles/validate.h"
+#include "raw_profile.h"
+
+namespace flange {
+namespace {
+using import::RawProfile;
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+ImportFormat Detect(const std::string& text, const std::string& name) {
+  const std::string ext = ToLower(std::filesystem::path(name).extension().string());
+  if (ext == ".whl") return ImportFormat::kMiniProfWheel;
+  if (ext == ".ban") return ImportFormat::kMiniProfRail;
+  if (ext == ".mpt") return ImportFormat::kMiniProfMpt;
+  if (ext == ".prw" || ext == ".prr") return ImportFormat::kSimpack;
+  if (ext == ".prf") return ImportFormat::kPrf;
+  // by content
+  const std::string_view head = Trim(std::string_view(text).substr(0, 4096));
+  if (head.rfind("#MINIWHEELPROF", 0) == 0 || head.rfind("MINIPROF", 0) == 0) {
+    return ImportFormat::kMiniProfWheel;
+  }
+  if (head.find("header.begin") != std::string_view::npos) return ImportFormat::kSimpack;
+  if (head.rfind("[FileInfo]", 0) == 0) return ImportFormat::kMiniProfMpt;
+  if (head.rfind("# flange profile", 0) == 0) return ImportFormat::kPrf;
+  if (head.find("XYPoints=") != std::string_view::npos) return ImportFormat::kMiniProfRail;
+  return ImportFormat::kText;
+}
+
+// Index of the extreme z that lies away from both ends, or npos.
+bool InteriorIsMax(const RawProfile& r) {
+  const auto [mn, mx] = std::minmax_element(r.z_mm.begin(), r.z_mm.end());
+  const double z_ends = 0.5 * (r.z_mm.front() + r.z_mm.back());
+  return (*mx - z_ends) >= (z_ends - *mn);
+  (void)mn;
+}
+
+// Brings a profile whose header left its orientation open into the flange
+// convention, checking the shape: rails have the head top as interior
+// maximum; wheels have the flange below the tread, toward +y.
+void Orient(RawProfile& r, ProfileKind kind) {
+  const std::size_t n = r.z_mm.size();
+  std::string done;
+  if (kind == ProfileKind::kRail) {
+    if (!InteriorIsMax(r)) {
+      for (double& z : r.z_mm) z = -z;
+      done = "z reflected (the head pointed down)";
+    }
+  } else {
+    std::vector<double> zs = r.z_mm;
+    std::nth_element(zs.begin(), zs.begin() + static_cast<long>(n / 2), zs.end());
+    const double med = zs[n / 2];
+    const auto [mn, mx] = std::minmax_element(r.z_mm.begin(), r.z_mm.end());
+    if (*mx - med > med - *mn) {
+      for (double& z : r.z_mm) z = -z;
+      done = "z reflected (the flange pointed up)";
+    }
+    const auto tip = std::min_element(r.z_mm.begin(), r.z_mm.end()) - r.z_mm.begin();
+    std::vector<double> ys = r.y_mm;
+    std::nth_element(ys.begin(), ys.begin() + static_cast<long>(n / 2), ys.end());
+    if (r.y_mm[static_cast<std::size_t>(tip)] < ys[n / 2]) {
+      for (double& y : r.y_mm) y = -y;
+      done += std::string(done.empty() ? "" : ", ") + "y reflected (the flange lay toward -y)";
+    }
+  }
+  if (!done.empty()) r.meta.Set("orientation_fix", done);
+}
+
+void Transform(RawProfile& r, const ImportOptions& o) {
+  const double c = std::cos(o.rotate_rad), s = std::sin(o.rotate_rad);
+  for (std::size_t i = 0; i < r.y_mm.size(); ++i) {
+    double y = r.y_mm[i], z = r.z_mm[i];
+    if (o.reflect_y) y = -y;
+    if (o.reflect_z) z = -z;
+    const double yr = c * y - s * z, zr = s * y + c * z;
+    r.y_mm[i] = yr + o.move_y_mm;
+    r.z_mm[i] = zr + o.move_z_mm;
+  }
+  std::string t;
+  if (o.reflect_y) t += "reflect y; ";
+  if (o.reflect_z) t += "reflect z; ";
+  if (o.rotate_rad != 0.0) t += "rotate " + Num(o.rotate_rad) + " rad; ";
+  if (o.move_y_mm != 0.0 || o.move_z_mm != 0.0) t += "move (" + Num(o.move_y_mm) + ", " + Num(o.move_z_mm) + ") mm; ";
+  if (!t.empty()) r.meta.Set("transform", t.substr(0, t.size() - 2));
+}
+
+// Measured files round x to 0.1 um .. 0.01 mm, so two rows can share y.
+// Rows with equal y and z within kDuplicateTolMm are merged (recorded); a
+// larger z step at equal y is a vertical face and ends the kept run.
+constexpr double kDuplicateTolMm = 0.1;
+void MergeDuplicates(RawProfile& r) {
+  std::size_t merged = 0, k = 0;
+  for (std::size_t i = 1; i < r.y_mm.size(); ++i) {
+    if (r.y_mm[i] == r.y_mm[k]) {
+      r.z_mm[k] = 0.5 * (r.z_mm[k] + r.z_mm[i]);
+      ++merged;
+      continue;
+    }
+    ++k;
+    r.y_mm[k] = r.y_mm[i];
+    r.z_mm[k] = r.z_mm[i];
+    r.line[k] = r.line[i];
+  }
+  r.y_mm.resize(k + 1);
+  r.z_mm.resize(k + 1);
+  r.line.resize(k + 1);
+  if (merged > 0) r.meta.Set("merged_duplicate_points", std::to_string(merged));
+}
+
+// Keeps the run of points around the anchor along which y strictly
+// increases (the part of the measured curve that is a function z(y)).
+void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
+  const std::size_t n = r.y_mm.size();
+  std::size_t a = 0;
+  if (kind == ProfileKind::kRail) {
+    a = static_cast<std::size_t>(std::max_element(r.z_mm.begin(), r.z_mm.end()) - r.z_mm.begin());
+  } else {
+    double best = INFINITY;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(r.y_mm[i]) < best) { best = std::abs(r.y_mm[i]); a = i; }
+    }
+  }
+  // point order so that y increases at the anchor
+  const bool reverse = (a + 1 < n) ? r.y_mm[a + 1] < r.y_mm[a] : (a > 0 && r.y_mm[a - 1] > r.y_mm[a]);
+  if (reverse) {
+    std::reverse(r.y_mm.begin(), r.y_mm.end());
+    std::reverse(r.z_mm.begin(), r.z_mm.end());
+    std::reverse(r.line.begin(), r.line.end());
+    a = n - 1 - a;
+  }
+  // equal y (rounded measurements) does not end the run; merged below
+  std::size_t lo = a, hi = a;
+  auto step_ok = [&](std::size_t i, std::size_t j) {  // j follows i in y order
+    return r.y_mm[j] > r.y_mm[i] ||
+           (r.y_mm[j] == r.y_mm[i] && std::abs(r.z_mm[j] - r.z_mm[i]) <= kDuplicateTolMm);
+  };
+  while (lo > 0 && step_ok(lo - 1, lo)) --lo;
+  while (hi + 1 < n && step_ok(hi, hi + 1)) ++hi;
+  if (lo > 0 || hi + 1 < n) {
+    r.meta.Set("trimmed_points", std::to_string(lo) + " before, " + std::to_string(n - 1 - hi) +
+                                     " after the part where y increases");
+  }
+  if (hi - lo + 1 < 4) {
+    throw InputError(file, r.line.empty() ? "" : AtLine(r.line[a]),
+                     "fewer than 4 points with increasing y around the " +
+                         std::string(kind == ProfileKind::kRail ? "head top" : "running circle"));
+  }
+  auto cut = [&](auto& v) { v = std::vector<typename std::decay_t<decltype(v)>::value_type>(v.begin() + static_cast<long>(lo), v.begin() + static_cast<long>(hi) + 1); };
+  cut(r.y_mm);
+  cut(r.z_mm);
+  cut(r.line);
+  MergeDuplicates(r);
+}
+
+double Interp(const std::vector<double>& y, const std::vector<double>& z, double at) {
+  const auto it = std::lower_bound(y.begin(), y.end(), at);
+  if (it == y.begin()) return z.front();
+  if (it == y.end()) return z.back();
+  const std::size_t i = static_cast<std::size_t>(it - y.begin());
+  const double t = (at - y[i - 1]) / (y[i] - y[i - 1]);
+  return z[i - 1] + t * (z[i] - z[i - 1]);
+}
+
+// y where the flank on one side (dir = +1 / -1 from `from`) first drops below `level`.
+bool FlankCrossing(const std::vector<double>& y, const std::vector<double>& z, std::size_t from,
+                   int dir, double level, double* out) {
+  for (std::size_t i = from;;) {
+    const std::size_t j = dir > 0 ? i + 1 : i - 1;
+    if ((dir > 0 && j >= y.size()) || (dir < 0 && i == 0)) return false;
+    if (z[j] <= level && z[i] > level) {
+      *out = y[i] + (level - z[i]) / (z[j] - z[i]) * (y[j] - y[i]);
+      return true;
+    }
+    i = j;
+  }
+}
+
+void Align(RawProfile& r, ProfileKind kind, const std::string& file) {
+  auto& y = r.y_mm;
+  auto& z = r.z_mm;
+  double dy = 0.0, dz = 0.0;
+  if (kind == ProfileKind::kWheel) {
+    if (!(y.front() <= 0.0 && y.back() >= 0.0)) {
+      throw InputError(file, "", "wheel profile spans y = " + Num(y.front()) + " .. " + Num(y.back()) +
+                                     " mm and misses the running circle y = 0 (check --tape-offset)");
+    }
+    dz = -Interp(y, z, 0.0);
+    r.meta.Set("alignment", "running circle point y = 0 moved to z = 0");
+  } else {
+    const std::size_t top = static_cast<std::size_t>(std::max_element(z.begin(), z.end()) - z.begin());
+    const double level = z[top] - 14.0;  // gauge point depth, EN 13848-1
+    double yl = 0.0, yr = 0.0;
+    if (FlankCrossing(y, z, top, -1, level, &yl) && FlankCrossing(y, z, top, +1, level, &yr)) {
+      dy = -0.5 * (yl + yr);
+      dz = -Interp(y, z, 0.5 * (yl + yr));
+      r.meta.Set("alignment", "symmetry axis midway between the flanks 14 mm below the top; "
+                              "head top on the axis moved to the origin");
+    } else {
+      dy = -y[top];
+      dz = -z[top];
+      r.meta.Set("alignment", "highest point moved to the origin (one flank not measured to 14 mm)");
+    }
+  }
+  for (auto& v : y) v += dy;
+  for (auto& v : z) v += dz;
+}
+
+ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o) {
+  if (r.y_mm.empty()) throw InputError(file, "", "no profile points");
+  if (r.y_mm.size() < 4) {
+    throw InputError(file, "", "has " + std::to_string(r.y_mm.size()) + " points (expected at least 4)");
+  }
+  const ProfileKind kind = o.kind ? *o.kind : (r.kind ? *r.kind : ProfileKind::kWheel);
+  if (!o.kind && !r.kind) {
+    throw InputError(file, "", "the format does not say wheel or rail (pass --kind wheel|rail)");
+  }
+  if (o.align && !r.orientation_known) Orient(r, kind);
+  Transform(r, o);
+  KeepGraph(r, kind, file);
+  // duplicate / NaN checks with the source line in the message
+  for (std::size_t i = 1; i < r.y_mm.size(); ++i) {
+    if (!(r.y_mm[i] > r.y_mm[i - 1])) {
+      throw InputError(file, AtLine(r.line[i]), "y does not increase (duplicate point)");
+    }
+  }
+  if (o.align) Align(r, kind, file);
+  ProfileData p;
+  p.kind = kind;
+  p.name = !r.name.empty() ? r.name : std::filesystem::path(file).stem().string();
+  p.meta.Set("source", std::filesystem::path(file).filename().string());
+  p.meta.Set("source_format", r.format);
+  p.meta.Set("frame", kind == ProfileKind::kWheel ? kWheelFrame : kRailFrame);
+  for (const auto& [k, v] : r.meta.items()) p.meta.Set(k, v);
+  p.y_mm = std::move(r.y_mm);
+  p.z_mm = std::move(r.z_mm);
+  if (o.thin_step_mm > 0.0) p = ThinToStep(p, o.thin_step_mm);
+  ValidateProfilePoints(p.y_mm, p.z_mm, file);
+  return p;
+}
+
+}  // namespace
+
+const char* ToString(ImportFormat f) {
+  switch (f) {
+    case ImportFormat::kAuto: return "auto";
+    case ImportFormat::kMiniProfWheel: return "miniprof-whl";
+    case ImportFormat::kMiniProfRail: return "miniprof-ban";
+    case ImportFormat::kMiniProfMpt: return "miniprof-mpt";
+    case ImportFormat::kSimpack: return "simpack";
+    case ImportFormat::kPrf: return "prf";
+    case ImportFormat::kText: return "text";
+  }
+  return "?";
+}
+
+ProfileData ImportProfileText(const std::string& text, const std::string& file,
+                              const ImportOptions& o) {
+  const ImportFormat f = o.format == ImportFormat::kAuto ? Detect(text, file) : o.format;
+  RawProfile raw;
+  switch (f) {
+    case ImportFormat::kMiniProfWheel: raw = import::ReadMiniProfWheel(text, file, o.wheel_tape_offset_mm); break;
+    case ImportFormat::kMiniProfRail: raw = import::ReadMiniProfRail(text, file); break;
+    case ImportFormat::kMiniProfMpt:
+      raw = import::ReadMiniProfMpt(text, file, o.index, o.kind, o.wheel_tape_offset_mm);
+      break;
+    case ImportFormat::kSimpack: raw = import::ReadSimpack(text, file); break;
+    case ImportFormat::kText: raw = import::ReadPlainText(text, file); break;
+    case ImportFormat::kPrf: {
+      ProfileData p = ParseProfileText(text, file);
+      raw.kind = p.kind;
+      raw.name = p.name;
+      raw.format = "flange .prf";
+      raw.meta = p.meta;
+      raw.y_mm = p.y_mm;
+      raw.z_mm = p.z_mm;
+      for (std::size_t i = 0; i < raw.y_mm.size(); ++i) raw.line.push_back(i + 1);
+      ImportOptions keep = o;
+      keep.align = false;  // already in the flange frame
+      return Finish(std::move(raw), file, keep);
+    }
+    case ImportFormat::kAuto: break;
+  }
+  return Finish(std::move(raw), file, o);
+}
+
+ProfileData ImportProfile(const std::filesystem::path& file, const ImportOptions& o) {
+  return ImportProfileText(ReadTextFile(file), file.string(), o);
+}
+
+int CountProfiles(const std::filesystem::path& file) {
+  const std::string text = ReadTextFile(file);
+  if (Detect(text, file.string()) == ImportFormat::kMiniProfMpt) {
+    return import::CountMptProfiles(text, file.string());
+  }
+  return 1;
+}
+
+}  // namespace flange

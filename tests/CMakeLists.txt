@@ -1,0 +1,16 @@
+include(GoogleTest)
+flange_add_test(formats_test
+  SOURCES formats/profile_file_test.cc formats/h5file_test.cc formats/atomic_file_test.cc
+  LIBS flange::formats)
+flange_add_test(profiles_test
+  SOURCES profiles/smoothing_spline_test.cc profiles/piecewise_test.cc profiles/s1002_test.cc
+          profiles/rails_e1_test.cc profiles/rail_generator_test.cc profiles/line_arc_test.cc
+          profiles/coned_wheel_test.cc profiles/flange_dimensions_test.cc profiles/validate_test.cc
+          profiles/thin_test.cc profiles/import_test.cc profiles/import_fuzz_test.cc
+  LIBS flange::profiles)
+# command-line behaviour: exit codes, one-line errors, outputs
+add_test(NAME tools_cli_test
+  COMMAND ${CMAKE_COMMAND} -E env FLANGE=$<TARGET_FILE:flange>
+          REFDIR=${PROJECT_SOURCE_DIR}/../shared/reference-data
+          SRCDIR=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh)

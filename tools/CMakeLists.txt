@@ -1,0 +1,9 @@
+# The `flange` front door and its subcommands.
+add_executable(flange
+  main.cc
+  cli_common.cc
+  profile_command.cc)
+target_link_libraries(flange PRIVATE flange::profiles flange::formats nlohmann_json::nlohmann_json)
+target_compile_definitions(flange PRIVATE FLANGE_VERSION="${PROJECT_VERSION}")
+flange_warnings(flange)
+install(TARGETS flange RUNTIME DESTINATION bin)

@@ -1,0 +1,27 @@
+// flange — railway vehicle dynamics toolkit, preparation tools front door.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli_common.h"
+#include "profile_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"flange: wheel/rail profiles, contact tables, tracks and railway vehicle dynamics"};
+  app.set_version_flag("--version", std::string("flange ") + FLANGE_VERSION);
+  app.require_subcommand(1);
+  app.footer("Run 'flange <command> --help' for the options of a command.");
+  flange::cli::ProfileCommand profile(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "flange: " << e.what() << " (see --help)\n";
+    return flange::cli::kExitBadInput;
+  }
+  return flange::cli::Guard([&] { return profile.Run(); });
+}
