@@ -1,1 +1,104 @@
+// Tests for formats/h5file: the HDF5 contract (kind/version attributes,
+// units and description on datasets, atomic writes, refusals).
+#include "flange/formats/h5file.h"
+
 #include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "flange/formats/error.h"
+
+namespace flange::h5 {
+namespace {
+namespace fs = std::filesystem;
+
+class H5FileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("flange_h5_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  bool OnlyFile(const std::string& name) const {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      if (e.path().filename() != name) return false;
+      ++n;
+    }
+    return n == 1;
+  }
+  fs::path dir_;
+};
+
+TEST_F(H5FileTest, WritesAndReadsDatasetsWithUnits) {
+  {
+    Writer w(dir_ / "t.h5", "test-kind", 2);
+    w.WriteDataset("/grid/y", {1.0, 2.0, 3.0, 4.0, 5.0, 6.0}, {2, 3}, "m", "a 2x3 grid");
+    w.SetAttribute("/", "seed", 7LL);
+    w.SetAttribute("/grid", "method", std::string("fft"));
+    w.Commit();
+  }
+  EXPECT_TRUE(OnlyFile("t.h5"));
+  Reader r(dir_ / "t.h5", "test-kind", 2);
+  EXPECT_EQ(r.version(), 2);
+  const Dataset d = r.ReadDataset("/grid/y");
+  EXPECT_EQ(d.shape, (std::vector<std::size_t>{2, 3}));
+  EXPECT_EQ(d.values[5], 6.0);
+  EXPECT_EQ(d.units, "m");
+  EXPECT_EQ(d.description, "a 2x3 grid");
+  EXPECT_EQ(r.ReadNumberAttribute("/", "seed"), 7.0);
+  EXPECT_EQ(r.ReadStringAttribute("/grid", "method"), "fft");
+}
+
+TEST_F(H5FileTest, UncommittedWriterLeavesNothing) {
+  {
+    Writer w(dir_ / "half.h5", "test-kind", 1);
+    w.WriteDataset("/x", {1.0}, "m", "x");
+    // an exception or early return before Commit()
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(H5FileTest, RefusesOtherKindsNewerVersionsAndNonHdf5) {
+  {
+    Writer w(dir_ / "k.h5", "track", 3);
+    w.Commit();
+  }
+  try {
+    Reader r(dir_ / "k.h5", "contact-table", 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a 'track' file (expected 'contact-table')"), std::string::npos);
+  }
+  try {
+    Reader r(dir_ / "k.h5", "track", 2);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("format version 3 is newer"), std::string::npos);
+  }
+  {
+    std::FILE* f = std::fopen((dir_ / "text.h5").c_str(), "w");
+    std::fputs("not hdf5", f);
+    std::fclose(f);
+  }
+  EXPECT_THROW(Reader(dir_ / "text.h5", "track", 1), InputError);
+  EXPECT_THROW(Reader(dir_ / "missing.h5", "track", 1), InputError);
+  EXPECT_EQ(PeekFormatKind(dir_ / "k.h5"), "track");
+}
+
+TEST_F(H5FileTest, MissingDatasetIsNamed) {
+  {
+    Writer w(dir_ / "m.h5", "test-kind", 1);
+    w.Commit();
+  }
+  Reader r(dir_ / "m.h5", "test-kind", 1);
+  try {
+    r.ReadDataset("/nothing");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dataset /nothing: missing"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace flange::h5

@@ -7,6 +7,7 @@
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/text_fields.h"
+#include "flange/profiles/smoothing_spline.h"
 #include "flange/profiles/standard.h"
 #include "flange/profiles/thin.h"
 #include "flange/profiles/validate.h"
@@ -217,6 +218,12 @@ void Align(RawProfile& r, ProfileKind kind, const std::string& file) {
   }
   for (auto& v : y) v += dy;
   for (auto& v : z) v += dz;
+  // exact zero on the spline the profile will carry (linear interpolation
+  // above differs from it by the local curvature term)
+  if (y.size() >= 3) {
+    const double z0 = SmoothingSpline(y, z, 0.0).Evaluate(0.0).f;
+    for (auto& v : z) v -= z0;
+  }
 }
 
 ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o) {
@@ -228,6 +235,7 @@ ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o
   if (!o.kind && !r.kind) {
     throw InputError(file, "", "the format does not say wheel or rail (pass --kind wheel|rail)");
   }
+  r.meta.Set("points_read", std::to_string(r.y_mm.size()));
   if (o.align && !r.orientation_known) Orient(r, kind);
   Transform(r, o);
   KeepGraph(r, kind, file);

@@ -32,8 +32,8 @@ class Profile {
   SplineValue Evaluate(double y_mm) const { return spline_.Evaluate(y_mm); }
   double Z(double y_mm) const { return spline_.Evaluate(y_mm).f; }
   // Signed curvature of the curve z(y) in 1/mm, z'' / (1 + z'^2)^(3/2):
-  // positive where the profile is convex from below (e.g. a rail crown is
-  // negative, a wheel flange root positive).
+  // positive where the profile is convex from below (a rail crown is
+  // negative, a wheel flange tip positive).
   double Curvature(double y_mm) const;
 
  private:

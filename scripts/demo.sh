@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The flange demo on shipped data: standard profiles, a generated rail, a
+# converted MiniProf file, and their summaries. Usage: demo.sh FLANGE OUTDIR
+set -euo pipefail
+flange=${1:-build/tools/flange}
+out=${2:-out/demo}
+here=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$out/profiles"
+
+echo "== standard profiles (analytic definitions)"
+"$flange" profile standard s1002 cone20 cone40 60e1 54e1 --out-dir "$out/profiles"
+
+echo; echo "== generated rail (rail generator, §1.4.1.1.4): a 60E1-like head with a R200 crown"
+"$flange" profile generate-rail --r1 200 --r2 80 --r3 13 --crown-width 20 --flank-angle 1:20 \
+  --head-width 74.35 --head-height 37.5 --name r200-head -o "$out/profiles/r200-head.prf"
+
+echo; echo "== converted MiniProf wheel (shipped sample)"
+"$flange" profile import "$here/profiles/data/samples/worn_s1002_synthetic.whl" \
+  -o "$out/profiles/worn_s1002.prf"
+
+echo; echo "== line/arc profile (§1.4.1.1.2)"
+"$flange" profile build "$here/profiles/data/samples/flange_wheel.toml" -o "$out/profiles/example-cone40.prf"
+
+echo; echo "== summaries of everything written"
+"$flange" profile info "$out"/profiles/*.prf
+echo; echo "demo outputs are in $out"

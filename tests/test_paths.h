@@ -1,0 +1,16 @@
+// Where tests find shipped data and the outside reference data.
+#pragma once
+
+#include <cstdlib>
+#include <string>
+
+namespace flange::testing {
+
+inline std::string ReferenceDir() {
+  const char* env = std::getenv("FLANGE_REFERENCE_DIR");
+  return env ? env : FLANGE_REFERENCE_DIR;
+}
+inline std::string ContactRepo() { return ReferenceDir() + "/contact-repo/"; }
+inline std::string SourceDir() { return FLANGE_SOURCE_DIR; }
+
+}  // namespace flange::testing
