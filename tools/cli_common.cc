@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -26,6 +27,7 @@ void PrintJson(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
 
 std::string Fmt(double v, int decimals) {
   char buf[64];
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
