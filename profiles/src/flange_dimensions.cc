@@ -1,6 +1,7 @@
 #include "flange/profiles/flange_dimensions.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "flange/formats/error.h"
 
@@ -64,6 +65,22 @@ FlangeDimensions ComputeFlangeDimensions(const Profile& w, const FlangeReference
   d.sd_mm = ref.inner_face_y_mm - y_sd;
   d.qr_mm = y_qr - y_sd;
   return d;
+}
+
+void AnnotateFlangeDimensions(ProfileData& p) {
+  if (p.kind != ProfileKind::kWheel) return;
+  try {
+    const FlangeDimensions d = ComputeFlangeDimensions(Profile(p));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", d.sd_mm);
+    p.meta.Set("flange_sd_mm", buf);
+    std::snprintf(buf, sizeof buf, "%.3f", d.sh_mm);
+    p.meta.Set("flange_sh_mm", buf);
+    std::snprintf(buf, sizeof buf, "%.3f", d.qr_mm);
+    p.meta.Set("flange_qr_mm", buf);
+  } catch (const InputError& e) {
+    p.meta.Set("flange_dimensions", std::string("not found: ") + e.what());
+  }
 }
 
 }  // namespace flange

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "flange/formats/error.h"
+#include "flange/profiles/flange_dimensions.h"
 #include "flange/profiles/line_arc.h"
 #include "flange/profiles/standard.h"
 
@@ -60,6 +61,7 @@ ProfileData BuildProfileFromSpec(const std::filesystem::path& file) {
   p.meta.Set("source", t["source"].value_or(std::string("line/arc specification ") + file.filename().string()));
   p.meta.Set("frame", p.kind == ProfileKind::kWheel ? kWheelFrame : kRailFrame);
   p.meta.Set("sample_step_mm", std::to_string(step));
+  AnnotateFlangeDimensions(p);
   return p;
 }
 

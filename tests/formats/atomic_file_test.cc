@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "flange/formats/error.h"
@@ -12,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(AtomicFile, FailedWriteKeepsOldTargetAndNoTemporary) {
-  const fs::path dir = fs::temp_directory_path() / "flange_atomic_test";
+  const fs::path dir = fs::temp_directory_path() / ("flange_atomic_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   WriteTextAtomically(dir / "out.txt", "old");
   EXPECT_THROW(WriteAtomically(dir / "out.txt",

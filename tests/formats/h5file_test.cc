@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "flange/formats/error.h"
@@ -15,7 +17,10 @@ namespace fs = std::filesystem;
 class H5FileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("flange_h5_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    // one folder per test and process: ctest runs the cases in parallel
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("flange_h5_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -78,6 +83,7 @@ TEST_F(H5FileTest, RefusesOtherKindsNewerVersionsAndNonHdf5) {
   }
   {
     std::FILE* f = std::fopen((dir_ / "text.h5").c_str(), "w");
+    ASSERT_NE(f, nullptr);
     std::fputs("not hdf5", f);
     std::fclose(f);
   }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "flange/formats/error.h"
@@ -38,7 +40,7 @@ TEST(ProfileFile, RoundTripKeepsPointsAndHeader) {
 }
 
 TEST(ProfileFile, WriteIsAtomicAndReadable) {
-  const auto dir = std::filesystem::temp_directory_path() / "flange_prf_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("flange_prf_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   ProfileData p;
   p.name = "r";

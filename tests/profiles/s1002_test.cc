@@ -74,6 +74,10 @@ TEST(S1002, FlangeDimensionsAreNominal) {
   EXPECT_NEAR(d.sd_mm, 32.5, kTol);
   EXPECT_NEAR(d.sh_mm, 28.0, kTol);
   EXPECT_NEAR(d.qr_mm, 10.8, kTol);
+  // and the written profile carries them in its header
+  const ProfileData data = MakeStandardProfile("s1002");
+  EXPECT_EQ(data.meta.Get("flange_sd_mm"), "32.500");
+  EXPECT_EQ(data.meta.Get("flange_sh_mm"), "28.000");
 }
 
 TEST(S1002, SampledSplineFollowsTheDefinition) {

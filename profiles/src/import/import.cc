@@ -7,6 +7,7 @@
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/text_fields.h"
+#include "flange/profiles/flange_dimensions.h"
 #include "flange/profiles/smoothing_spline.h"
 #include "flange/profiles/standard.h"
 #include "flange/profiles/thin.h"
@@ -257,6 +258,7 @@ ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o
   p.z_mm = std::move(r.z_mm);
   if (o.thin_step_mm > 0.0) p = ThinToStep(p, o.thin_step_mm);
   ValidateProfilePoints(p.y_mm, p.z_mm, file);
+  AnnotateFlangeDimensions(p);
   return p;
 }
 

@@ -1,5 +1,6 @@
 #include "flange/formats/error.h"
 #include "flange/formats/text_fields.h"
+#include "flange/profiles/flange_dimensions.h"
 #include "flange/profiles/standard.h"
 
 namespace flange {
@@ -58,6 +59,7 @@ ProfileData MakeStandardProfile(const std::string& name, double step_mm) {
   p.meta.Set("frame", info.kind == ProfileKind::kWheel ? kWheelFrame : kRailFrame);
   p.meta.Set("sample_step_mm", std::to_string(step_mm));
   StandardDefinition(info.name).Sample(step_mm, p.y_mm, p.z_mm);
+  AnnotateFlangeDimensions(p);
   return p;
 }
 

@@ -29,4 +29,9 @@ struct FlangeReference {
 // Throws InputError naming the profile when it has no flange toward +y.
 FlangeDimensions ComputeFlangeDimensions(const Profile& wheel, const FlangeReference& ref = {});
 
+// Records Sd, Sh and qR (mm) of a wheel profile in its metadata
+// (flange_sd_mm, flange_sh_mm, flange_qr_mm), or why they could not be
+// found (flange_dimensions). Rails are left unchanged.
+void AnnotateFlangeDimensions(ProfileData& wheel);
+
 }  // namespace flange
