@@ -21,11 +21,8 @@ TEST(LineArc, RightAngleCornerHasTangentLengthEqualToRadius) {
   EXPECT_NEAR(q.Evaluate(0).f, 4.0 * std::sqrt(2.0) - 4.0, 1e-12);
   EXPECT_NEAR(p.Evaluate(0).f, 0.0, 1e-12);
   // tangency at both ends of the arc
-  for (double y : {arc.y0, arc.y1}) {
-    EXPECT_NEAR(q.sections()[0].Evaluate(arc.y0).df, arc.Evaluate(arc.y0).df, 1e-9);
-    EXPECT_NEAR(q.sections()[2].Evaluate(arc.y1).df, arc.Evaluate(arc.y1).df, 1e-9);
-    (void)y;
-  }
+  EXPECT_NEAR(q.sections()[0].Evaluate(arc.y0).df, arc.Evaluate(arc.y0).df, 1e-9);
+  EXPECT_NEAR(q.sections()[2].Evaluate(arc.y1).df, arc.Evaluate(arc.y1).df, 1e-9);
 }
 
 TEST(LineArc, RejectsArcsThatDoNotFitAndBadOrder) {

@@ -43,12 +43,12 @@ ImportFormat Detect(const std::string& text, const std::string& name) {
   return ImportFormat::kText;
 }
 
-// Index of the extreme z that lies away from both ends, or npos.
+// True when the profile rises further above its end points than it dips
+// below them (a rail head pointing up).
 bool InteriorIsMax(const RawProfile& r) {
   const auto [mn, mx] = std::minmax_element(r.z_mm.begin(), r.z_mm.end());
   const double z_ends = 0.5 * (r.z_mm.front() + r.z_mm.back());
   return (*mx - z_ends) >= (z_ends - *mn);
-  (void)mn;
 }
 
 // Brings a profile whose header left its orientation open into the flange

@@ -58,15 +58,16 @@ struct KeyValues {
   }
 };
 
-// ColumnDef "X,Y,A,C" -> number of numeric columns (at least X and Y).
-std::size_t ColumnCount(const Metadata& kv, const std::string& file) {
+// Checks that ColumnDef ("X,Y,A,C") starts with X,Y; returns the number of
+// leading numeric columns read (X and Y; angle/curvature columns and
+// trailing remarks are not needed).
+std::size_t CheckColumnDef(const Metadata& kv, const std::string& file) {
   const std::string def = kv.Get("ColumnDef");
-  if (def.empty()) return 2;
   const auto cols = SplitFields(def);
-  if (cols.size() < 2 || ToLower(cols[0]) != "x" || ToLower(cols[1]) != "y") {
+  if (!def.empty() && (cols.size() < 2 || ToLower(cols[0]) != "x" || ToLower(cols[1]) != "y")) {
     throw InputError(file, "", "ColumnDef '" + def + "' does not start with X,Y");
   }
-  return 2;  // only X and Y are needed; further columns are checked loosely
+  return 2;
 }
 
 std::size_t DeclaredPoints(const Metadata& kv, const std::string& file) {
@@ -194,7 +195,7 @@ RawProfile ReadMiniProfRail(const std::string& text, const std::string& file) {
     if (!v.empty()) raw.meta.Set("miniprof_" + ToLower(k), v);
   }
   raw.name = kv.values.Get("Filename");
-  const std::size_t need = ColumnCount(kv.values, file);
+  const std::size_t need = CheckColumnDef(kv.values, file);
   ReadRailRows(lines, i, lines.size(), file, need, raw);
   CheckCount(raw, DeclaredPoints(kv.values, file), file);
   return raw;
@@ -267,7 +268,7 @@ RawProfile ReadMiniProfMpt(const std::string& text, const std::string& file, int
     if (s.name == points_name) pts = &s;
   }
   if (!pts) throw InputError(file, "", "no [" + points_name + "] section");
-  const std::size_t need = ColumnCount(kv.values, file);
+  const std::size_t need = CheckColumnDef(kv.values, file);
   ReadRailRows(lines, pts->first, pts->end, file, need, raw);
   CheckCount(raw, DeclaredPoints(kv.values, file), file);
   if (raw.kind == ProfileKind::kWheel) {
