@@ -1,5 +1,6 @@
 #include "profile_command.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -9,9 +10,9 @@
 #include "flange/profiles/flange_dimensions.h"
 #include "flange/profiles/import.h"
 #include "flange/profiles/line_arc_spec.h"
-#include "flange/profiles/profile.h"
 #include "flange/profiles/rail_generator.h"
 #include "flange/profiles/standard.h"
+#include "flange/profiles/validate.h"
 
 namespace flange::cli {
 namespace fs = std::filesystem;
@@ -19,28 +20,32 @@ using nlohmann::json;
 
 namespace {
 
-// Summary of one profile, human and JSON.
+// Summary of one profile, human and JSON. Flange dimensions come from the
+// header, where every producer records them (computed here for .prf files
+// written without them).
 json Summarise(const ProfileData& data, const std::string& file) {
-  const Profile p(data);
-  double zmin = data.z_mm.front(), zmax = zmin;
-  for (double z : data.z_mm) {
-    zmin = std::min(zmin, z);
-    zmax = std::max(zmax, z);
-  }
+  const auto [zmin, zmax] = std::minmax_element(data.z_mm.begin(), data.z_mm.end());
   json j = {{"name", data.name},
             {"kind", ToString(data.kind)},
             {"points", data.y_mm.size()},
-            {"y_range_mm", {p.y_min(), p.y_max()}},
-            {"z_range_mm", {zmin, zmax}}};
+            {"y_range_mm", {data.y_mm.front(), data.y_mm.back()}},
+            {"z_range_mm", {*zmin, *zmax}}};
   if (!file.empty()) j["file"] = file;
   if (data.meta.Has("source")) j["source"] = data.meta.Get("source");
   if (data.kind == ProfileKind::kWheel) {
-    try {
-      const FlangeDimensions d = ComputeFlangeDimensions(p);
-      j["flange"] = {{"sd_mm", d.sd_mm}, {"sh_mm", d.sh_mm}, {"qr_mm", d.qr_mm},
-                     {"tip_y_mm", d.tip_y_mm}};
-    } catch (const InputError& e) {
-      j["flange"] = {{"error", e.what()}};
+    ProfileData annotated;
+    const ProfileData* d = &data;
+    if (!data.meta.Has("flange_sd_mm") && !data.meta.Has("flange_dimensions")) {
+      annotated = data;
+      AnnotateFlangeDimensions(annotated);
+      d = &annotated;
+    }
+    if (d->meta.Has("flange_sd_mm")) {
+      j["flange"] = {{"sd_mm", std::stod(d->meta.Get("flange_sd_mm"))},
+                     {"sh_mm", std::stod(d->meta.Get("flange_sh_mm"))},
+                     {"qr_mm", std::stod(d->meta.Get("flange_qr_mm"))}};
+    } else {
+      j["flange"] = {{"error", d->meta.Get("flange_dimensions")}};
     }
   }
   return j;
@@ -254,16 +259,22 @@ int ProfileCommand::Import() {
   struct Job {
     std::string file;
     int index;
+    int count;  // profiles in the file
   };
+  std::optional<double> index;
+  if (index_ != "all") {
+    index = ParseNumber(index_);
+    if (!index || *index < 1 || *index != static_cast<int>(*index)) {
+      throw InputError("--index must be a number >= 1 or 'all'");
+    }
+  }
   std::vector<Job> jobs;
   for (const std::string& f : inputs_) {
-    if (index_ == "all") {
-      const int n = CountProfiles(f);
-      for (int i = 1; i <= n; ++i) jobs.push_back({f, i});
+    const int n = CountProfiles(f);
+    if (!index) {
+      for (int i = 1; i <= n; ++i) jobs.push_back({f, i, n});
     } else {
-      const auto v = ParseNumber(index_);
-      if (!v || *v < 1 || *v != static_cast<int>(*v)) throw InputError("--index must be a number >= 1 or 'all'");
-      jobs.push_back({f, static_cast<int>(*v)});
+      jobs.push_back({f, static_cast<int>(*index), n});
     }
   }
   std::vector<json> rows;
@@ -272,7 +283,7 @@ int ProfileCommand::Import() {
     o.index = job.index;
     ProfileData p = ImportProfile(job.file, o);
     std::string stem = fs::path(job.file).stem().string();
-    if (CountProfiles(job.file) > 1) stem += "-" + std::to_string(job.index);
+    if (job.count > 1) stem += "-" + std::to_string(job.index);
     const fs::path out = OutputFor(output_, out_dir_, jobs.size(), stem);
     if (!out.empty()) WriteProfileFile(out, p);
     rows.push_back(Summarise(p, out.string()));
@@ -292,6 +303,7 @@ int ProfileCommand::Info() {
   for (const std::string& f : inputs_) {
     const bool prf = fs::path(f).extension() == ".prf";
     ProfileData p = prf ? ReadProfileFile(f) : ImportProfile(f, o);
+    if (prf) ValidateProfilePoints(p.y_mm, p.z_mm, f);  // imports validate already
     json j = Summarise(p, "");
     j["file"] = f;
     rows.push_back(j);

@@ -109,12 +109,34 @@ ProfileData ReadProfileFile(const std::filesystem::path& file) {
   return ParseProfileText(ReadTextFile(file), file.string());
 }
 
+namespace {
+// Header keys are single lower-case words and values single lines, or the
+// file would not read back (imported headers can carry anything).
+std::string HeaderKey(const std::string& key) {
+  std::string k = ToLower(key);
+  for (char& c : k) {
+    if (c == ' ' || c == ':' || c == '\t' || c == '\n' || c == '\r') c = '_';
+  }
+  return k;
+}
+std::string HeaderValue(std::string v) {
+  for (char& c : v) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return v;
+}
+}  // namespace
+
 std::string FormatProfileText(const ProfileData& p) {
   std::string out = "# flange profile\n";
-  out += "# name: " + p.name + "\n";
+  out += "# name: " + HeaderValue(p.name) + "\n";
   out += std::string("# kind: ") + ToString(p.kind) + "\n";
   out += "# units: mm\n";
-  for (const auto& [k, v] : p.meta.items()) out += "# " + k + ": " + v + "\n";
+  for (const auto& [k, v] : p.meta.items()) {
+    const std::string key = HeaderKey(k);
+    if (key.empty() || key == "name" || key == "kind" || key == "units") continue;
+    out += "# " + key + ": " + HeaderValue(v) + "\n";
+  }
   char buf[64];
   for (std::size_t i = 0; i < p.y_mm.size(); ++i) {
     std::snprintf(buf, sizeof buf, "%.6f %.6f\n", p.y_mm[i], p.z_mm[i]);

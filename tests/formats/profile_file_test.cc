@@ -39,6 +39,22 @@ TEST(ProfileFile, RoundTripKeepsPointsAndHeader) {
   }
 }
 
+TEST(ProfileFile, AwkwardMetadataStillReadsBack) {
+  // imported headers may hold line breaks, spaces or colons in keys
+  ProfileData p;
+  p.name = "two\nlines";
+  p.kind = ProfileKind::kRail;
+  p.meta.Set("Wheel ID", "a\nb");
+  p.meta.Set("kind", "wheel");  // must not override the real kind
+  p.y_mm = {0, 1, 2, 3};
+  p.z_mm = {0, 0, 0, 0};
+  const ProfileData q = ParseProfileText(FormatProfileText(p), "m.prf");
+  EXPECT_EQ(q.name, "two lines");
+  EXPECT_EQ(q.kind, ProfileKind::kRail);
+  EXPECT_EQ(q.meta.Get("wheel_id"), "a b");
+  EXPECT_EQ(q.y_mm.size(), 4u);
+}
+
 TEST(ProfileFile, WriteIsAtomicAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / ("flange_prf_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -161,21 +161,16 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
                      "fewer than 4 points with increasing y around the " +
                          std::string(kind == ProfileKind::kRail ? "head top" : "running circle"));
   }
-  auto cut = [&](auto& v) { v = std::vector<typename std::decay_t<decltype(v)>::value_type>(v.begin() + static_cast<long>(lo), v.begin() + static_cast<long>(hi) + 1); };
-  cut(r.y_mm);
-  cut(r.z_mm);
-  cut(r.line);
+  const auto keep = [&](auto& v) {
+    v.erase(v.begin() + static_cast<long>(hi) + 1, v.end());
+    v.erase(v.begin(), v.begin() + static_cast<long>(lo));
+  };
+  keep(r.y_mm);
+  keep(r.z_mm);
+  keep(r.line);
   MergeDuplicates(r);
 }
 
-double Interp(const std::vector<double>& y, const std::vector<double>& z, double at) {
-  const auto it = std::lower_bound(y.begin(), y.end(), at);
-  if (it == y.begin()) return z.front();
-  if (it == y.end()) return z.back();
-  const std::size_t i = static_cast<std::size_t>(it - y.begin());
-  const double t = (at - y[i - 1]) / (y[i] - y[i - 1]);
-  return z[i - 1] + t * (z[i] - z[i - 1]);
-}
 
 // y where the flank on one side (dir = +1 / -1 from `from`) first drops below `level`.
 bool FlankCrossing(const std::vector<double>& y, const std::vector<double>& z, std::size_t from,
@@ -194,13 +189,15 @@ bool FlankCrossing(const std::vector<double>& y, const std::vector<double>& z, s
 void Align(RawProfile& r, ProfileKind kind, const std::string& file) {
   auto& y = r.y_mm;
   auto& z = r.z_mm;
-  double dy = 0.0, dz = 0.0;
+  // lateral shift first; then z so that the spline the profile will carry
+  // passes through the origin (a rail's highest point is a data point, so
+  // it is exact there too)
+  double dy = 0.0;
   if (kind == ProfileKind::kWheel) {
     if (!(y.front() <= 0.0 && y.back() >= 0.0)) {
       throw InputError(file, "", "wheel profile spans y = " + Num(y.front()) + " .. " + Num(y.back()) +
                                      " mm and misses the running circle y = 0 (check --tape-offset)");
     }
-    dz = -Interp(y, z, 0.0);
     r.meta.Set("alignment", "running circle point y = 0 moved to z = 0");
   } else {
     const std::size_t top = static_cast<std::size_t>(std::max_element(z.begin(), z.end()) - z.begin());
@@ -208,23 +205,16 @@ void Align(RawProfile& r, ProfileKind kind, const std::string& file) {
     double yl = 0.0, yr = 0.0;
     if (FlankCrossing(y, z, top, -1, level, &yl) && FlankCrossing(y, z, top, +1, level, &yr)) {
       dy = -0.5 * (yl + yr);
-      dz = -Interp(y, z, 0.5 * (yl + yr));
       r.meta.Set("alignment", "symmetry axis midway between the flanks 14 mm below the top; "
                               "head top on the axis moved to the origin");
     } else {
       dy = -y[top];
-      dz = -z[top];
       r.meta.Set("alignment", "highest point moved to the origin (one flank not measured to 14 mm)");
     }
   }
   for (auto& v : y) v += dy;
-  for (auto& v : z) v += dz;
-  // exact zero on the spline the profile will carry (linear interpolation
-  // above differs from it by the local curvature term)
-  if (y.size() >= 3) {
-    const double z0 = SmoothingSpline(y, z, 0.0).Evaluate(0.0).f;
-    for (auto& v : z) v -= z0;
-  }
+  const double z0 = SmoothingSpline(y, z, 0.0).Evaluate(0.0).f;
+  for (auto& v : z) v -= z0;
 }
 
 ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o) {
