@@ -12,6 +12,8 @@
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/irregularity_file.h"
+#include "flange/formats/track_file.h"
 #include "flange/formats/text_fields.h"
 #include "flange/runtime/vehicle.h"
 #include "flange/runtime/vehicle_file.h"
@@ -87,8 +89,10 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   };
   for (const auto& [k, v] : root) {
     const std::string name(k.str());
-    if (name != "vehicle" && name != "contact" && name != "run" && name != "solver")
-      throw InputError(file, AtLine(v.source().begin.line), "unknown section [" + name + "] (expected vehicle, contact, run, solver)");
+    if (name != "vehicle" && name != "contact" && name != "run" && name != "solver" && name != "track" &&
+        name != "irregularities")
+      throw InputError(file, AtLine(v.source().begin.line),
+                       "unknown section [" + name + "] (expected vehicle, contact, track, irregularities, run, solver)");
   }
   Reader veh{file, root["vehicle"].as_table(), "vehicle", {}};
   s.vehicle = veh.Str("type", "wheelset");
@@ -168,6 +172,51 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   con.Done();
   Positive(file, "contact.rail_vertical_stiffness", w.contact.rail_vertical_stiffness);
 
+  Reader trk{file, root["track"].as_table(), "track", {}};
+  const std::string track_file = trk.Str("file", "");
+  s.track_start = trk.Num("start", 0.0);
+  if (!track_file.empty()) {
+    s.track_file = resolve("track.file", track_file);
+    if (!std::filesystem::exists(s.track_file)) throw InputError(file, "track.file", "no such file: " + s.track_file.string());
+  }
+  if (trk.t && trk.t->contains("radius")) {
+    if (!track_file.empty()) throw InputError(file, "track", "give either track.file or an inline curve (radius ...), not both");
+    SimpleCurve& c = s.curve;
+    s.inline_curve = true;
+    c.radius = trk.Num("radius", c.radius);
+    c.cant = trk.Num("cant", c.cant);
+    c.transition = trk.Num("transition", c.transition);
+    c.length = trk.Num("curve_length", c.length);
+    c.lead_in = trk.Num("lead_in", c.lead_in);
+    c.lead_out = trk.Num("lead_out", c.lead_out);
+    c.rail_distance = trk.Num("rail_distance", c.rail_distance);
+    const std::string dir = trk.Str("direction", "left");
+    if (dir != "left" && dir != "right") throw InputError(file, "track.direction", "expected left or right, got '" + dir + "'");
+    c.right = dir == "right";
+    try {
+      (void)TrackGeometry::FromCurve(c);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(file, "track", e.what());
+    }
+  }
+  trk.Done();
+
+  Reader irr{file, root["irregularities"].as_table(), "irregularities", {}};
+  const std::string irr_file = irr.Str("file", "");
+  s.irregularity_scale = irr.Num("scale", 1.0);
+  irr.Done();
+  if (irr.t && irr_file.empty()) throw InputError(file, "irregularities", "irregularities.file is required (a file from flange irregularities)");
+  if (!irr_file.empty()) {
+    s.irregularity_file = resolve("irregularities.file", irr_file);
+    if (!std::filesystem::exists(s.irregularity_file))
+      throw InputError(file, "irregularities.file", "no such file: " + s.irregularity_file.string());
+  }
+  if (!(s.irregularity_scale >= 0.0)) throw InputError(file, "irregularities.scale", "must be >= 0");
+  if (s.vehicle == "wheelset" && (trk.t || irr.t))
+    throw InputError(file, "vehicle.type",
+                     "a single wheelset runs on tangent track only; use type = \"file\" with a vehicle file "
+                     "(e.g. free_wheelset.toml) for tracks and irregularities");
+
   Reader run{file, root["run"].as_table(), "run", {}};
   const double kmh = run.Num("speed_kmh", -1.0);
   w.speed = kmh >= 0.0 ? kmh / 3.6 : run.Num("speed", w.speed);
@@ -175,6 +224,13 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   s.duration = run.Num("duration", s.duration);
   s.output_step = run.Num("output_step", s.output_step);
   s.initial_lateral = run.Num("initial_lateral", s.initial_lateral);
+  const std::string mode = run.Str("speed_mode", "neutral");
+  if (mode != "neutral" && mode != "controller")
+    throw InputError(file, "run.speed_mode", "expected neutral or controller, got '" + mode + "'");
+  s.speed_controller = mode == "controller";
+  s.controller_gain = run.Num("controller_gain", s.controller_gain);
+  if (run.t && run.t->contains("controller_gain") && !(s.controller_gain >= 0.0))
+    throw InputError(file, "run.controller_gain", "must be >= 0");
   run.Done();
   Positive(file, "run.duration", s.duration);
   Positive(file, "run.output_step", s.output_step);
@@ -312,29 +368,91 @@ std::string Slug(const std::string& name) {
   return out;
 }
 
+// The track and irregularities of the scenario, checked to cover the run.
+TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
+  TrackInput in;
+  in.start = s.track_start;
+  const std::string file = s.file.string();
+  try {
+    if (!s.track_file.empty()) in.geometry = TrackGeometry::FromFile(ReadTrackFile(s.track_file));
+    if (s.inline_curve) in.geometry = TrackGeometry::FromCurve(s.curve);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.track_file.string(), "", e.what());
+  }
+  double lo = 0.0, hi = 0.0;
+  for (const BodyDef& b : m.bodies) {
+    lo = std::min(lo, b.position.x());
+    hi = std::max(hi, b.position.x());
+  }
+  const double from = s.track_start + lo, to = s.track_start + m.speed * s.duration + hi;
+  auto covers = [&](double a, double b, const std::string& what, const std::string& where) {
+    if (from < a - 1e-9 || to > b + 1e-9)
+      throw InputError(where, "",
+                       what + " covers s = " + FormatNumber(a) + " .. " + FormatNumber(b) + " m but the run needs s = " +
+                           FormatNumber(from) + " .. " + FormatNumber(to) + " m (track.start, run.speed, run.duration)");
+  };
+  if (!s.track_file.empty()) covers(in.geometry.start(), in.geometry.end(), "the track", s.track_file.string());
+  if (s.inline_curve) covers(in.geometry.start(), in.geometry.end(), "the inline curve", file);
+  if (!s.irregularity_file.empty()) {
+    try {
+      in.irregularities = RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.irregularity_file.string(), "", e.what());
+    }
+    covers(in.irregularities.start(), in.irregularities.end(), "the irregularity file", s.irregularity_file.string());
+  }
+  return in;
+}
+
+// per-wheelset track variables
+struct WheelsetTrackOut {
+  std::vector<double> s, curvature, cant, yaw;
+  std::array<std::vector<double>, 2> lateral, vertical;  // irregularities under the wheels
+};
+
 RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::filesystem::path& results) {
-  const VehicleModel model = s.vehicle == "file"
-                                 ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
-                                 : ManchesterVehicle1(s.wheelset.contact, s.wheelset.speed);
-  const VehicleDynamics v(model, table);
+  VehicleModel model = s.vehicle == "file"
+                           ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
+                           : ManchesterVehicle1(s.wheelset.contact, s.wheelset.speed);
+  if (s.speed_controller) {
+    double mass = 0.0;
+    for (const BodyDef& b : model.bodies) mass += b.mass;
+    model.speed_control_gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
+  }
+  const VehicleDynamics v(model, table, LoadTrack(s, model));
   const VehicleModel& m = v.model();
   std::vector<double> x = v.InitialState();
   const std::vector<int> ws = m.Wheelsets();
   x[static_cast<std::size_t>(12 * ws.front() + 1)] = s.initial_lateral;
   Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, s.solver, 0.0, x.data());
-  std::vector<double> time;
+  std::vector<double> time, control;
   std::vector<std::array<std::vector<double>, 6>> body(m.bodies.size());
   std::vector<std::array<WheelOut, 2>> wheels(ws.size());
+  std::vector<WheelsetTrackOut> wtrack(ws.size());
   RunSummary sum;
   auto record = [&](double t) {
     time.push_back(t);
+    control.push_back(v.ControlForce(x.data()));
     for (std::size_t i = 0; i < m.bodies.size(); ++i)
       for (int k = 0; k < 6; ++k) body[i][static_cast<std::size_t>(k)].push_back(x[12 * i + static_cast<std::size_t>(k)]);
     for (std::size_t k = 0; k < ws.size(); ++k) {
+      const std::size_t w = static_cast<std::size_t>(ws[k]);
       WheelsetContacts c;
-      v.Contacts(x.data(), static_cast<int>(k), &c);
+      v.Contacts(t, x.data(), static_cast<int>(k), &c);
       for (int side = 0; side < 2; ++side) wheels[k][static_cast<std::size_t>(side)].Record(c, side, &sum);
-      sum.max_lateral = std::max(sum.max_lateral, std::abs(x[static_cast<std::size_t>(12 * ws[k] + 1)]));
+      sum.max_lateral = std::max(sum.max_lateral, std::abs(x[12 * w + 1]));
+      const double st = v.Station(t, ws[k]) + x[12 * w];
+      const TrackPoint p = v.track().geometry.At(st);
+      const RailOffsets r = v.track().irregularities.At(st);
+      WheelsetTrackOut& o = wtrack[k];
+      o.s.push_back(st);
+      o.curvature.push_back(p.curvature);
+      o.cant.push_back(p.roll);
+      o.yaw.push_back(x[12 * w + 5]);
+      for (std::size_t side = 0; side < 2; ++side) {
+        o.lateral[side].push_back(r.y[side]);
+        o.vertical[side].push_back(r.z[side]);
+      }
     }
   };
   auto derailed = [&] {
@@ -345,6 +463,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   RunLoop(s, in, x.data(), record, derailed, &sum);
   h5::Writer out(results, "results", 1);
   WriteTime(out, time, m.speed);
+  out.WriteDataset("/control_force", control, "N", "speed-controller force along the track, 0 in neutral mode");
   const char* kName[] = {"x", "y", "z", "roll", "pitch", "yaw"};
   const char* kUnits[] = {"m", "m", "m", "rad", "rad", "rad"};
   const char* kDesc[] = {"longitudinal displacement from the nominal position", "lateral displacement (+ left)",
@@ -353,12 +472,25 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   for (std::size_t i = 0; i < m.bodies.size(); ++i)
     for (int k = 0; k < 6; ++k)
       out.WriteDataset("/bodies/" + Slug(m.bodies[i].name) + "/" + kName[k], body[i][static_cast<std::size_t>(k)], kUnits[k],
-                       std::string(kDesc[k]) + " of the " + m.bodies[i].name);
-  for (std::size_t k = 0; k < ws.size(); ++k)
-    for (int side = 0; side < 2; ++side)
-      wheels[k][static_cast<std::size_t>(side)].Write(
-          out, "/wheelset" + std::to_string(k + 1) + (side == 0 ? "/left/" : "/right/"));
+                       std::string(kDesc[k]) + " of the " + m.bodies[i].name + ", relative to the track frame at its position");
+  for (std::size_t k = 0; k < ws.size(); ++k) {
+    const std::string base = "/wheelset" + std::to_string(k + 1);
+    const WheelsetTrackOut& o = wtrack[k];
+    out.WriteDataset(base + "/s", o.s, "m", "arc length of the wheelset along the track");
+    out.WriteDataset(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
+    out.WriteDataset(base + "/cant_angle", o.cant, "rad", "cant angle of the track under the wheelset (+ lifts the left rail)");
+    out.WriteDataset(base + "/angle_of_attack", o.yaw, "rad", "yaw of the wheelset relative to the track (+ to the left)");
+    for (int side = 0; side < 2; ++side) {
+      const std::string sb = base + (side == 0 ? "/left/" : "/right/");
+      wheels[k][static_cast<std::size_t>(side)].Write(out, sb);
+      out.WriteDataset(sb + "irregularity_lateral", o.lateral[static_cast<std::size_t>(side)], "m",
+                       "lateral irregularity of the rail under the wheel (+ left)");
+      out.WriteDataset(sb + "irregularity_vertical", o.vertical[static_cast<std::size_t>(side)], "m",
+                       "vertical irregularity of the rail under the wheel (+ up)");
+    }
+  }
   WriteCommon(out, s, sum);
+  out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
   out.Commit();
   return sum;
 }

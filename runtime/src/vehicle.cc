@@ -151,14 +151,25 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
   return m;
 }
 
-VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table)
-    : model_(model), contact_(table, model.contact) {
+VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track)
+    : model_(model), contact_(table, model.contact), track_(std::move(track)) {
   std::string why;
   if (!model.IsValid(&why)) throw std::invalid_argument(why);
+  if (model.controlled_body < 0 || model.controlled_body >= static_cast<int>(model.bodies.size()))
+    throw std::invalid_argument("speed controller acts on an unknown body");
+  if (!(model.speed_control_gain >= 0.0)) throw std::invalid_argument("speed controller gain must be >= 0");
   wheelsets_ = model.Wheelsets();
 }
 
-WheelsetMotion VehicleDynamics::Motion(const double* x, int body) const {
+double VehicleDynamics::Station(double t, int body) const {
+  return track_.start + model_.speed * t + model_.bodies[static_cast<std::size_t>(body)].position.x();
+}
+
+double VehicleDynamics::ControlForce(const double* x) const {
+  return -model_.speed_control_gain * x[12 * model_.controlled_body + 6];
+}
+
+WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
   const double* q = x + 12 * body;
   WheelsetMotion m;
   m.y = q[1];
@@ -171,75 +182,113 @@ WheelsetMotion VehicleDynamics::Motion(const double* x, int body) const {
   m.roll_rate = q[9];
   m.yaw_rate = q[11];
   m.omega = model_.speed / contact_.r0() + q[10];
+  const double s = Station(t, body) + q[0];
+  const TrackPoint p = track_.geometry.At(s);
+  m.frame_yaw_rate = m.vx * p.curvature;
+  m.frame_roll_rate = m.vx * p.roll_rate;
+  if (!track_.irregularities.empty()) {
+    const RailOffsets r = track_.irregularities.At(s);
+    m.rail_y = r.y;
+    m.rail_z = r.z;
+    for (std::size_t k = 0; k < 2; ++k) {
+      m.rail_vy[k] = m.vx * r.y_slope[k];
+      m.rail_vz[k] = m.vx * r.z_slope[k];
+    }
+  }
   return m;
 }
 
-void VehicleDynamics::Contacts(const double* x, int k, WheelsetContacts* out) const {
-  contact_.Contacts(Motion(x, wheelsets_[static_cast<std::size_t>(k)]), out);
+void VehicleDynamics::Contacts(double t, const double* x, int k, WheelsetContacts* out) const {
+  contact_.Contacts(Motion(t, x, wheelsets_[static_cast<std::size_t>(k)]), out);
 }
 
 namespace {
 
-// displacement and velocity of body i's material point p (track axes)
-void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, Vec3* u, Vec3* v) {
+// Displacement and velocity of body i's material point p in the track frame
+// at the point's own arc length, which is turned by o from body i's frame
+// (small angles): u = q + theta x r - versine - Delta x p, with r = p - CG
+// and Delta = (o.roll, 0, o.yaw); v the speed that moves both frames.
+void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const FrameOffset& o, double v, Vec3* u,
+                 Vec3* vel) {
   if (i < 0) {
     u->setZero();
-    v->setZero();
+    vel->setZero();
     return;
   }
   const double* q = x + 12 * i;
   const Vec3 r = p - b.position;
-  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], q[4], q[5]).cross(r);
-  *v = Vec3(q[6], q[7], q[8]) + Vec3(q[9], q[10], q[11]).cross(r);
+  const Vec3 nominal(0.0, p.y(), p.z());
+  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], q[4], q[5]).cross(r) - Vec3(0.0, o.lateral, 0.0) -
+       Vec3(o.roll, 0.0, o.yaw).cross(nominal);
+  *vel = Vec3(q[6], q[7], q[8]) + Vec3(q[9], q[10], q[11]).cross(r) -
+         v * (Vec3(0.0, o.lateral_rate, 0.0) + Vec3(o.roll_rate, 0.0, o.yaw_rate).cross(nominal));
 }
 
 }  // namespace
 
-int VehicleDynamics::Rhs(double, const double* x, double* xdot) const {
+int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const {
   const int n = static_cast<int>(model_.bodies.size());
-  // force and moment (about each CG) accumulators on the stack
+  const double v = model_.speed, g = model_.gravity;
+  const TrackGeometry& track = track_.geometry;
+  const bool curved = !track.tangent();
+  // force and moment (about each CG) accumulators on the stack, in each
+  // body's own track frame
   constexpr int kMaxBodies = 64;
   if (n > kMaxBodies) return -1;
   Vec3 force[kMaxBodies], moment[kMaxBodies];
+  double s_body[kMaxBodies];
   for (int i = 0; i < n; ++i) {
-    force[i] = Vec3(0.0, 0.0, -model_.bodies[static_cast<std::size_t>(i)].mass * model_.gravity);
-    moment[i].setZero();
+    const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
+    s_body[i] = Station(t, i);
+    const TrackPoint p = track.At(s_body[i] + x[12 * i]);
+    // gravity and the frame's centripetal acceleration, in the canted frame
+    const double cp = std::cos(p.roll), sp = std::sin(p.roll), ac = v * v * p.curvature;
+    force[i] = -b.mass * Vec3(0.0, ac * cp + g * sp, g * cp - ac * sp);
+    moment[i] = Vec3(0.0, 0.0, -b.izz * v * v * p.curvature_rate);
   }
+  force[model_.controlled_body].x() += ControlForce(x);
   static const BodyDef kReference{};
   auto body = [&](int i) -> const BodyDef& { return i < 0 ? kReference : model_.bodies[static_cast<std::size_t>(i)]; };
-  auto apply = [&](int i, const Vec3& p, const Vec3& f) {
+  // frame at the element point seen from body i's frame
+  auto offset = [&](int i, const Vec3& p) {
+    if (i < 0 || !curved) return FrameOffset{};
+    return track.Relative(s_body[i], track_.start + v * t + p.x());
+  };
+  // a force f and moment m (element frame, on body i at p) into body i's frame
+  auto apply = [&](int i, const Vec3& p, const FrameOffset& o, const Vec3& f, const Vec3& m) {
     if (i < 0) return;
-    force[i] += f;
-    moment[i] += (p - body(i).position).cross(f);
+    const Vec3 delta(o.roll, 0.0, o.yaw);
+    const Vec3 fi = f + delta.cross(f);
+    force[i] += fi;
+    moment[i] += (p - body(i).position).cross(fi) + m + delta.cross(m);
+  };
+  auto rotation = [&](int i, const FrameOffset& o) {
+    if (i < 0) return Vec3(0.0, 0.0, 0.0);
+    return Vec3(x[12 * i + 3] - o.roll, x[12 * i + 4], x[12 * i + 5] - o.yaw);
   };
   for (const LinearElement& e : model_.elements) {
+    const FrameOffset oa = offset(e.body_a, e.point), ob = offset(e.body_b, e.point);
     Vec3 ua, va, ub, vb;
-    PointMotion(x, body(e.body_a), e.body_a, e.point, &ua, &va);
-    PointMotion(x, body(e.body_b), e.body_b, e.point, &ub, &vb);
-    const Vec3 d = ub - ua, dv = vb - va;
-    const Vec3 f = e.preload - e.stiffness.cwiseProduct(d) - e.damping.cwiseProduct(dv);
-    apply(e.body_b, e.point, f);
-    apply(e.body_a, e.point, -f);
-    if (e.rotational.squaredNorm() > 0.0) {
-      const Vec3 ra = e.body_a < 0 ? Vec3::Zero() : Vec3(x[12 * e.body_a + 3], x[12 * e.body_a + 4], x[12 * e.body_a + 5]);
-      const Vec3 rb(x[12 * e.body_b + 3], x[12 * e.body_b + 4], x[12 * e.body_b + 5]);
-      const Vec3 m = -e.rotational.cwiseProduct(rb - ra);
-      moment[e.body_b] += m;
-      if (e.body_a >= 0) moment[e.body_a] -= m;
-    }
+    PointMotion(x, body(e.body_a), e.body_a, e.point, oa, v, &ua, &va);
+    PointMotion(x, body(e.body_b), e.body_b, e.point, ob, v, &ub, &vb);
+    const Vec3 f = e.preload - e.stiffness.cwiseProduct(ub - ua) - e.damping.cwiseProduct(vb - va);
+    const Vec3 m = -e.rotational.cwiseProduct(rotation(e.body_b, ob) - rotation(e.body_a, oa));
+    apply(e.body_b, e.point, ob, f, m);
+    apply(e.body_a, e.point, oa, -f, -m);
   }
   for (const BumpStop& s : model_.stops) {
+    const FrameOffset oa = offset(s.body_a, s.point), ob = offset(s.body_b, s.point);
     Vec3 ua, va, ub, vb;
-    PointMotion(x, body(s.body_a), s.body_a, s.point, &ua, &va);
-    PointMotion(x, body(s.body_b), s.body_b, s.point, &ub, &vb);
+    PointMotion(x, body(s.body_a), s.body_a, s.point, oa, v, &ua, &va);
+    PointMotion(x, body(s.body_b), s.body_b, s.point, ob, v, &ub, &vb);
     Vec3 f = Vec3::Zero();
     f(s.axis) = s.At(ub(s.axis) - ua(s.axis));
-    apply(s.body_b, s.point, f);
-    apply(s.body_a, s.point, -f);
+    apply(s.body_b, s.point, ob, f, Vec3::Zero());
+    apply(s.body_a, s.point, oa, -f, Vec3::Zero());
   }
   for (int w : wheelsets_) {
     WheelsetContacts c;
-    contact_.Contacts(Motion(x, w), &c);
+    contact_.Contacts(Motion(t, x, w), &c);
     Vec3 f, m;
     contact_.Wrench(c, &f, &m);
     force[w] += f;
@@ -255,10 +304,12 @@ int VehicleDynamics::Rhs(double, const double* x, double* xdot) const {
     d[8] = force[i].z() / b.mass;
     double mx = moment[i].x(), mz = moment[i].z();
     if (b.wheelset) {
-      // gyroscopic coupling of the spin (§1.1.3.2)
-      const double omega = model_.speed / contact_.r0() + q[10];
-      mx += b.iyy * omega * q[11];
-      mz -= b.iyy * omega * q[9];
+      // gyroscopic coupling of the spin with the absolute roll and yaw rates
+      // (§1.1.3.2), the frame's own rates included
+      const TrackPoint p = curved ? track.At(s_body[i] + q[0]) : TrackPoint{};
+      const double omega = v / contact_.r0() + q[10];
+      mx += b.iyy * omega * (q[11] + v * p.curvature);
+      mz -= b.iyy * omega * (q[9] + v * p.roll_rate);
     }
     d[9] = mx / b.ixx;
     d[10] = moment[i].y() / b.iyy;

@@ -23,15 +23,17 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
   const double vref = std::max(std::abs(m.vx), s_.creep_speed_min);
   // spin about the axle a = (-sin(yaw) cos(roll), cos(yaw) cos(roll), sin(roll)) plus roll and yaw rates
   const Vec3 axle(-std::sin(m.yaw) * std::cos(m.roll), std::cos(m.yaw) * std::cos(m.roll), std::sin(m.roll));
-  const Vec3 w = m.omega * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);
+  const Vec3 w = m.omega * axle + Vec3(m.roll_rate + m.frame_roll_rate, 0.0, m.yaw_rate + m.frame_yaw_rate);
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
     const ContactTableSide& ts = table_.data().side[static_cast<std::size_t>(side)];
     // the wheel over its rail (nearest.h): the left wheel nears its rail with +y
-    const double dy = ts.scr_scw_m - sign * m.y;
+    // relative to the rail, which an irregularity shifts without tilting it
+    const std::size_t si = static_cast<std::size_t>(side);
+    const double dy = ts.scr_scw_m - sign * (m.y - m.rail_y[si]);
     const double dalpha = -sign * m.roll;
-    const double height = m.z + sign * half_running_ * std::sin(m.roll);
-    const double height_rate = m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate;
+    const double height = m.z + sign * half_running_ * std::sin(m.roll) - m.rail_z[si];
+    const double height_rate = m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si];
     const ContactLookup look = table_.Lookup(static_cast<WheelSide>(side), dy, dalpha);
     for (int k = 0; k < 2; ++k) {
       const ContactCandidate& c = k == 0 ? look.tread : look.flange;
@@ -56,7 +58,8 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
       r.arm_x = arm.x();
       r.arm_y = arm.y();
       r.arm_z = arm.z();
-      const Vec3 vc = Vec3(m.vx, m.vy, m.vz) + w.cross(arm);
+      // slip velocity: the wheel's material point against the rail's
+      const Vec3 vc = Vec3(m.vx, m.vy - m.rail_vy[si], m.vz - m.rail_vz[si]) + w.cross(arm);
       r.xi = vc.dot(t1) / vref;
       r.eta = vc.dot(t2) / vref;
       r.spin = w.dot(n) / vref;

@@ -55,7 +55,7 @@ TEST(Vehicle, StaticWheelLoadsAreTheWeightShares) {
   const double share = (32000.0 + 2 * 2615.0 + 4 * 1813.0) * m.gravity / 8.0;
   for (int k = 0; k < 4; ++k) {
     WheelsetContacts wc;
-    v.Contacts(x.data(), k, &wc);
+    v.Contacts(2.0, x.data(), k, &wc);
     std::array<double, 2> q, y;
     WheelRailContact::WheelForces(wc, &q, &y);
     EXPECT_NEAR(q[0] / share, 1.0, 0.005) << k;
@@ -123,7 +123,7 @@ TEST(VehicleFile, FreeWheelsetRestsOnItsWheels) {
   Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
   ASSERT_TRUE(in.Advance(0.5, x.data())) << in.error();
   WheelsetContacts wc;
-  v.Contacts(x.data(), 0, &wc);
+  v.Contacts(0.0, x.data(), 0, &wc);
   std::array<double, 2> q, y;
   WheelRailContact::WheelForces(wc, &q, &y);
   EXPECT_NEAR(q[0] / (0.5 * 1813.0 * 9.81), 1.0, 0.005);

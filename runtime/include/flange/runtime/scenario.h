@@ -1,8 +1,8 @@
 // Scenario files for flange-run (TOML) and the run they describe.
 //
-// This first form runs one wheelset (the Manchester Vehicle 1 wheelset by
-// default, carrying an axle load) at constant speed over a tangent track on
-// massless rails, with the contact from a prebuilt table:
+// A run of one vehicle, or of one wheelset (the Manchester Vehicle 1
+// wheelset by default, carrying an axle load, tangent track only), at a
+// reference speed on massless rails, with the contact from a prebuilt table:
 //
 //   [vehicle]  type = "wheelset": mass, ixx, iyy, izz (kg, kg m^2), axle_load (N);
 //              type = "manchester-vehicle1": the built-in Manchester Vehicle 1
@@ -15,8 +15,14 @@
 //              rail_vertical_stiffness (N/m); rail_vertical_damping (N s/m);
 //              fastsim_strips; fastsim_elements; creep_speed_min (m/s);
 //              jump_limit (m, the contact jump limit of the table lookup, 0.002)
+//   [track]    file = "track.h5" (flange track), or an inline curve: radius (m),
+//              cant (m), transition (m), curve_length (m), lead_in (m), lead_out (m),
+//              direction = "left" | "right", rail_distance (m); start (m, the
+//              vehicle frame's arc length at t = 0). Tangent when absent.
+//   [irregularities] file = "irregularities.h5" (flange irregularities); scale
 //   [run]      speed (m/s) or speed_kmh; duration (s); output_step (s);
-//              initial_lateral (m)
+//              initial_lateral (m); speed_mode = "neutral" | "controller";
+//              controller_gain (N s/m, default twice the vehicle's mass per second)
 //   [solver]   method = "bdf" | "adams"; rtol; atol; max_step (s)
 // Paths are relative to the scenario file. Unknown keys are errors.
 #pragma once
@@ -26,6 +32,7 @@
 #include <vector>
 
 #include "flange/runtime/integrator.h"
+#include "flange/runtime/track_geometry.h"
 #include "flange/runtime/wheelset_dynamics.h"
 
 namespace flange::runtime {
@@ -43,6 +50,14 @@ struct Scenario {
   double initial_lateral = 0.0;     // m
   double jump_limit = 2e-3;         // m, table lookup (contact_table.h)
   IntegratorOptions solver;
+  std::filesystem::path track_file;          // empty: tangent or the inline curve
+  bool inline_curve = false;
+  SimpleCurve curve;
+  double track_start = 0.0;                  // m
+  std::filesystem::path irregularity_file;   // empty: none
+  double irregularity_scale = 1.0;
+  bool speed_controller = false;
+  double controller_gain = -1.0;             // N s/m; < 0: twice the vehicle's mass per second
 };
 
 // Throws InputError naming the file, the line and the key.

@@ -1,18 +1,29 @@
-// A rail vehicle of rigid bodies joined by force elements, running at
-// constant reference speed on a tangent track (§1.1, §1.4.2). The
-// immutable model; VehicleDynamics holds no state of its own.
+// A rail vehicle of rigid bodies joined by force elements, running at a
+// reference speed along a track with curvature, cant and irregularities
+// (§1.1, §1.4.2). The immutable model; VehicleDynamics holds no state of
+// its own.
 //
-// Coordinates (track-following, small angles): every body has six, its
-// displacement (dx, dy, dz) from its nominal position and its rotations
-// (roll, pitch, yaw), with their rates: state[12 i .. 12 i + 5] and
-// state[12 i + 6 .. 12 i + 11] for body i. A wheelset's pitch is its spin
-// beyond v / r0. The nominal position of a wheelset centre is at z = r0.
+// Coordinates (track-following, small angles, DESIGN.md): every body has
+// six, its displacement (dx, dy, dz) from its nominal position and its
+// rotations (roll, pitch, yaw), with their rates: state[12 i .. 12 i + 5]
+// and state[12 i + 6 .. 12 i + 11] for body i, all relative to the track
+// frame at the body's own arc length s = start + v t + x_nominal + dx. A
+// wheelset's pitch is its spin beyond v / r0. The nominal position of a
+// wheelset centre is at z = r0.
+//
+// In a curve the frames turn: each body feels the centripetal and gravity
+// components of its frame, -m (v^2 k cos phi + g sin phi) laterally and
+// -m (g cos phi - v^2 k sin phi) vertically, and -Izz v^2 dk/ds in yaw.
+// A force element works in the frame at its own point; the bodies' frames
+// are related to it by their relative yaw, roll and versine (track_geometry.h).
 #pragma once
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "flange/runtime/rail_irregularities.h"
+#include "flange/runtime/track_geometry.h"
 #include "flange/runtime/wheel_rail_contact.h"
 
 namespace flange::runtime {
@@ -58,6 +69,10 @@ struct VehicleModel {
   std::vector<BumpStop> stops;
   double speed = 0;                     // reference speed (m/s)
   double gravity = 9.81;
+  // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the
+  // speed controller F = -k (v - v0) acts along x at body controlled_body's CG
+  double speed_control_gain = 0;        // k, N s/m
+  int controlled_body = 0;
   ContactSettings contact;
   bool IsValid(std::string* error) const;
   int StateSize() const { return 12 * static_cast<int>(bodies.size()); }
@@ -76,22 +91,36 @@ void ComputePreloads(VehicleModel* model);
 // stops. Preloads computed.
 VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed);
 
+// Where the vehicle runs: the ideal track, the irregularities and the arc
+// length of the vehicle frame's origin at t = 0.
+struct TrackInput {
+  TrackGeometry geometry;               // tangent unless given
+  RailIrregularities irregularities;    // none unless given
+  double start = 0;                     // m
+};
+
 class VehicleDynamics {
  public:
-  VehicleDynamics(const VehicleModel& model, const ContactTable& table);
+  VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track = {});
   int StateSize() const { return model_.StateSize(); }
   // xdot = f(x); never allocates. Returns 0.
   int Rhs(double t, const double* x, double* xdot) const;
   // At rest: every wheelset compressing its rails for its static share.
   std::vector<double> InitialState() const;
-  // Contacts of wheelset k (index into Wheelsets()).
-  void Contacts(const double* x, int k, WheelsetContacts* out) const;
+  // Contacts of wheelset k (index into Wheelsets()) at time t.
+  void Contacts(double t, const double* x, int k, WheelsetContacts* out) const;
+  // Arc length of body i's nominal CG at time t (without its dx).
+  double Station(double t, int body) const;
+  // Speed-controller force along x (N), 0 in neutral mode.
+  double ControlForce(const double* x) const;
   const VehicleModel& model() const { return model_; }
+  const TrackInput& track() const { return track_; }
 
  private:
-  WheelsetMotion Motion(const double* x, int body) const;
+  WheelsetMotion Motion(double t, const double* x, int body) const;
   VehicleModel model_;
   WheelRailContact contact_;
+  TrackInput track_;
   std::vector<int> wheelsets_;
 };
 

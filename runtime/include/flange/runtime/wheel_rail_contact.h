@@ -40,6 +40,12 @@ struct WheelsetMotion {
   double vx = 0;                               // forward speed of the centre, m/s
   double vy = 0, vz = 0, roll_rate = 0, yaw_rate = 0;
   double omega = 0;                            // spin about the axle, rad/s
+  // rotation rates of the track frame itself (v times curvature and cant
+  // rate), added to the wheelset's absolute angular velocity
+  double frame_roll_rate = 0, frame_yaw_rate = 0;
+  // each rail's displacement from its ideal position [0 left, 1 right]
+  // (irregularities) and its velocity under the moving wheel (v d/ds)
+  std::array<double, 2> rail_y{}, rail_z{}, rail_vy{}, rail_vz{};
 };
 
 struct ContactResult {
