@@ -325,8 +325,13 @@ std::vector<double> VehicleDynamics::InitialState() const {
     double load = model_.bodies[static_cast<std::size_t>(w)].mass * model_.gravity;
     for (const LinearElement& e : model_.elements)
       if (e.body_a == w) load += e.preload.z();
-    double roll = 0.0;
-    contact_.RestPosition(0.5 * load, 0.0, &x[static_cast<std::size_t>(12 * w + 2)], &roll);
+    // on the rails as the irregularities place them under the wheelset
+    const RailOffsets r = track_.irregularities.At(Station(0.0, w));
+    double* q = x.data() + 12 * w;
+    q[1] = 0.5 * (r.y[0] + r.y[1]);
+    contact_.RestPosition(0.5 * load, 0.0, &q[2], &q[3]);
+    q[2] += 0.5 * (r.z[0] + r.z[1]);
+    q[3] += (r.z[0] - r.z[1]) / (2.0 * contact_.half_running());
   }
   return x;
 }

@@ -23,7 +23,9 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
   const double vref = std::max(std::abs(m.vx), s_.creep_speed_min);
   // spin about the axle a = (-sin(yaw) cos(roll), cos(yaw) cos(roll), sin(roll)) plus roll and yaw rates
   const Vec3 axle(-std::sin(m.yaw) * std::cos(m.roll), std::cos(m.yaw) * std::cos(m.roll), std::sin(m.roll));
-  const Vec3 w = m.omega * axle + Vec3(m.roll_rate + m.frame_roll_rate, 0.0, m.yaw_rate + m.frame_yaw_rate);
+  const Vec3 w = m.omega * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
+  // the frame turns about its origin on the centre line at rail level
+  const Vec3 frame(m.frame_roll_rate, 0.0, m.frame_yaw_rate);
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
     const ContactTableSide& ts = table_.data().side[static_cast<std::size_t>(side)];
@@ -58,11 +60,17 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
       r.arm_x = arm.x();
       r.arm_y = arm.y();
       r.arm_z = arm.z();
-      // slip velocity: the wheel's material point against the rail's
-      const Vec3 vc = Vec3(m.vx, m.vy - m.rail_vy[si], m.vz - m.rail_vz[si]) + w.cross(arm);
+      // slip velocity: the wheel's material point against the rail's. The
+      // frame's turning carries the point at rho from the frame origin; its
+      // vertical part (the outer rail rising along a cant ramp) is along the
+      // rail and leaves the slip unchanged
+      const Vec3 rho(arm.x(), m.y + arm.y(), r0_ + m.z + arm.z());
+      Vec3 carried = frame.cross(rho);
+      carried.z() = 0.0;
+      const Vec3 vc = Vec3(m.vx, m.vy - m.rail_vy[si], m.vz - m.rail_vz[si]) + w.cross(arm) + carried;
       r.xi = vc.dot(t1) / vref;
       r.eta = vc.dot(t2) / vref;
-      r.spin = w.dot(n) / vref;
+      r.spin = (w + frame).dot(n) / vref;
       // Hertz patch from the tabulated curvatures (flat or concave sums clamped)
       const double a_curv = 0.5 * std::max(c[kCurvatureRolling], 1e-6);
       const double b_curv = 0.5 * std::max(c[kCurvatureWheel] + c[kCurvatureRail], 0.02 * a_curv);

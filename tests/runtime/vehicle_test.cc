@@ -84,6 +84,120 @@ TEST(Vehicle, RunsOnTangentTrackAt50MetresPerSecond) {
               2.0 / wall, in.Stats().steps, peak * 1e3);
 }
 
+// Total lateral contact force on all wheelsets (track frame, + left).
+double LateralContactForce(const VehicleDynamics& v, double t, const double* x) {
+  double sum = 0.0;
+  const WheelRailContact contact(Table(), v.model().contact);
+  for (int k = 0; k < 4; ++k) {
+    WheelsetContacts wc;
+    v.Contacts(t, x, k, &wc);
+    Eigen::Vector3d f, m;
+    contact.Wrench(wc, &f, &m);
+    sum += f.y();
+  }
+  return sum;
+}
+
+TEST(Vehicle, SteadyCurvingBalancesTheUncompensatedAcceleration) {
+  // R = 1200 m with 150 mm cant at 50 m/s: in the full curve the track
+  // plane carries the vehicle's mass times a_q = v^2/R cos(phi) - g sin|phi|
+  // (1.092 m/s^2, 48.6 kN for 44.5 t). Averaged over 4 s of the full
+  // curve, once the car body's slow sway after the entry has decayed;
+  // measured 48.5 kN (0.2 % low), allowed 1 % (the body frames differ by
+  // up to 8 mrad of yaw, which turns a little of the suspension forces)
+  ContactSettings c;
+  c.creep_model = CreepModel::kLinearKalker;
+  VehicleModel m = ManchesterVehicle1(c, 50.0);
+  m.speed_control_gain = 2.0 * 44482.0;
+  IntegratorOptions o;
+  o.rtol = 1e-4;
+  o.atol = 1e-7;
+  SimpleCurve curve;
+  curve.lead_in = 20.0;
+  curve.transition = 50.0;
+  curve.length = 900.0;
+  curve.radius = 1200.0;
+  curve.cant = 0.15;
+  TrackInput track;
+  track.geometry = TrackGeometry::FromCurve(curve);
+  track.start = 11.0;  // the rear wheelset on the track's first metre
+  const VehicleDynamics v(m, Table(), track);
+  std::vector<double> x = v.InitialState();
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+  double mean = 0.0, lateral_front = 0.0;
+  int samples = 0;
+  for (int k = 1; k <= 1400; ++k) {
+    const double t = 0.01 * k;
+    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
+    if (t > 10.0 + 1e-9) {
+      mean += LateralContactForce(v, t, x.data());
+      lateral_front += x[12 * 3 + 1];
+      ++samples;
+    }
+  }
+  mean /= samples;
+  lateral_front /= samples;
+  const double phi = std::asin(0.1), aq = 2500.0 / 1200.0 * std::cos(phi) - 9.81 * std::sin(phi);
+  const double expected = 44482.0 * aq;
+  EXPECT_NEAR(mean / expected, 1.0, 0.01) << mean << " N against " << expected << " N";
+  // the leading wheelset runs toward the outer (right) rail
+  EXPECT_LT(lateral_front, -1e-3);
+  std::printf("steady curving: lateral contact force %.1f kN (m a_q %.1f kN), leading wheelset at %.2f mm\n",
+              mean * 1e-3, expected * 1e-3, lateral_front * 1e3);
+}
+
+TEST(Vehicle, WheelsetsRideTheVerticalIrregularities) {
+  // Vehicle 1 at 20 m/s over a 40 m vertical wave, 5 mm on the left rail
+  // and 2 mm on the right (a cross-level wave too): each wheelset's centre
+  // follows the mean rail height and its roll the cross level
+  // (z_l - z_r) / (2 b) (amplitudes 3.5 mm and 2 mrad), up to the varying
+  // rail compression: dynamic loads of up to about 10 kN per wheel over
+  // 1e8 N/m give 0.1 mm. Measured within 0.085 mm and 0.072 mrad, allowed
+  // 0.15 mm and 0.15 mrad
+  ContactSettings c;
+  c.creep_model = CreepModel::kLinearKalker;
+  const VehicleModel m = ManchesterVehicle1(c, 20.0);
+  IrregularityFileData d;
+  const double pi = 3.141592653589793;
+  for (double s = -20.0; s <= 100.0; s += 0.25) {
+    d.s.push_back(s);
+    d.vertical_left.push_back(5e-3 * std::sin(2.0 * pi * s / 40.0));
+    d.vertical_right.push_back(2e-3 * std::sin(2.0 * pi * s / 40.0));
+    d.lateral_left.push_back(0.0);
+    d.lateral_right.push_back(0.0);
+  }
+  TrackInput track;
+  track.irregularities = RailIrregularities(d, 1.0);
+  const VehicleDynamics v(m, Table(), track);
+  std::vector<double> x = v.InitialState();
+  const double b = 0.5 * Table().data().running_circles_m;
+  // the static height, without the rails' offsets at the start
+  std::vector<double> z_static(7);
+  for (int w = 3; w < 7; ++w) {
+    const RailOffsets r = track.irregularities.At(v.Station(0.0, w));
+    z_static[w] = x[12 * w + 2] - 0.5 * (r.z[0] + r.z[1]);
+  }
+  IntegratorOptions o;
+  o.rtol = 1e-5;
+  o.atol = 1e-8;
+  Integrator in(x.size(), [&](double t, const double* s, double* dd) { return v.Rhs(t, s, dd); }, o, 0.0, x.data());
+  double worst_z = 0.0, worst_roll = 0.0;
+  for (int k = 1; k <= 200; ++k) {
+    const double t = 0.01 * k;
+    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
+    for (int w = 3; w < 7; ++w) {
+      const double* q = x.data() + 12 * w;
+      const RailOffsets r = track.irregularities.At(v.Station(t, w) + q[0]);
+      worst_z = std::max(worst_z, std::abs(q[2] - z_static[w] - 0.5 * (r.z[0] + r.z[1])));
+      worst_roll = std::max(worst_roll, std::abs(q[3] - (r.z[0] - r.z[1]) / (2.0 * b)));
+    }
+  }
+  EXPECT_LT(worst_z, 1.5e-4);
+  EXPECT_LT(worst_roll, 1.5e-4);
+  std::printf("vertical irregularities: wheelset height within %.4f mm, roll within %.4f mrad\n", worst_z * 1e3,
+              worst_roll * 1e3);
+}
+
 TEST(VehicleFile, ShippedManchesterFileMatchesTheBuiltInModel) {
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml";
   const VehicleModel f = ReadVehicleFile(file, {}, {}, 50.0), b = ManchesterVehicle1({}, 50.0);

@@ -105,7 +105,8 @@ class VehicleDynamics {
   int StateSize() const { return model_.StateSize(); }
   // xdot = f(x); never allocates. Returns 0.
   int Rhs(double t, const double* x, double* xdot) const;
-  // At rest: every wheelset compressing its rails for its static share.
+  // At rest: every wheelset compressing its rails for its static share,
+  // placed on the rails as the irregularities shift them at t = 0.
   std::vector<double> InitialState() const;
   // Contacts of wheelset k (index into Wheelsets()) at time t.
   void Contacts(double t, const double* x, int k, WheelsetContacts* out) const;
