@@ -14,7 +14,8 @@ add_library(flange_runtime
   src/expression.cc
   src/vehicle_file.cc
   src/track_geometry.cc
-  src/rail_irregularities.cc)
+  src/rail_irregularities.cc
+  src/kinematic_solver.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)

@@ -35,31 +35,39 @@ CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions&
   const double l3 = std::numbers::pi * a * std::sqrt(a / b) / (4.0 * G * k.c23);
   const double pz0 = 2.0 * p.normal_force / (std::numbers::pi * a * b);
   const double dy = 2.0 * b / o.strips;
+  const double mu_p = p.friction * pz0;
+  const double inv_a2 = 1.0 / (a * a);
   CreepForce f;
   int stick = 0, total = 0;
   for (int j = 0; j < o.strips; ++j) {
     const double y = -b + (j + 0.5) * dy;
-    const double ay = a * std::sqrt(std::max(0.0, 1.0 - (y / b) * (y / b)));
+    const double ey = 1.0 - (y / b) * (y / b);
+    const double ay = a * std::sqrt(std::max(0.0, ey));
     const double dx = 2.0 * ay / o.elements;
-    double px = 0.0, py = 0.0;
+    // per element: px -= (xi/L1 - phi y/L3) dx, py -= (eta/L2 + phi x_mid/L3) dx
+    const double step_x = (c.xi / l1 - c.phi * y / l3) * dx;
+    const double step_y0 = (c.eta / l2) * dx, spin_y = c.phi / l3 * dx;
+    double px = 0.0, py = 0.0, sx = 0.0, sy = 0.0;
     for (int i = 0; i < o.elements; ++i) {
       // from the leading edge x = ay backwards; evaluate at the element's trailing end
       const double x = ay - (i + 1) * dx, xm = ay - (i + 0.5) * dx;
-      px -= (c.xi / l1 - c.phi * y / l3) * dx;
-      py -= (c.eta / l2 + c.phi * xm / l3) * dx;
-      const double bound = p.friction * pz0 * std::max(0.0, 1.0 - (x / a) * (x / a) - (y / b) * (y / b));
-      const double mag = std::hypot(px, py);
+      px -= step_x;
+      py -= step_y0 + spin_y * xm;
+      const double bound = mu_p * std::max(0.0, ey - x * x * inv_a2);
+      const double mag2 = px * px + py * py;
       ++total;
-      if (mag > bound) {
-        const double s = mag > 0.0 ? bound / mag : 0.0;
+      if (mag2 > bound * bound) {
+        const double s = bound / std::sqrt(mag2);
         px *= s;
         py *= s;
       } else {
         ++stick;
       }
-      f.fx += px * dx * dy;
-      f.fy += py * dx * dy;
+      sx += px;
+      sy += py;
     }
+    f.fx += sx * dx * dy;
+    f.fy += sy * dx * dy;
   }
   f.adhesion_fraction = total ? static_cast<double>(stick) / total : 1.0;
   return f;

@@ -7,6 +7,8 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
+
+#include "kinematic_solver.h"
 #include <stdexcept>
 
 namespace flange::runtime {
@@ -14,6 +16,7 @@ namespace flange::runtime {
 struct Integrator::Impl {
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
+  N_Vector atol = nullptr;
   SUNMatrix a = nullptr;
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
@@ -34,6 +37,12 @@ void Check(int flag, const char* what) {
 
 }  // namespace
 
+void UseMechanicalLayout(IntegratorOptions* o, std::vector<int> velocity_of, double atol_rate) {
+  o->atol_per_state.resize(velocity_of.size());
+  for (std::size_t i = 0; i < velocity_of.size(); ++i) o->atol_per_state[i] = velocity_of[i] >= 0 ? o->atol : atol_rate;
+  o->velocity_of = std::move(velocity_of);
+}
+
 Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& o, double t0, const double* x0)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -46,12 +55,24 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
   if (!m.mem) throw std::runtime_error("CVODE: create failed");
   Check(CVodeInit(m.mem, CvodeRhs, t0, m.y), "init");
   Check(CVodeSetUserData(m.mem, &m), "user data");
-  Check(CVodeSStolerances(m.mem, o.rtol, o.atol), "tolerances");
+  if (o.atol_per_state.empty()) {
+    Check(CVodeSStolerances(m.mem, o.rtol, o.atol), "tolerances");
+  } else {
+    if (o.atol_per_state.size() != n) throw std::invalid_argument("CVODE: one absolute tolerance per state");
+    m.atol = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
+    for (std::size_t i = 0; i < n; ++i) N_VGetArrayPointer(m.atol)[i] = o.atol_per_state[i];
+    Check(CVodeSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
+  }
   Check(CVodeSetMaxNumSteps(m.mem, o.max_steps), "max steps");
   if (o.max_step > 0.0) Check(CVodeSetMaxStep(m.mem, o.max_step), "max step");
   // dense Newton solve with CVODE's difference-quotient Jacobian
   m.a = SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n), m.ctx);
-  m.ls = SUNLinSol_Dense(m.y, m.a, m.ctx);
+  if (o.velocity_of.empty()) {
+    m.ls = SUNLinSol_Dense(m.y, m.a, m.ctx);
+  } else {
+    if (o.velocity_of.size() != n) throw std::invalid_argument("CVODE: velocity_of needs one entry per state");
+    m.ls = NewKinematicSolver(o.velocity_of, m.ctx);
+  }
   Check(CVodeSetLinearSolver(m.mem, m.ls, m.a), "linear solver");
 }
 
@@ -61,6 +82,7 @@ Integrator::~Integrator() {
   SUNLinSolFree(impl_->ls);
   SUNMatDestroy(impl_->a);
   N_VDestroy(impl_->y);
+  if (impl_->atol) N_VDestroy(impl_->atol);
   SUNContext_Free(&impl_->ctx);
 }
 

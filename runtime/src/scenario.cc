@@ -243,10 +243,12 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   else throw InputError(file, "solver.method", "expected bdf or adams, got '" + method + "'");
   s.solver.rtol = sol.Num("rtol", s.solver.rtol);
   s.solver.atol = sol.Num("atol", s.solver.atol);
+  s.atol_rate = sol.Num("atol_rate", s.solver.atol);
   s.solver.max_step = sol.Num("max_step", s.solver.max_step);
   sol.Done();
   Positive(file, "solver.rtol", s.solver.rtol);
   Positive(file, "solver.atol", s.solver.atol);
+  Positive(file, "solver.atol_rate", s.atol_rate);
   return s;
 }
 
@@ -424,7 +426,9 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   std::vector<double> x = v.InitialState();
   const std::vector<int> ws = m.Wheelsets();
   x[static_cast<std::size_t>(12 * ws.front() + 1)] = s.initial_lateral;
-  Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, s.solver, 0.0, x.data());
+  IntegratorOptions solver = s.solver;
+  UseMechanicalLayout(&solver, v.VelocityOf(), s.atol_rate);
+  Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, solver, 0.0, x.data());
   std::vector<double> time, control;
   std::vector<std::array<std::vector<double>, 6>> body(m.bodies.size());
   std::vector<std::array<WheelOut, 2>> wheels(ws.size());
@@ -498,7 +502,9 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
 RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::filesystem::path& results) {
   const WheelsetDynamics w(table, s.wheelset);
   std::array<double, WheelsetDynamics::kStates> x = w.InitialState(s.initial_lateral);
-  Integrator in(x.size(), [&](double t, const double* a, double* d) { return w.Rhs(t, a, d); }, s.solver, 0.0, x.data());
+  IntegratorOptions solver = s.solver;
+  UseMechanicalLayout(&solver, WheelsetDynamics::VelocityOf(), s.atol_rate);
+  Integrator in(x.size(), [&](double t, const double* a, double* d) { return w.Rhs(t, a, d); }, solver, 0.0, x.data());
   const char* kState[] = {"y", "z", "roll", "yaw", "y_rate", "z_rate", "roll_rate", "yaw_rate", "spin"};
   const char* kStateUnits[] = {"m", "m", "rad", "rad", "m/s", "m/s", "rad/s", "rad/s", "rad/s"};
   const char* kStateDesc[] = {"lateral displacement of the wheelset centre (track frame, + left)",

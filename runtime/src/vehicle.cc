@@ -165,6 +165,13 @@ double VehicleDynamics::Station(double t, int body) const {
   return track_.start + model_.speed * t + model_.bodies[static_cast<std::size_t>(body)].position.x();
 }
 
+std::vector<int> VehicleDynamics::VelocityOf() const {
+  std::vector<int> v(static_cast<std::size_t>(StateSize()), -1);
+  for (int i = 0; i < StateSize(); ++i)
+    if (i % 12 < 6) v[static_cast<std::size_t>(i)] = i + 6;
+  return v;
+}
+
 double VehicleDynamics::ControlForce(const double* x) const {
   return -model_.speed_control_gain * x[12 * model_.controlled_body + 6];
 }

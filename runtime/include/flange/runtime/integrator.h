@@ -17,9 +17,21 @@ struct IntegratorOptions {
   enum Method { kBdf, kAdams } method = kBdf;
   double rtol = 1e-6;
   double atol = 1e-9;
+  // per-state absolute tolerances (size n) instead of atol, e.g. looser on
+  // velocities than on displacements
+  std::vector<double> atol_per_state;
+  // velocity_of[p]: the state that is displacement p's rate (x_p' = x_v
+  // exactly), -1 for the others. When given, the Newton systems are solved
+  // on the velocities alone (kinematic_solver.h); empty: plain dense LU.
+  std::vector<int> velocity_of;
   double max_step = 0.0;  // 0: no limit
   long max_steps = 500000;  // between outputs
 };
+
+// A mechanical layout: velocity_of[p] is the velocity of displacement p
+// (-1 for velocities). Sets the kinematic solver, atol on displacements and
+// atol_rate on velocities.
+void UseMechanicalLayout(IntegratorOptions* o, std::vector<int> velocity_of, double atol_rate);
 
 struct IntegratorStats {
   long steps = 0, rhs_evaluations = 0, jacobian_evaluations = 0, nonlinear_iterations = 0, error_test_failures = 0;

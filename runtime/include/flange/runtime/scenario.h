@@ -23,7 +23,8 @@
 //   [run]      speed (m/s) or speed_kmh; duration (s); output_step (s);
 //              initial_lateral (m); speed_mode = "neutral" | "controller";
 //              controller_gain (N s/m, default twice the vehicle's mass per second)
-//   [solver]   method = "bdf" | "adams"; rtol; atol; max_step (s)
+//   [solver]   method = "bdf" | "adams"; rtol; atol (displacements, m and rad);
+//              atol_rate (velocities, m/s and rad/s; default atol); max_step (s)
 // Paths are relative to the scenario file. Unknown keys are errors.
 #pragma once
 #include <filesystem>
@@ -50,6 +51,7 @@ struct Scenario {
   double initial_lateral = 0.0;     // m
   double jump_limit = 2e-3;         // m, table lookup (contact_table.h)
   IntegratorOptions solver;
+  double atol_rate = 1e-9;                   // absolute tolerance on velocities (solver.atol_rate, default atol)
   std::filesystem::path track_file;          // empty: tangent or the inline curve
   bool inline_curve = false;
   SimpleCurve curve;

@@ -112,6 +112,8 @@ class VehicleDynamics {
   void Contacts(double t, const double* x, int k, WheelsetContacts* out) const;
   // Arc length of body i's nominal CG at time t (without its dx).
   double Station(double t, int body) const;
+  // The state layout for the integrator (UseMechanicalLayout).
+  std::vector<int> VelocityOf() const;
   // Speed-controller force along x (N), 0 in neutral mode.
   double ControlForce(const double* x) const;
   const VehicleModel& model() const { return model_; }

@@ -18,6 +18,7 @@
 // equations with small angles and the gyroscopic coupling of the spin.
 #pragma once
 #include <array>
+#include <vector>
 
 #include "flange/runtime/wheel_rail_contact.h"
 
@@ -47,6 +48,9 @@ class WheelsetDynamics {
   // A state at rest on the rails at lateral offset y0 (static rail
   // compression for the total load, spin v / r0).
   std::array<double, kStates> InitialState(double y0) const;
+  // The state layout for the integrator (UseMechanicalLayout): y, z, roll,
+  // yaw have their rates at 4..7; the spin has no displacement.
+  static std::vector<int> VelocityOf() { return {4, 5, 6, 7, -1, -1, -1, -1, -1}; }
 
   const WheelsetParameters& parameters() const { return p_; }
 

@@ -1,0 +1,85 @@
+// Tests for runtime/integrator: CVODE against the closed-form damped
+// oscillator, with the dense Newton solver, the kinematic (velocity-only)
+// solver and Adams.
+#include "flange/runtime/integrator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace flange::runtime {
+namespace {
+
+// two uncoupled damped oscillators, states [x1, x2, v1, v2]:
+// x'' + 2 zeta w x' + w^2 x = 0, x(0) = 1, x'(0) = 0
+constexpr double kW[2] = {40.0, 3.0}, kZeta[2] = {0.05, 0.3};
+
+double Exact(int k, double t) {
+  const double w = kW[k], z = kZeta[k], wd = w * std::sqrt(1.0 - z * z);
+  return std::exp(-z * w * t) * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
+}
+
+double WorstError(const IntegratorOptions& o, IntegratorStats* stats = nullptr) {
+  double x[4] = {1.0, 1.0, 0.0, 0.0};
+  Integrator in(4, [](double, const double* s, double* d) {
+    for (int k = 0; k < 2; ++k) {
+      d[k] = s[2 + k];
+      d[2 + k] = -kW[k] * kW[k] * s[k] - 2.0 * kZeta[k] * kW[k] * s[2 + k];
+    }
+    return 0;
+  }, o, 0.0, x);
+  double worst = 0.0;
+  for (int i = 1; i <= 200; ++i) {
+    const double t = 0.01 * i;
+    EXPECT_TRUE(in.Advance(t, x)) << in.error();
+    for (int k = 0; k < 2; ++k) worst = std::max(worst, std::abs(x[k] - Exact(k, t)));
+  }
+  if (stats) *stats = in.Stats();
+  return worst;
+}
+
+TEST(Integrator, BdfFollowsTheDampedOscillator) {
+  // rtol 1e-8: the global error over 2 s (13 periods of the fast one) stays
+  // below 1e-5 of the unit amplitude
+  IntegratorOptions o;
+  o.rtol = 1e-8;
+  o.atol = 1e-10;
+  EXPECT_LT(WorstError(o), 1e-5);
+}
+
+TEST(Integrator, KinematicSolverGivesTheDenseSolution) {
+  // solving the Newton systems on the velocities only is exact algebra:
+  // the same steps and, to round-off, the same solution
+  IntegratorOptions dense;
+  dense.rtol = 1e-8;
+  dense.atol = 1e-10;
+  IntegratorOptions kin = dense;
+  UseMechanicalLayout(&kin, {2, 3, -1, -1}, 1e-10);
+  EXPECT_EQ(kin.atol_per_state.size(), 4u);
+  IntegratorStats sk, sd;
+  const double ek = WorstError(kin, &sk), ed = WorstError(dense, &sd);
+  EXPECT_NEAR(ek, ed, 1e-9);
+  EXPECT_LT(ek, 1e-5);
+  // a wrong Newton matrix would show as different iteration counts
+  EXPECT_EQ(sk.steps, sd.steps);
+  EXPECT_EQ(sk.nonlinear_iterations, sd.nonlinear_iterations);
+}
+
+TEST(Integrator, AdamsFollowsTheDampedOscillator) {
+  IntegratorOptions o;
+  o.method = IntegratorOptions::kAdams;
+  o.rtol = 1e-8;
+  o.atol = 1e-10;
+  EXPECT_LT(WorstError(o), 1e-5);
+}
+
+TEST(Integrator, BadLayoutsAreRefused) {
+  IntegratorOptions o;
+  o.velocity_of = {1, -1, -1};  // three entries for a 2-state system
+  double x[2] = {0.0, 0.0};
+  EXPECT_THROW(Integrator(2, [](double, const double*, double* d) { d[0] = d[1] = 0.0; return 0; }, o, 0.0, x),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flange::runtime
