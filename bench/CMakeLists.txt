@@ -13,5 +13,5 @@ target_link_libraries(tracks_bench PRIVATE flange::tracks benchmark::benchmark)
 flange_warnings(tracks_bench)
 
 add_executable(runtime_bench runtime_bench.cc)
-target_link_libraries(runtime_bench PRIVATE flange::runtime flange::contact benchmark::benchmark)
+target_link_libraries(runtime_bench PRIVATE flange::runtime flange::contact flange::tracks benchmark::benchmark)
 flange_warnings(runtime_bench)

@@ -13,6 +13,9 @@
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/vehicle.h"
 #include "flange/runtime/wheelset_dynamics.h"
+#include "flange/tracks/irregularity.h"
+#include "flange/tracks/spectrum.h"
+#include "flange/tracks/synthesis.h"
 
 namespace {
 
@@ -91,28 +94,64 @@ void WheelsetRun(benchmark::State& state, CreepModel model) {
 BENCHMARK_CAPTURE(WheelsetRun, fastsim, CreepModel::kFastsim)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(WheelsetRun, kalker, CreepModel::kLinearKalker)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// Manchester Vehicle 1 at 50 m/s on tangent track (S1002/60E1 1:40), front
-// wheelset released 2 mm off centre, 2 s; the target is 20x real time.
+// The case: Manchester Vehicle 1 for 20 s at 50 m/s on tangent
+// track (S1002/60E1 1:40) with ERRI high irregularities (3 to 100 m, 0.25 m
+// step, seed 1, the standard 10 m + 20 m start ramp), speed controller,
+// the shipped scenario's tolerances (runtime/scenarios/vehicle1_erri_high.toml).
+// Target: 20x real time on one core.
+const RailIrregularities& ErriHigh() {
+  static const RailIrregularities r = [] {
+    flange::tracks::SynthesisOptions o;
+    o.length = 1100.0;
+    o.step = 0.25;
+    o.lmin = 3.0;
+    o.lmax = 100.0;
+    o.seed = 1;
+    flange::tracks::IrregularityChannels c =
+        flange::tracks::Combine(flange::tracks::Synthesise(*flange::tracks::MakeSpectrum("erri-high"), o));
+    flange::tracks::ApplyStartRamp(c, {});
+    flange::IrregularityFileData d;
+    d.s = c.s;
+    d.vertical_left = c.vertical_left;
+    d.vertical_right = c.vertical_right;
+    d.lateral_left = c.lateral_left;
+    d.lateral_right = c.lateral_right;
+    return RailIrregularities(d, 1.0);
+  }();
+  return r;
+}
+
 void Vehicle1Run(benchmark::State& state, CreepModel model) {
   const ContactTable& table = S1002Table();
   ContactSettings c;
   c.creep_model = model;
-  const VehicleDynamics v(ManchesterVehicle1(c, 50.0), table);
+  VehicleModel m = ManchesterVehicle1(c, 50.0);
+  m.speed_control_gain = 2.0 * 44482.0;
+  TrackInput track;
+  track.irregularities = ErriHigh();
+  track.start = 11.0;
+  const VehicleDynamics v(m, table, track);
+  IntegratorOptions o;
+  o.rtol = 1e-4;
+  o.atol = 1e-6;
+  UseMechanicalLayout(&o, v.VelocityOf(), 1e-3);
   IntegratorStats stats;
   double wall = 0.0;
+  bool ok = true;
   for (auto _ : state) {
     std::vector<double> x = v.InitialState();
-    x[12 * 3 + 1] = 2e-3;
-    Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, {}, 0.0, x.data());
+    Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, o, 0.0, x.data());
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 1; k <= 400; ++k) in.Advance(0.005 * k, x.data());
+    for (int k = 1; k <= 4000 && ok; ++k) ok = in.Advance(0.005 * k, x.data());
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats = in.Stats();
   }
   state.counters["steps"] = static_cast<double>(stats.steps);
   state.counters["rhs"] = static_cast<double>(stats.rhs_evaluations);
-  std::printf("real-time factor (Vehicle 1, %s): %.2fx real time\n",
-              model == CreepModel::kFastsim ? "FASTSIM" : "linear Kalker", 2.0 / wall);
+  state.counters["jacobians"] = static_cast<double>(stats.jacobian_evaluations);
+  std::printf("real-time factor (Vehicle 1, ERRI high, 20 s, %s): %.1fx real time, %ld rhs, %ld steps%s\n",
+              model == CreepModel::kFastsim ? "FASTSIM" : "linear Kalker", 20.0 / wall, stats.rhs_evaluations,
+              stats.steps, ok ? "" : " (SOLVER FAILED)");
 }
 BENCHMARK_CAPTURE(Vehicle1Run, fastsim, CreepModel::kFastsim)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(Vehicle1Run, kalker, CreepModel::kLinearKalker)->Unit(benchmark::kMillisecond)->Iterations(1);

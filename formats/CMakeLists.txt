@@ -8,7 +8,8 @@ add_library(flange_formats
   src/contact_table_file.cc
   src/csv_table.cc
   src/track_file.cc
-  src/irregularity_file.cc)
+  src/irregularity_file.cc
+  src/results_check.cc)
 add_library(flange::formats ALIAS flange_formats)
 target_include_directories(flange_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flange_formats PUBLIC hdf5::hdf5)

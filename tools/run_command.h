@@ -14,7 +14,7 @@ class RunCommand {
 
  private:
   CLI::App* app_{};
-  std::string scenario_, out_;
+  std::string scenario_, out_, check_;
   std::vector<std::string> sets_;
 };
 

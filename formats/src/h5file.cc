@@ -237,6 +237,23 @@ bool Reader::HasObject(const std::string& path) const {
   return H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0;
 }
 
+namespace {
+
+herr_t CollectDataset(hid_t group, const char* name, const H5L_info_t*, void* out) {
+  H5O_info_t info;
+  if (H5Oget_info_by_name(group, name, &info, H5P_DEFAULT) >= 0 && info.type == H5O_TYPE_DATASET)
+    static_cast<std::vector<std::string>*>(out)->push_back(std::string("/") + name);
+  return 0;
+}
+
+}  // namespace
+
+std::vector<std::string> Reader::DatasetPaths() const {
+  std::vector<std::string> out;
+  CheckStatus(H5Lvisit(file_.get(), H5_INDEX_NAME, H5_ITER_INC, CollectDataset, &out), file_name_, "listing datasets");
+  return out;
+}
+
 Dataset Reader::ReadDataset(const std::string& path) const {
   const std::string what = "dataset " + path;
   if (!HasObject(path)) throw InputError(file_name_, what, "missing");

@@ -3,6 +3,7 @@
 // static wheel loads, and Klingel's kinematic wavelength of a coned
 // wheelset at low speed.
 #include "flange/runtime/wheelset_dynamics.h"
+#include "flange/runtime/vehicle.h"
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,38 @@ TEST(WheelsetDynamics, RightHandSideDoesNotAllocate) {
     x[4] = 0.01;
     const std::size_t before = g_allocations;
     for (int i = 0; i < 100; ++i) w.Rhs(0.0, x.data(), xdot.data());
+    EXPECT_EQ(g_allocations, before) << static_cast<int>(m);
+  }
+}
+
+TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
+  // Vehicle 1 in a canted curve with irregularities: the frame offsets,
+  // track and irregularity lookups all run on the stack
+  IrregularityFileData d;
+  for (int i = 0; i <= 400; ++i) {
+    d.s.push_back(0.25 * i);
+    d.vertical_left.push_back(1e-3 * std::sin(0.3 * i));
+    d.vertical_right.push_back(1e-3 * std::cos(0.2 * i));
+    d.lateral_left.push_back(5e-4 * std::sin(0.1 * i));
+    d.lateral_right.push_back(5e-4 * std::sin(0.1 * i));
+  }
+  SimpleCurve c;
+  c.lead_in = 10.0;
+  c.cant = 0.1;
+  TrackInput track;
+  track.geometry = TrackGeometry::FromCurve(c);
+  track.irregularities = RailIrregularities(d, 1.0);
+  track.start = 40.0;  // in the entry transition
+  for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach}) {
+    ContactSettings s;
+    s.creep_model = m;
+    VehicleModel model = ManchesterVehicle1(s, 30.0);
+    model.speed_control_gain = 1e5;
+    const VehicleDynamics v(model, Table(), track);
+    std::vector<double> x = v.InitialState(), xdot(x.size());
+    x[12 * 3 + 7] = 0.01;
+    const std::size_t before = g_allocations;
+    for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
     EXPECT_EQ(g_allocations, before) << static_cast<int>(m);
   }
 }

@@ -159,5 +159,25 @@ check run-vehicle 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.to
 check run-vehicle-key 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set vehicle.mass=3 -o "$tmp/veh2.h5"
 one_line_error "no parameter 'mass' to override" run-vehicle-key
 
+# the issue's Vehicle 1 cases: 20 s at 50 m/s with ERRI high irregularities,
+# on tangent track and through the R 1200 m curve with 150 mm cant; each
+# results file passes the schema check (units, descriptions, finite values)
+check erri-1100 0 "$FLANGE" irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o "$tmp/erri_high.h5"
+for sc in vehicle1_erri_high vehicle1_curve_r1200; do
+  check "$sc" 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/$sc.toml" --set contact.table="$tmp/table.h5" --set irregularities.file="$tmp/erri_high.h5" -o "$tmp/$sc.h5"
+  grep -q "completed after 20.000 s" "$tmp/out" || { echo "FAIL $sc did not complete"; cat "$tmp/out"; fails=$((fails+1)); }
+  check "$sc-schema" 0 "$FLANGE" run --check "$tmp/$sc.h5"
+  grep -q ": ok, " "$tmp/out" || { echo "FAIL $sc schema"; fails=$((fails+1)); }
+done
+check run-check-kind 2 "$FLANGE" run --check "$tmp/erri_high.h5"
+one_line_error "results" run-check-kind
+check run-track-key 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_curve_r1200.toml" --set contact.table="$tmp/table.h5" --set irregularities.file="$tmp/erri_high.h5" --set track.radus=600 -o "$tmp/x.h5"
+one_line_error "unknown key track.radus" run-track-key
+check run-irr-missing 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_erri_high.toml" --set contact.table="$tmp/table.h5" --set irregularities.file="$tmp/none.h5" -o "$tmp/x.h5"
+one_line_error "no such file" run-irr-missing
+check run-irr-short 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_erri_high.toml" --set contact.table="$tmp/table.h5" --set irregularities.file="$tmp/erri_high.h5" --set run.duration=40 -o "$tmp/x.h5"
+one_line_error "the irregularity file covers s = 0 .. 1100 m but the run needs" run-irr-short
+[ -e "$tmp/x.h5" ] && { echo "FAIL refused run left an output"; fails=$((fails+1)); }
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -80,6 +80,8 @@ class Reader {
 
   int version() const { return version_; }
   bool HasObject(const std::string& path) const;
+  // Every dataset's path ("/a/b"), in name order.
+  std::vector<std::string> DatasetPaths() const;
   bool HasAttribute(const std::string& object, const std::string& name) const;
   Dataset ReadDataset(const std::string& path) const;
   std::string ReadStringAttribute(const std::string& object, const std::string& name) const;
