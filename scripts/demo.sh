@@ -56,6 +56,13 @@ echo; echo "== runtime: Manchester Vehicle 1 at 50 m/s on tangent track, front w
 "$flange" run "$here/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$out/contact/s1002_60e1_table.h5" \
   -o "$out/contact/vehicle1_run.h5"
 
+echo; echo "== runtime: Manchester Vehicle 1 at 25 m/s through the sample R 600 m curve (track file) with ERRI high irregularities, 28 s"
+"$flange" irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o "$out/track/erri_high_1100.h5"
+"$flange" run "$here/runtime/scenarios/vehicle1_erri_high.toml" --set contact.table="$out/contact/s1002_60e1_table.h5" \
+  --set irregularities.file="$out/track/erri_high_1100.h5" --set track.file="$out/track/curve_600.h5" \
+  --set run.speed=25 --set run.duration=28 -o "$out/contact/vehicle1_curve_600.h5"
+"$flange" run --check "$out/contact/vehicle1_curve_600.h5"
+
 echo; echo "== summaries of everything written"
 "$flange" profile info "$out"/profiles/*.prf
 echo; echo "demo outputs are in $out"
