@@ -244,10 +244,12 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const {
   if (n > kMaxBodies) return -1;
   Vec3 force[kMaxBodies], moment[kMaxBodies];
   double s_body[kMaxBodies];
+  TrackPoint under[kMaxBodies];  // the track at each body
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
     s_body[i] = Station(t, i);
-    const TrackPoint p = track.At(s_body[i] + x[12 * i]);
+    under[i] = track.At(s_body[i] + x[12 * i]);
+    const TrackPoint& p = under[i];
     // gravity and the frame's centripetal acceleration, in the canted frame
     const double cp = std::cos(p.roll), sp = std::sin(p.roll), ac = v * v * p.curvature;
     force[i] = -b.mass * Vec3(0.0, ac * cp + g * sp, g * cp - ac * sp);
@@ -313,7 +315,7 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const {
     if (b.wheelset) {
       // gyroscopic coupling of the spin with the absolute roll and yaw rates
       // (§1.1.3.2), the frame's own rates included
-      const TrackPoint p = curved ? track.At(s_body[i] + q[0]) : TrackPoint{};
+      const TrackPoint& p = under[i];
       const double omega = v / contact_.r0() + q[10];
       mx += b.iyy * omega * (q[11] + v * p.curvature);
       mz -= b.iyy * omega * (q[9] + v * p.roll_rate);
