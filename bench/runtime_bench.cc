@@ -131,10 +131,10 @@ void Vehicle1Run(benchmark::State& state, CreepModel model) {
   track.irregularities = ErriHigh();
   track.start = 11.0;
   const VehicleDynamics v(m, table, track);
-  IntegratorOptions o;
-  o.rtol = 1e-4;
-  o.atol = 1e-6;
-  UseMechanicalLayout(&o, v.VelocityOf(), 1e-3);
+  IntegratorOptions base;
+  base.rtol = 1e-4;
+  base.atol = 1e-6;
+  const IntegratorOptions o = v.SolverOptions(base, 1e-3);
   IntegratorStats stats;
   double wall = 0.0;
   bool ok = true;

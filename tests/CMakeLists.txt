@@ -30,6 +30,9 @@ flange_add_test(tracks_test
 flange_add_test(wheelset_dynamics_test
   SOURCES runtime/wheelset_dynamics_test.cc
   LIBS flange::runtime flange::contact)
+flange_add_test(wheel_rail_contact_test
+  SOURCES runtime/wheel_rail_contact_test.cc
+  LIBS flange::runtime flange::contact)
 flange_add_test(scenario_test
   SOURCES runtime/scenario_test.cc
   LIBS flange::runtime flange::contact)
@@ -38,6 +41,6 @@ flange_add_test(vehicle_test
   LIBS flange::runtime flange::contact)
 
 # runtime tests build their tables with the contact fixtures
-foreach(t wheelset_dynamics_test scenario_test vehicle_test)
+foreach(t wheelset_dynamics_test wheel_rail_contact_test scenario_test vehicle_test)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()

@@ -18,7 +18,12 @@ std::size_t Cell(const std::vector<double>& g, double x, double* t, bool* clampe
     *t = lo ? 0.0 : 1.0;
     return lo ? 0 : g.size() - 2;
   }
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(g.begin(), g.end(), x) - g.begin()) - 1;
+  // g[i] <= x < g[i + 1], from the index of a uniform grid (exact for one),
+  // walked to the right cell otherwise
+  const std::size_t n = g.size();
+  std::size_t i = std::min(static_cast<std::size_t>((x - g.front()) / (g.back() - g.front()) * static_cast<double>(n - 1)), n - 2);
+  while (i > 0 && g[i] > x) --i;
+  while (i + 2 < n && g[i + 1] <= x) ++i;
   *t = (x - g[i]) / (g[i + 1] - g[i]);
   return i;
 }

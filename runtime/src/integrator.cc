@@ -6,6 +6,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "kinematic_solver.h"
@@ -22,6 +24,9 @@ struct Integrator::Impl {
   void* mem = nullptr;
   std::size_t n = 0;
   RhsFunction rhs;
+  JacobianFunction jacobian;
+  N_Vector ewt = nullptr;            // error weights, for the increments
+  std::vector<double> inc, work;     // increments (n) and the model's scratch (2n)
 };
 
 namespace {
@@ -29,6 +34,24 @@ namespace {
 int CvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* impl = static_cast<Integrator::Impl*>(user);
   return impl->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+// CVODE's dense difference-quotient increments (cvLsDenseDQJac):
+// inc_j = max(sqrt(u) |y_j|, min_inc / w_j), min_inc = 1000 |h| u n |f|_wrms,
+// handed to the model's structured Jacobian.
+int CvodeJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* impl = static_cast<Integrator::Impl*>(user);
+  const double u = SUN_UNIT_ROUNDOFF, srur = std::sqrt(u);
+  CVodeGetErrWeights(impl->mem, impl->ewt);
+  double h = 0.0;
+  CVodeGetCurrentStep(impl->mem, &h);
+  const double fnorm = N_VWrmsNorm(fy, impl->ewt);
+  const double n = static_cast<double>(impl->n);
+  const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * u * n * fnorm : 1.0;
+  const double* yv = N_VGetArrayPointer(y);
+  const double* w = N_VGetArrayPointer(impl->ewt);
+  for (std::size_t j = 0; j < impl->n; ++j) impl->inc[j] = std::max(srur * std::abs(yv[j]), min_inc / w[j]);
+  return impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), SUNDenseMatrix_Data(jac), impl->work.data());
 }
 
 void Check(int flag, const char* what) {
@@ -74,6 +97,13 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
     m.ls = NewKinematicSolver(o.velocity_of, m.ctx);
   }
   Check(CVodeSetLinearSolver(m.mem, m.ls, m.a), "linear solver");
+  if (o.jacobian) {
+    m.jacobian = o.jacobian;
+    m.ewt = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
+    m.inc.assign(n, 0.0);
+    m.work.assign(2 * n, 0.0);
+    Check(CVodeSetJacFn(m.mem, CvodeJacobian), "Jacobian");
+  }
 }
 
 Integrator::~Integrator() {
@@ -83,6 +113,7 @@ Integrator::~Integrator() {
   SUNMatDestroy(impl_->a);
   N_VDestroy(impl_->y);
   if (impl_->atol) N_VDestroy(impl_->atol);
+  if (impl_->ewt) N_VDestroy(impl_->ewt);
   SUNContext_Free(&impl_->ctx);
 }
 

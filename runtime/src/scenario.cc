@@ -164,6 +164,8 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   }
   w.contact.rail_vertical_stiffness = con.Num("rail_vertical_stiffness", w.contact.rail_vertical_stiffness);
   w.contact.rail_vertical_damping = con.Num("rail_vertical_damping", w.contact.rail_vertical_damping);
+  w.contact.rail_lateral_stiffness = con.Num("rail_lateral_stiffness", w.contact.rail_lateral_stiffness);
+  w.contact.rail_outer_passes = static_cast<int>(con.Num("rail_outer_passes", w.contact.rail_outer_passes));
   w.contact.fastsim.strips = static_cast<int>(con.Num("fastsim_strips", w.contact.fastsim.strips));
   w.contact.fastsim.elements = static_cast<int>(con.Num("fastsim_elements", w.contact.fastsim.elements));
   w.contact.creep_speed_min = con.Num("creep_speed_min", w.contact.creep_speed_min);
@@ -171,6 +173,8 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   Positive(file, "contact.jump_limit", s.jump_limit);
   con.Done();
   Positive(file, "contact.rail_vertical_stiffness", w.contact.rail_vertical_stiffness);
+  Positive(file, "contact.rail_lateral_stiffness", w.contact.rail_lateral_stiffness);
+  Positive(file, "contact.rail_outer_passes", w.contact.rail_outer_passes);
 
   Reader trk{file, root["track"].as_table(), "track", {}};
   const std::string track_file = trk.Str("file", "");
@@ -426,8 +430,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   std::vector<double> x = v.InitialState();
   const std::vector<int> ws = m.Wheelsets();
   x[static_cast<std::size_t>(12 * ws.front() + 1)] = s.initial_lateral;
-  IntegratorOptions solver = s.solver;
-  UseMechanicalLayout(&solver, v.VelocityOf(), s.atol_rate);
+  const IntegratorOptions solver = v.SolverOptions(s.solver, s.atol_rate);
   Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, solver, 0.0, x.data());
   std::vector<double> time, control;
   std::vector<std::array<std::vector<double>, 6>> body(m.bodies.size());

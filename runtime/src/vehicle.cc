@@ -172,6 +172,14 @@ std::vector<int> VehicleDynamics::VelocityOf() const {
   return v;
 }
 
+IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double atol_rate) const {
+  UseMechanicalLayout(&base, VelocityOf(), atol_rate);
+  base.jacobian = [this](double t, const double* x, const double* fx, const double* inc, double* jac, double* work) {
+    return Jacobian(t, x, fx, inc, jac, work);
+  };
+  return base;
+}
+
 double VehicleDynamics::ControlForce(const double* x) const {
   return -model_.speed_control_gain * x[12 * model_.controlled_body + 6];
 }
@@ -233,15 +241,56 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
 
 }  // namespace
 
+void VehicleDynamics::ContactWrench(double t, const double* x, int w, Wrench* out) const {
+  WheelsetContacts c;
+  contact_.Contacts(Motion(t, x, w), &c);
+  contact_.Wrench(c, &out->force, &out->moment);
+}
+
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const {
+  const int n = static_cast<int>(model_.bodies.size());
+  if (n > kMaxBodies) return -1;
+  Wrench contact[kMaxBodies];
+  for (int w : wheelsets_) ContactWrench(t, x, w, &contact[w]);
+  return Evaluate(t, x, contact, xdot);
+}
+
+int VehicleDynamics::Jacobian(double t, const double* x, const double* fx, const double* inc, double* jac,
+                              double* work) const {
+  const int n = static_cast<int>(model_.bodies.size());
+  if (n > kMaxBodies) return -1;
+  const std::size_t size = static_cast<std::size_t>(StateSize());
+  Wrench contact[kMaxBodies];
+  bool wheelset[kMaxBodies] = {};
+  for (int w : wheelsets_) {
+    ContactWrench(t, x, w, &contact[w]);
+    wheelset[w] = true;
+  }
+  double* xp = work;
+  double* fp = work + size;
+  std::copy(x, x + size, xp);
+  for (std::size_t j = 0; j < size; ++j) {
+    // a wheelset's contacts depend on its own state alone: only the
+    // perturbed body's are evaluated again
+    const int b = static_cast<int>(j / 12);
+    const Wrench kept = contact[b];
+    xp[j] = x[j] + inc[j];
+    if (wheelset[b]) ContactWrench(t, xp, b, &contact[b]);
+    if (const int flag = Evaluate(t, xp, contact, fp); flag != 0) return flag;
+    for (std::size_t i = 0; i < size; ++i) jac[j * size + i] = (fp[i] - fx[i]) / inc[j];
+    contact[b] = kept;
+    xp[j] = x[j];
+  }
+  return 0;
+}
+
+int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, double* xdot) const {
   const int n = static_cast<int>(model_.bodies.size());
   const double v = model_.speed, g = model_.gravity;
   const TrackGeometry& track = track_.geometry;
   const bool curved = !track.tangent();
   // force and moment (about each CG) accumulators on the stack, in each
   // body's own track frame
-  constexpr int kMaxBodies = 64;
-  if (n > kMaxBodies) return -1;
   Vec3 force[kMaxBodies], moment[kMaxBodies];
   double s_body[kMaxBodies];
   TrackPoint under[kMaxBodies];  // the track at each body
@@ -296,12 +345,8 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const {
     apply(s.body_a, s.point, oa, -f, Vec3::Zero());
   }
   for (int w : wheelsets_) {
-    WheelsetContacts c;
-    contact_.Contacts(Motion(t, x, w), &c);
-    Vec3 f, m;
-    contact_.Wrench(c, &f, &m);
-    force[w] += f;
-    moment[w] += m;
+    force[w] += contact[w].force;
+    moment[w] += contact[w].moment;
   }
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];

@@ -13,19 +13,212 @@ using Vec3 = Eigen::Vector3d;
 
 WheelRailContact::WheelRailContact(const ContactTable& table, const ContactSettings& s) : table_(table), s_(s) {
   if (!(s.rail_vertical_stiffness > 0.0)) throw std::invalid_argument("rail vertical stiffness must be positive");
+  if (!(s.rail_lateral_stiffness > 0.0)) throw std::invalid_argument("rail lateral stiffness must be positive");
+  if (s.rail_outer_passes < 1) throw std::invalid_argument("rail outer passes must be at least 1");
   std::string why;
   if (!s.friction.IsValid(&why)) throw std::invalid_argument(why);
   half_running_ = 0.5 * table.data().running_circles_m;
   r0_ = table.data().r0_m;
 }
 
-void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) const {
+struct WheelRailContact::RailState {
+  ContactLookup look;
+  double u = 0.0, dz = 0.0;                   // lateral (outward) and vertical (down) rail deflection, m
+  std::array<double, 2> hertz{};              // K of N = K delta^(3/2), N/m^1.5 (0: no candidate)
+  std::array<double, 2> patch_a{}, patch_b{}; // semi-axes at the reference load, m
+  std::array<double, 2> normal{}, approach{}; // N, m
+  double outward = 0.0;                       // the wheel's load on the rail toward its outside, N
+};
+
+namespace {
+
+constexpr double kReferenceLoad = 1.0e4;  // N, for the Hertz constants (delta ~ N^(2/3) exactly)
+
+// The share of the normal force in the vertical balance when the lateral
+// creep force is ratio times it (eq. 1.3); near flange self-locking it
+// would vanish and is kept at half the frictionless value.
+double VerticalShare(double cb, double sb, double sign, double ratio) {
+  return std::max(cb + ratio * sign * sb, 0.5 * cb);
+}
+
+}  // namespace
+
+void WheelRailContact::Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
+                               const std::array<double, 2>& ratio, const std::array<double, 2>* hertz,
+                               RailState* st) const {
+  const double sign = side == 0 ? 1.0 : -1.0;
+  st->look = table_.Lookup(static_cast<WheelSide>(side), dy + u, dalpha);
+  st->u = u;
+  st->dz = 0.0;
+  st->outward = 0.0;
+  std::array<double, 2> overlap{}, share{}, sb{}, cb{};
+  bool any = false;
+  double deepest = 0.0, k_deepest = 0.0, share_deepest = 1.0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
+    st->normal[k] = st->approach[k] = 0.0;
+    st->hertz[k] = 0.0;
+    if (!c.valid) continue;
+    if (hertz != nullptr) {
+      st->hertz[k] = (*hertz)[k];
+    } else {
+      // Hertz patch from the tabulated curvatures (flat or concave sums clamped)
+      const double a_curv = 0.5 * std::max(c[kCurvatureRolling], 1e-6);
+      const double b_curv = 0.5 * std::max(c[kCurvatureWheel] + c[kCurvatureRail], 0.02 * a_curv);
+      const HertzPatch p = Hertz(a_curv, b_curv, kReferenceLoad, s_.material);
+      st->hertz[k] = kReferenceLoad / (p.penetration * std::sqrt(p.penetration));
+      st->patch_a[k] = p.a;
+      st->patch_b[k] = p.b;
+    }
+    if (!(st->hertz[k] > 0.0)) continue;
+    overlap[k] = c[kWheelHeight] - height;
+    cb[k] = std::cos(c[kAngle]);
+    sb[k] = std::sin(c[kAngle]);
+    share[k] = VerticalShare(cb[k], sb[k], sign, ratio[k]);
+    if (!any || overlap[k] > deepest) {
+      deepest = overlap[k];
+      k_deepest = st->hertz[k];
+      share_deepest = share[k];
+    }
+    any = true;
+  }
+  const double cz = s_.rail_vertical_stiffness, damping = s_.rail_vertical_damping * height_rate;
+  // the rail alone could not push back: the wheel is off its rail
+  if (!any || cz * deepest - damping <= 0.0) return;
+  // vertical balance G(z) = cz z - dz rate - sum K (overlap - z)^1.5 share = 0,
+  // increasing and concave in z: Newton from the left converges monotonically.
+  // Start where the deepest contact alone would carry the rail-only load.
+  const double load_bound = cz * deepest - damping;
+  double z = deepest - std::cbrt(std::pow(load_bound / (k_deepest * share_deepest), 2.0));
+  for (int it = 0; it < 40; ++it) {
+    double g = cz * z - damping, dg = cz;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double d = overlap[k] - z;
+      if (st->hertz[k] <= 0.0 || d <= 0.0) continue;
+      const double root = std::sqrt(d);
+      g -= st->hertz[k] * d * root * share[k];
+      dg += 1.5 * st->hertz[k] * root * share[k];
+    }
+    const double step = g / dg;
+    z -= step;
+    if (std::abs(step) <= 1e-15) break;
+  }
+  st->dz = z;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double d = overlap[k] - z;
+    if (st->hertz[k] <= 0.0 || d <= 0.0) continue;
+    st->approach[k] = d;
+    st->normal[k] = st->hertz[k] * d * std::sqrt(d);
+    st->outward += st->normal[k] * (sb[k] - sign * ratio[k] * cb[k]);
+  }
+}
+
+double WheelRailContact::RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
+                                        const std::array<double, 2>& ratio, const std::array<double, 2>& hertz,
+                                        double guess) const {
+  const double k = s_.rail_lateral_stiffness;
+  RailState st;
+  // the rail giving way outward by u moves the wheel over it by +u in dy
+  auto residual = [&](double u) {
+    Deflect(side, dy, dalpha, height, height_rate, u, ratio, &hertz, &st);
+    return st.outward - k * u;
+  };
+  double a = guess, ga = residual(a);
+  if (ga == 0.0) return a;
+  const double tol = 1e-11 * std::abs(ga) + 1e-9;  // N
+  // the load falls as the rail gives way: the rail alone taking the
+  // residual brackets the root, or doubling steps do
+  double step = ga / k, b = a + step, gb = residual(b);
+  for (int i = 0; i < 8 && (gb > 0.0) == (ga > 0.0); ++i) {
+    a = b;
+    ga = gb;
+    step *= 2.0;
+    b = a + step;
+    gb = residual(b);
+  }
+  if ((gb > 0.0) == (ga > 0.0)) return b;
+  // Illinois regula falsi
+  for (int it = 0; it < 60; ++it) {
+    if (std::abs(gb) <= tol || std::abs(b - a) < 1e-15) break;
+    const double c = b - gb * (b - a) / (gb - ga);
+    const double gc = residual(c);
+    if ((gc > 0.0) != (gb > 0.0)) {
+      a = b;
+      ga = gb;
+    } else {
+      ga *= 0.5;
+    }
+    b = c;
+    gb = gc;
+  }
+  return b;
+}
+
+void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState& st,
+                              std::array<ContactResult, 2>* out) const {
   const double vref = std::max(std::abs(m.vx), s_.creep_speed_min);
+  const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
+  const std::size_t si = static_cast<std::size_t>(side);
   // spin about the axle a = (-sin(yaw) cos(roll), cos(yaw) cos(roll), sin(roll)) plus roll and yaw rates
   const Vec3 axle(-std::sin(m.yaw) * std::cos(m.roll), std::cos(m.yaw) * std::cos(m.roll), std::sin(m.roll));
   const Vec3 w = m.omega * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
   // the frame turns about its origin on the centre line at rail level
   const Vec3 frame(m.frame_roll_rate, 0.0, m.frame_yaw_rate);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ContactCandidate& c = k == 0 ? st.look.tread : st.look.flange;
+    ContactResult& r = (*out)[k];
+    r = ContactResult{};
+    r.rail_lateral = st.u;
+    r.rail_vertical = st.dz;
+    if (!(st.normal[k] > 0.0)) continue;
+    const double beta = c[kAngle];
+    const double cb = std::cos(beta), sb = std::sin(beta);
+    r.active = true;
+    r.penetration = st.approach[k];
+    r.angle = beta;
+    r.normal = st.normal[k];
+    const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
+    const double radius = c[kRollingRadius];
+    // contact point under the wheel's station e on the axle, turned by yaw and roll
+    const double e = sign * (half_running_ - c[kYWheel]);
+    const Vec3 arm(-e * std::sin(m.yaw), e * std::cos(m.yaw) * std::cos(m.roll), e * std::sin(m.roll) - radius);
+    r.arm_x = arm.x();
+    r.arm_y = arm.y();
+    r.arm_z = arm.z();
+    // slip velocity: the wheel's material point against the rail's. The
+    // frame's turning carries the point at rho from the frame origin; its
+    // vertical part (the outer rail rising along a cant ramp) is along the
+    // rail and leaves the slip unchanged
+    const Vec3 rho(arm.x(), m.y + arm.y(), r0_ + m.z + arm.z());
+    Vec3 carried = frame.cross(rho);
+    carried.z() = 0.0;
+    const Vec3 vc = Vec3(m.vx, m.vy - m.rail_vy[si], m.vz - m.rail_vz[si]) + w.cross(arm) + carried;
+    r.xi = vc.dot(t1) / vref;
+    r.eta = vc.dot(t2) / vref;
+    r.spin = (w + frame).dot(n) / vref;
+    // Hertz semi-axes grow as N^(1/3)
+    const double scale = std::cbrt(r.normal / kReferenceLoad);
+    r.a = st.patch_a[k] * scale;
+    r.b = st.patch_b[k] * scale;
+    PatchInput in;
+    in.a = r.a;
+    in.b = r.b;
+    in.normal_force = r.normal;
+    in.friction = r.friction = s_.friction.At(beta, std::hypot(r.xi, r.eta) * vref);
+    in.material = s_.material;
+    const Creepage cr{r.xi, r.eta, r.spin};
+    CreepForce f;
+    switch (s_.creep_model) {
+      case CreepModel::kLinearKalker: f = LinearKalker(in, cr); break;
+      case CreepModel::kFastsim: f = Fastsim(in, cr, s_.fastsim); break;
+      case CreepModel::kPolach: f = Polach(in, cr); break;
+    }
+    r.fx = f.fx;
+    r.fy = f.fy;
+  }
+}
+
+void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) const {
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
     const ContactTableSide& ts = table_.data().side[static_cast<std::size_t>(side)];
@@ -36,62 +229,25 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
     const double dalpha = -sign * m.roll;
     const double height = m.z + sign * half_running_ * std::sin(m.roll) - m.rail_z[si];
     const double height_rate = m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si];
-    const ContactLookup look = table_.Lookup(static_cast<WheelSide>(side), dy, dalpha);
-    for (int k = 0; k < 2; ++k) {
-      const ContactCandidate& c = k == 0 ? look.tread : look.flange;
-      ContactResult& r = (*out)[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)];
-      r = ContactResult{};
-      if (!c.valid) continue;
-      const double pen = c[kWheelHeight] - height;
-      const double beta = c[kAngle];
-      const double cb = std::cos(beta), sb = std::sin(beta);
-      // vertical rail force from its compression, carried along the contact normal
-      const double rz = s_.rail_vertical_stiffness * pen - s_.rail_vertical_damping * height_rate;
-      if (pen <= 0.0 || rz <= 0.0) continue;
-      r.active = true;
-      r.penetration = pen;
-      r.angle = beta;
-      r.normal = rz / cb;
-      const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
-      const double radius = c[kRollingRadius];
-      // contact point under the wheel's station e on the axle, turned by yaw and roll
-      const double e = sign * (half_running_ - c[kYWheel]);
-      const Vec3 arm(-e * std::sin(m.yaw), e * std::cos(m.yaw) * std::cos(m.roll), e * std::sin(m.roll) - radius);
-      r.arm_x = arm.x();
-      r.arm_y = arm.y();
-      r.arm_z = arm.z();
-      // slip velocity: the wheel's material point against the rail's. The
-      // frame's turning carries the point at rho from the frame origin; its
-      // vertical part (the outer rail rising along a cant ramp) is along the
-      // rail and leaves the slip unchanged
-      const Vec3 rho(arm.x(), m.y + arm.y(), r0_ + m.z + arm.z());
-      Vec3 carried = frame.cross(rho);
-      carried.z() = 0.0;
-      const Vec3 vc = Vec3(m.vx, m.vy - m.rail_vy[si], m.vz - m.rail_vz[si]) + w.cross(arm) + carried;
-      r.xi = vc.dot(t1) / vref;
-      r.eta = vc.dot(t2) / vref;
-      r.spin = (w + frame).dot(n) / vref;
-      // Hertz patch from the tabulated curvatures (flat or concave sums clamped)
-      const double a_curv = 0.5 * std::max(c[kCurvatureRolling], 1e-6);
-      const double b_curv = 0.5 * std::max(c[kCurvatureWheel] + c[kCurvatureRail], 0.02 * a_curv);
-      const HertzPatch patch = Hertz(a_curv, b_curv, r.normal, s_.material);
-      r.a = patch.a;
-      r.b = patch.b;
-      PatchInput in;
-      in.a = patch.a;
-      in.b = patch.b;
-      in.normal_force = r.normal;
-      in.friction = s_.friction.At(beta, std::hypot(r.xi, r.eta) * vref);
-      in.material = s_.material;
-      const Creepage cr{r.xi, r.eta, r.spin};
-      CreepForce f;
-      switch (s_.creep_model) {
-        case CreepModel::kLinearKalker: f = LinearKalker(in, cr); break;
-        case CreepModel::kFastsim: f = Fastsim(in, cr, s_.fastsim); break;
-        case CreepModel::kPolach: f = Polach(in, cr); break;
+    std::array<ContactResult, 2>& wheel = (*out)[si];
+    // outer passes: the creep forces of the previous pass (first at the
+    // laterally undeflected rail) give the ratios with which the inner
+    // iteration finds the deflection; the forces are then recomputed there
+    RailState st;
+    std::array<double, 2> ratio{};
+    Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, &st);
+    Finish(m, side, st, &wheel);
+    double u = 0.0;
+    for (int pass = 0; pass < s_.rail_outer_passes; ++pass) {
+      // (a creep law without saturation can give a lightly loaded contact any
+      // ratio; a tangential force beyond friction cannot load the rail)
+      for (std::size_t k = 0; k < 2; ++k) {
+        const ContactResult& r = wheel[k];
+        ratio[k] = r.active ? std::clamp(r.fy / r.normal, -r.friction, r.friction) : 0.0;
       }
-      r.fx = f.fx;
-      r.fy = f.fy;
+      u = RailDeflection(side, dy, dalpha, height, height_rate, ratio, st.hertz, u);
+      Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, &st);
+      Finish(m, side, st, &wheel);
     }
   }
 }
@@ -120,8 +276,9 @@ void WheelRailContact::WheelForces(const WheelsetContacts& c, std::array<double,
       if (!r.active) continue;
       const double cb = std::cos(r.angle), sb = std::sin(r.angle);
       // force of the wheel on the rail: minus the rail's force on the wheel
+      // N n + fy t2, with Y taken toward the rail's outside (+Y left, -Y right)
       Q += r.normal * cb + r.fy * sign * sb;
-      Y += sign * (r.normal * sb - r.fy * cb);
+      Y += r.normal * sb - sign * r.fy * cb;
     }
     (*q)[static_cast<std::size_t>(side)] = Q;
     (*y)[static_cast<std::size_t>(side)] = Y;
@@ -130,10 +287,19 @@ void WheelRailContact::WheelForces(const WheelsetContacts& c, std::array<double,
 
 void WheelRailContact::RestPosition(double load_per_wheel, double y, double* z, double* roll) const {
   const ContactTableData& d = table_.data();
-  const double hl = table_.Lookup(WheelSide::kLeft, d.side[0].scr_scw_m - y, 0.0).tread[kWheelHeight];
-  const double hr = table_.Lookup(WheelSide::kRight, d.side[1].scr_scw_m + y, 0.0).tread[kWheelHeight];
-  *z = 0.5 * (hl + hr) - load_per_wheel / s_.rail_vertical_stiffness;
-  *roll = std::asin(std::clamp((hl - hr) / (2.0 * half_running_), -0.1, 0.1));
+  std::array<double, 2> h{};
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const ContactCandidate c =
+        table_.Lookup(static_cast<WheelSide>(side), d.side[static_cast<std::size_t>(side)].scr_scw_m - sign * y, 0.0).tread;
+    // the rail spring and the Hertz approach in series under the tread
+    const double a_curv = 0.5 * std::max(c[kCurvatureRolling], 1e-6);
+    const double b_curv = 0.5 * std::max(c[kCurvatureWheel] + c[kCurvatureRail], 0.02 * a_curv);
+    const double normal = load_per_wheel / std::cos(c[kAngle]);
+    h[static_cast<std::size_t>(side)] = c[kWheelHeight] - Hertz(a_curv, b_curv, normal, s_.material).penetration;
+  }
+  *z = 0.5 * (h[0] + h[1]) - load_per_wheel / s_.rail_vertical_stiffness;
+  *roll = std::asin(std::clamp((h[0] - h[1]) / (2.0 * half_running_), -0.1, 0.1));
 }
 
 }  // namespace flange::runtime

@@ -40,9 +40,15 @@ TEST(ContactTableLookup, InterpolatesLinearFieldsExactly) {
 }
 
 TEST(ContactTableLookup, JumpInsideACellTakesTheNearestEntry) {
-  const ContactTable t(LinearTable());
+  const ContactTable t(LinearTable(), 2e-3);  // a 20 mm jump is beyond a 2 mm limit
   EXPECT_DOUBLE_EQ(t.Lookup(WheelSide::kRight, 1.2e-3, 0.0).tread[kYRail], 1e-4);
   EXPECT_DOUBLE_EQ(t.Lookup(WheelSide::kRight, 1.8e-3, 0.0).tread[kYRail], 0.02);
+}
+
+TEST(ContactTableLookup, ByDefaultAJumpIsBlended) {
+  // the cell runs from entry 1 (1e-4) to entry 2 (0.02) over dy 1..2 mm
+  const ContactTable t(LinearTable());
+  EXPECT_NEAR(t.Lookup(WheelSide::kRight, 1.25e-3, 0.0).tread[kYRail], 0.75 * 1e-4 + 0.25 * 0.02, 1e-15);
 }
 
 TEST(ContactTableLookup, OutsideTheGridIsClampedAndFlagged) {

@@ -111,10 +111,46 @@ TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
     const VehicleDynamics v(model, Table(), track);
     std::vector<double> x = v.InitialState(), xdot(x.size());
     x[12 * 3 + 7] = 0.01;
+    const std::size_t n = x.size();
+    std::vector<double> inc(n, 1e-7), jac(n * n), work(2 * n);
     const std::size_t before = g_allocations;
     for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
+    v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
     EXPECT_EQ(g_allocations, before) << static_cast<int>(m);
   }
+}
+
+TEST(VehicleDynamics, StructuredJacobianIsThePlainDifferenceQuotient) {
+  // re-evaluating only the perturbed wheelset's contacts must give exactly
+  // the columns of perturbing the full right-hand side: the other
+  // wheelsets' contacts do not depend on that state
+  SimpleCurve c;
+  c.lead_in = 10.0;
+  c.cant = 0.1;
+  TrackInput track;
+  track.geometry = TrackGeometry::FromCurve(c);
+  track.start = 40.0;
+  ContactSettings s;
+  s.creep_model = CreepModel::kFastsim;
+  VehicleModel model = ManchesterVehicle1(s, 30.0);
+  const VehicleDynamics v(model, Table(), track);
+  std::vector<double> x = v.InitialState();
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += 1e-4 * std::sin(1.7 * static_cast<double>(i));
+  const std::size_t n = x.size();
+  std::vector<double> fx(n), inc(n), jac(n * n), work(2 * n), xp = x, fp(n);
+  const double t = 0.3;
+  v.Rhs(t, x.data(), fx.data());
+  for (std::size_t j = 0; j < n; ++j) inc[j] = 1e-8 * (1.0 + std::abs(x[j]));
+  ASSERT_EQ(v.Jacobian(t, x.data(), fx.data(), inc.data(), jac.data(), work.data()), 0);
+  int differing = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    xp[j] = x[j] + inc[j];
+    v.Rhs(t, xp.data(), fp.data());
+    xp[j] = x[j];
+    for (std::size_t i = 0; i < n; ++i)
+      if (jac[j * n + i] != (fp[i] - fx[i]) / inc[j]) ++differing;
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 TEST(WheelsetDynamics, ConedWheelsetFollowsKlingelsWavelength) {

@@ -27,10 +27,16 @@ struct ContactLookup {
   bool clamped = false;      // (dy, dalpha) lay outside the grid and was clamped to it
 };
 
+// Entries further apart on the rail than the jump limit are not blended
+// (the nearer one is taken). The default blends across every jump: over a
+// laterally compliant rail the equilibrium can sit on a jump, where an
+// unblended lookup would switch between its branches.
+inline constexpr double kBlendAcrossJumps = 1.0;  // m
+
 class ContactTable {
  public:
-  explicit ContactTable(ContactTableData data, double jump_limit_m = 2e-3);
-  static ContactTable Load(const std::filesystem::path& path, double jump_limit_m = 2e-3) {
+  explicit ContactTable(ContactTableData data, double jump_limit_m = kBlendAcrossJumps);
+  static ContactTable Load(const std::filesystem::path& path, double jump_limit_m = kBlendAcrossJumps) {
     return ContactTable(ReadContactTable(path), jump_limit_m);
   }
 

@@ -13,6 +13,13 @@ namespace flange::runtime {
 // recoverable failure (CVODE retries with a smaller step), < 0 to stop.
 using RhsFunction = std::function<int(double t, const double* x, double* xdot)>;
 
+// Optional Jacobian of f by difference quotients that know the model's
+// structure: fills jac (column-major n x n) at (t, x) with fx = f(t, x),
+// perturbing state j by inc[j] (CVODE's own increments); work holds 2n
+// doubles. Returns 0, or like RhsFunction.
+using JacobianFunction = std::function<int(double t, const double* x, const double* fx, const double* inc,
+                                           double* jac, double* work)>;
+
 struct IntegratorOptions {
   enum Method { kBdf, kAdams } method = kBdf;
   double rtol = 1e-6;
@@ -24,6 +31,8 @@ struct IntegratorOptions {
   // exactly), -1 for the others. When given, the Newton systems are solved
   // on the velocities alone (kinematic_solver.h); empty: plain dense LU.
   std::vector<int> velocity_of;
+  // empty: CVODE's dense difference quotients (one f per column)
+  JacobianFunction jacobian;
   double max_step = 0.0;  // 0: no limit
   long max_steps = 500000;  // between outputs
 };

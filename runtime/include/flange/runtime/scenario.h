@@ -13,8 +13,10 @@
 //              friction (running surface), friction_side, friction_angle_from_deg,
 //              friction_angle_to_deg, friction_preset (Table 1.3, e.g. "typical-dry");
 //              rail_vertical_stiffness (N/m); rail_vertical_damping (N s/m);
+//              rail_lateral_stiffness (N/m; massless rail per wheel, Figure 1.174);
+//              rail_outer_passes (creep-force updates of the rail deflection, 2);
 //              fastsim_strips; fastsim_elements; creep_speed_min (m/s);
-//              jump_limit (m, the contact jump limit of the table lookup, 0.002)
+//              jump_limit (m, the contact jump limit of the table lookup; default blends across jumps)
 //   [track]    file = "track.h5" (flange track), or an inline curve: radius (m),
 //              cant (m), transition (m), curve_length (m), lead_in (m), lead_out (m),
 //              direction = "left" | "right", rail_distance (m); start (m, the
@@ -49,7 +51,7 @@ struct Scenario {
   double duration = 10.0;           // s
   double output_step = 0.005;       // s
   double initial_lateral = 0.0;     // m
-  double jump_limit = 2e-3;         // m, table lookup (contact_table.h)
+  double jump_limit = kBlendAcrossJumps;  // m, table lookup (contact_table.h)
   IntegratorOptions solver;
   double atol_rate = 1e-9;                   // absolute tolerance on velocities (solver.atol_rate, default atol)
   std::filesystem::path track_file;          // empty: tangent or the inline curve

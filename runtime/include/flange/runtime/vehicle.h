@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include "flange/runtime/integrator.h"
 #include "flange/runtime/rail_irregularities.h"
 #include "flange/runtime/track_geometry.h"
 #include "flange/runtime/wheel_rail_contact.h"
@@ -105,6 +106,11 @@ class VehicleDynamics {
   int StateSize() const { return model_.StateSize(); }
   // xdot = f(x); never allocates. Returns 0.
   int Rhs(double t, const double* x, double* xdot) const;
+  // The Jacobian of Rhs by difference quotients (integrator.h
+  // JacobianFunction) in which a perturbed state re-evaluates only its own
+  // wheelset's contacts: 12 contact evaluations per wheelset instead of one
+  // per state for every wheelset. Never allocates.
+  int Jacobian(double t, const double* x, const double* fx, const double* inc, double* jac, double* work) const;
   // At rest: every wheelset compressing its rails for its static share,
   // placed on the rails as the irregularities shift them at t = 0.
   std::vector<double> InitialState() const;
@@ -114,13 +120,24 @@ class VehicleDynamics {
   double Station(double t, int body) const;
   // The state layout for the integrator (UseMechanicalLayout).
   std::vector<int> VelocityOf() const;
+  // base with this model's mechanical layout (atol_rate on the velocities)
+  // and its structured Jacobian. The options refer to this object.
+  IntegratorOptions SolverOptions(IntegratorOptions base, double atol_rate) const;
   // Speed-controller force along x (N), 0 in neutral mode.
   double ControlForce(const double* x) const;
   const VehicleModel& model() const { return model_; }
   const TrackInput& track() const { return track_; }
 
  private:
+  static constexpr int kMaxBodies = 64;
+  struct Wrench {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  };
   WheelsetMotion Motion(double t, const double* x, int body) const;
+  // contact force and moment on wheelset body w (about its centre, its track frame)
+  void ContactWrench(double t, const double* x, int w, Wrench* out) const;
+  // f(x) with the wheelsets' contact wrenches given (indexed by body)
+  int Evaluate(double t, const double* x, const Wrench* contact, double* xdot) const;
   VehicleModel model_;
   WheelRailContact contact_;
   TrackInput track_;

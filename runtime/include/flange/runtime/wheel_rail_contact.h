@@ -3,9 +3,16 @@
 // vehicle model.
 //
 // The table gives, for each wheel's offset and roll over its rail, the
-// height at which its tread and flange candidates touch; the overlap with
-// the wheel's actual height compresses the rail (vertical stiffness and
-// damping), and the normal force lies along the contact normal. Creepages
+// height at which its tread and flange candidates touch the undeflected
+// rail. Each rail is a massless element on its own vertical and lateral
+// springs (and vertical damper) under each wheel (§1.3.1.2.1): the
+// deflections are solved so that the rail springs balance the wheel's
+// contact forces (eqs. 1.2-1.4). The contacts sit in series with the rail:
+// each candidate's overlap with the deflected rail is its Hertz approach,
+// N = K delta^(3/2), so a second point touches only when its gap is within
+// the elastic approach, and both share the rail's deflection. The inner
+// iteration takes the creep forces as fixed fractions of the normal forces;
+// each outer pass recomputes them at the deflected rail. Creepages
 // follow from the velocity of the wheel's material point at the contact
 // (spin axis turned by yaw and roll, v0* regularisation), the patch from
 // Hertz with the tabulated curvatures, the tangential forces from the
@@ -25,8 +32,11 @@ enum class CreepModel { kLinearKalker, kFastsim, kPolach };
 
 struct ContactSettings {
   double creep_speed_min = 0.1;            // v0* (§1.3.1.2.2), m/s
-  double rail_vertical_stiffness = 1.0e8;  // N/m per rail
-  double rail_vertical_damping = 1.0e5;    // N s/m per rail
+  // massless rail per wheel (defaults of Figure 1.174)
+  double rail_vertical_stiffness = 4.4e7;  // N/m per rail
+  double rail_vertical_damping = 4.0e5;    // N s/m per rail
+  double rail_lateral_stiffness = 1.8e7;   // N/m per rail
+  int rail_outer_passes = 2;               // creep-force updates of the rail deflection (>= 1)
   FrictionLaw friction;
   CreepModel creep_model = CreepModel::kLinearKalker;
   FastsimOptions fastsim;
@@ -54,8 +64,11 @@ struct ContactResult {
   double fx = 0, fy = 0;       // creep forces in the contact plane (N)
   double xi = 0, eta = 0, spin = 0;
   double angle = 0;            // contact angle (rad)
+  double friction = 0;         // friction coefficient at the contact (1)
   double a = 0, b = 0;         // patch semi-axes (m)
-  double penetration = 0;      // rail compression (m)
+  double penetration = 0;      // Hertz approach at this contact (m)
+  double rail_vertical = 0;    // vertical deflection of the wheel's rail, down (m)
+  double rail_lateral = 0;     // lateral deflection of the wheel's rail, toward the track outside (m)
   double arm_x = 0, arm_y = 0, arm_z = 0;  // contact point relative to the wheelset centre (m)
 };
 
@@ -80,6 +93,18 @@ class WheelRailContact {
   const ContactSettings& settings() const { return s_; }
 
  private:
+  struct RailState;  // one wheel over its rail at a trial deflection (.cc)
+  // Candidates at the rail deflected laterally by u: Hertz constants, the
+  // vertical deflection from the vertical balance, normal forces.
+  void Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
+               const std::array<double, 2>& ratio, const std::array<double, 2>* hertz, RailState* st) const;
+  // Lateral rail deflection u (m) with k_y u equal to the wheel's outward
+  // load, searched from guess (the previous pass's).
+  double RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
+                        const std::array<double, 2>& ratio, const std::array<double, 2>& hertz, double guess) const;
+  // Creepages, patch and creep forces of the candidates of a solved state.
+  void Finish(const WheelsetMotion& m, int side, const RailState& st, std::array<ContactResult, 2>* out) const;
+
   const ContactTable& table_;
   ContactSettings s_;
   double half_running_ = 0, r0_ = 0;

@@ -1,0 +1,166 @@
+// Tests for runtime/wheel_rail_contact: the massless rail under each wheel
+// (§1.3.1.2.1) against its own balance equations and Hertz's closed form,
+// and the signs of the wheel forces on the rails.
+#include "flange/runtime/wheel_rail_contact.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flange/contact/pair.h"
+#include "flange/contact/table.h"
+#include "flange/runtime/hertz.h"
+#include "profiles/contact/fixtures.h"
+
+namespace flange::runtime {
+namespace {
+
+const ContactTable& Table() {
+  static const ContactTable t = [] {
+    const contact::WheelsetSetup s = contact::testing::Pair("s1002", "60e1", std::atan(1.0 / 40.0));
+    contact::TableGrid g;
+    g.dalpha_count = 11;
+    g.dalpha_max_rad = 0.01;
+    return ContactTable(contact::BuildContactTable(s, {}, g));
+  }();
+  return t;
+}
+
+constexpr double kLoad = 55e3;  // N per wheel, about Vehicle 1's static wheel load
+
+// A wheelset at rest height for kLoad, rolling at 50 m/s, at offset y and yaw.
+WheelsetMotion Rolling(const WheelRailContact& c, double y, double yaw) {
+  WheelsetMotion m;
+  c.RestPosition(kLoad, y, &m.z, &m.roll);
+  m.y = y;
+  m.yaw = yaw;
+  m.vx = 50.0;
+  m.omega = m.vx / c.r0();
+  return m;
+}
+
+// Rail's vertical force (N, up) balanced by one wheel's contacts, eq. (1.3).
+double VerticalOnRail(const std::array<ContactResult, 2>& w, double sign) {
+  double f = 0.0;
+  for (const ContactResult& r : w)
+    if (r.active) f += r.normal * std::cos(r.angle) + r.fy * sign * std::sin(r.angle);
+  return f;
+}
+
+TEST(MasslessRail, AtRestTheRailSpringAndHertzCarryTheLoad) {
+  ContactSettings s;
+  const WheelRailContact c(Table(), s);
+  WheelsetMotion m;
+  c.RestPosition(kLoad, 0.0, &m.z, &m.roll);
+  m.vx = 0.0;
+  WheelsetContacts out;
+  c.Contacts(m, &out);
+  for (int side = 0; side < 2; ++side) {
+    const std::array<ContactResult, 2>& w = out[static_cast<std::size_t>(side)];
+    ASSERT_TRUE(w[0].active);
+    EXPECT_FALSE(w[1].active);
+    // the rail spring carries what the contact passes on, eq. (1.2)-(1.3)
+    EXPECT_NEAR(s.rail_vertical_stiffness * w[0].rail_vertical, VerticalOnRail(w, side == 0 ? 1.0 : -1.0),
+                1e-9 * kLoad);
+    // at the rest height each wheel carries kLoad: the rest estimate leaves
+    // out the rail's lateral give under the tread's outward 1.6 kN (0.1 mm,
+    // which with the tread's slope shifts the height): 0.5 %
+    EXPECT_NEAR(VerticalOnRail(w, side == 0 ? 1.0 : -1.0) / kLoad, 1.0, 5e-3);
+    // the approach and the patch are Hertz's for that normal force and the
+    // curvatures at the contact (over the laterally deflected rail)
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const ContactTableSide& ts = Table().data().side[static_cast<std::size_t>(side)];
+    const ContactCandidate k =
+        Table().Lookup(static_cast<WheelSide>(side), ts.scr_scw_m - sign * m.y + w[0].rail_lateral, -sign * m.roll).tread;
+    const HertzPatch p = Hertz(0.5 * k[kCurvatureRolling], 0.5 * (k[kCurvatureWheel] + k[kCurvatureRail]), w[0].normal);
+    EXPECT_NEAR(w[0].penetration / p.penetration, 1.0, 1e-9);
+    EXPECT_NEAR(w[0].a / p.a, 1.0, 1e-9);
+    EXPECT_NEAR(w[0].b / p.b, 1.0, 1e-9);
+    // the rail deflection: 55 kN / 4.4e7 N/m
+    EXPECT_NEAR(w[0].rail_vertical, kLoad / s.rail_vertical_stiffness, 0.01 * kLoad / s.rail_vertical_stiffness);
+  }
+}
+
+TEST(MasslessRail, LateralDeflectionBalancesTheWheelsLateralLoad) {
+  // a yawed wheelset pulls the rails sideways by its lateral creep forces;
+  // in flange contact it pushes the rail out
+  ContactSettings s;
+  s.creep_model = CreepModel::kFastsim;
+  const WheelRailContact c(Table(), s);
+  for (double y : {0.0, 2e-3, 7e-3}) {
+    WheelsetContacts out;
+    c.Contacts(Rolling(c, y, 2e-3), &out);
+    std::array<double, 2> q{}, yout{};
+    WheelRailContact::WheelForces(out, &q, &yout);
+    for (std::size_t side = 0; side < 2; ++side) {
+      const double u = out[side][0].rail_lateral;
+      // the rail spring against the wheel's outward load. Each outer pass
+      // recomputes the creep forces after the inner iteration; the default
+      // two passes leave 1.5 % in flange contact (0.06 % on the tread),
+      // four passes 0.01 %
+      EXPECT_NEAR(s.rail_lateral_stiffness * u, yout[side], 0.02 * std::abs(yout[side]) + 1.0)
+          << "y " << y << " side " << side;
+      ContactSettings tight = s;
+      tight.rail_outer_passes = 4;
+      const WheelRailContact ct(Table(), tight);
+      WheelsetContacts o4;
+      ct.Contacts(Rolling(ct, y, 2e-3), &o4);
+      std::array<double, 2> q4{}, y4{};
+      WheelRailContact::WheelForces(o4, &q4, &y4);
+      EXPECT_NEAR(tight.rail_lateral_stiffness * o4[side][0].rail_lateral, y4[side], 3e-4 * std::abs(y4[side]) + 1.0)
+          << "y " << y << " side " << side;
+    }
+  }
+  // pressed into the flange, the left rail gives way by a millimetre or so
+  WheelsetContacts out;
+  c.Contacts(Rolling(c, 7e-3, 0.0), &out);
+  EXPECT_TRUE(out[0][1].active);
+  EXPECT_GT(out[0][0].rail_lateral, 5e-4);
+}
+
+TEST(MasslessRail, SofterRailMeansLessFlangeForceForTheSameWheelsetOffset) {
+  // the rail in series with the flange: a rigid rail (1e12 N/m) takes the
+  // flange's whole lateral contact stiffness, a soft one gives way
+  ContactSettings stiff, soft;
+  stiff.rail_lateral_stiffness = 1e12;
+  const WheelRailContact a(Table(), stiff), b(Table(), soft);
+  WheelsetContacts ca, cb;
+  a.Contacts(Rolling(a, 8e-3, 0.0), &ca);
+  b.Contacts(Rolling(b, 8e-3, 0.0), &cb);
+  std::array<double, 2> q{}, ya{}, yb{};
+  WheelRailContact::WheelForces(ca, &q, &ya);
+  WheelRailContact::WheelForces(cb, &q, &yb);
+  EXPECT_GT(ya[0], 2.0 * yb[0]);
+  EXPECT_LT(std::abs(ca[0][0].rail_lateral), 1e-6);
+}
+
+TEST(WheelForces, AreTheRailsShareOfTheWrench) {
+  // Q down on each rail, Y toward each rail's outside: the left rail's Y is
+  // along +Y and the right rail's along -Y of the track
+  ContactSettings s;
+  s.creep_model = CreepModel::kFastsim;
+  const WheelRailContact c(Table(), s);
+  for (double y : {-7e-3, 0.0, 3e-3, 7e-3}) {
+    WheelsetContacts out;
+    c.Contacts(Rolling(c, y, 1e-3), &out);
+    Eigen::Vector3d f, mo;
+    c.Wrench(out, &f, &mo);
+    std::array<double, 2> q{}, yout{};
+    WheelRailContact::WheelForces(out, &q, &yout);
+    EXPECT_NEAR(yout[0] - yout[1], -f.y(), 1e-6 * std::abs(f.z())) << y;
+    EXPECT_NEAR(q[0] + q[1], f.z(), 1e-6 * std::abs(f.z())) << y;
+  }
+  // flange contact on the left pushes the left rail out
+  WheelsetContacts out;
+  c.Contacts(Rolling(c, 7e-3, 0.0), &out);
+  std::array<double, 2> q{}, yout{};
+  WheelRailContact::WheelForces(out, &q, &yout);
+  EXPECT_GT(yout[0], 10e3);
+  // and on the right the right rail
+  c.Contacts(Rolling(c, -7e-3, 0.0), &out);
+  WheelRailContact::WheelForces(out, &q, &yout);
+  EXPECT_GT(yout[1], 10e3);
+}
+
+}  // namespace
+}  // namespace flange::runtime
