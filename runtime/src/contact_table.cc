@@ -77,6 +77,19 @@ ContactLookup ContactTable::Lookup(WheelSide side, double dy_m, double dalpha_ra
   return out;
 }
 
+double ContactTable::FlangeAngle(WheelSide side) const {
+  const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
+  std::size_t j = 0;
+  for (std::size_t k = 1; k < s.dalpha_rad.size(); ++k)
+    if (std::abs(s.dalpha_rad[k]) < std::abs(s.dalpha_rad[j])) j = k;
+  const std::size_t ny = s.dy_m.size();
+  double steepest = 0.0;
+  for (const ContactSlot* slot : {&s.tread, &s.flange})
+    for (std::size_t i = 0; i < ny; ++i)
+      if (slot->valid[j * ny + i] > 0.5) steepest = std::max(steepest, slot->field[kAngle][j * ny + i]);
+  return steepest;
+}
+
 bool ContactTable::CriticalOffset(WheelSide side, double dalpha_rad, double* dy_star_m) const {
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
   double t = 0.0;

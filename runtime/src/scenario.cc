@@ -1,5 +1,7 @@
 #include "flange/runtime/scenario.h"
 
+#include "run_results.h"
+
 #include <toml++/toml.h>
 
 #include <cctype>
@@ -258,62 +260,6 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
 
 namespace {
 
-// per-wheel outputs
-struct WheelOut {
-  std::vector<double> q, y, l_over_v, normal_tread, normal_flange, xi, eta, spin, fx, fy, angle, a, b;
-  void Record(const WheelsetContacts& c, int side, RunSummary* sum) {
-    std::array<double, 2> qs, ys;
-    WheelRailContact::WheelForces(c, &qs, &ys);
-    const double Q = qs[static_cast<std::size_t>(side)], Y = ys[static_cast<std::size_t>(side)];
-    const ContactResult& tr = c[static_cast<std::size_t>(side)][0];
-    const ContactResult& fl = c[static_cast<std::size_t>(side)][1];
-    q.push_back(Q);
-    y.push_back(Y);
-    l_over_v.push_back(Q > 0.0 ? Y / Q : 0.0);
-    normal_tread.push_back(tr.normal);
-    normal_flange.push_back(fl.normal);
-    xi.push_back(tr.xi);
-    eta.push_back(tr.eta);
-    spin.push_back(tr.spin);
-    fx.push_back(tr.fx);
-    fy.push_back(tr.fy);
-    angle.push_back(tr.angle);
-    a.push_back(tr.a);
-    b.push_back(tr.b);
-    sum->max_q = std::max(sum->max_q, Q);
-    sum->max_y = std::max(sum->max_y, std::abs(Y));
-    if (Q > 0.0) sum->max_l_over_v = std::max(sum->max_l_over_v, std::abs(Y / Q));
-  }
-  void Write(h5::Writer& out, const std::string& base) const;
-};
-
-struct WheelChannel {
-  const char* name;
-  const char* units;
-  const char* description;
-  std::vector<double> WheelOut::*member;
-};
-
-const WheelChannel kWheelChannels[] = {
-    {"Q", "N", "vertical wheel force on the rail", &WheelOut::q},
-    {"Y", "N", "lateral wheel force on the rail, + toward the track outside", &WheelOut::y},
-    {"L_over_V", "1", "derailment quotient Y/Q (Nadal)", &WheelOut::l_over_v},
-    {"normal_force", "N", "normal force at the running-surface contact", &WheelOut::normal_tread},
-    {"flange_normal_force", "N", "normal force at the flange contact (0 when none)", &WheelOut::normal_flange},
-    {"creepage_x", "1", "longitudinal creepage, running-surface contact", &WheelOut::xi},
-    {"creepage_y", "1", "lateral creepage, running-surface contact", &WheelOut::eta},
-    {"spin", "1/m", "spin creepage, running-surface contact", &WheelOut::spin},
-    {"creep_force_x", "N", "longitudinal creep force on the wheel", &WheelOut::fx},
-    {"creep_force_y", "N", "lateral creep force on the wheel (contact plane)", &WheelOut::fy},
-    {"contact_angle", "rad", "contact angle, running-surface contact", &WheelOut::angle},
-    {"semi_axis_a", "m", "contact patch semi-axis along the rolling direction", &WheelOut::a},
-    {"semi_axis_b", "m", "contact patch semi-axis across", &WheelOut::b},
-};
-
-void WheelOut::Write(h5::Writer& out, const std::string& base) const {
-  for (const WheelChannel& c : kWheelChannels) out.WriteDataset(base + c.name, this->*c.member, c.units, c.description);
-}
-
 void WriteCommon(h5::Writer& out, const Scenario& s, const RunSummary& sum) {
   out.SetAttribute("/", "status", sum.status);
   out.SetAttribute("/", "scenario", s.text);
@@ -368,12 +314,6 @@ void WriteTime(h5::Writer& out, const std::vector<double>& time, double speed) {
   out.WriteDataset("/speed", std::vector<double>(time.size(), speed), "m/s", "reference speed");
 }
 
-std::string Slug(const std::string& name) {
-  std::string out;
-  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return out;
-}
-
 // The track and irregularities of the scenario, checked to cover the run.
 TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   TrackInput in;
@@ -410,12 +350,6 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   return in;
 }
 
-// per-wheelset track variables
-struct WheelsetTrackOut {
-  std::vector<double> s, curvature, cant, yaw;
-  std::array<std::vector<double>, 2> lateral, vertical;  // irregularities under the wheels
-};
-
 RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::filesystem::path& results) {
   VehicleModel model = s.vehicle == "file"
                            ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
@@ -432,35 +366,14 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   x[static_cast<std::size_t>(12 * ws.front() + 1)] = s.initial_lateral;
   const IntegratorOptions solver = v.SolverOptions(s.solver, s.atol_rate);
   Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, solver, 0.0, x.data());
-  std::vector<double> time, control;
-  std::vector<std::array<std::vector<double>, 6>> body(m.bodies.size());
-  std::vector<std::array<WheelOut, 2>> wheels(ws.size());
-  std::vector<WheelsetTrackOut> wtrack(ws.size());
+  const std::array<DerailmentLimits, 2> limits{Limits(table, m.contact, WheelSide::kLeft),
+                                               Limits(table, m.contact, WheelSide::kRight)};
+  VehicleRecorder rec(v, limits);
+  std::vector<double> time;
   RunSummary sum;
   auto record = [&](double t) {
     time.push_back(t);
-    control.push_back(v.ControlForce(x.data()));
-    for (std::size_t i = 0; i < m.bodies.size(); ++i)
-      for (int k = 0; k < 6; ++k) body[i][static_cast<std::size_t>(k)].push_back(x[12 * i + static_cast<std::size_t>(k)]);
-    for (std::size_t k = 0; k < ws.size(); ++k) {
-      const std::size_t w = static_cast<std::size_t>(ws[k]);
-      WheelsetContacts c;
-      v.Contacts(t, x.data(), static_cast<int>(k), &c);
-      for (int side = 0; side < 2; ++side) wheels[k][static_cast<std::size_t>(side)].Record(c, side, &sum);
-      sum.max_lateral = std::max(sum.max_lateral, std::abs(x[12 * w + 1]));
-      const double st = v.Station(t, ws[k]) + x[12 * w];
-      const TrackPoint p = v.track().geometry.At(st);
-      const RailOffsets r = v.track().irregularities.At(st);
-      WheelsetTrackOut& o = wtrack[k];
-      o.s.push_back(st);
-      o.curvature.push_back(p.curvature);
-      o.cant.push_back(p.roll);
-      o.yaw.push_back(x[12 * w + 5]);
-      for (std::size_t side = 0; side < 2; ++side) {
-        o.lateral[side].push_back(r.y[side]);
-        o.vertical[side].push_back(r.z[side]);
-      }
-    }
+    rec.Record(t, x.data(), &sum);
   };
   auto derailed = [&] {
     for (int w : ws)
@@ -470,32 +383,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   RunLoop(s, in, x.data(), record, derailed, &sum);
   h5::Writer out(results, "results", 1);
   WriteTime(out, time, m.speed);
-  out.WriteDataset("/control_force", control, "N", "speed-controller force along the track, 0 in neutral mode");
-  const char* kName[] = {"x", "y", "z", "roll", "pitch", "yaw"};
-  const char* kUnits[] = {"m", "m", "m", "rad", "rad", "rad"};
-  const char* kDesc[] = {"longitudinal displacement from the nominal position", "lateral displacement (+ left)",
-                         "vertical displacement (+ up)", "roll (+ lifts the left side)",
-                         "pitch (wheelsets: spin angle beyond v t / r0)", "yaw (+ to the left)"};
-  for (std::size_t i = 0; i < m.bodies.size(); ++i)
-    for (int k = 0; k < 6; ++k)
-      out.WriteDataset("/bodies/" + Slug(m.bodies[i].name) + "/" + kName[k], body[i][static_cast<std::size_t>(k)], kUnits[k],
-                       std::string(kDesc[k]) + " of the " + m.bodies[i].name + ", relative to the track frame at its position");
-  for (std::size_t k = 0; k < ws.size(); ++k) {
-    const std::string base = "/wheelset" + std::to_string(k + 1);
-    const WheelsetTrackOut& o = wtrack[k];
-    out.WriteDataset(base + "/s", o.s, "m", "arc length of the wheelset along the track");
-    out.WriteDataset(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
-    out.WriteDataset(base + "/cant_angle", o.cant, "rad", "cant angle of the track under the wheelset (+ lifts the left rail)");
-    out.WriteDataset(base + "/angle_of_attack", o.yaw, "rad", "yaw of the wheelset relative to the track (+ to the left)");
-    for (int side = 0; side < 2; ++side) {
-      const std::string sb = base + (side == 0 ? "/left/" : "/right/");
-      wheels[k][static_cast<std::size_t>(side)].Write(out, sb);
-      out.WriteDataset(sb + "irregularity_lateral", o.lateral[static_cast<std::size_t>(side)], "m",
-                       "lateral irregularity of the rail under the wheel (+ left)");
-      out.WriteDataset(sb + "irregularity_vertical", o.vertical[static_cast<std::size_t>(side)], "m",
-                       "vertical irregularity of the rail under the wheel (+ up)");
-    }
-  }
+  rec.Write(out);
   WriteCommon(out, s, sum);
   out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
   out.Commit();
@@ -516,14 +404,19 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
                               "vertical velocity", "roll rate", "yaw rate", "spin about the axle"};
   std::vector<double> time;
   std::vector<std::vector<double>> state(WheelsetDynamics::kStates);
-  std::array<WheelOut, 2> wheel;
+  const WheelsetParameters& p = s.wheelset;
+  const double q0 = 0.5 * (p.mass * p.gravity + p.axle_load);
+  std::array<WheelRecorder, 2> wheel{WheelRecorder(0, q0, Limits(table, p.contact, WheelSide::kLeft)),
+                                     WheelRecorder(1, q0, Limits(table, p.contact, WheelSide::kRight))};
+  const double vref = std::max(std::abs(p.speed), p.contact.creep_speed_min);
   RunSummary sum;
   auto record = [&](double t) {
+    const double dt = time.empty() ? 0.0 : t - time.back();
     time.push_back(t);
     for (int i = 0; i < WheelsetDynamics::kStates; ++i) state[static_cast<std::size_t>(i)].push_back(x[static_cast<std::size_t>(i)]);
     WheelsetContacts c;
     w.Contacts(x.data(), &c);
-    for (int side = 0; side < 2; ++side) wheel[static_cast<std::size_t>(side)].Record(c, side, &sum);
+    for (std::size_t side = 0; side < 2; ++side) wheel[side].Record(c, vref, dt, p.speed * t, &sum);
     sum.max_lateral = std::max(sum.max_lateral, std::abs(x[0]));
   };
   RunLoop(s, in, x.data(), record, [&] { return BeyondTable(table, x[0]); }, &sum);
@@ -531,7 +424,7 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
   WriteTime(out, time, s.wheelset.speed);
   for (int i = 0; i < WheelsetDynamics::kStates; ++i)
     out.WriteDataset(std::string("/wheelset1/") + kState[i], state[static_cast<std::size_t>(i)], kStateUnits[i], kStateDesc[i]);
-  for (int side = 0; side < 2; ++side) wheel[static_cast<std::size_t>(side)].Write(out, side == 0 ? "/wheelset1/left/" : "/wheelset1/right/");
+  for (std::size_t side = 0; side < 2; ++side) wheel[side].Write(out, side == 0 ? "/wheelset1/left/" : "/wheelset1/right/");
   WriteCommon(out, s, sum);
   out.Commit();
   return sum;

@@ -241,17 +241,21 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
 
 }  // namespace
 
-void VehicleDynamics::ContactWrench(double t, const double* x, int w, Wrench* out) const {
+void VehicleDynamics::ContactWrench(double t, const double* x, int w, Wrench* out, WheelsetContacts* keep) const {
   WheelsetContacts c;
   contact_.Contacts(Motion(t, x, w), &c);
   contact_.Wrench(c, &out->force, &out->moment);
+  if (keep != nullptr) *keep = c;
 }
 
-int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const {
+int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const { return Rhs(t, x, xdot, nullptr); }
+
+int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const {
   const int n = static_cast<int>(model_.bodies.size());
   if (n > kMaxBodies) return -1;
   Wrench contact[kMaxBodies];
-  for (int w : wheelsets_) ContactWrench(t, x, w, &contact[w]);
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k)
+    ContactWrench(t, x, wheelsets_[k], &contact[wheelsets_[k]], contacts != nullptr ? contacts + k : nullptr);
   return Evaluate(t, x, contact, xdot);
 }
 
@@ -372,13 +376,17 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   return 0;
 }
 
+double VehicleDynamics::StaticWheelLoad(int w) const {
+  double load = model_.bodies[static_cast<std::size_t>(w)].mass * model_.gravity;
+  for (const LinearElement& e : model_.elements)
+    if (e.body_a == w) load += e.preload.z();
+  return 0.5 * load;
+}
+
 std::vector<double> VehicleDynamics::InitialState() const {
   std::vector<double> x(static_cast<std::size_t>(StateSize()), 0.0);
   for (int w : wheelsets_) {
-    // static share: own weight plus the preloads pressing on it
-    double load = model_.bodies[static_cast<std::size_t>(w)].mass * model_.gravity;
-    for (const LinearElement& e : model_.elements)
-      if (e.body_a == w) load += e.preload.z();
+    const double load = 2.0 * StaticWheelLoad(w);
     // on the rails as the irregularities place them under the wheelset
     const RailOffsets r = track_.irregularities.At(Station(0.0, w));
     double* q = x.data() + 12 * w;

@@ -185,6 +185,10 @@ void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState
     r.arm_x = arm.x();
     r.arm_y = arm.y();
     r.arm_z = arm.z();
+    r.y_rail = c[kYRail];
+    r.z_rail = c[kZRail];
+    r.y_wheel = c[kYWheel];
+    r.z_wheel = c[kZWheel];
     // slip velocity: the wheel's material point against the rail's. The
     // frame's turning carries the point at rho from the frame origin; its
     // vertical part (the outer rail rising along a cant ramp) is along the

@@ -69,7 +69,7 @@ TEST(Scenario, ShortRunWritesACompleteResultsFile) {
   EXPECT_NEAR(r.simulated, 0.2, 1e-12);
   h5::Reader f(out, "results", 1);
   for (const char* name : {"/time", "/wheelset1/y", "/wheelset1/left/Q", "/wheelset1/right/L_over_V",
-                           "/wheelset1/left/creep_force_x", "/wheelset1/right/semi_axis_a"}) {
+                           "/wheelset1/left/tread/creep_force_x", "/wheelset1/right/tread/semi_axis_a"}) {
     const h5::Dataset d = f.ReadDataset(name);
     EXPECT_EQ(d.values.size(), 41u) << name;
     EXPECT_FALSE(d.units.empty()) << name;

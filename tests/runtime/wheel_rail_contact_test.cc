@@ -134,6 +134,13 @@ TEST(MasslessRail, SofterRailMeansLessFlangeForceForTheSameWheelsetOffset) {
   EXPECT_LT(std::abs(ca[0][0].rail_lateral), 1e-6);
 }
 
+TEST(ContactTable, FlangeAngleOfS1002IsItsSeventyDegrees) {
+  // S1002's flank is inclined at 70 degrees (EN 13715); on a rail inclined
+  // 1:40 the steepest tabulated contact lies within a degree of it
+  for (WheelSide side : {WheelSide::kLeft, WheelSide::kRight})
+    EXPECT_NEAR(Table().FlangeAngle(side) * 180.0 / 3.14159265358979, 70.0, 1.0);
+}
+
 TEST(WheelForces, AreTheRailsShareOfTheWrench) {
   // Q down on each rail, Y toward each rail's outside: the left rail's Y is
   // along +Y and the right rail's along -Y of the track

@@ -43,6 +43,10 @@ class ContactTable {
   // dy in m (SCR0 offset of the wheel over the rail), dalpha in rad.
   ContactLookup Lookup(WheelSide side, double dy_m, double dalpha_rad) const;
 
+  // The flange angle delta0 of a side: the steepest contact angle of any
+  // valid entry in the row nearest dalpha = 0 (rad).
+  double FlangeAngle(WheelSide side) const;
+
   // Critical offset of two-point contact at dalpha (linear in dalpha); false
   // when this side has no two-point contact there.
   bool CriticalOffset(WheelSide side, double dalpha_rad, double* dy_star_m) const;

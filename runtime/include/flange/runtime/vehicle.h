@@ -106,6 +106,8 @@ class VehicleDynamics {
   int StateSize() const { return model_.StateSize(); }
   // xdot = f(x); never allocates. Returns 0.
   int Rhs(double t, const double* x, double* xdot) const;
+  // The same, keeping each wheelset's contacts (Wheelsets().size() entries).
+  int Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const;
   // The Jacobian of Rhs by difference quotients (integrator.h
   // JacobianFunction) in which a perturbed state re-evaluates only its own
   // wheelset's contacts: 12 contact evaluations per wheelset instead of one
@@ -114,6 +116,9 @@ class VehicleDynamics {
   // At rest: every wheelset compressing its rails for its static share,
   // placed on the rails as the irregularities shift them at t = 0.
   std::vector<double> InitialState() const;
+  // Static vertical load on each wheel of wheelset body w: half its weight
+  // and the preloads pressing on it (N).
+  double StaticWheelLoad(int w) const;
   // Contacts of wheelset k (index into Wheelsets()) at time t.
   void Contacts(double t, const double* x, int k, WheelsetContacts* out) const;
   // Arc length of body i's nominal CG at time t (without its dx).
@@ -135,7 +140,7 @@ class VehicleDynamics {
   };
   WheelsetMotion Motion(double t, const double* x, int body) const;
   // contact force and moment on wheelset body w (about its centre, its track frame)
-  void ContactWrench(double t, const double* x, int w, Wrench* out) const;
+  void ContactWrench(double t, const double* x, int w, Wrench* out, WheelsetContacts* keep = nullptr) const;
   // f(x) with the wheelsets' contact wrenches given (indexed by body)
   int Evaluate(double t, const double* x, const Wrench* contact, double* xdot) const;
   VehicleModel model_;

@@ -70,6 +70,8 @@ struct ContactResult {
   double rail_vertical = 0;    // vertical deflection of the wheel's rail, down (m)
   double rail_lateral = 0;     // lateral deflection of the wheel's rail, toward the track outside (m)
   double arm_x = 0, arm_y = 0, arm_z = 0;  // contact point relative to the wheelset centre (m)
+  double y_rail = 0, z_rail = 0;          // contact point in the rail profile's frame (SCR, m)
+  double y_wheel = 0, z_wheel = 0;        // and in the wheel profile's (SCW, m)
 };
 
 // [wheel: 0 left, 1 right][candidate: 0 tread, 1 flange]

@@ -1,0 +1,214 @@
+#include "run_results.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace flange::runtime {
+namespace {
+
+struct Info {
+  const char* name;
+  const char* units;
+  const char* description;
+};
+
+const Info kWheelInfo[WheelRecorder::kChannelCount] = {
+    {"Q", "N", "vertical force of the wheel on the rail (+ down)"},
+    {"Y", "N", "lateral force of the wheel on the rail, + toward the rail's outside (the flanging wheel's is > 0)"},
+    {"Fx", "N", "longitudinal creep force on the wheel, summed over its contacts (+ forward)"},
+    {"L_over_V", "1", "Nadal derailment quotient Y/Q (eq. 1.6), 0 without contact"},
+    {"safety_factor", "1", "Russian safety factor (Q/Y) q0 (eq. 1.8), capped at 5 (also off the rail or for Y <= 0)"},
+    {"safety_factor_refined", "1",
+     "refined safety factor (Q/Y) q(delta0, mu_y) with the steepest contact's mu_y (eq. 1.9), capped at 5"},
+    {"mu_y", "1", "lateral creep force over normal force at the steepest contact, + up the flange"},
+    {"dynamic_factor", "1", "(Q - Q0) / Q0 with Q0 the static wheel load"},
+    {"rail_lateral_deflection", "m", "lateral deflection of the rail under the wheel, + toward the rail's outside"},
+    {"rail_vertical_deflection", "m", "vertical deflection of the rail under the wheel, + down"},
+    {"wear_power", "W", "MWear: Tgamma times the creep reference speed, summed over the contacts"},
+    {"wear_work", "J", "AWear: the wear power integrated over time (trapezoidal between output steps)"},
+    {"specific_wear", "J/m", "SWear: the wear work per distance run (0 at the start)"},
+};
+
+const Info kContactInfo[WheelRecorder::kContactChannelCount] = {
+    {"active", "1", "1 while the contact carries load, else 0 (and every other value 0)"},
+    {"normal_force", "N", "normal force"},
+    {"contact_angle", "rad", "contact angle, + toward the flange"},
+    {"creepage_x", "1", "longitudinal creepage"},
+    {"creepage_y", "1", "lateral creepage (in the contact plane)"},
+    {"spin", "1/m", "spin creepage"},
+    {"creepage", "1", "modulus of the creepage vector"},
+    {"creep_force_x", "N", "longitudinal creep force on the wheel"},
+    {"creep_force_y", "N", "lateral creep force on the wheel, in the contact plane"},
+    {"semi_axis_a", "m", "contact patch semi-axis along the rolling direction"},
+    {"semi_axis_b", "m", "contact patch semi-axis across it"},
+    {"area", "m^2", "contact patch area pi a b"},
+    {"pressure", "Pa", "maximum (Hertz) pressure 3 N / (2 pi a b)"},
+    {"tgamma", "N", "wear number |Tx xi + Ty eta|"},
+    {"wear_index", "N/mm^2", "wear index Tgamma / area"},
+    {"approach", "m", "Hertz approach (elastic penetration) of wheel and rail"},
+    {"friction", "1", "friction coefficient at the contact"},
+    {"y_rail", "m", "contact point on the rail profile, lateral (rail profile frame)"},
+    {"z_rail", "m", "contact point on the rail profile, vertical (rail profile frame)"},
+    {"y_wheel", "m", "contact point on the wheel profile, lateral (wheel profile frame)"},
+    {"z_wheel", "m", "contact point on the wheel profile, vertical (wheel profile frame)"},
+};
+
+std::string Slug(const std::string& name) {
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return out;
+}
+
+}  // namespace
+
+void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, double distance, RunSummary* sum) {
+  const std::array<ContactResult, 2>& w = c[static_cast<std::size_t>(side_)];
+  const WheelVariables v = EvaluateWheel(w, side_, vref, limits_);
+  if (dt > 0.0) work_ += 0.5 * (v.wear_power + last_power_) * dt;
+  last_power_ = v.wear_power;
+  const double values[kChannelCount] = {
+      v.q, v.y, v.fx, v.nadal, v.safety, v.safety_refined, v.mu_y,
+      static_load_ > 0.0 ? (v.q - static_load_) / static_load_ : 0.0, w[0].rail_lateral, w[0].rail_vertical,
+      v.wear_power, work_, distance > 0.0 ? work_ / distance : 0.0};
+  for (int k = 0; k < kChannelCount; ++k) channel_[static_cast<std::size_t>(k)].push_back(values[k]);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ContactResult& r = w[k];
+    const ContactVariables cv = EvaluateContact(r, vref);
+    const double cvalues[kContactChannelCount] = {
+        r.active ? 1.0 : 0.0, r.normal, r.angle, r.xi, r.eta, r.spin, cv.creepage, r.fx, r.fy, r.a, r.b, cv.area,
+        cv.pressure, cv.tgamma, cv.wear_index, r.penetration, r.friction, r.y_rail, r.z_rail, r.y_wheel, r.z_wheel};
+    for (int f = 0; f < kContactChannelCount; ++f) contact_[k][static_cast<std::size_t>(f)].push_back(cvalues[f]);
+  }
+  sum->max_q = std::max(sum->max_q, v.q);
+  sum->max_y = std::max(sum->max_y, std::abs(v.y));
+  sum->max_l_over_v = std::max(sum->max_l_over_v, std::abs(v.nadal));
+}
+
+void WheelRecorder::Write(h5::Writer& out, const std::string& base) const {
+  for (int k = 0; k < kChannelCount; ++k)
+    out.WriteDataset(base + kWheelInfo[k].name, channel_[static_cast<std::size_t>(k)], kWheelInfo[k].units,
+                     kWheelInfo[k].description);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string group = base + (k == 0 ? "tread/" : "flange/");
+    const std::string which = k == 0 ? "running-surface contact: " : "flange contact: ";
+    for (int f = 0; f < kContactChannelCount; ++f)
+      out.WriteDataset(group + kContactInfo[f].name, contact_[k][static_cast<std::size_t>(f)], kContactInfo[f].units,
+                       which + kContactInfo[f].description);
+  }
+}
+
+DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contact, WheelSide side) {
+  DerailmentLimits l;
+  l.flange_angle = table.FlangeAngle(side);
+  l.friction = contact.friction.At(l.flange_angle, 0.0);
+  return l;
+}
+
+VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits)
+    : v_(v), limits_(limits), ws_(v.model().Wheelsets()), xdot_(static_cast<std::size_t>(v.StateSize())),
+      contacts_(ws_.size()), body_(v.model().bodies.size()) {
+  for (int w : ws_) {
+    const double q0 = v.StaticWheelLoad(w);
+    wheelsets_.push_back(WheelsetOut{{WheelRecorder(0, q0, limits[0]), WheelRecorder(1, q0, limits[1])}, {}, {}, {}, {}, {},
+                                     {}, {}, {}, {}, {}, {}});
+  }
+}
+
+void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
+  const VehicleModel& m = v_.model();
+  const double dt = time_.empty() ? 0.0 : t - last_t_;
+  last_t_ = t;
+  time_.push_back(t);
+  control_.push_back(v_.ControlForce(x));
+  v_.Rhs(t, x, xdot_.data(), contacts_.data());
+  for (std::size_t i = 0; i < m.bodies.size(); ++i)
+    for (std::size_t k = 0; k < 12; ++k) {
+      body_[i][k].push_back(x[12 * i + k]);
+      if (k >= 6) body_[i][k + 6].push_back(xdot_[12 * i + k]);
+    }
+  const double vref = std::max(std::abs(m.speed), m.contact.creep_speed_min);
+  double resistance = 0.0;
+  for (std::size_t k = 0; k < ws_.size(); ++k) {
+    const std::size_t w = static_cast<std::size_t>(ws_[k]);
+    const WheelsetContacts& c = contacts_[k];
+    WheelsetOut& o = wheelsets_[k];
+    const double st = v_.Station(t, ws_[k]) + x[12 * w];
+    for (std::size_t side = 0; side < 2; ++side) {
+      o.wheel[side].Record(c, vref, dt, m.speed * t, sum);
+      for (const ContactResult& r : c[side]) resistance += EvaluateContact(r, vref).wear_power / vref;
+    }
+    sum->max_lateral = std::max(sum->max_lateral, std::abs(x[12 * w + 1]));
+    const TrackPoint p = v_.track().geometry.At(st);
+    const RailOffsets r = v_.track().irregularities.At(st);
+    o.s.push_back(st);
+    o.curvature.push_back(p.curvature);
+    o.cant.push_back(p.roll);
+    o.yaw.push_back(x[12 * w + 5]);
+    const double nl = o.wheel[0].nadal().back(), nr = o.wheel[1].nadal().back();
+    // judged against the flanging wheel's flange (the one pushing its rail harder)
+    o.weinstock.push_back(Weinstock(nl, nr, limits_[nl >= nr ? 0 : 1]));
+    const double ql = o.wheel[0].q().back(), qr = o.wheel[1].q().back();
+    o.load_ratio.push_back(ql + qr > 0.0 ? (ql - qr) / (ql + qr) : 0.0);
+    o.track_shift.push_back(o.wheel[0].y().back() - o.wheel[1].y().back());
+    const double ul = o.wheel[0].rail_lateral().back(), ur = o.wheel[1].rail_lateral().back();
+    o.gauge_widening.push_back(r.y[0] - r.y[1] + ul + ur);
+    for (std::size_t side = 0; side < 2; ++side) {
+      const double sign = side == 0 ? 1.0 : -1.0, u = side == 0 ? ul : ur;
+      o.lateral[side].push_back(r.y[side]);
+      o.vertical[side].push_back(r.z[side]);
+      o.offset[side].push_back(x[12 * w + 1] - r.y[side] - sign * u);
+    }
+  }
+  resistance_.push_back(resistance);
+}
+
+void VehicleRecorder::Write(h5::Writer& out) const {
+  const VehicleModel& m = v_.model();
+  out.WriteDataset("/control_force", control_, "N", "speed-controller force along the track, 0 in neutral mode");
+  out.WriteDataset("/resistance", resistance_, "N",
+                   "running resistance from the creep forces: their summed wear power over the speed");
+  const char* kName[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+  const char* kUnits[] = {"m", "m", "m", "rad", "rad", "rad"};
+  const char* kDesc[] = {"longitudinal displacement from the nominal position", "lateral displacement (+ left)",
+                         "vertical displacement (+ up)", "roll (+ lifts the left side)",
+                         "pitch (wheelsets: spin angle beyond v t / r0)", "yaw (+ to the left)"};
+  for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+    const std::string base = "/bodies/" + Slug(m.bodies[i].name) + "/";
+    const std::string of = " of the " + m.bodies[i].name + ", relative to the track frame at its position";
+    for (std::size_t k = 0; k < 6; ++k) {
+      const std::string u = kUnits[k];
+      out.WriteDataset(base + kName[k], body_[i][k], u, std::string(kDesc[k]) + of);
+      out.WriteDataset(base + kName[k] + "_rate", body_[i][k + 6], u + "/s", std::string("rate of ") + kDesc[k] + of);
+      out.WriteDataset(base + kName[k] + "_acceleration", body_[i][k + 12], u + "/s^2",
+                       std::string("second derivative of ") + kDesc[k] + of);
+    }
+  }
+  for (std::size_t k = 0; k < ws_.size(); ++k) {
+    const std::string base = "/wheelset" + std::to_string(k + 1);
+    const WheelsetOut& o = wheelsets_[k];
+    out.WriteDataset(base + "/s", o.s, "m", "arc length of the wheelset along the track");
+    out.WriteDataset(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
+    out.WriteDataset(base + "/cant_angle", o.cant, "rad", "cant angle of the track under the wheelset (+ lifts the left rail)");
+    out.WriteDataset(base + "/angle_of_attack", o.yaw, "rad", "yaw of the wheelset relative to the track (+ to the left)");
+    out.WriteDataset(base + "/weinstock", o.weinstock, "1", "Weinstock's axle sum |(L/V)_l - (L/V)_r| / (mu + q0), eq. 1.7");
+    out.WriteDataset(base + "/load_ratio", o.load_ratio, "1", "wheel load difference ratio (Q_l - Q_r) / (Q_l + Q_r) (EN 14363)");
+    out.WriteDataset(base + "/track_shift_force", o.track_shift, "N",
+                     "lateral force of the wheelset on the track, sum of both wheels (+ left)");
+    out.WriteDataset(base + "/gauge_widening", o.gauge_widening, "m",
+                     "gauge under the wheelset beyond nominal: lateral irregularities and rail deflections");
+    for (std::size_t side = 0; side < 2; ++side) {
+      const std::string sb = base + (side == 0 ? "/left/" : "/right/");
+      o.wheel[side].Write(out, sb);
+      out.WriteDataset(sb + "irregularity_lateral", o.lateral[side], "m",
+                       "lateral irregularity of the rail under the wheel (+ left)");
+      out.WriteDataset(sb + "irregularity_vertical", o.vertical[side], "m",
+                       "vertical irregularity of the rail under the wheel (+ up)");
+      out.WriteDataset(sb + "offset_on_rail", o.offset[side], "m",
+                       "lateral displacement of the wheelset relative to this rail, its irregularity and deflection "
+                       "included (+ left)");
+    }
+  }
+}
+
+}  // namespace flange::runtime

@@ -1,0 +1,78 @@
+// Recording of a run's result variables at each output step and writing
+// them to the results file (§1.4.3.1, Tables 1.4-1.7): per contact, per
+// wheel, per wheelset, per body and for the vehicle. Internal to the
+// runtime (scenario.cc).
+#pragma once
+#include "flange/runtime/contact_table.h"
+#include <array>
+#include <string>
+#include <vector>
+
+#include "flange/formats/h5file.h"
+#include "flange/runtime/scenario.h"
+#include "flange/runtime/vehicle.h"
+#include "flange/runtime/wheel_variables.h"
+
+namespace flange::runtime {
+
+// The flange angle of a side's table and the friction there (at rest).
+DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contact, WheelSide side);
+
+// One wheel: its forces, derailment criteria, wear and its two contacts.
+class WheelRecorder {
+ public:
+  // static_load: the wheel's static vertical load (N), for the dynamic factor
+  WheelRecorder(int side, double static_load, const DerailmentLimits& limits)
+      : side_(side), static_load_(static_load), limits_(limits) {}
+  // dt and ds: time and distance since the previous record (wear work)
+  void Record(const WheelsetContacts& c, double vref, double dt, double distance, RunSummary* sum);
+  // base ends with '/'
+  void Write(h5::Writer& out, const std::string& base) const;
+  const std::vector<double>& nadal() const { return channel_[kNadal]; }
+  const std::vector<double>& q() const { return channel_[kQ]; }
+  const std::vector<double>& y() const { return channel_[kY]; }
+  const std::vector<double>& rail_lateral() const { return channel_[kRailLateral]; }
+
+  enum Channel {
+    kQ, kY, kFx, kNadal, kSafety, kSafetyRefined, kMuY, kDynamicFactor, kRailLateral, kRailVertical,
+    kWearPower, kWearWork, kSpecificWear, kChannelCount
+  };
+  enum ContactChannel {
+    kActive, kNormal, kAngle, kXi, kEta, kSpin, kCreepage, kFx1, kFy1, kA, kB, kArea, kPressure, kTgamma,
+    kWearIndex, kApproach, kFriction, kYRail, kZRail, kYWheel, kZWheel, kContactChannelCount
+  };
+
+ private:
+  int side_;
+  double static_load_;
+  DerailmentLimits limits_;
+  double work_ = 0.0, last_power_ = 0.0;
+  std::array<std::vector<double>, kChannelCount> channel_;
+  std::array<std::array<std::vector<double>, kContactChannelCount>, 2> contact_;  // [tread, flange]
+};
+
+// A vehicle run: bodies, wheelsets with their wheels, vehicle variables.
+class VehicleRecorder {
+ public:
+  // limits per side [left, right]
+  VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits);
+  void Record(double t, const double* x, RunSummary* sum);
+  void Write(h5::Writer& out) const;
+
+ private:
+  struct WheelsetOut {
+    std::array<WheelRecorder, 2> wheel;
+    std::vector<double> s, curvature, cant, yaw, weinstock, load_ratio, track_shift, gauge_widening;
+    std::array<std::vector<double>, 2> lateral, vertical, offset;  // irregularities, wheel over rail
+  };
+  const VehicleDynamics& v_;
+  std::array<DerailmentLimits, 2> limits_;
+  std::vector<int> ws_;
+  std::vector<double> time_, control_, resistance_, xdot_;
+  std::vector<WheelsetContacts> contacts_;
+  std::vector<std::array<std::vector<double>, 18>> body_;  // 6 displacements, 6 rates, 6 accelerations
+  std::vector<WheelsetOut> wheelsets_;
+  double last_t_ = 0.0;
+};
+
+}  // namespace flange::runtime

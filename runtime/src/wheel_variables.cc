@@ -1,0 +1,63 @@
+#include "flange/runtime/wheel_variables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace flange::runtime {
+
+double NadalQuotient(double delta, double mu_y) {
+  const double t = std::tan(delta);
+  return (t - mu_y) / (1.0 + mu_y * t);
+}
+
+ContactVariables EvaluateContact(const ContactResult& c, double vref) {
+  ContactVariables v;
+  if (!c.active) return v;
+  v.creepage = std::hypot(c.xi, c.eta);
+  v.tgamma = std::abs(c.fx * c.xi + c.fy * c.eta);
+  v.area = std::numbers::pi * c.a * c.b;
+  v.pressure = v.area > 0.0 ? 1.5 * c.normal / v.area : 0.0;
+  v.wear_index = v.area > 0.0 ? v.tgamma / (v.area * 1e6) : 0.0;
+  v.wear_power = v.tgamma * vref;
+  return v;
+}
+
+namespace {
+
+// (Q / Y) times the quotient, capped; no contact or an inward Y gives the cap
+double SafetyFactor(double q, double y, double quotient) {
+  if (!(q > 0.0) || !(y > 0.0)) return kSafetyFactorCap;
+  return std::min(q / y * quotient, kSafetyFactorCap);
+}
+
+}  // namespace
+
+WheelVariables EvaluateWheel(const std::array<ContactResult, 2>& contacts, int side, double vref,
+                             const DerailmentLimits& limits) {
+  const double sign = side == 0 ? 1.0 : -1.0;
+  WheelVariables w;
+  const ContactResult* steepest = nullptr;
+  for (const ContactResult& r : contacts) {
+    if (!r.active) continue;
+    const double cb = std::cos(r.angle), sb = std::sin(r.angle);
+    // the wheel's force on its rail: minus N n + fy t2 (wheel_rail_contact.h)
+    w.q += r.normal * cb + r.fy * sign * sb;
+    w.y += r.normal * sb - sign * r.fy * cb;
+    w.fx += r.fx;
+    w.wear_power += EvaluateContact(r, vref).wear_power;
+    if (steepest == nullptr || r.angle > steepest->angle) steepest = &r;
+  }
+  // up the flange is +t2 on the left wheel and -t2 on the right one
+  if (steepest != nullptr) w.mu_y = sign * steepest->fy / steepest->normal;
+  w.nadal = w.q > 0.0 ? w.y / w.q : 0.0;
+  w.safety = SafetyFactor(w.q, w.y, limits.q0());
+  w.safety_refined = SafetyFactor(w.q, w.y, NadalQuotient(limits.flange_angle, w.mu_y));
+  return w;
+}
+
+double Weinstock(double nadal_left, double nadal_right, const DerailmentLimits& limits) {
+  return std::abs(nadal_left - nadal_right) / (limits.friction + limits.q0());
+}
+
+}  // namespace flange::runtime
