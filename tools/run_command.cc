@@ -28,7 +28,7 @@ int RunCommand::Run() {
   const runtime::Scenario s = runtime::ReadScenario(scenario_, sets_);
   const runtime::RunSummary r = runtime::RunScenario(s, out_);
   std::fputs(flange::runtime::FormatRunSummary(scenario_, r, out_).c_str(), stdout);
-  return r.status == "completed" ? kExitOk : 1;
+  return r.ok ? kExitOk : 1;
 }
 
 }  // namespace flange::cli

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     const flange::runtime::Scenario s = flange::runtime::ReadScenario(scenario, sets);
     const flange::runtime::RunSummary r = flange::runtime::RunScenario(s, out);
     std::fputs(flange::runtime::FormatRunSummary(scenario, r, out).c_str(), stdout);
-    return r.status == "completed" ? 0 : 1;
+    return r.ok ? 0 : 1;
   } catch (const flange::InputError& e) {
     std::cerr << "flange-run: " << e.what() << "\n";
     return 2;

@@ -18,6 +18,7 @@
 #include "flange/formats/track_file.h"
 #include "flange/formats/text_fields.h"
 #include "flange/runtime/vehicle.h"
+#include "flange/runtime/state_file.h"
 #include "flange/runtime/vehicle_file.h"
 
 namespace flange::runtime {
@@ -41,6 +42,13 @@ struct Reader {
     if (!n) return fallback;
     if (auto v = n->value<std::string>()) return *v;
     throw InputError(file, AtLine(n->source().begin.line), section + "." + key + " must be a string");
+  }
+  bool Bool(const char* key, bool fallback) {
+    used.insert(key);
+    const toml::node* n = t ? t->get(key) : nullptr;
+    if (!n) return fallback;
+    if (auto v = n->value<bool>()) return *v;
+    throw InputError(file, AtLine(n->source().begin.line), section + "." + key + " must be true or false");
   }
   void Done() {
     if (!t) return;
@@ -231,13 +239,36 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   s.output_step = run.Num("output_step", s.output_step);
   s.initial_lateral = run.Num("initial_lateral", s.initial_lateral);
   const std::string mode = run.Str("speed_mode", "neutral");
-  if (mode != "neutral" && mode != "controller")
-    throw InputError(file, "run.speed_mode", "expected neutral or controller, got '" + mode + "'");
+  if (mode != "neutral" && mode != "controller" && mode != "rest")
+    throw InputError(file, "run.speed_mode", "expected neutral, controller or rest, got '" + mode + "'");
   s.speed_controller = mode == "controller";
+  s.rest = mode == "rest";
+  if (s.rest) {
+    if (run.t && (run.t->contains("speed") || run.t->contains("speed_kmh")))
+      throw InputError(file, "run.speed", "speed_mode = \"rest\" runs at v = 0; leave the speed out");
+    w.speed = 0.0;
+  }
+  s.block_wheelsets = run.Bool("block_wheelsets", s.rest);
+  s.settle_energy = run.Num("settle_energy", s.rest ? 1e-3 : 0.0);
+  s.settle_time = run.Num("settle_time", s.settle_time);
+  if (!(s.settle_energy >= 0.0)) throw InputError(file, "run.settle_energy", "must be >= 0");
+  Positive(file, "run.settle_time", s.settle_time);
+  const std::string save = run.Str("save_state", ""), start_from = run.Str("initial_state", "");
+  if (!save.empty()) s.save_state = resolve("run.save_state", save);
+  if (!start_from.empty()) {
+    s.initial_state = resolve("run.initial_state", start_from);
+    if (!std::filesystem::exists(s.initial_state))
+      throw InputError(file, "run.initial_state", "no such file: " + s.initial_state.string());
+  }
   s.controller_gain = run.Num("controller_gain", s.controller_gain);
   if (run.t && run.t->contains("controller_gain") && !(s.controller_gain >= 0.0))
     throw InputError(file, "run.controller_gain", "must be >= 0");
   run.Done();
+  if (s.vehicle == "wheelset" && (s.rest || s.block_wheelsets || s.settle_energy > 0.0 || !s.save_state.empty() ||
+                                  !s.initial_state.empty()))
+    throw InputError(file, "vehicle.type",
+                     "rest runs, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
+                     "(e.g. free_wheelset.toml)");
   Positive(file, "run.duration", s.duration);
   Positive(file, "run.output_step", s.output_step);
   if (!(w.speed >= 0.0)) throw InputError(file, "", "run.speed must be >= 0");
@@ -281,29 +312,41 @@ bool BeyondTable(const ContactTable& table, double y) {
 }
 
 // advances output step by output step, recording each; stops on solver
-// failure or derailment and fills the summary's status and timings
+// failure or when check returns a status (derailment: not ok; settled: ok)
+// and fills the summary's status and timings
+struct Stop {
+  std::string status;
+  bool ok = false;
+};
 void RunLoop(const Scenario& s, Integrator& in, double* x, const std::function<void(double)>& record,
-             const std::function<bool()>& derailed, RunSummary* sum) {
+             const std::function<Stop(double)>& check, RunSummary* sum) {
   const auto start = std::chrono::steady_clock::now();
   record(0.0);
   sum->status = "completed";
+  sum->ok = true;
   sum->simulated = 0.0;
   const std::size_t steps = static_cast<std::size_t>(std::llround(s.duration / s.output_step));
   for (std::size_t k = 1; k <= steps; ++k) {
     const double t = static_cast<double>(k) * s.output_step;
     if (!in.Advance(t, x)) {
       sum->status = in.error();
+      sum->ok = false;
       break;
     }
     record(t);
     sum->simulated = t;
-    if (derailed()) {
-      sum->status = "stopped at t = " + std::to_string(t) + " s: lateral shift beyond the contact table (derailment)";
+    if (const Stop stop = check(t); !stop.status.empty()) {
+      sum->status = stop.status;
+      sum->ok = stop.ok;
       break;
     }
   }
   sum->wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum->stats = in.Stats();
+}
+
+Stop Derailed(double t) {
+  return {"stopped at t = " + std::to_string(t) + " s: lateral shift beyond the contact table (derailment)", false};
 }
 
 void WriteTime(h5::Writer& out, const std::vector<double>& time, double speed) {
@@ -354,6 +397,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   VehicleModel model = s.vehicle == "file"
                            ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
                            : ManchesterVehicle1(s.wheelset.contact, s.wheelset.speed);
+  model.block_wheelsets = s.block_wheelsets;
   if (s.speed_controller) {
     double mass = 0.0;
     for (const BodyDef& b : model.bodies) mass += b.mass;
@@ -363,7 +407,19 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   const VehicleModel& m = v.model();
   std::vector<double> x = v.InitialState();
   const std::vector<int> ws = m.Wheelsets();
-  x[static_cast<std::size_t>(12 * ws.front() + 1)] = s.initial_lateral;
+  if (s.initial_state.empty()) {
+    x[static_cast<std::size_t>(12 * ws.front() + 1)] = s.initial_lateral;
+  } else {
+    const SavedState saved = ReadStateFile(s.initial_state);
+    if (saved.vehicle != m.name || saved.x.size() != x.size())
+      throw InputError(s.initial_state.string(), "",
+                       "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.x.size() / 12) +
+                           " bodies, but this run's vehicle is '" + m.name + "' with " +
+                           std::to_string(m.bodies.size()) + " bodies");
+    x = saved.x;
+  }
+  if (m.block_wheelsets)
+    for (int w : ws) x[static_cast<std::size_t>(12 * w + 6)] = x[static_cast<std::size_t>(12 * w + 10)] = 0.0;
   const IntegratorOptions solver = v.SolverOptions(s.solver, s.atol_rate);
   Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, solver, 0.0, x.data());
   const std::array<DerailmentLimits, 2> limits{Limits(table, m.contact, WheelSide::kLeft),
@@ -375,12 +431,25 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
     time.push_back(t);
     rec.Record(t, x.data(), &sum);
   };
-  auto derailed = [&] {
+  double calm_since = -1.0;  // start of the current stretch below settle_energy
+  auto check = [&](double t) -> Stop {
     for (int w : ws)
-      if (BeyondTable(table, x[static_cast<std::size_t>(12 * w + 1)])) return true;
-    return false;
+      if (BeyondTable(table, x[static_cast<std::size_t>(12 * w + 1)])) return Derailed(t);
+    if (s.settle_energy > 0.0) {
+      if (v.KineticEnergy(x.data()) >= s.settle_energy) {
+        calm_since = -1.0;
+      } else {
+        if (calm_since < 0.0) calm_since = t;
+        if (t - calm_since >= s.settle_time - 1e-9)
+          return {"settled at t = " + FormatNumber(t) + " s (kinetic energy below " + FormatNumber(s.settle_energy) +
+                      " J for " + FormatNumber(s.settle_time) + " s)",
+                  true};
+      }
+    }
+    return {};
   };
-  RunLoop(s, in, x.data(), record, derailed, &sum);
+  RunLoop(s, in, x.data(), record, check, &sum);
+  if (!s.save_state.empty() && sum.ok) WriteStateFile(s.save_state, {m.name, sum.simulated, x}, s.text);
   h5::Writer out(results, "results", 1);
   WriteTime(out, time, m.speed);
   rec.Write(out);
@@ -419,7 +488,7 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
     for (std::size_t side = 0; side < 2; ++side) wheel[side].Record(c, vref, dt, p.speed * t, &sum);
     sum.max_lateral = std::max(sum.max_lateral, std::abs(x[0]));
   };
-  RunLoop(s, in, x.data(), record, [&] { return BeyondTable(table, x[0]); }, &sum);
+  RunLoop(s, in, x.data(), record, [&](double t) { return BeyondTable(table, x[0]) ? Derailed(t) : Stop{}; }, &sum);
   h5::Writer out(results, "results", 1);
   WriteTime(out, time, s.wheelset.speed);
   for (int i = 0; i < WheelsetDynamics::kStates; ++i)

@@ -180,6 +180,17 @@ IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double 
   return base;
 }
 
+double VehicleDynamics::KineticEnergy(const double* x) const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+    const BodyDef& b = model_.bodies[i];
+    const double* q = x + 12 * i;
+    e += 0.5 * (b.mass * (q[6] * q[6] + q[7] * q[7] + q[8] * q[8]) + b.ixx * q[9] * q[9] + b.iyy * q[10] * q[10] +
+                b.izz * q[11] * q[11]);
+  }
+  return e;
+}
+
 double VehicleDynamics::ControlForce(const double* x) const {
   return -model_.speed_control_gain * x[12 * model_.controlled_body + 6];
 }
@@ -357,7 +368,9 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     const double* q = x + 12 * i;
     double* d = xdot + 12 * i;
     for (int k = 0; k < 6; ++k) d[k] = q[6 + k];
-    d[6] = force[i].x() / b.mass;
+    // held: no acceleration, so x and the spin keep the (zero) rates they start with
+    const bool held = b.wheelset && model_.block_wheelsets;
+    d[6] = held ? 0.0 : force[i].x() / b.mass;
     d[7] = force[i].y() / b.mass;
     d[8] = force[i].z() / b.mass;
     double mx = moment[i].x(), mz = moment[i].z();
@@ -370,7 +383,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
       mz -= b.iyy * omega * (q[9] + v * p.roll_rate);
     }
     d[9] = mx / b.ixx;
-    d[10] = moment[i].y() / b.iyy;
+    d[10] = held ? 0.0 : moment[i].y() / b.iyy;
     d[11] = mz / b.izz;
   }
   return 0;

@@ -93,5 +93,48 @@ TEST(Scenario, ManchesterVehicle1RunsAndWritesEveryBody) {
   EXPECT_NE(ErrorOf(ScenarioFile("[vehicle]\ntype = \"tgv\"\n")).find("vehicle.type"), std::string::npos);
 }
 
+TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
+  // v = 0 (§1.4.2.2.4): Vehicle 1 settles from its preloaded start; every
+  // wheel then carries an eighth of the weight (the issue: within 0.5 %),
+  // and a later run starts from the saved state
+  const auto state = Dir() / "rest_state.h5";
+  std::filesystem::remove(state);
+  const Scenario s = ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed_mode = \"rest\"\n"
+                                               "duration = 5\nsave_state = \"rest_state.h5\"\n"));
+  EXPECT_TRUE(s.rest && s.block_wheelsets);
+  const auto out = Dir() / "rest.h5";
+  const RunSummary r = RunScenario(s, out);
+  EXPECT_TRUE(r.ok) << r.status;
+  EXPECT_EQ(r.status.rfind("settled at t = ", 0), 0u) << r.status;
+  EXPECT_LT(r.simulated, 5.0);
+  h5::Reader f(out, "results", 1);
+  const double share = 44482.0 * 9.81 / 8.0;  // Vehicle 1's mass (reference data)
+  for (int k = 1; k <= 4; ++k)
+    for (const char* side : {"left", "right"}) {
+      const h5::Dataset q = f.ReadDataset("/wheelset" + std::to_string(k) + "/" + side + "/Q");
+      EXPECT_NEAR(q.values.back() / share, 1.0, 0.005) << k << side;
+    }
+  ASSERT_TRUE(std::filesystem::exists(state));
+  // start at speed from the rest state: the first output is that state
+  const Scenario go = ReadScenario(
+      ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 20\nduration = 0.05\n"
+                   "initial_state = \"rest_state.h5\"\n"));
+  const auto out2 = Dir() / "go.h5";
+  EXPECT_TRUE(RunScenario(go, out2).ok);
+  h5::Reader g(out2, "results", 1);
+  for (const char* d : {"/bodies/car_body/z", "/bodies/wheelset_1/z", "/bodies/front_bogie/roll"})
+    EXPECT_DOUBLE_EQ(g.ReadDataset(d).values.front(), f.ReadDataset(d).values.back()) << d;
+  // a state of another vehicle is refused before the run
+  const Scenario wrong = ReadScenario(ScenarioFile("[vehicle]\ntype = \"file\"\nfile = \"" +
+                                                   (std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml").string() +
+                                                   "\"\n[run]\nspeed = 20\nduration = 0.05\ninitial_state = \"rest_state.h5\"\n"));
+  try {
+    RunScenario(wrong, Dir() / "wrong.h5");
+    ADD_FAILURE() << "accepted a state of another vehicle";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("saved for vehicle 'Manchester benchmark Vehicle 1'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace flange::runtime

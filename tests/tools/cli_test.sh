@@ -179,5 +179,15 @@ check run-irr-short 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_erri_hig
 one_line_error "the irregularity file covers s = 0 .. 1100 m but the run needs" run-irr-short
 [ -e "$tmp/x.h5" ] && { echo "FAIL refused run left an output"; fails=$((fails+1)); }
 
+# v = 0: Vehicle 1 settles, saves its state, and a run at speed starts from it
+check run-rest 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_rest.toml" --set contact.table="$tmp/table.h5" --set run.save_state="$tmp/rest_state.h5" -o "$tmp/rest.h5"
+grep -q "settled at t = " "$tmp/out" || { echo "FAIL rest run did not settle"; cat "$tmp/out"; fails=$((fails+1)); }
+[ -s "$tmp/rest_state.h5" ] || { echo "FAIL no state file"; fails=$((fails+1)); }
+check run-from-state 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.initial_state="$tmp/rest_state.h5" --set run.duration=0.1 -o "$tmp/go.h5"
+check run-state-kind 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.initial_state="$tmp/erri_high.h5" -o "$tmp/x.h5"
+one_line_error "(expected 'state')" run-state-kind
+check run-rest-speed 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_rest.toml" --set contact.table="$tmp/table.h5" --set run.speed=3 -o "$tmp/x.h5"
+one_line_error "runs at v = 0" run-rest-speed
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -22,9 +22,15 @@
 //              direction = "left" | "right", rail_distance (m); start (m, the
 //              vehicle frame's arc length at t = 0). Tangent when absent.
 //   [irregularities] file = "irregularities.h5" (flange irregularities); scale
-//   [run]      speed (m/s) or speed_kmh; duration (s); output_step (s);
-//              initial_lateral (m); speed_mode = "neutral" | "controller";
-//              controller_gain (N s/m, default twice the vehicle's mass per second)
+//   [run]      speed (m/s) or speed_kmh; duration (s, the longest a rest run may take);
+//              output_step (s); initial_lateral (m);
+//              speed_mode = "neutral" | "controller" | "rest" (v = 0, §1.4.2.2.4);
+//              controller_gain (N s/m, default twice the vehicle's mass per second);
+//              block_wheelsets (wheelsets' x and spin held, default in rest mode);
+//              settle_energy (J; finish once the kinetic energy stays below it for
+//              settle_time s; default 1e-3 in rest mode, else 0: off); settle_time (0.2);
+//              save_state = "state.h5" (the final state); initial_state = "state.h5"
+//              (start from a saved state of the same vehicle)
 //   [solver]   method = "bdf" | "adams"; rtol; atol (displacements, m and rad);
 //              atol_rate (velocities, m/s and rad/s; default atol); max_step (s)
 // Paths are relative to the scenario file. Unknown keys are errors.
@@ -62,13 +68,19 @@ struct Scenario {
   double irregularity_scale = 1.0;
   bool speed_controller = false;
   double controller_gain = -1.0;             // N s/m; < 0: twice the vehicle's mass per second
+  bool rest = false;                         // speed_mode = "rest": v = 0
+  bool block_wheelsets = false;              // hold the wheelsets' x and spin
+  double settle_energy = 0.0;                // J; 0: run the full duration
+  double settle_time = 0.2;                  // s below settle_energy before finishing
+  std::filesystem::path save_state, initial_state;  // empty: none
 };
 
 // Throws InputError naming the file, the line and the key.
 Scenario ReadScenario(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 struct RunSummary {
-  std::string status;          // "completed" or why it stopped
+  std::string status;          // "completed", "settled ..." or why it stopped
+  bool ok = false;             // completed or settled
   double simulated = 0;        // s
   double wall = 0;             // s
   IntegratorStats stats;

@@ -74,6 +74,9 @@ struct VehicleModel {
   // speed controller F = -k (v - v0) acts along x at body controlled_body's CG
   double speed_control_gain = 0;        // k, N s/m
   int controlled_body = 0;
+  // v = 0 runs (§1.4.2.2.4): the wheelsets' longitudinal displacement and
+  // spin are held, so that creep at rest cannot roll them away
+  bool block_wheelsets = false;
   ContactSettings contact;
   bool IsValid(std::string* error) const;
   int StateSize() const { return 12 * static_cast<int>(bodies.size()); }
@@ -128,6 +131,9 @@ class VehicleDynamics {
   // base with this model's mechanical layout (atol_rate on the velocities)
   // and its structured Jacobian. The options refer to this object.
   IntegratorOptions SolverOptions(IntegratorOptions base, double atol_rate) const;
+  // Kinetic energy of the motion relative to the moving frame (J): every
+  // body's translation and rotation rates, the wheelsets' spin beyond v / r0.
+  double KineticEnergy(const double* x) const;
   // Speed-controller force along x (N), 0 in neutral mode.
   double ControlForce(const double* x) const;
   const VehicleModel& model() const { return model_; }
