@@ -7,6 +7,7 @@ add_library(flange_formats
   src/h5file.cc
   src/contact_table_file.cc
   src/csv_table.cc
+  src/column_file.cc
   src/track_file.cc
   src/irregularity_file.cc
   src/results_check.cc)

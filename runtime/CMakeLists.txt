@@ -18,7 +18,8 @@ add_library(flange_runtime
   src/kinematic_solver.cc
   src/wheel_variables.cc
   src/run_results.cc
-  src/state_file.cc)
+  src/state_file.cc
+  src/speed_profile.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)

@@ -63,9 +63,13 @@ std::string ReadStringAttr(hid_t obj, const std::string& name, const std::string
   if (H5Tget_class(type.get()) != H5T_STRING) {
     throw InputError(file, where, "attribute '" + name + "' is not a string");
   }
+  // the file's character set (h5py writes UTF-8) and padding (NULLPAD
+  // strings fill all n bytes) carry over to the memory type
+  const H5T_cset_t cset = H5Tget_cset(type.get());
   if (H5Tis_variable_str(type.get()) > 0) {
     Handle mem = Check(H5Tcopy(H5T_C_S1), file, where);
     H5Tset_size(mem.get(), H5T_VARIABLE);
+    H5Tset_cset(mem.get(), cset);
     char* ptr = nullptr;
     CheckStatus(H5Aread(attr.get(), mem.get(), &ptr), file, where);
     std::string s = ptr ? ptr : "";
@@ -76,6 +80,8 @@ std::string ReadStringAttr(hid_t obj, const std::string& name, const std::string
   std::string s(n, '\0');
   Handle mem = Check(H5Tcopy(H5T_C_S1), file, where);
   H5Tset_size(mem.get(), n);
+  H5Tset_cset(mem.get(), cset);
+  H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
   CheckStatus(H5Aread(attr.get(), mem.get(), s.data()), file, where);
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;

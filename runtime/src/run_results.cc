@@ -127,7 +127,10 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
       body_[i][k].push_back(x[12 * i + k]);
       if (k >= 6) body_[i][k + 6].push_back(xdot_[12 * i + k]);
     }
-  const double vref = std::max(std::abs(m.speed), m.contact.creep_speed_min);
+  const SpeedProfile::Point frame = v_.profile().At(t);
+  distance_.push_back(frame.s);
+  speed_.push_back(frame.v + x[12 * m.controlled_body + 6]);
+  const double vref = std::max(std::abs(frame.v), m.contact.creep_speed_min);
   double resistance = 0.0;
   for (std::size_t k = 0; k < ws_.size(); ++k) {
     const std::size_t w = static_cast<std::size_t>(ws_[k]);
@@ -135,7 +138,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     WheelsetOut& o = wheelsets_[k];
     const double st = v_.Station(t, ws_[k]) + x[12 * w];
     for (std::size_t side = 0; side < 2; ++side) {
-      o.wheel[side].Record(c, vref, dt, m.speed * t, sum);
+      o.wheel[side].Record(c, vref, dt, frame.s, sum);
       for (const ContactResult& r : c[side]) resistance += EvaluateContact(r, vref).wear_power / vref;
     }
     sum->max_lateral = std::max(sum->max_lateral, std::abs(x[12 * w + 1]));
@@ -165,6 +168,9 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
 
 void VehicleRecorder::Write(h5::Writer& out) const {
   const VehicleModel& m = v_.model();
+  out.WriteDataset("/time", time_, "s", "simulated time");
+  out.WriteDataset("/distance", distance_, "m", "distance run by the vehicle's moving frame along the track");
+  out.WriteDataset("/speed", speed_, "m/s", "speed of the controlled body (the car body) along the track");
   out.WriteDataset("/control_force", control_, "N", "speed-controller force along the track, 0 in neutral mode");
   out.WriteDataset("/resistance", resistance_, "N",
                    "running resistance from the creep forces: their summed wear power over the speed");

@@ -68,7 +68,7 @@ class VehicleRecorder {
   const VehicleDynamics& v_;
   std::array<DerailmentLimits, 2> limits_;
   std::vector<int> ws_;
-  std::vector<double> time_, control_, resistance_, xdot_;
+  std::vector<double> time_, distance_, speed_, control_, resistance_, xdot_;
   std::vector<WheelsetContacts> contacts_;
   std::vector<std::array<std::vector<double>, 18>> body_;  // 6 displacements, 6 rates, 6 accelerations
   std::vector<WheelsetOut> wheelsets_;

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "flange/formats/atomic_file.h"
+#include "flange/formats/column_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/irregularity_file.h"
@@ -239,10 +240,32 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   s.output_step = run.Num("output_step", s.output_step);
   s.initial_lateral = run.Num("initial_lateral", s.initial_lateral);
   const std::string mode = run.Str("speed_mode", "neutral");
-  if (mode != "neutral" && mode != "controller" && mode != "rest")
-    throw InputError(file, "run.speed_mode", "expected neutral, controller or rest, got '" + mode + "'");
-  s.speed_controller = mode == "controller";
+  if (mode != "neutral" && mode != "controller" && mode != "rest" && mode != "profile")
+    throw InputError(file, "run.speed_mode", "expected neutral, controller, profile or rest, got '" + mode + "'");
+  s.speed_controller = mode == "controller" || mode == "profile";
   s.rest = mode == "rest";
+  const std::string profile = run.Str("speed_profile", "");
+  const std::string axis = run.Str("speed_profile_axis", "time"), units = run.Str("speed_profile_units", "m/s");
+  if ((mode == "profile") != !profile.empty())
+    throw InputError(file, "run.speed_profile", "speed_mode = \"profile\" and a speed_profile file go together");
+  if (!profile.empty()) {
+    if (axis != "time" && axis != "distance")
+      throw InputError(file, "run.speed_profile_axis", "expected time or distance, got '" + axis + "'");
+    if (units != "m/s" && units != "km/h")
+      throw InputError(file, "run.speed_profile_units", "expected m/s or km/h, got '" + units + "'");
+    if (run.t && (run.t->contains("speed") || run.t->contains("speed_kmh")))
+      throw InputError(file, "run.speed", "the speed profile sets the speed; leave run.speed out");
+    const std::filesystem::path pf = resolve("run.speed_profile", profile);
+    if (!std::filesystem::exists(pf)) throw InputError(file, "run.speed_profile", "no such file: " + pf.string());
+    std::vector<std::vector<double>> c = ReadColumnFile(pf, 2);
+    for (double& v : c[1]) v /= units == "km/h" ? 3.6 : 1.0;
+    try {
+      s.profile = axis == "time" ? SpeedProfile::OverTime(c[0], c[1]) : SpeedProfile::OverDistance(c[0], c[1]);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(pf.string(), "", e.what());
+    }
+    w.speed = c[1].front();
+  }
   if (s.rest) {
     if (run.t && (run.t->contains("speed") || run.t->contains("speed_kmh")))
       throw InputError(file, "run.speed", "speed_mode = \"rest\" runs at v = 0; leave the speed out");
@@ -265,9 +288,9 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     throw InputError(file, "run.controller_gain", "must be >= 0");
   run.Done();
   if (s.vehicle == "wheelset" && (s.rest || s.block_wheelsets || s.settle_energy > 0.0 || !s.save_state.empty() ||
-                                  !s.initial_state.empty()))
+                                  !s.initial_state.empty() || s.profile))
     throw InputError(file, "vehicle.type",
-                     "rest runs, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
+                     "rest runs, speed profiles, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
                      "(e.g. free_wheelset.toml)");
   Positive(file, "run.duration", s.duration);
   Positive(file, "run.output_step", s.output_step);
@@ -373,7 +396,8 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
     lo = std::min(lo, b.position.x());
     hi = std::max(hi, b.position.x());
   }
-  const double from = s.track_start + lo, to = s.track_start + m.speed * s.duration + hi;
+  const double run = s.profile ? s.profile->At(s.duration).s : m.speed * s.duration;
+  const double from = s.track_start + lo, to = s.track_start + run + hi;
   auto covers = [&](double a, double b, const std::string& what, const std::string& where) {
     if (from < a - 1e-9 || to > b + 1e-9)
       throw InputError(where, "",
@@ -403,7 +427,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
     for (const BodyDef& b : model.bodies) mass += b.mass;
     model.speed_control_gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
   }
-  const VehicleDynamics v(model, table, LoadTrack(s, model));
+  const VehicleDynamics v(model, table, LoadTrack(s, model), s.profile);
   const VehicleModel& m = v.model();
   std::vector<double> x = v.InitialState();
   const std::vector<int> ws = m.Wheelsets();
@@ -451,7 +475,6 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   RunLoop(s, in, x.data(), record, check, &sum);
   if (!s.save_state.empty() && sum.ok) WriteStateFile(s.save_state, {m.name, sum.simulated, x}, s.text);
   h5::Writer out(results, "results", 1);
-  WriteTime(out, time, m.speed);
   rec.Write(out);
   WriteCommon(out, s, sum);
   out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());

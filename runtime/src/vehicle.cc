@@ -151,8 +151,10 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
   return m;
 }
 
-VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track)
-    : model_(model), contact_(table, model.contact), track_(std::move(track)) {
+VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track,
+                                 std::optional<SpeedProfile> profile)
+    : model_(model), contact_(table, model.contact), track_(std::move(track)),
+      profile_(profile ? *profile : SpeedProfile(model.speed)) {
   std::string why;
   if (!model.IsValid(&why)) throw std::invalid_argument(why);
   if (model.controlled_body < 0 || model.controlled_body >= static_cast<int>(model.bodies.size()))
@@ -162,7 +164,7 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
 }
 
 double VehicleDynamics::Station(double t, int body) const {
-  return track_.start + model_.speed * t + model_.bodies[static_cast<std::size_t>(body)].position.x();
+  return track_.start + profile_.At(t).s + model_.bodies[static_cast<std::size_t>(body)].position.x();
 }
 
 std::vector<int> VehicleDynamics::VelocityOf() const {
@@ -202,12 +204,13 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
   m.z = q[2];
   m.roll = q[3];
   m.yaw = q[5];
-  m.vx = model_.speed + q[6];
+  const SpeedProfile::Point f = profile_.At(t);
+  m.vx = f.v + q[6];
   m.vy = q[7];
   m.vz = q[8];
   m.roll_rate = q[9];
   m.yaw_rate = q[11];
-  m.omega = model_.speed / contact_.r0() + q[10];
+  m.omega = f.v / contact_.r0() + q[10];
   const double s = Station(t, body) + q[0];
   const TrackPoint p = track_.geometry.At(s);
   m.frame_yaw_rate = m.vx * p.curvature;
@@ -301,7 +304,8 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double* fx, const
 
 int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, double* xdot) const {
   const int n = static_cast<int>(model_.bodies.size());
-  const double v = model_.speed, g = model_.gravity;
+  const SpeedProfile::Point frame = profile_.At(t);
+  const double v = frame.v, g = model_.gravity;
   const TrackGeometry& track = track_.geometry;
   const bool curved = !track.tangent();
   // force and moment (about each CG) accumulators on the stack, in each
@@ -314,10 +318,11 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     s_body[i] = Station(t, i);
     under[i] = track.At(s_body[i] + x[12 * i]);
     const TrackPoint& p = under[i];
-    // gravity and the frame's centripetal acceleration, in the canted frame
+    // gravity, the frame's acceleration along the track and its centripetal
+    // acceleration, in the canted frame; its yaw acceleration a k + v^2 dk/ds
     const double cp = std::cos(p.roll), sp = std::sin(p.roll), ac = v * v * p.curvature;
-    force[i] = -b.mass * Vec3(0.0, ac * cp + g * sp, g * cp - ac * sp);
-    moment[i] = Vec3(0.0, 0.0, -b.izz * v * v * p.curvature_rate);
+    force[i] = -b.mass * Vec3(frame.a, ac * cp + g * sp, g * cp - ac * sp);
+    moment[i] = Vec3(0.0, 0.0, -b.izz * (v * v * p.curvature_rate + frame.a * p.curvature));
   }
   force[model_.controlled_body].x() += ControlForce(x);
   static const BodyDef kReference{};
@@ -325,7 +330,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   // frame at the element point seen from body i's frame
   auto offset = [&](int i, const Vec3& p) {
     if (i < 0 || !curved) return FrameOffset{};
-    return track.Relative(s_body[i], track_.start + v * t + p.x());
+    return track.Relative(s_body[i], track_.start + frame.s + p.x());
   };
   // a force f and moment m (element frame, on body i at p) into body i's frame
   auto apply = [&](int i, const Vec3& p, const FrameOffset& o, const Vec3& f, const Vec3& m) {
@@ -383,7 +388,9 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
       mz -= b.iyy * omega * (q[9] + v * p.roll_rate);
     }
     d[9] = mx / b.ixx;
-    d[10] = held ? 0.0 : moment[i].y() / b.iyy;
+    // a wheelset's spin is kept relative to v / r0, which the frame's
+    // acceleration changes
+    d[10] = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / contact_.r0() : 0.0);
     d[11] = mz / b.izz;
   }
   return 0;

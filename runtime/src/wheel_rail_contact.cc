@@ -241,6 +241,8 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
     std::array<double, 2> ratio{};
     Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, &st);
     Finish(m, side, st, &wheel);
+    // (the same number of passes everywhere: a count that changed with the
+    // contact state would make the forces jump where it changes)
     double u = 0.0;
     for (int pass = 0; pass < s_.rail_outer_passes; ++pass) {
       // (a creep law without saturation can give a lightly loaded contact any

@@ -92,6 +92,40 @@ TEST_F(H5FileTest, RefusesOtherKindsNewerVersionsAndNonHdf5) {
   EXPECT_EQ(PeekFormatKind(dir_ / "k.h5"), "track");
 }
 
+// A string attribute as h5py writes it: fixed length without a terminating
+// null (numpy bytes, NULLPAD) or variable length in UTF-8 (str).
+void WriteStringAttribute(hid_t obj, const char* name, const std::string& value, bool variable) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, variable ? H5T_VARIABLE : value.size());
+  H5Tset_cset(type, variable ? H5T_CSET_UTF8 : H5T_CSET_ASCII);
+  if (!variable) H5Tset_strpad(type, H5T_STR_NULLPAD);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const char* ptr = value.c_str();
+  H5Awrite(attr, type, variable ? static_cast<const void*>(&ptr) : static_cast<const void*>(value.data()));
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+TEST_F(H5FileTest, ReadsStringAttributesAsH5pyWritesThem) {
+  // users make files with h5py: a NULLPAD "state" must not lose its last
+  // letter, and UTF-8 strings must convert
+  const fs::path p = dir_ / "py.h5";
+  const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  WriteStringAttribute(f, "flange_format", "state", false);
+  WriteStringAttribute(f, "vehicle", "Vehicle 1 \xc2\xa7", true);
+  const long long version = 1;
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(f, "flange_format_version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, H5T_NATIVE_LLONG, &version);
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Fclose(f);
+  const Reader r(p, "state", 1);
+  EXPECT_EQ(r.ReadStringAttribute("/", "vehicle"), "Vehicle 1 \xc2\xa7");
+}
+
 TEST_F(H5FileTest, MissingDatasetIsNamed) {
   {
     Writer w(dir_ / "m.h5", "test-kind", 1);

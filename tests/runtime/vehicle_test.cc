@@ -84,6 +84,44 @@ TEST(Vehicle, RunsOnTangentTrackAt50MetresPerSecond) {
               2.0 / wall, in.Stats().steps, peak * 1e3);
 }
 
+TEST(Vehicle, SpeedProfileAcceleratesTheMassAndTheWheelsetsInertia) {
+  // The controller holds the car body on a profile rising 0.5 m/s^2 from
+  // 20 to 24 m/s: it pushes (M + 4 Iyy / r0^2) a, the whole mass plus the
+  // four wheelsets' spin inertia, 44 482 + 2 117 kg (reference data:
+  // wheelset Iyy 112 kg m^2, r0 0.46 m). The step in acceleration rings the
+  // bogies' longitudinal mode on the secondary suspension (about 1 Hz,
+  // lightly damped, +-4 kN), so the force is averaged over 7 s of the ramp,
+  // which leaves at most A / (omega T) = 0.4 %; rolling resistance on
+  // tangent track is below 0.1 %. Allowed 1 %.
+  ContactSettings c;
+  c.creep_model = CreepModel::kLinearKalker;
+  VehicleModel m = ManchesterVehicle1(c, 20.0);
+  m.speed_control_gain = 20.0 * 44482.0;  // lag time constant 0.05 s
+  const SpeedProfile profile = SpeedProfile::OverTime({0.0, 0.5, 8.5, 20.0}, {20.0, 20.0, 24.0, 24.0});
+  const VehicleDynamics v(m, Table(), {}, profile);
+  std::vector<double> x = v.InitialState();
+  IntegratorOptions base;
+  base.rtol = 1e-6;
+  base.atol = 1e-9;
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); },
+                v.SolverOptions(base, 1e-6), 0.0, x.data());
+  double ramp = 0.0, after = 0.0;
+  int n_ramp = 0, n_after = 0;
+  for (int k = 1; k <= 1600; ++k) {
+    const double t = 0.01 * k;
+    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
+    if (t > 1.5 && t <= 8.5) ramp += v.ControlForce(x.data()), ++n_ramp;
+    if (t > 12.0) after += v.ControlForce(x.data()), ++n_after;
+  }
+  const double r0 = 0.46, expected = (44482.0 + 4.0 * 112.0 / (r0 * r0)) * 0.5;
+  std::printf("speed profile: mean control force %.0f N on the ramp (closed form %.0f N), %.0f N after it\n",
+              ramp / n_ramp, expected, after / n_after);
+  EXPECT_NEAR(ramp / n_ramp / expected, 1.0, 0.01);
+  // after the ramp the force falls back to the rolling resistance
+  EXPECT_LT(std::abs(after / n_after), 0.02 * expected);
+  EXPECT_NEAR(v.profile().At(16.0).v + x[6], 24.0, 0.01);  // the car body runs at the profile's speed
+}
+
 // Total lateral contact force on all wheelsets (track frame, + left).
 double LateralContactForce(const VehicleDynamics& v, double t, const double* x) {
   double sum = 0.0;

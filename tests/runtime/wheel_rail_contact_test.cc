@@ -96,18 +96,17 @@ TEST(MasslessRail, LateralDeflectionBalancesTheWheelsLateralLoad) {
       const double u = out[side][0].rail_lateral;
       // the rail spring against the wheel's outward load. Each outer pass
       // recomputes the creep forces after the inner iteration; the default
-      // two passes leave 1.5 % in flange contact (0.06 % on the tread),
-      // four passes 0.01 %
-      EXPECT_NEAR(s.rail_lateral_stiffness * u, yout[side], 0.02 * std::abs(yout[side]) + 1.0)
+      // four passes leave 0.01 % (two passes: 1.5 % in flange contact)
+      EXPECT_NEAR(s.rail_lateral_stiffness * u, yout[side], 3e-4 * std::abs(yout[side]) + 1.0)
           << "y " << y << " side " << side;
-      ContactSettings tight = s;
-      tight.rail_outer_passes = 4;
-      const WheelRailContact ct(Table(), tight);
-      WheelsetContacts o4;
-      ct.Contacts(Rolling(ct, y, 2e-3), &o4);
-      std::array<double, 2> q4{}, y4{};
-      WheelRailContact::WheelForces(o4, &q4, &y4);
-      EXPECT_NEAR(tight.rail_lateral_stiffness * o4[side][0].rail_lateral, y4[side], 3e-4 * std::abs(y4[side]) + 1.0)
+      ContactSettings two = s;
+      two.rail_outer_passes = 2;
+      const WheelRailContact c2(Table(), two);
+      WheelsetContacts o2;
+      c2.Contacts(Rolling(c2, y, 2e-3), &o2);
+      std::array<double, 2> q2{}, y2{};
+      WheelRailContact::WheelForces(o2, &q2, &y2);
+      EXPECT_NEAR(two.rail_lateral_stiffness * o2[side][0].rail_lateral, y2[side], 0.02 * std::abs(y2[side]) + 1.0)
           << "y " << y << " side " << side;
     }
   }

@@ -189,5 +189,12 @@ one_line_error "(expected 'state')" run-state-kind
 check run-rest-speed 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_rest.toml" --set contact.table="$tmp/table.h5" --set run.speed=3 -o "$tmp/x.h5"
 one_line_error "runs at v = 0" run-rest-speed
 
+# speed profile against distance in km/h: 150 -> 180 km/h over 1000 m
+check run-profile 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_speed_profile.toml" --set contact.table="$tmp/table.h5" -o "$tmp/prof.h5"
+grep -q "completed after 6.000 s" "$tmp/out" || { echo "FAIL profile run"; cat "$tmp/out"; fails=$((fails+1)); }
+printf '0 10\n1 x\n' > "$tmp/badprofile.txt"
+check run-profile-bad 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_speed_profile.toml" --set contact.table="$tmp/table.h5" --set run.speed_profile="$tmp/badprofile.txt" -o "$tmp/x.h5"
+one_line_error "badprofile.txt:line 2: field 2 ('x') is not a finite number" run-profile-bad
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

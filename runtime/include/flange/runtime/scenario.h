@@ -14,7 +14,7 @@
 //              friction_angle_to_deg, friction_preset (Table 1.3, e.g. "typical-dry");
 //              rail_vertical_stiffness (N/m); rail_vertical_damping (N s/m);
 //              rail_lateral_stiffness (N/m; massless rail per wheel, Figure 1.174);
-//              rail_outer_passes (creep-force updates of the rail deflection, 2);
+//              rail_outer_passes (creep-force updates of the rail deflection, 4);
 //              fastsim_strips; fastsim_elements; creep_speed_min (m/s);
 //              jump_limit (m, the contact jump limit of the table lookup; default blends across jumps)
 //   [track]    file = "track.h5" (flange track), or an inline curve: radius (m),
@@ -24,7 +24,9 @@
 //   [irregularities] file = "irregularities.h5" (flange irregularities); scale
 //   [run]      speed (m/s) or speed_kmh; duration (s, the longest a rest run may take);
 //              output_step (s); initial_lateral (m);
-//              speed_mode = "neutral" | "controller" | "rest" (v = 0, §1.4.2.2.4);
+//              speed_mode = "neutral" | "controller" | "profile" | "rest" (v = 0, §1.4.2.2.4);
+//              speed_profile = "profile.txt" (two columns: time s or distance m, speed),
+//              speed_profile_axis = "time" | "distance", speed_profile_units = "m/s" | "km/h";
 //              controller_gain (N s/m, default twice the vehicle's mass per second);
 //              block_wheelsets (wheelsets' x and spin held, default in rest mode);
 //              settle_energy (J; finish once the kinetic energy stays below it for
@@ -37,10 +39,12 @@
 #pragma once
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "flange/runtime/integrator.h"
+#include "flange/runtime/speed_profile.h"
 #include "flange/runtime/track_geometry.h"
 #include "flange/runtime/wheelset_dynamics.h"
 
@@ -68,6 +72,7 @@ struct Scenario {
   double irregularity_scale = 1.0;
   bool speed_controller = false;
   double controller_gain = -1.0;             // N s/m; < 0: twice the vehicle's mass per second
+  std::optional<SpeedProfile> profile;       // speed_mode = "profile"
   bool rest = false;                         // speed_mode = "rest": v = 0
   bool block_wheelsets = false;              // hold the wheelsets' x and spin
   double settle_energy = 0.0;                // J; 0: run the full duration

@@ -17,6 +17,7 @@
 // A force element works in the frame at its own point; the bodies' frames
 // are related to it by their relative yaw, roll and versine (track_geometry.h).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@
 
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/rail_irregularities.h"
+#include "flange/runtime/speed_profile.h"
 #include "flange/runtime/track_geometry.h"
 #include "flange/runtime/wheel_rail_contact.h"
 
@@ -105,7 +107,9 @@ struct TrackInput {
 
 class VehicleDynamics {
  public:
-  VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track = {});
+  // profile: the moving frame's speed (speed_profile.h); none: model.speed
+  VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track = {},
+                  std::optional<SpeedProfile> profile = {});
   int StateSize() const { return model_.StateSize(); }
   // xdot = f(x); never allocates. Returns 0.
   int Rhs(double t, const double* x, double* xdot) const;
@@ -138,6 +142,7 @@ class VehicleDynamics {
   double ControlForce(const double* x) const;
   const VehicleModel& model() const { return model_; }
   const TrackInput& track() const { return track_; }
+  const SpeedProfile& profile() const { return profile_; }
 
  private:
   static constexpr int kMaxBodies = 64;
@@ -152,6 +157,7 @@ class VehicleDynamics {
   VehicleModel model_;
   WheelRailContact contact_;
   TrackInput track_;
+  SpeedProfile profile_;
   std::vector<int> wheelsets_;
 };
 

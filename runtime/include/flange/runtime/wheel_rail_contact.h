@@ -36,7 +36,7 @@ struct ContactSettings {
   double rail_vertical_stiffness = 4.4e7;  // N/m per rail
   double rail_vertical_damping = 4.0e5;    // N s/m per rail
   double rail_lateral_stiffness = 1.8e7;   // N/m per rail
-  int rail_outer_passes = 2;               // creep-force updates of the rail deflection (>= 1)
+  int rail_outer_passes = 4;               // creep-force updates of the rail deflection (>= 1)
   FrictionLaw friction;
   CreepModel creep_model = CreepModel::kLinearKalker;
   FastsimOptions fastsim;
