@@ -9,6 +9,7 @@ add_library(flange_runtime
   src/wheel_rail_contact.cc
   src/wheelset_dynamics.cc
   src/vehicle.cc
+  src/force_elements.cc
   src/scenario.cc
   src/friction.cc
   src/expression.cc

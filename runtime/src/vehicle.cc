@@ -9,27 +9,6 @@ namespace flange::runtime {
 
 using Vec3 = Eigen::Vector3d;
 
-double BumpStop::At(double d) const {
-  const double a = std::abs(d);
-  if (a <= clearance || displacement.empty()) return 0.0;
-  double f;
-  if (a >= displacement.back()) {
-    // continue the last segment's slope
-    const std::size_t n = displacement.size();
-    const double slope = n > 1 ? (force[n - 1] - force[n - 2]) / (displacement[n - 1] - displacement[n - 2]) : 0.0;
-    f = force.back() + slope * (a - displacement.back());
-  } else {
-    std::size_t i = 0;
-    while (i + 1 < displacement.size() && displacement[i + 1] < a) ++i;
-    const double x0 = i == 0 && a < displacement[0] ? clearance : displacement[i];
-    const double f0 = i == 0 && a < displacement[0] ? 0.0 : force[i];
-    const double x1 = a < displacement[0] ? displacement[0] : displacement[i + 1];
-    const double f1 = a < displacement[0] ? force[0] : force[i + 1];
-    f = f0 + (f1 - f0) * (a - x0) / (x1 - x0);
-  }
-  return d > 0.0 ? -f : f;
-}
-
 bool VehicleModel::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) {
     if (error) *error = why;
@@ -47,6 +26,18 @@ bool VehicleModel::IsValid(std::string* error) const {
     if (s.body_a < -1 || s.body_a >= n || s.body_b < 0 || s.body_b >= n || s.axis < 0 || s.axis > 2 ||
         s.displacement.size() != s.force.size())
       return fail("bump stop '" + s.name + "' is malformed");
+  std::string why;
+  for (const BipolarElement& e : bipolars) {
+    if (e.body_a < -1 || e.body_a >= n || e.body_b < 0 || e.body_b >= n || e.body_a == e.body_b)
+      return fail("bipolar element '" + e.name + "' joins unknown bodies");
+    if (!((e.point_b - e.point_a).norm() > 1e-6)) return fail("bipolar element '" + e.name + "': its points coincide");
+    if (!e.force_of_extension.IsValid(&why) || !e.force_of_rate.IsValid(&why))
+      return fail("bipolar element '" + e.name + "': " + why);
+  }
+  for (const FrictionElement& f : frictions)
+    if (f.body_a < -1 || f.body_a >= n || f.body_b < 0 || f.body_b >= n || f.body_a == f.body_b || f.axis < 0 ||
+        f.axis > 2 || !(f.force >= 0.0) || !(f.velocity > 0.0))
+      return fail("friction element '" + f.name + "' is malformed (force >= 0, velocity > 0, known bodies)");
   if (Wheelsets().empty()) return fail("vehicle has no wheelset");
   return true;
 }
@@ -363,6 +354,31 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     f(s.axis) = s.At(ub(s.axis) - ua(s.axis));
     apply(s.body_b, s.point, ob, f, Vec3::Zero());
     apply(s.body_a, s.point, oa, -f, Vec3::Zero());
+  }
+  for (const BipolarElement& e : model_.bipolars) {
+    // along the line through its points, in the frame at their midpoint
+    const Vec3 mid = 0.5 * (e.point_a + e.point_b);
+    const FrameOffset oa = offset(e.body_a, mid), ob = offset(e.body_b, mid);
+    Vec3 ua, va, ub, vb;
+    PointMotion(x, body(e.body_a), e.body_a, e.point_a, oa, v, &ua, &va);
+    PointMotion(x, body(e.body_b), e.body_b, e.point_b, ob, v, &ub, &vb);
+    const Vec3 nominal = e.point_b - e.point_a, d = nominal + ub - ua;
+    const double length = d.norm();
+    const Vec3 dir = d / length;
+    const double tension =
+        e.preload + e.force_of_extension.At(length - nominal.norm()) + e.force_of_rate.At(dir.dot(vb - va));
+    apply(e.body_b, e.point_b, ob, -tension * dir, Vec3::Zero());
+    apply(e.body_a, e.point_a, oa, tension * dir, Vec3::Zero());
+  }
+  for (const FrictionElement& fr : model_.frictions) {
+    const FrameOffset oa = offset(fr.body_a, fr.point), ob = offset(fr.body_b, fr.point);
+    Vec3 ua, va, ub, vb;
+    PointMotion(x, body(fr.body_a), fr.body_a, fr.point, oa, v, &ua, &va);
+    PointMotion(x, body(fr.body_b), fr.body_b, fr.point, ob, v, &ub, &vb);
+    Vec3 f = Vec3::Zero();
+    f(fr.axis) = fr.At(vb(fr.axis) - va(fr.axis));
+    apply(fr.body_b, fr.point, ob, f, Vec3::Zero());
+    apply(fr.body_a, fr.point, oa, -f, Vec3::Zero());
   }
   for (int w : wheelsets_) {
     force[w] += contact[w].force;

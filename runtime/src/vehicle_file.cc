@@ -88,7 +88,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   } catch (const toml::parse_error& e) {
     throw InputError(c.file, AtLine(e.source().begin.line), std::string(e.description()));
   }
-  c.OnlyKeys(root, {"name", "source", "parameters", "body", "element", "bump_stop"}, "vehicle");
+  c.OnlyKeys(root, {"name", "source", "parameters", "body", "element", "bump_stop", "bipolar", "friction"}, "vehicle");
   if (const toml::table* p = root["parameters"].as_table())
     for (const auto& [k, v] : *p) {
       if (auto d = v.value<double>()) {
@@ -174,6 +174,62 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
       if (s.displacement.size() != s.force.size() || s.displacement.empty())
         throw InputError(c.file, AtLine(t.source().begin.line), where + ": displacement and force need the same number of values");
       m.stops.push_back(s);
+    }
+  // a characteristic from a linear coefficient or from x and force lists
+  auto curve = [&](const toml::table& t, const char* linear, const char* xs, const char* ys, const std::string& where) {
+    Curve k;
+    const bool has_lists = t.contains(xs) || t.contains(ys);
+    if (t.contains(linear) && has_lists)
+      throw InputError(c.file, AtLine(t.source().begin.line),
+                       where + ": give " + linear + " or " + xs + " with " + ys + ", not both");
+    if (t.contains(linear)) {
+      k.x = {0.0, 1.0};
+      k.y = {0.0, c.Required(t, linear, where)};
+    } else if (has_lists) {
+      k.x = c.List(t, xs, where);
+      k.y = c.List(t, ys, where);
+    }
+    std::string bad;
+    if (!k.IsValid(&bad)) throw InputError(c.file, AtLine(t.source().begin.line), where + "." + xs + ": " + bad);
+    return k;
+  };
+  if (const toml::array* bis = root["bipolar"].as_array())
+    for (const toml::node& n : *bis) {
+      const toml::table& t = *n.as_table();
+      BipolarElement e;
+      e.name = t["name"].value_or(std::string("bipolar"));
+      const std::string where = "bipolar '" + e.name + "'";
+      c.OnlyKeys(t, {"name", "a", "b", "point_a", "point_b", "stiffness", "extension", "extension_force", "damping",
+                     "rate", "rate_force", "preload"},
+                 "bipolar");
+      e.body_a = body_of(t, "a", where, true);
+      e.body_b = body_of(t, "b", where, false);
+      e.point_a = c.Vector(t, "point_a", where, true);
+      e.point_b = c.Vector(t, "point_b", where, true);
+      e.force_of_extension = curve(t, "stiffness", "extension", "extension_force", where);
+      e.force_of_rate = curve(t, "damping", "rate", "rate_force", where);
+      e.preload = t.contains("preload") ? c.Required(t, "preload", where) : 0.0;
+      m.bipolars.push_back(e);
+    }
+  if (const toml::array* frs = root["friction"].as_array())
+    for (const toml::node& n : *frs) {
+      const toml::table& t = *n.as_table();
+      FrictionElement f;
+      f.name = t["name"].value_or(std::string("friction"));
+      const std::string where = "friction '" + f.name + "'";
+      c.OnlyKeys(t, {"name", "a", "b", "point", "axis", "force", "velocity"}, "friction");
+      f.body_a = body_of(t, "a", where, true);
+      f.body_b = body_of(t, "b", where, false);
+      f.point = c.Vector(t, "point", where, true);
+      const std::string axis = t["axis"].value_or(std::string("y"));
+      if (axis != "x" && axis != "y" && axis != "z")
+        throw InputError(c.file, AtLine(t.source().begin.line), where + ".axis must be x, y or z");
+      f.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+      f.force = c.Required(t, "force", where);
+      if (t.contains("velocity")) f.velocity = c.Required(t, "velocity", where);
+      if (!(f.force >= 0.0) || !(f.velocity > 0.0))
+        throw InputError(c.file, AtLine(t.source().begin.line), where + ": force must be >= 0 and velocity > 0");
+      m.frictions.push_back(f);
     }
   std::string why;
   if (!m.IsValid(&why)) throw InputError(c.file, "", why);

@@ -122,6 +122,87 @@ TEST(Vehicle, SpeedProfileAcceleratesTheMassAndTheWheelsetsInertia) {
   EXPECT_NEAR(v.profile().At(16.0).v + x[6], 24.0, 0.01);  // the car body runs at the profile's speed
 }
 
+// A free wheelset on its rails (the model needs one) and a 1000 kg block
+// held only by the elements under test.
+VehicleModel BlockModel() {
+  VehicleModel m;
+  m.name = "block";
+  m.speed = 10.0;
+  m.contact.creep_model = CreepModel::kLinearKalker;
+  m.bodies.push_back({"wheelset", 1813.0, 1120.0, 112.0, 1120.0, Eigen::Vector3d(0.0, 0.0, 0.46), true});
+  m.bodies.push_back({"block", 1000.0, 100.0, 100.0, 100.0, Eigen::Vector3d(5.0, 0.0, 1.0), false});
+  return m;
+}
+
+TEST(ForceElements, BipolarVeeCarriesTheBlockAtItsExactSag) {
+  // two springs from the track at (5, +-1, 2) to the block's centre at
+  // (5, 0, 1), 45 degrees each, k = 1e6 N/m, with dampers to settle. At rest
+  // with sag d: 2 k (l - sqrt 2) (1 + d) / l = m g, l = sqrt(1 + (1 + d)^2)
+  // (solved below by Newton); the linearised sag m g / k is 1 % off.
+  VehicleModel m = BlockModel();
+  for (double y : {1.0, -1.0}) {
+    BipolarElement e;
+    e.name = "vee";
+    e.body_a = -1;
+    e.body_b = 1;
+    e.point_a = Eigen::Vector3d(5.0, y, 2.0);
+    e.point_b = Eigen::Vector3d(5.0, 0.0, 1.0);
+    e.force_of_extension = Curve{{0.0, 1.0}, {0.0, 1e6}};
+    e.force_of_rate = Curve{{0.0, 1.0}, {0.0, 2e4}};
+    m.bipolars.push_back(e);
+  }
+  const VehicleDynamics v(m, Table());
+  std::vector<double> x = v.InitialState();
+  IntegratorOptions o;
+  o.rtol = 1e-8;
+  o.atol = 1e-11;
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+  ASSERT_TRUE(in.Advance(3.0, x.data())) << in.error();
+  const double k = 1e6, mg = 1000.0 * 9.81;
+  double d = mg / k;
+  for (int it = 0; it < 50; ++it) {
+    auto g = [&](double s) {
+      const double l = std::sqrt(1.0 + (1.0 + s) * (1.0 + s));
+      return 2.0 * k * (l - std::sqrt(2.0)) * (1.0 + s) / l - mg;
+    };
+    d -= g(d) / ((g(d + 1e-9) - g(d - 1e-9)) / 2e-9);
+  }
+  EXPECT_NEAR(-x[12 + 2], d, 1e-7);
+  EXPECT_GT(std::abs(d - mg / k) / d, 0.005);  // the geometry matters: not the linear sag
+  EXPECT_NEAR(x[12 + 1], 0.0, 1e-9);           // symmetric: no lateral shift
+}
+
+TEST(ForceElements, FrictionHoldsOrSlipsAsCoulombSays) {
+  // the block hangs on a vertical friction element only. With F0 = 2 m g it
+  // creeps at v = -v_reg atanh(1/2) (regularisation); with F0 = m g / 2 it
+  // falls at g / 2 once |v| >> v_reg (tanh within 1e-6 after 0.1 s)
+  for (double ratio : {2.0, 0.5}) {
+    VehicleModel m = BlockModel();
+    FrictionElement f;
+    f.name = "damper";
+    f.body_a = -1;
+    f.body_b = 1;
+    f.point = Eigen::Vector3d(5.0, 0.0, 1.0);
+    f.axis = 2;
+    f.force = ratio * 1000.0 * 9.81;
+    f.velocity = 1e-3;
+    m.frictions.push_back(f);
+    const VehicleDynamics v(m, Table());
+    std::vector<double> x = v.InitialState(), xdot(x.size());
+    IntegratorOptions o;
+    o.rtol = 1e-8;
+    o.atol = 1e-11;
+    Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+    ASSERT_TRUE(in.Advance(0.5, x.data())) << in.error();
+    v.Rhs(0.5, x.data(), xdot.data());
+    if (ratio > 1.0) {
+      EXPECT_NEAR(x[12 + 8], -1e-3 * std::atanh(0.5), 1e-8);
+    } else {
+      EXPECT_NEAR(xdot[12 + 8], -0.5 * 9.81, 1e-6);
+    }
+  }
+}
+
 // Total lateral contact force on all wheelsets (track frame, + left).
 double LateralContactForce(const VehicleDynamics& v, double t, const double* x) {
   double sum = 0.0;
@@ -300,6 +381,30 @@ TEST(VehicleFile, BadFilesAreRefusedWithTheLine) {
   EXPECT_NE(error(ws + "[[element]]\na = \"w\"\nb = \"nobody\"\npoint = [0, 0, 0]\n").find("unknown body 'nobody'"), std::string::npos);
   EXPECT_NE(error(ws + "colour = 3\n").find("unknown key"), std::string::npos);
   EXPECT_THROW(ReadVehicleFile(dir / "v.toml", {{"nope", "1"}}, {}, 10.0), InputError);
+  const std::string bip = ws + "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n";
+  EXPECT_NE(error(bip + "stiffness = 1e6\nextension = [0, 1]\nextension_force = [0, 5]\n").find("not both"), std::string::npos);
+  EXPECT_NE(error(bip + "extension = [0, 0]\nextension_force = [0, 5]\n").find("must increase"), std::string::npos);
+  EXPECT_NE(error(ws + "[[friction]]\na = \"track\"\nb = \"w\"\npoint = [0, 0, 0]\naxis = \"y\"\nforce = -3\n").find("force must be >= 0"), std::string::npos);
+}
+
+TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
+  const auto dir = std::filesystem::temp_directory_path() / ("flange_vehfile2_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "v.toml")
+      << "[parameters]\nk = 2e6\n"
+         "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
+         "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n"
+         "stiffness = \"k\"\nrate = [-1, 0, 1]\nrate_force = [-300, 0, 100]\npreload = 50\n"
+         "[[friction]]\nname = \"lenoir\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"z\"\nforce = 800\n";
+  const VehicleModel m = ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
+  ASSERT_EQ(m.bipolars.size(), 1u);
+  EXPECT_DOUBLE_EQ(m.bipolars[0].force_of_extension.At(1e-3), 2e3);
+  EXPECT_DOUBLE_EQ(m.bipolars[0].force_of_rate.At(-0.5), -150.0);
+  EXPECT_DOUBLE_EQ(m.bipolars[0].preload, 50.0);
+  ASSERT_EQ(m.frictions.size(), 1u);
+  EXPECT_EQ(m.frictions[0].axis, 2);
+  EXPECT_DOUBLE_EQ(m.frictions[0].force, 800.0);
+  EXPECT_DOUBLE_EQ(m.frictions[0].velocity, 1e-3);
 }
 
 }  // namespace

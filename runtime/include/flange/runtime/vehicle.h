@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include "flange/runtime/force_elements.h"
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/rail_irregularities.h"
 #include "flange/runtime/speed_profile.h"
@@ -39,37 +40,13 @@ struct BodyDef {
   bool wheelset = false;                // carries wheel-rail contact from the vehicle's table
 };
 
-// Linear spring-damper (bushing) between bodies a and b at a point; a = -1
-// is the track-following reference. Force on b: preload - K d - C d', with
-// d the displacement of b's material point relative to a's (track axes);
-// rotational stiffness on the relative rotation.
-struct LinearElement {
-  std::string name;
-  int body_a = -1, body_b = 0;
-  Eigen::Vector3d point{0, 0, 0};       // vehicle frame (m)
-  Eigen::Vector3d stiffness{0, 0, 0};   // N/m along x, y, z
-  Eigen::Vector3d damping{0, 0, 0};     // N s/m
-  Eigen::Vector3d rotational{0, 0, 0};  // N m/rad about x, y, z
-  Eigen::Vector3d preload{0, 0, 0};     // N on b at the nominal position (see ComputePreloads)
-};
-
-// Bump stop along one axis with a clearance and a symmetric force curve
-// (force in N against total displacement in m, beyond the clearance).
-struct BumpStop {
-  std::string name;
-  int body_a = -1, body_b = 0;
-  Eigen::Vector3d point{0, 0, 0};
-  int axis = 1;                         // 0 x, 1 y, 2 z
-  double clearance = 0;                 // m
-  std::vector<double> displacement, force;
-  double At(double d) const;            // signed force on b for displacement d
-};
-
 struct VehicleModel {
   std::string name;
   std::vector<BodyDef> bodies;
   std::vector<LinearElement> elements;
   std::vector<BumpStop> stops;
+  std::vector<BipolarElement> bipolars;
+  std::vector<FrictionElement> frictions;
   double speed = 0;                     // reference speed (m/s)
   double gravity = 9.81;
   // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the

@@ -8,6 +8,10 @@
 //                 point = [x, y, z], stiffness, damping, rotational (3 each)
 //   [[bump_stop]] name, a, b, point, axis ("x" | "y" | "z"), clearance,
 //                 displacement = [...], force = [...]
+//   [[bipolar]]   name, a, b, point_a, point_b; stiffness (N/m) or extension = [...]
+//                 with extension_force = [...]; damping (N s/m) or rate = [...] with
+//                 rate_force = [...]; preload (tension at the nominal length, N)
+//   [[friction]]  name, a, b, point, axis, force (N), velocity (regularisation, m/s)
 // Every number may be an expression string. Overrides replace parameters
 // by name before anything is evaluated.
 #pragma once

@@ -1,0 +1,76 @@
+// Force elements between the bodies of a vehicle (§1.1.5-1.1.6): linear
+// bushings, bump stops, bipolar elements with nonlinear characteristics and
+// regularised Coulomb friction. Body a = -1 is the track-following
+// reference; points are in the vehicle frame (x ahead, y left, z above rail
+// top, m); forces act on b, and their reaction on a.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace flange::runtime {
+
+// A piecewise-linear characteristic y(x) through increasing x, continued
+// with the end segments' slopes (a single point: constant).
+struct Curve {
+  std::vector<double> x, y;
+  bool empty() const { return x.empty(); }
+  double At(double v) const;
+  // x increasing, one y per x; false with a reason otherwise
+  bool IsValid(std::string* why) const;
+};
+
+// Linear spring-damper (bushing) between bodies a and b at a point; a = -1
+// is the track-following reference. Force on b: preload - K d - C d', with
+// d the displacement of b's material point relative to a's (track axes);
+// rotational stiffness on the relative rotation.
+struct LinearElement {
+  std::string name;
+  int body_a = -1, body_b = 0;
+  Eigen::Vector3d point{0, 0, 0};       // vehicle frame (m)
+  Eigen::Vector3d stiffness{0, 0, 0};   // N/m along x, y, z
+  Eigen::Vector3d damping{0, 0, 0};     // N s/m
+  Eigen::Vector3d rotational{0, 0, 0};  // N m/rad about x, y, z
+  Eigen::Vector3d preload{0, 0, 0};     // N on b at the nominal position (see ComputePreloads)
+};
+
+// Bump stop along one axis with a clearance and a symmetric force curve
+// (force in N against total displacement in m, beyond the clearance).
+struct BumpStop {
+  std::string name;
+  int body_a = -1, body_b = 0;
+  Eigen::Vector3d point{0, 0, 0};
+  int axis = 1;                         // 0 x, 1 y, 2 z
+  double clearance = 0;                 // m
+  std::vector<double> displacement, force;
+  double At(double d) const;            // signed force on b for displacement d
+};
+
+// Bipolar element (§1.1.5): a spring and damper along the line through a
+// point of body a and a point of body b, with nonlinear characteristics:
+// tension T = preload + f(extension) + g(extension rate), pulling the
+// points together when positive (springs, dampers, traction rods).
+struct BipolarElement {
+  std::string name;
+  int body_a = -1, body_b = 0;
+  Eigen::Vector3d point_a{0, 0, 0}, point_b{0, 0, 0};  // vehicle frame (m), distinct
+  Curve force_of_extension;   // N against m (empty: none)
+  Curve force_of_rate;        // N against m/s (empty: none)
+  double preload = 0;         // tension at the nominal length (N)
+};
+
+// Regularised Coulomb friction (friction dampers) along one axis at a point:
+// force on b = -F0 tanh(v / v_reg), v the sliding velocity of b's point
+// relative to a's.
+struct FrictionElement {
+  std::string name;
+  int body_a = -1, body_b = 0;
+  Eigen::Vector3d point{0, 0, 0};
+  int axis = 1;                // 0 x, 1 y, 2 z
+  double force = 0;            // F0 (N)
+  double velocity = 1e-3;      // v_reg (m/s)
+  double At(double v) const;   // signed force on b
+};
+
+}  // namespace flange::runtime

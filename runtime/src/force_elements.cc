@@ -1,0 +1,53 @@
+#include "flange/runtime/force_elements.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flange::runtime {
+
+double Curve::At(double v) const {
+  if (x.empty()) return 0.0;
+  if (x.size() == 1) return y.front();
+  // the segment containing v, or the end segment it continues
+  const auto it = std::upper_bound(x.begin() + 1, x.end() - 1, v);
+  const std::size_t i = static_cast<std::size_t>(it - x.begin()) - 1;
+  return y[i] + (y[i + 1] - y[i]) * (v - x[i]) / (x[i + 1] - x[i]);
+}
+
+bool Curve::IsValid(std::string* why) const {
+  if (x.size() != y.size()) {
+    *why = "a characteristic needs one force per abscissa";
+    return false;
+  }
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (!(x[i] > x[i - 1])) {
+      *why = "a characteristic's abscissae must increase";
+      return false;
+    }
+  return true;
+}
+
+double BumpStop::At(double d) const {
+  const double a = std::abs(d);
+  if (a <= clearance || displacement.empty()) return 0.0;
+  double f;
+  if (a >= displacement.back()) {
+    // continue the last segment's slope
+    const std::size_t n = displacement.size();
+    const double slope = n > 1 ? (force[n - 1] - force[n - 2]) / (displacement[n - 1] - displacement[n - 2]) : 0.0;
+    f = force.back() + slope * (a - displacement.back());
+  } else {
+    std::size_t i = 0;
+    while (i + 1 < displacement.size() && displacement[i + 1] < a) ++i;
+    const double x0 = i == 0 && a < displacement[0] ? clearance : displacement[i];
+    const double f0 = i == 0 && a < displacement[0] ? 0.0 : force[i];
+    const double x1 = a < displacement[0] ? displacement[0] : displacement[i + 1];
+    const double f1 = a < displacement[0] ? force[0] : force[i + 1];
+    f = f0 + (f1 - f0) * (a - x0) / (x1 - x0);
+  }
+  return d > 0.0 ? -f : f;
+}
+
+double FrictionElement::At(double v) const { return -force * std::tanh(v / velocity); }
+
+}  // namespace flange::runtime
