@@ -8,6 +8,8 @@ namespace flange::runtime {
 double Curve::At(double v) const {
   if (x.empty()) return 0.0;
   if (x.size() == 1) return y.front();
+  if (hold && v <= x.front()) return y.front();
+  if (hold && v >= x.back()) return y.back();
   // the segment containing v, or the end segment it continues
   const auto it = std::upper_bound(x.begin() + 1, x.end() - 1, v);
   const std::size_t i = static_cast<std::size_t>(it - x.begin()) - 1;
@@ -46,6 +48,11 @@ double BumpStop::At(double d) const {
     f = f0 + (f1 - f0) * (a - x0) / (x1 - x0);
   }
   return d > 0.0 ? -f : f;
+}
+
+Eigen::Vector3d ExternalForce::At(double t, double distance) const {
+  const double arg = of_distance ? distance : t;
+  return sign * Eigen::Vector3d(x.At(arg), y.At(arg), z.At(arg));
 }
 
 double FrictionElement::At(double v) const { return -force * std::tanh(v / velocity); }

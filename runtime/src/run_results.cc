@@ -107,7 +107,7 @@ DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contac
 
 VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits)
     : v_(v), limits_(limits), ws_(v.model().Wheelsets()), xdot_(static_cast<std::size_t>(v.StateSize())),
-      contacts_(ws_.size()), body_(v.model().bodies.size()) {
+      contacts_(ws_.size()), external_(v.model().external.size()), body_(v.model().bodies.size()) {
   for (int w : ws_) {
     const double q0 = v.StaticWheelLoad(w);
     wheelsets_.push_back(WheelsetOut{{WheelRecorder(0, q0, limits[0]), WheelRecorder(1, q0, limits[1])}, {}, {}, {}, {}, {},
@@ -164,6 +164,10 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     }
   }
   resistance_.push_back(resistance);
+  for (std::size_t i = 0; i < m.external.size(); ++i) {
+    const Eigen::Vector3d f = m.external[i].At(t, frame.s);
+    for (Eigen::Index k = 0; k < 3; ++k) external_[i][static_cast<std::size_t>(k)].push_back(f[k]);
+  }
 }
 
 void VehicleRecorder::Write(h5::Writer& out) const {
@@ -174,6 +178,14 @@ void VehicleRecorder::Write(h5::Writer& out) const {
   out.WriteDataset("/control_force", control_, "N", "speed-controller force along the track, 0 in neutral mode");
   out.WriteDataset("/resistance", resistance_, "N",
                    "running resistance from the creep forces: their summed wear power over the speed");
+  for (std::size_t i = 0; i < m.external.size(); ++i) {
+    const std::string base = "/couplers/" + Slug(m.external[i].name) + "/force_";
+    const char* axis[3] = {"x", "y", "z"};
+    for (std::size_t k = 0; k < 3; ++k)
+      out.WriteDataset(base + axis[k], external_[i][k], "N",
+                       std::string("in-train force on the ") + m.bodies[static_cast<std::size_t>(m.external[i].body)].name +
+                           " at the " + m.external[i].name + ", along the body's " + axis[k] + " axis");
+  }
   const char* kName[] = {"x", "y", "z", "roll", "pitch", "yaw"};
   const char* kUnits[] = {"m", "m", "m", "rad", "rad", "rad"};
   const char* kDesc[] = {"longitudinal displacement from the nominal position", "lateral displacement (+ left)",

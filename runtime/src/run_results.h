@@ -70,6 +70,7 @@ class VehicleRecorder {
   std::vector<int> ws_;
   std::vector<double> time_, distance_, speed_, control_, resistance_, xdot_;
   std::vector<WheelsetContacts> contacts_;
+  std::vector<std::array<std::vector<double>, 3>> external_;  // per external force, body axes
   std::vector<std::array<std::vector<double>, 18>> body_;  // 6 displacements, 6 rates, 6 accelerations
   std::vector<WheelsetOut> wheelsets_;
   double last_t_ = 0.0;

@@ -4,6 +4,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <chrono>
@@ -85,6 +86,9 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     if (eq == std::string::npos || dot == std::string::npos || dot > eq)
       throw InputError("<command line>", "--set", "expected section.key=value, got '" + o + "'");
     const std::string sec = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), val = o.substr(eq + 1);
+    if (root.contains(sec) && !root[sec].is_table())
+      throw InputError("<command line>", "--set", "'" + sec + "' is a list of tables ([[" + sec +
+                                                      "]]); --set cannot reach its entries, edit the scenario");
     toml::table* t = root[sec].as_table();
     if (!t) {
       root.insert(sec, toml::table{});
@@ -92,6 +96,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     }
     from_command_line.insert(sec + "." + key);
     if (const auto num = ParseNumber(val)) t->insert_or_assign(key, *num);
+    else if (val == "true" || val == "false") t->insert_or_assign(key, val == "true");
     else t->insert_or_assign(key, val);
   }
   auto resolve = [&](const std::string& key, const std::string& p) {
@@ -101,9 +106,10 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   for (const auto& [k, v] : root) {
     const std::string name(k.str());
     if (name != "vehicle" && name != "contact" && name != "run" && name != "solver" && name != "track" &&
-        name != "irregularities")
+        name != "irregularities" && name != "coupler")
       throw InputError(file, AtLine(v.source().begin.line),
-                       "unknown section [" + name + "] (expected vehicle, contact, track, irregularities, run, solver)");
+                       "unknown section [" + name +
+                           "] (expected vehicle, contact, track, irregularities, run, solver, [[coupler]])");
   }
   Reader veh{file, root["vehicle"].as_table(), "vehicle", {}};
   s.vehicle = veh.Str("type", "wheelset");
@@ -232,6 +238,44 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
                      "a single wheelset runs on tangent track only; use type = \"file\" with a vehicle file "
                      "(e.g. free_wheelset.toml) for tracks and irregularities");
 
+  if (const toml::node* cn = root.get("coupler")) {
+    const toml::array* list = cn->as_array();
+    if (!list) throw InputError(file, AtLine(cn->source().begin.line), "coupler must be an array of tables: [[coupler]]");
+    for (const toml::node& n : *list) {
+      const toml::table* ct = n.as_table();
+      if (!ct) throw InputError(file, AtLine(n.source().begin.line), "each [[coupler]] must be a table");
+      Reader cr{file, ct, "coupler", {}};
+      CouplerInput c;
+      c.name = cr.Str("name", "front coupler");
+      c.body = cr.Str("body", "car body");
+      const std::string axis = cr.Str("axis", "time");
+      if (axis != "time" && axis != "distance")
+        throw InputError(file, AtLine(ct->source().begin.line), "coupler.axis: expected time or distance, got '" + axis + "'");
+      c.of_distance = axis == "distance";
+      c.sign = cr.Bool("change_sign", false) ? -1.0 : 1.0;
+      cr.used.insert("point");
+      const toml::array* pt = ct->get("point") ? ct->get("point")->as_array() : nullptr;
+      if (!pt || pt->size() != 3)
+        throw InputError(file, AtLine(ct->source().begin.line), "coupler.point must be [x, y, z] (m, vehicle frame)");
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto v = (*pt)[k].value<double>();
+        if (!v) throw InputError(file, AtLine(ct->source().begin.line), "coupler.point must hold numbers");
+        c.point[static_cast<Eigen::Index>(k)] = *v;
+      }
+      const char* keys[3] = {"fx", "fy", "fz"};
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::string f = cr.Str(keys[k], "");
+        if (f.empty()) continue;
+        const std::filesystem::path fp = resolve(std::string("coupler.") + keys[k], f);
+        if (!std::filesystem::exists(fp))
+          throw InputError(file, std::string("coupler.") + keys[k], "no such file: " + fp.string());
+        const std::vector<std::vector<double>> cols = ReadColumnFile(fp, 2, 1);
+        c.history[k] = {cols[0], cols[1]};
+      }
+      cr.Done();
+      s.couplers.push_back(c);
+    }
+  }
   Reader run{file, root["run"].as_table(), "run", {}};
   const double kmh = run.Num("speed_kmh", -1.0);
   w.speed = kmh >= 0.0 ? kmh / 3.6 : run.Num("speed", w.speed);
@@ -288,9 +332,9 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     throw InputError(file, "run.controller_gain", "must be >= 0");
   run.Done();
   if (s.vehicle == "wheelset" && (s.rest || s.block_wheelsets || s.settle_energy > 0.0 || !s.save_state.empty() ||
-                                  !s.initial_state.empty() || s.profile))
+                                  !s.initial_state.empty() || s.profile || !s.couplers.empty()))
     throw InputError(file, "vehicle.type",
-                     "rest runs, speed profiles, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
+                     "rest runs, speed profiles, couplers, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
                      "(e.g. free_wheelset.toml)");
   Positive(file, "run.duration", s.duration);
   Positive(file, "run.output_step", s.output_step);
@@ -422,6 +466,23 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
                            ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
                            : ManchesterVehicle1(s.wheelset.contact, s.wheelset.speed);
   model.block_wheelsets = s.block_wheelsets;
+  for (const CouplerInput& c : s.couplers) {
+    ExternalForce e;
+    e.name = c.name;
+    const auto it = std::find_if(model.bodies.begin(), model.bodies.end(), [&](const BodyDef& b) { return b.name == c.body; });
+    if (it == model.bodies.end()) throw InputError(s.file.string(), "coupler.body", "no body '" + c.body + "' in the vehicle");
+    e.body = static_cast<int>(it - model.bodies.begin());
+    e.point = c.point;
+    e.of_distance = c.of_distance;
+    e.sign = c.sign;
+    Curve* comp[3] = {&e.x, &e.y, &e.z};
+    for (std::size_t k = 0; k < 3; ++k) {
+      comp[k]->x = c.history[k][0];
+      comp[k]->y = c.history[k][1];
+      comp[k]->hold = true;
+    }
+    model.external.push_back(e);
+  }
   if (s.speed_controller) {
     double mass = 0.0;
     for (const BodyDef& b : model.bodies) mass += b.mass;

@@ -34,6 +34,8 @@ bool VehicleModel::IsValid(std::string* error) const {
     if (!e.force_of_extension.IsValid(&why) || !e.force_of_rate.IsValid(&why))
       return fail("bipolar element '" + e.name + "': " + why);
   }
+  for (const ExternalForce& e : external)
+    if (e.body < 0 || e.body >= n) return fail("external force '" + e.name + "' acts on an unknown body");
   for (const FrictionElement& f : frictions)
     if (f.body_a < -1 || f.body_a >= n || f.body_b < 0 || f.body_b >= n || f.body_a == f.body_b || f.axis < 0 ||
         f.axis > 2 || !(f.force >= 0.0) || !(f.velocity > 0.0))
@@ -379,6 +381,13 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     f(fr.axis) = fr.At(vb(fr.axis) - va(fr.axis));
     apply(fr.body_b, fr.point, ob, f, Vec3::Zero());
     apply(fr.body_a, fr.point, oa, -f, Vec3::Zero());
+  }
+  for (const ExternalForce& e : model_.external) {
+    // components in the body's axes, turned into its track frame (small angles)
+    const double* q = x + 12 * e.body;
+    const Vec3 fb = e.At(t, frame.s), f = fb + Vec3(q[3], q[4], q[5]).cross(fb);
+    force[e.body] += f;
+    moment[e.body] += (e.point - model_.bodies[static_cast<std::size_t>(e.body)].position).cross(f);
   }
   for (int w : wheelsets_) {
     force[w] += contact[w].force;

@@ -122,6 +122,36 @@ TEST(Vehicle, SpeedProfileAcceleratesTheMassAndTheWheelsetsInertia) {
   EXPECT_NEAR(v.profile().At(16.0).v + x[6], 24.0, 0.01);  // the car body runs at the profile's speed
 }
 
+TEST(Vehicle, CouplerForceDrivesTheVehiclesMomentum) {
+  // A 10 kN pull at the front coupler, in neutral mode on tangent track:
+  // the creep forces only trade the bodies' translation for the wheelsets'
+  // spin, so p = sum m x' + sum (Iyy / r0) spin' grows as F t (the rolling
+  // radius stays within 1e-4 of r0 on a centred wheelset). Allowed 0.1 %.
+  ContactSettings c;
+  c.creep_model = CreepModel::kLinearKalker;
+  VehicleModel m = ManchesterVehicle1(c, 30.0);
+  ExternalForce pull;
+  pull.name = "front coupler";
+  pull.body = 0;
+  pull.point = Eigen::Vector3d(12.0, 0.0, 1.0);
+  pull.x = Curve{{0.0, 1e-3}, {0.0, 1e4}, true};  // on within 1 ms, then held
+  m.external.push_back(pull);
+  const VehicleDynamics v(m, Table());
+  std::vector<double> x = v.InitialState();
+  IntegratorOptions base;
+  base.rtol = 1e-7;
+  base.atol = 1e-10;
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); },
+                v.SolverOptions(base, 1e-8), 0.0, x.data());
+  ASSERT_TRUE(in.Advance(3.0, x.data())) << in.error();
+  double p = 0.0;
+  for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+    p += m.bodies[i].mass * x[12 * i + 6];
+    if (m.bodies[i].wheelset) p += m.bodies[i].iyy / 0.46 * x[12 * i + 10];
+  }
+  EXPECT_NEAR(p / (1e4 * (3.0 - 0.5e-3)), 1.0, 1e-3);
+}
+
 // A free wheelset on its rails (the model needs one) and a 1000 kg block
 // held only by the elements under test.
 VehicleModel BlockModel() {

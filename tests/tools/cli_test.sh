@@ -189,6 +189,42 @@ one_line_error "(expected 'state')" run-state-kind
 check run-rest-speed 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_rest.toml" --set contact.table="$tmp/table.h5" --set run.speed=3 -o "$tmp/x.h5"
 one_line_error "runs at v = 0" run-rest-speed
 
+# in-train forces (the manual's example, §1.4.2.6.4): lateral 3 kN from 50-70 m
+# to 150-170 m, front positive, rear negative (change_sign)
+printf '0 0\n50 0\n70 3000\n150 3000\n170 0\n180 0\n' > "$tmp/lateral.txt"
+cat > "$tmp/couplers.toml" <<EOF2
+[vehicle]
+type = "file"
+file = "$SRCDIR/runtime/vehicles/manchester_vehicle1.toml"
+[contact]
+table = "$tmp/table.h5"
+[run]
+speed = 50.0
+duration = 4.0
+[solver]
+rtol = 1e-4
+atol = 1e-7
+atol_rate = 1e-4
+[[coupler]]
+name = "front coupler"
+point = [12.5, 0.0, 1.0]
+axis = "distance"
+fy = "$tmp/lateral.txt"
+[[coupler]]
+name = "rear coupler"
+point = [-12.5, 0.0, 1.0]
+axis = "distance"
+fy = "$tmp/lateral.txt"
+change_sign = true
+EOF2
+check run-couplers 0 "$FLANGE" run "$tmp/couplers.toml" -o "$tmp/couplers.h5"
+check run-couplers-schema 0 "$FLANGE" run --check "$tmp/couplers.h5"
+sed 's/^name = "rear coupler"/name = "rear coupler"\nbody = "tender"/' "$tmp/couplers.toml" > "$tmp/couplers2.toml"
+check run-coupler-body 2 "$FLANGE" run "$tmp/couplers2.toml" -o "$tmp/x.h5"
+one_line_error "no body 'tender' in the vehicle" run-coupler-body
+check run-coupler-set 2 "$FLANGE" run "$tmp/couplers.toml" --set coupler.body=x -o "$tmp/x.h5"
+one_line_error "--set cannot reach its entries" run-coupler-set
+
 # speed profile against distance in km/h: 150 -> 180 km/h over 1000 m
 check run-profile 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_speed_profile.toml" --set contact.table="$tmp/table.h5" -o "$tmp/prof.h5"
 grep -q "completed after 6.000 s" "$tmp/out" || { echo "FAIL profile run"; cat "$tmp/out"; fails=$((fails+1)); }

@@ -15,6 +15,7 @@ namespace flange::runtime {
 // with the end segments' slopes (a single point: constant).
 struct Curve {
   std::vector<double> x, y;
+  bool hold = false;  // beyond the ends keep the end values instead (force histories)
   bool empty() const { return x.empty(); }
   double At(double v) const;
   // x increasing, one y per x; false with a reason otherwise
@@ -71,6 +72,19 @@ struct FrictionElement {
   double force = 0;            // F0 (N)
   double velocity = 1e-3;      // v_reg (m/s)
   double At(double v) const;   // signed force on b
+};
+
+// An external force on a body (§1.4.2.6: in-train forces at the front and
+// rear couplers), its components in the body's axes given as histories
+// against time or against the distance run, held beyond their ends.
+struct ExternalForce {
+  std::string name;                 // e.g. "front coupler"
+  int body = 0;
+  Eigen::Vector3d point{0, 0, 0};   // vehicle frame (m)
+  Curve x, y, z;                    // N against s or m (hold = true)
+  bool of_distance = false;
+  double sign = 1.0;                // -1: the file's forces act the other way (change sign)
+  Eigen::Vector3d At(double t, double distance) const;
 };
 
 }  // namespace flange::runtime

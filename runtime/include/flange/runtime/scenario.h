@@ -33,15 +33,22 @@
 //              settle_time s; default 1e-3 in rest mode, else 0: off); settle_time (0.2);
 //              save_state = "state.h5" (the final state); initial_state = "state.h5"
 //              (start from a saved state of the same vehicle)
+//   [[coupler]] in-train force (§1.4.2.6): name ("front coupler"), body ("car body"),
+//              point = [x, y, z] (vehicle frame), axis = "time" | "distance",
+//              fx, fy, fz = two-column files (s or m, N; body axes; linear, held
+//              beyond the ends), change_sign
 //   [solver]   method = "bdf" | "adams"; rtol; atol (displacements, m and rad);
 //              atol_rate (velocities, m/s and rad/s; default atol); max_step (s)
 // Paths are relative to the scenario file. Unknown keys are errors.
 #pragma once
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/speed_profile.h"
@@ -49,6 +56,14 @@
 #include "flange/runtime/wheelset_dynamics.h"
 
 namespace flange::runtime {
+
+struct CouplerInput {
+  std::string name, body;
+  Eigen::Vector3d point{0, 0, 0};
+  bool of_distance = false;
+  double sign = 1.0;
+  std::array<std::array<std::vector<double>, 2>, 3> history;  // per component: abscissae, forces
+};
 
 struct Scenario {
   std::filesystem::path file;
@@ -78,6 +93,7 @@ struct Scenario {
   double settle_energy = 0.0;                // J; 0: run the full duration
   double settle_time = 0.2;                  // s below settle_energy before finishing
   std::filesystem::path save_state, initial_state;  // empty: none
+  std::vector<CouplerInput> couplers;
 };
 
 // Throws InputError naming the file, the line and the key.

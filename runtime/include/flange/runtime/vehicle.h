@@ -47,6 +47,7 @@ struct VehicleModel {
   std::vector<BumpStop> stops;
   std::vector<BipolarElement> bipolars;
   std::vector<FrictionElement> frictions;
+  std::vector<ExternalForce> external;  // in-train (coupler) forces, from the scenario
   double speed = 0;                     // reference speed (m/s)
   double gravity = 9.81;
   // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the
