@@ -10,6 +10,7 @@
 #include <chrono>
 #include <functional>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "flange/formats/atomic_file.h"
@@ -106,10 +107,10 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   for (const auto& [k, v] : root) {
     const std::string name(k.str());
     if (name != "vehicle" && name != "contact" && name != "run" && name != "solver" && name != "track" &&
-        name != "irregularities" && name != "coupler")
+        name != "irregularities" && name != "coupler" && name != "wheel_form")
       throw InputError(file, AtLine(v.source().begin.line),
                        "unknown section [" + name +
-                           "] (expected vehicle, contact, track, irregularities, run, solver, [[coupler]])");
+                           "] (expected vehicle, contact, track, irregularities, run, solver, [[coupler]], [[wheel_form]])");
   }
   Reader veh{file, root["vehicle"].as_table(), "vehicle", {}};
   s.vehicle = veh.Str("type", "wheelset");
@@ -276,6 +277,48 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
       s.couplers.push_back(c);
     }
   }
+  if (const toml::node* wn = root.get("wheel_form")) {
+    const toml::array* list = wn->as_array();
+    if (!list) throw InputError(file, AtLine(wn->source().begin.line), "wheel_form must be an array of tables: [[wheel_form]]");
+    for (const toml::node& n : *list) {
+      const toml::table* wt = n.as_table();
+      if (!wt) throw InputError(file, AtLine(n.source().begin.line), "each [[wheel_form]] must be a table");
+      Reader wr{file, wt, "wheel_form", {}};
+      WheelFormInput f;
+      f.line = static_cast<int>(wt->source().begin.line);
+      f.wheelset = static_cast<int>(wr.Num("wheelset", 1));
+      f.side = wr.Str("side", "both");
+      f.type = wr.Str("type", "round");
+      f.depth = wr.Num("depth_mm", 0.0) * 1e-3;
+      f.length = wr.Num("length_mm", 0.0) * 1e-3;
+      f.da = wr.Num("da_mm", 0.0) * 1e-3;
+      f.db = wr.Num("db_mm", 0.0) * 1e-3;
+      f.amplitude = wr.Num("amplitude_mm", 0.0) * 1e-3;
+      f.humps = static_cast<int>(wr.Num("humps", 1));
+      f.phase = wr.Num("phase_deg", 0.0) * std::numbers::pi / 180.0;
+      f.radius_difference = wr.Num("radius_difference_mm", 0.0) * 1e-3;
+      const std::string pts = wr.Str("file", "");
+      wr.Done();
+      const std::string where = "wheel_form";
+      if (f.side != "left" && f.side != "right" && f.side != "both")
+        throw InputError(file, AtLine(f.line), "wheel_form.side: expected left, right or both, got '" + f.side + "'");
+      if (f.type != "round" && f.type != "flat" && f.type != "rounded_flat" && f.type != "ellipse" &&
+          f.type != "harmonic" && f.type != "points")
+        throw InputError(file, AtLine(f.line), "wheel_form.type: expected round, flat, rounded_flat, ellipse, harmonic or points, got '" + f.type + "'");
+      if (f.wheelset < 1) throw InputError(file, AtLine(f.line), "wheel_form.wheelset counts from 1");
+      if (f.type == "points") {
+        if (pts.empty()) throw InputError(file, AtLine(f.line), "wheel_form.file: a points form needs a file (degrees, mm)");
+        const std::filesystem::path fp = resolve("wheel_form.file", pts);
+        if (!std::filesystem::exists(fp)) throw InputError(file, "wheel_form.file", "no such file: " + fp.string());
+        const std::vector<std::vector<double>> cols = ReadColumnFile(fp, 2, 4);
+        for (std::size_t k = 0; k < cols[0].size(); ++k) {
+          f.phi.push_back(cols[0][k] * std::numbers::pi / 180.0);
+          f.dr.push_back(cols[1][k] * 1e-3);
+        }
+      }
+      s.wheel_forms.push_back(f);
+    }
+  }
   Reader run{file, root["run"].as_table(), "run", {}};
   const double kmh = run.Num("speed_kmh", -1.0);
   w.speed = kmh >= 0.0 ? kmh / 3.6 : run.Num("speed", w.speed);
@@ -332,9 +375,10 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     throw InputError(file, "run.controller_gain", "must be >= 0");
   run.Done();
   if (s.vehicle == "wheelset" && (s.rest || s.block_wheelsets || s.settle_energy > 0.0 || !s.save_state.empty() ||
-                                  !s.initial_state.empty() || s.profile || !s.couplers.empty()))
+                                  !s.initial_state.empty() || s.profile || !s.couplers.empty() ||
+                                  !s.wheel_forms.empty()))
     throw InputError(file, "vehicle.type",
-                     "rest runs, speed profiles, couplers, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
+                     "rest runs, speed profiles, couplers, wheel forms, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
                      "(e.g. free_wheelset.toml)");
   Positive(file, "run.duration", s.duration);
   Positive(file, "run.output_step", s.output_step);
@@ -466,6 +510,30 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
                            ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
                            : ManchesterVehicle1(s.wheelset.contact, s.wheelset.speed);
   model.block_wheelsets = s.block_wheelsets;
+  if (!s.wheel_forms.empty()) {
+    const double r0 = table.data().r0_m;
+    model.wheel_forms.assign(model.Wheelsets().size(), {WheelForm(), WheelForm()});
+    for (const WheelFormInput& f : s.wheel_forms) {
+      if (f.wheelset > static_cast<int>(model.wheel_forms.size()))
+        throw InputError(s.file.string(), AtLine(static_cast<std::size_t>(f.line)),
+                         "wheel_form.wheelset " + std::to_string(f.wheelset) + ": the vehicle has " +
+                             std::to_string(model.wheel_forms.size()) + " wheelsets");
+      WheelForm w;
+      try {
+        if (f.type == "flat") w = WheelForm::NewFlat(r0, f.depth, f.phase);
+        else if (f.type == "rounded_flat") w = WheelForm::RoundedFlat(r0, f.depth, f.length, f.phase);
+        else if (f.type == "ellipse") w = WheelForm::Ellipse(r0, f.da, f.db, f.phase);
+        else if (f.type == "harmonic") w = WheelForm::Harmonic(r0, f.amplitude, f.humps, f.phase);
+        else if (f.type == "points") w = WheelForm::Points(r0, f.phi, f.dr, f.phase);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(s.file.string(), AtLine(static_cast<std::size_t>(f.line)), e.what());
+      }
+      w.WithRadiusDifference(f.radius_difference);
+      std::array<WheelForm, 2>& pair = model.wheel_forms[static_cast<std::size_t>(f.wheelset - 1)];
+      if (f.side != "right") pair[0] = w;
+      if (f.side != "left") pair[1] = w;
+    }
+  }
   for (const CouplerInput& c : s.couplers) {
     ExternalForce e;
     e.name = c.name;

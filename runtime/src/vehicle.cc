@@ -154,6 +154,10 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
     throw std::invalid_argument("speed controller acts on an unknown body");
   if (!(model.speed_control_gain >= 0.0)) throw std::invalid_argument("speed controller gain must be >= 0");
   wheelsets_ = model.Wheelsets();
+  if (!model.wheel_forms.empty() && model.wheel_forms.size() != wheelsets_.size())
+    throw std::invalid_argument("wheel forms: one pair per wheelset");
+  form_of_.assign(model.bodies.size(), -1);
+  for (std::size_t k = 0; k < model.wheel_forms.size(); ++k) form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
 }
 
 double VehicleDynamics::Station(double t, int body) const {
@@ -204,6 +208,15 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
   m.roll_rate = q[9];
   m.yaw_rate = q[11];
   m.omega = f.v / contact_.r0() + q[10];
+  if (const int k = form_of_[static_cast<std::size_t>(body)]; k >= 0) {
+    // the wheel's rotation: v t / r0 along the frame plus the spin state
+    const double theta = f.s / contact_.r0() + q[4];
+    for (std::size_t side = 0; side < 2; ++side) {
+      const WheelForm& form = model_.wheel_forms[static_cast<std::size_t>(k)][side];
+      m.wheel_lift[side] = form.Lift(theta);
+      m.wheel_lift_rate[side] = form.LiftSlope(theta) * m.omega;
+    }
+  }
   const double s = Station(t, body) + q[0];
   const TrackPoint p = track_.geometry.At(s);
   m.frame_yaw_rate = m.vx * p.curvature;
@@ -437,8 +450,13 @@ std::vector<double> VehicleDynamics::InitialState() const {
     double* q = x.data() + 12 * w;
     q[1] = 0.5 * (r.y[0] + r.y[1]);
     contact_.RestPosition(0.5 * load, 0.0, &q[2], &q[3]);
-    q[2] += 0.5 * (r.z[0] + r.z[1]);
-    q[3] += (r.z[0] - r.z[1]) / (2.0 * contact_.half_running());
+    // on its rails' irregularities and on its wheels' lift (out-of-roundness)
+    std::array<double, 2> lift{};
+    if (const int k = form_of_[static_cast<std::size_t>(w)]; k >= 0)
+      for (std::size_t side = 0; side < 2; ++side)
+        lift[side] = model_.wheel_forms[static_cast<std::size_t>(k)][side].Lift(profile_.At(0.0).s / contact_.r0());
+    q[2] += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
+    q[3] += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact_.half_running());
   }
   return x;
 }

@@ -178,7 +178,7 @@ void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState
     r.angle = beta;
     r.normal = st.normal[k];
     const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
-    const double radius = c[kRollingRadius];
+    const double radius = c[kRollingRadius] + m.wheel_lift[si];
     // contact point under the wheel's station e on the axle, turned by yaw and roll
     const double e = sign * (half_running_ - c[kYWheel]);
     const Vec3 arm(-e * std::sin(m.yaw), e * std::cos(m.yaw) * std::cos(m.roll), e * std::sin(m.roll) - radius);
@@ -231,8 +231,11 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
     const std::size_t si = static_cast<std::size_t>(side);
     const double dy = ts.scr_scw_m - sign * (m.y - m.rail_y[si]);
     const double dalpha = -sign * m.roll;
-    const double height = m.z + sign * half_running_ * std::sin(m.roll) - m.rail_z[si];
-    const double height_rate = m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si];
+    // a wheel larger at its contact (out-of-round, radius difference) sits
+    // as if its centre were lower by the lift
+    const double height = m.z + sign * half_running_ * std::sin(m.roll) - m.rail_z[si] - m.wheel_lift[si];
+    const double height_rate =
+        m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si] - m.wheel_lift_rate[si];
     std::array<ContactResult, 2>& wheel = (*out)[si];
     // outer passes: the creep forces of the previous pass (first at the
     // laterally undeflected rail) give the ratios with which the inner

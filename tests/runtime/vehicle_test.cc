@@ -376,6 +376,31 @@ TEST(VehicleFile, ShippedManchesterFileMatchesTheBuiltInModel) {
   EXPECT_DOUBLE_EQ(heavy.bodies[0].mass, 40000.0);
 }
 
+TEST(Vehicle, EccentricWheelsLiftTheWheelsetOnceARevolution) {
+  // the free wheelset with both wheels eccentric by 0.4 mm (harmonic, N = 1)
+  // at 2 m/s: one revolution per 2 pi r0 / v = 1.45 s, far below the
+  // wheelset's bounce on the rails (about 30 Hz), so its centre follows the
+  // lift A sin(theta) quasi-statically; 1 % of A allowed for the tabulated
+  // lift and the dynamics
+  const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml";
+  VehicleModel m = ReadVehicleFile(file, {}, {}, 2.0);
+  const double amp = 0.4e-3, r0 = Table().data().r0_m;
+  const WheelForm ecc = WheelForm::Harmonic(r0, amp, 1, 0.0);
+  m.wheel_forms = {{ecc, ecc}};
+  const VehicleDynamics v(m, Table());
+  std::vector<double> x = v.InitialState();
+  const double z0 = x[2] - ecc.Lift(0.0);
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
+  double worst = 0.0;
+  for (int k = 1; k <= 150; ++k) {
+    const double t = 0.01 * k;
+    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
+    const double theta = 2.0 * t / r0 + x[4];
+    if (t > 0.3) worst = std::max(worst, std::abs(x[2] - z0 - amp * std::sin(theta)));
+  }
+  EXPECT_LT(worst, 0.01 * amp);
+}
+
 TEST(VehicleFile, FreeWheelsetRestsOnItsWheels) {
   // the shipped free wheelset: each wheel carries half its weight at rest
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml";

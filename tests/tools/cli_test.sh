@@ -225,6 +225,16 @@ one_line_error "no body 'tender' in the vehicle" run-coupler-body
 check run-coupler-set 2 "$FLANGE" run "$tmp/couplers.toml" --set coupler.body=x -o "$tmp/x.h5"
 one_line_error "--set cannot reach its entries" run-coupler-set
 
+# out-of-roundness: a 1 mm new flat on the front left wheel at 20 m/s
+# unloads the wheel and strikes the rail (§1.4.2.7.1)
+sed -e 's/^speed = 50.0/speed = 20.0/' -e 's/^duration = 4.0/duration = 0.5/' -e '/^\[\[coupler\]\]/,$d' "$tmp/couplers.toml" > "$tmp/flat.toml"
+printf '[[wheel_form]]\nwheelset = 1\nside = "left"\ntype = "flat"\ndepth_mm = 1.0\nphase_deg = 60\n' >> "$tmp/flat.toml"
+check run-flat 0 "$FLANGE" run "$tmp/flat.toml" -o "$tmp/flat.h5"
+check run-flat-schema 0 "$FLANGE" run --check "$tmp/flat.h5"
+sed 's/^type = "flat"/type = "square"/' "$tmp/flat.toml" > "$tmp/flat2.toml"
+check run-flat-type 2 "$FLANGE" run "$tmp/flat2.toml" -o "$tmp/x.h5"
+one_line_error "wheel_form.type: expected round, flat" run-flat-type
+
 # speed profile against distance in km/h: 150 -> 180 km/h over 1000 m
 check run-profile 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_speed_profile.toml" --set contact.table="$tmp/table.h5" -o "$tmp/prof.h5"
 grep -q "completed after 6.000 s" "$tmp/out" || { echo "FAIL profile run"; cat "$tmp/out"; fails=$((fails+1)); }

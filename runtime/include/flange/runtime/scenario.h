@@ -37,6 +37,11 @@
 //              point = [x, y, z] (vehicle frame), axis = "time" | "distance",
 //              fx, fy, fz = two-column files (s or m, N; body axes; linear, held
 //              beyond the ends), change_sign
+//   [[wheel_form]] out-of-roundness (§1.4.2.7): wheelset (from 1), side = "left" |
+//              "right" | "both", type = "round" | "flat" (depth_mm) | "rounded_flat"
+//              (depth_mm, length_mm) | "ellipse" (da_mm, db_mm) | "harmonic"
+//              (amplitude_mm, humps) | "points" (file: degrees, mm); phase_deg;
+//              radius_difference_mm (§1.4.2.7.2)
 //   [solver]   method = "bdf" | "adams"; rtol; atol (displacements, m and rad);
 //              atol_rate (velocities, m/s and rad/s; default atol); max_step (s)
 // Paths are relative to the scenario file. Unknown keys are errors.
@@ -63,6 +68,15 @@ struct CouplerInput {
   bool of_distance = false;
   double sign = 1.0;
   std::array<std::array<std::vector<double>, 2>, 3> history;  // per component: abscissae, forces
+};
+
+struct WheelFormInput {
+  int line = 0;
+  int wheelset = 1;                   // counted from the front, from 1
+  std::string side = "both", type = "round";
+  double depth = 0, length = 0, da = 0, db = 0, amplitude = 0, phase = 0, radius_difference = 0;  // m, rad
+  int humps = 1;
+  std::vector<double> phi, dr;        // points: rad, m
 };
 
 struct Scenario {
@@ -94,6 +108,7 @@ struct Scenario {
   double settle_time = 0.2;                  // s below settle_energy before finishing
   std::filesystem::path save_state, initial_state;  // empty: none
   std::vector<CouplerInput> couplers;
+  std::vector<WheelFormInput> wheel_forms;
 };
 
 // Throws InputError naming the file, the line and the key.

@@ -28,6 +28,7 @@
 #include "flange/runtime/rail_irregularities.h"
 #include "flange/runtime/speed_profile.h"
 #include "flange/runtime/track_geometry.h"
+#include "flange/runtime/wheel_form.h"
 #include "flange/runtime/wheel_rail_contact.h"
 
 namespace flange::runtime {
@@ -48,6 +49,9 @@ struct VehicleModel {
   std::vector<BipolarElement> bipolars;
   std::vector<FrictionElement> frictions;
   std::vector<ExternalForce> external;  // in-train (coupler) forces, from the scenario
+  // out-of-roundness and radius differences per wheelset (in Wheelsets()
+  // order) and side [left, right]; empty: all round
+  std::vector<std::array<WheelForm, 2>> wheel_forms;
   double speed = 0;                     // reference speed (m/s)
   double gravity = 9.81;
   // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the
@@ -137,6 +141,7 @@ class VehicleDynamics {
   TrackInput track_;
   SpeedProfile profile_;
   std::vector<int> wheelsets_;
+  std::vector<int> form_of_;  // per body: its entry in model.wheel_forms, or -1
 };
 
 }  // namespace flange::runtime

@@ -56,6 +56,9 @@ struct WheelsetMotion {
   // each rail's displacement from its ideal position [0 left, 1 right]
   // (irregularities) and its velocity under the moving wheel (v d/ds)
   std::array<double, 2> rail_y{}, rail_z{}, rail_vy{}, rail_vz{};
+  // each wheel's lift over its rail by its out-of-roundness or radius
+  // difference (wheel_form.h, m) and its rate (m/s)
+  std::array<double, 2> wheel_lift{}, wheel_lift_rate{};
 };
 
 struct ContactResult {
