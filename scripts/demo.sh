@@ -63,6 +63,14 @@ echo; echo "== runtime: Manchester Vehicle 1 at 25 m/s through the sample R 600 
   --set run.speed=25 --set run.duration=28 -o "$out/contact/vehicle1_curve_600.h5"
 "$flange" run --check "$out/contact/vehicle1_curve_600.h5"
 
+echo; echo "== figures: wheel forces through the curve, the track, the irregularities"
+mkdir -p "$out/figures"
+"$flange" plot results "$out/contact/vehicle1_curve_600.h5" --vs distance \
+  --var wheelset1/left/Q,wheelset1/right/Q,wheelset1/left/Y,wheelset1/right/Y,bodies/wheelset_1/y \
+  -o "$out/figures/vehicle1_curve_600_wheelset1.png"
+"$flange" plot track "$out/track/curve_600.h5" -o "$out/figures/curve_600.svg"
+"$flange" plot irregularities "$out/track/erri_high_1100.h5" -o "$out/figures/erri_high_1100.pdf"
+
 echo; echo "== summaries of everything written"
 "$flange" profile info "$out"/profiles/*.prf
 echo; echo "demo outputs are in $out"

@@ -9,8 +9,9 @@ add_executable(flange
   contact_table_command.cc
   track_command.cc
   irregularities_command.cc
-  run_command.cc)
-target_link_libraries(flange PRIVATE flange::runtime flange::tracks flange::contact flange::profiles flange::formats nlohmann_json::nlohmann_json)
+  run_command.cc
+  plot_command.cc)
+target_link_libraries(flange PRIVATE flange::render flange::runtime flange::tracks flange::contact flange::profiles flange::formats nlohmann_json::nlohmann_json)
 target_compile_definitions(flange PRIVATE FLANGE_VERSION="${PROJECT_VERSION}")
 flange_warnings(flange)
 install(TARGETS flange RUNTIME DESTINATION bin)

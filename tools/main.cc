@@ -7,6 +7,7 @@
 #include "contact_table_command.h"
 #include "irregularities_command.h"
 #include "pair_command.h"
+#include "plot_command.h"
 #include "profile_command.h"
 #include "run_command.h"
 #include "track_command.h"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   flange::cli::TrackCommand track(app);
   flange::cli::IrregularitiesCommand irregularities(app);
   flange::cli::RunCommand run(app);
+  flange::cli::PlotCommand plot(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     if (track.parsed()) return track.Run();
     if (irregularities.parsed()) return irregularities.Run();
     if (run.parsed()) return run.Run();
+    if (plot.parsed()) return plot.Run();
     return profile.Run();
   });
 }

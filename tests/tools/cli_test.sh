@@ -169,6 +169,20 @@ for sc in vehicle1_erri_high vehicle1_curve_r1200; do
   check "$sc-schema" 0 "$FLANGE" run --check "$tmp/$sc.h5"
   grep -q ": ok, " "$tmp/out" || { echo "FAIL $sc schema"; fails=$((fails+1)); }
 done
+# report figures (issue 6's first slice): PNG, SVG, PDF; twice the same bytes
+check plot-results 0 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var wheelset1/left/Q,wheelset1/right/Q,bodies/wheelset_1/y --vs distance -o "$tmp/q.png"
+check plot-results-again 0 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var wheelset1/left/Q,wheelset1/right/Q,bodies/wheelset_1/y --vs distance -o "$tmp/q2.png"
+cmp -s "$tmp/q.png" "$tmp/q2.png" || { echo "FAIL plot: the same input gave different images"; fails=$((fails+1)); }
+check plot-track 0 "$FLANGE" plot track "$tmp/layout.h5" -o "$tmp/track.svg"
+check plot-irr 0 "$FLANGE" plot irregularities "$tmp/erri_high.h5" -o "$tmp/irr.pdf"
+for f in q.png track.svg irr.pdf; do [ -s "$tmp/$f" ] || { echo "FAIL plot: no $f"; fails=$((fails+1)); }; done
+check plot-missing 2 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var wheelset9/left/Q -o "$tmp/x.png"
+one_line_error "/wheelset9/left/Q: no such variable" plot-missing
+check plot-kind 2 "$FLANGE" plot results "$tmp/erri_high.h5" --var s -o "$tmp/x.png"
+one_line_error "(expected 'results')" plot-kind
+check plot-ext 2 "$FLANGE" plot track "$tmp/layout.h5" -o "$tmp/x.bmp"
+one_line_error "expected a .png, .svg or .pdf file name" plot-ext
+[ -e "$tmp/x.png" ] || [ -e "$tmp/x.bmp" ] && { echo "FAIL refused plot left an output"; fails=$((fails+1)); }
 check run-check-kind 2 "$FLANGE" run --check "$tmp/erri_high.h5"
 one_line_error "results" run-check-kind
 check run-track-key 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_curve_r1200.toml" --set contact.table="$tmp/table.h5" --set irregularities.file="$tmp/erri_high.h5" --set track.radus=600 -o "$tmp/x.h5"

@@ -1,0 +1,272 @@
+#include "flange/render/figure.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <system_error>
+
+namespace flange::render {
+namespace {
+
+// a colour-blind-safe palette (Okabe and Ito)
+constexpr double kPalette[][3] = {{0.0, 0.447, 0.698}, {0.835, 0.369, 0.0}, {0.0, 0.620, 0.451},
+                                  {0.8, 0.475, 0.655}, {0.337, 0.706, 0.914}, {0.902, 0.624, 0.0},
+                                  {0.941, 0.894, 0.259}, {0.0, 0.0, 0.0}};
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  void Add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+};
+
+std::string Label(double v, double step) {
+  char buf[32];
+  if (std::abs(v) < 1e-12 * std::max(1.0, step)) v = 0.0;
+  const double mag = std::max(std::abs(v), step);
+  if (mag >= 1e5 || mag < 1e-3) std::snprintf(buf, sizeof buf, "%.3g", v);
+  else {
+    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  }
+  return buf;
+}
+
+// 10^e for the tick labels of an axis whose ticks reach 1e4 or more (or
+// stay below 1e-2), e a multiple of 3, and the "×10³" to put in its label
+int Exponent(const std::vector<double>& ticks) {
+  double m = 0.0;
+  for (double t : ticks) m = std::max(m, std::abs(t));
+  if (!(m > 0.0) || (m >= 1e-2 && m < 1e4)) return 0;
+  return static_cast<int>(std::floor(std::log10(m) / 3.0)) * 3;
+}
+
+std::string Superscript(int e) {
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string out = e < 0 ? "⁻" : "";
+  for (char c : std::to_string(std::abs(e))) out += digits[c - '0'];
+  return out;
+}
+
+std::string Scaled(const std::string& label, int e) {
+  if (e == 0) return label;
+  const std::string factor = "×10" + Superscript(e);
+  const std::size_t open = label.rfind('(');
+  if (open == std::string::npos) return label + " (" + factor + ")";
+  return label.substr(0, open + 1) + factor + " " + label.substr(open + 1);
+}
+
+void Text(cairo_t* cr, double x, double y, const std::string& s, double ax, double ay, double angle = 0.0) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, angle);
+  cairo_move_to(cr, -ax * e.width - e.x_bearing, ay * e.height);
+  cairo_show_text(cr, s.c_str());
+  cairo_restore(cr);
+}
+
+void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, double h, double font) {
+  Range rx, ry;
+  for (const Series& s : p.series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (p.log_x && !(s.x[i] > 0.0)) continue;
+      if (p.log_y && !(s.y[i] > 0.0)) continue;
+      rx.Add(p.log_x ? std::log10(s.x[i]) : s.x[i]);
+      ry.Add(p.log_y ? std::log10(s.y[i]) : s.y[i]);
+    }
+  if (!rx.valid() || !ry.valid()) throw std::invalid_argument("figure: a panel has no finite data");
+  auto widen = [](Range& r) {
+    if (r.hi - r.lo < 1e-12 * std::max(1.0, std::abs(r.hi))) {
+      const double d = std::max(1e-12, 0.05 * std::abs(r.hi));
+      r.lo -= d;
+      r.hi += d;
+    }
+  };
+  widen(rx);
+  widen(ry);
+  const double pad = 0.05 * (ry.hi - ry.lo);
+  ry.lo -= pad;
+  ry.hi += pad;
+  // plot area inside the panel: room for tick labels and axis labels
+  const double left = x0 + 5.5 * font, right = x0 + w - 1.5 * font, top = y0 + 1.0 * font, bottom = y0 + h - 3.5 * font;
+  auto px = [&](double v) { return left + (v - rx.lo) / (rx.hi - rx.lo) * (right - left); };
+  auto py = [&](double v) { return bottom - (v - ry.lo) / (ry.hi - ry.lo) * (bottom - top); };
+  cairo_set_font_size(cr, font);
+  cairo_set_line_width(cr, std::max(1.0, font / 14.0));
+  // grid and ticks
+  const std::vector<double> xt = NiceTicks(rx.lo, rx.hi, 8), yt = NiceTicks(ry.lo, ry.hi, 6);
+  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+  for (double t : xt) {
+    cairo_move_to(cr, px(t), top);
+    cairo_line_to(cr, px(t), bottom);
+  }
+  for (double t : yt) {
+    cairo_move_to(cr, left, py(t));
+    cairo_line_to(cr, right, py(t));
+  }
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+  const int ex = p.log_x ? 0 : Exponent(xt), ey = p.log_y ? 0 : Exponent(yt);
+  const double sx = std::pow(10.0, -ex), sy = std::pow(10.0, -ey);
+  for (double t : xt)
+    Text(cr, px(t), bottom + 0.4 * font, p.log_x ? Label(std::pow(10.0, t), std::pow(10.0, t)) : Label(t * sx, xstep * sx), 0.5, 1.0);
+  for (double t : yt)
+    Text(cr, left - 0.4 * font, py(t), p.log_y ? Label(std::pow(10.0, t), std::pow(10.0, t)) : Label(t * sy, ystep * sy), 1.0, 0.5);
+  Text(cr, 0.5 * (left + right), bottom + 2.0 * font, Scaled(p.x_label, ex), 0.5, 1.0);
+  Text(cr, x0 + 1.0 * font, 0.5 * (top + bottom), Scaled(p.y_label, ey), 0.5, 1.0, -M_PI / 2.0);
+  cairo_rectangle(cr, left, top, right - left, bottom - top);
+  cairo_stroke(cr);
+  // curves, clipped to the plot area
+  cairo_save(cr);
+  cairo_rectangle(cr, left, top, right - left, bottom - top);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, std::max(1.5, font / 8.0));
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    const Series& s = p.series[k];
+    const double* c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    bool pen = false;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      const bool ok = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!p.log_x || s.x[i] > 0.0) && (!p.log_y || s.y[i] > 0.0);
+      if (!ok) {
+        pen = false;
+        continue;
+      }
+      const double X = px(p.log_x ? std::log10(s.x[i]) : s.x[i]), Y = py(p.log_y ? std::log10(s.y[i]) : s.y[i]);
+      if (pen) cairo_line_to(cr, X, Y);
+      else cairo_move_to(cr, X, Y);
+      pen = true;
+    }
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  // legend, top right, when there is more than one curve
+  if (p.series.size() > 1) {
+    double wmax = 0.0;
+    for (const Series& s : p.series) {
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, s.label.c_str(), &e);
+      wmax = std::max(wmax, e.x_advance);
+    }
+    const double line = 1.4 * font, bw = wmax + 3.5 * font, bh = line * static_cast<double>(p.series.size()) + 0.6 * font;
+    const double lx = right - bw - 0.5 * font, ly = top + 0.5 * font;
+    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+    cairo_rectangle(cr, lx, ly, bw, bh);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+      const double* c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+      const double yy = ly + 0.3 * font + line * (static_cast<double>(k) + 0.5);
+      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+      cairo_set_line_width(cr, std::max(1.5, font / 8.0));
+      cairo_move_to(cr, lx + 0.5 * font, yy);
+      cairo_line_to(cr, lx + 2.3 * font, yy);
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+      Text(cr, lx + 2.8 * font, yy, p.series[k].label, 0.0, 0.5);
+    }
+  }
+}
+
+// Cairo numbers its SVG surfaces per process ("surface128"); one name for
+// all makes the same figure the same file
+void NormaliseSvg(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::string key = "id=\"surface";
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + key.size())) {
+    std::size_t end = at + key.size();
+    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+    text.replace(at + key.size(), end - at - key.size(), "1");
+  }
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
+}
+
+}  // namespace
+
+std::vector<double> NiceTicks(double lo, double hi, int target) {
+  std::vector<double> out;
+  if (!(hi > lo) || target < 1) return out;
+  const double raw = (hi - lo) / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) out.push_back(t);
+  return out;
+}
+
+void WriteFigure(const std::filesystem::path& file, const FigureOptions& o, const std::vector<Panel>& panels) {
+  if (panels.empty()) throw std::invalid_argument("figure: nothing to plot");
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png" && ext != ".svg" && ext != ".pdf")
+    throw std::invalid_argument(file.string() + ": expected a .png, .svg or .pdf file name");
+  if (o.width < 200 || o.height < 150) throw std::invalid_argument("figure: at least 200 x 150");
+  const std::filesystem::path tmp = file.string() + ".part";
+  cairo_surface_t* surface = nullptr;
+  if (ext == ".png") surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
+  else if (ext == ".svg") surface = cairo_svg_surface_create(tmp.c_str(), o.width, o.height);
+  else {
+    surface = cairo_pdf_surface_create(tmp.c_str(), o.width, o.height);
+    // a fixed date: the same input gives the same file
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+  }
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const double font = std::max(11.0, o.width / 75.0);
+  double y = 0.0;
+  if (!o.title.empty()) {
+    cairo_set_font_size(cr, 1.2 * font);
+    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+    Text(cr, 0.5 * o.width, 0.6 * font, o.title, 0.5, 1.0);
+    y = 2.2 * font;
+  }
+  const double h = (o.height - y) / static_cast<double>(panels.size());
+  try {
+    for (const Panel& p : panels) {
+      DrawPanel(cr, p, 0.0, y, o.width, h, font);
+      y += h;
+    }
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  cairo_destroy(cr);
+  cairo_status_t st = CAIRO_STATUS_SUCCESS;
+  if (ext == ".png") st = cairo_surface_write_to_png(surface, tmp.c_str());
+  cairo_surface_finish(surface);
+  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(file.string() + ": could not write the figure (" + cairo_status_to_string(st) + ")");
+  }
+  if (ext == ".svg") NormaliseSvg(tmp);
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace flange::render

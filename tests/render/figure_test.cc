@@ -1,0 +1,108 @@
+// Tests for render/figure: figures checked by content (size, ink, the
+// curves' colours where the axes put them), byte-identical repeats, ticks,
+// and refusals that leave no file behind.
+#include "flange/render/figure.h"
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace flange::render {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path Dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / ("flange_fig_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string Bytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// two horizontal lines: y = 1 (first palette colour) and y = -1 (second)
+std::vector<Panel> TwoLines() {
+  Panel p;
+  p.x_label = "time (s)";
+  p.y_label = "(m)";
+  p.series.push_back({"upper", {0.0, 10.0}, {1.0, 1.0}});
+  p.series.push_back({"lower", {0.0, 10.0}, {-1.0, -1.0}});
+  return {p};
+}
+
+TEST(Figure, PngHasItsSizeInkAndTheCurvesWhereTheAxesPutThem) {
+  const fs::path out = Dir() / "f.png";
+  FigureOptions o;
+  o.width = 800;
+  o.height = 500;
+  WriteFigure(out, o, TwoLines());
+  cairo_surface_t* s = cairo_image_surface_create_from_png(out.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  ASSERT_EQ(cairo_image_surface_get_width(s), 800);
+  ASSERT_EQ(cairo_image_surface_get_height(s), 500);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  auto rgb = [&](int x, int y, int c) { return data[y * stride + 4 * x + (2 - c)]; };  // BGRA in memory
+  long ink = 0;
+  for (int y = 0; y < 500; ++y)
+    for (int x = 0; x < 800; ++x)
+      if (rgb(x, y, 0) < 200 || rgb(x, y, 1) < 200 || rgb(x, y, 2) < 200) ++ink;
+  const double fraction = static_cast<double>(ink) / (800.0 * 500.0);
+  EXPECT_GT(fraction, 0.01);  // axes, labels, two curves
+  EXPECT_LT(fraction, 0.2);   // mostly white
+  // down the middle column: the blue curve (0, 114, 178) above the
+  // vermilion one (213, 94, 0), the y range padded symmetrically about 0
+  int blue = -1, vermilion = -1;
+  for (int y = 0; y < 500; ++y) {
+    if (blue < 0 && rgb(300, y, 2) > 150 && rgb(300, y, 0) < 60) blue = y;
+    if (vermilion < 0 && rgb(300, y, 0) > 180 && rgb(300, y, 2) < 60) vermilion = y;
+  }
+  ASSERT_GE(blue, 0);
+  ASSERT_GE(vermilion, 0);
+  EXPECT_LT(blue, vermilion);
+  cairo_surface_destroy(s);
+}
+
+TEST(Figure, SameInputSameBytes) {
+  for (const char* ext : {".png", ".svg", ".pdf"}) {
+    const fs::path a = Dir() / (std::string("a") + ext), b = Dir() / (std::string("b") + ext);
+    WriteFigure(a, {}, TwoLines());
+    WriteFigure(b, {}, TwoLines());
+    EXPECT_TRUE(Bytes(a) == Bytes(b)) << ext;
+    EXPECT_GT(fs::file_size(a), 1000u) << ext;
+  }
+}
+
+TEST(Figure, RefusesBadInputAndLeavesNoFile) {
+  const fs::path d = Dir();
+  EXPECT_THROW(WriteFigure(d / "f.bmp", {}, TwoLines()), std::invalid_argument);
+  Panel empty;
+  EXPECT_THROW(WriteFigure(d / "f.png", {}, {empty}), std::invalid_argument);
+  Panel nan;
+  nan.series.push_back({"nan", {0.0, 1.0}, {std::nan(""), std::nan("")}});
+  EXPECT_THROW(WriteFigure(d / "g.svg", {}, {nan}), std::invalid_argument);
+  EXPECT_TRUE(fs::is_empty(d));
+}
+
+TEST(NiceTicks, StepsAreOneTwoOrFiveTimesAPowerOfTen) {
+  const std::vector<double> a = NiceTicks(0.0, 1.0, 5);
+  ASSERT_EQ(a.size(), 6u);
+  EXPECT_NEAR(a[1] - a[0], 0.2, 1e-15);
+  const std::vector<double> b = NiceTicks(-3.7, 12.1, 6);
+  EXPECT_NEAR(b[1] - b[0], 2.0, 1e-12);
+  EXPECT_NEAR(b.front(), -2.0, 1e-12);
+  EXPECT_NEAR(b.back(), 12.0, 1e-12);
+  EXPECT_TRUE(NiceTicks(1.0, 1.0, 5).empty());
+}
+
+}  // namespace
+}  // namespace flange::render

@@ -1,0 +1,29 @@
+// `flange plot`: report figures of results, tracks and irregularities
+// (PNG, SVG or PDF by the output's extension; docs/commands/plot.md).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace flange::cli {
+
+class PlotCommand {
+ public:
+  explicit PlotCommand(CLI::App& parent);
+  bool parsed() const { return app_->parsed(); }
+  int Run();
+
+ private:
+  int Results();
+  int Track();
+  int Irregularities();
+  CLI::App* app_{};
+  CLI::App* results_{};
+  CLI::App* track_{};
+  CLI::App* irregularities_{};
+  std::string file_, out_, vs_ = "time", title_;
+  std::vector<std::string> vars_;
+  int width_ = 1200, height_ = 800;
+};
+
+}  // namespace flange::cli
