@@ -160,7 +160,11 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   if (model == "kalker") w.contact.creep_model = CreepModel::kLinearKalker;
   else if (model == "fastsim") w.contact.creep_model = CreepModel::kFastsim;
   else if (model == "polach") w.contact.creep_model = CreepModel::kPolach;
-  else throw InputError(file, "contact.creep_model", "expected kalker, fastsim or polach, got '" + model + "'");
+  else if (model == "mueller") w.contact.creep_model = CreepModel::kMueller;
+  else if (model == "minov") w.contact.creep_model = CreepModel::kMinov;
+  else throw InputError(file, "contact.creep_model", "expected kalker, fastsim, polach, mueller or minov, got '" + model + "'");
+  w.contact.mueller_exponent = con.Num("mueller_m", w.contact.mueller_exponent);
+  Positive(file, "contact.mueller_m", w.contact.mueller_exponent);
   {
     FrictionLaw& f = w.contact.friction;
     const std::string preset = con.Str("friction_preset", "");

@@ -216,6 +216,8 @@ void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState
       case CreepModel::kLinearKalker: f = LinearKalker(in, cr); break;
       case CreepModel::kFastsim: f = Fastsim(in, cr, s_.fastsim); break;
       case CreepModel::kPolach: f = Polach(in, cr); break;
+      case CreepModel::kMueller: f = Mueller(r.normal, in.friction, cr, s_.mueller_exponent); break;
+      case CreepModel::kMinov: f = Minov(r.normal, in.friction, cr, vref); break;
     }
     r.fx = f.fx;
     r.fy = f.fy;

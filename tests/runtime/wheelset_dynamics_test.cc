@@ -103,7 +103,8 @@ TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
   track.geometry = TrackGeometry::FromCurve(c);
   track.irregularities = RailIrregularities(d, 1.0);
   track.start = 40.0;  // in the entry transition
-  for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach}) {
+  for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach, CreepModel::kMueller,
+                       CreepModel::kMinov}) {
     ContactSettings s;
     s.creep_model = m;
     VehicleModel model = ManchesterVehicle1(s, 30.0);

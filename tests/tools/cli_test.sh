@@ -156,6 +156,9 @@ check run-table 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/wheelset_tangent.toml
 one_line_error "no such file" run-table
 [ -e "$tmp/res2.h5" ] && { echo "FAIL failed run left an output"; fails=$((fails+1)); }
 check run-vehicle 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=0.2 -o "$tmp/veh.h5"
+for m in mueller minov polach; do
+  check "run-$m" 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set contact.creep_model=$m --set run.duration=0.2 -o "$tmp/veh_$m.h5"
+done
 check run-vehicle-key 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set vehicle.mass=3 -o "$tmp/veh2.h5"
 one_line_error "no parameter 'mass' to override" run-vehicle-key
 

@@ -9,7 +9,8 @@
 //              (vehicle.h); type = "file": file = "vehicle.toml" (vehicle_file.h),
 //              every other key overrides a parameter of that file;
 //              for vehicles initial_lateral applies to the front wheelset
-//   [contact]  table = "file.h5"; creep_model = "kalker" | "fastsim" | "polach";
+//   [contact]  table = "file.h5"; creep_model = "kalker" | "fastsim" | "polach" | "mueller"
+//              | "minov"; mueller_m (Mueller's exponent, 3);
 //              friction (running surface), friction_side, friction_angle_from_deg,
 //              friction_angle_to_deg, friction_preset (Table 1.3, e.g. "typical-dry");
 //              rail_vertical_stiffness (N/m); rail_vertical_damping (N s/m);

@@ -28,7 +28,8 @@
 
 namespace flange::runtime {
 
-enum class CreepModel { kLinearKalker, kFastsim, kPolach };
+// §1.3.1.2.2: Kalker's linear theory, FASTSIM, Polach, Mueller, Minov
+enum class CreepModel { kLinearKalker, kFastsim, kPolach, kMueller, kMinov };
 
 struct ContactSettings {
   double creep_speed_min = 0.1;            // v0* (§1.3.1.2.2), m/s
@@ -40,6 +41,7 @@ struct ContactSettings {
   FrictionLaw friction;
   CreepModel creep_model = CreepModel::kLinearKalker;
   FastsimOptions fastsim;
+  double mueller_exponent = 3.0;           // m of Mueller's model (§1.3.1.2.2.1)
   Material material;
 };
 
