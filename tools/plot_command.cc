@@ -22,6 +22,12 @@ void AddCommon(CLI::App* a, std::string* file, std::string* out, int* width, int
   a->add_option("--title", *title, "title above the figure (default: the file's name)");
 }
 
+std::string Label3(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
 std::string Axis(const std::string& name, const std::string& units) {
   return units.empty() || units == "1" ? name : name + " (" + units + ")";
 }
@@ -42,11 +48,16 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   AddCommon(track_, &file_, &out_, &width_, &height_, &title_);
   irregularities_ = app_->add_subcommand("irregularities", "vertical and lateral irregularities of both rails");
   AddCommon(irregularities_, &file_, &out_, &width_, &height_, &title_);
+  derailment_ = app_->add_subcommand("derailment", "derailment quotients of a wheelset with their limits (§1.4.3.1.4)");
+  AddCommon(derailment_, &file_, &out_, &width_, &height_, &title_);
+  derailment_->add_option("--wheelset", wheelset_, "wheelset, counted from the front from 1 (default 1)");
+  derailment_->add_option("--vs", vs_, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
 }
 
 int PlotCommand::Run() {
   if (results_->parsed()) return Results();
   if (track_->parsed()) return Track();
+  if (derailment_->parsed()) return Derailment();
   return Irregularities();
 }
 
@@ -129,6 +140,49 @@ int PlotCommand::Irregularities() {
   o.title = title_.empty() ? file_ : title_;
   render::WriteFigure(out_, o, {vert, lat});
   std::printf("%s: irregularities over %.0f m -> %s\n", file_.c_str(), d.s.back() - d.s.front(), out_.c_str());
+  return kExitOk;
+}
+
+int PlotCommand::Derailment() {
+  const h5::Reader in(file_, "results", 1);
+  const std::string xname = vs_ == "distance" ? "/distance" : "/time";
+  const h5::Dataset x = in.ReadDataset(xname);
+  const std::string base = "/wheelset" + std::to_string(wheelset_);
+  if (!in.HasObject(base + "/left/L_over_V"))
+    throw InputError(file_, base, "no such wheelset in the results (wheelsets count from 1)");
+  auto series = [&](const std::string& name, const std::string& label, int colour) {
+    render::Series s{label, x.values, in.ReadDataset(name).values};
+    s.colour = colour;
+    return s;
+  };
+  auto level = [&](double v, const std::string& label, int colour) {
+    render::Series s{label, {x.values.front(), x.values.back()}, {v, v}};
+    s.dashed = true;
+    s.colour = colour;
+    return s;
+  };
+  const double q0l = in.ReadNumberAttribute("/", "nadal_limit_left"), q0r = in.ReadNumberAttribute("/", "nadal_limit_right");
+  render::Panel nadal, russian;
+  nadal.x_label = russian.x_label = Axis(vs_, x.units);
+  nadal.y_label = "Y/Q and Weinstock";
+  nadal.series = {series(base + "/left/L_over_V", "Y/Q left", 0), series(base + "/right/L_over_V", "Y/Q right", 1),
+                  level(q0l, "Nadal limit q0 left " + Label3(q0l), 0)};
+  if (std::abs(q0r - q0l) > 1e-9) nadal.series.push_back(level(q0r, "Nadal limit q0 right " + Label3(q0r), 1));
+  if (in.HasObject(base + "/weinstock")) {
+    nadal.series.push_back(series(base + "/weinstock", "Weinstock", 2));
+    nadal.series.push_back(level(1.0, "Weinstock limit 1", 2));
+  }
+  russian.y_label = "safety factor (capped at 5)";
+  russian.series = {series(base + "/left/safety_factor", "S_RU left", 0),
+                    series(base + "/right/safety_factor", "S_RU right", 1),
+                    series(base + "/left/safety_factor_refined", "S_RU,r left", 4),
+                    series(base + "/right/safety_factor_refined", "S_RU,r right", 5), level(1.0, "limit 1", 7)};
+  render::FigureOptions o;
+  o.width = width_;
+  o.height = height_;
+  o.title = title_.empty() ? file_ + ", wheelset " + std::to_string(wheelset_) : title_;
+  render::WriteFigure(out_, o, {nadal, russian});
+  std::printf("%s: derailment quotients of wheelset %d -> %s\n", file_.c_str(), wheelset_, out_.c_str());
   return kExitOk;
 }
 

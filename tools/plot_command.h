@@ -17,10 +17,13 @@ class PlotCommand {
   int Results();
   int Track();
   int Irregularities();
+  int Derailment();
   CLI::App* app_{};
   CLI::App* results_{};
   CLI::App* track_{};
   CLI::App* irregularities_{};
+  CLI::App* derailment_{};
+  int wheelset_ = 1;
   std::string file_, out_, vs_ = "time", title_;
   std::vector<std::string> vars_;
   int width_ = 1200, height_ = 800;

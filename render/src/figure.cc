@@ -139,8 +139,11 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const Series& s = p.series[k];
-    const double* c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+    const double* c = kPalette[static_cast<std::size_t>(s.colour >= 0 ? s.colour : static_cast<int>(k)) %
+                               (sizeof kPalette / sizeof kPalette[0])];
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    const double dash[2] = {3.0 * font / 5.0, 2.0 * font / 5.0};
+    cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);
     bool pen = false;
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       const bool ok = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!p.log_x || s.x[i] > 0.0) && (!p.log_y || s.y[i] > 0.0);
@@ -155,6 +158,7 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     }
     cairo_stroke(cr);
   }
+  cairo_set_dash(cr, nullptr, 0, 0.0);
   cairo_restore(cr);
   // legend, top right, when there is more than one curve
   if (p.series.size() > 1) {
@@ -173,13 +177,18 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
     for (std::size_t k = 0; k < p.series.size(); ++k) {
-      const double* c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+      const Series& s = p.series[k];
+      const double* c = kPalette[static_cast<std::size_t>(s.colour >= 0 ? s.colour : static_cast<int>(k)) %
+                                 (sizeof kPalette / sizeof kPalette[0])];
       const double yy = ly + 0.3 * font + line * (static_cast<double>(k) + 0.5);
       cairo_set_source_rgb(cr, c[0], c[1], c[2]);
       cairo_set_line_width(cr, std::max(1.5, font / 8.0));
+      const double dash[2] = {3.0 * font / 5.0, 2.0 * font / 5.0};
+      cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);
       cairo_move_to(cr, lx + 0.5 * font, yy);
       cairo_line_to(cr, lx + 2.3 * font, yy);
       cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
       cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
       Text(cr, lx + 2.8 * font, yy, p.series[k].label, 0.0, 0.5);
     }

@@ -406,6 +406,17 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
 
 namespace {
 
+// the flange angle, friction and Nadal limit each wheel's criteria use
+void WriteLimits(h5::Writer& out, const ContactTable& table, const ContactSettings& contact) {
+  for (WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
+    const DerailmentLimits l = Limits(table, contact, side);
+    const std::string name = side == WheelSide::kLeft ? "left" : "right";
+    out.SetAttribute("/", "flange_angle_" + name + "_rad", l.flange_angle);
+    out.SetAttribute("/", "friction_" + name, l.friction);
+    out.SetAttribute("/", "nadal_limit_" + name, l.q0());
+  }
+}
+
 void WriteCommon(h5::Writer& out, const Scenario& s, const RunSummary& sum) {
   out.SetAttribute("/", "status", sum.status);
   out.SetAttribute("/", "scenario", s.text);
@@ -610,6 +621,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   h5::Writer out(results, "results", 1);
   rec.Write(out);
   WriteCommon(out, s, sum);
+  WriteLimits(out, table, m.contact);
   out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
   out.Commit();
   return sum;
@@ -651,6 +663,7 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
     out.WriteDataset(std::string("/wheelset1/") + kState[i], state[static_cast<std::size_t>(i)], kStateUnits[i], kStateDesc[i]);
   for (std::size_t side = 0; side < 2; ++side) wheel[side].Write(out, side == 0 ? "/wheelset1/left/" : "/wheelset1/right/");
   WriteCommon(out, s, sum);
+  WriteLimits(out, table, p.contact);
   out.Commit();
   return sum;
 }

@@ -177,6 +177,9 @@ check plot-results 0 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var
 check plot-results-again 0 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var wheelset1/left/Q,wheelset1/right/Q,bodies/wheelset_1/y --vs distance -o "$tmp/q2.png"
 cmp -s "$tmp/q.png" "$tmp/q2.png" || { echo "FAIL plot: the same input gave different images"; fails=$((fails+1)); }
 check plot-track 0 "$FLANGE" plot track "$tmp/layout.h5" -o "$tmp/track.svg"
+check plot-derailment 0 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 2 --vs distance -o "$tmp/derail.png"
+check plot-derailment-ws 2 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 9 -o "$tmp/x.png"
+one_line_error "no such wheelset" plot-derailment-ws
 check plot-irr 0 "$FLANGE" plot irregularities "$tmp/erri_high.h5" -o "$tmp/irr.pdf"
 for f in q.png track.svg irr.pdf; do [ -s "$tmp/$f" ] || { echo "FAIL plot: no $f"; fails=$((fails+1)); }; done
 check plot-missing 2 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var wheelset9/left/Q -o "$tmp/x.png"

@@ -13,6 +13,8 @@ namespace flange::render {
 struct Series {
   std::string label;           // legend text
   std::vector<double> x, y;    // same length; non-finite points break the line
+  bool dashed = false;         // limits and references
+  int colour = -1;             // palette index; -1: by position in the panel
 };
 
 struct Panel {
