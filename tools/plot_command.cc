@@ -1,10 +1,15 @@
 #include "plot_command.h"
 
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
 #include "cli_common.h"
+#include "flange/formats/contact_table_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/irregularity_file.h"
@@ -52,12 +57,18 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   AddCommon(derailment_, &file_, &out_, &width_, &height_, &title_);
   derailment_->add_option("--wheelset", wheelset_, "wheelset, counted from the front from 1 (default 1)");
   derailment_->add_option("--vs", vs_, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
+  contact_ = app_->add_subcommand("contact", "cross-section of a wheel on its rail at a time, with the contact forces");
+  AddCommon(contact_, &file_, &out_, &width_, &height_, &title_);
+  contact_->add_option("--time", time_, "time of the run (s)")->required();
+  contact_->add_option("--wheel", wheel_, "wheelset number and side, e.g. 1L or 3R (default 1L)");
+  contact_->add_option("--table", table_, "contact table of the run (default: the one the results name)");
 }
 
 int PlotCommand::Run() {
   if (results_->parsed()) return Results();
   if (track_->parsed()) return Track();
   if (derailment_->parsed()) return Derailment();
+  if (contact_->parsed()) return Contact();
   return Irregularities();
 }
 
@@ -183,6 +194,114 @@ int PlotCommand::Derailment() {
   o.title = title_.empty() ? file_ + ", wheelset " + std::to_string(wheelset_) : title_;
   render::WriteFigure(out_, o, {nadal, russian});
   std::printf("%s: derailment quotients of wheelset %d -> %s\n", file_.c_str(), wheelset_, out_.c_str());
+  return kExitOk;
+}
+
+int PlotCommand::Contact() {
+  const h5::Reader in(file_, "results", 1);
+  // which wheel
+  std::size_t digits = 0;
+  while (digits < wheel_.size() && std::isdigit(static_cast<unsigned char>(wheel_[digits]))) ++digits;
+  const char side_letter = digits + 1 == wheel_.size() ? static_cast<char>(std::toupper(wheel_.back())) : '?';
+  if (digits == 0 || (side_letter != 'L' && side_letter != 'R'))
+    throw std::invalid_argument("--wheel: expected a wheelset number and L or R, e.g. 1L, got '" + wheel_ + "'");
+  const int side = side_letter == 'L' ? 0 : 1;
+  const std::string base = "/wheelset" + wheel_.substr(0, digits) + (side == 0 ? "/left/" : "/right/");
+  if (!in.HasObject(base + "tread/y_rail")) throw InputError(file_, base, "no such wheel in the results");
+  // which output step
+  const std::vector<double> t = in.ReadDataset("/time").values;
+  const double step = t.size() > 1 ? t[1] - t[0] : 0.0;
+  if (t.empty() || time_ < t.front() - 0.5 * step || time_ > t.back() + 0.5 * step)
+    throw InputError(file_, "/time", "t = " + std::to_string(time_) + " s is outside the run (" + std::to_string(t.front()) +
+                                         " .. " + std::to_string(t.back()) + " s)");
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (std::abs(t[i] - time_) < std::abs(t[k] - time_)) k = i;
+  // the profiles, from the run's contact table
+  std::filesystem::path table = table_.empty() ? std::filesystem::path(in.ReadStringAttribute("/", "contact_table"))
+                                               : std::filesystem::path(table_);
+  if (table_.empty() && !std::filesystem::exists(table) && table.is_relative())
+    table = std::filesystem::path(file_).parent_path() / table;
+  if (!std::filesystem::exists(table))
+    throw InputError(file_, "contact_table", "the run's contact table " + table.string() + " is not there; give it with --table");
+  const ContactTableData data = ReadContactTable(table);
+  const ProfileData& rail = data.side[static_cast<std::size_t>(side)].rail;
+  const ProfileData& wheel = data.side[static_cast<std::size_t>(side)].wheel;
+  struct Point {
+    bool active;
+    double yr, zr, yw, zw, normal, fy;
+  };
+  auto at = [&](const std::string& slot) {
+    auto v = [&](const char* f) { return in.ReadDataset(base + slot + "/" + f).values[k] ; };
+    return Point{v("active") > 0.5, 1e3 * v("y_rail"), 1e3 * v("z_rail"), 1e3 * v("y_wheel"), 1e3 * v("z_wheel"),
+                 v("normal_force"), v("creep_force_y")};
+  };
+  const Point tread = at("tread"), flange = at("flange");
+  if (!tread.active && !flange.active)
+    throw InputError(file_, base, "the wheel has no contact at t = " + std::to_string(t[k]) + " s (lifted off its rail)");
+  const Point& ref = tread.active && (!flange.active || tread.normal >= flange.normal) ? tread : flange;
+  // the wheel turned about its contact point until its tangent is the rail's there, then moved onto it
+  auto slope = [](const ProfileData& p, double y) {
+    const double h = 0.05;
+    auto z = [&](double u) {
+      std::size_t i = 1;
+      while (i + 1 < p.y_mm.size() && p.y_mm[i] < u) ++i;
+      const double a = (u - p.y_mm[i - 1]) / (p.y_mm[i] - p.y_mm[i - 1]);
+      return p.z_mm[i - 1] + a * (p.z_mm[i] - p.z_mm[i - 1]);
+    };
+    return std::atan((z(y + h) - z(y - h)) / (2.0 * h));
+  };
+  const double rail_angle = slope(rail, ref.yr), turn = rail_angle - slope(wheel, ref.yw);
+  const double c = std::cos(turn), s = std::sin(turn);
+  render::Series rail_line{"rail " + rail.name, rail.y_mm, rail.z_mm}, wheel_line{"wheel " + wheel.name, {}, {}};
+  rail_line.colour = 7;
+  wheel_line.colour = 0;
+  for (std::size_t i = 0; i < wheel.y_mm.size(); ++i) {
+    const double dy = wheel.y_mm[i] - ref.yw, dz = wheel.z_mm[i] - ref.zw;
+    wheel_line.x.push_back(ref.yr + c * dy - s * dz);
+    wheel_line.y.push_back(ref.zr + s * dy + c * dz);
+  }
+  // forces on the wheel at each contact: normal along the rail's normal,
+  // lateral creep along its tangent; 20 mm per 100 kN
+  const double scale = 20.0 / 1e5, nan = std::numeric_limits<double>::quiet_NaN();
+  render::Series normal{"normal force (20 mm per 100 kN)", {}, {}}, creep{"lateral creep force", {}, {}};
+  normal.colour = 1;
+  creep.colour = 2;
+  auto arrow = [&](render::Series* out, double x0, double y0, double dx, double dy) {
+    const double len = std::hypot(dx, dy);
+    if (len < 1e-6) return;
+    const double ux = dx / len, uy = dy / len, head = std::min(2.0, 0.4 * len);
+    for (double v : {x0, x0 + dx, nan, x0 + dx, x0 + dx - head * (ux + 0.5 * uy), nan, x0 + dx, x0 + dx - head * (ux - 0.5 * uy), nan})
+      out->x.push_back(v);
+    for (double v : {y0, y0 + dy, nan, y0 + dy, y0 + dy - head * (uy - 0.5 * ux), nan, y0 + dy, y0 + dy - head * (uy + 0.5 * ux), nan})
+      out->y.push_back(v);
+  };
+  std::string forces;
+  for (const Point* p : {&tread, &flange}) {
+    if (!p->active) continue;
+    const double a = slope(rail, p->yr), nx = -std::sin(a), ny = std::cos(a);
+    arrow(&normal, p->yr, p->zr, scale * p->normal * nx, scale * p->normal * ny);
+    arrow(&creep, p->yr, p->zr, scale * p->fy * ny, -scale * p->fy * nx);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s N %.1f kN", p == &tread ? "tread" : "flange", 1e-3 * p->normal);
+    forces += (forces.empty() ? "" : ", ") + std::string(buf);
+  }
+  render::Panel panel;
+  panel.x_label = "y (mm, rail profile frame)";
+  panel.y_label = "z (mm)";
+  panel.equal_aspect = true;
+  panel.series = {rail_line, wheel_line};
+  if (!normal.x.empty()) panel.series.push_back(normal);
+  if (!creep.x.empty()) panel.series.push_back(creep);
+  render::FigureOptions o;
+  o.width = width_;
+  o.height = height_;
+  char title[256];
+  std::snprintf(title, sizeof title, "wheelset %s %s at t = %.3f s: %s", wheel_.substr(0, digits).c_str(),
+                side == 0 ? "left" : "right", t[k], forces.c_str());
+  o.title = title_.empty() ? title : title_;
+  render::WriteFigure(out_, o, {panel});
+  std::printf("%s: %s -> %s\n", file_.c_str(), title, out_.c_str());
   return kExitOk;
 }
 

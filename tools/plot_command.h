@@ -18,11 +18,15 @@ class PlotCommand {
   int Track();
   int Irregularities();
   int Derailment();
+  int Contact();
   CLI::App* app_{};
   CLI::App* results_{};
   CLI::App* track_{};
   CLI::App* irregularities_{};
   CLI::App* derailment_{};
+  CLI::App* contact_{};
+  double time_ = 0.0;
+  std::string wheel_ = "1L", table_;
   int wheelset_ = 1;
   std::string file_, out_, vs_ = "time", title_;
   std::vector<std::string> vars_;

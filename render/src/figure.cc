@@ -103,6 +103,19 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   ry.hi += pad;
   // plot area inside the panel: room for tick labels and axis labels
   const double left = x0 + 5.5 * font, right = x0 + w - 1.5 * font, top = y0 + 1.0 * font, bottom = y0 + h - 3.5 * font;
+  if (p.equal_aspect) {
+    // widen the range that is drawn at the finer scale
+    const double sx = (rx.hi - rx.lo) / (right - left), sy = (ry.hi - ry.lo) / (bottom - top);
+    if (sx > sy) {
+      const double c = 0.5 * (ry.lo + ry.hi), half = 0.5 * sx * (bottom - top);
+      ry.lo = c - half;
+      ry.hi = c + half;
+    } else {
+      const double c = 0.5 * (rx.lo + rx.hi), half = 0.5 * sy * (right - left);
+      rx.lo = c - half;
+      rx.hi = c + half;
+    }
+  }
   auto px = [&](double v) { return left + (v - rx.lo) / (rx.hi - rx.lo) * (right - left); };
   auto py = [&](double v) { return bottom - (v - ry.lo) / (ry.hi - ry.lo) * (bottom - top); };
   cairo_set_font_size(cr, font);

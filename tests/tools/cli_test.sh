@@ -178,6 +178,11 @@ check plot-results-again 0 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5"
 cmp -s "$tmp/q.png" "$tmp/q2.png" || { echo "FAIL plot: the same input gave different images"; fails=$((fails+1)); }
 check plot-track 0 "$FLANGE" plot track "$tmp/layout.h5" -o "$tmp/track.svg"
 check plot-derailment 0 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 2 --vs distance -o "$tmp/derail.png"
+check plot-contact 0 "$FLANGE" plot contact "$tmp/vehicle1_curve_r1200.h5" --time 5 --wheel 1R --table "$tmp/table.h5" -o "$tmp/contact.png"
+check plot-contact-time 2 "$FLANGE" plot contact "$tmp/vehicle1_curve_r1200.h5" --time 50 --wheel 1R --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "is outside the run" plot-contact-time
+check plot-contact-wheel 2 "$FLANGE" plot contact "$tmp/vehicle1_curve_r1200.h5" --time 5 --wheel 1X --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "expected a wheelset number and L or R" plot-contact-wheel
 check plot-derailment-ws 2 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 9 -o "$tmp/x.png"
 one_line_error "no such wheelset" plot-derailment-ws
 check plot-irr 0 "$FLANGE" plot irregularities "$tmp/erri_high.h5" -o "$tmp/irr.pdf"

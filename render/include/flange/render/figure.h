@@ -21,6 +21,7 @@ struct Panel {
   std::string x_label, y_label;  // with units, e.g. "distance (m)"
   std::vector<Series> series;
   bool log_x = false, log_y = false;
+  bool equal_aspect = false;     // one unit is as long on both axes (cross-sections)
 };
 
 struct FigureOptions {
