@@ -57,6 +57,8 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   AddCommon(derailment_, &file_, &out_, &width_, &height_, &title_);
   derailment_->add_option("--wheelset", wheelset_, "wheelset, counted from the front from 1 (default 1)");
   derailment_->add_option("--vs", vs_, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
+  pair_ = app_->add_subcommand("pair", "a profile pair: contact points, rolling radius difference, contact angles, conicity");
+  AddCommon(pair_, &file_, &out_, &width_, &height_, &title_);
   contact_ = app_->add_subcommand("contact", "cross-section of a wheel on its rail at a time, with the contact forces");
   AddCommon(contact_, &file_, &out_, &width_, &height_, &title_);
   contact_->add_option("--time", time_, "time of the run (s)")->required();
@@ -69,6 +71,7 @@ int PlotCommand::Run() {
   if (track_->parsed()) return Track();
   if (derailment_->parsed()) return Derailment();
   if (contact_->parsed()) return Contact();
+  if (pair_->parsed()) return Pair();
   return Irregularities();
 }
 
@@ -194,6 +197,49 @@ int PlotCommand::Derailment() {
   o.title = title_.empty() ? file_ + ", wheelset " + std::to_string(wheelset_) : title_;
   render::WriteFigure(out_, o, {nadal, russian});
   std::printf("%s: derailment quotients of wheelset %d -> %s\n", file_.c_str(), wheelset_, out_.c_str());
+  return kExitOk;
+}
+
+int PlotCommand::Pair() {
+  const h5::Reader in(file_, "pair-analysis", 1);
+  auto mm = [&](const std::string& name) {
+    std::vector<double> v = in.ReadDataset(name).values;
+    for (double& x : v) x *= 1e3;
+    return v;
+  };
+  auto deg = [&](const std::string& name) {
+    std::vector<double> v = in.ReadDataset(name).values;
+    for (double& x : v) x *= 180.0 / M_PI;
+    return v;
+  };
+  const std::vector<double> y = mm("/y");
+  // where the contact points lie on the rail and on the wheel over the shifts
+  render::Panel points;
+  points.x_label = "y (mm, profile frames)";
+  points.y_label = "z (mm)";
+  points.equal_aspect = true;
+  points.series = {{"left rail", mm("/left/y_rail"), mm("/left/z_rail")},
+                   {"left wheel", mm("/left/y_wheel"), mm("/left/z_wheel")}};
+  render::Panel rrd, angle, conicity;
+  rrd.x_label = angle.x_label = "lateral shift y (mm)";
+  rrd.y_label = "rolling radius difference (mm)";
+  rrd.series = {{"r_left - r_right", y, mm("/dr")}};
+  const double lambda = in.ReadNumberAttribute("/", "lambda");
+  render::Series linear{"2 lambda y, lambda " + Label3(lambda), y, {}};
+  for (double v : y) linear.y.push_back(2.0 * lambda * v);
+  linear.dashed = true;
+  rrd.series.push_back(linear);
+  angle.y_label = "contact angle (deg)";
+  angle.series = {{"left", y, deg("/left/contact_angle")}, {"right", y, deg("/right/contact_angle")}};
+  conicity.x_label = "amplitude (mm)";
+  conicity.y_label = "equivalent conicity (EN 15302)";
+  conicity.series = {{"tan gamma_e", mm("/conicity/amplitude"), in.ReadDataset("/conicity/tan_gamma_e").values}};
+  render::FigureOptions o;
+  o.width = width_;
+  o.height = std::max(height_, 1200);
+  o.title = title_.empty() ? file_ : title_;
+  render::WriteFigure(out_, o, {points, rrd, angle, conicity});
+  std::printf("%s: contact points, dr, contact angles and conicity -> %s\n", file_.c_str(), out_.c_str());
   return kExitOk;
 }
 

@@ -19,12 +19,14 @@ class PlotCommand {
   int Irregularities();
   int Derailment();
   int Contact();
+  int Pair();
   CLI::App* app_{};
   CLI::App* results_{};
   CLI::App* track_{};
   CLI::App* irregularities_{};
   CLI::App* derailment_{};
   CLI::App* contact_{};
+  CLI::App* pair_{};
   double time_ = 0.0;
   std::string wheel_ = "1L", table_;
   int wheelset_ = 1;
