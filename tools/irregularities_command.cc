@@ -10,6 +10,7 @@
 #include "flange/formats/error.h"
 #include "flange/formats/irregularity_file.h"
 #include "flange/tracks/irregularity.h"
+#include "flange/tracks/realisation_spectra.h"
 #include "flange/tracks/welch.h"
 
 namespace flange::cli {
@@ -194,53 +195,20 @@ int IrregularitiesCommand::Generate() {
 
 int IrregularitiesCommand::Check() {
   const IrregularityFileData d = ReadIrregularityFile(input_);
-  const auto it = d.text.find("spectrum");
-  if (it == d.text.end()) throw InputError(input_, "", "no 'spectrum' attribute: the file was not made from a spectrum");
-  auto num = [&](const char* k) {
-    const auto n = d.numbers.find(k);
-    if (n == d.numbers.end()) throw InputError(input_, "", std::string("missing attribute '") + k + "'");
-    return n->second;
-  };
-  std::unique_ptr<tracks::Spectrum> spectrum;
-  if (!d.spectrum_omega.empty())
-    spectrum = tracks::MakeTableSpectrum(it->second, {d.spectrum_omega, d.spectrum_psd_sum},
-                                         {d.spectrum_psd_difference.empty() ? std::vector<double>{} : d.spectrum_omega,
-                                          d.spectrum_psd_difference});
-  else {
-    const auto diff = d.text.find("difference");
-    spectrum = tracks::MakeSpectrum(it->second, diff == d.text.end() ? "" : diff->second, num("circular") > 0.5);
-  }
-  const double step = d.s[1] - d.s[0];
-  const double wmin = kTwoPi / num("lmax_m"), wmax = kTwoPi / num("lmin_m");
-  const double sv = num("scale_vertical"), sl = num("scale_lateral");
-  const std::size_t from = static_cast<std::size_t>(std::ceil((num("ramp_zero_m") + num("ramp_length_m")) / step));
-  if (d.text.count("deterministic")) std::cout << "note: the file also holds deterministic irregularities; they add to the estimate\n";
-  // segments long enough to resolve the longest wavelength four times over
-  std::size_t seg = 16;
-  while (static_cast<double>(seg) * step < 4.0 * num("lmax_m")) seg <<= 1;
-  const std::size_t n = d.s.size() - std::min(from, d.s.size());
-  if (seg > n / 3) throw InputError(input_, "", "record too short for a Welch estimate down to Lmax (need about 12 Lmax after the ramp)");
+  const tracks::RealisationSpectra r = tracks::EstimateSpectra(d, input_);
+  if (r.deterministic) std::cout << "note: the file also holds deterministic irregularities; they add to the estimate\n";
   bool ok = true;
-  std::cout << input_ << ": " << it->second << ", Welch (Hann, " << seg << " samples, 50% overlap) against the target, octave bands\n";
-  for (int ci = 0; ci < tracks::kComponentCount; ++ci) {
-    const auto comp = static_cast<tracks::Component>(ci);
-    const bool vertical = comp == tracks::kVerticalHalfSum || comp == tracks::kVerticalHalfDifference;
-    const bool sum = comp == tracks::kVerticalHalfSum || comp == tracks::kLateralHalfSum;
-    const std::vector<double>& l = vertical ? d.vertical_left : d.lateral_left;
-    const std::vector<double>& r = vertical ? d.vertical_right : d.lateral_right;
-    const double scale = vertical ? sv : sl;
-    std::vector<double> x;
-    for (std::size_t i = from; i < d.s.size(); ++i) x.push_back((sum ? l[i] + r[i] : l[i] - r[i]) / (2.0 * scale));
-    if (tracks::BandVariance(*spectrum, comp, wmin, wmax) == 0.0) {
-      std::cout << "  " << tracks::ComponentName(comp) << ": target 0, rms " << Fmt(Rms(x) * 1e3, 3) << " mm\n";
+  std::cout << input_ << ": " << r.spectrum << ", Welch (Hann, " << r.segment << " samples, 50% overlap) against the target, octave bands\n";
+  for (const tracks::ComponentSpectra& c : r.components) {
+    if (!c.has_target) {
+      std::cout << "  " << tracks::ComponentName(c.component) << ": target 0, rms " << Fmt(Rms(c.signal) * 1e3, 3) << " mm\n";
       continue;
     }
-    const tracks::PsdEstimate e = tracks::Welch(x, step, seg);
-    std::cout << "  " << tracks::ComponentName(comp) << ":";
+    std::cout << "  " << tracks::ComponentName(c.component) << ":";
     // octave bands inside the band, one octave in from each end (window leakage)
-    for (double lo = 2.0 * wmin; lo * 2.0 <= wmax / 2.0 * (1 + 1e-9); lo *= 2.0) {
-      const double target = tracks::BandVariance(*spectrum, comp, lo, 2.0 * lo);
-      const double got = tracks::BandIntegral(e, lo, 2.0 * lo);
+    for (double lo = 2.0 * r.omega_min; lo * 2.0 <= r.omega_max / 2.0 * (1 + 1e-9); lo *= 2.0) {
+      const double target = tracks::BandVariance(*r.target, c.component, lo, 2.0 * lo);
+      const double got = tracks::BandIntegral(c.estimate, lo, 2.0 * lo);
       const double db = 10.0 * std::log10(got / target);
       const bool pass = std::abs(db) <= tolerance_db_;
       ok = ok && pass;

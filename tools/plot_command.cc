@@ -15,6 +15,7 @@
 #include "flange/formats/irregularity_file.h"
 #include "flange/formats/track_file.h"
 #include "flange/render/figure.h"
+#include "flange/tracks/realisation_spectra.h"
 
 namespace flange::cli {
 namespace {
@@ -51,7 +52,7 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   results_->footer("Example: flange plot results results.h5 --var wheelset1/left/Q,wheelset1/right/Q --vs distance -o q.png");
   track_ = app_->add_subcommand("track", "plan view, curvature and cant against distance");
   AddCommon(track_, &file_, &out_, &width_, &height_, &title_);
-  irregularities_ = app_->add_subcommand("irregularities", "vertical and lateral irregularities of both rails");
+  irregularities_ = app_->add_subcommand("irregularities", "irregularities of both rails and their PSD against the target spectrum");
   AddCommon(irregularities_, &file_, &out_, &width_, &height_, &title_);
   derailment_ = app_->add_subcommand("derailment", "derailment quotients of a wheelset with their limits (§1.4.3.1.4)");
   AddCommon(derailment_, &file_, &out_, &width_, &height_, &title_);
@@ -148,12 +149,45 @@ int PlotCommand::Irregularities() {
   lat.y_label = "lateral (mm, + left)";
   vert.series = {{"left rail", d.s, mm(d.vertical_left)}, {"right rail", d.s, mm(d.vertical_right)}};
   lat.series = {{"left rail", d.s, mm(d.lateral_left)}, {"right rail", d.s, mm(d.lateral_right)}};
+  std::vector<render::Panel> panels{vert, lat};
+  // the realisation's spectra against its target, when it was made from one
+  std::string note;
+  if (d.text.count("spectrum")) try {
+    const tracks::RealisationSpectra r = tracks::EstimateSpectra(d, file_);
+    render::Panel psd;
+    psd.x_label = "wavenumber (rad/m)";
+    psd.y_label = "PSD (m² / (rad/m))";
+    psd.log_x = psd.log_y = true;
+    int colour = 0;
+    for (const tracks::ComponentSpectra& c : r.components) {
+      if (!c.has_target) continue;
+      // inside the band it was made in (beyond it the target is 0)
+      render::Series e{std::string(tracks::ComponentName(c.component)) + " (Welch)", {}, {}};
+      render::Series t{"target", {}, {}};
+      for (std::size_t i = 0; i < c.estimate.omega.size(); ++i) {
+        const double w = c.estimate.omega[i];
+        if (w < r.omega_min || w > r.omega_max) continue;
+        e.x.push_back(w);
+        e.y.push_back(c.estimate.psd[i]);
+        t.x.push_back(w);
+        t.y.push_back(c.target[i]);
+      }
+      e.colour = t.colour = colour++;
+      t.dashed = true;
+      psd.series.push_back(e);
+      psd.series.push_back(t);
+    }
+    if (!psd.series.empty()) panels.push_back(psd);
+  } catch (const InputError& e) {
+    note = std::string(" (no PSD panel: ") + e.what() + ")";
+  }
   render::FigureOptions o;
   o.width = width_;
-  o.height = height_;
+  o.height = panels.size() > 2 ? std::max(height_, 1100) : height_;
   o.title = title_.empty() ? file_ : title_;
-  render::WriteFigure(out_, o, {vert, lat});
-  std::printf("%s: irregularities over %.0f m -> %s\n", file_.c_str(), d.s.back() - d.s.front(), out_.c_str());
+  render::WriteFigure(out_, o, panels);
+  std::printf("%s: irregularities over %.0f m%s -> %s\n", file_.c_str(), d.s.back() - d.s.front(),
+              panels.size() > 2 ? " and their PSD against the target" : note.c_str(), out_.c_str());
   return kExitOk;
 }
 

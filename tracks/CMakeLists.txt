@@ -12,7 +12,8 @@ add_library(flange_tracks
   src/spectrum.cc
   src/synthesis.cc
   src/irregularity.cc
-  src/welch.cc)
+  src/welch.cc
+  src/realisation_spectra.cc)
 add_library(flange::tracks ALIAS flange_tracks)
 target_include_directories(flange_tracks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flange_tracks PUBLIC flange::formats

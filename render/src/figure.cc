@@ -32,6 +32,15 @@ struct Range {
   bool valid() const { return lo <= hi; }
 };
 
+// a decade tick of a logarithmic axis: 0.01, 0.1, 1, 10, 100 or 1e-05, 1e+06
+std::string DecadeLabel(double exponent) {
+  char buf[32];
+  const int e = static_cast<int>(std::lround(exponent));
+  if (e >= -2 && e <= 3) std::snprintf(buf, sizeof buf, "%g", std::pow(10.0, e));
+  else std::snprintf(buf, sizeof buf, "1e%d", e);
+  return buf;
+}
+
 std::string Label(double v, double step) {
   char buf[32];
   if (std::abs(v) < 1e-12 * std::max(1.0, step)) v = 0.0;
@@ -121,7 +130,15 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   cairo_set_font_size(cr, font);
   cairo_set_line_width(cr, std::max(1.0, font / 14.0));
   // grid and ticks
-  const std::vector<double> xt = NiceTicks(rx.lo, rx.hi, 8), yt = NiceTicks(ry.lo, ry.hi, 6);
+  // logarithmic axes tick whole decades
+  auto ticks = [](const Range& r, bool log, int target) {
+    if (!log) return NiceTicks(r.lo, r.hi, target);
+    std::vector<double> t;
+    const int every = std::max(1, static_cast<int>(std::ceil((r.hi - r.lo) / target)));
+    for (double d = std::ceil(r.lo); d <= r.hi + 1e-9; d += every) t.push_back(d);
+    return t;
+  };
+  const std::vector<double> xt = ticks(rx, p.log_x, 8), yt = ticks(ry, p.log_y, 6);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
   for (double t : xt) {
@@ -137,9 +154,9 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   const int ex = p.log_x ? 0 : Exponent(xt), ey = p.log_y ? 0 : Exponent(yt);
   const double sx = std::pow(10.0, -ex), sy = std::pow(10.0, -ey);
   for (double t : xt)
-    Text(cr, px(t), bottom + 0.4 * font, p.log_x ? Label(std::pow(10.0, t), std::pow(10.0, t)) : Label(t * sx, xstep * sx), 0.5, 1.0);
+    Text(cr, px(t), bottom + 0.4 * font, p.log_x ? DecadeLabel(t) : Label(t * sx, xstep * sx), 0.5, 1.0);
   for (double t : yt)
-    Text(cr, left - 0.4 * font, py(t), p.log_y ? Label(std::pow(10.0, t), std::pow(10.0, t)) : Label(t * sy, ystep * sy), 1.0, 0.5);
+    Text(cr, left - 0.4 * font, py(t), p.log_y ? DecadeLabel(t) : Label(t * sy, ystep * sy), 1.0, 0.5);
   Text(cr, 0.5 * (left + right), bottom + 2.0 * font, Scaled(p.x_label, ex), 0.5, 1.0);
   Text(cr, x0 + 1.0 * font, 0.5 * (top + bottom), Scaled(p.y_label, ey), 0.5, 1.0, -M_PI / 2.0);
   cairo_rectangle(cr, left, top, right - left, bottom - top);

@@ -189,6 +189,8 @@ one_line_error "(expected 'pair-analysis')" plot-pair-kind
 check plot-derailment-ws 2 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 9 -o "$tmp/x.png"
 one_line_error "no such wheelset" plot-derailment-ws
 check plot-irr 0 "$FLANGE" plot irregularities "$tmp/erri_high.h5" -o "$tmp/irr.pdf"
+check plot-irr-psd 0 "$FLANGE" plot irregularities "$tmp/irr.h5" -o "$tmp/irr_psd.png"
+grep -q "and their PSD against the target" "$tmp/out" || { echo "FAIL plot: no PSD panel for a 2 km realisation"; fails=$((fails+1)); }
 for f in q.png track.svg irr.pdf; do [ -s "$tmp/$f" ] || { echo "FAIL plot: no $f"; fails=$((fails+1)); }; done
 check plot-missing 2 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var wheelset9/left/Q -o "$tmp/x.png"
 one_line_error "/wheelset9/left/Q: no such variable" plot-missing
