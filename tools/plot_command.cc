@@ -58,6 +58,10 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   AddCommon(derailment_, &file_, &out_, &width_, &height_, &title_);
   derailment_->add_option("--wheelset", wheelset_, "wheelset, counted from the front from 1 (default 1)");
   derailment_->add_option("--vs", vs_, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
+  gangway_ = app_->add_subcommand("gangway", "a wheelset's lateral motion inside the flangeway (Figure 1.245)");
+  AddCommon(gangway_, &file_, &out_, &width_, &height_, &title_);
+  gangway_->add_option("--wheelset", wheelset_, "wheelset, counted from the front from 1 (default 1)");
+  gangway_->add_option("--vs", vs_, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
   pair_ = app_->add_subcommand("pair", "a profile pair: contact points, rolling radius difference, contact angles, conicity");
   AddCommon(pair_, &file_, &out_, &width_, &height_, &title_);
   contact_ = app_->add_subcommand("contact", "cross-section of a wheel on its rail at a time, with the contact forces");
@@ -73,6 +77,7 @@ int PlotCommand::Run() {
   if (derailment_->parsed()) return Derailment();
   if (contact_->parsed()) return Contact();
   if (pair_->parsed()) return Pair();
+  if (gangway_->parsed()) return Gangway();
   return Irregularities();
 }
 
@@ -231,6 +236,51 @@ int PlotCommand::Derailment() {
   o.title = title_.empty() ? file_ + ", wheelset " + std::to_string(wheelset_) : title_;
   render::WriteFigure(out_, o, {nadal, russian});
   std::printf("%s: derailment quotients of wheelset %d -> %s\n", file_.c_str(), wheelset_, out_.c_str());
+  return kExitOk;
+}
+
+int PlotCommand::Gangway() {
+  const h5::Reader in(file_, "results", 1);
+  const std::string xname = vs_ == "distance" ? "/distance" : "/time";
+  const h5::Dataset x = in.ReadDataset(xname);
+  const std::string base = "/wheelset" + std::to_string(wheelset_);
+  const std::string body = "/bodies/wheelset_" + std::to_string(wheelset_) + "/y";
+  if (!in.HasObject(base + "/left/irregularity_lateral") || !in.HasObject(body))
+    throw InputError(file_, base, "no such wheelset with its track data in the results (wheelsets count from 1)");
+  for (const char* a : {"flange_clearance_left_m", "flange_clearance_right_m"})
+    if (!in.HasAttribute("/", a))
+      throw InputError(file_, "/", std::string("no attribute '") + a + "' (the profile pair has no two-point contact)");
+  const double cl = in.ReadNumberAttribute("/", "flange_clearance_left_m"),
+               cr = in.ReadNumberAttribute("/", "flange_clearance_right_m");
+  auto mm = [&](const std::string& n) {
+    std::vector<double> v = in.ReadDataset(n).values;
+    for (double& e : v) e *= 1e3;
+    return v;
+  };
+  // where each flange touches: the rail's lateral irregularity and deflection
+  // (outward) and the flange clearance
+  const std::vector<double> il = mm(base + "/left/irregularity_lateral"), ir = mm(base + "/right/irregularity_lateral");
+  const std::vector<double> ul = mm(base + "/left/rail_lateral_deflection"), ur = mm(base + "/right/rail_lateral_deflection");
+  render::Series left{"left flange contact", x.values, {}}, right{"right flange contact", x.values, {}},
+      ws{"wheelset lateral position", x.values, mm(body)};
+  for (std::size_t i = 0; i < il.size(); ++i) {
+    left.y.push_back(il[i] + ul[i] + 1e3 * cl);
+    right.y.push_back(ir[i] - ur[i] - 1e3 * cr);
+  }
+  left.colour = right.colour = 7;
+  right.dashed = true;
+  ws.colour = 0;
+  render::Panel p;
+  p.x_label = Axis(vs_, x.units);
+  p.y_label = "lateral (mm, + left)";
+  p.series = {ws, left, right};
+  render::FigureOptions o;
+  o.width = width_;
+  o.height = height_;
+  o.title = title_.empty() ? file_ + ", wheelset " + std::to_string(wheelset_) + " in its flangeway" : title_;
+  render::WriteFigure(out_, o, {p});
+  std::printf("%s: wheelset %d in its flangeway (clearance %.2f / %.2f mm) -> %s\n", file_.c_str(), wheelset_, 1e3 * cl,
+              1e3 * cr, out_.c_str());
   return kExitOk;
 }
 

@@ -20,6 +20,7 @@ class PlotCommand {
   int Derailment();
   int Contact();
   int Pair();
+  int Gangway();
   CLI::App* app_{};
   CLI::App* results_{};
   CLI::App* track_{};
@@ -27,6 +28,7 @@ class PlotCommand {
   CLI::App* derailment_{};
   CLI::App* contact_{};
   CLI::App* pair_{};
+  CLI::App* gangway_{};
   double time_ = 0.0;
   std::string wheel_ = "1L", table_;
   int wheelset_ = 1;

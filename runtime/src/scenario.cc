@@ -414,6 +414,12 @@ void WriteLimits(h5::Writer& out, const ContactTable& table, const ContactSettin
     out.SetAttribute("/", "flange_angle_" + name + "_rad", l.flange_angle);
     out.SetAttribute("/", "friction_" + name, l.friction);
     out.SetAttribute("/", "nadal_limit_" + name, l.q0());
+    // the wheelset's lateral shift toward this rail at which its flange
+    // reaches two-point contact (scr_scw - dy*, dalpha = 0)
+    double dy_star = 0.0;
+    if (table.CriticalOffset(side, 0.0, &dy_star))
+      out.SetAttribute("/", "flange_clearance_" + name + "_m",
+                       table.data().side[side == WheelSide::kLeft ? 0 : 1].scr_scw_m - dy_star);
   }
 }
 

@@ -184,6 +184,7 @@ one_line_error "is outside the run" plot-contact-time
 check plot-contact-wheel 2 "$FLANGE" plot contact "$tmp/vehicle1_curve_r1200.h5" --time 5 --wheel 1X --table "$tmp/table.h5" -o "$tmp/x.png"
 one_line_error "expected a wheelset number and L or R" plot-contact-wheel
 check plot-pair 0 "$FLANGE" plot pair "$tmp/pair.h5" -o "$tmp/pair.svg"
+check plot-gangway 0 "$FLANGE" plot gangway "$tmp/vehicle1_curve_r1200.h5" --wheelset 1 --vs distance -o "$tmp/gangway.png"
 check plot-pair-kind 2 "$FLANGE" plot pair "$tmp/vehicle1_curve_r1200.h5" -o "$tmp/x.png"
 one_line_error "(expected 'pair-analysis')" plot-pair-kind
 check plot-derailment-ws 2 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 9 -o "$tmp/x.png"
