@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   flange::cli::IrregularitiesCommand irregularities(app);
   flange::cli::RunCommand run(app);
   flange::cli::PlotCommand plot(app);
+  flange::cli::ReportCommand report(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (irregularities.parsed()) return irregularities.Run();
     if (run.parsed()) return run.Run();
     if (plot.parsed()) return plot.Run();
+    if (report.parsed()) return report.Run();
     return profile.Run();
   });
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli_common.h"
+#include "flange/formats/atomic_file.h"
 #include "flange/formats/contact_table_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
@@ -432,6 +433,116 @@ int PlotCommand::Contact() {
   o.title = title_.empty() ? title : title_;
   render::WriteFigure(out_, o, {panel});
   std::printf("%s: %s -> %s\n", file_.c_str(), title, out_.c_str());
+  return kExitOk;
+}
+
+ReportCommand::ReportCommand(CLI::App& parent) {
+  app_ = parent.add_subcommand("report", "a folder of standard figures of a results file with an index page");
+  app_->add_option("file", file_, "results HDF5 file (flange run)")->required();
+  app_->add_option("-o,--out", out_, "report folder (created)")->required();
+  app_->add_option("--table", table_, "contact table of the run (default: the one the results name)");
+  app_->footer("Example: flange report results.h5 -o report/");
+}
+
+int ReportCommand::Run() {
+  const h5::Reader in(file_, "results", 1);
+  const std::filesystem::path dir(out_);
+  std::filesystem::create_directories(dir);
+  PlotCommand plot;
+  plot.file_ = file_;
+  plot.table_ = table_;
+  plot.vs_ = "distance";
+  std::vector<std::pair<std::string, std::string>> figures;  // file, caption
+  auto draw = [&](const std::string& name, const std::string& caption, int (PlotCommand::*f)()) {
+    plot.out_ = (dir / name).string();
+    plot.title_.clear();
+    (plot.*f)();
+    figures.emplace_back(name, caption);
+  };
+  // the largest values and where they are
+  struct Peak {
+    double value = -1.0, time = 0.0;
+    std::string where;
+  };
+  Peak q, y, lv, weinstock;
+  Peak safety{1e300, 0.0, ""};
+  const std::vector<double> t = in.ReadDataset("/time").values;
+  auto scan = [&](const std::string& name, const std::string& where, Peak* p, bool smallest = false) {
+    if (!in.HasObject(name)) return;
+    const std::vector<double> v = in.ReadDataset(name).values;
+    for (std::size_t i = 0; i < v.size() && i < t.size(); ++i) {
+      const double a = smallest ? v[i] : std::abs(v[i]);
+      if (smallest ? a < p->value : a > p->value) *p = {a, t[i], where};
+    }
+  };
+  int wheelsets = 0;
+  while (in.HasObject("/wheelset" + std::to_string(wheelsets + 1) + "/left/Q")) ++wheelsets;
+  if (wheelsets == 0) throw InputError(file_, "/wheelset1/left/Q", "no wheel forces in the results");
+  for (int k = 1; k <= wheelsets; ++k) {
+    const std::string ws = "/wheelset" + std::to_string(k);
+    for (const char* side : {"left", "right"}) {
+      const std::string where = "wheelset " + std::to_string(k) + " " + side;
+      scan(ws + "/" + side + "/Q", where, &q);
+      scan(ws + "/" + side + "/Y", where, &y);
+      scan(ws + "/" + side + "/L_over_V", where, &lv);
+      scan(ws + "/" + side + "/safety_factor", where, &safety, true);
+    }
+    scan(ws + "/weinstock", "wheelset " + std::to_string(k), &weinstock);
+    plot.vars_ = {ws.substr(1) + "/left/Q", ws.substr(1) + "/right/Q", ws.substr(1) + "/left/Y", ws.substr(1) + "/right/Y"};
+    draw("wheel_forces_" + std::to_string(k) + ".png", "wheel forces Q and Y of wheelset " + std::to_string(k),
+         &PlotCommand::Results);
+    plot.wheelset_ = k;
+    if (in.HasObject(ws + "/weinstock"))
+      draw("derailment_" + std::to_string(k) + ".png", "derailment criteria of wheelset " + std::to_string(k) + " with their limits",
+           &PlotCommand::Derailment);
+    if (in.HasAttribute("/", "flange_clearance_left_m") && in.HasObject("/bodies/wheelset_" + std::to_string(k) + "/y"))
+      draw("gangway_" + std::to_string(k) + ".png", "wheelset " + std::to_string(k) + " in its flangeway",
+           &PlotCommand::Gangway);
+  }
+  if (in.HasObject("/bodies/car_body/y_acceleration")) {
+    plot.vars_ = {"bodies/car_body/y_acceleration", "bodies/car_body/z_acceleration"};
+    draw("car_body_accelerations.png", "car body accelerations at its centre of gravity (track frame)",
+         &PlotCommand::Results);
+  }
+  // the contact window where Y/Q is largest (needs the run's contact table)
+  std::string contact_note;
+  if (lv.value > 0.0) {
+    const std::size_t sp = lv.where.rfind(' ');
+    plot.wheel_ = lv.where.substr(std::string("wheelset ").size(), sp - std::string("wheelset ").size()) +
+                  (lv.where.substr(sp + 1) == "left" ? "L" : "R");
+    plot.time_ = lv.time;
+    try {
+      draw("contact_max_y_over_q.png", "contact at the largest Y/Q (" + lv.where + ", t = " + Label3(lv.time) + " s)",
+           &PlotCommand::Contact);
+    } catch (const InputError& e) {
+      contact_note = std::string("\nNo contact window: ") + e.what() + "\n";
+    }
+  }
+  // the index
+  auto num = [&](const char* a) { return in.HasAttribute("/", a) ? in.ReadNumberAttribute("/", a) : 0.0; };
+  char buf[2048];
+  std::string md = "# Run report: " + std::filesystem::path(file_).filename().string() + "\n\n";
+  md += "- status: " + in.ReadStringAttribute("/", "status") + "\n";
+  md += "- vehicle: " +
+        in.ReadStringAttribute("/", in.HasAttribute("/", "vehicle_name") ? "vehicle_name" : "vehicle") + ", track: " +
+        (in.HasAttribute("/", "track") ? in.ReadStringAttribute("/", "track") : std::string("tangent")) + "\n";
+  std::snprintf(buf, sizeof buf,
+                "- simulated %.3f s in %.3f s wall; %.0f steps, %.0f right-hand sides, %.0f Jacobians\n\n"
+                "| quantity | largest | where | t (s) |\n|---|---|---|---|\n"
+                "| Q (kN) | %.1f | %s | %.3f |\n| Y (kN) | %.1f | %s | %.3f |\n| Y/Q | %.3f | %s | %.3f |\n"
+                "| Weinstock | %.3f | %s | %.3f |\n| smallest safety factor S_RU | %.2f | %s | %.3f |\n\n"
+                "Nadal limit q0: %.3f left, %.3f right.\n",
+                t.empty() ? 0.0 : t.back(), num("wall_time_s"), num("solver_steps"), num("solver_rhs_evaluations"),
+                num("solver_jacobian_evaluations"), 1e-3 * q.value, q.where.c_str(), q.time, 1e-3 * y.value,
+                y.where.c_str(), y.time, lv.value, lv.where.c_str(), lv.time, std::max(weinstock.value, 0.0),
+                weinstock.where.c_str(), weinstock.time, safety.value, safety.where.c_str(), safety.time,
+                num("nadal_limit_left"), num("nadal_limit_right"));
+  md += buf;
+  md += contact_note;
+  md += "\n## Figures\n\n";
+  for (const auto& [name, caption] : figures) md += "### " + caption + "\n\n![" + caption + "](" + name + ")\n\n";
+  WriteTextAtomically(dir / "index.md", md);
+  std::printf("%s: report with %zu figures -> %s\n", file_.c_str(), figures.size(), (dir / "index.md").c_str());
   return kExitOk;
 }
 

@@ -7,6 +7,19 @@
 
 namespace flange::cli {
 
+// `flange report`: a folder with the standard figures of a results file and
+// an index page (Markdown) with the run's key numbers.
+class ReportCommand {
+ public:
+  explicit ReportCommand(CLI::App& parent);
+  bool parsed() const { return app_->parsed(); }
+  int Run();
+
+ private:
+  CLI::App* app_{};
+  std::string file_, out_, table_;
+};
+
 class PlotCommand {
  public:
   explicit PlotCommand(CLI::App& parent);
@@ -14,6 +27,8 @@ class PlotCommand {
   int Run();
 
  private:
+  friend class ReportCommand;
+  PlotCommand() = default;  // for the report, which sets the fields itself
   int Results();
   int Track();
   int Irregularities();

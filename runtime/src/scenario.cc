@@ -629,6 +629,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   WriteCommon(out, s, sum);
   WriteLimits(out, table, m.contact);
   out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
+  out.SetAttribute("/", "vehicle_name", m.name);
   out.Commit();
   return sum;
 }

@@ -187,6 +187,13 @@ check plot-pair 0 "$FLANGE" plot pair "$tmp/pair.h5" -o "$tmp/pair.svg"
 check plot-gangway 0 "$FLANGE" plot gangway "$tmp/vehicle1_curve_r1200.h5" --wheelset 1 --vs distance -o "$tmp/gangway.png"
 check plot-pair-kind 2 "$FLANGE" plot pair "$tmp/vehicle1_curve_r1200.h5" -o "$tmp/x.png"
 one_line_error "(expected 'pair-analysis')" plot-pair-kind
+check report 0 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/report"
+for f in index.md wheel_forces_1.png derailment_4.png gangway_2.png car_body_accelerations.png contact_max_y_over_q.png; do
+  [ -s "$tmp/report/$f" ] || { echo "FAIL report: no $f"; fails=$((fails+1)); }
+done
+grep -q "| Y/Q |" "$tmp/report/index.md" || { echo "FAIL report: no key numbers"; fails=$((fails+1)); }
+check report-kind 2 "$FLANGE" report "$tmp/pair.h5" -o "$tmp/report2"
+one_line_error "(expected 'results')" report-kind
 check plot-derailment-ws 2 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 9 -o "$tmp/x.png"
 one_line_error "no such wheelset" plot-derailment-ws
 check plot-irr 0 "$FLANGE" plot irregularities "$tmp/erri_high.h5" -o "$tmp/irr.pdf"
