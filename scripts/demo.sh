@@ -71,6 +71,8 @@ mkdir -p "$out/figures"
 "$flange" plot track "$out/track/curve_600.h5" -o "$out/figures/curve_600.svg"
 "$flange" plot irregularities "$out/track/erri_high_1100.h5" -o "$out/figures/erri_high_1100.pdf"
 "$flange" report "$out/contact/vehicle1_curve_600.h5" --table "$out/contact/s1002_60e1_table.h5" -o "$out/report"
+"$flange" render snapshot "$out/contact/vehicle1_curve_600.h5" --time 14 --camera bird \
+  --table "$out/contact/s1002_60e1_table.h5" -o "$out/figures/vehicle1_curve_600_snapshot.png"
 
 echo; echo "== summaries of everything written"
 "$flange" profile info "$out"/profiles/*.prf

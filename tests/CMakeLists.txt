@@ -47,5 +47,5 @@ foreach(t wheelset_dynamics_test wheel_rail_contact_test scenario_test vehicle_t
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 flange_add_test(render_test
-  SOURCES render/figure_test.cc
+  SOURCES render/figure_test.cc render/snapshot_test.cc
   LIBS flange::render PkgConfig::CAIRO)

@@ -9,6 +9,7 @@
 #include "pair_command.h"
 #include "plot_command.h"
 #include "profile_command.h"
+#include "render_command.h"
 #include "run_command.h"
 #include "track_command.h"
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   flange::cli::RunCommand run(app);
   flange::cli::PlotCommand plot(app);
   flange::cli::ReportCommand report(app);
+  flange::cli::RenderCommand render(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
     if (run.parsed()) return run.Run();
     if (plot.parsed()) return plot.Run();
     if (report.parsed()) return report.Run();
+    if (render.parsed()) return render.Run();
     return profile.Run();
   });
 }

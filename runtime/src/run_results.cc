@@ -201,6 +201,14 @@ void VehicleRecorder::Write(h5::Writer& out) const {
       out.WriteDataset(base + kName[k] + "_acceleration", body_[i][k + 12], u + "/s^2",
                        std::string("second derivative of ") + kDesc[k] + of);
     }
+    // where the body sits nominally (vehicle frame), for renders
+    const std::string group = base.substr(0, base.size() - 1);
+    const BodyDef& b = m.bodies[i];
+    out.SetAttribute(group, "position_x_m", b.position.x());
+    out.SetAttribute(group, "position_y_m", b.position.y());
+    out.SetAttribute(group, "position_z_m", b.position.z());
+    out.SetAttribute(group, "mass_kg", b.mass);
+    out.SetAttribute(group, "wheelset", static_cast<long long>(b.wheelset ? 1 : 0));
   }
   for (std::size_t k = 0; k < ws_.size(); ++k) {
     const std::string base = "/wheelset" + std::to_string(k + 1);

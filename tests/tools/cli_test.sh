@@ -194,6 +194,18 @@ done
 grep -q "| Y/Q |" "$tmp/report/index.md" || { echo "FAIL report: no key numbers"; fails=$((fails+1)); }
 check report-kind 2 "$FLANGE" report "$tmp/pair.h5" -o "$tmp/report2"
 one_line_error "(expected 'results')" report-kind
+# 3D snapshots (OSMesa, headless)
+check render-snapshot 0 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --camera bird --table "$tmp/table.h5" --width 640 --height 360 -o "$tmp/shot.png"
+check render-again 0 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --camera bird --table "$tmp/table.h5" --width 640 --height 360 -o "$tmp/shot2.png"
+cmp -s "$tmp/shot.png" "$tmp/shot2.png" || { echo "FAIL render: the same input gave different images"; fails=$((fails+1)); }
+check render-sequence 0 "$FLANGE" render sequence "$tmp/vehicle1_curve_r1200.h5" --from 1 --to 1.2 --step 0.1 --table "$tmp/table.h5" --width 320 --height 180 -o "$tmp/frames"
+[ -s "$tmp/frames/frame_00002.png" ] || { echo "FAIL render: no third frame"; fails=$((fails+1)); }
+check render-time 2 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 99 --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "is outside the run" render-time
+check render-kind 2 "$FLANGE" render snapshot "$tmp/pair.h5" --time 1 -o "$tmp/x.png"
+one_line_error "(expected 'results')" render-kind
+check render-wheelset 2 "$FLANGE" render snapshot "$tmp/res.h5" --time 0.1 --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "no bodies" render-wheelset
 check plot-derailment-ws 2 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 9 -o "$tmp/x.png"
 one_line_error "no such wheelset" plot-derailment-ws
 check plot-irr 0 "$FLANGE" plot irregularities "$tmp/erri_high.h5" -o "$tmp/irr.pdf"

@@ -1,0 +1,178 @@
+#include "render_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "cli_common.h"
+#include "flange/formats/contact_table_file.h"
+#include "flange/formats/error.h"
+#include "flange/formats/h5file.h"
+#include "flange/render/snapshot.h"
+
+namespace flange::cli {
+namespace {
+
+void AddCommon(CLI::App* a, std::string* file, std::string* camera, std::string* table, int* width, int* height,
+               bool* no_overlay) {
+  a->add_option("file", *file, "results HDF5 file (flange run)")->required();
+  a->add_option("--camera", *camera, "side, front, bird or follow (default side)")
+      ->check(CLI::IsMember({"side", "front", "bird", "follow"}));
+  a->add_option("--table", *table, "contact table of the run (default: the one the results name)");
+  a->add_option("--width", *width, "pixels, default 1920");
+  a->add_option("--height", *height, "pixels, default 1080");
+  a->add_flag("--no-overlay", *no_overlay, "leave out the time and speed line");
+}
+
+// A run's results read once; the scene at any output step.
+class RunScenes {
+ public:
+  RunScenes(const std::string& file, const std::string& table_option) : in_(file, "results", 1), file_(file) {
+    time_ = in_.ReadDataset("/time").values;
+    speed_ = in_.ReadDataset("/speed").values;
+    for (const std::string& p : in_.DatasetPaths()) {
+      const std::string prefix = "/bodies/";
+      if (p.rfind(prefix, 0) != 0 || p.size() < 3 || p.substr(p.size() - 2) != "/x") continue;
+      const std::string group = p.substr(0, p.size() - 2);
+      if (!in_.HasAttribute(group, "position_x_m"))
+        throw InputError(file, group, "no nominal position (results written before renders were supported; run again)");
+      Body b;
+      b.group = group;
+      b.state.name = group.substr(prefix.size());
+      b.state.wheelset = in_.ReadNumberAttribute(group, "wheelset") > 0.5;
+      b.state.nominal = {in_.ReadNumberAttribute(group, "position_x_m"), in_.ReadNumberAttribute(group, "position_y_m"),
+                         in_.ReadNumberAttribute(group, "position_z_m")};
+      const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+      for (int k = 0; k < 6; ++k) b.series[static_cast<std::size_t>(k)] = in_.ReadDataset(group + "/" + names[k]).values;
+      bodies_.push_back(std::move(b));
+    }
+    if (bodies_.empty()) throw InputError(file, "/bodies", "no bodies: renders need a vehicle run");
+    // wheelsets front to rear are /wheelset1, /wheelset2, ...
+    for (const Body& b : bodies_)
+      if (b.state.wheelset) wheelsets_.push_back(&b);
+    std::sort(wheelsets_.begin(), wheelsets_.end(),
+              [](const Body* a, const Body* b) { return a->state.nominal[0] > b->state.nominal[0]; });
+    for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+      const std::string w = "/wheelset" + std::to_string(k + 1);
+      track_s_.push_back(in_.ReadDataset(w + "/s").values);
+      track_k_.push_back(in_.ReadDataset(w + "/curvature").values);
+      track_c_.push_back(in_.ReadDataset(w + "/cant_angle").values);
+    }
+    if (wheelsets_.empty()) throw InputError(file, "/bodies", "no wheelset among the bodies");
+    std::filesystem::path table = table_option.empty() ? std::filesystem::path(in_.ReadStringAttribute("/", "contact_table"))
+                                                       : std::filesystem::path(table_option);
+    if (table_option.empty() && !std::filesystem::exists(table) && table.is_relative())
+      table = std::filesystem::path(file).parent_path() / table;
+    if (!std::filesystem::exists(table))
+      throw InputError(file, "contact_table", "the run's contact table " + table.string() + " is not there; give it with --table");
+    const ContactTableData data = ReadContactTable(table);
+    base_.rail_y_mm = data.side[0].rail.y_mm;
+    base_.rail_z_mm = data.side[0].rail.z_mm;
+    base_.wheel_y_mm = data.side[0].wheel.y_mm;
+    base_.wheel_z_mm = data.side[0].wheel.z_mm;
+    base_.r0 = data.r0_m;
+    base_.running_circles = data.running_circles_m;
+    base_.track.rail_distance = data.running_circles_m;
+  }
+  double first() const { return time_.front(); }
+  double last() const { return time_.back(); }
+  render::SnapshotScene At(double t) const {
+    const double step = time_.size() > 1 ? time_[1] - time_[0] : 0.0;
+    if (t < time_.front() - 0.5 * step || t > time_.back() + 0.5 * step)
+      throw InputError(file_, "/time", "t = " + std::to_string(t) + " s is outside the run (" + std::to_string(time_.front()) +
+                                           " .. " + std::to_string(time_.back()) + " s)");
+    std::size_t k = static_cast<std::size_t>(std::lround((t - time_.front()) / std::max(step, 1e-12)));
+    k = std::min(k, time_.size() - 1);
+    render::SnapshotScene s = base_;
+    s.time = time_[k];
+    s.speed = speed_[k];
+    // the moving frame's arc length from the front wheelset
+    const Body& front = *wheelsets_.front();
+    const double frame = track_s_[0][k] - front.state.nominal[0] - front.series[0][k];
+    for (const Body& b : bodies_) {
+      render::BodyState st = b.state;
+      for (std::size_t j = 0; j < 3; ++j) {
+        st.displacement[j] = b.series[j][k];
+        st.rotation[j] = b.series[j + 3][k];
+      }
+      st.s = frame + st.nominal[0] + st.displacement[0];
+      s.bodies.push_back(st);
+    }
+    // curvature and cant under the wheelsets, rear to front
+    for (std::size_t w = wheelsets_.size(); w-- > 0;) {
+      s.track.s.push_back(track_s_[w][k]);
+      s.track.curvature.push_back(track_k_[w][k]);
+      s.track.cant.push_back(track_c_[w][k]);
+    }
+    return s;
+  }
+
+ private:
+  struct Body {
+    std::string group;
+    render::BodyState state;
+    std::array<std::vector<double>, 6> series;
+  };
+  h5::Reader in_;
+  std::string file_;
+  std::vector<double> time_, speed_;
+  std::vector<Body> bodies_;
+  std::vector<const Body*> wheelsets_;
+  std::vector<std::vector<double>> track_s_, track_k_, track_c_;
+  render::SnapshotScene base_;
+};
+
+}  // namespace
+
+RenderCommand::RenderCommand(CLI::App& parent) {
+  app_ = parent.add_subcommand("render", "off-screen 3D snapshots of a run (OSMesa, no display needed)");
+  app_->require_subcommand(1);
+  snapshot_ = app_->add_subcommand("snapshot", "one PNG at a time of the run");
+  AddCommon(snapshot_, &file_, &camera_, &table_, &width_, &height_, &no_overlay_);
+  snapshot_->add_option("--time", time_, "time of the run (s)")->required();
+  snapshot_->add_option("-o,--out", out_, "PNG file")->required();
+  snapshot_->footer("Example: flange render snapshot results.h5 --time 5.0 --camera side -o shot.png");
+  sequence_ = app_->add_subcommand("sequence", "numbered PNG frames over an interval (an animation to assemble)");
+  AddCommon(sequence_, &file_, &camera_, &table_, &width_, &height_, &no_overlay_);
+  sequence_->add_option("--from", from_, "first time (s, default the run's start)");
+  sequence_->add_option("--to", to_, "last time (s, default the run's end)");
+  sequence_->add_option("--step", step_, "time between frames (s, default 0.1)");
+  sequence_->add_option("-o,--out", out_, "folder for frame_00000.png, frame_00001.png, ...")->required();
+}
+
+int RenderCommand::Run() {
+  const RunScenes run(file_, table_);
+  render::SnapshotOptions o;
+  o.width = width_;
+  o.height = height_;
+  o.camera = render::CameraFromName(camera_);
+  o.overlay = !no_overlay_;
+  render::SnapshotRenderer renderer(width_, height_);
+  if (snapshot_->parsed()) {
+    const render::SnapshotScene scene = run.At(time_);
+    renderer.Render(scene, o, out_);
+    std::printf("%s: t = %.3f s, %s camera -> %s\n", file_.c_str(), scene.time, camera_.c_str(), out_.c_str());
+    return kExitOk;
+  }
+  if (!(step_ > 0.0)) throw std::invalid_argument("--step must be positive");
+  const double to = to_ < 0.0 ? run.last() : to_;
+  const int frames = static_cast<int>(std::floor((to - from_) / step_ + 1e-9)) + 1;
+  if (frames < 1) throw std::invalid_argument("--to must not be before --from");
+  run.At(from_);  // both ends inside the run before anything is written
+  run.At(from_ + (frames - 1) * step_);
+  std::filesystem::create_directories(out_);
+  for (int i = 0; i < frames; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", i);
+    renderer.Render(run.At(from_ + i * step_), o, std::filesystem::path(out_) / name);
+    if (i % 10 == 9 || i + 1 == frames) std::fprintf(stderr, "\rframe %d / %d", i + 1, frames);
+  }
+  std::fprintf(stderr, "\n");
+  std::printf("%s: %d frames from %.3f s every %.3f s -> %s\n", file_.c_str(), frames, from_, step_, out_.c_str());
+  return kExitOk;
+}
+
+}  // namespace flange::cli

@@ -1,0 +1,25 @@
+// `flange render`: off-screen 3D snapshots of a run (OSMesa), one time or
+// a sequence of frames (docs/commands/render.md).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace flange::cli {
+
+class RenderCommand {
+ public:
+  explicit RenderCommand(CLI::App& parent);
+  bool parsed() const { return app_->parsed(); }
+  int Run();
+
+ private:
+  CLI::App* app_{};
+  CLI::App* snapshot_{};
+  CLI::App* sequence_{};
+  std::string file_, out_, camera_ = "side", table_;
+  double time_ = 0.0, from_ = 0.0, to_ = -1.0, step_ = 0.1;
+  int width_ = 1920, height_ = 1080;
+  bool no_overlay_ = false;
+};
+
+}  // namespace flange::cli
