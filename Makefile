@@ -26,11 +26,12 @@ test: build
 
 bench: deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DFLANGE_BUILD_TESTS=OFF
-	cmake --build $(RELEASE) -j$(JOBS) --target profiles_bench contact_bench tracks_bench runtime_bench
+	cmake --build $(RELEASE) -j$(JOBS) --target profiles_bench contact_bench tracks_bench runtime_bench render_bench
 	$(RELEASE)/bench/profiles_bench
 	$(RELEASE)/bench/contact_bench
 	$(RELEASE)/bench/tracks_bench
 	$(RELEASE)/bench/runtime_bench
+	$(RELEASE)/bench/render_bench
 
 clean:
 	rm -rf $(BUILD) $(RELEASE) out

@@ -15,3 +15,7 @@ flange_warnings(tracks_bench)
 add_executable(runtime_bench runtime_bench.cc)
 target_link_libraries(runtime_bench PRIVATE flange::runtime flange::contact flange::tracks benchmark::benchmark)
 flange_warnings(runtime_bench)
+
+add_executable(render_bench render_bench.cc)
+target_link_libraries(render_bench PRIVATE flange::render benchmark::benchmark)
+flange_warnings(render_bench)
