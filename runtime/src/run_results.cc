@@ -111,7 +111,7 @@ VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<Dera
   for (int w : ws_) {
     const double q0 = v.StaticWheelLoad(w);
     wheelsets_.push_back(WheelsetOut{{WheelRecorder(0, q0, limits[0]), WheelRecorder(1, q0, limits[1])}, {}, {}, {}, {}, {},
-                                     {}, {}, {}, {}, {}, {}});
+                                     {}, {}, {}, {}, {}, {}, {}});
   }
 }
 
@@ -156,6 +156,16 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     o.track_shift.push_back(o.wheel[0].y().back() - o.wheel[1].y().back());
     const double ul = o.wheel[0].rail_lateral().back(), ur = o.wheel[1].rail_lateral().back();
     o.gauge_widening.push_back(r.y[0] - r.y[1] + ul + ur);
+    // frame force H (§1.4.3.1.5): what the wheelset's suspension passes to
+    // its frame laterally, from the wheelset's own balance in its track
+    // frame: m y'' = contact + gravity and centripetal + suspension
+    {
+      Eigen::Vector3d fc, mc;
+      v_.contact().Wrench(c, &fc, &mc);
+      const double mass = m.bodies[w].mass, cp = std::cos(p.roll), sp = std::sin(p.roll);
+      const double pseudo = -mass * (frame.v * frame.v * p.curvature * cp + m.gravity * sp);
+      o.frame_force.push_back(-(mass * xdot_[12 * w + 7] - fc.y() - pseudo));
+    }
     for (std::size_t side = 0; side < 2; ++side) {
       const double sign = side == 0 ? 1.0 : -1.0, u = side == 0 ? ul : ur;
       o.lateral[side].push_back(r.y[side]);
@@ -221,6 +231,8 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     out.WriteDataset(base + "/load_ratio", o.load_ratio, "1", "wheel load difference ratio (Q_l - Q_r) / (Q_l + Q_r) (EN 14363)");
     out.WriteDataset(base + "/track_shift_force", o.track_shift, "N",
                      "lateral force of the wheelset on the track, sum of both wheels (+ left)");
+    out.WriteDataset(base + "/frame_force", o.frame_force, "N",
+                     "frame force H: lateral force of the wheelset on its frame through the suspension (+ left)");
     out.WriteDataset(base + "/gauge_widening", o.gauge_widening, "m",
                      "gauge under the wheelset beyond nominal: lateral irregularities and rail deflections");
     for (std::size_t side = 0; side < 2; ++side) {

@@ -62,7 +62,7 @@ class VehicleRecorder {
  private:
   struct WheelsetOut {
     std::array<WheelRecorder, 2> wheel;
-    std::vector<double> s, curvature, cant, yaw, weinstock, load_ratio, track_shift, gauge_widening;
+    std::vector<double> s, curvature, cant, yaw, weinstock, load_ratio, track_shift, gauge_widening, frame_force;
     std::array<std::vector<double>, 2> lateral, vertical, offset;  // irregularities, wheel over rail
   };
   const VehicleDynamics& v_;

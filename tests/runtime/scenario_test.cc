@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -134,6 +135,29 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("saved for vehicle 'Manchester benchmark Vehicle 1'"), std::string::npos) << e.what();
   }
+}
+
+TEST(Scenario, FrameForcesCarryTheSprungMassInASteadyCurve) {
+  // Vehicle 1 at 50 m/s in R 1200 m with 150 mm cant, started in the arc:
+  // once settled, the wheelsets' frame forces H together hold the car body
+  // and bogies against the uncompensated acceleration, (M - 4 m_ws) a_q =
+  // 37 230 kg x 1.092 m/s^2 = 40.7 kN; 1 % allowed (the bodies' frames
+  // differ by a few mrad of yaw, and what is left of the start's sway)
+  const Scenario s = ReadScenario(ScenarioFile(
+      "[vehicle]\ntype = \"manchester-vehicle1\"\n[track]\nradius = 1200\ncant = 0.15\ntransition = 50\n"
+      "curve_length = 900\nlead_in = 20\nstart = 150\n[run]\nspeed = 50\nduration = 10\nspeed_mode = \"controller\"\n"
+      "[solver]\nrtol = 1e-5\natol = 1e-8\natol_rate = 1e-6\n"));
+  const auto out = Dir() / "curve_h.h5";
+  ASSERT_TRUE(RunScenario(s, out).ok);
+  h5::Reader f(out, "results", 1);
+  const std::size_t n = f.ReadDataset("/time").values.size();
+  double h = 0.0;
+  int samples = 0;
+  for (std::size_t i = n - 800; i < n; ++i, ++samples)  // the last 4 s: the car body's slow sway averages out
+    for (int k = 1; k <= 4; ++k) h += f.ReadDataset("/wheelset" + std::to_string(k) + "/frame_force").values[i];
+  const double a_q = 2500.0 / 1200.0 * std::cos(std::asin(0.1)) - 9.81 * 0.1;
+  std::printf("frame forces: %.0f N against %.0f N\n", h / samples, 37230.0 * a_q);
+  EXPECT_NEAR(h / samples / (37230.0 * a_q), 1.0, 0.01);
 }
 
 }  // namespace

@@ -125,6 +125,7 @@ class VehicleDynamics {
   const VehicleModel& model() const { return model_; }
   const TrackInput& track() const { return track_; }
   const SpeedProfile& profile() const { return profile_; }
+  const WheelRailContact& contact() const { return contact_; }
 
  private:
   static constexpr int kMaxBodies = 64;
