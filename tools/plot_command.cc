@@ -14,6 +14,7 @@
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/irregularity_file.h"
+#include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
 #include "flange/render/figure.h"
 #include "flange/tracks/realisation_spectra.h"
@@ -27,12 +28,6 @@ void AddCommon(CLI::App* a, std::string* file, std::string* out, int* width, int
   a->add_option("--width", *width, "width in pixels (PNG) or points (SVG, PDF), default 1200");
   a->add_option("--height", *height, "height, default 800");
   a->add_option("--title", *title, "title above the figure (default: the file's name)");
-}
-
-std::string Label3(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
 }
 
 std::string Axis(const std::string& name, const std::string& units) {
@@ -220,8 +215,8 @@ int PlotCommand::Derailment() {
   nadal.x_label = russian.x_label = Axis(vs_, x.units);
   nadal.y_label = "Y/Q and Weinstock";
   nadal.series = {series(base + "/left/L_over_V", "Y/Q left", 0), series(base + "/right/L_over_V", "Y/Q right", 1),
-                  level(q0l, "Nadal limit q0 left " + Label3(q0l), 0)};
-  if (std::abs(q0r - q0l) > 1e-9) nadal.series.push_back(level(q0r, "Nadal limit q0 right " + Label3(q0r), 1));
+                  level(q0l, "Nadal limit q0 left " + FormatNumber(q0l, 4), 0)};
+  if (std::abs(q0r - q0l) > 1e-9) nadal.series.push_back(level(q0r, "Nadal limit q0 right " + FormatNumber(q0r, 4), 1));
   if (in.HasObject(base + "/weinstock")) {
     nadal.series.push_back(series(base + "/weinstock", "Weinstock", 2));
     nadal.series.push_back(level(1.0, "Weinstock limit 1", 2));
@@ -310,7 +305,7 @@ int PlotCommand::Pair() {
   rrd.y_label = "rolling radius difference (mm)";
   rrd.series = {{"r_left - r_right", y, mm("/dr")}};
   const double lambda = in.ReadNumberAttribute("/", "lambda");
-  render::Series linear{"2 lambda y, lambda " + Label3(lambda), y, {}};
+  render::Series linear{"2 lambda y, lambda " + FormatNumber(lambda, 4), y, {}};
   for (double v : y) linear.y.push_back(2.0 * lambda * v);
   linear.dashed = true;
   rrd.series.push_back(linear);
@@ -512,7 +507,7 @@ int ReportCommand::Run() {
                   (lv.where.substr(sp + 1) == "left" ? "L" : "R");
     plot.time_ = lv.time;
     try {
-      draw("contact_max_y_over_q.png", "contact at the largest Y/Q (" + lv.where + ", t = " + Label3(lv.time) + " s)",
+      draw("contact_max_y_over_q.png", "contact at the largest Y/Q (" + lv.where + ", t = " + FormatNumber(lv.time) + " s)",
            &PlotCommand::Contact);
     } catch (const InputError& e) {
       contact_note = std::string("\nNo contact window: ") + e.what() + "\n";

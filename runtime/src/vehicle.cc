@@ -160,8 +160,10 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
   for (std::size_t k = 0; k < model.wheel_forms.size(); ++k) form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
 }
 
-double VehicleDynamics::Station(double t, int body) const {
-  return track_.start + profile_.At(t).s + model_.bodies[static_cast<std::size_t>(body)].position.x();
+double VehicleDynamics::Station(double t, int body) const { return Station(profile_.At(t), body); }
+
+double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) const {
+  return track_.start + frame.s + model_.bodies[static_cast<std::size_t>(body)].position.x();
 }
 
 std::vector<int> VehicleDynamics::VelocityOf() const {
@@ -217,7 +219,7 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
       m.wheel_lift_rate[side] = form.LiftSlope(theta) * m.omega;
     }
   }
-  const double s = Station(t, body) + q[0];
+  const double s = Station(f, body) + q[0];
   const TrackPoint p = track_.geometry.At(s);
   m.frame_yaw_rate = m.vx * p.curvature;
   m.frame_roll_rate = m.vx * p.roll_rate;
@@ -321,7 +323,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   TrackPoint under[kMaxBodies];  // the track at each body
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
-    s_body[i] = Station(t, i);
+    s_body[i] = Station(frame, i);
     under[i] = track.At(s_body[i] + x[12 * i]);
     const TrackPoint& p = under[i];
     // gravity, the frame's acceleration along the track and its centripetal
@@ -360,16 +362,22 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     apply(e.body_b, e.point, ob, f, m);
     apply(e.body_a, e.point, oa, -f, -m);
   }
-  for (const BumpStop& s : model_.stops) {
-    const FrameOffset oa = offset(s.body_a, s.point), ob = offset(s.body_b, s.point);
+  // an element along one axis at a point: force on b from the relative
+  // displacement and velocity of b's point along that axis
+  auto along_axis = [&](int a, int b, const Vec3& p, int axis, auto force_of) {
+    const FrameOffset oa = offset(a, p), ob = offset(b, p);
     Vec3 ua, va, ub, vb;
-    PointMotion(x, body(s.body_a), s.body_a, s.point, oa, v, &ua, &va);
-    PointMotion(x, body(s.body_b), s.body_b, s.point, ob, v, &ub, &vb);
+    PointMotion(x, body(a), a, p, oa, v, &ua, &va);
+    PointMotion(x, body(b), b, p, ob, v, &ub, &vb);
     Vec3 f = Vec3::Zero();
-    f(s.axis) = s.At(ub(s.axis) - ua(s.axis));
-    apply(s.body_b, s.point, ob, f, Vec3::Zero());
-    apply(s.body_a, s.point, oa, -f, Vec3::Zero());
-  }
+    f(axis) = force_of(ub(axis) - ua(axis), vb(axis) - va(axis));
+    apply(b, p, ob, f, Vec3::Zero());
+    apply(a, p, oa, -f, Vec3::Zero());
+  };
+  for (const BumpStop& s : model_.stops)
+    along_axis(s.body_a, s.body_b, s.point, s.axis, [&](double d, double) { return s.At(d); });
+  for (const FrictionElement& fr : model_.frictions)
+    along_axis(fr.body_a, fr.body_b, fr.point, fr.axis, [&](double, double rate) { return fr.At(rate); });
   for (const BipolarElement& e : model_.bipolars) {
     // along the line through its points, in the frame at their midpoint
     const Vec3 mid = 0.5 * (e.point_a + e.point_b);
@@ -384,16 +392,6 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
         e.preload + e.force_of_extension.At(length - nominal.norm()) + e.force_of_rate.At(dir.dot(vb - va));
     apply(e.body_b, e.point_b, ob, -tension * dir, Vec3::Zero());
     apply(e.body_a, e.point_a, oa, tension * dir, Vec3::Zero());
-  }
-  for (const FrictionElement& fr : model_.frictions) {
-    const FrameOffset oa = offset(fr.body_a, fr.point), ob = offset(fr.body_b, fr.point);
-    Vec3 ua, va, ub, vb;
-    PointMotion(x, body(fr.body_a), fr.body_a, fr.point, oa, v, &ua, &va);
-    PointMotion(x, body(fr.body_b), fr.body_b, fr.point, ob, v, &ub, &vb);
-    Vec3 f = Vec3::Zero();
-    f(fr.axis) = fr.At(vb(fr.axis) - va(fr.axis));
-    apply(fr.body_b, fr.point, ob, f, Vec3::Zero());
-    apply(fr.body_a, fr.point, oa, -f, Vec3::Zero());
   }
   for (const ExternalForce& e : model_.external) {
     // components in the body's axes, turned into its track frame (small angles)

@@ -279,21 +279,21 @@ void WheelRailContact::Wrench(const WheelsetContacts& c, Vec3* force, Vec3* mome
   }
 }
 
-void WheelRailContact::WheelForces(const WheelsetContacts& c, std::array<double, 2>* q, std::array<double, 2>* y) {
-  for (int side = 0; side < 2; ++side) {
-    const double sign = side == 0 ? 1.0 : -1.0;
-    double Q = 0.0, Y = 0.0;
-    for (const ContactResult& r : c[static_cast<std::size_t>(side)]) {
-      if (!r.active) continue;
-      const double cb = std::cos(r.angle), sb = std::sin(r.angle);
-      // force of the wheel on the rail: minus the rail's force on the wheel
-      // N n + fy t2, with Y taken toward the rail's outside (+Y left, -Y right)
-      Q += r.normal * cb + r.fy * sign * sb;
-      Y += r.normal * sb - sign * r.fy * cb;
-    }
-    (*q)[static_cast<std::size_t>(side)] = Q;
-    (*y)[static_cast<std::size_t>(side)] = Y;
+void WheelRailContact::WheelForce(const std::array<ContactResult, 2>& wheel, int side, double* q, double* y) {
+  const double sign = side == 0 ? 1.0 : -1.0;
+  *q = *y = 0.0;
+  for (const ContactResult& r : wheel) {
+    if (!r.active) continue;
+    const double cb = std::cos(r.angle), sb = std::sin(r.angle);
+    // force of the wheel on the rail: minus the rail's force on the wheel
+    // N n + fy t2, with Y taken toward the rail's outside (+Y left, -Y right)
+    *q += r.normal * cb + r.fy * sign * sb;
+    *y += r.normal * sb - sign * r.fy * cb;
   }
+}
+
+void WheelRailContact::WheelForces(const WheelsetContacts& c, std::array<double, 2>* q, std::array<double, 2>* y) {
+  for (std::size_t side = 0; side < 2; ++side) WheelForce(c[side], static_cast<int>(side), &(*q)[side], &(*y)[side]);
 }
 
 void WheelRailContact::RestPosition(double load_per_wheel, double y, double* z, double* roll) const {

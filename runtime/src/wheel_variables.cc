@@ -37,13 +37,10 @@ WheelVariables EvaluateWheel(const std::array<ContactResult, 2>& contacts, int s
                              const DerailmentLimits& limits) {
   const double sign = side == 0 ? 1.0 : -1.0;
   WheelVariables w;
+  WheelRailContact::WheelForce(contacts, side, &w.q, &w.y);
   const ContactResult* steepest = nullptr;
   for (const ContactResult& r : contacts) {
     if (!r.active) continue;
-    const double cb = std::cos(r.angle), sb = std::sin(r.angle);
-    // the wheel's force on its rail: minus N n + fy t2 (wheel_rail_contact.h)
-    w.q += r.normal * cb + r.fy * sign * sb;
-    w.y += r.normal * sb - sign * r.fy * cb;
     w.fx += r.fx;
     w.wear_power += EvaluateContact(r, vref).wear_power;
     if (steepest == nullptr || r.angle > steepest->angle) steepest = &r;

@@ -26,11 +26,7 @@ std::filesystem::path Dir() {
 void WriteTable() {
   static bool done = false;
   if (done) return;
-  const contact::WheelsetSetup s = contact::testing::Pair("s1002", "60e1", std::atan(1.0 / 40.0));
-  contact::TableGrid g;
-  g.dalpha_count = 11;
-  g.dalpha_max_rad = 0.01;
-  WriteContactTable(Dir() / "table.h5", contact::BuildContactTable(s, {}, g));
+  WriteContactTable(Dir() / "table.h5", contact::testing::S1002On60E1Table());
   done = true;
 }
 

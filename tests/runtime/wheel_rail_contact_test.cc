@@ -16,13 +16,7 @@ namespace flange::runtime {
 namespace {
 
 const ContactTable& Table() {
-  static const ContactTable t = [] {
-    const contact::WheelsetSetup s = contact::testing::Pair("s1002", "60e1", std::atan(1.0 / 40.0));
-    contact::TableGrid g;
-    g.dalpha_count = 11;
-    g.dalpha_max_rad = 0.01;
-    return ContactTable(contact::BuildContactTable(s, {}, g));
-  }();
+  static const ContactTable t(contact::testing::S1002On60E1Table());
   return t;
 }
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "flange/contact/setup.h"
+#include "flange/contact/table.h"
 #include "flange/profiles/standard.h"
 
 namespace flange::contact::testing {
@@ -33,6 +34,15 @@ inline WheelsetSetup Symmetric(std::shared_ptr<const Profile> wheel, std::shared
 // Standard profiles by name, e.g. Pair("s1002", "60e1", atan(1/40)).
 inline WheelsetSetup Pair(const char* wheel, const char* rail, double inclination) {
   return Symmetric(Standard(wheel), Standard(rail), inclination);
+}
+
+// The runtime tests' table: S1002 on 60E1 at 1:40, the default dy grid,
+// 11 roll steps over +-0.01 rad.
+inline ContactTableData S1002On60E1Table() {
+  TableGrid g;
+  g.dalpha_count = 11;
+  g.dalpha_max_rad = 0.01;
+  return BuildContactTable(Pair("s1002", "60e1", std::atan(1.0 / 40.0)), {}, g);
 }
 
 }  // namespace flange::contact::testing

@@ -133,6 +133,8 @@ class VehicleDynamics {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   };
   WheelsetMotion Motion(double t, const double* x, int body) const;
+  // Station with the frame already looked up (one lookup per evaluation)
+  double Station(const SpeedProfile::Point& frame, int body) const;
   // contact force and moment on wheelset body w (about its centre, its track frame)
   void ContactWrench(double t, const double* x, int w, Wrench* out, WheelsetContacts* keep = nullptr) const;
   // f(x) with the wheelsets' contact wrenches given (indexed by body)

@@ -90,6 +90,8 @@ class WheelRailContact {
   void Wrench(const WheelsetContacts& c, Eigen::Vector3d* force, Eigen::Vector3d* moment) const;
   // Wheel forces on the rails: Q (down) and Y (toward the track outside) per wheel.
   static void WheelForces(const WheelsetContacts& c, std::array<double, 2>* q, std::array<double, 2>* y);
+  // The same for one wheel (side 0 left, 1 right).
+  static void WheelForce(const std::array<ContactResult, 2>& wheel, int side, double* q, double* y);
   // At rest at lateral offset y with a vertical load per wheel (N): the
   // centre height z compressing both rails and the roll that puts both
   // treads on them.
