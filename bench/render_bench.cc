@@ -49,17 +49,17 @@ SnapshotScene Scene() {
 
 fs::path Out(const char* name) { return fs::temp_directory_path() / (std::string("flange_bench_") + std::to_string(::getpid()) + name); }
 
-// the whole snapshot: context, scene, PNG
+// the whole snapshot: context, scene, PNG; argument: anti-aliasing samples per pixel side
 void BM_Snapshot1920x1080(benchmark::State& state) {
   const SnapshotScene scene = Scene();
   flange::render::SnapshotOptions o;
   for (auto _ : state) {
-    flange::render::SnapshotRenderer r(1920, 1080);
+    flange::render::SnapshotRenderer r(1920, 1080, static_cast<int>(state.range(0)));
     r.Render(scene, o, Out("snap.png"));
   }
   fs::remove(Out("snap.png"));
 }
-BENCHMARK(BM_Snapshot1920x1080)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Snapshot1920x1080)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // a frame of a sequence: the context made once
 void BM_SequenceFrame1920x1080(benchmark::State& state) {

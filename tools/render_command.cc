@@ -16,15 +16,58 @@
 namespace flange::cli {
 namespace {
 
-void AddCommon(CLI::App* a, std::string* file, std::string* camera, std::string* table, int* width, int* height,
-               bool* no_overlay) {
-  a->add_option("file", *file, "results HDF5 file (flange run)")->required();
-  a->add_option("--camera", *camera, "side, front, bird or follow (default side)")
+struct Options {
+  std::string *file, *camera, *table, *focus;
+  std::vector<double>*eye, *target;
+  int *width, *height, *antialias;
+  bool *no_overlay, *forces;
+  double *force_scale, *exaggerate;
+};
+
+void AddCommon(CLI::App* a, const Options& o) {
+  a->add_option("file", *o.file, "results HDF5 file (flange run)")->required();
+  a->add_option("--camera", *o.camera, "side, front, bird or follow (default side)")
       ->check(CLI::IsMember({"side", "front", "bird", "follow"}));
-  a->add_option("--table", *table, "contact table of the run (default: the one the results name)");
-  a->add_option("--width", *width, "pixels, default 1920");
-  a->add_option("--height", *height, "pixels, default 1080");
-  a->add_flag("--no-overlay", *no_overlay, "leave out the time and speed line");
+  a->add_option("--body", *o.focus, "body the camera looks at, e.g. 'front bogie' (default the car body)");
+  a->add_option("--eye", *o.eye, "explicit camera: eye x,y,z (m) in the body's track frame (x ahead, y left, z up)")
+      ->delimiter(',')
+      ->expected(3);
+  a->add_option("--target", *o.target, "explicit camera: the point looked at, x,y,z (m, default 0,0,1)")
+      ->delimiter(',')
+      ->expected(3);
+  a->add_option("--table", *o.table, "contact table of the run (default: the one the results name)");
+  a->add_option("--width", *o.width, "pixels, default 1920");
+  a->add_option("--height", *o.height, "pixels, default 1080");
+  a->add_option("--antialias", *o.antialias, "samples per pixel side, 1 .. 4 (default 1)")->check(CLI::Range(1, 4));
+  a->add_flag("--forces", *o.forces, "draw the contact forces on the wheels: normal (orange) and creep (blue)");
+  a->add_option("--force-scale", *o.force_scale, "arrow length in m per 100 kN (default 1; implies --forces)");
+  a->add_option("--exaggerate", *o.exaggerate,
+                "factor on the rails' irregularities as the wheels ran over them (default 1; 0 draws ideal rails)")
+      ->check(CLI::NonNegativeNumber);
+  a->add_flag("--no-overlay", *o.no_overlay, "leave out the time and speed line");
+}
+
+// samples (s, a, b) from every wheel, sorted along s and averaged in 0.25 m bins
+render::RailOffsets Binned(std::vector<std::array<double, 3>> samples) {
+  std::sort(samples.begin(), samples.end());
+  render::RailOffsets r;
+  constexpr double kBin = 0.25;
+  std::size_t i = 0;
+  while (i < samples.size()) {
+    const double bin = std::floor(samples[i][0] / kBin);
+    double s = 0, a = 0, b = 0;
+    std::size_t n = 0;
+    for (; i < samples.size() && std::floor(samples[i][0] / kBin) == bin; ++i, ++n) {
+      s += samples[i][0];
+      a += samples[i][1];
+      b += samples[i][2];
+    }
+    const double count = static_cast<double>(n);
+    r.s.push_back(s / count);
+    r.lateral.push_back(a / count);
+    r.vertical.push_back(b / count);
+  }
+  return r;
 }
 
 // A run's results read once; the scene at any output step.
@@ -45,6 +88,9 @@ class RunScenes {
       b.state.wheelset = in_.ReadNumberAttribute(group, "wheelset") > 0.5;
       b.state.nominal = {in_.ReadNumberAttribute(group, "position_x_m"), in_.ReadNumberAttribute(group, "position_y_m"),
                          in_.ReadNumberAttribute(group, "position_z_m")};
+      if (in_.HasAttribute(group, "size_x_m"))
+        b.state.size = {in_.ReadNumberAttribute(group, "size_x_m"), in_.ReadNumberAttribute(group, "size_y_m"),
+                        in_.ReadNumberAttribute(group, "size_z_m")};
       const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
       for (int k = 0; k < 6; ++k) b.series[static_cast<std::size_t>(k)] = in_.ReadDataset(group + "/" + names[k]).values;
       bodies_.push_back(std::move(b));
@@ -61,6 +107,17 @@ class RunScenes {
       track_k_.push_back(in_.ReadDataset(w + "/curvature").values);
       track_c_.push_back(in_.ReadDataset(w + "/cant_angle").values);
     }
+    // the irregularities as the wheels ran over them, per rail
+    for (std::size_t side = 0; side < 2; ++side) {
+      std::vector<std::array<double, 3>> samples;
+      for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+        const std::string w = "/wheelset" + std::to_string(k + 1) + (side == 0 ? "/left/" : "/right/");
+        const std::vector<double> lat = in_.ReadDataset(w + "irregularity_lateral").values;
+        const std::vector<double> vert = in_.ReadDataset(w + "irregularity_vertical").values;
+        for (std::size_t i = 0; i < lat.size() && i < track_s_[k].size(); ++i) samples.push_back({track_s_[k][i], lat[i], vert[i]});
+      }
+      base_.irregularities[side] = Binned(std::move(samples));
+    }
     if (wheelsets_.empty()) throw InputError(file, "/bodies", "no wheelset among the bodies");
     std::filesystem::path table = table_option.empty() ? std::filesystem::path(in_.ReadStringAttribute("/", "contact_table"))
                                                        : std::filesystem::path(table_option);
@@ -76,6 +133,24 @@ class RunScenes {
     base_.r0 = data.r0_m;
     base_.running_circles = data.running_circles_m;
     base_.track.rail_distance = data.running_circles_m;
+  }
+  // the contact points' datasets, read once when forces are drawn
+  void ReadContacts() {
+    const char* names[kChannels] = {"active", "normal_force", "contact_angle", "creep_force_x", "creep_force_y", "y_rail", "z_rail"};
+    for (std::size_t k = 0; k < wheelsets_.size(); ++k)
+      for (const char* side : {"/left/", "/right/"})
+        for (const char* slot : {"tread/", "flange/"}) {
+          Contact c;
+          c.wheelset = k;
+          c.rail = side[1] == 'l' ? 0 : 1;
+          for (int j = 0; j < kChannels; ++j)
+            c.series[static_cast<std::size_t>(j)] =
+                in_.ReadDataset("/wheelset" + std::to_string(k + 1) + side + slot + names[j]).values;
+          contacts_.push_back(std::move(c));
+        }
+  }
+  bool HasBody(const std::string& name) const {
+    return std::any_of(bodies_.begin(), bodies_.end(), [&](const Body& b) { return b.state.name == name; });
   }
   double first() const { return time_.front(); }
   double last() const { return time_.back(); }
@@ -107,10 +182,32 @@ class RunScenes {
       s.track.curvature.push_back(track_k_[w][k]);
       s.track.cant.push_back(track_c_[w][k]);
     }
+    // forces of the rails on the wheels in the track frame: normal N (-sign sin, cos),
+    // creep fy (cos, sign sin) in (y, z) with sign +1 left, -1 right, and fx along x
+    for (const Contact& c : contacts_) {
+      if (c.series[0][k] < 0.5) continue;
+      const double sign = c.rail == 0 ? 1.0 : -1.0, half = 0.5 * base_.track.rail_distance;
+      const double n = c.series[1][k], cb = std::cos(c.series[2][k]), sb = std::sin(c.series[2][k]);
+      const double fx = c.series[3][k], fy = c.series[4][k];
+      render::ContactForce f;
+      f.rail = c.rail;
+      f.s = track_s_[c.wheelset][k];
+      f.point = {0.0, sign * (half - c.series[5][k]), c.series[6][k]};
+      f.force_normal = {0.0, -sign * n * sb, n * cb};
+      f.force_creep = {fx, fy * cb, sign * fy * sb};
+      s.contacts.push_back(f);
+    }
     return s;
   }
 
  private:
+  static constexpr int kChannels = 7;
+  struct Contact {
+    std::size_t wheelset = 0;
+    int rail = 0;
+    std::array<std::vector<double>, kChannels> series;
+  };
+  std::vector<Contact> contacts_;
   struct Body {
     std::string group;
     render::BodyState state;
@@ -130,13 +227,15 @@ class RunScenes {
 RenderCommand::RenderCommand(CLI::App& parent) {
   app_ = parent.add_subcommand("render", "off-screen 3D snapshots of a run (OSMesa, no display needed)");
   app_->require_subcommand(1);
+  const Options common{&file_,   &camera_,    &table_,  &focus_,      &eye_,        &target_,    &width_,
+                       &height_, &antialias_, &no_overlay_, &forces_, &force_scale_, &exaggerate_};
   snapshot_ = app_->add_subcommand("snapshot", "one PNG at a time of the run");
-  AddCommon(snapshot_, &file_, &camera_, &table_, &width_, &height_, &no_overlay_);
+  AddCommon(snapshot_, common);
   snapshot_->add_option("--time", time_, "time of the run (s)")->required();
   snapshot_->add_option("-o,--out", out_, "PNG file")->required();
   snapshot_->footer("Example: flange render snapshot results.h5 --time 5.0 --camera side -o shot.png");
   sequence_ = app_->add_subcommand("sequence", "numbered PNG frames over an interval (an animation to assemble)");
-  AddCommon(sequence_, &file_, &camera_, &table_, &width_, &height_, &no_overlay_);
+  AddCommon(sequence_, common);
   sequence_->add_option("--from", from_, "first time (s, default the run's start)");
   sequence_->add_option("--to", to_, "last time (s, default the run's end)");
   sequence_->add_option("--step", step_, "time between frames (s, default 0.1)");
@@ -144,13 +243,28 @@ RenderCommand::RenderCommand(CLI::App& parent) {
 }
 
 int RenderCommand::Run() {
-  const RunScenes run(file_, table_);
+  RunScenes run(file_, table_);
   render::SnapshotOptions o;
   o.width = width_;
   o.height = height_;
-  o.camera = render::CameraFromName(camera_);
+  o.camera = eye_.empty() ? render::CameraFromName(camera_) : render::Camera::kExplicit;
+  if (!eye_.empty()) o.eye = {eye_[0], eye_[1], eye_[2]};
+  if (!target_.empty()) {
+    if (eye_.empty()) throw std::invalid_argument("--target needs --eye (an explicit camera)");
+    o.target = {target_[0], target_[1], target_[2]};
+  }
   o.overlay = !no_overlay_;
-  render::SnapshotRenderer renderer(width_, height_);
+  o.focus = focus_;
+  std::replace(o.focus.begin(), o.focus.end(), ' ', '_');  // the results' group names
+  if (!o.focus.empty() && !run.HasBody(o.focus))
+    throw InputError(file_, "/bodies", "no body '" + o.focus + "' (the names are the groups under /bodies)");
+  o.exaggerate = exaggerate_;
+  if (force_scale_ < 0.0) throw std::invalid_argument("--force-scale must be positive");
+  if (forces_ || force_scale_ > 0.0) {
+    o.force_scale = (force_scale_ > 0.0 ? force_scale_ : 1.0) / 1e5;
+    run.ReadContacts();
+  }
+  render::SnapshotRenderer renderer(width_, height_, antialias_);
   if (snapshot_->parsed()) {
     const render::SnapshotScene scene = run.At(time_);
     renderer.Render(scene, o, out_);

@@ -3,6 +3,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace flange::cli {
 
@@ -16,10 +17,12 @@ class RenderCommand {
   CLI::App* app_{};
   CLI::App* snapshot_{};
   CLI::App* sequence_{};
-  std::string file_, out_, camera_ = "side", table_;
+  std::string file_, out_, camera_ = "side", table_, focus_;
+  std::vector<double> eye_, target_;
   double time_ = 0.0, from_ = 0.0, to_ = -1.0, step_ = 0.1;
-  int width_ = 1920, height_ = 1080;
-  bool no_overlay_ = false;
+  double force_scale_ = 0.0, exaggerate_ = 1.0;
+  int width_ = 1920, height_ = 1080, antialias_ = 1;
+  bool no_overlay_ = false, forces_ = false;
 };
 
 }  // namespace flange::cli

@@ -155,6 +155,29 @@ void Disc(const Frame& ws, double y, double radius, double inner, double normal_
   glEnd();
 }
 
+// a rail's irregularity at s: linear between samples, zero outside them
+std::array<double, 2> Offset(const RailOffsets& r, double s) {
+  if (r.s.size() < 2 || s < r.s.front() || s > r.s.back()) return {0.0, 0.0};
+  return {Interp(r.s, r.lateral, s), Interp(r.s, r.vertical, s)};
+}
+
+// an arrow drawn as lines, its head in the plane facing the camera
+void Arrow(const V3& from, const V3& vector, const V3& eye) {
+  const double len = std::sqrt(vector.dot(vector));
+  if (len < 1e-6) return;
+  const V3 tip = from + vector, u = vector * (1.0 / len);
+  V3 side = u.cross(tip - eye).unit();
+  const double head = std::min(0.25, 0.3 * len);
+  glBegin(GL_LINES);
+  Vertex(from);
+  Vertex(tip);
+  Vertex(tip);
+  Vertex(tip - u * head + side * (0.5 * head));
+  Vertex(tip);
+  Vertex(tip - u * head - side * (0.5 * head));
+  glEnd();
+}
+
 void LookAt(const V3& eye, const V3& target, double fov_deg, double aspect) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -182,18 +205,27 @@ Camera CameraFromName(const std::string& name) {
 struct SnapshotRenderer::Impl {
   OSMesaContext ctx = nullptr;
   std::vector<unsigned char> buffer;
-  int width = 0, height = 0;
+  int width = 0, height = 0, antialias = 1;
 };
 
-SnapshotRenderer::SnapshotRenderer(int width, int height) : impl_(std::make_unique<Impl>()) {
+SnapshotRenderer::SnapshotRenderer(int width, int height, int antialias) : impl_(std::make_unique<Impl>()) {
   if (width < 64 || height < 64 || width > 8192 || height > 8192)
     throw std::invalid_argument("snapshot: size must be within 64 .. 8192 pixels");
+  if (antialias < 1 || antialias > 4) throw std::invalid_argument("snapshot: antialias must be 1 .. 4 samples per pixel side");
   impl_->width = width;
   impl_->height = height;
+  impl_->antialias = antialias;
   impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!impl_->ctx) throw std::runtime_error("snapshot: no OSMesa context");
-  impl_->buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
-  if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height))
+  GLint max_w = 0, max_h = 0;
+  OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
+  OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
+  if (width * antialias > max_w || height * antialias > max_h)
+    throw std::invalid_argument("snapshot: " + std::to_string(width * antialias) + " x " + std::to_string(height * antialias) +
+                                " samples exceed OSMesa's " + std::to_string(max_w) + " x " + std::to_string(max_h) +
+                                "; lower the size or the antialias");
+  impl_->buffer.assign(static_cast<std::size_t>(width * antialias) * static_cast<std::size_t>(height * antialias) * 4, 0);
+  if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width * antialias, height * antialias))
     throw std::runtime_error("snapshot: OSMesa could not bind its buffer");
 }
 
@@ -204,8 +236,9 @@ SnapshotRenderer::~SnapshotRenderer() {
 void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions& o, const std::filesystem::path& png) {
   if (o.width != impl_->width || o.height != impl_->height) throw std::invalid_argument("snapshot: size differs from the renderer's");
   if (scene.bodies.empty()) throw std::invalid_argument("snapshot: no bodies");
-  OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, o.width, o.height);
-  // the car body is the heaviest body that is not a wheelset (else the first body)
+  const int aa = impl_->antialias, W = o.width * aa, H = o.height * aa;
+  OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, W, H);
+  // the car body is the non-wheelset body nearest the vehicle's centre (else the first body)
   const BodyState* car = &scene.bodies.front();
   double xmin = 1e300, xmax = -1e300;
   for (const BodyState& b : scene.bodies) {
@@ -215,9 +248,18 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   for (const BodyState& b : scene.bodies)
     if (!b.wheelset && (car->wheelset || std::abs(b.nominal[0]) < std::abs(car->nominal[0]) + 1e-9)) car = &b;
   const double length = std::max(4.0, xmax - xmin + 5.0);
+  const BodyState* focus = car;
+  if (!o.focus.empty()) {
+    focus = nullptr;
+    for (const BodyState& b : scene.bodies)
+      if (b.name == o.focus) focus = &b;
+    if (!focus) throw std::invalid_argument("snapshot: no body named '" + o.focus + "' in the scene");
+  }
+  // how much of the scene the presets frame: the vehicle about the car body, else the body and a margin
+  const double framed = focus == car ? length : std::max(focus->size[0], focus->wheelset ? 1.0 : 3.5) + 3.0;
   const LocalTrack track(scene.track, car->s, 0.5 * length + 60.0);
 
-  glViewport(0, 0, o.width, o.height);
+  glViewport(0, 0, W, H);
   glClearColor(0.80f, 0.87f, 0.95f, 1.0f);  // sky
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -232,17 +274,22 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
 
-  // camera about the car body
-  const Frame cf = BodyFrame(track.At(car->s), *car);
-  const V3 c = cf.o;
+  // camera about the focus body
+  const Frame focus_track = track.At(focus->s);
+  const V3 c = BodyFrame(focus_track, *focus).o;
   V3 eye, target = c;
   switch (o.camera) {
-    case Camera::kSide: eye = c + V3{0.0, -0.9 * length - 6.0, 1.0}; break;
-    case Camera::kFront: eye = track.At(car->s + 0.5 * length + 14.0).At({0.0, 0.0, 2.2}); break;
-    case Camera::kBird: eye = c + V3{-0.6 * length, -0.7 * length, 0.8 * length}; break;
+    case Camera::kSide: eye = c + V3{0.0, -0.9 * framed - 6.0, 1.0}; break;
+    case Camera::kFront: eye = track.At(focus->s + 0.5 * framed + 14.0).At({0.0, 0.0, 2.2}); break;
+    case Camera::kBird: eye = c + V3{-0.6 * framed, -0.7 * framed, 0.8 * framed}; break;
     case Camera::kFollow:
-      eye = track.At(car->s - 0.5 * length - 16.0).At({0.0, 0.0, 4.5});
-      target = track.At(car->s + 0.25 * length).At({0.0, 0.0, 1.0});
+      eye = track.At(focus->s - 0.5 * framed - 16.0).At({0.0, 0.0, 4.5});
+      target = track.At(focus->s + 0.25 * framed).At({0.0, 0.0, 1.0});
+      break;
+    case Camera::kExplicit:
+      eye = focus_track.At({o.eye[0], o.eye[1], o.eye[2]});
+      target = focus_track.At({o.target[0], o.target[1], o.target[2]});
+      if ((target - eye).dot(target - eye) < 1e-6) throw std::invalid_argument("snapshot: the eye and the target coincide");
       break;
   }
   LookAt(eye, target, 35.0, static_cast<double>(o.width) / o.height);
@@ -271,22 +318,26 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   }
   Colour(0.66, 0.63, 0.58);
   for (double s = std::ceil(s_from / 0.6) * 0.6; s < s_to; s += 0.6) Box(track.At(s), {0, 0, -0.25}, {0.13, 1.3, 0.08});
-  // rails swept from the profile
+  // rails swept from the profile, displaced by their (exaggerated) irregularities
   Colour(0.58, 0.58, 0.62);
   for (int side = 0; side < 2; ++side) {
     const double mirror = side == 0 ? -1.0 : 1.0, y0 = (side == 0 ? 1.0 : -1.0) * 0.5 * scene.track.rail_distance;
     const std::vector<double>& ry = scene.rail_y_mm;
     const std::vector<double>& rz = scene.rail_z_mm;
+    const RailOffsets& irr = scene.irregularities[static_cast<std::size_t>(side)];
     for (double s = s_from; s < s_to; s += 0.5) {
       const Frame a = track.At(s), b = track.At(s + 0.5);
+      const std::array<double, 2> da = Offset(irr, s), db = Offset(irr, s + 0.5);
+      const V3 oa{0, o.exaggerate * da[0], o.exaggerate * da[1]}, ob{0, o.exaggerate * db[0], o.exaggerate * db[1]};
       glBegin(GL_QUAD_STRIP);
       for (std::size_t i = 0; i < ry.size(); ++i) {
         const std::size_t j = i + 1 < ry.size() ? i + 1 : i, h = i > 0 ? i - 1 : i;
         const V3 tangent{0, mirror * (ry[j] - ry[h]), rz[j] - rz[h]};
         Normal(a.Dir(V3{0, -tangent.z, tangent.y} * mirror).unit());
         const V3 p{0, y0 + mirror * ry[i] * 1e-3, rz[i] * 1e-3};
-        Vertex(a.At(p));
-        Vertex(b.At(p));
+        // the mirrored rail keeps the winding of the other, so two-sided lighting does not flip its normals
+        Vertex(side == 1 ? a.At(p + oa) : b.At(p + ob));
+        Vertex(side == 1 ? b.At(p + ob) : a.At(p + oa));
       }
       glEnd();
     }
@@ -294,6 +345,8 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   // bodies
   for (const BodyState& b : scene.bodies) {
     const Frame bf = BodyFrame(track.At(b.s), b);
+    const bool sized = b.size[0] > 0 && b.size[1] > 0 && b.size[2] > 0;
+    const V3 half{0.5 * b.size[0], 0.5 * b.size[1], 0.5 * b.size[2]};
     if (b.wheelset) {
       Colour(0.36, 0.36, 0.40);
       for (double side : {1.0, -1.0}) {
@@ -309,28 +362,50 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
       Box(bf, {0, 0, 0}, {0.08, 0.5 * scene.running_circles - 0.05, 0.08});
     } else if (&b == car) {
       Colour(0.78, 0.22, 0.16);
-      Box(bf, {0, 0, 0.65}, {0.5 * (length - 3.0), 1.4, 1.3});
+      if (sized) Box(bf, {0, 0, 0}, half);
+      else Box(bf, {0, 0, 0.65}, {0.5 * (length - 3.0), 1.4, 1.3});
     } else {
       Colour(0.22, 0.26, 0.30);
-      Box(bf, {0, 0, 0}, {1.7, 1.1, 0.18});
+      Box(bf, {0, 0, 0}, sized ? half : V3{1.7, 1.1, 0.18});
     }
+  }
+  // contact forces on the wheels: normal and creep, seen through everything
+  if (o.force_scale > 0 && !scene.contacts.empty()) {
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glLineWidth(static_cast<GLfloat>(3 * aa));
+    for (const ContactForce& f : scene.contacts) {
+      const Frame t = track.At(f.s);
+      const std::array<double, 2> d = Offset(scene.irregularities[f.rail == 0 ? 0 : 1], f.s);
+      const V3 p = t.At({f.point[0], f.point[1] + o.exaggerate * d[0], f.point[2] + o.exaggerate * d[1]});
+      Colour(0.95, 0.62, 0.0);
+      Arrow(p, t.Dir({f.force_normal[0], f.force_normal[1], f.force_normal[2]}) * o.force_scale, eye);
+      Colour(0.0, 0.45, 0.70);
+      Arrow(p, t.Dir({f.force_creep[0], f.force_creep[1], f.force_creep[2]}) * o.force_scale, eye);
+    }
+    glLineWidth(1.0f);
   }
   glFinish();
 
-  // to a Cairo surface (rows flipped), the overlay, PNG
+  // to a Cairo surface (rows flipped, aa x aa samples averaged), the overlay, PNG
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
   unsigned char* dst = cairo_image_surface_get_data(surf);
   const int stride = cairo_image_surface_get_stride(surf);
-  for (int y = 0; y < o.height; ++y) {
-    const unsigned char* src = impl_->buffer.data() + static_cast<std::size_t>(o.height - 1 - y) * o.width * 4;
+  const int samples = aa * aa;
+  for (int y = 0; y < o.height; ++y)
     for (int x = 0; x < o.width; ++x) {
+      int sum[3] = {0, 0, 0};
+      for (int j = 0; j < aa; ++j) {
+        const unsigned char* row = impl_->buffer.data() + static_cast<std::size_t>(H - 1 - (y * aa + j)) * W * 4;
+        for (int i = 0; i < aa; ++i)
+          for (int ch = 0; ch < 3; ++ch) sum[ch] += row[4 * (x * aa + i) + ch];
+      }
       unsigned char* d = dst + y * stride + 4 * x;
-      d[0] = src[4 * x + 2];
-      d[1] = src[4 * x + 1];
-      d[2] = src[4 * x + 0];
+      d[0] = static_cast<unsigned char>((sum[2] + samples / 2) / samples);
+      d[1] = static_cast<unsigned char>((sum[1] + samples / 2) / samples);
+      d[2] = static_cast<unsigned char>((sum[0] + samples / 2) / samples);
       d[3] = 255;
     }
-  }
   cairo_surface_mark_dirty(surf);
   if (o.overlay) {
     cairo_t* cr = cairo_create(surf);

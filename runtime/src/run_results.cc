@@ -218,6 +218,11 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     out.SetAttribute(group, "position_y_m", b.position.y());
     out.SetAttribute(group, "position_z_m", b.position.z());
     out.SetAttribute(group, "mass_kg", b.mass);
+    if (b.size.minCoeff() > 0.0) {
+      out.SetAttribute(group, "size_x_m", b.size.x());
+      out.SetAttribute(group, "size_y_m", b.size.y());
+      out.SetAttribute(group, "size_z_m", b.size.z());
+    }
     out.SetAttribute(group, "wheelset", static_cast<long long>(b.wheelset ? 1 : 0));
   }
   for (std::size_t k = 0; k < ws_.size(); ++k) {

@@ -113,7 +113,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     const std::string name = t["name"].value_or(std::string());
     const std::string where = "body '" + name + "'";
     if (name.empty()) throw InputError(c.file, AtLine(t.source().begin.line), "a body needs a name");
-    c.OnlyKeys(t, {"name", "mass", "inertia", "position", "wheelset"}, "body");
+    c.OnlyKeys(t, {"name", "mass", "inertia", "position", "wheelset", "size"}, "body");
     BodyDef b;
     b.name = name;
     b.mass = c.Required(t, "mass", where);
@@ -123,6 +123,9 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     b.izz = in.z();
     b.position = c.Vector(t, "position", where, true);
     b.wheelset = t["wheelset"].value_or(false);
+    b.size = c.Vector(t, "size", where, false);
+    if (t.get("size") && !(b.size.minCoeff() > 0.0))
+      throw InputError(c.file, AtLine(t.get("size")->source().begin.line), where + ".size: length, width and height must be > 0");
     if (!(b.mass > 0.0 && b.ixx > 0.0 && b.iyy > 0.0 && b.izz > 0.0))
       throw InputError(c.file, AtLine(t.source().begin.line), where + ": mass and inertias must be positive");
     if (!index.emplace(name, static_cast<int>(m.bodies.size())).second)

@@ -200,6 +200,14 @@ check render-again 0 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --
 cmp -s "$tmp/shot.png" "$tmp/shot2.png" || { echo "FAIL render: the same input gave different images"; fails=$((fails+1)); }
 check render-sequence 0 "$FLANGE" render sequence "$tmp/vehicle1_curve_r1200.h5" --from 1 --to 1.2 --step 0.1 --table "$tmp/table.h5" --width 320 --height 180 -o "$tmp/frames"
 [ -s "$tmp/frames/frame_00002.png" ] || { echo "FAIL render: no third frame"; fails=$((fails+1)); }
+check render-forces 0 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --camera front --forces --exaggerate 50 --antialias 2 --table "$tmp/table.h5" --width 320 --height 180 -o "$tmp/shot_forces.png"
+check render-eye 0 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --body "wheelset 1" --eye -3,-2.5,1.2 --target 0,0.5,0.3 --table "$tmp/table.h5" --width 320 --height 180 -o "$tmp/shot_eye.png"
+[ -s "$tmp/shot_forces.png" ] && [ -s "$tmp/shot_eye.png" ] || { echo "FAIL render: no forces or explicit-camera image"; fails=$((fails+1)); }
+check render-body 2 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --body tender --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "no body 'tender'" render-body
+check render-target 2 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --target 0,0,1 --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "--target needs --eye" render-target
+[ ! -e "$tmp/x.png" ] || { echo "FAIL render: a refused snapshot left a file"; fails=$((fails+1)); }
 check render-time 2 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 99 --table "$tmp/table.h5" -o "$tmp/x.png"
 one_line_error "is outside the run" render-time
 check render-kind 2 "$FLANGE" render snapshot "$tmp/pair.h5" --time 1 -o "$tmp/x.png"

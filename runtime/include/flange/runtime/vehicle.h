@@ -39,6 +39,7 @@ struct BodyDef {
   double ixx = 0, iyy = 0, izz = 0;     // kg m^2 about the centre of gravity
   Eigen::Vector3d position{0, 0, 0};    // nominal CG in the vehicle frame: x ahead, y left, z above rail top (m)
   bool wheelset = false;                // carries wheel-rail contact from the vehicle's table
+  Eigen::Vector3d size{0, 0, 0};        // length, width, height of its box in renders (m); 0: a default
 };
 
 struct VehicleModel {
