@@ -4,6 +4,7 @@ add_library(flange_formats
   src/text_fields.cc
   src/atomic_file.cc
   src/profile_file.cc
+  src/profile_dataset.cc
   src/h5file.cc
   src/contact_table_file.cc
   src/csv_table.cc

@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "flange/formats/csv_table.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/profile_dataset.h"
 
 namespace flange::cli {
 
@@ -75,6 +76,9 @@ void WriteH5(const std::string& path, const PairResult& r, const contact::Wheels
     w.SetAttribute(b, "flange_angle_rad", f.found ? f.flange.angle : 0.0);
     w.SetAttribute(b, "flange_y_rail_m", f.found ? f.flange.y_rail * 1e-3 : 0.0);
     w.SetAttribute(b, "flange_z_rail_m", f.found ? f.flange.z_rail * 1e-3 : 0.0);
+    // the profiles themselves, for figures of the pair (Figure 1.113)
+    WriteProfileDataset(w, b + "/wheel_profile", (k == 0 ? s.left : s.right).wheel->data());
+    WriteProfileDataset(w, b + "/rail_profile", (k == 0 ? s.left : s.right).rail->data());
     w.SetAttribute(b, "wheel", (k == 0 ? s.left : s.right).wheel->name());
     w.SetAttribute(b, "rail", (k == 0 ? s.left : s.right).rail->name());
   }

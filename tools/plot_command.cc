@@ -1,5 +1,6 @@
 #include "plot_command.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -14,9 +15,11 @@
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/irregularity_file.h"
+#include "flange/formats/profile_dataset.h"
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
 #include "flange/render/figure.h"
+#include "flange/runtime/creep_force.h"
 #include "flange/tracks/realisation_spectra.h"
 
 namespace flange::cli {
@@ -65,6 +68,13 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   contact_->add_option("--time", time_, "time of the run (s)")->required();
   contact_->add_option("--wheel", wheel_, "wheelset number and side, e.g. 1L or 3R (default 1L)");
   contact_->add_option("--table", table_, "contact table of the run (default: the one the results name)");
+  patch_ = app_->add_subcommand("patch", "a contact patch at a time: adhesion and slip zones, traction (FASTSIM)");
+  AddCommon(patch_, &file_, &out_, &width_, &height_, &title_);
+  patch_->add_option("--time", time_, "time of the run (s)")->required();
+  patch_->add_option("--wheel", wheel_, "wheelset number and side, e.g. 1L or 3R (default 1L)");
+  patch_->add_option("--contact", slot_, "tread or flange (default the one carrying more load)")
+      ->check(CLI::IsMember({"tread", "flange"}));
+  patch_->footer("Example: flange plot patch results.h5 --time 5.0 --wheel 1L -o patch.png");
 }
 
 int PlotCommand::Run() {
@@ -72,6 +82,7 @@ int PlotCommand::Run() {
   if (track_->parsed()) return Track();
   if (derailment_->parsed()) return Derailment();
   if (contact_->parsed()) return Contact();
+  if (patch_->parsed()) return Patch();
   if (pair_->parsed()) return Pair();
   if (gangway_->parsed()) return Gangway();
   return Irregularities();
@@ -293,13 +304,42 @@ int PlotCommand::Pair() {
     return v;
   };
   const std::vector<double> y = mm("/y");
-  // where the contact points lie on the rail and on the wheel over the shifts
+  // the "all contacts" view (Figure 1.113) of the left wheel: the rail, the
+  // wheel drawn centred and lifted by a gap, and for a set of shifts a line
+  // from the contact point on the rail to the same contact point on the wheel
   render::Panel points;
-  points.x_label = "y (mm, profile frames)";
+  points.x_label = "y (mm, rail profile frame, left rail)";
   points.y_label = "z (mm)";
   points.equal_aspect = true;
-  points.series = {{"left rail", mm("/left/y_rail"), mm("/left/z_rail")},
-                   {"left wheel", mm("/left/y_wheel"), mm("/left/z_wheel")}};
+  const std::vector<double> yr = mm("/left/y_rail"), zr = mm("/left/z_rail"), yw = mm("/left/y_wheel"), zw = mm("/left/z_wheel");
+  std::size_t centre = 0;
+  for (std::size_t i = 1; i < y.size(); ++i)
+    if (std::abs(y[i]) < std::abs(y[centre])) centre = i;
+  constexpr double kGap = 12.0;  // mm between the drawn wheel and rail, so the lines show
+  const double dy = yr[centre] - yw[centre], dz = zr[centre] - zw[centre] + kGap;
+  if (in.HasObject("/left/wheel_profile")) {
+    const ProfileData rail = ReadProfileDataset(in, file_, "/left/rail_profile", ProfileKind::kRail);
+    const ProfileData wheel = ReadProfileDataset(in, file_, "/left/wheel_profile", ProfileKind::kWheel);
+    render::Series r{"rail " + rail.name, rail.y_mm, rail.z_mm}, w{"wheel " + wheel.name + " (centred, lifted " + FormatNumber(kGap) + " mm)", {}, {}};
+    r.colour = 7;
+    w.colour = 0;
+    for (std::size_t i = 0; i < wheel.y_mm.size(); ++i) {
+      w.x.push_back(wheel.y_mm[i] + dy);
+      w.y.push_back(wheel.z_mm[i] + dz);
+    }
+    points.series = {r, w};
+  }
+  // about 25 shifts, and every shift in flange contact so the jump shows
+  render::Series links{"contact point pairs (every " + FormatNumber(std::max(1.0, std::round(static_cast<double>(y.size()) / 25.0)) * (y.size() > 1 ? y[1] - y[0] : 0.0)) + " mm of shift)", {}, {}};
+  links.colour = 1;
+  const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(static_cast<double>(y.size()) / 25.0)));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if ((i + centre) % every != 0) continue;
+    for (double v : {yr[i], yw[i] + dy, nan}) links.x.push_back(v);
+    for (double v : {zr[i], zw[i] + dz, nan}) links.y.push_back(v);
+  }
+  points.series.push_back(links);
   render::Panel rrd, angle, conicity;
   rrd.x_label = angle.x_label = "lateral shift y (mm)";
   rrd.y_label = "rolling radius difference (mm)";
@@ -323,26 +363,53 @@ int PlotCommand::Pair() {
   return kExitOk;
 }
 
+namespace {
+
+// The results' group of a wheel named like "1L" or "3R" and its side (0 left, 1 right)
+std::pair<std::string, int> WheelGroup(const h5::Reader& in, const std::string& file, const std::string& wheel) {
+  std::size_t digits = 0;
+  while (digits < wheel.size() && std::isdigit(static_cast<unsigned char>(wheel[digits]))) ++digits;
+  const char side_letter = digits + 1 == wheel.size() ? static_cast<char>(std::toupper(wheel.back())) : '?';
+  if (digits == 0 || (side_letter != 'L' && side_letter != 'R'))
+    throw std::invalid_argument("--wheel: expected a wheelset number and L or R, e.g. 1L, got '" + wheel + "'");
+  const int side = side_letter == 'L' ? 0 : 1;
+  const std::string base = "/wheelset" + wheel.substr(0, digits) + (side == 0 ? "/left/" : "/right/");
+  if (!in.HasObject(base + "tread/y_rail")) throw InputError(file, base, "no such wheel in the results");
+  return {base, side};
+}
+
+// The output step nearest `time`, refused outside the run; t gets the times
+std::size_t NearestStep(const h5::Reader& in, const std::string& file, double time, std::vector<double>* t) {
+  *t = in.ReadDataset("/time").values;
+  const double step = t->size() > 1 ? (*t)[1] - (*t)[0] : 0.0;
+  if (t->empty() || time < t->front() - 0.5 * step || time > t->back() + 0.5 * step)
+    throw InputError(file, "/time", "t = " + std::to_string(time) + " s is outside the run (" + std::to_string(t->front()) +
+                                        " .. " + std::to_string(t->back()) + " s)");
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < t->size(); ++i)
+    if (std::abs((*t)[i] - time) < std::abs((*t)[k] - time)) k = i;
+  return k;
+}
+
+// an arrow from (x0, y0) by (dx, dy) as line pieces broken by NaN
+void AddArrow(render::Series* out, double x0, double y0, double dx, double dy, double max_head) {
+  const double len = std::hypot(dx, dy), nan = std::numeric_limits<double>::quiet_NaN();
+  if (len < 1e-9) return;
+  const double ux = dx / len, uy = dy / len, head = std::min(max_head, 0.4 * len);
+  for (double v : {x0, x0 + dx, nan, x0 + dx, x0 + dx - head * (ux + 0.5 * uy), nan, x0 + dx, x0 + dx - head * (ux - 0.5 * uy), nan})
+    out->x.push_back(v);
+  for (double v : {y0, y0 + dy, nan, y0 + dy, y0 + dy - head * (uy - 0.5 * ux), nan, y0 + dy, y0 + dy - head * (uy + 0.5 * ux), nan})
+    out->y.push_back(v);
+}
+
+}  // namespace
+
 int PlotCommand::Contact() {
   const h5::Reader in(file_, "results", 1);
-  // which wheel
-  std::size_t digits = 0;
-  while (digits < wheel_.size() && std::isdigit(static_cast<unsigned char>(wheel_[digits]))) ++digits;
-  const char side_letter = digits + 1 == wheel_.size() ? static_cast<char>(std::toupper(wheel_.back())) : '?';
-  if (digits == 0 || (side_letter != 'L' && side_letter != 'R'))
-    throw std::invalid_argument("--wheel: expected a wheelset number and L or R, e.g. 1L, got '" + wheel_ + "'");
-  const int side = side_letter == 'L' ? 0 : 1;
-  const std::string base = "/wheelset" + wheel_.substr(0, digits) + (side == 0 ? "/left/" : "/right/");
-  if (!in.HasObject(base + "tread/y_rail")) throw InputError(file_, base, "no such wheel in the results");
-  // which output step
-  const std::vector<double> t = in.ReadDataset("/time").values;
-  const double step = t.size() > 1 ? t[1] - t[0] : 0.0;
-  if (t.empty() || time_ < t.front() - 0.5 * step || time_ > t.back() + 0.5 * step)
-    throw InputError(file_, "/time", "t = " + std::to_string(time_) + " s is outside the run (" + std::to_string(t.front()) +
-                                         " .. " + std::to_string(t.back()) + " s)");
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (std::abs(t[i] - time_) < std::abs(t[k] - time_)) k = i;
+  const auto [base, side] = WheelGroup(in, file_, wheel_);
+  const std::size_t digits = wheel_.size() - 1;
+  std::vector<double> t;
+  const std::size_t k = NearestStep(in, file_, time_, &t);
   // the profiles, from the run's contact table
   std::filesystem::path table = table_.empty() ? std::filesystem::path(in.ReadStringAttribute("/", "contact_table"))
                                                : std::filesystem::path(table_);
@@ -389,19 +456,11 @@ int PlotCommand::Contact() {
   }
   // forces on the wheel at each contact: normal along the rail's normal,
   // lateral creep along its tangent; 20 mm per 100 kN
-  const double scale = 20.0 / 1e5, nan = std::numeric_limits<double>::quiet_NaN();
+  const double scale = 20.0 / 1e5;
   render::Series normal{"normal force (20 mm per 100 kN)", {}, {}}, creep{"lateral creep force", {}, {}};
   normal.colour = 1;
   creep.colour = 2;
-  auto arrow = [&](render::Series* out, double x0, double y0, double dx, double dy) {
-    const double len = std::hypot(dx, dy);
-    if (len < 1e-6) return;
-    const double ux = dx / len, uy = dy / len, head = std::min(2.0, 0.4 * len);
-    for (double v : {x0, x0 + dx, nan, x0 + dx, x0 + dx - head * (ux + 0.5 * uy), nan, x0 + dx, x0 + dx - head * (ux - 0.5 * uy), nan})
-      out->x.push_back(v);
-    for (double v : {y0, y0 + dy, nan, y0 + dy, y0 + dy - head * (uy - 0.5 * ux), nan, y0 + dy, y0 + dy - head * (uy + 0.5 * ux), nan})
-      out->y.push_back(v);
-  };
+  auto arrow = [](render::Series* out, double x0, double y0, double dx, double dy) { AddArrow(out, x0, y0, dx, dy, 2.0); };
   std::string forces;
   for (const Point* p : {&tread, &flange}) {
     if (!p->active) continue;
@@ -428,6 +487,93 @@ int PlotCommand::Contact() {
   o.title = title_.empty() ? title : title_;
   render::WriteFigure(out_, o, {panel});
   std::printf("%s: %s -> %s\n", file_.c_str(), title, out_.c_str());
+  return kExitOk;
+}
+
+int PlotCommand::Patch() {
+  const h5::Reader in(file_, "results", 1);
+  const auto [base, side] = WheelGroup(in, file_, wheel_);
+  std::vector<double> t;
+  const std::size_t k = NearestStep(in, file_, time_, &t);
+  auto v = [&](const std::string& slot, const char* f) { return in.ReadDataset(base + slot + "/" + f).values[k]; };
+  std::string slot = slot_;
+  if (slot.empty()) slot = v("flange", "active") > 0.5 && v("flange", "normal_force") > v("tread", "normal_force") ? "flange" : "tread";
+  if (v(slot, "active") < 0.5)
+    throw InputError(file_, base + slot, "the " + slot + " contact carries no load at t = " + std::to_string(t[k]) + " s");
+  // FASTSIM on a fine grid for the recorded patch and creepages (steel, §1.3.1.2.2)
+  runtime::PatchInput p;
+  p.a = v(slot, "semi_axis_a");
+  p.b = v(slot, "semi_axis_b");
+  p.normal_force = v(slot, "normal_force");
+  p.friction = v(slot, "friction");
+  const runtime::Creepage c{v(slot, "creepage_x"), v(slot, "creepage_y"), v(slot, "spin")};
+  const runtime::FastsimOptions grid{24, 48};
+  const runtime::PatchTraction field = runtime::FastsimTraction(p, c, grid);
+  render::Series ellipse{"patch edge", {}, {}}, stick{"adhesion", {}, {}}, slip{"slip", {}, {}};
+  render::Series traction{"traction on the wheel", {}, {}};
+  ellipse.colour = 7;
+  stick.colour = 4;
+  slip.colour = 1;
+  traction.colour = 0;
+  stick.markers = slip.markers = 0.4;
+  for (int i = 0; i <= 120; ++i) {
+    const double a = 2.0 * M_PI * i / 120.0;
+    ellipse.x.push_back(1e3 * p.a * std::cos(a));
+    ellipse.y.push_back(1e3 * p.b * std::sin(a));
+  }
+  double pmax = 0.0;
+  for (std::size_t i = 0; i < field.x.size(); ++i) pmax = std::max(pmax, std::hypot(field.px[i], field.py[i]));
+  // arrows on every third strip and fourth element, the largest traction a third of b long
+  const double arrow_scale = pmax > 0.0 ? 1e3 * p.b / 3.0 / pmax : 0.0;
+  for (std::size_t i = 0; i < field.x.size(); ++i) {
+    render::Series& zone = field.slip[i] ? slip : stick;
+    zone.x.push_back(1e3 * field.x[i]);
+    zone.y.push_back(1e3 * field.y[i]);
+    const std::size_t strip = i / static_cast<std::size_t>(grid.elements), element = i % static_cast<std::size_t>(grid.elements);
+    if (strip % 3 == 1 && element % 4 == 2)
+      AddArrow(&traction, 1e3 * field.x[i], 1e3 * field.y[i], arrow_scale * field.px[i], arrow_scale * field.py[i], 0.15e3 * p.b);
+  }
+  render::Panel map;
+  map.x_label = "x along the rolling direction (mm)";
+  map.y_label = "y across it (mm)";
+  map.equal_aspect = true;
+  map.series = {ellipse};
+  if (!stick.x.empty()) map.series.push_back(stick);
+  if (!slip.x.empty()) map.series.push_back(slip);
+  if (!traction.x.empty()) map.series.push_back(traction);
+  // the strips nearest the centre line: traction against the bound mu p(x)
+  render::Panel strip;
+  strip.x_label = map.x_label;
+  strip.y_label = "tangential stress (MPa)";
+  const std::size_t mid = static_cast<std::size_t>(grid.strips / 2);
+  render::Series tau{"|traction|, centre strip", {}, {}}, bound{"friction bound mu p", {}, {}};
+  bound.dashed = true;
+  const double p0 = 2.0 * p.normal_force / (M_PI * p.a * p.b);
+  for (int i = 0; i < grid.elements; ++i) {
+    const std::size_t e = mid * static_cast<std::size_t>(grid.elements) + static_cast<std::size_t>(i);
+    tau.x.push_back(1e3 * field.x[e]);
+    tau.y.push_back(1e-6 * std::hypot(field.px[e], field.py[e]));
+    const double y = field.y[e], x = field.x[e];
+    bound.x.push_back(1e3 * x);
+    bound.y.push_back(1e-6 * p.friction * p0 * std::max(0.0, 1.0 - (x / p.a) * (x / p.a) - (y / p.b) * (y / p.b)));
+  }
+  strip.series = {tau, bound};
+  render::FigureOptions o;
+  o.width = width_;
+  o.height = std::max(height_, 1000);
+  char title[320];
+  std::snprintf(title, sizeof title,
+                "wheelset %s %s, %s contact at t = %.3f s\nN %.1f kN, a %.2f mm, b %.2f mm, xi %.2e, eta %.2e, "
+                "spin %.3f 1/m\nFASTSIM (24 x 48): Fx %.2f kN, Fy %.2f kN, adhesion %.0f %% of the elements; "
+                "the run: Fx %.2f kN, Fy %.2f kN",
+                wheel_.substr(0, wheel_.size() - 1).c_str(), side == 0 ? "left" : "right", slot.c_str(), t[k],
+                1e-3 * p.normal_force, 1e3 * p.a, 1e3 * p.b, c.xi, c.eta, c.phi, 1e-3 * field.force.fx, 1e-3 * field.force.fy,
+                100.0 * field.force.adhesion_fraction, 1e-3 * v(slot, "creep_force_x"), 1e-3 * v(slot, "creep_force_y"));
+  o.title = title_.empty() ? title : title_;
+  render::WriteFigure(out_, o, {map, strip});
+  std::string line(title);
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::printf("%s: %s -> %s\n", file_.c_str(), line.c_str(), out_.c_str());
   return kExitOk;
 }
 
@@ -509,6 +655,7 @@ int ReportCommand::Run() {
     try {
       draw("contact_max_y_over_q.png", "contact at the largest Y/Q (" + lv.where + ", t = " + FormatNumber(lv.time) + " s)",
            &PlotCommand::Contact);
+      draw("patch_max_y_over_q.png", "contact patch there: adhesion and slip (FASTSIM)", &PlotCommand::Patch);
     } catch (const InputError& e) {
       contact_note = std::string("\nNo contact window: ") + e.what() + "\n";
     }

@@ -34,6 +34,7 @@ class PlotCommand {
   int Irregularities();
   int Derailment();
   int Contact();
+  int Patch();
   int Pair();
   int Gangway();
   CLI::App* app_{};
@@ -42,10 +43,11 @@ class PlotCommand {
   CLI::App* irregularities_{};
   CLI::App* derailment_{};
   CLI::App* contact_{};
+  CLI::App* patch_{};
   CLI::App* pair_{};
   CLI::App* gangway_{};
   double time_ = 0.0;
-  std::string wheel_ = "1L", table_;
+  std::string wheel_ = "1L", table_, slot_;
   int wheelset_ = 1;
   std::string file_, out_, vs_ = "time", title_;
   std::vector<std::string> vars_;

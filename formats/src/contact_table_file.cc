@@ -4,6 +4,7 @@
 
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/profile_dataset.h"
 
 namespace flange {
 namespace {
@@ -17,18 +18,6 @@ void WriteSlot(h5::Writer& w, const std::string& base, const ContactSlot& slot, 
     w.WriteDataset(base + "/" + info[static_cast<std::size_t>(f)].name, slot.field[static_cast<std::size_t>(f)],
                    {na, ny}, info[static_cast<std::size_t>(f)].units, info[static_cast<std::size_t>(f)].description);
   w.WriteDataset(base + "/valid", slot.valid, {na, ny}, "1", "1 where this contact candidate exists");
-}
-
-void WriteProfile(h5::Writer& w, const std::string& path, const ProfileData& p) {
-  std::vector<double> v;
-  v.reserve(2 * p.y_mm.size());
-  for (std::size_t i = 0; i < p.y_mm.size(); ++i) {
-    v.push_back(p.y_mm[i]);
-    v.push_back(p.z_mm[i]);
-  }
-  w.WriteDataset(path, v, {p.y_mm.size(), 2}, "mm",
-                 std::string("profile '") + p.name + "' (y, z) in its own frame");
-  w.SetAttribute(path, "name", p.name);
 }
 
 std::vector<double> Expect(const h5::Reader& r, const std::string& file, const std::string& path,
@@ -61,20 +50,6 @@ std::vector<double> Grid(const h5::Reader& r, const std::string& file, const std
   for (std::size_t i = 1; i < d.values.size(); ++i)
     if (!(d.values[i] > d.values[i - 1])) throw InputError(file, "dataset " + path, "grid must increase strictly");
   return d.values;
-}
-
-ProfileData ReadProfile(const h5::Reader& r, const std::string& file, const std::string& path, ProfileKind kind) {
-  if (!r.HasObject(path)) throw InputError(file, "dataset " + path, "missing");
-  h5::Dataset d = r.ReadDataset(path);
-  if (d.shape.size() != 2 || d.shape[1] != 2) throw InputError(file, "dataset " + path, "expected shape n x 2");
-  ProfileData p;
-  p.kind = kind;
-  p.name = r.ReadStringAttribute(path, "name");
-  for (std::size_t i = 0; i < d.shape[0]; ++i) {
-    p.y_mm.push_back(d.values[2 * i]);
-    p.z_mm.push_back(d.values[2 * i + 1]);
-  }
-  return p;
 }
 
 }  // namespace
@@ -110,8 +85,8 @@ void WriteContactTable(const std::filesystem::path& path, const ContactTableData
     w.WriteDataset(base + "/has_two_point", side.has_two_point, "1", "1 where the pair reaches two-point contact");
     WriteSlot(w, base + "/tread", side.tread, na, ny);
     WriteSlot(w, base + "/flange", side.flange, na, ny);
-    WriteProfile(w, base + "/wheel_profile", side.wheel);
-    WriteProfile(w, base + "/rail_profile", side.rail);
+    WriteProfileDataset(w, base + "/wheel_profile", side.wheel);
+    WriteProfileDataset(w, base + "/rail_profile", side.rail);
     w.SetAttribute(base, "inclination_rad", side.inclination_rad);
     w.SetAttribute(base, "scr_scw_m", side.scr_scw_m);
     w.SetAttribute(base, "wheel_name", side.wheel.name);
@@ -149,8 +124,8 @@ ContactTableData ReadContactTable(const std::filesystem::path& path) {
             Expect(r, file, sb + "/" + ContactFields()[static_cast<std::size_t>(f)].name, {na, ny});
       slot->valid = Expect(r, file, sb + "/valid", {na, ny});
     }
-    side.wheel = ReadProfile(r, file, base + "/wheel_profile", ProfileKind::kWheel);
-    side.rail = ReadProfile(r, file, base + "/rail_profile", ProfileKind::kRail);
+    side.wheel = ReadProfileDataset(r, file, base + "/wheel_profile", ProfileKind::kWheel);
+    side.rail = ReadProfileDataset(r, file, base + "/rail_profile", ProfileKind::kRail);
     side.inclination_rad = r.ReadNumberAttribute(base, "inclination_rad");
     side.scr_scw_m = r.ReadNumberAttribute(base, "scr_scw_m");
   }

@@ -182,11 +182,17 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
         continue;
       }
       const double X = px(p.log_x ? std::log10(s.x[i]) : s.x[i]), Y = py(p.log_y ? std::log10(s.y[i]) : s.y[i]);
+      if (s.markers > 0.0) {
+        const double m = s.markers * font;
+        cairo_rectangle(cr, X - 0.5 * m, Y - 0.5 * m, m, m);
+        continue;
+      }
       if (pen) cairo_line_to(cr, X, Y);
       else cairo_move_to(cr, X, Y);
       pen = true;
     }
-    cairo_stroke(cr);
+    if (s.markers > 0.0) cairo_fill(cr);
+    else cairo_stroke(cr);
   }
   cairo_set_dash(cr, nullptr, 0, 0.0);
   cairo_restore(cr);
@@ -215,9 +221,14 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
       cairo_set_line_width(cr, std::max(1.5, font / 8.0));
       const double dash[2] = {3.0 * font / 5.0, 2.0 * font / 5.0};
       cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);
-      cairo_move_to(cr, lx + 0.5 * font, yy);
-      cairo_line_to(cr, lx + 2.3 * font, yy);
-      cairo_stroke(cr);
+      if (s.markers > 0.0) {
+        cairo_rectangle(cr, lx + 1.0 * font, yy - 0.4 * font, 0.8 * font, 0.8 * font);
+        cairo_fill(cr);
+      } else {
+        cairo_move_to(cr, lx + 0.5 * font, yy);
+        cairo_line_to(cr, lx + 2.3 * font, yy);
+        cairo_stroke(cr);
+      }
       cairo_set_dash(cr, nullptr, 0, 0.0);
       cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
       Text(cr, lx + 2.8 * font, yy, p.series[k].label, 0.0, 0.5);
@@ -274,12 +285,24 @@ void WriteFigure(const std::filesystem::path& file, const FigureOptions& o, cons
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   const double font = std::max(11.0, o.width / 75.0);
   double y = 0.0;
-  if (!o.title.empty()) {
-    cairo_set_font_size(cr, 1.2 * font);
+  // the title's lines (split at '\n'), the first larger; a line too wide for the figure is set smaller
+  for (std::size_t from = 0, line = 0; from < o.title.size(); ++line) {
+    const std::size_t end = std::min(o.title.find('\n', from), o.title.size());
+    const std::string text = o.title.substr(from, end - from);
+    from = end + 1;
+    double size = (line == 0 ? 1.2 : 1.0) * font;
+    cairo_set_font_size(cr, size);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text.c_str(), &e);
+    if (e.x_advance > 0.96 * o.width) {
+      size *= 0.96 * o.width / e.x_advance;
+      cairo_set_font_size(cr, size);
+    }
     cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-    Text(cr, 0.5 * o.width, 0.6 * font, o.title, 0.5, 1.0);
-    y = 2.2 * font;
+    Text(cr, 0.5 * o.width, y + 0.6 * font, text, 0.5, 1.0);
+    y += (line == 0 ? 1.6 : 1.35) * font;
   }
+  if (y > 0.0) y += 0.6 * font;
   const double h = (o.height - y) / static_cast<double>(panels.size());
   try {
     for (const Panel& p : panels) {

@@ -25,7 +25,11 @@ CreepForce LinearKalker(const PatchInput& p, const Creepage& c) {
   return {-G * ab * k.c11 * c.xi, -G * ab * (k.c22 * c.eta + std::sqrt(ab) * k.c23 * c.phi), 1.0};
 }
 
-CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
+namespace {
+
+// FASTSIM's strip loop; visit(x, y, px, py, slipped) sees every element
+template <class Visit>
+CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOptions& o, Visit&& visit) {
   CheckPatch(p);
   if (o.strips < 1 || o.elements < 1) throw std::invalid_argument("FASTSIM: strips and elements must be >= 1");
   const KalkerCoefficients k = Kalker(p.a / p.b, p.material.poisson);
@@ -56,13 +60,15 @@ CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions&
       const double bound = mu_p * std::max(0.0, ey - x * x * inv_a2);
       const double mag2 = px * px + py * py;
       ++total;
-      if (mag2 > bound * bound) {
+      const bool slipped = mag2 > bound * bound;
+      if (slipped) {
         const double s = bound / std::sqrt(mag2);
         px *= s;
         py *= s;
       } else {
         ++stick;
       }
+      visit(x, y, px, py, slipped);
       sx += px;
       sy += py;
     }
@@ -71,6 +77,26 @@ CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions&
   }
   f.adhesion_fraction = total ? static_cast<double>(stick) / total : 1.0;
   return f;
+}
+
+}  // namespace
+
+CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
+  return FastsimStrips(p, c, o, [](double, double, double, double, bool) {});
+}
+
+PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
+  PatchTraction t;
+  t.strips = o.strips;
+  t.elements = o.elements;
+  t.force = FastsimStrips(p, c, o, [&](double x, double y, double px, double py, bool slipped) {
+    t.x.push_back(x);
+    t.y.push_back(y);
+    t.px.push_back(px);
+    t.py.push_back(py);
+    t.slip.push_back(slipped ? 1 : 0);
+  });
+  return t;
 }
 
 CreepForce Polach(const PatchInput& p, const Creepage& c, const PolachOptions& o) {

@@ -72,6 +72,37 @@ TEST(Figure, PngHasItsSizeInkAndTheCurvesWhereTheAxesPutThem) {
   cairo_surface_destroy(s);
 }
 
+TEST(Figure, MarkersFillSquaresWithoutJoiningThePoints) {
+  // two marker points at x = 0 and x = 10 on y = 0: the blue fills a square
+  // at each end and leaves the middle column white (a line would cross it)
+  Panel p;
+  p.x_label = "x (m)";
+  p.y_label = "y (m)";
+  Series dots{"points", {0.0, 10.0}, {0.0, 0.0}};
+  dots.markers = 1.0;
+  p.series = {dots, {"reference", {0.0, 10.0}, {1.0, 1.0}}};
+  const fs::path out = Dir() / "m.png";
+  FigureOptions o;
+  o.width = 800;
+  o.height = 500;
+  WriteFigure(out, o, {p});
+  cairo_surface_t* s = cairo_image_surface_create_from_png(out.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  auto blue = [&](int x, int y) { return data[y * stride + 4 * x] > 150 && data[y * stride + 4 * x + 2] < 60; };
+  long left = 0, middle = 0;
+  for (int y = 0; y < 500; ++y)
+    for (int x = 0; x < 800; ++x) {
+      if (!blue(x, y)) continue;
+      if (x < 200) ++left;
+      if (x > 350 && x < 450) ++middle;
+    }
+  EXPECT_GT(left, 40);  // a square of about 13 x 13 pixels, less what the axes clip
+  EXPECT_EQ(middle, 0);
+  cairo_surface_destroy(s);
+}
+
 TEST(Figure, SameInputSameBytes) {
   for (const char* ext : {".png", ".svg", ".pdf"}) {
     const fs::path a = Dir() / (std::string("a") + ext), b = Dir() / (std::string("b") + ext);

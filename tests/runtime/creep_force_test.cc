@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "flange/runtime/kalker_coefficients.h"
@@ -49,6 +50,51 @@ TEST(Fastsim, SaturatesAtTheFrictionLimit) {
   // sliding it points along (xi / L1, eta / L2), not exactly along (xi, eta)
   const KalkerCoefficients k = Kalker(p.a / p.b, p.material.poisson);
   EXPECT_NEAR(f.fy / f.fx, 0.4 * k.c22 / k.c11, 0.01);
+}
+
+TEST(Fastsim, TractionFieldHasCartersAdhesionZoneAtTheLeadingEdge) {
+  // Pure longitudinal creepage: in a strip of half length a_y the stick
+  // traction (xi/L1)(a_y - x) meets the bound mu p0 (a_y^2 - x^2)/a^2 at
+  // x* = k - a_y, k = xi a^2 / (L1 mu p0), so the strip sticks over its
+  // leading 2 a_y - k (Carter's result strip by strip) and slips behind it.
+  // The element states must show that within one element; the field sums
+  // to Fastsim()'s forces exactly (the same loop).
+  const PatchInput p = Patch(0.3);
+  const Creepage c{1.5e-3, 0.0, 0.0};
+  const FastsimOptions grid{20, 200};
+  const PatchTraction t = FastsimTraction(p, c, grid);
+  const CreepForce direct = Fastsim(p, c, grid);
+  EXPECT_EQ(t.force.fx, direct.fx);
+  EXPECT_EQ(t.force.fy, direct.fy);
+  ASSERT_EQ(t.x.size(), 20u * 200u);
+  const KalkerCoefficients k = Kalker(p.a / p.b, p.material.poisson);
+  const double l1 = 8.0 * p.a / (3.0 * k.c11 * p.material.shear());
+  const double p0 = 2.0 * p.normal_force / (M_PI * p.a * p.b);
+  const double kk = c.xi * p.a * p.a / (l1 * p.friction * p0);
+  int strips_with_both = 0;
+  for (int j = 0; j < grid.strips; ++j) {
+    const double y = t.y[static_cast<std::size_t>(j * grid.elements)];
+    const double ay = p.a * std::sqrt(1.0 - (y / p.b) * (y / p.b)), dx = 2.0 * ay / grid.elements;
+    const double stick_length = std::clamp(2.0 * ay - kk, 0.0, 2.0 * ay);
+    int stuck = 0;
+    bool slipping = false;
+    for (int i = 0; i < grid.elements; ++i) {
+      const bool s = t.slip[static_cast<std::size_t>(j * grid.elements + i)] != 0;
+      if (!s) {
+        ++stuck;
+        EXPECT_FALSE(slipping) << "strip " << j << " sticks again behind its slip zone";
+      }
+      slipping = slipping || s;
+    }
+    EXPECT_NEAR(stuck * dx, stick_length, 1.01 * dx) << "strip " << j;
+    if (stuck > 0 && stuck < grid.elements) ++strips_with_both;
+  }
+  EXPECT_GT(strips_with_both, 10);  // the case is in the partial-slip range
+  // no creepage: no traction, so nothing slips
+  const PatchTraction rest = FastsimTraction(p, Creepage{}, grid);
+  long slipped = 0;
+  for (unsigned char s : rest.slip) slipped += s;
+  EXPECT_EQ(slipped, 0);
 }
 
 TEST(Polach, AgreesWithKalkerAndFastsimInTheLinearRange) {

@@ -183,12 +183,17 @@ check plot-contact-time 2 "$FLANGE" plot contact "$tmp/vehicle1_curve_r1200.h5" 
 one_line_error "is outside the run" plot-contact-time
 check plot-contact-wheel 2 "$FLANGE" plot contact "$tmp/vehicle1_curve_r1200.h5" --time 5 --wheel 1X --table "$tmp/table.h5" -o "$tmp/x.png"
 one_line_error "expected a wheelset number and L or R" plot-contact-wheel
+check plot-patch 0 "$FLANGE" plot patch "$tmp/vehicle1_curve_r1200.h5" --time 5 --wheel 2L --contact tread -o "$tmp/patch.png"
+grep -q "tread contact at t = 5.000 s.*adhesion [0-9]* % of the elements" "$tmp/out" || { echo "FAIL plot patch: no FASTSIM summary"; cat "$tmp/out"; fails=$((fails+1)); }
+[ -s "$tmp/patch.png" ] || { echo "FAIL plot patch: no figure"; fails=$((fails+1)); }
+check plot-patch-time 2 "$FLANGE" plot patch "$tmp/vehicle1_curve_r1200.h5" --time 50 -o "$tmp/x.png"
+one_line_error "is outside the run" plot-patch-time
 check plot-pair 0 "$FLANGE" plot pair "$tmp/pair.h5" -o "$tmp/pair.svg"
 check plot-gangway 0 "$FLANGE" plot gangway "$tmp/vehicle1_curve_r1200.h5" --wheelset 1 --vs distance -o "$tmp/gangway.png"
 check plot-pair-kind 2 "$FLANGE" plot pair "$tmp/vehicle1_curve_r1200.h5" -o "$tmp/x.png"
 one_line_error "(expected 'pair-analysis')" plot-pair-kind
 check report 0 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/report"
-for f in index.md wheel_forces_1.png derailment_4.png gangway_2.png car_body_accelerations.png contact_max_y_over_q.png; do
+for f in index.md wheel_forces_1.png derailment_4.png gangway_2.png car_body_accelerations.png contact_max_y_over_q.png patch_max_y_over_q.png; do
   [ -s "$tmp/report/$f" ] || { echo "FAIL report: no $f"; fails=$((fails+1)); }
 done
 grep -q "| Y/Q |" "$tmp/report/index.md" || { echo "FAIL report: no key numbers"; fails=$((fails+1)); }

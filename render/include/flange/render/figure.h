@@ -14,6 +14,7 @@ struct Series {
   std::string label;           // legend text
   std::vector<double> x, y;    // same length; non-finite points break the line
   bool dashed = false;         // limits and references
+  double markers = 0;          // > 0: a filled square of this many font heights at each point, no line
   int colour = -1;             // palette index; -1: by position in the panel
 };
 

@@ -7,6 +7,8 @@
 // opposing the creepages.
 #pragma once
 
+#include <vector>
+
 #include "flange/runtime/hertz.h"
 
 namespace flange::runtime {
@@ -39,6 +41,19 @@ struct FastsimOptions {
   int elements = 20;  // along each strip
 };
 CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions& o = {});
+
+// FASTSIM's traction field for figures of the patch (allocates; not for the
+// right-hand side): per element, strip by strip from y = -b, each strip from
+// its leading edge x = a_y backwards, the point where the traction is taken
+// (the element's trailing end, m), the traction on the wheel (Pa) and
+// whether it lies on the friction bound (slip) or not (adhesion).
+struct PatchTraction {
+  int strips = 0, elements = 0;
+  std::vector<double> x, y, px, py;
+  std::vector<unsigned char> slip;
+  CreepForce force;  // the same as Fastsim()
+};
+PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const FastsimOptions& o = {});
 
 // Polach (1999): F = 2 N mu / pi (kA eps / (1 + (kA eps)^2) + atan(kS eps)),
 // eps = pi G a b c_jj s / (4 N mu), s = |(xi, eta)|, c_jj = |(C11 xi, C22 eta)| / s,
