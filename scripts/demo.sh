@@ -69,10 +69,14 @@ mkdir -p "$out/figures"
   --var wheelset1/left/Q,wheelset1/right/Q,wheelset1/left/Y,wheelset1/right/Y,bodies/wheelset_1/y \
   -o "$out/figures/vehicle1_curve_600_wheelset1.png"
 "$flange" plot track "$out/track/curve_600.h5" -o "$out/figures/curve_600.svg"
+"$flange" plot profile s1002 "$out/profiles/worn_s1002.prf" 60e1 -o "$out/figures/profiles.png"
+"$flange" plot pair "$out/contact/s1002_60e1_pair.h5" -o "$out/figures/s1002_60e1_pair.png"
 "$flange" plot irregularities "$out/track/erri_high_1100.h5" -o "$out/figures/erri_high_1100.pdf"
 "$flange" report "$out/contact/vehicle1_curve_600.h5" --table "$out/contact/s1002_60e1_table.h5" -o "$out/report"
 "$flange" render snapshot "$out/contact/vehicle1_curve_600.h5" --time 14 --camera bird \
   --table "$out/contact/s1002_60e1_table.h5" -o "$out/figures/vehicle1_curve_600_snapshot.png"
+"$flange" render snapshot "$out/contact/vehicle1_curve_600.h5" --time 14 --camera front --forces --exaggerate 50 \
+  --antialias 2 --table "$out/contact/s1002_60e1_table.h5" -o "$out/figures/vehicle1_curve_600_front_forces.png"
 
 echo; echo "== summaries of everything written"
 "$flange" profile info "$out"/profiles/*.prf

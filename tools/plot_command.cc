@@ -18,6 +18,9 @@
 #include "flange/formats/profile_dataset.h"
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
+#include "flange/profiles/import.h"
+#include "flange/profiles/profile.h"
+#include "flange/profiles/standard.h"
 #include "flange/render/figure.h"
 #include "flange/runtime/creep_force.h"
 #include "flange/tracks/realisation_spectra.h"
@@ -68,6 +71,14 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   contact_->add_option("--time", time_, "time of the run (s)")->required();
   contact_->add_option("--wheel", wheel_, "wheelset number and side, e.g. 1L or 3R (default 1L)");
   contact_->add_option("--table", table_, "contact table of the run (default: the one the results name)");
+  profile_ = app_->add_subcommand("profile", "wheel and rail profiles drawn to scale, with their curvature");
+  profile_->add_option("profiles", profiles_, "profile files (.prf, MiniProf, SIMPACK, text) or standard names (s1002, 60e1, ...)")
+      ->required();
+  profile_->add_option("-o,--out", out_, "figure: .png, .svg or .pdf")->required();
+  profile_->add_option("--width", width_, "width in pixels (PNG) or points (SVG, PDF), default 1200");
+  profile_->add_option("--height", height_, "height, default 800");
+  profile_->add_option("--title", title_, "title above the figure (default: the profiles' names)");
+  profile_->footer("Example: flange plot profile s1002 worn.whl 60e1 -o profiles.png");
   patch_ = app_->add_subcommand("patch", "a contact patch at a time: adhesion and slip zones, traction (FASTSIM)");
   AddCommon(patch_, &file_, &out_, &width_, &height_, &title_);
   patch_->add_option("--time", time_, "time of the run (s)")->required();
@@ -83,6 +94,7 @@ int PlotCommand::Run() {
   if (derailment_->parsed()) return Derailment();
   if (contact_->parsed()) return Contact();
   if (patch_->parsed()) return Patch();
+  if (profile_->parsed()) return Profiles();
   if (pair_->parsed()) return Pair();
   if (gangway_->parsed()) return Gangway();
   return Irregularities();
@@ -351,15 +363,24 @@ int PlotCommand::Pair() {
   rrd.series.push_back(linear);
   angle.y_label = "contact angle (deg)";
   angle.series = {{"left", y, deg("/left/contact_angle")}, {"right", y, deg("/right/contact_angle")}};
+  // E(y) = (beta_l - beta_r)/2 e0 and its linearisation epsilon y (§1.3.1.1.3.2)
+  render::Panel e_panel;
+  e_panel.x_label = rrd.x_label;
+  e_panel.y_label = "E(y) (mm rad)";
+  const double epsilon = in.ReadNumberAttribute("/", "epsilon");
+  render::Series e_lin{"epsilon y, epsilon " + FormatNumber(epsilon, 4), y, {}};
+  for (double v : y) e_lin.y.push_back(epsilon * v);
+  e_lin.dashed = true;
+  e_panel.series = {{"E(y)", y, mm("/e")}, e_lin};
   conicity.x_label = "amplitude (mm)";
   conicity.y_label = "equivalent conicity (EN 15302)";
   conicity.series = {{"tan gamma_e", mm("/conicity/amplitude"), in.ReadDataset("/conicity/tan_gamma_e").values}};
   render::FigureOptions o;
   o.width = width_;
-  o.height = std::max(height_, 1200);
+  o.height = std::max(height_, 1500);
   o.title = title_.empty() ? file_ : title_;
-  render::WriteFigure(out_, o, {points, rrd, angle, conicity});
-  std::printf("%s: contact points, dr, contact angles and conicity -> %s\n", file_.c_str(), out_.c_str());
+  render::WriteFigure(out_, o, {points, rrd, angle, e_panel, conicity});
+  std::printf("%s: contact points, dr, contact angles, E(y) and conicity -> %s\n", file_.c_str(), out_.c_str());
   return kExitOk;
 }
 
@@ -487,6 +508,49 @@ int PlotCommand::Contact() {
   o.title = title_.empty() ? title : title_;
   render::WriteFigure(out_, o, {panel});
   std::printf("%s: %s -> %s\n", file_.c_str(), title, out_.c_str());
+  return kExitOk;
+}
+
+int PlotCommand::Profiles() {
+  // wheels and rails in their own panels, each drawn to scale, and below
+  // each its profiles' curvature (the spline's, as the contact search sees it)
+  std::vector<Profile> wheels, rails;
+  std::string names;
+  for (const std::string& arg : profiles_) {
+    ProfileData d = std::filesystem::exists(arg) ? ImportProfile(arg, ImportOptions{})
+                                                 : MakeStandardProfile(FindStandardProfile(arg).name);
+    if (d.name.empty()) d.name = std::filesystem::path(arg).stem().string();
+    names += (names.empty() ? "" : ", ") + d.name;
+    (d.kind == ProfileKind::kWheel ? wheels : rails).emplace_back(std::move(d));
+  }
+  std::vector<render::Panel> panels;
+  for (const std::vector<Profile>* group : {&wheels, &rails}) {
+    if (group->empty()) continue;
+    const bool wheel = group == &wheels;
+    render::Panel shape, curvature;
+    shape.x_label = wheel ? "y (mm, wheel profile frame: toward the flange)" : "y (mm, rail profile frame: toward the track inside)";
+    shape.y_label = wheel ? "z (mm, wheel)" : "z (mm, rail)";
+    shape.equal_aspect = true;
+    curvature.x_label = shape.x_label;
+    curvature.y_label = "curvature (1/m, convex > 0)";
+    for (const Profile& p : *group) {
+      shape.series.push_back({p.name(), p.data().y_mm, p.data().z_mm});
+      render::Series k{p.name(), {}, {}};
+      for (double y = p.y_min(); y <= p.y_max(); y += 0.1) {
+        k.x.push_back(y);
+        k.y.push_back(1e3 * p.Curvature(y));
+      }
+      curvature.series.push_back(k);
+    }
+    panels.push_back(shape);
+    panels.push_back(curvature);
+  }
+  render::FigureOptions o;
+  o.width = width_;
+  o.height = std::max(height_, 500 * static_cast<int>(panels.size() / 2));
+  o.title = title_.empty() ? names : title_;
+  render::WriteFigure(out_, o, panels);
+  std::printf("%s: %zu wheel and %zu rail profiles -> %s\n", names.c_str(), wheels.size(), rails.size(), out_.c_str());
   return kExitOk;
 }
 

@@ -35,6 +35,7 @@ class PlotCommand {
   int Derailment();
   int Contact();
   int Patch();
+  int Profiles();
   int Pair();
   int Gangway();
   CLI::App* app_{};
@@ -44,13 +45,14 @@ class PlotCommand {
   CLI::App* derailment_{};
   CLI::App* contact_{};
   CLI::App* patch_{};
+  CLI::App* profile_{};
   CLI::App* pair_{};
   CLI::App* gangway_{};
   double time_ = 0.0;
   std::string wheel_ = "1L", table_, slot_;
   int wheelset_ = 1;
   std::string file_, out_, vs_ = "time", title_;
-  std::vector<std::string> vars_;
+  std::vector<std::string> vars_, profiles_;
   int width_ = 1200, height_ = 800;
 };
 

@@ -189,6 +189,12 @@ grep -q "tread contact at t = 5.000 s.*adhesion [0-9]* % of the elements" "$tmp/
 check plot-patch-time 2 "$FLANGE" plot patch "$tmp/vehicle1_curve_r1200.h5" --time 50 -o "$tmp/x.png"
 one_line_error "is outside the run" plot-patch-time
 check plot-pair 0 "$FLANGE" plot pair "$tmp/pair.h5" -o "$tmp/pair.svg"
+grep -q "E(y) and conicity" "$tmp/out" || { echo "FAIL plot pair: no E(y) panel"; fails=$((fails+1)); }
+grep -qa "wheel_profile" "$tmp/pair.h5" || { echo "FAIL pair: the profiles are not in the pair file"; fails=$((fails+1)); }
+check plot-profile 0 "$FLANGE" plot profile s1002 60e1 -o "$tmp/profiles.png"
+grep -q "1 wheel and 1 rail profiles" "$tmp/out" || { echo "FAIL plot profile: summary"; fails=$((fails+1)); }
+check plot-profile-bad 2 "$FLANGE" plot profile s1003 -o "$tmp/x.png"
+[ ! -e "$tmp/x.png" ] || { echo "FAIL plot profile: a refused figure left a file"; fails=$((fails+1)); }
 check plot-gangway 0 "$FLANGE" plot gangway "$tmp/vehicle1_curve_r1200.h5" --wheelset 1 --vs distance -o "$tmp/gangway.png"
 check plot-pair-kind 2 "$FLANGE" plot pair "$tmp/vehicle1_curve_r1200.h5" -o "$tmp/x.png"
 one_line_error "(expected 'pair-analysis')" plot-pair-kind
