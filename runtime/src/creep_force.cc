@@ -102,16 +102,31 @@ PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const Fast
 CreepForce Polach(const PatchInput& p, const Creepage& c, const PolachOptions& o) {
   CheckPatch(p);
   CreepForce f;
-  const double s = std::hypot(c.xi, c.eta);
-  if (s == 0.0 || p.normal_force == 0.0 || p.friction == 0.0) return f;
+  if (p.normal_force == 0.0 || p.friction == 0.0) return f;
   const KalkerCoefficients k = Kalker(p.a / p.b, p.material.poisson);
-  const double cjj = std::hypot(k.c11 * c.xi, k.c22 * c.eta) / s;
-  const double qmu = p.normal_force * p.friction;
-  const double eps = std::numbers::pi * p.material.shear() * p.a * p.b * cjj * s / (4.0 * qmu);
-  const double F = 2.0 * qmu / std::numbers::pi *
-                   (o.k_a * eps / (1.0 + (o.k_a * eps) * (o.k_a * eps)) + std::atan(o.k_s * eps));
-  f.fx = -F * c.xi / s;
-  f.fy = -F * c.eta / s;
+  const double G = p.material.shear(), a = p.a, b = p.b, qmu = p.normal_force * p.friction;
+  // spin raises the lateral creepage that saturates the patch: s_yC = eta + phi a when larger
+  const double eta_c = o.spin && std::abs(c.eta + c.phi * a) > std::abs(c.eta) ? c.eta + c.phi * a : c.eta;
+  const double s = std::hypot(c.xi, c.eta), s_c = std::hypot(c.xi, eta_c);
+  if (s_c == 0.0) return f;
+  // translational part along (xi, eta), with the combined coefficient c_jj
+  if (s > 0.0) {
+    const double cjj = std::hypot(k.c11 * c.xi, k.c22 * c.eta) / s;
+    const double eps = std::numbers::pi * G * a * b * cjj * s_c / (4.0 * qmu);
+    const double F = 2.0 * qmu / std::numbers::pi *
+                     (o.k_a * eps / (1.0 + (o.k_a * eps) * (o.k_a * eps)) + std::atan(o.k_s * eps));
+    f.fx = -F * c.xi / s_c;
+    f.fy = -F * c.eta / s_c;
+  }
+  // the lateral force of spin, eq. of Polach (1999) with K_M over the patch
+  if (o.spin && c.phi != 0.0) {
+    const double ks = 1.0 + 6.3 * (1.0 - std::exp(-a / b));
+    const double eps_m = 8.0 * G * b * std::sqrt(a * b) * k.c23 * std::abs(eta_c) / (3.0 * ks * qmu);
+    const double d = (eps_m * eps_m - 1.0) / (eps_m * eps_m + 1.0);
+    const double km = eps_m * (d * d * d / 3.0 - d * d / 2.0 + 1.0 / 6.0) - std::pow(std::max(0.0, 1.0 - d * d), 1.5) / 3.0;
+    // along the spin's own direction: K_M < 0, so this opposes phi as Kalker's C23 term does
+    f.fy += 9.0 / 16.0 * a * qmu * ks * km * c.phi / s_c;
+  }
   return f;
 }
 

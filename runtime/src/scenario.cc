@@ -164,6 +164,11 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   else if (model == "minov") w.contact.creep_model = CreepModel::kMinov;
   else throw InputError(file, "contact.creep_model", "expected kalker, fastsim, polach, mueller or minov, got '" + model + "'");
   w.contact.mueller_exponent = con.Num("mueller_m", w.contact.mueller_exponent);
+  w.contact.polach.spin = con.Bool("polach_spin", w.contact.polach.spin);
+  w.contact.polach.k_a = con.Num("polach_ka", w.contact.polach.k_a);
+  w.contact.polach.k_s = con.Num("polach_ks", w.contact.polach.k_s);
+  Positive(file, "contact.polach_ka", w.contact.polach.k_a);
+  Positive(file, "contact.polach_ks", w.contact.polach.k_s);
   Positive(file, "contact.mueller_m", w.contact.mueller_exponent);
   {
     FrictionLaw& f = w.contact.friction;

@@ -215,7 +215,7 @@ void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState
     switch (s_.creep_model) {
       case CreepModel::kLinearKalker: f = LinearKalker(in, cr); break;
       case CreepModel::kFastsim: f = Fastsim(in, cr, s_.fastsim); break;
-      case CreepModel::kPolach: f = Polach(in, cr); break;
+      case CreepModel::kPolach: f = Polach(in, cr, s_.polach); break;
       case CreepModel::kMueller: f = Mueller(r.normal, in.friction, cr, s_.mueller_exponent); break;
       case CreepModel::kMinov: f = Minov(r.normal, in.friction, cr, vref); break;
     }

@@ -112,6 +112,45 @@ TEST(Polach, AgreesWithKalkerAndFastsimInTheLinearRange) {
   EXPECT_NEAR(-big.fx / (0.3 * p.normal_force), 1.0, 1e-3);
 }
 
+TEST(Polach, SpinCorrectionIsKalkersSpinTermInTheLinearRangeAndVanishesInFullSlip) {
+  // Small pure spin: K_M -> -2/3 eps_M, so F_yS -> -G a b sqrt(ab) C23 phi,
+  // Kalker's linear spin term (relative error of order eps_M ~ 1e-3 here)
+  const PatchInput p = Patch(0.3);
+  const Creepage spin{0.0, 0.0, 2e-3};
+  const CreepForce pol = Polach(p, spin), lin = LinearKalker(p, spin), fs = Fastsim(p, spin, {40, 80});
+  EXPECT_NEAR(pol.fy / lin.fy, 1.0, 2e-3);
+  EXPECT_NEAR(pol.fy / fs.fy, 1.0, 0.03);  // FASTSIM's grid error, as in the translational test
+  EXPECT_EQ(pol.fx, 0.0);
+  // spin and lateral creepage add in the linear range
+  const Creepage both{0.0, -1e-5, 2e-3};
+  EXPECT_NEAR(Polach(p, both).fy / LinearKalker(p, both).fy, 1.0, 3e-3);
+  // without the correction pure spin gives no force
+  PolachOptions off;
+  off.spin = false;
+  EXPECT_EQ(Polach(p, spin, off).fy, 0.0);
+  // in full slip a pure spin's tractions circle the patch centre and their
+  // resultant vanishes: F_yS falls as 1/eps_M^3; FASTSIM falls too. Never
+  // more than mu N on the way.
+  double previous = 0.0;
+  for (double phi : {0.5, 2.0, 8.0, 32.0, 128.0}) {
+    const CreepForce f = Polach(p, {0.0, 0.0, phi});
+    EXPECT_LT(std::abs(f.fy), 0.3 * p.normal_force) << phi;
+    if (phi >= 32.0) {
+      EXPECT_LT(std::abs(f.fy), previous) << phi;
+    }
+    previous = std::abs(f.fy);
+  }
+  EXPECT_LT(std::abs(Polach(p, {0.0, 0.0, 1000.0}).fy), 0.01 * 0.3 * p.normal_force);
+  EXPECT_LT(std::abs(Fastsim(p, {0.0, 0.0, 1000.0}, {40, 80}).fy), 0.05 * 0.3 * p.normal_force);
+  // in partial slip (phi 2 1/m: Kalker's linear value is 2.5 times more)
+  // Polach follows FASTSIM: measured 4 % apart at 0.5 and 2 1/m; beyond,
+  // Polach's approximation falls off sooner (1.6 against 7.6 kN at 8 1/m)
+  for (double phi : {0.5, 2.0}) {
+    const Creepage c{0.0, 0.0, phi};
+    EXPECT_NEAR(Polach(p, c).fy / Fastsim(p, c, {40, 80}).fy, 1.0, 0.08) << phi;
+  }
+}
+
 TEST(Mueller, FormulaAndSaturation) {
   const double N = 1e5, f = 0.3, P = 100.0;
   const double kc = (235 - (2.4 - 0.01 * P) * P) * P;

@@ -56,12 +56,18 @@ struct PatchTraction {
 PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const FastsimOptions& o = {});
 
 // Polach (1999): F = 2 N mu / pi (kA eps / (1 + (kA eps)^2) + atan(kS eps)),
-// eps = pi G a b c_jj s / (4 N mu), s = |(xi, eta)|, c_jj = |(C11 xi, C22 eta)| / s,
-// forces along the creepage; kA = kS = 1 gives the 1999 model. The spin
-// correction of Polach (2000) is not included yet.
+// eps = pi G a b c_jj s_C / (4 N mu), c_jj = |(C11 xi, C22 eta)| / s along
+// the creepage s = |(xi, eta)|; with spin, s_C = |(xi, eta_C)| where
+// eta_C = eta + phi a if that is larger, and the spin's lateral force
+// F_yS = 9/16 a N mu K_M (1 + 6.3 (1 - e^(-a/b))) phi / s_C with
+// K_M = eps_M (d^3/3 - d^2/2 + 1/6) - (1 - d^2)^(3/2) / 3,
+// d = (eps_M^2 - 1)/(eps_M^2 + 1), eps_M = 8 G b sqrt(ab) C23 |eta_C| / (3 ks N mu).
+// kA = kS = 1 gives the 1999 model. In the linear range this is Kalker's
+// C23 term; spin = false leaves spin out (the model without its correction).
 struct PolachOptions {
   double k_a = 1.0;
   double k_s = 1.0;
+  bool spin = true;
 };
 CreepForce Polach(const PatchInput& p, const Creepage& c, const PolachOptions& o = {});
 

@@ -42,6 +42,7 @@ struct ContactSettings {
   CreepModel creep_model = CreepModel::kLinearKalker;
   FastsimOptions fastsim;
   double mueller_exponent = 3.0;           // m of Mueller's model (§1.3.1.2.2.1)
+  PolachOptions polach;                    // kA, kS and the spin correction
   Material material;
 };
 
