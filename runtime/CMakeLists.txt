@@ -21,7 +21,8 @@ add_library(flange_runtime
   src/run_results.cc
   src/state_file.cc
   src/speed_profile.cc
-  src/wheel_form.cc)
+  src/wheel_form.cc
+  src/sensor.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)

@@ -21,7 +21,7 @@ flange_add_test(contact_test
   LIBS flange::contact flange::runtime)
 target_include_directories(contact_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 flange_add_test(runtime_test
-  SOURCES runtime/contact_table_test.cc runtime/hertz_test.cc runtime/creep_force_test.cc runtime/friction_test.cc runtime/expression_test.cc
+  SOURCES runtime/contact_table_test.cc runtime/hertz_test.cc runtime/creep_force_test.cc runtime/sensor_test.cc runtime/friction_test.cc runtime/expression_test.cc
           runtime/track_geometry_test.cc runtime/rail_irregularities_test.cc runtime/integrator_test.cc
           runtime/wheel_variables_test.cc runtime/speed_profile_test.cc
           runtime/force_elements_test.cc runtime/wheel_form_test.cc

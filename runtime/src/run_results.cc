@@ -107,7 +107,7 @@ DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contac
 
 VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits)
     : v_(v), limits_(limits), ws_(v.model().Wheelsets()), xdot_(static_cast<std::size_t>(v.StateSize())),
-      contacts_(ws_.size()), external_(v.model().external.size()), body_(v.model().bodies.size()) {
+      contacts_(ws_.size()), external_(v.model().external.size()), body_(v.model().bodies.size()), sensor_(v.model().sensors.size()) {
   for (int w : ws_) {
     const double q0 = v.StaticWheelLoad(w);
     wheelsets_.push_back(WheelsetOut{{WheelRecorder(0, q0, limits[0]), WheelRecorder(1, q0, limits[1])}, {}, {}, {}, {}, {},
@@ -128,6 +128,28 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
       if (k >= 6) body_[i][k + 6].push_back(xdot_[12 * i + k]);
     }
   const SpeedProfile::Point frame = v_.profile().At(t);
+  for (std::size_t j = 0; j < m.sensors.size(); ++j) {
+    const SensorDef& sd = m.sensors[j];
+    const std::size_t i = static_cast<std::size_t>(sd.body);
+    const BodyDef& b = m.bodies[i];
+    BodyMotion bm;
+    bm.d = Eigen::Vector3d(x[12 * i], x[12 * i + 1], x[12 * i + 2]);
+    bm.theta = Eigen::Vector3d(x[12 * i + 3], x[12 * i + 4], x[12 * i + 5]);
+    bm.v = Eigen::Vector3d(x[12 * i + 6], x[12 * i + 7], x[12 * i + 8]);
+    bm.omega = Eigen::Vector3d(x[12 * i + 9], x[12 * i + 10], x[12 * i + 11]);
+    bm.a = Eigen::Vector3d(xdot_[12 * i + 6], xdot_[12 * i + 7], xdot_[12 * i + 8]);
+    bm.alpha = Eigen::Vector3d(xdot_[12 * i + 9], xdot_[12 * i + 10], xdot_[12 * i + 11]);
+    if (b.wheelset) bm.omega.y() = bm.alpha.y() = 0.0;  // a wheelset's sensor sits on the axle box, not on the spinning wheel
+    // the track under the sensor itself
+    const TrackPoint p = v_.track().geometry.At(v_.Station(t, sd.body) + x[12 * i] + sd.point.x() - b.position.x());
+    const FrameMotion fm{frame.v, frame.a, p.curvature, p.roll, m.gravity};
+    const SensorReading r = ReadSensor(bm, sd.point - b.position, fm);
+    for (int k = 0; k < 3; ++k) {
+      sensor_[j][static_cast<std::size_t>(k)].push_back(r.displacement[k]);
+      sensor_[j][static_cast<std::size_t>(k + 3)].push_back(r.acceleration[k]);
+      sensor_[j][static_cast<std::size_t>(k + 6)].push_back(r.accelerometer[k]);
+    }
+  }
   distance_.push_back(frame.s);
   speed_.push_back(frame.v + x[12 * m.controlled_body + 6]);
   const double vref = std::max(std::abs(frame.v), m.contact.creep_speed_min);
@@ -188,6 +210,25 @@ void VehicleRecorder::Write(h5::Writer& out) const {
   out.WriteDataset("/control_force", control_, "N", "speed-controller force along the track, 0 in neutral mode");
   out.WriteDataset("/resistance", resistance_, "N",
                    "running resistance from the creep forces: their summed wear power over the speed");
+  for (std::size_t j = 0; j < m.sensors.size(); ++j) {
+    const SensorDef& sd = m.sensors[j];
+    const std::string base = "/sensors/" + Slug(sd.name) + "/";
+    const std::string on = " of sensor '" + sd.name + "' on the " + m.bodies[static_cast<std::size_t>(sd.body)].name;
+    const char* axis[3] = {"x", "y", "z"};
+    const char* dir[3] = {" (+ ahead)", " (+ left)", " (+ up)"};
+    for (std::size_t k = 0; k < 3; ++k) {
+      out.WriteDataset(base + axis[k], sensor_[j][k], "m",
+                       std::string("displacement") + dir[k] + on + ", relative to the track frame");
+      out.WriteDataset(base + "acceleration_" + axis[k], sensor_[j][k + 3], "m/s^2",
+                       std::string("acceleration") + dir[k] + on + ", relative to the track frame");
+      out.WriteDataset(base + "accelerometer_" + axis[k], sensor_[j][k + 6], "m/s^2",
+                       std::string("accelerometer reading along the body's ") + axis[k] + " axis" + on +
+                           ": specific force with the frame's curving and gravity, less 1 g on z (a level body at rest reads 0)");
+    }
+    out.SetAttribute(base.substr(0, base.size() - 1), "point_x_m", sd.point.x());
+    out.SetAttribute(base.substr(0, base.size() - 1), "point_y_m", sd.point.y());
+    out.SetAttribute(base.substr(0, base.size() - 1), "point_z_m", sd.point.z());
+  }
   for (std::size_t i = 0; i < m.external.size(); ++i) {
     const std::string base = "/couplers/" + Slug(m.external[i].name) + "/force_";
     const char* axis[3] = {"x", "y", "z"};

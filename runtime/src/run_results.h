@@ -72,6 +72,7 @@ class VehicleRecorder {
   std::vector<WheelsetContacts> contacts_;
   std::vector<std::array<std::vector<double>, 3>> external_;  // per external force, body axes
   std::vector<std::array<std::vector<double>, 18>> body_;  // 6 displacements, 6 rates, 6 accelerations
+  std::vector<std::array<std::vector<double>, 9>> sensor_;  // displacement, acceleration, accelerometer (x y z each)
   std::vector<WheelsetOut> wheelsets_;
   double last_t_ = 0.0;
 };

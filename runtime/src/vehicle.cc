@@ -140,6 +140,10 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
     s.force = {600.0, 1760.0, 3730.0, 6870.0, 11580.0, 17170.0, 29200.0, 230000.0};
     m.stops.push_back(s);
   }
+  // ride-comfort points (EN 12299: over the bogie centres and at the centre;
+  // the benchmark gives no floor height, so at the car body's CG height)
+  m.sensors = {{"car body front", 0, Vec3(9.5, 0.0, 1.8)}, {"car body centre", 0, Vec3(0.0, 0.0, 1.8)},
+               {"car body rear", 0, Vec3(-9.5, 0.0, 1.8)}};
   ComputePreloads(&m);
   return m;
 }

@@ -88,7 +88,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   } catch (const toml::parse_error& e) {
     throw InputError(c.file, AtLine(e.source().begin.line), std::string(e.description()));
   }
-  c.OnlyKeys(root, {"name", "source", "parameters", "body", "element", "bump_stop", "bipolar", "friction"}, "vehicle");
+  c.OnlyKeys(root, {"name", "source", "parameters", "body", "element", "bump_stop", "bipolar", "friction", "sensor"}, "vehicle");
   if (const toml::table* p = root["parameters"].as_table())
     for (const auto& [k, v] : *p) {
       if (auto d = v.value<double>()) {
@@ -233,6 +233,20 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
       if (!(f.force >= 0.0) || !(f.velocity > 0.0))
         throw InputError(c.file, AtLine(t.source().begin.line), where + ": force must be >= 0 and velocity > 0");
       m.frictions.push_back(f);
+    }
+  if (const toml::array* sensors = root["sensor"].as_array())
+    for (const toml::node& n : *sensors) {
+      const toml::table& t = *n.as_table();
+      SensorDef d;
+      d.name = t["name"].value_or(std::string());
+      const std::string where = "sensor '" + d.name + "'";
+      if (d.name.empty()) throw InputError(c.file, AtLine(t.source().begin.line), "a sensor needs a name");
+      c.OnlyKeys(t, {"name", "body", "point"}, "sensor");
+      d.body = body_of(t, "body", where, false);
+      d.point = c.Vector(t, "point", where, true);
+      for (const SensorDef& other : m.sensors)
+        if (other.name == d.name) throw InputError(c.file, AtLine(t.source().begin.line), "two sensors named '" + d.name + "'");
+      m.sensors.push_back(d);
     }
   std::string why;
   if (!m.IsValid(&why)) throw InputError(c.file, "", why);

@@ -154,6 +154,21 @@ TEST(Scenario, FrameForcesCarryTheSprungMassInASteadyCurve) {
   const double a_q = 2500.0 / 1200.0 * std::cos(std::asin(0.1)) - 9.81 * 0.1;
   std::printf("frame forces: %.0f N against %.0f N\n", h / samples, 37230.0 * a_q);
   EXPECT_NEAR(h / samples / (37230.0 * a_q), 1.0, 0.01);
+  // the accelerometer at the car body's centre reads the uncompensated
+  // acceleration plus the body's roll relative to the track times the
+  // vertical specific force g cos(phi) - v^2/R sin(phi) (its y axis tilts);
+  // 0.3 % of a_q allowed for the sway left in the average
+  const std::vector<double> ay = f.ReadDataset("/sensors/car_body_centre/accelerometer_y").values;
+  const std::vector<double> roll = f.ReadDataset("/bodies/car_body/roll").values;
+  double felt = 0.0, tilt = 0.0;
+  for (std::size_t i = n - 800; i < n; ++i) {
+    felt += ay[i] / 800.0;
+    tilt += roll[i] / 800.0;
+  }
+  const double fz = 9.81 * std::cos(std::asin(0.1)) + 2500.0 / 1200.0 * 0.1;
+  std::printf("accelerometer: %.4f m/s^2 against a_q %.4f + roll x f_z %.4f\n", felt, a_q, fz * tilt);
+  EXPECT_NEAR(felt, a_q + fz * tilt, 3e-3 * a_q);
+  EXPECT_GT(tilt, 0.0);  // a left curve: the body leans outward, its left side up
 }
 
 }  // namespace

@@ -365,6 +365,12 @@ TEST(VehicleFile, ShippedManchesterFileMatchesTheBuiltInModel) {
     EXPECT_NEAR((fe.rotational - it->rotational).norm(), 0.0, 1e-9) << fe.name;
     EXPECT_NEAR(fe.preload.z(), it->preload.z(), 1e-6) << fe.name;
   }
+  ASSERT_EQ(f.sensors.size(), b.sensors.size());
+  for (std::size_t i = 0; i < f.sensors.size(); ++i) {
+    EXPECT_EQ(f.sensors[i].name, b.sensors[i].name);
+    EXPECT_EQ(f.sensors[i].body, b.sensors[i].body);
+    EXPECT_NEAR((f.sensors[i].point - b.sensors[i].point).norm(), 0.0, 1e-12) << f.sensors[i].name;
+  }
   // overrides replace parameters before evaluation
   const VehicleModel heavy = ReadVehicleFile(file, {{"m_car", "40000"}}, {}, 50.0);
   EXPECT_DOUBLE_EQ(heavy.bodies[0].mass, 40000.0);

@@ -26,6 +26,7 @@
 #include "flange/runtime/force_elements.h"
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/rail_irregularities.h"
+#include "flange/runtime/sensor.h"
 #include "flange/runtime/speed_profile.h"
 #include "flange/runtime/track_geometry.h"
 #include "flange/runtime/wheel_form.h"
@@ -50,6 +51,7 @@ struct VehicleModel {
   std::vector<BipolarElement> bipolars;
   std::vector<FrictionElement> frictions;
   std::vector<ExternalForce> external;  // in-train (coupler) forces, from the scenario
+  std::vector<SensorDef> sensors;       // points whose motion the results give
   // out-of-roundness and radius differences per wheelset (in Wheelsets()
   // order) and side [left, right]; empty: all round
   std::vector<std::array<WheelForm, 2>> wheel_forms;
