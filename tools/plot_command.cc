@@ -249,11 +249,29 @@ int PlotCommand::Derailment() {
                     series(base + "/right/safety_factor", "S_RU right", 1),
                     series(base + "/left/safety_factor_refined", "S_RU,r left", 4),
                     series(base + "/right/safety_factor_refined", "S_RU,r right", 5), level(1.0, "limit 1", 7)};
+  std::vector<render::Panel> panels{nadal, russian};
+  // the combined factor and the lift past the critical position (eq. 1.10-1.11), in newer results
+  if (in.HasObject(base + "/left/safety_factor_combined")) {
+    render::Panel combined, lift;
+    combined.x_label = lift.x_label = nadal.x_label;
+    combined.y_label = "combined safety factor S_comb";
+    combined.series = {series(base + "/left/safety_factor_combined", "S_comb left", 0),
+                       series(base + "/right/safety_factor_combined", "S_comb right", 1), level(1.0, "limit 1", 7)};
+    lift.y_label = "wheel lift past the critical position (mm)";
+    for (const char* side : {"left", "right"}) {
+      render::Series z = series(base + "/" + side + "/wheel_lift", std::string("lift ") + side, side[0] == 'l' ? 0 : 1);
+      for (double& v : z.y) v *= 1e3;
+      lift.series.push_back(z);
+    }
+    lift.series.push_back(level(0.0, "critical position", 7));
+    panels.push_back(combined);
+    panels.push_back(lift);
+  }
   render::FigureOptions o;
   o.width = width_;
-  o.height = height_;
+  o.height = std::max(height_, 300 * static_cast<int>(panels.size()));
   o.title = title_.empty() ? file_ + ", wheelset " + std::to_string(wheelset_) : title_;
-  render::WriteFigure(out_, o, {nadal, russian});
+  render::WriteFigure(out_, o, panels);
   std::printf("%s: derailment quotients of wheelset %d -> %s\n", file_.c_str(), wheelset_, out_.c_str());
   return kExitOk;
 }

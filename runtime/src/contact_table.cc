@@ -90,6 +90,27 @@ double ContactTable::FlangeAngle(WheelSide side) const {
   return steepest;
 }
 
+void ContactTable::CriticalPosition(WheelSide side, double* dy_m, double* height_m) const {
+  const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
+  if (!CriticalOffset(side, 0.0, dy_m)) {
+    std::size_t j = 0;
+    for (std::size_t k = 1; k < s.dalpha_rad.size(); ++k)
+      if (std::abs(s.dalpha_rad[k]) < std::abs(s.dalpha_rad[j])) j = k;
+    const std::size_t ny = s.dy_m.size();
+    double steepest = -1.0;
+    for (const ContactSlot* slot : {&s.tread, &s.flange})
+      for (std::size_t i = 0; i < ny; ++i)
+        if (slot->valid[j * ny + i] > 0.5 && slot->field[kAngle][j * ny + i] > steepest) {
+          steepest = slot->field[kAngle][j * ny + i];
+          *dy_m = s.dy_m[i];
+        }
+  }
+  const ContactLookup at = Lookup(side, *dy_m, 0.0);
+  *height_m = -1e300;
+  for (const ContactCandidate* c : {&at.tread, &at.flange})
+    if (c->valid) *height_m = std::max(*height_m, (*c)[kWheelHeight]);
+}
+
 bool ContactTable::CriticalOffset(WheelSide side, double dalpha_rad, double* dy_star_m) const {
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
   double t = 0.0;

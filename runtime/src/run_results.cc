@@ -28,6 +28,11 @@ const Info kWheelInfo[WheelRecorder::kChannelCount] = {
     {"wear_power", "W", "MWear: Tgamma times the creep reference speed, summed over the contacts"},
     {"wear_work", "J", "AWear: the wear power integrated over time (trapezoidal between output steps)"},
     {"specific_wear", "J/m", "SWear: the wear work per distance run (0 at the start)"},
+    {"wheel_lift", "m",
+     "ZLifting: rise of the wheel over its rail beyond the critical position (two-point contact, or the steepest "
+     "contact for one-point profiles), > 0 climbing"},
+    {"lift_factor", "1", "ZLiftingRelative S_z = (z_max - z) / z_max (eq. 1.10), 1 while z <= 0, 0 with the flange tip on the rail top"},
+    {"safety_factor_combined", "1", "SFC: the refined safety factor while z <= 0, S_z beyond (eq. 1.11)"},
 };
 
 const Info kContactInfo[WheelRecorder::kContactChannelCount] = {
@@ -70,7 +75,7 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
   const double values[kChannelCount] = {
       v.q, v.y, v.fx, v.nadal, v.safety, v.safety_refined, v.mu_y,
       static_load_ > 0.0 ? (v.q - static_load_) / static_load_ : 0.0, w[0].rail_lateral, w[0].rail_vertical,
-      v.wear_power, work_, distance > 0.0 ? work_ / distance : 0.0};
+      v.wear_power, work_, distance > 0.0 ? work_ / distance : 0.0, v.lift, v.lift_factor, v.safety_combined};
   for (int k = 0; k < kChannelCount; ++k) channel_[static_cast<std::size_t>(k)].push_back(values[k]);
   for (std::size_t k = 0; k < 2; ++k) {
     const ContactResult& r = w[k];
@@ -96,13 +101,6 @@ void WheelRecorder::Write(h5::Writer& out, const std::string& base) const {
       out.WriteDataset(group + kContactInfo[f].name, contact_[k][static_cast<std::size_t>(f)], kContactInfo[f].units,
                        which + kContactInfo[f].description);
   }
-}
-
-DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contact, WheelSide side) {
-  DerailmentLimits l;
-  l.flange_angle = table.FlangeAngle(side);
-  l.friction = contact.friction.At(l.flange_angle, 0.0);
-  return l;
 }
 
 VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits)

@@ -15,8 +15,6 @@
 
 namespace flange::runtime {
 
-// The flange angle of a side's table and the friction there (at rest).
-DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contact, WheelSide side);
 
 // One wheel: its forces, derailment criteria, wear and its two contacts.
 class WheelRecorder {
@@ -35,7 +33,7 @@ class WheelRecorder {
 
   enum Channel {
     kQ, kY, kFx, kNadal, kSafety, kSafetyRefined, kMuY, kDynamicFactor, kRailLateral, kRailVertical,
-    kWearPower, kWearWork, kSpecificWear, kChannelCount
+    kWearPower, kWearWork, kSpecificWear, kLift, kLiftFactor, kSafetyCombined, kChannelCount
   };
   enum ContactChannel {
     kActive, kNormal, kAngle, kXi, kEta, kSpin, kCreepage, kFx1, kFy1, kA, kB, kArea, kPressure, kTgamma,

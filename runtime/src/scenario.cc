@@ -419,6 +419,8 @@ void WriteLimits(h5::Writer& out, const ContactTable& table, const ContactSettin
     out.SetAttribute("/", "flange_angle_" + name + "_rad", l.flange_angle);
     out.SetAttribute("/", "friction_" + name, l.friction);
     out.SetAttribute("/", "nadal_limit_" + name, l.q0());
+    out.SetAttribute("/", "critical_height_" + name + "_m", l.critical_height);
+    out.SetAttribute("/", "lift_max_" + name + "_m", l.lift_max);
     // the wheelset's lateral shift toward this rail at which its flange
     // reaches two-point contact (scr_scw - dy*, dalpha = 0)
     double dy_star = 0.0;

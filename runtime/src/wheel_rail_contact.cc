@@ -260,6 +260,7 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
       Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, &st);
       Finish(m, side, st, &wheel);
     }
+    for (ContactResult& r : wheel) r.height = height + st.dz;
   }
 }
 

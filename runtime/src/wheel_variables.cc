@@ -50,7 +50,24 @@ WheelVariables EvaluateWheel(const std::array<ContactResult, 2>& contacts, int s
   w.nadal = w.q > 0.0 ? w.y / w.q : 0.0;
   w.safety = SafetyFactor(w.q, w.y, limits.q0());
   w.safety_refined = SafetyFactor(w.q, w.y, NadalQuotient(limits.flange_angle, w.mu_y));
+  w.lift = contacts[0].height - limits.critical_height;
+  if (w.lift > 0.0 && limits.lift_max > 0.0)
+    w.lift_factor = std::clamp((limits.lift_max - w.lift) / limits.lift_max, 0.0, 1.0);
+  w.safety_combined = w.lift > 0.0 ? w.lift_factor : w.safety_refined;
   return w;
+}
+
+DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contact, WheelSide side) {
+  DerailmentLimits l;
+  l.flange_angle = table.FlangeAngle(side);
+  l.friction = contact.friction.At(l.flange_angle, 0.0);
+  double dy = 0.0;
+  table.CriticalPosition(side, &dy, &l.critical_height);
+  // the flange tip (the wheel profile's lowest point) on the rail's top
+  const ProfileData& wheel = table.data().side[side == WheelSide::kLeft ? 0 : 1].wheel;
+  const double tip = *std::min_element(wheel.z_mm.begin(), wheel.z_mm.end()) * 1e-3;
+  l.lift_max = -tip - l.critical_height;
+  return l;
 }
 
 double Weinstock(double nadal_left, double nadal_right, const DerailmentLimits& limits) {

@@ -10,6 +10,7 @@
 #include "flange/contact/pair.h"
 #include "flange/contact/table.h"
 #include "flange/runtime/hertz.h"
+#include "flange/runtime/wheel_variables.h"
 #include "profiles/contact/fixtures.h"
 
 namespace flange::runtime {
@@ -132,6 +133,46 @@ TEST(ContactTable, FlangeAngleOfS1002IsItsSeventyDegrees) {
   // 1:40 the steepest tabulated contact lies within a degree of it
   for (WheelSide side : {WheelSide::kLeft, WheelSide::kRight})
     EXPECT_NEAR(Table().FlangeAngle(side) * 180.0 / 3.14159265358979, 70.0, 1.0);
+}
+
+TEST(WheelLift, IsMeasuredFromTheTwoPointPositionUpToTheFlangeTipOnTheRail) {
+  // S1002/60E1 has two-point contact: the critical position is the offset
+  // where tread and flange touch together, so there both candidates give
+  // the same wheel height (to the table's interpolation, 10 um); z_max puts
+  // S1002's flange tip (28 mm below its running circle, EN 13715) on the
+  // rail top
+  const ContactSettings s;
+  for (WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
+    const DerailmentLimits l = Limits(Table(), s, side);
+    double dy_star = 0.0;
+    ASSERT_TRUE(Table().CriticalOffset(side, 0.0, &dy_star));
+    const ContactLookup at = Table().Lookup(side, dy_star, 0.0);
+    ASSERT_TRUE(at.tread.valid && at.flange.valid);
+    EXPECT_NEAR(at.tread[kWheelHeight], at.flange[kWheelHeight], 1e-5);
+    EXPECT_NEAR(l.critical_height, std::max(at.tread[kWheelHeight], at.flange[kWheelHeight]), 1e-12);
+    EXPECT_NEAR(l.lift_max + l.critical_height, 0.028, 3e-4);
+    EXPECT_GT(l.lift_max, 0.02);
+  }
+  // a wheelset at rest in the middle sits below its critical position:
+  // no lift, and the combined factor is the refined one
+  const WheelRailContact c(Table(), s);
+  WheelsetMotion m = Rolling(c, 0.0, 0.0);
+  WheelsetContacts out;
+  c.Contacts(m, &out);
+  for (int side = 0; side < 2; ++side) {
+    const DerailmentLimits l = Limits(Table(), s, static_cast<WheelSide>(side));
+    const WheelVariables v = EvaluateWheel(out[static_cast<std::size_t>(side)], side, 50.0, l);
+    EXPECT_LT(v.lift, 0.0);
+    EXPECT_EQ(v.lift_factor, 1.0);
+    EXPECT_EQ(v.safety_combined, v.safety_refined);
+    // the wheel's height is the tread's over the deflected rail less its approach
+    const ContactResult& t = out[static_cast<std::size_t>(side)][0];
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const ContactTableSide& ts = Table().data().side[static_cast<std::size_t>(side)];
+    const ContactCandidate k =
+        Table().Lookup(static_cast<WheelSide>(side), ts.scr_scw_m - sign * m.y + t.rail_lateral, -sign * m.roll).tread;
+    EXPECT_NEAR(t.height, k[kWheelHeight] - t.penetration, 1e-9);
+  }
 }
 
 TEST(WheelForces, AreTheRailsShareOfTheWrench) {

@@ -76,6 +76,29 @@ TEST(WheelVariables, OffTheRailTheFactorsAreCapped) {
   EXPECT_EQ(v.safety_refined, kSafetyFactorCap);
 }
 
+TEST(WheelVariables, CombinedFactorFollowsTheLiftPastTheCriticalPosition) {
+  // eq. (1.10)-(1.11): below the critical position S_comb is S_RU,r; a
+  // quarter of the way up to the flange tip S_z = 0.75; at the top 0
+  DerailmentLimits l;
+  l.flange_angle = 70.0 * kDeg;
+  l.friction = 0.36;
+  l.critical_height = 0.002;
+  l.lift_max = 0.026;
+  std::array<ContactResult, 2> w{FlangeContact(70.0 * kDeg, 5e4, 0.1, 0), ContactResult{}};
+  w[0].height = w[1].height = 0.001;
+  const WheelVariables below = EvaluateWheel(w, 0, 30.0, l);
+  EXPECT_NEAR(below.lift, -0.001, 1e-15);
+  EXPECT_EQ(below.lift_factor, 1.0);
+  EXPECT_EQ(below.safety_combined, below.safety_refined);
+  w[0].height = 0.002 + 0.25 * 0.026;
+  const WheelVariables climbing = EvaluateWheel(w, 0, 30.0, l);
+  EXPECT_NEAR(climbing.lift, 0.0065, 1e-15);
+  EXPECT_NEAR(climbing.lift_factor, 0.75, 1e-12);
+  EXPECT_NEAR(climbing.safety_combined, 0.75, 1e-12);
+  w[0].height = 0.002 + 0.03;  // beyond the tip: derailed
+  EXPECT_EQ(EvaluateWheel(w, 0, 30.0, l).safety_combined, 0.0);
+}
+
 TEST(Weinstock, AddsTheAxlesQuotientsOverMuPlusQ0) {
   DerailmentLimits lim;
   lim.flange_angle = 70.0 * kDeg;

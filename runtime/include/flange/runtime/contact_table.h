@@ -51,6 +51,11 @@ class ContactTable {
   // when this side has no two-point contact there.
   bool CriticalOffset(WheelSide side, double dalpha_rad, double* dy_star_m) const;
 
+  // The critical position of a side at dalpha = 0 (Figure 1.233): the
+  // two-point offset, or for one-point profiles the offset of the steepest
+  // contact; and the wheel's height over the rail there (m).
+  void CriticalPosition(WheelSide side, double* dy_m, double* height_m) const;
+
   const ContactTableData& data() const { return data_; }
 
  private:

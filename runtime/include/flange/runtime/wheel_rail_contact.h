@@ -78,6 +78,9 @@ struct ContactResult {
   double arm_x = 0, arm_y = 0, arm_z = 0;  // contact point relative to the wheelset centre (m)
   double y_rail = 0, z_rail = 0;          // contact point in the rail profile's frame (SCR, m)
   double y_wheel = 0, z_wheel = 0;        // and in the wheel profile's (SCW, m)
+  // the wheel's running circle over its deflected rail (the table's wheel
+  // height frame, m); set on both candidates whether they touch or not
+  double height = 0;
 };
 
 // [wheel: 0 left, 1 right][candidate: 0 tread, 1 flange]

@@ -18,8 +18,16 @@ double NadalQuotient(double delta, double mu_y);
 struct DerailmentLimits {
   double flange_angle = 0;  // rad
   double friction = 0;      // 1
+  // the wheel's height over its rail at the critical position (Figure
+  // 1.233) and the lift beyond it that sets the flange tip on the rail top
+  // (z_max of eq. 1.10), m
+  double critical_height = 0, lift_max = 0;
   double q0() const { return NadalQuotient(flange_angle, friction); }
 };
+
+// A side's limits from its table: the flange angle, the friction there (at
+// rest), the critical position's height and z_max.
+DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contact, WheelSide side);
 
 // The Russian factors are capped at 5, also when the wheel is off its rail
 // or pulls the rail inward (Table 1.5).
@@ -42,6 +50,9 @@ struct WheelVariables {
   double safety = 0;            // S_RU = (Q/Y) q0, eq. (1.8), capped
   double safety_refined = 0;    // S_RU,r = (Q/Y) q(delta0, mu_y), eq. (1.9), capped
   double mu_y = 0;              // lateral creep force / N up the flange, at the steepest contact
+  double lift = 0;              // ZLifting: the wheel's rise over its critical position (m, > 0 climbing)
+  double lift_factor = 1;       // S_z = (z_max - z) / z_max in [0, 1] for z > 0, else 1, eq. (1.10)
+  double safety_combined = 0;   // S_comb: S_RU,r while z <= 0, S_z beyond, eq. (1.11)
   double wear_power = 0;        // MWear summed over the contacts (W)
 };
 // side: 0 left, 1 right.
