@@ -594,9 +594,10 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
     const SavedState saved = ReadStateFile(s.initial_state);
     if (saved.vehicle != m.name || saved.x.size() != x.size())
       throw InputError(s.initial_state.string(), "",
-                       "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.x.size() / 12) +
-                           " bodies, but this run's vehicle is '" + m.name + "' with " +
-                           std::to_string(m.bodies.size()) + " bodies");
+                       "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.bodies) + " bodies and " +
+                           std::to_string(saved.x.size() - 12 * static_cast<std::size_t>(saved.bodies)) +
+                           " internal states, but this run's vehicle is '" + m.name + "' with " +
+                           std::to_string(m.bodies.size()) + " bodies and " + std::to_string(m.SeriesStates()));
     x = saved.x;
   }
   if (m.block_wheelsets)
@@ -630,7 +631,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
     return {};
   };
   RunLoop(s, in, x.data(), record, check, &sum);
-  if (!s.save_state.empty() && sum.ok) WriteStateFile(s.save_state, {m.name, sum.simulated, x}, s.text);
+  if (!s.save_state.empty() && sum.ok) WriteStateFile(s.save_state, {m.name, sum.simulated, x, static_cast<int>(m.bodies.size())}, s.text);
   h5::Writer out(results, "results", 1);
   rec.Write(out);
   WriteCommon(out, s, sum);

@@ -10,9 +10,10 @@ namespace flange::runtime {
 void WriteStateFile(const std::filesystem::path& file, const SavedState& s, const std::string& scenario) {
   h5::Writer out(file, "state", 1);
   out.WriteDataset("/state", s.x, "m, rad, m/s, rad/s",
-                   "per body x, y, z, roll, pitch, yaw and their rates, relative to the moving track frames");
+                   "per body x, y, z, roll, pitch, yaw and their rates, relative to the moving track frames; then "
+                   "the series dampers' extensions (m)");
   out.SetAttribute("/", "vehicle", s.vehicle);
-  out.SetAttribute("/", "bodies", static_cast<long long>(s.x.size() / 12));
+  out.SetAttribute("/", "bodies", static_cast<long long>(s.bodies));
   out.SetAttribute("/", "time", s.time);
   out.SetAttribute("/", "scenario", scenario);
   out.Commit();
@@ -25,8 +26,11 @@ SavedState ReadStateFile(const std::filesystem::path& file) {
   s.time = in.ReadNumberAttribute("/", "time");
   const h5::Dataset d = in.ReadDataset("/state");
   s.x = d.values;
-  if (s.x.empty() || s.x.size() % 12 != 0)
-    throw InputError(file.string(), "/state", "expected 12 values per body, got " + std::to_string(s.x.size()));
+  const double bodies = in.ReadNumberAttribute("/", "bodies");
+  s.bodies = static_cast<int>(bodies);
+  if (!(bodies >= 1.0) || s.x.size() < 12 * static_cast<std::size_t>(s.bodies))
+    throw InputError(file.string(), "/state",
+                     "expected 12 values per body for its " + std::to_string(s.bodies) + " bodies, got " + std::to_string(s.x.size()));
   for (double v : s.x)
     if (!std::isfinite(v)) throw InputError(file.string(), "/state", "expected finite values");
   return s;

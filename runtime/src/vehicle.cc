@@ -33,6 +33,8 @@ bool VehicleModel::IsValid(std::string* error) const {
     if (!((e.point_b - e.point_a).norm() > 1e-6)) return fail("bipolar element '" + e.name + "': its points coincide");
     if (!e.force_of_extension.IsValid(&why) || !e.force_of_rate.IsValid(&why))
       return fail("bipolar element '" + e.name + "': " + why);
+    if (e.series_stiffness < 0.0 || (e.series() && !e.force_of_rate.Increasing()))
+      return fail("bipolar element '" + e.name + "': a series stiffness needs a damper whose force rises with the rate");
   }
   for (const ExternalForce& e : external)
     if (e.body < 0 || e.body >= n) return fail("external force '" + e.name + "' acts on an unknown body");
@@ -42,6 +44,10 @@ bool VehicleModel::IsValid(std::string* error) const {
       return fail("friction element '" + f.name + "' is malformed (force >= 0, velocity > 0, known bodies)");
   if (Wheelsets().empty()) return fail("vehicle has no wheelset");
   return true;
+}
+
+int VehicleModel::SeriesStates() const {
+  return static_cast<int>(std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); }));
 }
 
 std::vector<int> VehicleModel::Wheelsets() const {
@@ -171,14 +177,17 @@ double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) cons
 }
 
 std::vector<int> VehicleDynamics::VelocityOf() const {
+  // the series dampers' extensions are first-order states: -1 like the rates
   std::vector<int> v(static_cast<std::size_t>(StateSize()), -1);
-  for (int i = 0; i < StateSize(); ++i)
+  for (int i = 0; i < 12 * static_cast<int>(model_.bodies.size()); ++i)
     if (i % 12 < 6) v[static_cast<std::size_t>(i)] = i + 6;
   return v;
 }
 
 IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double atol_rate) const {
   UseMechanicalLayout(&base, VelocityOf(), atol_rate);
+  // a series damper's extension is a displacement: the displacements' tolerance
+  for (std::size_t i = 12 * model_.bodies.size(); i < base.atol_per_state.size(); ++i) base.atol_per_state[i] = base.atol;
   base.jacobian = [this](double t, const double* x, const double* fx, const double* inc, double* jac, double* work) {
     return Jacobian(t, x, fx, inc, jac, work);
   };
@@ -301,14 +310,14 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double* fx, const
   std::copy(x, x + size, xp);
   for (std::size_t j = 0; j < size; ++j) {
     // a wheelset's contacts depend on its own state alone: only the
-    // perturbed body's are evaluated again
-    const int b = static_cast<int>(j / 12);
-    const Wrench kept = contact[b];
+    // perturbed body's are evaluated again (a series damper's state touches none)
+    const int b = j < 12 * static_cast<std::size_t>(n) ? static_cast<int>(j / 12) : -1;
+    const Wrench kept = b >= 0 ? contact[b] : Wrench{};
     xp[j] = x[j] + inc[j];
-    if (wheelset[b]) ContactWrench(t, xp, b, &contact[b]);
+    if (b >= 0 && wheelset[b]) ContactWrench(t, xp, b, &contact[b]);
     if (const int flag = Evaluate(t, xp, contact, fp); flag != 0) return flag;
     for (std::size_t i = 0; i < size; ++i) jac[j * size + i] = (fp[i] - fx[i]) / inc[j];
-    contact[b] = kept;
+    if (b >= 0) contact[b] = kept;
     xp[j] = x[j];
   }
   return 0;
@@ -382,6 +391,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     along_axis(s.body_a, s.body_b, s.point, s.axis, [&](double d, double) { return s.At(d); });
   for (const FrictionElement& fr : model_.frictions)
     along_axis(fr.body_a, fr.body_b, fr.point, fr.axis, [&](double, double rate) { return fr.At(rate); });
+  int series_state = 12 * n;  // the series dampers' extensions follow the bodies
   for (const BipolarElement& e : model_.bipolars) {
     // along the line through its points, in the frame at their midpoint
     const Vec3 mid = 0.5 * (e.point_a + e.point_b);
@@ -392,8 +402,17 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     const Vec3 nominal = e.point_b - e.point_a, d = nominal + ub - ua;
     const double length = d.norm();
     const Vec3 dir = d / length;
-    const double tension =
-        e.preload + e.force_of_extension.At(length - nominal.norm()) + e.force_of_rate.At(dir.dot(vb - va));
+    const double extension = length - nominal.norm();
+    double tension = e.preload + e.force_of_extension.At(extension);
+    if (e.series()) {
+      // the spring k_s carries the damper's force: g(e_d') = k_s (e - e_d)
+      const double branch = e.series_stiffness * (extension - x[series_state]);
+      xdot[series_state] = e.force_of_rate.Inverse(branch);
+      ++series_state;
+      tension += branch;
+    } else {
+      tension += e.force_of_rate.At(dir.dot(vb - va));
+    }
     apply(e.body_b, e.point_b, ob, -tension * dir, Vec3::Zero());
     apply(e.body_a, e.point_a, oa, tension * dir, Vec3::Zero());
   }

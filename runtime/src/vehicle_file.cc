@@ -203,7 +203,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
       e.name = t["name"].value_or(std::string("bipolar"));
       const std::string where = "bipolar '" + e.name + "'";
       c.OnlyKeys(t, {"name", "a", "b", "point_a", "point_b", "stiffness", "extension", "extension_force", "damping",
-                     "rate", "rate_force", "preload"},
+                     "rate", "rate_force", "preload", "series_stiffness"},
                  "bipolar");
       e.body_a = body_of(t, "a", where, true);
       e.body_b = body_of(t, "b", where, false);
@@ -212,6 +212,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
       e.force_of_extension = curve(t, "stiffness", "extension", "extension_force", where);
       e.force_of_rate = curve(t, "damping", "rate", "rate_force", where);
       e.preload = t.contains("preload") ? c.Required(t, "preload", where) : 0.0;
+      e.series_stiffness = t.contains("series_stiffness") ? c.Required(t, "series_stiffness", where) : 0.0;
       m.bipolars.push_back(e);
     }
   if (const toml::array* frs = root["friction"].as_array())

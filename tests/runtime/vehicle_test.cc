@@ -196,6 +196,44 @@ TEST(ForceElements, BipolarVeeCarriesTheBlockAtItsExactSag) {
   EXPECT_NEAR(x[12 + 1], 0.0, 1e-9);           // symmetric: no lateral shift
 }
 
+TEST(ForceElements, SeriesSpringDamperCreepsAtTheDampersRate) {
+  // the block stands on a vertical damper c in series with a spring k
+  // (Maxwell): s^2 + (k/c) s + k/m = 0 besides s = 0, so after the
+  // transient (decay e^(-5 t) here) the spring holds m g, compressed m g / k,
+  // while the damper gives way at m g / c: the block sinks at that speed
+  VehicleModel m = BlockModel();
+  BipolarElement e;
+  e.name = "maxwell";
+  e.body_a = -1;
+  e.body_b = 1;
+  e.point_a = Eigen::Vector3d(5.0, 0.0, 0.0);
+  e.point_b = Eigen::Vector3d(5.0, 0.0, 1.0);
+  const double k = 1e6, c = 1e5, mg = 1000.0 * 9.81;
+  e.force_of_rate = Curve{{0.0, 1.0}, {0.0, c}};
+  e.series_stiffness = k;
+  m.bipolars.push_back(e);
+  ASSERT_EQ(m.StateSize(), 2 * 12 + 1);
+  const VehicleDynamics v(m, Table());
+  std::vector<double> x = v.InitialState();
+  IntegratorOptions o = v.SolverOptions(IntegratorOptions{}, 1e-8);
+  o.rtol = 1e-8;
+  o.atol = 1e-11;
+  o = v.SolverOptions(o, 1e-9);
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+  ASSERT_TRUE(in.Advance(3.0, x.data())) << in.error();
+  EXPECT_NEAR(x[12 + 8], -mg / c, 1e-4 * mg / c);               // sinking speed
+  const double extension = x[12 + 2], damper = x[24];
+  EXPECT_NEAR(k * (extension - damper), -mg, 1e-4 * mg);        // the spring carries the weight
+  // the step response's ramp asymptote (Laplace, s -> 0): -(mg/c) t - mg/k + m mg / c^2
+  EXPECT_NEAR(extension, -mg / c * 3.0 - mg / k + 1000.0 * mg / (c * c), 1e-6);
+  // a damper whose force does not rise with the rate cannot sit in series
+  VehicleModel bad = m;
+  bad.bipolars[0].force_of_rate = Curve{{0.0, 1.0}, {0.0, 0.0}};
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("series stiffness"), std::string::npos) << why;
+}
+
 TEST(ForceElements, FrictionHoldsOrSlipsAsCoulombSays) {
   // the block hangs on a vertical friction element only. With F0 = 2 m g it
   // creeps at v = -v_reg atanh(1/2) (regularisation); with F0 = m g / 2 it

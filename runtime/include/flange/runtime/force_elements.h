@@ -18,6 +18,10 @@ struct Curve {
   bool hold = false;  // beyond the ends keep the end values instead (force histories)
   bool empty() const { return x.empty(); }
   double At(double v) const;
+  // the v with At(v) = y for a curve whose y increases strictly (with the
+  // same end continuation); At's inverse
+  double Inverse(double y) const;
+  bool Increasing() const;  // y increases strictly (and there are two points or more)
   // x increasing, one y per x; false with a reason otherwise
   bool IsValid(std::string* why) const;
 };
@@ -52,6 +56,9 @@ struct BumpStop {
 // point of body a and a point of body b, with nonlinear characteristics:
 // tension T = preload + f(extension) + g(extension rate), pulling the
 // points together when positive (springs, dampers, traction rods).
+// With a series stiffness k_s the damper sits in series with that spring
+// (a damper on its end bushes, §1.1.6): T = preload + f(e) + k_s (e - e_d),
+// the damper's own extension e_d a state with g(e_d') = k_s (e - e_d).
 struct BipolarElement {
   std::string name;
   int body_a = -1, body_b = 0;
@@ -59,6 +66,8 @@ struct BipolarElement {
   Curve force_of_extension;   // N against m (empty: none)
   Curve force_of_rate;        // N against m/s (empty: none)
   double preload = 0;         // tension at the nominal length (N)
+  double series_stiffness = 0;  // N/m; > 0: the damper g in series with it
+  bool series() const { return series_stiffness > 0.0; }
 };
 
 // Regularised Coulomb friction (friction dampers) along one axis at a point:

@@ -66,7 +66,10 @@ struct VehicleModel {
   bool block_wheelsets = false;
   ContactSettings contact;
   bool IsValid(std::string* error) const;
-  int StateSize() const { return 12 * static_cast<int>(bodies.size()); }
+  // 12 per body (6 displacements, then their rates), then one per series
+  // bipolar element (its damper's extension), in the order of bipolars
+  int StateSize() const { return 12 * static_cast<int>(bodies.size()) + SeriesStates(); }
+  int SeriesStates() const;
   std::vector<int> Wheelsets() const;
 };
 
