@@ -192,6 +192,8 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   w.contact.rail_vertical_stiffness = con.Num("rail_vertical_stiffness", w.contact.rail_vertical_stiffness);
   w.contact.rail_vertical_damping = con.Num("rail_vertical_damping", w.contact.rail_vertical_damping);
   w.contact.rail_lateral_stiffness = con.Num("rail_lateral_stiffness", w.contact.rail_lateral_stiffness);
+  w.contact.rail_lateral_damping = con.Num("rail_lateral_damping", w.contact.rail_lateral_damping);
+  if (!(w.contact.rail_lateral_damping >= 0.0)) throw InputError(file, "contact.rail_lateral_damping", "must be >= 0");
   w.contact.rail_outer_passes = static_cast<int>(con.Num("rail_outer_passes", w.contact.rail_outer_passes));
   w.contact.fastsim.strips = static_cast<int>(con.Num("fastsim_strips", w.contact.fastsim.strips));
   w.contact.fastsim.elements = static_cast<int>(con.Num("fastsim_elements", w.contact.fastsim.elements));

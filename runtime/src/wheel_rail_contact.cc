@@ -114,14 +114,16 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
 }
 
 double WheelRailContact::RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
-                                        const std::array<double, 2>& ratio, const std::array<double, 2>& hertz,
-                                        double guess) const {
-  const double k = s_.rail_lateral_stiffness;
+                                        double lateral_rate, const std::array<double, 2>& ratio,
+                                        const std::array<double, 2>& hertz, double guess) const {
+  const double k = s_.rail_lateral_stiffness, damping = s_.rail_lateral_damping * lateral_rate;
   RailState st;
   // the rail giving way outward by u moves the wheel over it by +u in dy
   auto residual = [&](double u) {
     Deflect(side, dy, dalpha, height, height_rate, u, ratio, &hertz, &st);
-    return st.outward - k * u;
+    const double total = st.normal[0] + st.normal[1];
+    const double share = total > 0.0 ? st.normal[1] / total : 0.0;
+    return st.outward - k * u - share * damping;
   };
   double a = guess, ga = residual(a);
   if (ga == 0.0) return a;
@@ -238,6 +240,7 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
     const double height = m.z + sign * half_running_ * std::sin(m.roll) - m.rail_z[si] - m.wheel_lift[si];
     const double height_rate =
         m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si] - m.wheel_lift_rate[si];
+    const double lateral_rate = sign * (m.vy - m.rail_vy[si]);  // toward the rail's outside
     std::array<ContactResult, 2>& wheel = (*out)[si];
     // outer passes: the creep forces of the previous pass (first at the
     // laterally undeflected rail) give the ratios with which the inner
@@ -256,7 +259,7 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
         const ContactResult& r = wheel[k];
         ratio[k] = r.active ? std::clamp(r.fy / r.normal, -r.friction, r.friction) : 0.0;
       }
-      u = RailDeflection(side, dy, dalpha, height, height_rate, ratio, st.hertz, u);
+      u = RailDeflection(side, dy, dalpha, height, height_rate, lateral_rate, ratio, st.hertz, u);
       Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, &st);
       Finish(m, side, st, &wheel);
     }

@@ -112,6 +112,37 @@ TEST(MasslessRail, LateralDeflectionBalancesTheWheelsLateralLoad) {
   EXPECT_GT(out[0][0].rail_lateral, 5e-4);
 }
 
+TEST(MasslessRail, LateralDampingActsWhileTheFlangeCarriesLoad) {
+  // moving at 0.1 m/s into the left flange: the rail's spring and its
+  // damper weighted by the flange's share of the normal load balance the
+  // wheel's outward load (eq. 1.2), so the rail gives way less; in tread
+  // contact alone (y = 0) the damper does nothing (FASTSIM: forces
+  // bounded by friction, as the balance's creep ratios are)
+  ContactSettings s;
+  s.creep_model = CreepModel::kFastsim;
+  const WheelRailContact c(Table(), s);
+  for (double y : {7e-3, 0.0}) {
+    WheelsetMotion m = Rolling(c, y, 0.0), still = m;
+    m.vy = 0.1;
+    WheelsetContacts moving, rest;
+    c.Contacts(m, &moving);
+    c.Contacts(still, &rest);
+    std::array<double, 2> q{}, yout{};
+    WheelRailContact::WheelForces(moving, &q, &yout);
+    const std::array<ContactResult, 2>& w = moving[0];
+    const double share = w[1].active ? w[1].normal / (w[0].normal + (w[1].active ? w[1].normal : 0.0)) : 0.0;
+    EXPECT_NEAR(s.rail_lateral_stiffness * w[0].rail_lateral + share * s.rail_lateral_damping * 0.1, yout[0],
+                3e-4 * std::abs(yout[0]) + 1.0)
+        << y;
+    if (y > 0.0) {
+      EXPECT_GT(share, 0.5);
+      EXPECT_LT(w[0].rail_lateral, rest[0][0].rail_lateral - 1e-5);
+    } else {
+      EXPECT_EQ(share, 0.0);
+    }
+  }
+}
+
 TEST(MasslessRail, SofterRailMeansLessFlangeForceForTheSameWheelsetOffset) {
   // the rail in series with the flange: a rigid rail (1e12 N/m) takes the
   // flange's whole lateral contact stiffness, a soft one gives way

@@ -37,6 +37,9 @@ struct ContactSettings {
   double rail_vertical_stiffness = 4.4e7;  // N/m per rail
   double rail_vertical_damping = 4.0e5;    // N s/m per rail
   double rail_lateral_stiffness = 1.8e7;   // N/m per rail
+  // N s/m per rail; acts in two-point contact only (§1.3.1.2.1), weighted by
+  // the flange's share of the wheel's normal load so it sets in smoothly
+  double rail_lateral_damping = 1.0e5;
   int rail_outer_passes = 4;               // creep-force updates of the rail deflection (>= 1)
   FrictionLaw friction;
   CreepModel creep_model = CreepModel::kLinearKalker;
@@ -111,9 +114,11 @@ class WheelRailContact {
   // vertical deflection from the vertical balance, normal forces.
   void Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
                const std::array<double, 2>& ratio, const std::array<double, 2>* hertz, RailState* st) const;
-  // Lateral rail deflection u (m) with k_y u equal to the wheel's outward
-  // load, searched from guess (the previous pass's).
-  double RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
+  // Lateral rail deflection u (m) with k_y u + share d_y rate equal to the
+  // wheel's outward load (rate: the wheel's lateral velocity toward the
+  // rail's outside, share: the flange's part of the normal load), searched
+  // from guess (the previous pass's).
+  double RailDeflection(int side, double dy, double dalpha, double height, double height_rate, double lateral_rate,
                         const std::array<double, 2>& ratio, const std::array<double, 2>& hertz, double guess) const;
   // Creepages, patch and creep forces of the candidates of a solved state.
   void Finish(const WheelsetMotion& m, int side, const RailState& st, std::array<ContactResult, 2>* out) const;
