@@ -22,7 +22,8 @@ add_library(flange_runtime
   src/state_file.cc
   src/speed_profile.cc
   src/wheel_form.cc
-  src/sensor.cc)
+  src/sensor.cc
+  src/rail_stiffness.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)

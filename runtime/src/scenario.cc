@@ -193,6 +193,13 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   w.contact.rail_vertical_damping = con.Num("rail_vertical_damping", w.contact.rail_vertical_damping);
   w.contact.rail_lateral_stiffness = con.Num("rail_lateral_stiffness", w.contact.rail_lateral_stiffness);
   w.contact.rail_lateral_damping = con.Num("rail_lateral_damping", w.contact.rail_lateral_damping);
+  if (const std::string k = con.Str("rail_stiffness_file", ""); !k.empty()) {
+    s.rail_stiffness_file = resolve("contact.rail_stiffness_file", k);
+    if (!std::filesystem::exists(s.rail_stiffness_file))
+      throw InputError(file, "contact.rail_stiffness_file", "no such file: " + s.rail_stiffness_file.string());
+    if (s.vehicle == "wheelset")
+      throw InputError(file, "contact.rail_stiffness_file", "stiffness along the track needs a vehicle run (vehicle.type)");
+  }
   if (!(w.contact.rail_lateral_damping >= 0.0)) throw InputError(file, "contact.rail_lateral_damping", "must be >= 0");
   w.contact.rail_outer_passes = static_cast<int>(con.Num("rail_outer_passes", w.contact.rail_outer_passes));
   w.contact.fastsim.strips = static_cast<int>(con.Num("fastsim_strips", w.contact.fastsim.strips));
@@ -524,6 +531,7 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   };
   if (!s.track_file.empty()) covers(in.geometry.start(), in.geometry.end(), "the track", s.track_file.string());
   if (s.inline_curve) covers(in.geometry.start(), in.geometry.end(), "the inline curve", file);
+  if (!s.rail_stiffness_file.empty()) in.stiffness = ReadRailStiffnessFile(s.rail_stiffness_file);
   if (!s.irregularity_file.empty()) {
     try {
       in.irregularities = RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale);

@@ -236,6 +236,12 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
   const TrackPoint p = track_.geometry.At(s);
   m.frame_yaw_rate = m.vx * p.curvature;
   m.frame_roll_rate = m.vx * p.roll_rate;
+  if (!track_.stiffness.empty())
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t i = static_cast<std::size_t>(side);
+      m.rail_vertical_stiffness[i] = track_.stiffness.Vertical(side, s, 0.0);
+      m.rail_lateral_stiffness[i] = track_.stiffness.Lateral(side, s, 0.0);
+    }
   if (!track_.irregularities.empty()) {
     const RailOffsets r = track_.irregularities.At(s);
     m.rail_y = r.y;

@@ -45,7 +45,7 @@ double VerticalShare(double cb, double sb, double sign, double ratio) {
 
 void WheelRailContact::Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
                                const std::array<double, 2>& ratio, const std::array<double, 2>* hertz,
-                               RailState* st) const {
+                               const RailSprings& springs, RailState* st) const {
   const double sign = side == 0 ? 1.0 : -1.0;
   st->look = table_.Lookup(static_cast<WheelSide>(side), dy + u, dalpha);
   st->u = u;
@@ -82,7 +82,7 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
     }
     any = true;
   }
-  const double cz = s_.rail_vertical_stiffness, damping = s_.rail_vertical_damping * height_rate;
+  const double cz = springs.vertical, damping = s_.rail_vertical_damping * height_rate;
   // the rail alone could not push back: the wheel is off its rail
   if (!any || cz * deepest - damping <= 0.0) return;
   // vertical balance G(z) = cz z - dz rate - sum K (overlap - z)^1.5 share = 0,
@@ -115,12 +115,13 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
 
 double WheelRailContact::RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
                                         double lateral_rate, const std::array<double, 2>& ratio,
-                                        const std::array<double, 2>& hertz, double guess) const {
-  const double k = s_.rail_lateral_stiffness, damping = s_.rail_lateral_damping * lateral_rate;
+                                        const std::array<double, 2>& hertz, const RailSprings& springs,
+                                        double guess) const {
+  const double k = springs.lateral, damping = s_.rail_lateral_damping * lateral_rate;
   RailState st;
   // the rail giving way outward by u moves the wheel over it by +u in dy
   auto residual = [&](double u) {
-    Deflect(side, dy, dalpha, height, height_rate, u, ratio, &hertz, &st);
+    Deflect(side, dy, dalpha, height, height_rate, u, ratio, &hertz, springs, &st);
     const double total = st.normal[0] + st.normal[1];
     const double share = total > 0.0 ? st.normal[1] / total : 0.0;
     return st.outward - k * u - share * damping;
@@ -241,13 +242,15 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
     const double height_rate =
         m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si] - m.wheel_lift_rate[si];
     const double lateral_rate = sign * (m.vy - m.rail_vy[si]);  // toward the rail's outside
+    const RailSprings springs{m.rail_vertical_stiffness[si] > 0.0 ? m.rail_vertical_stiffness[si] : s_.rail_vertical_stiffness,
+                              m.rail_lateral_stiffness[si] > 0.0 ? m.rail_lateral_stiffness[si] : s_.rail_lateral_stiffness};
     std::array<ContactResult, 2>& wheel = (*out)[si];
     // outer passes: the creep forces of the previous pass (first at the
     // laterally undeflected rail) give the ratios with which the inner
     // iteration finds the deflection; the forces are then recomputed there
     RailState st;
     std::array<double, 2> ratio{};
-    Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, &st);
+    Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, springs, &st);
     Finish(m, side, st, &wheel);
     // (the same number of passes everywhere: a count that changed with the
     // contact state would make the forces jump where it changes)
@@ -259,8 +262,8 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
         const ContactResult& r = wheel[k];
         ratio[k] = r.active ? std::clamp(r.fy / r.normal, -r.friction, r.friction) : 0.0;
       }
-      u = RailDeflection(side, dy, dalpha, height, height_rate, lateral_rate, ratio, st.hertz, u);
-      Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, &st);
+      u = RailDeflection(side, dy, dalpha, height, height_rate, lateral_rate, ratio, st.hertz, springs, u);
+      Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, springs, &st);
       Finish(m, side, st, &wheel);
     }
     for (ContactResult& r : wheel) r.height = height + st.dz;

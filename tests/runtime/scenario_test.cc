@@ -133,6 +133,37 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
   }
 }
 
+TEST(Scenario, RailStiffnessAlongTheTrackSetsEachRailsDeflection) {
+  // the left rail half as stiff (2.2e7 N/m) over the whole run, the right
+  // one's column 0 (the constant 4.4e7): each wheel's vertical rail
+  // deflection is its load over its rail's stiffness (eq. 1.2), so the left
+  // ones sink twice as far; 0.5 % for the loads' small difference
+  std::ofstream(Dir() / "stiff.txt") << "# s kz_left kz_right ky_left ky_right\n0 2.2e7 0 0 0\n1000 2.2e7 0 0 0\n";
+  const Scenario s = ReadScenario(ScenarioFile(
+      "rail_stiffness_file = \"stiff.txt\"\n[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.5\n"));
+  const auto out = Dir() / "stiff.h5";
+  ASSERT_TRUE(RunScenario(s, out).ok);
+  h5::Reader f(out, "results", 1);
+  for (int k = 1; k <= 4; ++k) {
+    const std::string w = "/wheelset" + std::to_string(k);
+    const double zl = f.ReadDataset(w + "/left/rail_vertical_deflection").values.back();
+    const double zr = f.ReadDataset(w + "/right/rail_vertical_deflection").values.back();
+    const double ql = f.ReadDataset(w + "/left/Q").values.back(), qr = f.ReadDataset(w + "/right/Q").values.back();
+    EXPECT_NEAR(zl * 2.2e7 / ql, 1.0, 5e-3) << k;
+    EXPECT_NEAR(zr * 4.4e7 / qr, 1.0, 5e-3) << k;
+  }
+  // a negative stiffness is refused with its row
+  std::ofstream(Dir() / "bad_stiff.txt") << "0 -1 0 0 0\n10 1 0 0 0\n";
+  const Scenario bad = ReadScenario(ScenarioFile(
+      "rail_stiffness_file = \"bad_stiff.txt\"\n[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.1\n"));
+  try {
+    RunScenario(bad, Dir() / "bad.h5");
+    ADD_FAILURE() << "accepted a negative stiffness";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("row 1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenario, FrameForcesCarryTheSprungMassInASteadyCurve) {
   // Vehicle 1 at 50 m/s in R 1200 m with 150 mm cant, started in the arc:
   // once settled, the wheelsets' frame forces H together hold the car body

@@ -99,6 +99,7 @@ struct Scenario {
   SimpleCurve curve;
   double track_start = 0.0;                  // m
   std::filesystem::path irregularity_file;   // empty: none
+  std::filesystem::path rail_stiffness_file; // empty: the contact's constants (vehicles)
   double irregularity_scale = 1.0;
   bool speed_controller = false;
   double controller_gain = -1.0;             // N s/m; < 0: twice the vehicle's mass per second

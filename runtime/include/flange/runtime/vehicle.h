@@ -26,6 +26,7 @@
 #include "flange/runtime/force_elements.h"
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/rail_irregularities.h"
+#include "flange/runtime/rail_stiffness.h"
 #include "flange/runtime/sensor.h"
 #include "flange/runtime/speed_profile.h"
 #include "flange/runtime/track_geometry.h"
@@ -90,6 +91,7 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed);
 struct TrackInput {
   TrackGeometry geometry;               // tangent unless given
   RailIrregularities irregularities;    // none unless given
+  RailStiffness stiffness;              // the contact settings' constants unless given
   double start = 0;                     // m
 };
 

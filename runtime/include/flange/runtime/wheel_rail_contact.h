@@ -65,6 +65,9 @@ struct WheelsetMotion {
   // each wheel's lift over its rail by its out-of-roundness or radius
   // difference (wheel_form.h, m) and its rate (m/s)
   std::array<double, 2> wheel_lift{}, wheel_lift_rate{};
+  // each rail's stiffness here where it varies along the track (N/m); 0:
+  // the settings' constants
+  std::array<double, 2> rail_vertical_stiffness{}, rail_lateral_stiffness{};
 };
 
 struct ContactResult {
@@ -110,16 +113,21 @@ class WheelRailContact {
 
  private:
   struct RailState;  // one wheel over its rail at a trial deflection (.cc)
+  struct RailSprings {
+    double vertical = 0, lateral = 0;  // this rail's stiffness under the wheel (N/m)
+  };
   // Candidates at the rail deflected laterally by u: Hertz constants, the
   // vertical deflection from the vertical balance, normal forces.
   void Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
-               const std::array<double, 2>& ratio, const std::array<double, 2>* hertz, RailState* st) const;
+               const std::array<double, 2>& ratio, const std::array<double, 2>* hertz, const RailSprings& k,
+               RailState* st) const;
   // Lateral rail deflection u (m) with k_y u + share d_y rate equal to the
   // wheel's outward load (rate: the wheel's lateral velocity toward the
   // rail's outside, share: the flange's part of the normal load), searched
   // from guess (the previous pass's).
   double RailDeflection(int side, double dy, double dalpha, double height, double height_rate, double lateral_rate,
-                        const std::array<double, 2>& ratio, const std::array<double, 2>& hertz, double guess) const;
+                        const std::array<double, 2>& ratio, const std::array<double, 2>& hertz, const RailSprings& k,
+                        double guess) const;
   // Creepages, patch and creep forces of the candidates of a solved state.
   void Finish(const WheelsetMotion& m, int side, const RailState& st, std::array<ContactResult, 2>* out) const;
 
