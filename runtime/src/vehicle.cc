@@ -38,6 +38,8 @@ bool VehicleModel::IsValid(std::string* error) const {
   }
   for (const ExternalForce& e : external)
     if (e.body < 0 || e.body >= n) return fail("external force '" + e.name + "' acts on an unknown body");
+  for (const StaticLoad& l : loads)
+    if (l.body < 0 || l.body >= n || !l.force.allFinite()) return fail("load '" + l.name + "' is malformed");
   for (const FrictionElement& f : frictions)
     if (f.body_a < -1 || f.body_a >= n || f.body_b < 0 || f.body_b >= n || f.body_a == f.body_b || f.axis < 0 ||
         f.axis > 2 || !(f.force >= 0.0) || !(f.velocity > 0.0))
@@ -73,6 +75,14 @@ void ComputePreloads(VehicleModel* m) {
     const int body = carried[static_cast<std::size_t>(r)];
     const BodyDef& b = m->bodies[static_cast<std::size_t>(body)];
     rhs(3 * r) = b.mass * m->gravity;  // vertical: carry the weight
+    for (const StaticLoad& l : m->loads) {
+      // and the dead loads, with their roll and pitch moments about the CG
+      if (l.body != body) continue;
+      const Vec3 arm = l.point - b.position;
+      rhs(3 * r) -= l.force.z();
+      rhs(3 * r + 1) -= arm.y() * l.force.z();
+      rhs(3 * r + 2) += arm.x() * l.force.z();
+    }
     for (int c = 0; c < cols; ++c) {
       const LinearElement& e = m->elements[static_cast<std::size_t>(idx[static_cast<std::size_t>(c)])];
       double sign = 0.0;
@@ -422,13 +432,15 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     apply(e.body_b, e.point_b, ob, -tension * dir, Vec3::Zero());
     apply(e.body_a, e.point_a, oa, tension * dir, Vec3::Zero());
   }
-  for (const ExternalForce& e : model_.external) {
-    // components in the body's axes, turned into its track frame (small angles)
-    const double* q = x + 12 * e.body;
-    const Vec3 fb = e.At(t, frame.s), f = fb + Vec3(q[3], q[4], q[5]).cross(fb);
-    force[e.body] += f;
-    moment[e.body] += (e.point - model_.bodies[static_cast<std::size_t>(e.body)].position).cross(f);
-  }
+  // components in the body's axes, turned into its track frame (small angles)
+  auto body_force = [&](int i, const Vec3& p, const Vec3& fb) {
+    const double* q = x + 12 * i;
+    const Vec3 f = fb + Vec3(q[3], q[4], q[5]).cross(fb);
+    force[i] += f;
+    moment[i] += (p - model_.bodies[static_cast<std::size_t>(i)].position).cross(f);
+  };
+  for (const ExternalForce& e : model_.external) body_force(e.body, e.point, e.At(t, frame.s));
+  for (const StaticLoad& l : model_.loads) body_force(l.body, l.point, l.force);
   for (int w : wheelsets_) {
     force[w] += contact[w].force;
     moment[w] += contact[w].moment;
@@ -465,6 +477,8 @@ double VehicleDynamics::StaticWheelLoad(int w) const {
   double load = model_.bodies[static_cast<std::size_t>(w)].mass * model_.gravity;
   for (const LinearElement& e : model_.elements)
     if (e.body_a == w) load += e.preload.z();
+  for (const StaticLoad& l : model_.loads)
+    if (l.body == w) load -= l.force.z();
   return 0.5 * load;
 }
 
@@ -485,6 +499,17 @@ std::vector<double> VehicleDynamics::InitialState() const {
     q[2] += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
     q[3] += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact_.half_running());
   }
+  // the suspended bodies sink with the wheelsets' mean compression of the
+  // rails, so their springs start at the preloads that carry them (exact
+  // for a symmetric vehicle on level rails)
+  double sink = 0.0;
+  for (int w : wheelsets_) {
+    double rest_z = 0.0, rest_roll = 0.0;
+    contact_.RestPosition(StaticWheelLoad(w), 0.0, &rest_z, &rest_roll);
+    sink += rest_z / static_cast<double>(wheelsets_.size());
+  }
+  for (std::size_t i = 0; i < model_.bodies.size(); ++i)
+    if (!model_.bodies[i].wheelset) x[12 * i + 2] = sink;
   return x;
 }
 

@@ -88,7 +88,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   } catch (const toml::parse_error& e) {
     throw InputError(c.file, AtLine(e.source().begin.line), std::string(e.description()));
   }
-  c.OnlyKeys(root, {"name", "source", "parameters", "body", "element", "bump_stop", "bipolar", "friction", "sensor"}, "vehicle");
+  c.OnlyKeys(root, {"name", "source", "parameters", "body", "element", "bump_stop", "bipolar", "friction", "sensor", "load"}, "vehicle");
   if (const toml::table* p = root["parameters"].as_table())
     for (const auto& [k, v] : *p) {
       if (auto d = v.value<double>()) {
@@ -234,6 +234,18 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
       if (!(f.force >= 0.0) || !(f.velocity > 0.0))
         throw InputError(c.file, AtLine(t.source().begin.line), where + ": force must be >= 0 and velocity > 0");
       m.frictions.push_back(f);
+    }
+  if (const toml::array* loads = root["load"].as_array())
+    for (const toml::node& n : *loads) {
+      const toml::table& t = *n.as_table();
+      StaticLoad l;
+      l.name = t["name"].value_or(std::string("load"));
+      const std::string where = "load '" + l.name + "'";
+      c.OnlyKeys(t, {"name", "body", "point", "force"}, "load");
+      l.body = body_of(t, "body", where, false);
+      l.point = c.Vector(t, "point", where, true);
+      l.force = c.Vector(t, "force", where, true);
+      m.loads.push_back(l);
     }
   if (const toml::array* sensors = root["sensor"].as_array())
     for (const toml::node& n : *sensors) {

@@ -439,6 +439,29 @@ TEST(Vehicle, EccentricWheelsLiftTheWheelsetOnceARevolution) {
   EXPECT_LT(worst, 0.01 * amp);
 }
 
+TEST(VehicleFile, ShippedBogieCarriesItsCarBodyShareOnItsWheels) {
+  // the Vehicle 1 bogie with half the car body (16 t) as a dead load at the
+  // secondary height: the preloads carry bogie and load through the primary
+  // springs, so each wheel takes (m_bogie g + m_car g / 2) / 4 + m_ws g / 2
+  // exactly (symmetric), and the secondary springs to the track none of it
+  const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_bogie.toml";
+  const VehicleModel m = ReadVehicleFile(file, {}, {}, 50.0);
+  ASSERT_EQ(m.bodies.size(), 3u);
+  ASSERT_EQ(m.loads.size(), 1u);
+  const double g = 9.81, share = (2615.0 * g + 16000.0 * g) / 4.0 + 1813.0 * g / 2.0;
+  const VehicleDynamics v(m, Table());
+  for (int w : m.Wheelsets()) EXPECT_NEAR(v.StaticWheelLoad(w) / share, 1.0, 1e-12) << w;
+  for (const LinearElement& e : m.elements)
+    if (e.body_a == -1) {
+      EXPECT_EQ(e.preload.z(), 0.0) << e.name;
+    }
+  // at rest the bogie stays where the preloads put it: no vertical acceleration
+  std::vector<double> x = v.InitialState(), xdot(x.size());
+  v.Rhs(0.0, x.data(), xdot.data());
+  EXPECT_NEAR(xdot[8], 0.0, 1e-6);   // bogie z''
+  EXPECT_NEAR(xdot[10], 0.0, 1e-6);  // bogie pitch''
+}
+
 TEST(VehicleFile, FreeWheelsetRestsOnItsWheels) {
   // the shipped free wheelset: each wheel carries half its weight at rest
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml";

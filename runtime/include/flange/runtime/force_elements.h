@@ -83,6 +83,16 @@ struct FrictionElement {
   double At(double v) const;   // signed force on b
 };
 
+// A dead load on a body, constant in the body's axes (N): what a body not
+// modelled rests on it with, e.g. a car body's share on a bogie studied
+// alone. The preloads carry it (ComputePreloads).
+struct StaticLoad {
+  std::string name;
+  int body = 0;
+  Eigen::Vector3d point{0, 0, 0};   // vehicle frame (m)
+  Eigen::Vector3d force{0, 0, 0};   // N, body axes (a weight is (0, 0, -m g))
+};
+
 // An external force on a body (§1.4.2.6: in-train forces at the front and
 // rear couplers), its components in the body's axes given as histories
 // against time or against the distance run, held beyond their ends.

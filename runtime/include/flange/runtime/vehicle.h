@@ -52,6 +52,7 @@ struct VehicleModel {
   std::vector<BipolarElement> bipolars;
   std::vector<FrictionElement> frictions;
   std::vector<ExternalForce> external;  // in-train (coupler) forces, from the scenario
+  std::vector<StaticLoad> loads;        // dead loads from the vehicle file
   std::vector<SensorDef> sensors;       // points whose motion the results give
   // out-of-roundness and radius differences per wheelset (in Wheelsets()
   // order) and side [left, right]; empty: all round
@@ -111,7 +112,8 @@ class VehicleDynamics {
   // per state for every wheelset. Never allocates.
   int Jacobian(double t, const double* x, const double* fx, const double* inc, double* jac, double* work) const;
   // At rest: every wheelset compressing its rails for its static share,
-  // placed on the rails as the irregularities shift them at t = 0.
+  // placed on the rails as the irregularities shift them at t = 0; the
+  // other bodies lowered by the wheelsets' mean compression.
   std::vector<double> InitialState() const;
   // Static vertical load on each wheel of wheelset body w: half its weight
   // and the preloads pressing on it (N).
