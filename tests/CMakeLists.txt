@@ -17,7 +17,7 @@ add_test(NAME tools_cli_test
           bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh)
 flange_add_test(contact_test
   SOURCES profiles/contact/nearest_test.cc profiles/contact/conicity_test.cc profiles/contact/pair_test.cc
-          profiles/contact/table_test.cc profiles/contact/penetration_test.cc
+          profiles/contact/table_test.cc profiles/contact/simplified_table_test.cc profiles/contact/penetration_test.cc
   LIBS flange::contact flange::runtime)
 target_include_directories(contact_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 flange_add_test(runtime_test

@@ -7,6 +7,7 @@ add_executable(flange
   pair_command.cc
   conicity_command.cc
   contact_table_command.cc
+  simplified_table_command.cc
   track_command.cc
   irregularities_command.cc
   run_command.cc

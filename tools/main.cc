@@ -10,6 +10,7 @@
 #include "plot_command.h"
 #include "profile_command.h"
 #include "render_command.h"
+#include "simplified_table_command.h"
 #include "run_command.h"
 #include "track_command.h"
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   flange::cli::PairCommand pair(app);
   flange::cli::ConicityCommand conicity(app);
   flange::cli::ContactTableCommand table(app);
+  flange::cli::SimplifiedTableCommand simplified(app);
   flange::cli::TrackCommand track(app);
   flange::cli::IrregularitiesCommand irregularities(app);
   flange::cli::RunCommand run(app);
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     if (pair.parsed()) return pair.Run();
     if (conicity.parsed()) return conicity.Run();
     if (table.parsed()) return table.Run();
+    if (simplified.parsed()) return simplified.Run();
     if (track.parsed()) return track.Run();
     if (irregularities.parsed()) return irregularities.Run();
     if (run.parsed()) return run.Run();

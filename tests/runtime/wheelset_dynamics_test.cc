@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "flange/contact/pair.h"
+#include "flange/contact/simplified_table.h"
 #include "flange/contact/table.h"
 #include "profiles/contact/fixtures.h"
 #include "flange/runtime/integrator.h"
@@ -200,6 +201,39 @@ TEST(WheelsetDynamics, ConedWheelsetFollowsKlingelsWavelength) {
   EXPECT_GT(st.steps, 0);
   std::printf("Klingel: wavelength %.3f m (closed form %.3f m, lambda %.4f, e0 %.4f m); %ld steps, %ld rhs\n",
               p.speed * period, klingel, lambda, e0, st.steps, st.rhs_evaluations);
+}
+
+TEST(WheelsetDynamics, SimplifiedGeometryTableGivesKlingelsWavelength) {
+  // On the table of the simplified geometry (lambda = 0.05, epsilon = 0,
+  // §1.3.1.1.3.3) the free wheelset at 3 m/s runs Klingel's motion,
+  // 2 pi sqrt(e0 r0 / lambda), with e0 half the running circles; the roll
+  // that the radius difference gives, k = lambda / e0 per metre of shift,
+  // lengthens it by sqrt(1 + r0 k) as on a real cone (above): 0.5 %.
+  contact::SimplifiedGeometry g;
+  g.lambda = 0.05;
+  static const ContactTable table(contact::BuildSimplifiedTable(g));
+  WheelsetParameters p;
+  p.speed = 3.0;
+  p.axle_load = 1.0e5;
+  const WheelsetDynamics w(table, p);
+  std::array<double, WheelsetDynamics::kStates> x = w.InitialState(1e-3);
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
+  std::vector<double> crossings;
+  double prev = x[0], t_prev = 0.0;
+  const double dt = 0.005;
+  for (double t = dt; t <= 20.0 + 1e-9; t += dt) {
+    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
+    if (prev < 0.0 && x[0] >= 0.0) crossings.push_back(t_prev + dt * prev / (prev - x[0]));
+    prev = x[0];
+    t_prev = t;
+  }
+  ASSERT_GE(crossings.size(), 3u);
+  const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double e0 = 0.75, r0 = 0.46;
+  const double klingel = 2.0 * std::numbers::pi * std::sqrt(e0 * r0 / 0.05);
+  std::printf("simplified geometry: wavelength %.3f m against %.3f m corrected (%.3f m Klingel)\n", p.speed * period,
+              klingel * std::sqrt(1.0 + r0 * 0.05 / e0), klingel);
+  EXPECT_NEAR(p.speed * period / (klingel * std::sqrt(1.0 + r0 * 0.05 / e0)), 1.0, 0.005);
 }
 
 }  // namespace

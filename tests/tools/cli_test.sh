@@ -150,6 +150,11 @@ check irr-help 0 "$FLANGE" irregularities --help
 # runtime: a short run on the table made above, and its errors
 check run 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=0.3 -o "$tmp/res.h5"
 grep -q "completed after 0.300 s" "$tmp/out" || { echo "FAIL run summary"; cat "$tmp/out"; fails=$((fails+1)); }
+check simplified-table 0 "$FLANGE" simplified-table --lambda 0.05 --y-star 6.5 -o "$tmp/simplified.h5"
+check run-simplified 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" --set contact.table="$tmp/simplified.h5" --set run.duration=0.5 -o "$tmp/simplified_run.h5"
+check simplified-bad 2 "$FLANGE" simplified-table --lambda 0 -o "$tmp/x_simplified.h5"
+one_line_error "lambda (equivalent conicity) must lie in (0, 1)" simplified-bad
+[ ! -e "$tmp/x_simplified.h5" ] || { echo "FAIL simplified-table: a refused table left a file"; fails=$((fails+1)); }
 check run-bogie 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/bogie_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=1 -o "$tmp/bogie.h5"
 check run-bogie-check 0 "$FLANGE" run --check "$tmp/bogie.h5"
 check run-key 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" --set contact.table="$tmp/table.h5" --set run.sped=3 -o "$tmp/res2.h5"
