@@ -85,6 +85,18 @@ CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions&
   return FastsimStrips(p, c, o, [](double, double, double, double, bool) {});
 }
 
+PatchSummary FastsimSummary(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
+  PatchSummary s;
+  const double dy = 2.0 * p.b / o.strips;
+  FastsimStrips(p, c, o, [&](double, double y, double px, double py, bool slipped) {
+    s.traction_max = std::max(s.traction_max, std::hypot(px, py));
+    if (slipped) return;
+    const double ay = p.a * std::sqrt(std::max(0.0, 1.0 - (y / p.b) * (y / p.b)));
+    s.adhesion_area += 2.0 * ay / o.elements * dy;
+  });
+  return s;
+}
+
 PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
   PatchTraction t;
   t.strips = o.strips;

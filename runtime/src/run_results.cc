@@ -57,6 +57,10 @@ const Info kContactInfo[WheelRecorder::kContactChannelCount] = {
     {"z_rail", "m", "contact point on the rail profile, vertical (rail profile frame)"},
     {"y_wheel", "m", "contact point on the wheel profile, lateral (wheel profile frame)"},
     {"z_wheel", "m", "contact point on the wheel profile, vertical (wheel profile frame)"},
+    {"fatigue_index", "1", "surface fatigue index |(Fx, Fy)| / N - k / p0 (Ekberg; k: contact.shear_yield), > 0 beyond shakedown"},
+    {"adhesion_area", "m^2", "area of the adhesion zone (FASTSIM 20 x 40 on this patch and creepages, whatever model ran)"},
+    {"traction_max", "Pa",
+     "largest tangential traction in the patch (FASTSIM 20 x 40 as adhesion_area, under its parabolic pressure of peak 2 N / (pi a b))"},
 };
 
 std::string Slug(const std::string& name) {
@@ -79,10 +83,12 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
   for (int k = 0; k < kChannelCount; ++k) channel_[static_cast<std::size_t>(k)].push_back(values[k]);
   for (std::size_t k = 0; k < 2; ++k) {
     const ContactResult& r = w[k];
-    const ContactVariables cv = EvaluateContact(r, vref);
+    const ContactVariables cv = EvaluateContact(r, vref, settings_->shear_yield);
+    const PatchSummary pz = EvaluatePatch(r, settings_->material);
     const double cvalues[kContactChannelCount] = {
         r.active ? 1.0 : 0.0, r.normal, r.angle, r.xi, r.eta, r.spin, cv.creepage, r.fx, r.fy, r.a, r.b, cv.area,
-        cv.pressure, cv.tgamma, cv.wear_index, r.penetration, r.friction, r.y_rail, r.z_rail, r.y_wheel, r.z_wheel};
+        cv.pressure, cv.tgamma, cv.wear_index, r.penetration, r.friction, r.y_rail, r.z_rail, r.y_wheel, r.z_wheel,
+        cv.fatigue_index, pz.adhesion_area, pz.traction_max};
     for (int f = 0; f < kContactChannelCount; ++f) contact_[k][static_cast<std::size_t>(f)].push_back(cvalues[f]);
   }
   sum->max_q = std::max(sum->max_q, v.q);
@@ -108,7 +114,7 @@ VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<Dera
       contacts_(ws_.size()), external_(v.model().external.size()), body_(v.model().bodies.size()), sensor_(v.model().sensors.size()) {
   for (int w : ws_) {
     const double q0 = v.StaticWheelLoad(w);
-    wheelsets_.push_back(WheelsetOut{{WheelRecorder(0, q0, limits[0]), WheelRecorder(1, q0, limits[1])}, {}, {}, {}, {}, {},
+    wheelsets_.push_back(WheelsetOut{{WheelRecorder(0, q0, limits[0], v.model().contact), WheelRecorder(1, q0, limits[1], v.model().contact)}, {}, {}, {}, {}, {},
                                      {}, {}, {}, {}, {}, {}, {}});
   }
 }

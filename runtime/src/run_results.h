@@ -20,8 +20,8 @@ namespace flange::runtime {
 class WheelRecorder {
  public:
   // static_load: the wheel's static vertical load (N), for the dynamic factor
-  WheelRecorder(int side, double static_load, const DerailmentLimits& limits)
-      : side_(side), static_load_(static_load), limits_(limits) {}
+  WheelRecorder(int side, double static_load, const DerailmentLimits& limits, const ContactSettings& settings)
+      : side_(side), static_load_(static_load), limits_(limits), settings_(&settings) {}
   // dt and ds: time and distance since the previous record (wear work)
   void Record(const WheelsetContacts& c, double vref, double dt, double distance, RunSummary* sum);
   // base ends with '/'
@@ -37,13 +37,15 @@ class WheelRecorder {
   };
   enum ContactChannel {
     kActive, kNormal, kAngle, kXi, kEta, kSpin, kCreepage, kFx1, kFy1, kA, kB, kArea, kPressure, kTgamma,
-    kWearIndex, kApproach, kFriction, kYRail, kZRail, kYWheel, kZWheel, kContactChannelCount
+    kWearIndex, kApproach, kFriction, kYRail, kZRail, kYWheel, kZWheel, kFatigue, kAdhesionArea, kTractionMax,
+    kContactChannelCount
   };
 
  private:
   int side_;
   double static_load_;
   DerailmentLimits limits_;
+  const ContactSettings* settings_;
   double work_ = 0.0, last_power_ = 0.0;
   std::array<std::vector<double>, kChannelCount> channel_;
   std::array<std::array<std::vector<double>, kContactChannelCount>, 2> contact_;  // [tread, flange]

@@ -165,6 +165,8 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   else throw InputError(file, "contact.creep_model", "expected kalker, fastsim, polach, mueller or minov, got '" + model + "'");
   w.contact.mueller_exponent = con.Num("mueller_m", w.contact.mueller_exponent);
   w.contact.polach.spin = con.Bool("polach_spin", w.contact.polach.spin);
+  w.contact.shear_yield = con.Num("shear_yield", w.contact.shear_yield);
+  Positive(file, "contact.shear_yield", w.contact.shear_yield);
   w.contact.polach.k_a = con.Num("polach_ka", w.contact.polach.k_a);
   w.contact.polach.k_s = con.Num("polach_ks", w.contact.polach.k_s);
   Positive(file, "contact.polach_ka", w.contact.polach.k_a);
@@ -668,8 +670,8 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
   std::vector<std::vector<double>> state(WheelsetDynamics::kStates);
   const WheelsetParameters& p = s.wheelset;
   const double q0 = 0.5 * (p.mass * p.gravity + p.axle_load);
-  std::array<WheelRecorder, 2> wheel{WheelRecorder(0, q0, Limits(table, p.contact, WheelSide::kLeft)),
-                                     WheelRecorder(1, q0, Limits(table, p.contact, WheelSide::kRight))};
+  std::array<WheelRecorder, 2> wheel{WheelRecorder(0, q0, Limits(table, p.contact, WheelSide::kLeft), p.contact),
+                                     WheelRecorder(1, q0, Limits(table, p.contact, WheelSide::kRight), p.contact)};
   const double vref = std::max(std::abs(p.speed), p.contact.creep_speed_min);
   RunSummary sum;
   auto record = [&](double t) {

@@ -11,7 +11,7 @@ double NadalQuotient(double delta, double mu_y) {
   return (t - mu_y) / (1.0 + mu_y * t);
 }
 
-ContactVariables EvaluateContact(const ContactResult& c, double vref) {
+ContactVariables EvaluateContact(const ContactResult& c, double vref, double k) {
   ContactVariables v;
   if (!c.active) return v;
   v.creepage = std::hypot(c.xi, c.eta);
@@ -20,7 +20,20 @@ ContactVariables EvaluateContact(const ContactResult& c, double vref) {
   v.pressure = v.area > 0.0 ? 1.5 * c.normal / v.area : 0.0;
   v.wear_index = v.area > 0.0 ? v.tgamma / (v.area * 1e6) : 0.0;
   v.wear_power = v.tgamma * vref;
+  // Ekberg's surface fatigue index with p0 the Hertz peak pressure
+  if (c.normal > 0.0 && v.pressure > 0.0) v.fatigue_index = std::hypot(c.fx, c.fy) / c.normal - k / v.pressure;
   return v;
+}
+
+PatchSummary EvaluatePatch(const ContactResult& c, const Material& material) {
+  if (!c.active || !(c.a > 0.0) || !(c.b > 0.0) || !(c.normal > 0.0)) return {};
+  PatchInput in;
+  in.a = c.a;
+  in.b = c.b;
+  in.normal_force = c.normal;
+  in.friction = c.friction;
+  in.material = material;
+  return FastsimSummary(in, {c.xi, c.eta, c.spin}, FastsimOptions{20, 40});
 }
 
 namespace {

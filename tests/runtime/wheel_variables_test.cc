@@ -99,6 +99,34 @@ TEST(WheelVariables, CombinedFactorFollowsTheLiftPastTheCriticalPosition) {
   EXPECT_EQ(EvaluateWheel(w, 0, 30.0, l).safety_combined, 0.0);
 }
 
+TEST(ContactVariables, SurfaceFatigueIndexAndPatchZones) {
+  // FI_surf = |T| / N - k / p0 (Table 1.4) with p0 = 3 N / (2 pi a b)
+  ContactResult r;
+  r.active = true;
+  r.normal = 8e4;
+  r.a = 6e-3;
+  r.b = 4e-3;
+  r.fx = -1.2e4;
+  r.fy = 1.6e4;
+  r.friction = 0.3;
+  const double p0 = 1.5 * 8e4 / (std::numbers::pi * 6e-3 * 4e-3);
+  EXPECT_NEAR(EvaluateContact(r, 30.0, 3e8).fatigue_index, 2e4 / 8e4 - 3e8 / p0, 1e-12);
+  // nearly no creepage: the whole patch sticks but FASTSIM's last element
+  // of each strip (where the bound is 0): 1/40 of it, and the strips'
+  // midpoint areas fall short of pi a b by under 1 %
+  r.xi = 1e-7;
+  const PatchSummary stick = EvaluatePatch(r, Material{});
+  EXPECT_NEAR(stick.adhesion_area / (std::numbers::pi * r.a * r.b), 1.0 - 1.0 / 40.0, 0.01);
+  // full slip: no adhesion, and the largest traction is mu times the peak
+  // of FASTSIM's parabolic pressure 2 N / (pi a b) (4/3 of Hertz's) where
+  // the grid samples it (within 2 %)
+  r.xi = 0.05;
+  const PatchSummary slip = EvaluatePatch(r, Material{});
+  EXPECT_EQ(slip.adhesion_area, 0.0);
+  EXPECT_NEAR(slip.traction_max / (0.3 * 2.0 * 8e4 / (std::numbers::pi * 6e-3 * 4e-3)), 1.0, 0.02);
+  EXPECT_EQ(EvaluatePatch(ContactResult{}, Material{}).adhesion_area, 0.0);
+}
+
 TEST(Weinstock, AddsTheAxlesQuotientsOverMuPlusQ0) {
   DerailmentLimits lim;
   lim.flange_angle = 70.0 * kDeg;

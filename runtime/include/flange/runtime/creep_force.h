@@ -55,6 +55,13 @@ struct PatchTraction {
 };
 PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const FastsimOptions& o = {});
 
+// The same field summed up without storing it: the sticking elements' area
+// (m^2) and the largest traction (Pa). Never allocates.
+struct PatchSummary {
+  double adhesion_area = 0, traction_max = 0;
+};
+PatchSummary FastsimSummary(const PatchInput& p, const Creepage& c, const FastsimOptions& o = {});
+
 // Polach (1999): F = 2 N mu / pi (kA eps / (1 + (kA eps)^2) + atan(kS eps)),
 // eps = pi G a b c_jj s_C / (4 N mu), c_jj = |(C11 xi, C22 eta)| / s along
 // the creepage s = |(xi, eta)|; with spin, s_C = |(xi, eta_C)| where

@@ -46,6 +46,7 @@ struct ContactSettings {
   FastsimOptions fastsim;
   double mueller_exponent = 3.0;           // m of Mueller's model (§1.3.1.2.2.1)
   PolachOptions polach;                    // kA, kS and the spin correction
+  double shear_yield = 3.0e8;              // k of the surface fatigue index (Pa), a rail steel's
   Material material;
 };
 

@@ -40,9 +40,16 @@ struct ContactVariables {
   double area = 0;         // pi a b (m^2)
   double pressure = 0;     // Hertz peak pressure 3 N / (2 pi a b) (Pa)
   double wear_power = 0;   // Tgamma times the creep reference speed (W), MWear
+  double fatigue_index = 0;  // FI_surf = |(Tx, Ty)| / N - k / p0 (Table 1.4), > 0: beyond shakedown
 };
-// vref: the speed the creepages are referred to (max(|v|, v0*)).
-ContactVariables EvaluateContact(const ContactResult& c, double vref);
+// vref: the speed the creepages are referred to (max(|v|, v0*)); k: the
+// shear yield stress for the fatigue index (Pa).
+ContactVariables EvaluateContact(const ContactResult& c, double vref, double k = 3.0e8);
+
+// The adhesion zone and the largest traction of a contact's patch from
+// FASTSIM on a 20 x 40 grid for its semi-axes, load, friction and
+// creepages, whatever model gave its forces (for output: 800 elements).
+PatchSummary EvaluatePatch(const ContactResult& c, const Material& material);
 
 struct WheelVariables {
   double q = 0, y = 0, fx = 0;  // vertical, lateral (outward), longitudinal force on the rail (N)
