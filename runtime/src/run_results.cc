@@ -114,8 +114,9 @@ VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<Dera
       contacts_(ws_.size()), external_(v.model().external.size()), body_(v.model().bodies.size()), sensor_(v.model().sensors.size()) {
   for (int w : ws_) {
     const double q0 = v.StaticWheelLoad(w);
-    wheelsets_.push_back(WheelsetOut{{WheelRecorder(0, q0, limits[0], v.model().contact), WheelRecorder(1, q0, limits[1], v.model().contact)}, {}, {}, {}, {}, {},
-                                     {}, {}, {}, {}, {}, {}, {}});
+    WheelsetOut o{{WheelRecorder(0, q0, limits[0], v.model().contact), WheelRecorder(1, q0, limits[1], v.model().contact)},
+                  {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+    wheelsets_.push_back(std::move(o));
   }
 }
 
@@ -196,6 +197,13 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
       const double sign = side == 0 ? 1.0 : -1.0, u = side == 0 ? ul : ur;
       o.lateral[side].push_back(r.y[side]);
       o.vertical[side].push_back(r.z[side]);
+      o.lateral_slope[side].push_back(r.y_slope[side]);
+      o.vertical_slope[side].push_back(r.z_slope[side]);
+      // the normal forces' lateral projection on the wheelset (Table 1.6): - N sin(beta) on the left wheel
+      double ny = 0.0;
+      for (const ContactResult& cr : c[side])
+        if (cr.active) ny += -sign * cr.normal * std::sin(cr.angle);
+      o.leading[side].push_back(ny);
       o.offset[side].push_back(x[12 * w + 1] - r.y[side] - sign * u);
     }
   }
@@ -292,6 +300,13 @@ void VehicleRecorder::Write(h5::Writer& out) const {
                        "lateral irregularity of the rail under the wheel (+ left)");
       out.WriteDataset(sb + "irregularity_vertical", o.vertical[side], "m",
                        "vertical irregularity of the rail under the wheel (+ up)");
+      out.WriteDataset(sb + "irregularity_lateral_slope", o.lateral_slope[side], "1",
+                       "derivative of the lateral irregularity along the track under the wheel (DerivYTrack)");
+      out.WriteDataset(sb + "irregularity_vertical_slope", o.vertical_slope[side], "1",
+                       "derivative of the vertical irregularity along the track under the wheel (DerivZTrack)");
+      out.WriteDataset(sb + "leading_force", o.leading[side], "N",
+                       "Ny: the wheel's normal forces projected on the axle, -N sin(beta) on the left wheel, +N sin(beta) on "
+                       "the right (Table 1.6)");
       out.WriteDataset(sb + "offset_on_rail", o.offset[side], "m",
                        "lateral displacement of the wheelset relative to this rail, its irregularity and deflection "
                        "included (+ left)");

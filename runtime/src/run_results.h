@@ -64,6 +64,7 @@ class VehicleRecorder {
     std::array<WheelRecorder, 2> wheel;
     std::vector<double> s, curvature, cant, yaw, weinstock, load_ratio, track_shift, gauge_widening, frame_force;
     std::array<std::vector<double>, 2> lateral, vertical, offset;  // irregularities, wheel over rail
+    std::array<std::vector<double>, 2> lateral_slope, vertical_slope, leading;  // their d/ds; N_y per wheel
   };
   const VehicleDynamics& v_;
   std::array<DerailmentLimits, 2> limits_;

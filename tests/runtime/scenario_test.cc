@@ -110,6 +110,12 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
     for (const char* side : {"left", "right"}) {
       const h5::Dataset q = f.ReadDataset("/wheelset" + std::to_string(k) + "/" + side + "/Q");
       EXPECT_NEAR(q.values.back() / share, 1.0, 0.005) << k << side;
+      // Ny (Table 1.6): the tread's normal force on the axle, -N sin(beta) on the left
+      const std::string c = "/wheelset" + std::to_string(k) + "/" + side + "/";
+      const double n = f.ReadDataset(c + "tread/normal_force").values.back();
+      const double beta = f.ReadDataset(c + "tread/contact_angle").values.back();
+      EXPECT_NEAR(f.ReadDataset(c + "leading_force").values.back(), (side[0] == 'l' ? -1.0 : 1.0) * n * std::sin(beta), 1e-6 * n)
+          << k << side;
     }
   ASSERT_TRUE(std::filesystem::exists(state));
   // start at speed from the rest state: the first output is that state
