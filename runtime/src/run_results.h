@@ -58,6 +58,8 @@ class VehicleRecorder {
   VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits);
   void Record(double t, const double* x, RunSummary* sum);
   void Write(h5::Writer& out) const;
+  // the last recorded offset of wheelset k (Wheelsets() order) over its rail on side 0 left / 1 right (m)
+  double OffsetOnRail(std::size_t k, int side) const { return wheelsets_[k].offset[static_cast<std::size_t>(side)].back(); }
 
  private:
   struct WheelsetOut {

@@ -453,12 +453,15 @@ void WriteCommon(h5::Writer& out, const Scenario& s, const RunSummary& sum) {
   out.SetAttribute("/", "wall_time_s", sum.wall);
 }
 
-// the wheel's offset left the table's range: derailment
-bool BeyondTable(const ContactTable& table, double y) {
+// a wheel's offset over its rail (the wheelset's lateral position less the
+// rail's irregularity and deflection, + left) left the table's range:
+// derailment. (Against the ideal centre line instead, a wheelset riding
+// displaced rails would stop where nothing happens.)
+bool BeyondTable(const ContactTable& table, double offset_left, double offset_right) {
   const ContactTableData& d = table.data();
-  const double lo = d.side[0].dy_m.front(), hi = d.side[0].dy_m.back();
-  const double dyl = d.side[0].scr_scw_m - y, dyr = d.side[1].scr_scw_m + y;
-  return dyl < lo || dyr < lo || dyl > hi || dyr > hi;
+  const double dyl = d.side[0].scr_scw_m - offset_left, dyr = d.side[1].scr_scw_m + offset_right;
+  return dyl < d.side[0].dy_m.front() || dyl > d.side[0].dy_m.back() || dyr < d.side[1].dy_m.front() ||
+         dyr > d.side[1].dy_m.back();
 }
 
 // advances output step by output step, recording each; stops on solver
@@ -609,7 +612,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
                        "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.bodies) + " bodies and " +
                            std::to_string(saved.x.size() - 12 * static_cast<std::size_t>(saved.bodies)) +
                            " internal states, but this run's vehicle is '" + m.name + "' with " +
-                           std::to_string(m.bodies.size()) + " bodies and " + std::to_string(m.SeriesStates()));
+                           std::to_string(m.bodies.size()) + " bodies and " + std::to_string(m.InternalStates()));
     x = saved.x;
   }
   if (m.block_wheelsets)
@@ -627,8 +630,8 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   };
   double calm_since = -1.0;  // start of the current stretch below settle_energy
   auto check = [&](double t) -> Stop {
-    for (int w : ws)
-      if (BeyondTable(table, x[static_cast<std::size_t>(12 * w + 1)])) return Derailed(t);
+    for (std::size_t k = 0; k < ws.size(); ++k)
+      if (BeyondTable(table, rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1))) return Derailed(t);
     if (s.settle_energy > 0.0) {
       if (v.KineticEnergy(x.data()) >= s.settle_energy) {
         calm_since = -1.0;
@@ -683,7 +686,7 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
     for (std::size_t side = 0; side < 2; ++side) wheel[side].Record(c, vref, dt, p.speed * t, &sum);
     sum.max_lateral = std::max(sum.max_lateral, std::abs(x[0]));
   };
-  RunLoop(s, in, x.data(), record, [&](double t) { return BeyondTable(table, x[0]) ? Derailed(t) : Stop{}; }, &sum);
+  RunLoop(s, in, x.data(), record, [&](double t) { return BeyondTable(table, x[0], x[0]) ? Derailed(t) : Stop{}; }, &sum);
   h5::Writer out(results, "results", 1);
   WriteTime(out, time, s.wheelset.speed);
   for (int i = 0; i < WheelsetDynamics::kStates; ++i)

@@ -48,8 +48,9 @@ bool VehicleModel::IsValid(std::string* error) const {
   return true;
 }
 
-int VehicleModel::SeriesStates() const {
-  return static_cast<int>(std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); }));
+int VehicleModel::InternalStates() const {
+  return static_cast<int>(std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); })) +
+         2 * static_cast<int>(std::count_if(bodies.begin(), bodies.end(), [](const BodyDef& b) { return b.twisting(); }));
 }
 
 std::vector<int> VehicleModel::Wheelsets() const {
@@ -178,6 +179,18 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
     throw std::invalid_argument("wheel forms: one pair per wheelset");
   form_of_.assign(model.bodies.size(), -1);
   for (std::size_t k = 0; k < model.wheel_forms.size(); ++k) form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
+  // internal states: the series dampers', then the axle twists
+  const int bodies = static_cast<int>(model.bodies.size());
+  owner_.assign(static_cast<std::size_t>(model.InternalStates()), -1);
+  twist_of_.assign(model.bodies.size(), -1);
+  int next = 12 * bodies + static_cast<int>(std::count_if(model.bipolars.begin(), model.bipolars.end(),
+                                                           [](const BipolarElement& e) { return e.series(); }));
+  for (int i = 0; i < bodies; ++i)
+    if (model.bodies[static_cast<std::size_t>(i)].twisting()) {
+      twist_of_[static_cast<std::size_t>(i)] = next;
+      owner_[static_cast<std::size_t>(next - 12 * bodies)] = owner_[static_cast<std::size_t>(next + 1 - 12 * bodies)] = i;
+      next += 2;
+    }
 }
 
 double VehicleDynamics::Station(double t, int body) const { return Station(profile_.At(t), body); }
@@ -191,13 +204,16 @@ std::vector<int> VehicleDynamics::VelocityOf() const {
   std::vector<int> v(static_cast<std::size_t>(StateSize()), -1);
   for (int i = 0; i < 12 * static_cast<int>(model_.bodies.size()); ++i)
     if (i % 12 < 6) v[static_cast<std::size_t>(i)] = i + 6;
+  for (int k : twist_of_)
+    if (k >= 0) v[static_cast<std::size_t>(k)] = k + 1;  // the twist's rate is its next state
   return v;
 }
 
 IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double atol_rate) const {
   UseMechanicalLayout(&base, VelocityOf(), atol_rate);
   // a series damper's extension is a displacement: the displacements' tolerance
-  for (std::size_t i = 12 * model_.bodies.size(); i < base.atol_per_state.size(); ++i) base.atol_per_state[i] = base.atol;
+  for (std::size_t i = 12 * model_.bodies.size(); i < base.atol_per_state.size(); ++i)
+    if (owner_[i - 12 * model_.bodies.size()] < 0) base.atol_per_state[i] = base.atol;
   base.jacobian = [this](double t, const double* x, const double* fx, const double* inc, double* jac, double* work) {
     return Jacobian(t, x, fx, inc, jac, work);
   };
@@ -211,6 +227,8 @@ double VehicleDynamics::KineticEnergy(const double* x) const {
     const double* q = x + 12 * i;
     e += 0.5 * (b.mass * (q[6] * q[6] + q[7] * q[7] + q[8] * q[8]) + b.ixx * q[9] * q[9] + b.iyy * q[10] * q[10] +
                 b.izz * q[11] * q[11]);
+    // two wheels of iyy/2 spinning -+ half the twist rate off the mean
+    if (const int k = twist_of_[i]; k >= 0) e += b.iyy * x[k + 1] * x[k + 1] / 8.0;
   }
   return e;
 }
@@ -233,6 +251,10 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
   m.roll_rate = q[9];
   m.yaw_rate = q[11];
   m.omega = f.v / contact_.r0() + q[10];
+  if (const int k = twist_of_[static_cast<std::size_t>(body)]; k >= 0) {
+    // each wheel spins half the twist rate off the mean
+    m.wheel_spin = {-0.5 * x[k + 1], 0.5 * x[k + 1]};
+  }
   if (const int k = form_of_[static_cast<std::size_t>(body)]; k >= 0) {
     // the wheel's rotation: v t / r0 along the frame plus the spin state
     const double theta = f.s / contact_.r0() + q[4];
@@ -296,6 +318,13 @@ void VehicleDynamics::ContactWrench(double t, const double* x, int w, Wrench* ou
   WheelsetContacts c;
   contact_.Contacts(Motion(t, x, w), &c);
   contact_.Wrench(c, &out->force, &out->moment);
+  // a twisting axle needs each wheel's torque about it
+  if (twist_of_[static_cast<std::size_t>(w)] >= 0)
+    for (int side = 0; side < 2; ++side) {
+      Vec3 f, m;
+      WheelRailContact::WheelWrench(c[static_cast<std::size_t>(side)], side, &f, &m);
+      out->axle_torque[static_cast<std::size_t>(side)] = m.y();
+    }
   if (keep != nullptr) *keep = c;
 }
 
@@ -327,7 +356,7 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double* fx, const
   for (std::size_t j = 0; j < size; ++j) {
     // a wheelset's contacts depend on its own state alone: only the
     // perturbed body's are evaluated again (a series damper's state touches none)
-    const int b = j < 12 * static_cast<std::size_t>(n) ? static_cast<int>(j / 12) : -1;
+    const int b = j < 12 * static_cast<std::size_t>(n) ? static_cast<int>(j / 12) : owner_[j - 12 * static_cast<std::size_t>(n)];
     const Wrench kept = b >= 0 ? contact[b] : Wrench{};
     xp[j] = x[j] + inc[j];
     if (b >= 0 && wheelset[b]) ContactWrench(t, xp, b, &contact[b]);
@@ -469,6 +498,16 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     // acceleration changes
     d[10] = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / contact_.r0() : 0.0);
     d[11] = mz / b.izz;
+    // the axle's twist theta (right wheel less left), each wheel iyy/2:
+    // theta'' = (T_r - T_l - 2 k theta - 2 c theta') / (iyy / 2)
+    if (const int k = twist_of_[static_cast<std::size_t>(i)]; k >= 0) {
+      const std::array<double, 2>& torque = contact[i].axle_torque;
+      const double theta = x[k], rate = x[k + 1];
+      xdot[k] = rate;
+      xdot[k + 1] = held ? 0.0
+                         : (torque[1] - torque[0] - 2.0 * b.axle_torsion * theta - 2.0 * b.axle_torsion_damping * rate) /
+                               (0.5 * b.iyy);
+    }
   }
   return 0;
 }

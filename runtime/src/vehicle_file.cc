@@ -113,7 +113,9 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     const std::string name = t["name"].value_or(std::string());
     const std::string where = "body '" + name + "'";
     if (name.empty()) throw InputError(c.file, AtLine(t.source().begin.line), "a body needs a name");
-    c.OnlyKeys(t, {"name", "mass", "inertia", "position", "wheelset", "size"}, "body");
+    c.OnlyKeys(t, {"name", "mass", "inertia", "position", "wheelset", "size", "independent_wheels", "axle_torsion",
+                   "axle_torsion_damping"},
+               "body");
     BodyDef b;
     b.name = name;
     b.mass = c.Required(t, "mass", where);
@@ -124,6 +126,16 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     b.position = c.Vector(t, "position", where, true);
     b.wheelset = t["wheelset"].value_or(false);
     b.size = c.Vector(t, "size", where, false);
+    // independently rotating wheels, or a torsionally flexible axle
+    if (t["independent_wheels"].value_or(false)) b.axle_torsion = 0.0;
+    if (t.contains("axle_torsion")) b.axle_torsion = c.Required(t, "axle_torsion", where);
+    if (t.contains("axle_torsion_damping")) b.axle_torsion_damping = c.Required(t, "axle_torsion_damping", where);
+    if ((t.contains("independent_wheels") || t.contains("axle_torsion")) && !b.wheelset)
+      throw InputError(c.file, AtLine(t.source().begin.line), where + ": only a wheelset has an axle");
+    if (t.contains("axle_torsion") && !(b.axle_torsion >= 0.0))
+      throw InputError(c.file, AtLine(t.source().begin.line), where + ".axle_torsion must be >= 0 (0: independent wheels)");
+    if (!(b.axle_torsion_damping >= 0.0))
+      throw InputError(c.file, AtLine(t.source().begin.line), where + ".axle_torsion_damping must be >= 0");
     if (t.get("size") && !(b.size.minCoeff() > 0.0))
       throw InputError(c.file, AtLine(t.get("size")->source().begin.line), where + ".size: length, width and height must be > 0");
     if (!(b.mass > 0.0 && b.ixx > 0.0 && b.iyy > 0.0 && b.izz > 0.0))

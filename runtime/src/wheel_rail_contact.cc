@@ -164,7 +164,7 @@ void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState
   const std::size_t si = static_cast<std::size_t>(side);
   // spin about the axle a = (-sin(yaw) cos(roll), cos(yaw) cos(roll), sin(roll)) plus roll and yaw rates
   const Vec3 axle(-std::sin(m.yaw) * std::cos(m.roll), std::cos(m.yaw) * std::cos(m.roll), std::sin(m.roll));
-  const Vec3 w = m.omega * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
+  const Vec3 w = (m.omega + m.wheel_spin[si]) * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
   // the frame turns about its origin on the centre line at rail level
   const Vec3 frame(m.frame_roll_rate, 0.0, m.frame_yaw_rate);
   for (std::size_t k = 0; k < 2; ++k) {
@@ -270,6 +270,28 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
   }
 }
 
+namespace {
+
+// one contact's force on the wheel: N n + fx t1 + fy t2 (sign +1 left, -1 right)
+Vec3 ContactForce(const ContactResult& r, double sign) {
+  const double cb = std::cos(r.angle), sb = std::sin(r.angle);
+  const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
+  return r.normal * n + r.fx * t1 + r.fy * t2;
+}
+
+}  // namespace
+
+void WheelRailContact::WheelWrench(const std::array<ContactResult, 2>& wheel, int side, Vec3* force, Vec3* moment) {
+  force->setZero();
+  moment->setZero();
+  for (const ContactResult& r : wheel) {
+    if (!r.active) continue;
+    const Vec3 f = ContactForce(r, side == 0 ? 1.0 : -1.0);
+    *force += f;
+    *moment += Vec3(r.arm_x, r.arm_y, r.arm_z).cross(f);
+  }
+}
+
 void WheelRailContact::Wrench(const WheelsetContacts& c, Vec3* force, Vec3* moment) const {
   force->setZero();
   moment->setZero();
@@ -277,9 +299,7 @@ void WheelRailContact::Wrench(const WheelsetContacts& c, Vec3* force, Vec3* mome
     const double sign = side == 0 ? 1.0 : -1.0;
     for (const ContactResult& r : c[static_cast<std::size_t>(side)]) {
       if (!r.active) continue;
-      const double cb = std::cos(r.angle), sb = std::sin(r.angle);
-      const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
-      const Vec3 f = r.normal * n + r.fx * t1 + r.fy * t2;
+      const Vec3 f = ContactForce(r, sign);
       *force += f;
       *moment += Vec3(r.arm_x, r.arm_y, r.arm_z).cross(f);
     }

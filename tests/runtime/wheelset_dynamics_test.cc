@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <new>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "flange/contact/pair.h"
@@ -201,6 +202,71 @@ TEST(WheelsetDynamics, ConedWheelsetFollowsKlingelsWavelength) {
   EXPECT_GT(st.steps, 0);
   std::printf("Klingel: wavelength %.3f m (closed form %.3f m, lambda %.4f, e0 %.4f m); %ld steps, %ld rhs\n",
               p.speed * period, klingel, lambda, e0, st.steps, st.rhs_evaluations);
+}
+
+// A free wheelset as a vehicle (Vehicle 1's wheelset, its own weight) on
+// the 1:20 cone table, started 2 mm off centre at 3 m/s; returns the
+// lateral displacement's upward zero crossings over 20 s and the final state.
+std::vector<double> FreeWheelsetCrossings(double axle_torsion, std::vector<double>* final_state,
+                                          std::optional<VehicleDynamics>* keep) {
+  VehicleModel m;
+  m.name = "free wheelset";
+  m.speed = 3.0;
+  m.bodies.push_back({"wheelset", 1813.0, 1120.0, 112.0, 1120.0, Eigen::Vector3d(0.0, 0.0, 0.46), true});
+  m.bodies[0].axle_torsion = axle_torsion;
+  VehicleDynamics* v = &keep->emplace(m, Table());
+  std::vector<double> x = v->InitialState();
+  x[1] = 2e-3;
+  IntegratorOptions o;
+  o.rtol = 1e-7;
+  o.atol = 1e-10;
+  o = v->SolverOptions(o, 1e-9);
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v->Rhs(t, s, d); }, o, 0.0, x.data());
+  std::vector<double> crossings;
+  double prev = x[1];
+  for (double t = 0.005; t <= 20.0 + 1e-9; t += 0.005) {
+    if (!in.Advance(t, x.data())) {
+      ADD_FAILURE() << in.error();
+      break;
+    }
+    if (prev < 0.0 && x[1] >= 0.0) crossings.push_back(t);
+    prev = x[1];
+  }
+  *final_state = x;
+  return crossings;
+}
+
+TEST(WheelsetDynamics, StiffAxleHuntsLikeARigidOneAndIndependentWheelsDoNot) {
+  // §1.1.3.3, §1.1.3.7. A torsionally stiff axle (1e7 N m/rad) is the rigid
+  // wheelset: the same Klingel period to 0.5 %. Independently rotating
+  // wheels (no torsion) lose the longitudinal creep coupling that steers a
+  // coned wheelset, so there is no kinematic oscillation: at most one
+  // crossing where the rigid one makes three or more. Each wheel then rolls
+  // freely: its spin is its contact point's forward speed v - yaw' y_c over
+  // its radius about the rolled axle, -z_c cos(roll) + y_c sin(roll), so the
+  // twist rate is the difference of the two (1 %).
+  std::vector<double> xr, xs, xi;
+  std::optional<VehicleDynamics> vr, vs, vi;
+  const std::vector<double> rigid = FreeWheelsetCrossings(-1.0, &xr, &vr);
+  const std::vector<double> stiff = FreeWheelsetCrossings(1e7, &xs, &vs);
+  const std::vector<double> irw = FreeWheelsetCrossings(0.0, &xi, &vi);
+  ASSERT_GE(rigid.size(), 3u);
+  ASSERT_EQ(stiff.size(), rigid.size());
+  const double period_rigid = (rigid.back() - rigid.front()) / static_cast<double>(rigid.size() - 1);
+  const double period_stiff = (stiff.back() - stiff.front()) / static_cast<double>(stiff.size() - 1);
+  EXPECT_NEAR(period_stiff / period_rigid, 1.0, 0.005);
+  EXPECT_LE(irw.size(), 1u);
+  EXPECT_EQ(xi.size(), 12u + 2u);
+  WheelsetContacts c;
+  vi->Contacts(20.0, xi.data(), 0, &c);
+  const double v = 3.0 + xi[6];
+  auto spin = [&](const ContactResult& r) {
+    return (v - xi[11] * r.arm_y) / (-r.arm_z * std::cos(xi[3]) + r.arm_y * std::sin(xi[3]));
+  };
+  const double rolling = spin(c[1][0]) - spin(c[0][0]);
+  EXPECT_NEAR(xi[13] / rolling, 1.0, 0.01);
+  std::printf("axle twist: rigid period %.3f s, stiff %.3f s, independent wheels %zu crossings, twist rate %.4g rad/s "
+              "against %.4g\n", period_rigid, period_stiff, irw.size(), xi[13], rolling);
 }
 
 TEST(WheelsetDynamics, SimplifiedGeometryTableGivesKlingelsWavelength) {

@@ -42,6 +42,13 @@ struct BodyDef {
   Eigen::Vector3d position{0, 0, 0};    // nominal CG in the vehicle frame: x ahead, y left, z above rail top (m)
   bool wheelset = false;                // carries wheel-rail contact from the vehicle's table
   Eigen::Vector3d size{0, 0, 0};        // length, width, height of its box in renders (m); 0: a default
+  // wheelsets (§1.1.3.3, §1.1.3.7): the axle's torsional stiffness and
+  // damping between the two wheels (N m/rad, N m s/rad). < 0: a rigid
+  // axle; 0: independently rotating wheels; > 0: a torsionally flexible
+  // axle. Then the twist (right wheel's angle less the left's) and its rate
+  // are two more states, each wheel having half of iyy.
+  double axle_torsion = -1.0, axle_torsion_damping = 0.0;
+  bool twisting() const { return wheelset && axle_torsion >= 0.0; }
 };
 
 struct VehicleModel {
@@ -69,9 +76,10 @@ struct VehicleModel {
   ContactSettings contact;
   bool IsValid(std::string* error) const;
   // 12 per body (6 displacements, then their rates), then one per series
-  // bipolar element (its damper's extension), in the order of bipolars
-  int StateSize() const { return 12 * static_cast<int>(bodies.size()) + SeriesStates(); }
-  int SeriesStates() const;
+  // bipolar element (its damper's extension) in the order of bipolars, then
+  // two per twisting wheelset (axle twist and its rate) in the order of bodies
+  int StateSize() const { return 12 * static_cast<int>(bodies.size()) + InternalStates(); }
+  int InternalStates() const;
   std::vector<int> Wheelsets() const;
 };
 
@@ -141,6 +149,7 @@ class VehicleDynamics {
   static constexpr int kMaxBodies = 64;
   struct Wrench {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    std::array<double, 2> axle_torque{};  // each wheel's contacts' moment about the axle (N m)
   };
   WheelsetMotion Motion(double t, const double* x, int body) const;
   // Station with the frame already looked up (one lookup per evaluation)
@@ -155,6 +164,8 @@ class VehicleDynamics {
   SpeedProfile profile_;
   std::vector<int> wheelsets_;
   std::vector<int> form_of_;  // per body: its entry in model.wheel_forms, or -1
+  std::vector<int> twist_of_;  // per body: the state index of its axle twist, or -1
+  std::vector<int> owner_;     // per internal state: the wheelset body it belongs to, or -1
 };
 
 }  // namespace flange::runtime

@@ -69,6 +69,8 @@ struct WheelsetMotion {
   // each rail's stiffness here where it varies along the track (N/m); 0:
   // the settings' constants
   std::array<double, 2> rail_vertical_stiffness{}, rail_lateral_stiffness{};
+  // each wheel's spin beyond omega (a twisting axle or independent wheels), rad/s
+  std::array<double, 2> wheel_spin{};
 };
 
 struct ContactResult {
@@ -99,6 +101,9 @@ class WheelRailContact {
   void Contacts(const WheelsetMotion& m, WheelsetContacts* out) const;
   // Total force and moment about the centre on the wheelset (track frame).
   void Wrench(const WheelsetContacts& c, Eigen::Vector3d* force, Eigen::Vector3d* moment) const;
+  // The same for one wheel's contacts (side 0 left, 1 right).
+  static void WheelWrench(const std::array<ContactResult, 2>& wheel, int side, Eigen::Vector3d* force,
+                          Eigen::Vector3d* moment);
   // Wheel forces on the rails: Q (down) and Y (toward the track outside) per wheel.
   static void WheelForces(const WheelsetContacts& c, std::array<double, 2>* q, std::array<double, 2>* y);
   // The same for one wheel (side 0 left, 1 right).
