@@ -28,7 +28,7 @@ add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)
 target_link_libraries(flange_runtime PUBLIC flange::formats Eigen3::Eigen
-  PRIVATE tomlplusplus::tomlplusplus SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  PRIVATE tomlplusplus::tomlplusplus SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared)
 flange_warnings(flange_runtime)
 

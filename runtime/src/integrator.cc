@@ -1,5 +1,6 @@
 #include "flange/runtime/integrator.h"
 
+#include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -22,6 +23,7 @@ struct Integrator::Impl {
   SUNMatrix a = nullptr;
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
+  bool explicit_rk = false;          // ERKStep instead of CVODE
   std::size_t n = 0;
   RhsFunction rhs;
   JacobianFunction jacobian;
@@ -74,6 +76,24 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
   Check(SUNContext_Create(nullptr, &m.ctx), "context");
   m.y = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
   for (std::size_t i = 0; i < n; ++i) N_VGetArrayPointer(m.y)[i] = x0[i];
+  if (o.method == IntegratorOptions::kExplicit) {
+    // explicit Runge-Kutta: no Newton systems, so no Jacobian or linear solver
+    m.explicit_rk = true;
+    m.mem = ERKStepCreate(CvodeRhs, t0, m.y, m.ctx);
+    if (!m.mem) throw std::runtime_error("ERKStep: create failed");
+    Check(ERKStepSetUserData(m.mem, &m), "user data");
+    if (o.atol_per_state.empty()) {
+      Check(ERKStepSStolerances(m.mem, o.rtol, o.atol), "tolerances");
+    } else {
+      if (o.atol_per_state.size() != n) throw std::invalid_argument("ERKStep: one absolute tolerance per state");
+      m.atol = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
+      for (std::size_t i = 0; i < n; ++i) N_VGetArrayPointer(m.atol)[i] = o.atol_per_state[i];
+      Check(ERKStepSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
+    }
+    Check(ERKStepSetMaxNumSteps(m.mem, o.max_steps), "max steps");
+    if (o.max_step > 0.0) Check(ERKStepSetMaxStep(m.mem, o.max_step), "max step");
+    return;
+  }
   m.mem = CVodeCreate(o.method == IntegratorOptions::kBdf ? CV_BDF : CV_ADAMS, m.ctx);
   if (!m.mem) throw std::runtime_error("CVODE: create failed");
   Check(CVodeInit(m.mem, CvodeRhs, t0, m.y), "init");
@@ -108,7 +128,8 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
 
 Integrator::~Integrator() {
   if (!impl_) return;
-  CVodeFree(&impl_->mem);
+  if (impl_->explicit_rk) ERKStepFree(&impl_->mem);
+  else CVodeFree(&impl_->mem);
   SUNLinSolFree(impl_->ls);
   SUNMatDestroy(impl_->a);
   N_VDestroy(impl_->y);
@@ -119,11 +140,13 @@ Integrator::~Integrator() {
 
 bool Integrator::Advance(double t_out, double* x) {
   double t = 0.0;
-  const int flag = CVode(impl_->mem, t_out, impl_->y, &t, CV_NORMAL);
+  const bool rk = impl_->explicit_rk;
+  const int flag = rk ? ERKStepEvolve(impl_->mem, t_out, impl_->y, &t, ARK_NORMAL)
+                      : CVode(impl_->mem, t_out, impl_->y, &t, CV_NORMAL);
   for (std::size_t i = 0; i < impl_->n; ++i) x[i] = N_VGetArrayPointer(impl_->y)[i];
   if (flag < 0) {
-    char* name = CVodeGetReturnFlagName(flag);  // malloc'd by CVODE
-    error_ = std::string("CVODE stopped at t = ") + std::to_string(t) + " s: " + (name ? name : "?");
+    char* name = rk ? ERKStepGetReturnFlagName(flag) : CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
+    error_ = std::string(rk ? "ERKStep" : "CVODE") + " stopped at t = " + std::to_string(t) + " s: " + (name ? name : "?");
     std::free(name);
     return false;
   }
@@ -132,6 +155,13 @@ bool Integrator::Advance(double t_out, double* x) {
 
 IntegratorStats Integrator::Stats() const {
   IntegratorStats s;
+  if (impl_->explicit_rk) {
+    ERKStepGetNumSteps(impl_->mem, &s.steps);
+    ERKStepGetNumRhsEvals(impl_->mem, &s.rhs_evaluations);
+    ERKStepGetNumErrTestFails(impl_->mem, &s.error_test_failures);
+    ERKStepGetLastStep(impl_->mem, &s.last_step);
+    return s;
+  }
   CVodeGetNumSteps(impl_->mem, &s.steps);
   CVodeGetNumRhsEvals(impl_->mem, &s.rhs_evaluations);
   CVodeGetNumJacEvals(impl_->mem, &s.jacobian_evaluations);

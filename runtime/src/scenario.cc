@@ -408,7 +408,8 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   const std::string method = sol.Str("method", "bdf");
   if (method == "bdf") s.solver.method = IntegratorOptions::kBdf;
   else if (method == "adams") s.solver.method = IntegratorOptions::kAdams;
-  else throw InputError(file, "solver.method", "expected bdf or adams, got '" + method + "'");
+  else if (method == "explicit") s.solver.method = IntegratorOptions::kExplicit;
+  else throw InputError(file, "solver.method", "expected bdf, adams or explicit, got '" + method + "'");
   s.solver.rtol = sol.Num("rtol", s.solver.rtol);
   s.solver.atol = sol.Num("atol", s.solver.atol);
   s.atol_rate = sol.Num("atol_rate", s.solver.atol);

@@ -62,9 +62,9 @@ TEST(Integrator, KinematicSolverGivesTheDenseSolution) {
   EXPECT_LT(ek, 1e-5);
   // a wrong Newton matrix would show as many more iterations; round-off
   // alone moves the adaptive step sequence a little (measured 0.4 %)
-  EXPECT_NEAR(static_cast<double>(sk.steps), static_cast<double>(sd.steps), 0.02 * sd.steps);
+  EXPECT_NEAR(static_cast<double>(sk.steps), static_cast<double>(sd.steps), 0.02 * static_cast<double>(sd.steps));
   EXPECT_NEAR(static_cast<double>(sk.nonlinear_iterations), static_cast<double>(sd.nonlinear_iterations),
-              0.02 * sd.nonlinear_iterations);
+              0.02 * static_cast<double>(sd.nonlinear_iterations));
 }
 
 TEST(Integrator, AdamsFollowsTheDampedOscillator) {
@@ -73,6 +73,20 @@ TEST(Integrator, AdamsFollowsTheDampedOscillator) {
   o.rtol = 1e-8;
   o.atol = 1e-10;
   EXPECT_LT(WorstError(o), 1e-5);
+}
+
+TEST(Integrator, ExplicitRungeKuttaFollowsTheDampedOscillator) {
+  // ARKODE's explicit embedded pair: the same closed form, no Jacobian
+  // (none evaluated), and more right-hand sides per step than steps
+  IntegratorOptions o;
+  o.method = IntegratorOptions::kExplicit;
+  o.rtol = 1e-8;
+  o.atol = 1e-10;
+  IntegratorStats st;
+  EXPECT_LT(WorstError(o, &st), 1e-5);
+  EXPECT_GT(st.steps, 0);
+  EXPECT_EQ(st.jacobian_evaluations, 0);
+  EXPECT_GT(st.rhs_evaluations, 3 * st.steps);
 }
 
 TEST(Integrator, BadLayoutsAreRefused) {

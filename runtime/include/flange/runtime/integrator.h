@@ -1,6 +1,8 @@
-// Time integration of x' = f(t, x) with SUNDIALS CVODE (BDF with a dense
-// difference-quotient Jacobian for stiff runs, Adams for non-stiff ones),
-// error-controlled; the integer flag checks live here, at one boundary.
+// Time integration of x' = f(t, x) with SUNDIALS: CVODE (BDF with a dense
+// difference-quotient Jacobian for stiff runs, Adams for non-stiff ones) or
+// an explicit adaptive Runge-Kutta method (ARKODE ERKStep, the default
+// embedded pair of order 4), error-controlled; the integer flag checks live
+// here, at one boundary.
 #pragma once
 #include <functional>
 #include <memory>
@@ -21,7 +23,7 @@ using JacobianFunction = std::function<int(double t, const double* x, const doub
                                            double* jac, double* work)>;
 
 struct IntegratorOptions {
-  enum Method { kBdf, kAdams } method = kBdf;
+  enum Method { kBdf, kAdams, kExplicit } method = kBdf;
   double rtol = 1e-6;
   double atol = 1e-9;
   // per-state absolute tolerances (size n) instead of atol, e.g. looser on
