@@ -48,8 +48,12 @@ bool VehicleModel::IsValid(std::string* error) const {
   return true;
 }
 
+int VehicleModel::SeriesDampers() const {
+  return static_cast<int>(std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); }));
+}
+
 int VehicleModel::InternalStates() const {
-  return static_cast<int>(std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); })) +
+  return SeriesDampers() +
          2 * static_cast<int>(std::count_if(bodies.begin(), bodies.end(), [](const BodyDef& b) { return b.twisting(); }));
 }
 
@@ -183,8 +187,7 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
   const int bodies = static_cast<int>(model.bodies.size());
   owner_.assign(static_cast<std::size_t>(model.InternalStates()), -1);
   twist_of_.assign(model.bodies.size(), -1);
-  int next = 12 * bodies + static_cast<int>(std::count_if(model.bipolars.begin(), model.bipolars.end(),
-                                                           [](const BipolarElement& e) { return e.series(); }));
+  int next = 12 * bodies + model.SeriesDampers();
   for (int i = 0; i < bodies; ++i)
     if (model.bodies[static_cast<std::size_t>(i)].twisting()) {
       twist_of_[static_cast<std::size_t>(i)] = next;
@@ -200,12 +203,13 @@ double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) cons
 }
 
 std::vector<int> VehicleDynamics::VelocityOf() const {
-  // the series dampers' extensions are first-order states: -1 like the rates
+  // the series dampers' extensions are first-order states (-1 like the
+  // rates); an axle's twist has its rate as the next state
   std::vector<int> v(static_cast<std::size_t>(StateSize()), -1);
   for (int i = 0; i < 12 * static_cast<int>(model_.bodies.size()); ++i)
     if (i % 12 < 6) v[static_cast<std::size_t>(i)] = i + 6;
   for (int k : twist_of_)
-    if (k >= 0) v[static_cast<std::size_t>(k)] = k + 1;  // the twist's rate is its next state
+    if (k >= 0) v[static_cast<std::size_t>(k)] = k + 1;
   return v;
 }
 

@@ -80,6 +80,7 @@ struct VehicleModel {
   // two per twisting wheelset (axle twist and its rate) in the order of bodies
   int StateSize() const { return 12 * static_cast<int>(bodies.size()) + InternalStates(); }
   int InternalStates() const;
+  int SeriesDampers() const;  // bipolar elements with a series stiffness
   std::vector<int> Wheelsets() const;
 };
 
