@@ -16,37 +16,6 @@
 namespace flange::cli {
 namespace {
 
-struct Options {
-  std::string *file, *camera, *table, *focus;
-  std::vector<double>*eye, *target;
-  int *width, *height, *antialias;
-  bool *no_overlay, *forces;
-  double *force_scale, *exaggerate;
-};
-
-void AddCommon(CLI::App* a, const Options& o) {
-  a->add_option("file", *o.file, "results HDF5 file (flange run)")->required();
-  a->add_option("--camera", *o.camera, "side, front, bird or follow (default side)")
-      ->check(CLI::IsMember({"side", "front", "bird", "follow"}));
-  a->add_option("--body", *o.focus, "body the camera looks at, e.g. 'front bogie' (default the car body)");
-  a->add_option("--eye", *o.eye, "explicit camera: eye x,y,z (m) in the body's track frame (x ahead, y left, z up)")
-      ->delimiter(',')
-      ->expected(3);
-  a->add_option("--target", *o.target, "explicit camera: the point looked at, x,y,z (m, default 0,0,1)")
-      ->delimiter(',')
-      ->expected(3);
-  a->add_option("--table", *o.table, "contact table of the run (default: the one the results name)");
-  a->add_option("--width", *o.width, "pixels, default 1920");
-  a->add_option("--height", *o.height, "pixels, default 1080");
-  a->add_option("--antialias", *o.antialias, "samples per pixel side, 1 .. 4 (default 1)")->check(CLI::Range(1, 4));
-  a->add_flag("--forces", *o.forces, "draw the contact forces on the wheels: normal (orange) and creep (blue)");
-  a->add_option("--force-scale", *o.force_scale, "arrow length in m per 100 kN (default 1; implies --forces)");
-  a->add_option("--exaggerate", *o.exaggerate,
-                "factor on the rails' irregularities as the wheels ran over them (default 1; 0 draws ideal rails)")
-      ->check(CLI::NonNegativeNumber);
-  a->add_flag("--no-overlay", *o.no_overlay, "leave out the time and speed line");
-}
-
 // samples (s, a, b) from every wheel, sorted along s and averaged in 0.25 m bins
 render::RailOffsets Binned(std::vector<std::array<double, 3>> samples) {
   std::sort(samples.begin(), samples.end());
@@ -224,18 +193,39 @@ class RunScenes {
 
 }  // namespace
 
+void RenderCommand::AddCommon(CLI::App* a) {
+  a->add_option("file", file_, "results HDF5 file (flange run)")->required();
+  a->add_option("--camera", camera_, "side, front, bird or follow (default side)")
+      ->check(CLI::IsMember({"side", "front", "bird", "follow"}));
+  a->add_option("--body", focus_, "body the camera looks at, e.g. 'front bogie' (default the car body)");
+  a->add_option("--eye", eye_, "explicit camera: eye x,y,z (m) in the body's track frame (x ahead, y left, z up)")
+      ->delimiter(',')
+      ->expected(3);
+  a->add_option("--target", target_, "explicit camera: the point looked at, x,y,z (m, default 0,0,1)")
+      ->delimiter(',')
+      ->expected(3);
+  a->add_option("--table", table_, "contact table of the run (default: the one the results name)");
+  a->add_option("--width", width_, "pixels, default 1920");
+  a->add_option("--height", height_, "pixels, default 1080");
+  a->add_option("--antialias", antialias_, "samples per pixel side, 1 .. 4 (default 1)")->check(CLI::Range(1, 4));
+  a->add_flag("--forces", forces_, "draw the contact forces on the wheels: normal (orange) and creep (blue)");
+  a->add_option("--force-scale", force_scale_, "arrow length in m per 100 kN (default 1; implies --forces)");
+  a->add_option("--exaggerate", exaggerate_,
+                "factor on the rails' irregularities as the wheels ran over them (default 1; 0 draws ideal rails)")
+      ->check(CLI::NonNegativeNumber);
+  a->add_flag("--no-overlay", no_overlay_, "leave out the time and speed line");
+}
+
 RenderCommand::RenderCommand(CLI::App& parent) {
   app_ = parent.add_subcommand("render", "off-screen 3D snapshots of a run (OSMesa, no display needed)");
   app_->require_subcommand(1);
-  const Options common{&file_,   &camera_,    &table_,  &focus_,      &eye_,        &target_,    &width_,
-                       &height_, &antialias_, &no_overlay_, &forces_, &force_scale_, &exaggerate_};
   snapshot_ = app_->add_subcommand("snapshot", "one PNG at a time of the run");
-  AddCommon(snapshot_, common);
+  AddCommon(snapshot_);
   snapshot_->add_option("--time", time_, "time of the run (s)")->required();
   snapshot_->add_option("-o,--out", out_, "PNG file")->required();
   snapshot_->footer("Example: flange render snapshot results.h5 --time 5.0 --camera side -o shot.png");
   sequence_ = app_->add_subcommand("sequence", "numbered PNG frames over an interval (an animation to assemble)");
-  AddCommon(sequence_, common);
+  AddCommon(sequence_);
   sequence_->add_option("--from", from_, "first time (s, default the run's start)");
   sequence_->add_option("--to", to_, "last time (s, default the run's end)");
   sequence_->add_option("--step", step_, "time between frames (s, default 0.1)");

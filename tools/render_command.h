@@ -14,6 +14,7 @@ class RenderCommand {
   int Run();
 
  private:
+  void AddCommon(CLI::App* a);  // the options snapshot and sequence share
   CLI::App* app_{};
   CLI::App* snapshot_{};
   CLI::App* sequence_{};
