@@ -742,31 +742,63 @@ int ReportCommand::Run() {
       contact_note = std::string("\nNo contact window: ") + e.what() + "\n";
     }
   }
-  // the index
+  // the index: the same facts as Markdown and as HTML
   auto num = [&](const char* a) { return in.HasAttribute("/", a) ? in.ReadNumberAttribute("/", a) : 0.0; };
-  char buf[2048];
-  std::string md = "# Run report: " + std::filesystem::path(file_).filename().string() + "\n\n";
-  md += "- status: " + in.ReadStringAttribute("/", "status") + "\n";
-  md += "- vehicle: " +
-        in.ReadStringAttribute("/", in.HasAttribute("/", "vehicle_name") ? "vehicle_name" : "vehicle") + ", track: " +
-        (in.HasAttribute("/", "track") ? in.ReadStringAttribute("/", "track") : std::string("tangent")) + "\n";
-  std::snprintf(buf, sizeof buf,
-                "- simulated %.3f s in %.3f s wall; %.0f steps, %.0f right-hand sides, %.0f Jacobians\n\n"
-                "| quantity | largest | where | t (s) |\n|---|---|---|---|\n"
-                "| Q (kN) | %.1f | %s | %.3f |\n| Y (kN) | %.1f | %s | %.3f |\n| Y/Q | %.3f | %s | %.3f |\n"
-                "| Weinstock | %.3f | %s | %.3f |\n| smallest safety factor S_RU | %.2f | %s | %.3f |\n\n"
-                "Nadal limit q0: %.3f left, %.3f right.\n",
-                t.empty() ? 0.0 : t.back(), num("wall_time_s"), num("solver_steps"), num("solver_rhs_evaluations"),
-                num("solver_jacobian_evaluations"), 1e-3 * q.value, q.where.c_str(), q.time, 1e-3 * y.value,
-                y.where.c_str(), y.time, lv.value, lv.where.c_str(), lv.time, std::max(weinstock.value, 0.0),
-                weinstock.where.c_str(), weinstock.time, safety.value, safety.where.c_str(), safety.time,
-                num("nadal_limit_left"), num("nadal_limit_right"));
-  md += buf;
-  md += contact_note;
-  md += "\n## Figures\n\n";
+  auto fmt = [](const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
+  const std::string title = "Run report: " + std::filesystem::path(file_).filename().string();
+  const std::vector<std::string> facts = {
+      "status: " + in.ReadStringAttribute("/", "status"),
+      "vehicle: " + in.ReadStringAttribute("/", in.HasAttribute("/", "vehicle_name") ? "vehicle_name" : "vehicle") +
+          ", track: " + (in.HasAttribute("/", "track") ? in.ReadStringAttribute("/", "track") : std::string("tangent")),
+      "simulated " + fmt("%.3f", t.empty() ? 0.0 : t.back()) + " s in " + fmt("%.3f", num("wall_time_s")) + " s wall; " +
+          fmt("%.0f", num("solver_steps")) + " steps, " + fmt("%.0f", num("solver_rhs_evaluations")) +
+          " right-hand sides, " + fmt("%.0f", num("solver_jacobian_evaluations")) + " Jacobians"};
+  struct Row {
+    std::string quantity, value;
+    const Peak* peak;
+  };
+  const std::vector<Row> rows = {{"Q (kN)", fmt("%.1f", 1e-3 * q.value), &q},
+                                 {"Y (kN)", fmt("%.1f", 1e-3 * y.value), &y},
+                                 {"Y/Q", fmt("%.3f", lv.value), &lv},
+                                 {"Weinstock", fmt("%.3f", std::max(weinstock.value, 0.0)), &weinstock},
+                                 {"smallest safety factor S_RU", fmt("%.2f", safety.value), &safety}};
+  const std::string limits =
+      "Nadal limit q0: " + fmt("%.3f", num("nadal_limit_left")) + " left, " + fmt("%.3f", num("nadal_limit_right")) + " right.";
+  std::string md = "# " + title + "\n\n";
+  for (const std::string& f : facts) md += "- " + f + "\n";
+  md += "\n| quantity | largest | where | t (s) |\n|---|---|---|---|\n";
+  for (const Row& r : rows) md += "| " + r.quantity + " | " + r.value + " | " + r.peak->where + " | " + fmt("%.3f", r.peak->time) + " |\n";
+  md += "\n" + limits + "\n" + contact_note + "\n## Figures\n\n";
   for (const auto& [name, caption] : figures) md += "### " + caption + "\n\n![" + caption + "](" + name + ")\n\n";
   WriteTextAtomically(dir / "index.md", md);
-  std::printf("%s: report with %zu figures -> %s\n", file_.c_str(), figures.size(), (dir / "index.md").c_str());
+  // HTML for a browser with the figures inline; text escaped for &, < and >
+  auto esc = [](std::string v) {
+    std::string o;
+    for (char c : v) o += c == '&' ? std::string("&amp;") : c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : std::string(1, c);
+    return o;
+  };
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + esc(title) +
+                     "</title>\n<style>body{font-family:sans-serif;max-width:1250px;margin:auto}table{border-collapse:collapse}"
+                     "td,th{border:1px solid #999;padding:3px 8px}img{max-width:100%}</style></head><body>\n<h1>" +
+                     esc(title) + "</h1>\n<ul>\n";
+  for (const std::string& f : facts) html += "<li>" + esc(f) + "</li>\n";
+  html += "</ul>\n<table>\n<tr><th>quantity</th><th>largest</th><th>where</th><th>t (s)</th></tr>\n";
+  for (const Row& r : rows)
+    html += "<tr><td>" + esc(r.quantity) + "</td><td>" + r.value + "</td><td>" + esc(r.peak->where) + "</td><td>" +
+            fmt("%.3f", r.peak->time) + "</td></tr>\n";
+  html += "</table>\n<p>" + esc(limits) + "</p>\n";
+  if (!contact_note.empty()) html += "<p>" + esc(contact_note) + "</p>\n";
+  html += "<h2>Figures</h2>\n";
+  for (const auto& [name, caption] : figures)
+    html += "<h3>" + esc(caption) + "</h3>\n<img src=\"" + name + "\" alt=\"" + esc(caption) + "\">\n";
+  html += "</body></html>\n";
+  WriteTextAtomically(dir / "index.html", html);
+  std::printf("%s: report with %zu figures -> %s (and index.html)\n", file_.c_str(), figures.size(),
+              (dir / "index.md").c_str());
   return kExitOk;
 }
 

@@ -206,10 +206,12 @@ check plot-gangway 0 "$FLANGE" plot gangway "$tmp/vehicle1_curve_r1200.h5" --whe
 check plot-pair-kind 2 "$FLANGE" plot pair "$tmp/vehicle1_curve_r1200.h5" -o "$tmp/x.png"
 one_line_error "(expected 'pair-analysis')" plot-pair-kind
 check report 0 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/report"
-for f in index.md wheel_forces_1.png derailment_4.png gangway_2.png car_body_accelerations.png contact_max_y_over_q.png patch_max_y_over_q.png; do
+for f in index.md index.html wheel_forces_1.png derailment_4.png gangway_2.png car_body_accelerations.png contact_max_y_over_q.png patch_max_y_over_q.png; do
   [ -s "$tmp/report/$f" ] || { echo "FAIL report: no $f"; fails=$((fails+1)); }
 done
 grep -q "| Y/Q |" "$tmp/report/index.md" || { echo "FAIL report: no key numbers"; fails=$((fails+1)); }
+grep -q "<td>Y/Q</td>" "$tmp/report/index.html" && grep -q '<img src="patch_max_y_over_q.png"' "$tmp/report/index.html" ||
+  { echo "FAIL report: the HTML index lacks the key numbers or a figure"; fails=$((fails+1)); }
 check report-kind 2 "$FLANGE" report "$tmp/pair.h5" -o "$tmp/report2"
 one_line_error "(expected 'results')" report-kind
 # 3D snapshots (OSMesa, headless)
