@@ -107,6 +107,7 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
     Check(CVodeSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
   }
   Check(CVodeSetMaxNumSteps(m.mem, o.max_steps), "max steps");
+  if (o.max_order > 0) Check(CVodeSetMaxOrd(m.mem, o.max_order), "max order");
   if (o.max_step > 0.0) Check(CVodeSetMaxStep(m.mem, o.max_step), "max step");
   // dense Newton solve with CVODE's difference-quotient Jacobian
   m.a = SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n), m.ctx);

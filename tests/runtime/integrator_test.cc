@@ -75,6 +75,19 @@ TEST(Integrator, AdamsFollowsTheDampedOscillator) {
   EXPECT_LT(WorstError(o), 1e-5);
 }
 
+TEST(Integrator, BdfOrderLimitTakesEffect) {
+  // BDF held to order 2 (A-stable) still meets the closed form but needs
+  // clearly more steps than CVODE's variable order up to 5
+  IntegratorOptions o;
+  o.rtol = 1e-8;
+  o.atol = 1e-10;
+  IntegratorStats free_order, second;
+  EXPECT_LT(WorstError(o, &free_order), 1e-5);
+  o.max_order = 2;
+  EXPECT_LT(WorstError(o, &second), 1e-5);
+  EXPECT_GT(static_cast<double>(second.steps), 1.5 * static_cast<double>(free_order.steps));
+}
+
 TEST(Integrator, ExplicitRungeKuttaFollowsTheDampedOscillator) {
   // ARKODE's explicit embedded pair: the same closed form, no Jacobian
   // (none evaluated), and more right-hand sides per step than steps

@@ -48,6 +48,7 @@ std::string ErrorOf(const std::filesystem::path& p, const std::vector<std::strin
 
 TEST(Scenario, BadInputIsRefusedBeforeTheRun) {
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\nsped = 3\n")).find("unknown key run.sped"), std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile("[solver]\nmax_order = 7\n")).find("solver.max_order"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[vehicle]\nmass = -1\n")).find("vehicle.mass must be positive"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[wagon]\n")).find("unknown section [wagon]"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.table=missing.h5"}).find("no such file"), std::string::npos);

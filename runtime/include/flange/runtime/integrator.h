@@ -36,6 +36,10 @@ struct IntegratorOptions {
   // empty: CVODE's dense difference quotients (one f per column)
   JacobianFunction jacobian;
   double max_step = 0.0;  // 0: no limit
+  // BDF/Adams: the highest order (BDF 1-5, Adams 1-12; 0: CVODE's own).
+  // BDF 1 and 2 are A-stable; 3-5 are not, and can amplify lightly damped
+  // stiff modes (flange contact on a laterally elastic rail).
+  int max_order = 0;
   long max_steps = 500000;  // between outputs
 };
 
