@@ -118,6 +118,7 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
     m.ls = NewKinematicSolver(o.velocity_of, m.ctx);
   }
   Check(CVodeSetLinearSolver(m.mem, m.ls, m.a), "linear solver");
+  if (o.jacobian_every > 0) Check(CVodeSetJacEvalFrequency(m.mem, o.jacobian_every), "Jacobian frequency");
   if (o.jacobian) {
     m.jacobian = o.jacobian;
     m.ewt = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);

@@ -410,6 +410,8 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   else if (method == "adams") s.solver.method = IntegratorOptions::kAdams;
   else if (method == "explicit") s.solver.method = IntegratorOptions::kExplicit;
   else throw InputError(file, "solver.method", "expected bdf, adams or explicit, got '" + method + "'");
+  s.solver.jacobian_every = static_cast<long>(sol.Num("jacobian_every", static_cast<double>(s.solver.jacobian_every)));
+  if (s.solver.jacobian_every < 1) throw InputError(file, "solver.jacobian_every", "expected at least 1 step");
   s.solver.max_order = static_cast<int>(sol.Num("max_order", 0.0));
   if (s.solver.max_order < 0 || s.solver.max_order > (s.solver.method == IntegratorOptions::kAdams ? 12 : 5))
     throw InputError(file, "solver.max_order", "expected 1 .. 5 for bdf (1 .. 12 for adams), or 0 for the default");

@@ -53,6 +53,11 @@ TEST(Integrator, KinematicSolverGivesTheDenseSolution) {
   IntegratorOptions dense;
   dense.rtol = 1e-8;
   dense.atol = 1e-10;
+  // at CVODE's own Jacobian age (51 steps), where the step comparison below
+  // was measured: each Jacobian evaluation is a point where round-off can
+  // steer the adaptive sequence (every 20 steps, as vehicles use, the two
+  // sequences differ by 7 % while both errors stay 3.6e-7)
+  dense.jacobian_every = 0;
   IntegratorOptions kin = dense;
   UseMechanicalLayout(&kin, {2, 3, -1, -1}, 1e-10);
   EXPECT_EQ(kin.atol_per_state.size(), 4u);

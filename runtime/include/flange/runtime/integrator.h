@@ -40,6 +40,13 @@ struct IntegratorOptions {
   // BDF 1 and 2 are A-stable; 3-5 are not, and can amplify lightly damped
   // stiff modes (flange contact on a laterally elastic rail).
   int max_order = 0;
+  // BDF/Adams: at most this many steps between Jacobian evaluations
+  // (CVODE's own default is 51). Flange contact switches the wheelsets'
+  // stiffness within a few steps; with a Jacobian 51 steps old the modified
+  // Newton iteration let a flanging wheelset run away (rising exponentially
+  // off its rails within 20 ms) in some runs, which 20 (and 10, 30) cured in every case
+  // tried (docs/commands/run.md).
+  long jacobian_every = 20;
   long max_steps = 500000;  // between outputs
 };
 
