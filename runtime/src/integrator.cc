@@ -56,6 +56,15 @@ int CvodeJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* u
   return impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), SUNDenseMatrix_Data(jac), impl->work.data());
 }
 
+// per-state absolute tolerances into m.atol; false when there are none
+bool PerStateTolerances(const IntegratorOptions& o, Integrator::Impl* m) {
+  if (o.atol_per_state.empty()) return false;
+  if (o.atol_per_state.size() != m->n) throw std::invalid_argument("integrator: one absolute tolerance per state");
+  m->atol = N_VNew_Serial(static_cast<sunindextype>(m->n), m->ctx);
+  for (std::size_t i = 0; i < m->n; ++i) N_VGetArrayPointer(m->atol)[i] = o.atol_per_state[i];
+  return true;
+}
+
 void Check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed (flag " + std::to_string(flag) + ")");
 }
@@ -82,14 +91,8 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
     m.mem = ERKStepCreate(CvodeRhs, t0, m.y, m.ctx);
     if (!m.mem) throw std::runtime_error("ERKStep: create failed");
     Check(ERKStepSetUserData(m.mem, &m), "user data");
-    if (o.atol_per_state.empty()) {
-      Check(ERKStepSStolerances(m.mem, o.rtol, o.atol), "tolerances");
-    } else {
-      if (o.atol_per_state.size() != n) throw std::invalid_argument("ERKStep: one absolute tolerance per state");
-      m.atol = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
-      for (std::size_t i = 0; i < n; ++i) N_VGetArrayPointer(m.atol)[i] = o.atol_per_state[i];
-      Check(ERKStepSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
-    }
+    if (PerStateTolerances(o, &m)) Check(ERKStepSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
+    else Check(ERKStepSStolerances(m.mem, o.rtol, o.atol), "tolerances");
     Check(ERKStepSetMaxNumSteps(m.mem, o.max_steps), "max steps");
     if (o.max_step > 0.0) Check(ERKStepSetMaxStep(m.mem, o.max_step), "max step");
     return;
@@ -98,14 +101,8 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
   if (!m.mem) throw std::runtime_error("CVODE: create failed");
   Check(CVodeInit(m.mem, CvodeRhs, t0, m.y), "init");
   Check(CVodeSetUserData(m.mem, &m), "user data");
-  if (o.atol_per_state.empty()) {
-    Check(CVodeSStolerances(m.mem, o.rtol, o.atol), "tolerances");
-  } else {
-    if (o.atol_per_state.size() != n) throw std::invalid_argument("CVODE: one absolute tolerance per state");
-    m.atol = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
-    for (std::size_t i = 0; i < n; ++i) N_VGetArrayPointer(m.atol)[i] = o.atol_per_state[i];
-    Check(CVodeSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
-  }
+  if (PerStateTolerances(o, &m)) Check(CVodeSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
+  else Check(CVodeSStolerances(m.mem, o.rtol, o.atol), "tolerances");
   Check(CVodeSetMaxNumSteps(m.mem, o.max_steps), "max steps");
   if (o.max_order > 0) Check(CVodeSetMaxOrd(m.mem, o.max_order), "max order");
   if (o.max_step > 0.0) Check(CVodeSetMaxStep(m.mem, o.max_step), "max step");

@@ -160,6 +160,24 @@ TEST(VehicleDynamics, StructuredJacobianIsThePlainDifferenceQuotient) {
   EXPECT_EQ(differing, 0);
 }
 
+// A free wheelset released 1 mm off centre, 20 s: the times its lateral
+// displacement crosses zero upward (linear between 5 ms outputs); it must
+// stay on its treads (|y| < 5 mm)
+void UpwardCrossings(const WheelsetDynamics& w, std::vector<double>* crossings, IntegratorStats* stats = nullptr) {
+  std::array<double, WheelsetDynamics::kStates> x = w.InitialState(1e-3);
+  Integrator in(x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
+  double prev = x[0], t_prev = 0.0;
+  const double dt = 0.005;
+  for (double t = dt; t <= 20.0 + 1e-9; t += dt) {
+    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
+    if (prev < 0.0 && x[0] >= 0.0) crossings->push_back(t_prev + dt * prev / (prev - x[0]));
+    prev = x[0];
+    t_prev = t;
+    ASSERT_LT(std::abs(x[0]), 5e-3) << "left the tread at t = " << t;
+  }
+  if (stats != nullptr) *stats = in.Stats();
+}
+
 TEST(WheelsetDynamics, ConedWheelsetFollowsKlingelsWavelength) {
   // A free coned wheelset at low speed runs the kinematic (Klingel)
   // oscillation, wavelength 2 pi sqrt(e0 r0 / lambda). lambda is the
@@ -176,18 +194,9 @@ TEST(WheelsetDynamics, ConedWheelsetFollowsKlingelsWavelength) {
   p.speed = 3.0;
   p.axle_load = 1.0e5;
   const WheelsetDynamics w(Table(), p);
-  std::array<double, WheelsetDynamics::kStates> x = w.InitialState(1e-3);
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
   std::vector<double> crossings;
-  double prev = x[0], t_prev = 0.0;
-  const double dt = 0.005;
-  for (double t = dt; t <= 20.0 + 1e-9; t += dt) {
-    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
-    if (prev < 0.0 && x[0] >= 0.0) crossings.push_back(t_prev + dt * prev / (prev - x[0]));
-    prev = x[0];
-    t_prev = t;
-    ASSERT_LT(std::abs(x[0]), 5e-3) << "left the tread at t = " << t;
-  }
+  IntegratorStats st;
+  ASSERT_NO_FATAL_FAILURE(UpwardCrossings(w, &crossings, &st));
   ASSERT_GE(crossings.size(), 3u);
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   // expected: conicity and e0 of this pair
@@ -202,7 +211,6 @@ TEST(WheelsetDynamics, ConedWheelsetFollowsKlingelsWavelength) {
   const std::size_t i1 = static_cast<std::size_t>(std::lround((1.0 + pair.y_mm.back()) / 0.1));  // y = 1 mm
   const double k = pair.roll_rad[i1] / 1e-3;
   EXPECT_NEAR(p.speed * period / (klingel * std::sqrt(1.0 + Table().data().r0_m * k)), 1.0, 0.003);
-  const IntegratorStats st = in.Stats();
   EXPECT_GT(st.steps, 0);
   std::printf("Klingel: wavelength %.3f m (closed form %.3f m, lambda %.4f, e0 %.4f m); %ld steps, %ld rhs\n",
               p.speed * period, klingel, lambda, e0, st.steps, st.rhs_evaluations);
@@ -286,17 +294,9 @@ TEST(WheelsetDynamics, SimplifiedGeometryTableGivesKlingelsWavelength) {
   p.speed = 3.0;
   p.axle_load = 1.0e5;
   const WheelsetDynamics w(table, p);
-  std::array<double, WheelsetDynamics::kStates> x = w.InitialState(1e-3);
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
   std::vector<double> crossings;
-  double prev = x[0], t_prev = 0.0;
-  const double dt = 0.005;
-  for (double t = dt; t <= 20.0 + 1e-9; t += dt) {
-    ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
-    if (prev < 0.0 && x[0] >= 0.0) crossings.push_back(t_prev + dt * prev / (prev - x[0]));
-    prev = x[0];
-    t_prev = t;
-  }
+  IntegratorStats st;
+  ASSERT_NO_FATAL_FAILURE(UpwardCrossings(w, &crossings, &st));
   ASSERT_GE(crossings.size(), 3u);
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   const double e0 = 0.75, r0 = 0.46;
