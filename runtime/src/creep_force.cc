@@ -27,7 +27,11 @@ CreepForce LinearKalker(const PatchInput& p, const Creepage& c) {
 
 namespace {
 
-// FASTSIM's strip loop; visit(x, y, px, py, slipped) sees every element
+// FASTSIM's strip loop; visit(index, x, y, px, py, slipped) sees every
+// element, index = strip * elements + element. The strips are independent:
+// they run kLanes at a time with the elements outermost, so that the
+// blocked strips' recurrences overlap in the processor; each strip's sum
+// keeps its element order, so the forces do not depend on the blocking.
 template <class Visit>
 CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOptions& o, Visit&& visit) {
   CheckPatch(p);
@@ -41,54 +45,69 @@ CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOp
   const double dy = 2.0 * b / o.strips;
   const double mu_p = p.friction * pz0;
   const double inv_a2 = 1.0 / (a * a);
+  constexpr int kLanes = 5;
   CreepForce f;
-  int stick = 0, total = 0;
-  for (int j = 0; j < o.strips; ++j) {
-    const double y = -b + (j + 0.5) * dy;
-    const double ey = 1.0 - (y / b) * (y / b);
-    const double ay = a * std::sqrt(std::max(0.0, ey));
-    const double dx = 2.0 * ay / o.elements;
-    // per element: px -= (xi/L1 - phi y/L3) dx, py -= (eta/L2 + phi x_mid/L3) dx
-    const double step_x = (c.xi / l1 - c.phi * y / l3) * dx;
-    const double step_y0 = (c.eta / l2) * dx, spin_y = c.phi / l3 * dx;
-    double px = 0.0, py = 0.0, sx = 0.0, sy = 0.0;
-    for (int i = 0; i < o.elements; ++i) {
-      // from the leading edge x = ay backwards; evaluate at the element's trailing end
-      const double x = ay - (i + 1) * dx, xm = ay - (i + 0.5) * dx;
-      px -= step_x;
-      py -= step_y0 + spin_y * xm;
-      const double bound = mu_p * std::max(0.0, ey - x * x * inv_a2);
-      const double mag2 = px * px + py * py;
-      ++total;
-      const bool slipped = mag2 > bound * bound;
-      if (slipped) {
-        const double s = bound / std::sqrt(mag2);
-        px *= s;
-        py *= s;
-      } else {
-        ++stick;
-      }
-      visit(x, y, px, py, slipped);
-      sx += px;
-      sy += py;
+  int stick = 0;
+  for (int j0 = 0; j0 < o.strips; j0 += kLanes) {
+    // per lane (strip j0 + l): y, 1 - y^2/b^2, the half length a_y, the
+    // element length and the per-element steps
+    // px -= (xi/L1 - phi y/L3) dx, py -= (eta/L2 + phi x_mid/L3) dx;
+    // lanes past the last strip have zero length and add nothing
+    const int lanes = std::min(kLanes, o.strips - j0);
+    double y[kLanes], ey[kLanes], ay[kLanes], dx[kLanes], step_x[kLanes], step_y0[kLanes], spin_y[kLanes];
+    double px[kLanes] = {}, py[kLanes] = {}, sx[kLanes] = {}, sy[kLanes] = {};
+    int held[kLanes] = {};
+    for (int l = 0; l < kLanes; ++l) {
+      y[l] = -b + (j0 + l + 0.5) * dy;
+      ey[l] = l < lanes ? 1.0 - (y[l] / b) * (y[l] / b) : 0.0;
+      ay[l] = a * std::sqrt(std::max(0.0, ey[l]));
+      dx[l] = 2.0 * ay[l] / o.elements;
+      step_x[l] = (c.xi / l1 - c.phi * y[l] / l3) * dx[l];
+      step_y0[l] = (c.eta / l2) * dx[l];
+      spin_y[l] = c.phi / l3 * dx[l];
     }
-    f.fx += sx * dx * dy;
-    f.fy += sy * dx * dy;
+    for (int i = 0; i < o.elements; ++i) {
+      for (int l = 0; l < kLanes; ++l) {
+        // from the leading edge x = a_y backwards; the traction is taken at
+        // the element's trailing end
+        const double x = ay[l] - (i + 1) * dx[l], xm = ay[l] - (i + 0.5) * dx[l];
+        px[l] -= step_x[l];
+        py[l] -= step_y0[l] + spin_y[l] * xm;
+        const double bound = mu_p * std::max(0.0, ey[l] - x * x * inv_a2);
+        const double mag2 = px[l] * px[l] + py[l] * py[l];
+        const bool slipped = mag2 > bound * bound;
+        if (slipped) {
+          const double s = bound / std::sqrt(mag2);
+          px[l] *= s;
+          py[l] *= s;
+        } else {
+          ++held[l];
+        }
+        if (l < lanes) visit((j0 + l) * o.elements + i, x, y[l], px[l], py[l], slipped);
+        sx[l] += px[l];
+        sy[l] += py[l];
+      }
+    }
+    for (int l = 0; l < lanes; ++l) {
+      f.fx += sx[l] * dx[l] * dy;
+      f.fy += sy[l] * dx[l] * dy;
+      stick += held[l];
+    }
   }
-  f.adhesion_fraction = total ? static_cast<double>(stick) / total : 1.0;
+  f.adhesion_fraction = static_cast<double>(stick) / (o.strips * o.elements);
   return f;
 }
 
 }  // namespace
 
 CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
-  return FastsimStrips(p, c, o, [](double, double, double, double, bool) {});
+  return FastsimStrips(p, c, o, [](int, double, double, double, double, bool) {});
 }
 
 PatchSummary FastsimSummary(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
   PatchSummary s;
   const double dy = 2.0 * p.b / o.strips;
-  FastsimStrips(p, c, o, [&](double, double y, double px, double py, bool slipped) {
+  FastsimStrips(p, c, o, [&](int, double, double y, double px, double py, bool slipped) {
     s.traction_max = std::max(s.traction_max, std::hypot(px, py));
     if (slipped) return;
     const double ay = p.a * std::sqrt(std::max(0.0, 1.0 - (y / p.b) * (y / p.b)));
@@ -101,12 +120,19 @@ PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const Fast
   PatchTraction t;
   t.strips = o.strips;
   t.elements = o.elements;
-  t.force = FastsimStrips(p, c, o, [&](double x, double y, double px, double py, bool slipped) {
-    t.x.push_back(x);
-    t.y.push_back(y);
-    t.px.push_back(px);
-    t.py.push_back(py);
-    t.slip.push_back(slipped ? 1 : 0);
+  const std::size_t n = static_cast<std::size_t>(std::max(o.strips, 0)) * static_cast<std::size_t>(std::max(o.elements, 0));
+  t.x.resize(n);
+  t.y.resize(n);
+  t.px.resize(n);
+  t.py.resize(n);
+  t.slip.resize(n);
+  t.force = FastsimStrips(p, c, o, [&](int index, double x, double y, double px, double py, bool slipped) {
+    const std::size_t i = static_cast<std::size_t>(index);
+    t.x[i] = x;
+    t.y[i] = y;
+    t.px[i] = px;
+    t.py[i] = py;
+    t.slip[i] = slipped ? 1 : 0;
   });
   return t;
 }

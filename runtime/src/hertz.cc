@@ -67,13 +67,14 @@ double HertzPatch::area() const { return std::numbers::pi * a * b; }
 
 namespace {
 
-// m, n tabulated once against u = log(curvature ratio) in [0, 14]
-// (ratios up to 1.2e6), linear interpolation: within 2e-7 relative of the
-// exact solution (checked in hertz_test).
+// m, n and K(e) of the patch's eccentricity e = sqrt(1 - (n/m)^2),
+// tabulated once against u = log(curvature ratio) in [0, 14] (ratios up to
+// 1.2e6), linear interpolation: within 2e-7 relative of the exact solution
+// (checked in hertz_test).
 struct CoefficientTable {
   static constexpr int kN = 4096;
   static constexpr double kUMax = 14.0;
-  double m[kN + 1], n[kN + 1];
+  double m[kN + 1], n[kN + 1], k[kN + 1];
   CoefficientTable() {
     for (int i = 0; i <= kN; ++i) {
       const double r = std::exp(kUMax * i / kN);
@@ -84,11 +85,12 @@ struct CoefficientTable {
       } else {
         HertzCoefficients(theta, &m[i], &n[i]);
       }
+      k[i] = EllipticK(std::sqrt(std::max(0.0, 1.0 - (n[i] / m[i]) * (n[i] / m[i]))));
     }
   }
 };
 
-void FastCoefficients(double ratio, double* m, double* n) {
+void FastCoefficients(double ratio, double* m, double* n, double* k) {
   static const CoefficientTable t;
   const double u = std::clamp(std::log(ratio), 0.0, CoefficientTable::kUMax) / CoefficientTable::kUMax *
                    CoefficientTable::kN;
@@ -96,17 +98,22 @@ void FastCoefficients(double ratio, double* m, double* n) {
   const double f = u - i;
   *m = t.m[i] + f * (t.m[i + 1] - t.m[i]);
   *n = t.n[i] + f * (t.n[i + 1] - t.n[i]);
+  *k = t.k[i] + f * (t.k[i + 1] - t.k[i]);
 }
 
 }  // namespace
 
-void HertzCoefficientsFast(double curvature_ratio, double* m, double* n) { FastCoefficients(curvature_ratio, m, n); }
+void HertzCoefficientsFast(double curvature_ratio, double* m, double* n) {
+  double k = 0.0;
+  FastCoefficients(curvature_ratio, m, n, &k);
+}
 
 HertzPatch Hertz(double A, double B, double N, const Material& mat) {
   if (!(A > 0.0) || !(B > 0.0)) throw std::invalid_argument("Hertz: curvature sums A and B must be positive");
   if (!(N > 0.0)) throw std::invalid_argument("Hertz: normal force must be positive");
   HertzPatch p;
-  FastCoefficients(std::max(A, B) / std::min(A, B), &p.m, &p.n);
+  double elliptic_k = 0.0;  // K(e) of the patch's eccentricity
+  FastCoefficients(std::max(A, B) / std::min(A, B), &p.m, &p.n, &elliptic_k);
   const double k = (1.0 - mat.poisson * mat.poisson) / (std::numbers::pi * mat.young);
   const double base = std::cbrt(3.0 * std::numbers::pi * N * 2.0 * k / (4.0 * (A + B)));
   // the major axis lies along the direction of the smaller curvature sum
@@ -114,9 +121,9 @@ HertzPatch Hertz(double A, double B, double N, const Material& mat) {
   p.a = A <= B ? major : minor;
   p.b = A <= B ? minor : major;
   p.max_pressure = 3.0 * N / (2.0 * std::numbers::pi * p.a * p.b);
-  // approach delta = p0 b_minor K(e) / E* (Johnson 1985, §4.2), 1/E* = 2 pi k
-  const double e = std::sqrt(std::max(0.0, 1.0 - (minor / major) * (minor / major)));
-  p.penetration = p.max_pressure * minor * EllipticK(e) * 2.0 * std::numbers::pi * k;
+  // approach delta = p0 b_minor K(e) / E* (Johnson 1985, §4.2), 1/E* = 2 pi k,
+  // e = sqrt(1 - (minor/major)^2)
+  p.penetration = p.max_pressure * minor * elliptic_k * 2.0 * std::numbers::pi * k;
   return p;
 }
 

@@ -28,7 +28,7 @@ struct Integrator::Impl {
   RhsFunction rhs;
   JacobianFunction jacobian;
   N_Vector ewt = nullptr;            // error weights, for the increments
-  std::vector<double> inc, work;     // increments (n) and the model's scratch (2n)
+  std::vector<double> inc, work;     // increments (n) and the model's scratch (3n)
 };
 
 namespace {
@@ -120,7 +120,7 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
     m.jacobian = o.jacobian;
     m.ewt = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
     m.inc.assign(n, 0.0);
-    m.work.assign(2 * n, 0.0);
+    m.work.assign(3 * n, 0.0);
     Check(CVodeSetJacFn(m.mem, CvodeJacobian), "Jacobian");
   }
 }

@@ -204,6 +204,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   }
   if (!(w.contact.rail_lateral_damping >= 0.0)) throw InputError(file, "contact.rail_lateral_damping", "must be >= 0");
   w.contact.rail_outer_passes = static_cast<int>(con.Num("rail_outer_passes", w.contact.rail_outer_passes));
+  w.contact.jacobian_outer_passes = static_cast<int>(con.Num("jacobian_outer_passes", w.contact.jacobian_outer_passes));
   w.contact.fastsim.strips = static_cast<int>(con.Num("fastsim_strips", w.contact.fastsim.strips));
   w.contact.fastsim.elements = static_cast<int>(con.Num("fastsim_elements", w.contact.fastsim.elements));
   w.contact.creep_speed_min = con.Num("creep_speed_min", w.contact.creep_speed_min);
@@ -213,6 +214,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   Positive(file, "contact.rail_vertical_stiffness", w.contact.rail_vertical_stiffness);
   Positive(file, "contact.rail_lateral_stiffness", w.contact.rail_lateral_stiffness);
   Positive(file, "contact.rail_outer_passes", w.contact.rail_outer_passes);
+  Positive(file, "contact.jacobian_outer_passes", w.contact.jacobian_outer_passes);
 
   Reader trk{file, root["track"].as_table(), "track", {}};
   const std::string track_file = trk.Str("file", "");

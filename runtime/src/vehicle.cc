@@ -318,9 +318,10 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
 
 }  // namespace
 
-void VehicleDynamics::ContactWrench(double t, const double* x, int w, Wrench* out, WheelsetContacts* keep) const {
+void VehicleDynamics::ContactWrench(double t, const double* x, int w, int passes, Wrench* out,
+                                    WheelsetContacts* keep) const {
   WheelsetContacts c;
-  contact_.Contacts(Motion(t, x, w), &c);
+  contact_.Contacts(Motion(t, x, w), passes, &c);
   contact_.Wrench(c, &out->force, &out->moment);
   // a twisting axle needs each wheel's torque about it
   if (twist_of_[static_cast<std::size_t>(w)] >= 0)
@@ -339,33 +340,42 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContac
   if (n > kMaxBodies) return -1;
   Wrench contact[kMaxBodies];
   for (std::size_t k = 0; k < wheelsets_.size(); ++k)
-    ContactWrench(t, x, wheelsets_[k], &contact[wheelsets_[k]], contacts != nullptr ? contacts + k : nullptr);
+    ContactWrench(t, x, wheelsets_[k], contact_.settings().rail_outer_passes, &contact[wheelsets_[k]],
+                  contacts != nullptr ? contacts + k : nullptr);
   return Evaluate(t, x, contact, xdot);
 }
 
-int VehicleDynamics::Jacobian(double t, const double* x, const double* fx, const double* inc, double* jac,
+int VehicleDynamics::Jacobian(double t, const double* x, const double*, const double* inc, double* jac,
                               double* work) const {
   const int n = static_cast<int>(model_.bodies.size());
   if (n > kMaxBodies) return -1;
   const std::size_t size = static_cast<std::size_t>(StateSize());
+  // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
+  // them as the base of every quotient
+  const int passes = contact_.settings().jacobian_outer_passes;
   Wrench contact[kMaxBodies];
   bool wheelset[kMaxBodies] = {};
   for (int w : wheelsets_) {
-    ContactWrench(t, x, w, &contact[w]);
+    ContactWrench(t, x, w, passes, &contact[w]);
     wheelset[w] = true;
   }
   double* xp = work;
   double* fp = work + size;
+  double* f0 = work + 2 * size;
+  if (const int flag = Evaluate(t, x, contact, f0); flag != 0) return flag;
   std::copy(x, x + size, xp);
   for (std::size_t j = 0; j < size; ++j) {
     // a wheelset's contacts depend on its own state alone: only the
-    // perturbed body's are evaluated again (a series damper's state touches none)
+    // perturbed body's are evaluated again (a series damper's state touches
+    // none, nor a wheelset's rotation angle unless its wheels are out of round)
     const int b = j < 12 * static_cast<std::size_t>(n) ? static_cast<int>(j / 12) : owner_[j - 12 * static_cast<std::size_t>(n)];
+    const bool moves_contacts = b >= 0 && wheelset[b] && !(j % 12 == 4 && j < 12 * static_cast<std::size_t>(n) &&
+                                                           form_of_[static_cast<std::size_t>(b)] < 0);
     const Wrench kept = b >= 0 ? contact[b] : Wrench{};
     xp[j] = x[j] + inc[j];
-    if (b >= 0 && wheelset[b]) ContactWrench(t, xp, b, &contact[b]);
+    if (moves_contacts) ContactWrench(t, xp, b, passes, &contact[b]);
     if (const int flag = Evaluate(t, xp, contact, fp); flag != 0) return flag;
-    for (std::size_t i = 0; i < size; ++i) jac[j * size + i] = (fp[i] - fx[i]) / inc[j];
+    for (std::size_t i = 0; i < size; ++i) jac[j * size + i] = (fp[i] - f0[i]) / inc[j];
     if (b >= 0) contact[b] = kept;
     xp[j] = x[j];
   }

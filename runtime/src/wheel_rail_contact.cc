@@ -14,7 +14,8 @@ using Vec3 = Eigen::Vector3d;
 WheelRailContact::WheelRailContact(const ContactTable& table, const ContactSettings& s) : table_(table), s_(s) {
   if (!(s.rail_vertical_stiffness > 0.0)) throw std::invalid_argument("rail vertical stiffness must be positive");
   if (!(s.rail_lateral_stiffness > 0.0)) throw std::invalid_argument("rail lateral stiffness must be positive");
-  if (s.rail_outer_passes < 1) throw std::invalid_argument("rail outer passes must be at least 1");
+  if (s.rail_outer_passes < 1 || s.jacobian_outer_passes < 1)
+    throw std::invalid_argument("rail outer passes must be at least 1");
   std::string why;
   if (!s.friction.IsValid(&why)) throw std::invalid_argument(why);
   half_running_ = 0.5 * table.data().running_circles_m;
@@ -157,13 +158,16 @@ double WheelRailContact::RailDeflection(int side, double dy, double dalpha, doub
   return b;
 }
 
-void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState& st,
+WheelRailContact::Axle::Axle(const WheelsetMotion& m)
+    : sin_yaw(std::sin(m.yaw)), cos_yaw(std::cos(m.yaw)), sin_roll(std::sin(m.roll)), cos_roll(std::cos(m.roll)) {}
+
+void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side, const RailState& st,
                               std::array<ContactResult, 2>* out) const {
   const double vref = std::max(std::abs(m.vx), s_.creep_speed_min);
   const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
   const std::size_t si = static_cast<std::size_t>(side);
   // spin about the axle a = (-sin(yaw) cos(roll), cos(yaw) cos(roll), sin(roll)) plus roll and yaw rates
-  const Vec3 axle(-std::sin(m.yaw) * std::cos(m.roll), std::cos(m.yaw) * std::cos(m.roll), std::sin(m.roll));
+  const Vec3 axle(-ax.sin_yaw * ax.cos_roll, ax.cos_yaw * ax.cos_roll, ax.sin_roll);
   const Vec3 w = (m.omega + m.wheel_spin[si]) * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
   // the frame turns about its origin on the centre line at rail level
   const Vec3 frame(m.frame_roll_rate, 0.0, m.frame_yaw_rate);
@@ -184,7 +188,7 @@ void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState
     const double radius = c[kRollingRadius] + m.wheel_lift[si];
     // contact point under the wheel's station e on the axle, turned by yaw and roll
     const double e = sign * (half_running_ - c[kYWheel]);
-    const Vec3 arm(-e * std::sin(m.yaw), e * std::cos(m.yaw) * std::cos(m.roll), e * std::sin(m.roll) - radius);
+    const Vec3 arm(-e * ax.sin_yaw, e * ax.cos_yaw * ax.cos_roll, e * ax.sin_roll - radius);
     r.arm_x = arm.x();
     r.arm_y = arm.y();
     r.arm_z = arm.z();
@@ -227,7 +231,8 @@ void WheelRailContact::Finish(const WheelsetMotion& m, int side, const RailState
   }
 }
 
-void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) const {
+void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetContacts* out) const {
+  const Axle axle(m);
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
     const ContactTableSide& ts = table_.data().side[static_cast<std::size_t>(side)];
@@ -251,11 +256,11 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
     RailState st;
     std::array<double, 2> ratio{};
     Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, springs, &st);
-    Finish(m, side, st, &wheel);
+    Finish(m, axle, side, st, &wheel);
     // (the same number of passes everywhere: a count that changed with the
     // contact state would make the forces jump where it changes)
     double u = 0.0;
-    for (int pass = 0; pass < s_.rail_outer_passes; ++pass) {
+    for (int pass = 0; pass < passes; ++pass) {
       // (a creep law without saturation can give a lightly loaded contact any
       // ratio; a tangential force beyond friction cannot load the rail)
       for (std::size_t k = 0; k < 2; ++k) {
@@ -264,7 +269,7 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, WheelsetContacts* out) 
       }
       u = RailDeflection(side, dy, dalpha, height, height_rate, lateral_rate, ratio, st.hertz, springs, u);
       Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, springs, &st);
-      Finish(m, side, st, &wheel);
+      Finish(m, axle, side, st, &wheel);
     }
     for (ContactResult& r : wheel) r.height = height + st.dz;
   }

@@ -44,6 +44,14 @@ TEST(Hertz, FastTableMatchesTheExactSolution) {
     HertzCoefficientsFast(ratio, &mf, &nf);
     EXPECT_NEAR(mf / m, 1.0, 2e-6) << ratio;
     EXPECT_NEAR(nf / n, 1.0, 2e-6) << ratio;
+    // the approach uses K(e) from the same table: delta = p0 b K(e) / E*,
+    // 1/E* = 2 (1 - nu^2) / E, with e from the exact m, n
+    const Material mat;
+    const double A = 1.0, B = ratio, N = 5e4;
+    const HertzPatch p = Hertz(A, B, N, mat);
+    const double e = std::sqrt(1.0 - (n / m) * (n / m));
+    const double exact = p.max_pressure * p.b * EllipticK(e) * 2.0 * (1.0 - mat.poisson * mat.poisson) / mat.young;
+    EXPECT_NEAR(p.penetration / exact, 1.0, 2e-6) << ratio;
   }
 }
 

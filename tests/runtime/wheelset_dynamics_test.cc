@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <new>
 #include <numbers>
 #include <optional>
@@ -119,7 +121,7 @@ TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
     std::vector<double> x = v.InitialState(), xdot(x.size());
     x[12 * 3 + 7] = 0.01;
     const std::size_t n = x.size();
-    std::vector<double> inc(n, 1e-7), jac(n * n), work(2 * n);
+    std::vector<double> inc(n, 1e-7), jac(n * n), work(3 * n);
     const std::size_t before = g_allocations;
     for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
     v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
@@ -127,10 +129,14 @@ TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
   }
 }
 
-TEST(VehicleDynamics, StructuredJacobianIsThePlainDifferenceQuotient) {
-  // re-evaluating only the perturbed wheelset's contacts must give exactly
-  // the columns of perturbing the full right-hand side: the other
-  // wheelsets' contacts do not depend on that state
+// Vehicle 1 in a canted transition at 30 m/s with FASTSIM, its states
+// perturbed a little (front wheelset shifted by `shift`), and the
+// Jacobian's outer passes
+struct JacobianCase {
+  std::unique_ptr<VehicleDynamics> v;
+  std::vector<double> x;
+};
+JacobianCase TransitionCase(int jacobian_passes, double shift) {
   SimpleCurve c;
   c.lead_in = 10.0;
   c.cant = 0.1;
@@ -139,16 +145,41 @@ TEST(VehicleDynamics, StructuredJacobianIsThePlainDifferenceQuotient) {
   track.start = 40.0;
   ContactSettings s;
   s.creep_model = CreepModel::kFastsim;
-  VehicleModel model = ManchesterVehicle1(s, 30.0);
-  const VehicleDynamics v(model, Table(), track);
-  std::vector<double> x = v.InitialState();
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] += 1e-4 * std::sin(1.7 * static_cast<double>(i));
+  s.jacobian_outer_passes = jacobian_passes;
+  JacobianCase k;
+  k.v = std::make_unique<VehicleDynamics>(ManchesterVehicle1(s, 30.0), Table(), track);
+  k.x = k.v->InitialState();
+  for (std::size_t i = 0; i < k.x.size(); ++i) k.x[i] += 1e-4 * std::sin(1.7 * static_cast<double>(i));
+  k.x[12 * 3 + 1] += shift;
+  return k;
+}
+
+// the structured Jacobian at t = 0.3 s with increments 1e-8 (1 + |x|)
+std::vector<double> StructuredJacobian(const JacobianCase& k, std::vector<double>* inc) {
+  const std::size_t n = k.x.size();
+  std::vector<double> fx(n), jac(n * n), work(3 * n);
+  inc->resize(n);
+  k.v->Rhs(0.3, k.x.data(), fx.data());
+  for (std::size_t j = 0; j < n; ++j) (*inc)[j] = 1e-8 * (1.0 + std::abs(k.x[j]));
+  EXPECT_EQ(k.v->Jacobian(0.3, k.x.data(), fx.data(), inc->data(), jac.data(), work.data()), 0);
+  return jac;
+}
+
+TEST(VehicleDynamics, StructuredJacobianIsThePlainDifferenceQuotient) {
+  // with the right-hand side's own outer passes, re-evaluating only the
+  // perturbed wheelset's contacts must give exactly the columns of
+  // perturbing the full right-hand side: the other wheelsets' contacts do
+  // not depend on that state (nor any contact on a wheelset's rotation
+  // angle, which the Jacobian therefore skips)
+  const JacobianCase k = TransitionCase(ContactSettings{}.rail_outer_passes, 0.0);
+  const VehicleDynamics& v = *k.v;
+  const std::vector<double>& x = k.x;
+  std::vector<double> inc;
+  const std::vector<double> jac = StructuredJacobian(k, &inc);
   const std::size_t n = x.size();
-  std::vector<double> fx(n), inc(n), jac(n * n), work(2 * n), xp = x, fp(n);
+  std::vector<double> fx(n), xp = x, fp(n);
   const double t = 0.3;
   v.Rhs(t, x.data(), fx.data());
-  for (std::size_t j = 0; j < n; ++j) inc[j] = 1e-8 * (1.0 + std::abs(x[j]));
-  ASSERT_EQ(v.Jacobian(t, x.data(), fx.data(), inc.data(), jac.data(), work.data()), 0);
   int differing = 0;
   for (std::size_t j = 0; j < n; ++j) {
     xp[j] = x[j] + inc[j];
@@ -158,6 +189,35 @@ TEST(VehicleDynamics, StructuredJacobianIsThePlainDifferenceQuotient) {
       if (jac[j * n + i] != (fp[i] - fx[i]) / inc[j]) ++differing;
   }
   EXPECT_EQ(differing, 0);
+}
+
+TEST(VehicleDynamics, OnePassJacobianIsCloseToTheFullOne) {
+  // The default Jacobian takes one outer pass of the rail deflection. The
+  // rail's lateral spring in series with the contacts is in every pass;
+  // only the creep forces' share in the deflection is less converged.
+  // Measured on the wheelsets' rows (all the contact forces act there):
+  // 1.1e-5 of the full Jacobian's norm on the treads, 5.3 % with the front
+  // wheelset 7 mm over in flange contact (two passes: 3.5e-4). Allowed
+  // 10 %: a Newton iteration whose matrix is off by e gains about -log10(e)
+  // digits per iteration, so 10 % still gains one (and CVODE's modified
+  // Newton iteration already works with Jacobians up to 20 steps old).
+  for (double shift : {0.0, -7e-3}) {
+    const JacobianCase one = TransitionCase(1, shift), full = TransitionCase(ContactSettings{}.rail_outer_passes, shift);
+    std::vector<double> inc;
+    const std::vector<double> a = StructuredJacobian(one, &inc), b = StructuredJacobian(full, &inc);
+    const std::size_t n = one.x.size();
+    WheelsetContacts c;
+    full.v->Contacts(0.3, full.x.data(), 0, &c);
+    EXPECT_EQ(c[1][1].active, shift != 0.0) << "the front wheelset's right flange";
+    double diff = 0.0, norm = 0.0;
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t i = 12 * 3; i < 12 * 7; ++i) {
+        diff += (a[j * n + i] - b[j * n + i]) * (a[j * n + i] - b[j * n + i]);
+        norm += b[j * n + i] * b[j * n + i];
+      }
+    EXPECT_LT(std::sqrt(diff / norm), 0.1) << shift;
+    std::printf("one-pass Jacobian, shift %.0f mm: %.2e of the full one's norm\n", shift * 1e3, std::sqrt(diff / norm));
+  }
 }
 
 // A free wheelset released 1 mm off centre, 20 s: the times its lateral

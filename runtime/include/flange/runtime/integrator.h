@@ -17,7 +17,7 @@ using RhsFunction = std::function<int(double t, const double* x, double* xdot)>;
 
 // Optional Jacobian of f by difference quotients that know the model's
 // structure: fills jac (column-major n x n) at (t, x) with fx = f(t, x),
-// perturbing state j by inc[j] (CVODE's own increments); work holds 2n
+// perturbing state j by inc[j] (CVODE's own increments); work holds 3n
 // doubles. Returns 0, or like RhsFunction.
 using JacobianFunction = std::function<int(double t, const double* x, const double* fx, const double* inc,
                                            double* jac, double* work)>;

@@ -16,6 +16,7 @@
 //              rail_vertical_stiffness (N/m); rail_vertical_damping (N s/m);
 //              rail_lateral_stiffness (N/m; massless rail per wheel, Figure 1.174);
 //              rail_outer_passes (creep-force updates of the rail deflection, 4);
+//              jacobian_outer_passes (the same in the vehicle's Jacobians, 1);
 //              fastsim_strips; fastsim_elements; creep_speed_min (m/s);
 //              jump_limit (m, the contact jump limit of the table lookup; default blends across jumps)
 //   [track]    file = "track.h5" (flange track), or an inline curve: radius (m),

@@ -118,7 +118,9 @@ class VehicleDynamics {
   // The Jacobian of Rhs by difference quotients (integrator.h
   // JacobianFunction) in which a perturbed state re-evaluates only its own
   // wheelset's contacts: 12 contact evaluations per wheelset instead of one
-  // per state for every wheelset. Never allocates.
+  // per state for every wheelset, each with the settings'
+  // jacobian_outer_passes (the quotients' base f(x) too, so fx is unused).
+  // Never allocates.
   int Jacobian(double t, const double* x, const double* fx, const double* inc, double* jac, double* work) const;
   // At rest: every wheelset compressing its rails for its static share,
   // placed on the rails as the irregularities shift them at t = 0; the
@@ -156,7 +158,8 @@ class VehicleDynamics {
   // Station with the frame already looked up (one lookup per evaluation)
   double Station(const SpeedProfile::Point& frame, int body) const;
   // contact force and moment on wheelset body w (about its centre, its track frame)
-  void ContactWrench(double t, const double* x, int w, Wrench* out, WheelsetContacts* keep = nullptr) const;
+  // with `passes` outer passes of the rail deflection
+  void ContactWrench(double t, const double* x, int w, int passes, Wrench* out, WheelsetContacts* keep = nullptr) const;
   // f(x) with the wheelsets' contact wrenches given (indexed by body)
   int Evaluate(double t, const double* x, const Wrench* contact, double* xdot) const;
   VehicleModel model_;

@@ -41,6 +41,11 @@ struct ContactSettings {
   // the flange's share of the wheel's normal load so it sets in smoothly
   double rail_lateral_damping = 1.0e5;
   int rail_outer_passes = 4;               // creep-force updates of the rail deflection (>= 1)
+  // the same in the difference-quotient Jacobians of the vehicle model
+  // (>= 1): they need the derivatives only roughly, and the rail's lateral
+  // spring in series with the flange, which sets the flange's stiffness, is
+  // in every pass
+  int jacobian_outer_passes = 1;
   FrictionLaw friction;
   CreepModel creep_model = CreepModel::kLinearKalker;
   FastsimOptions fastsim;
@@ -98,7 +103,9 @@ using WheelsetContacts = std::array<std::array<ContactResult, 2>, 2>;
 class WheelRailContact {
  public:
   WheelRailContact(const ContactTable& table, const ContactSettings& settings);
-  void Contacts(const WheelsetMotion& m, WheelsetContacts* out) const;
+  void Contacts(const WheelsetMotion& m, WheelsetContacts* out) const { Contacts(m, s_.rail_outer_passes, out); }
+  // The same with `passes` outer passes of the rail deflection (>= 1).
+  void Contacts(const WheelsetMotion& m, int passes, WheelsetContacts* out) const;
   // Total force and moment about the centre on the wheelset (track frame).
   void Wrench(const WheelsetContacts& c, Eigen::Vector3d* force, Eigen::Vector3d* moment) const;
   // The same for one wheel's contacts (side 0 left, 1 right).
@@ -134,8 +141,14 @@ class WheelRailContact {
   double RailDeflection(int side, double dy, double dalpha, double height, double height_rate, double lateral_rate,
                         const std::array<double, 2>& ratio, const std::array<double, 2>& hertz, const RailSprings& k,
                         double guess) const;
+  // the wheelset's yaw and roll, once per evaluation
+  struct Axle {
+    explicit Axle(const WheelsetMotion& m);
+    double sin_yaw, cos_yaw, sin_roll, cos_roll;
+  };
   // Creepages, patch and creep forces of the candidates of a solved state.
-  void Finish(const WheelsetMotion& m, int side, const RailState& st, std::array<ContactResult, 2>* out) const;
+  void Finish(const WheelsetMotion& m, const Axle& axle, int side, const RailState& st,
+              std::array<ContactResult, 2>* out) const;
 
   const ContactTable& table_;
   ContactSettings s_;
