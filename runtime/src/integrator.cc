@@ -4,7 +4,9 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
@@ -29,6 +31,7 @@ struct Integrator::Impl {
   JacobianFunction jacobian;
   N_Vector ewt = nullptr;            // error weights, for the increments
   std::vector<double> inc, work;     // increments (n) and the model's scratch (3n)
+  std::vector<double> full;          // banded: the model's Jacobian, dense (n x n)
 };
 
 namespace {
@@ -53,7 +56,17 @@ int CvodeJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* u
   const double* yv = N_VGetArrayPointer(y);
   const double* w = N_VGetArrayPointer(impl->ewt);
   for (std::size_t j = 0; j < impl->n; ++j) impl->inc[j] = std::max(srur * std::abs(yv[j]), min_inc / w[j]);
-  return impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), SUNDenseMatrix_Data(jac), impl->work.data());
+  if (SUNMatGetID(jac) == SUNMATRIX_DENSE)
+    return impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), SUNDenseMatrix_Data(jac), impl->work.data());
+  // banded: the model's columns, kept within the band
+  const int flag = impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), impl->full.data(), impl->work.data());
+  if (flag != 0) return flag;
+  const sunindextype n_s = static_cast<sunindextype>(impl->n), mu = SUNBandMatrix_UpperBandwidth(jac),
+                     ml = SUNBandMatrix_LowerBandwidth(jac);
+  for (sunindextype j = 0; j < n_s; ++j)
+    for (sunindextype i = std::max<sunindextype>(0, j - mu); i <= std::min(n_s - 1, j + ml); ++i)
+      SM_ELEMENT_B(jac, i, j) = impl->full[static_cast<std::size_t>(j * n_s + i)];
+  return 0;
 }
 
 // per-state absolute tolerances into m.atol; false when there are none
@@ -106,13 +119,27 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
   Check(CVodeSetMaxNumSteps(m.mem, o.max_steps), "max steps");
   if (o.max_order > 0) Check(CVodeSetMaxOrd(m.mem, o.max_order), "max order");
   if (o.max_step > 0.0) Check(CVodeSetMaxStep(m.mem, o.max_step), "max step");
-  // dense Newton solve with CVODE's difference-quotient Jacobian
-  m.a = SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n), m.ctx);
-  if (o.velocity_of.empty()) {
-    m.ls = SUNLinSol_Dense(m.y, m.a, m.ctx);
-  } else {
-    if (o.velocity_of.size() != n) throw std::invalid_argument("CVODE: velocity_of needs one entry per state");
-    m.ls = NewKinematicSolver(o.velocity_of, m.ctx);
+  // the Newton matrix: dense, banded or block-diagonal
+  const sunindextype ns = static_cast<sunindextype>(n);
+  if (!o.velocity_of.empty() && o.velocity_of.size() != n)
+    throw std::invalid_argument("CVODE: velocity_of needs one entry per state");
+  switch (o.layout) {
+    case IntegratorOptions::kDense:
+      m.a = SUNDenseMatrix(ns, ns, m.ctx);
+      m.ls = o.velocity_of.empty() ? SUNLinSol_Dense(m.y, m.a, m.ctx) : NewKinematicSolver(o.velocity_of, {}, m.ctx);
+      break;
+    case IntegratorOptions::kBanded:
+      if (o.half_bandwidth < 0) throw std::invalid_argument("CVODE: a banded Jacobian needs its half bandwidth");
+      m.a = SUNBandMatrix(ns, std::min<sunindextype>(o.half_bandwidth, ns - 1),
+                          std::min<sunindextype>(o.half_bandwidth, ns - 1), m.ctx);
+      m.ls = SUNLinSol_Band(m.y, m.a, m.ctx);
+      if (o.jacobian) m.full.assign(n * n, 0.0);
+      break;
+    case IntegratorOptions::kBlockDiagonal:
+      if (o.block_of.size() != n) throw std::invalid_argument("CVODE: a block-diagonal Jacobian needs one block per state");
+      m.a = SUNDenseMatrix(ns, ns, m.ctx);
+      m.ls = NewKinematicSolver(o.velocity_of.empty() ? std::vector<int>(n, -1) : o.velocity_of, o.block_of, m.ctx);
+      break;
   }
   Check(CVodeSetLinearSolver(m.mem, m.ls, m.a), "linear solver");
   if (o.jacobian_every > 0) Check(CVodeSetJacEvalFrequency(m.mem, o.jacobian_every), "Jacobian frequency");

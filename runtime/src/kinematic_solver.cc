@@ -3,11 +3,14 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <Eigen/Dense>
+#include <map>
+#include <stdexcept>
 
 namespace flange::runtime {
 namespace {
 
-struct Content {
+// one diagonal block of the Newton matrix, reduced to its velocities
+struct Block {
   std::vector<int> reduced;        // states solved for: all that are not displacements
   std::vector<int> position_of;    // per reduced state: its displacement, or -1
   std::vector<int> displacement;   // displacement states
@@ -15,6 +18,10 @@ struct Content {
   Eigen::MatrixXd s;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd r;
+};
+
+struct Content {
+  std::vector<Block> blocks;
   double gamma = 0.0;
 };
 
@@ -27,35 +34,43 @@ int Setup(SUNLinearSolver ls, SUNMatrix m) {
   Content& c = *Of(ls);
   auto M = [&](int i, int j) { return SM_ELEMENT_D(m, i, j); };
   // M(p, v(p)) = -gamma
-  c.gamma = c.displacement.empty() ? 0.0 : -M(c.displacement[0], c.reduced[static_cast<std::size_t>(c.velocity_slot[0])]);
-  const int n = static_cast<int>(c.reduced.size());
-  for (int j = 0; j < n; ++j) {
-    const int vj = c.reduced[static_cast<std::size_t>(j)], pj = c.position_of[static_cast<std::size_t>(j)];
-    for (int i = 0; i < n; ++i) {
-      const int vi = c.reduced[static_cast<std::size_t>(i)];
-      c.s(i, j) = M(vi, vj) + (pj >= 0 ? c.gamma * M(vi, pj) : 0.0);
+  for (const Block& b : c.blocks)
+    if (!b.displacement.empty()) {
+      c.gamma = -M(b.displacement[0], b.reduced[static_cast<std::size_t>(b.velocity_slot[0])]);
+      break;
     }
+  for (Block& b : c.blocks) {
+    const int n = static_cast<int>(b.reduced.size());
+    for (int j = 0; j < n; ++j) {
+      const int vj = b.reduced[static_cast<std::size_t>(j)], pj = b.position_of[static_cast<std::size_t>(j)];
+      for (int i = 0; i < n; ++i) {
+        const int vi = b.reduced[static_cast<std::size_t>(i)];
+        b.s(i, j) = M(vi, vj) + (pj >= 0 ? c.gamma * M(vi, pj) : 0.0);
+      }
+    }
+    b.lu.compute(b.s);
   }
-  c.lu.compute(c.s);
   return 0;
 }
 
-int Solve(SUNLinearSolver ls, SUNMatrix m, N_Vector x, N_Vector b, sunrealtype) {
+int Solve(SUNLinearSolver ls, SUNMatrix m, N_Vector x, N_Vector bv, sunrealtype) {
   Content& c = *Of(ls);
-  const double* bd = N_VGetArrayPointer(b);
+  const double* bd = N_VGetArrayPointer(bv);
   double* xd = N_VGetArrayPointer(x);
-  const int n = static_cast<int>(c.reduced.size());
-  for (int i = 0; i < n; ++i) {
-    const int vi = c.reduced[static_cast<std::size_t>(i)];
-    double r = bd[vi];
-    for (int p : c.displacement) r -= SM_ELEMENT_D(m, vi, p) * bd[p];
-    c.r(i) = r;
-  }
-  c.r = c.lu.solve(c.r);
-  for (int i = 0; i < n; ++i) xd[c.reduced[static_cast<std::size_t>(i)]] = c.r(i);
-  for (std::size_t k = 0; k < c.displacement.size(); ++k) {
-    const int p = c.displacement[k];
-    xd[p] = bd[p] + c.gamma * c.r(c.velocity_slot[k]);
+  for (Block& b : c.blocks) {
+    const int n = static_cast<int>(b.reduced.size());
+    for (int i = 0; i < n; ++i) {
+      const int vi = b.reduced[static_cast<std::size_t>(i)];
+      double r = bd[vi];
+      for (int p : b.displacement) r -= SM_ELEMENT_D(m, vi, p) * bd[p];
+      b.r(i) = r;
+    }
+    b.r = b.lu.solve(b.r);
+    for (int i = 0; i < n; ++i) xd[b.reduced[static_cast<std::size_t>(i)]] = b.r(i);
+    for (std::size_t k = 0; k < b.displacement.size(); ++k) {
+      const int p = b.displacement[k];
+      xd[p] = bd[p] + c.gamma * b.r(b.velocity_slot[k]);
+    }
   }
   return 0;
 }
@@ -70,29 +85,46 @@ int Free(SUNLinearSolver ls) {
 
 }  // namespace
 
-SUNLinearSolver NewKinematicSolver(const std::vector<int>& velocity_of, SUNContext ctx) {
-  auto* c = new Content;
+SUNLinearSolver NewKinematicSolver(const std::vector<int>& velocity_of, const std::vector<int>& block_of,
+                                   SUNContext ctx) {
   const int n = static_cast<int>(velocity_of.size());
+  if (!block_of.empty() && block_of.size() != velocity_of.size())
+    throw std::invalid_argument("kinematic solver: one block per state");
+  auto block = [&](int i) { return block_of.empty() ? 0 : block_of[static_cast<std::size_t>(i)]; };
+  for (int i = 0; i < n; ++i)
+    if (const int v = velocity_of[static_cast<std::size_t>(i)]; v >= 0 && block(v) != block(i))
+      throw std::invalid_argument("kinematic solver: a displacement and its velocity must share a block");
+  auto* c = new Content;
+  std::map<int, std::size_t> index;  // block id -> position in c->blocks
+  for (int i = 0; i < n; ++i)
+    if (!index.count(block(i))) {
+      index[block(i)] = c->blocks.size();
+      c->blocks.emplace_back();
+    }
   std::vector<int> slot(static_cast<std::size_t>(n), -1);
   std::vector<int> pos_of_vel(static_cast<std::size_t>(n), -1);
   for (int i = 0; i < n; ++i)
     if (velocity_of[static_cast<std::size_t>(i)] >= 0) pos_of_vel[static_cast<std::size_t>(velocity_of[static_cast<std::size_t>(i)])] = i;
   for (int i = 0; i < n; ++i) {
     if (velocity_of[static_cast<std::size_t>(i)] >= 0) continue;
-    slot[static_cast<std::size_t>(i)] = static_cast<int>(c->reduced.size());
-    c->reduced.push_back(i);
-    c->position_of.push_back(pos_of_vel[static_cast<std::size_t>(i)]);
+    Block& b = c->blocks[index[block(i)]];
+    slot[static_cast<std::size_t>(i)] = static_cast<int>(b.reduced.size());
+    b.reduced.push_back(i);
+    b.position_of.push_back(pos_of_vel[static_cast<std::size_t>(i)]);
   }
   for (int i = 0; i < n; ++i) {
     const int v = velocity_of[static_cast<std::size_t>(i)];
     if (v < 0) continue;
-    c->displacement.push_back(i);
-    c->velocity_slot.push_back(slot[static_cast<std::size_t>(v)]);
+    Block& b = c->blocks[index[block(i)]];
+    b.displacement.push_back(i);
+    b.velocity_slot.push_back(slot[static_cast<std::size_t>(v)]);
   }
-  const Eigen::Index r = static_cast<Eigen::Index>(c->reduced.size());
-  c->s.resize(r, r);
-  c->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(r);
-  c->r.resize(r);
+  for (Block& b : c->blocks) {
+    const Eigen::Index r = static_cast<Eigen::Index>(b.reduced.size());
+    b.s.resize(r, r);
+    b.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(r);
+    b.r.resize(r);
+  }
   SUNLinearSolver ls = SUNLinSolNewEmpty(ctx);
   ls->content = c;
   ls->ops->gettype = Type;

@@ -412,6 +412,11 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   else if (method == "adams") s.solver.method = IntegratorOptions::kAdams;
   else if (method == "explicit") s.solver.method = IntegratorOptions::kExplicit;
   else throw InputError(file, "solver.method", "expected bdf, adams or explicit, got '" + method + "'");
+  const std::string layout = sol.Str("jacobian", "dense");
+  if (layout == "dense") s.solver.layout = IntegratorOptions::kDense;
+  else if (layout == "banded") s.solver.layout = IntegratorOptions::kBanded;
+  else if (layout == "block-diagonal") s.solver.layout = IntegratorOptions::kBlockDiagonal;
+  else throw InputError(file, "solver.jacobian", "expected dense, banded or block-diagonal, got '" + layout + "'");
   s.solver.jacobian_every = static_cast<long>(sol.Num("jacobian_every", static_cast<double>(s.solver.jacobian_every)));
   if (s.solver.jacobian_every < 1) throw InputError(file, "solver.jacobian_every", "expected at least 1 step");
   s.solver.max_order = static_cast<int>(sol.Num("max_order", 0.0));
@@ -670,6 +675,9 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
   std::array<double, WheelsetDynamics::kStates> x = w.InitialState(s.initial_lateral);
   IntegratorOptions solver = s.solver;
   UseMechanicalLayout(&solver, WheelsetDynamics::VelocityOf(), s.atol_rate);
+  // one body: its band is the whole matrix, its block all of it
+  solver.half_bandwidth = WheelsetDynamics::kStates - 1;
+  solver.block_of.assign(WheelsetDynamics::kStates, 0);
   Integrator in(x.size(), [&](double t, const double* a, double* d) { return w.Rhs(t, a, d); }, solver, 0.0, x.data());
   const char* kState[] = {"y", "z", "roll", "yaw", "y_rate", "z_rate", "roll_rate", "yaw_rate", "spin"};
   const char* kStateUnits[] = {"m", "m", "rad", "rad", "m/s", "m/s", "rad/s", "rad/s", "rad/s"};

@@ -213,8 +213,46 @@ std::vector<int> VehicleDynamics::VelocityOf() const {
   return v;
 }
 
+int VehicleDynamics::HalfBandwidth() const {
+  // states [first, last] coupled with [first2, last2]: the farthest pair
+  int width = 11;  // a body's own twelve
+  auto couple = [&](int first, int last, int first2, int last2) {
+    width = std::max({width, std::abs(last2 - first), std::abs(last - first2)});
+  };
+  auto bodies = [&](int a, int b) {
+    if (a >= 0 && b >= 0) couple(12 * a, 12 * a + 11, 12 * b, 12 * b + 11);
+  };
+  for (const LinearElement& e : model_.elements) bodies(e.body_a, e.body_b);
+  for (const BumpStop& e : model_.stops) bodies(e.body_a, e.body_b);
+  for (const FrictionElement& e : model_.frictions) bodies(e.body_a, e.body_b);
+  int series_state = 12 * static_cast<int>(model_.bodies.size());
+  for (const BipolarElement& e : model_.bipolars) {
+    bodies(e.body_a, e.body_b);
+    if (!e.series()) continue;
+    for (int b : {e.body_a, e.body_b})
+      if (b >= 0) couple(series_state, series_state, 12 * b, 12 * b + 11);
+    ++series_state;
+  }
+  for (std::size_t i = 0; i < twist_of_.size(); ++i)
+    if (const int k = twist_of_[i]; k >= 0) couple(k, k + 1, 12 * static_cast<int>(i), 12 * static_cast<int>(i) + 11);
+  return width;
+}
+
+std::vector<int> VehicleDynamics::BlockOf() const {
+  const int n = static_cast<int>(model_.bodies.size());
+  std::vector<int> block(static_cast<std::size_t>(StateSize()));
+  for (std::size_t i = 0; i < block.size(); ++i) {
+    const int s = static_cast<int>(i);
+    const int owner = s < 12 * n ? s / 12 : owner_[static_cast<std::size_t>(s - 12 * n)];
+    block[i] = owner >= 0 ? owner : s;  // a series damper's own block (ids >= 12 n)
+  }
+  return block;
+}
+
 IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double atol_rate) const {
   UseMechanicalLayout(&base, VelocityOf(), atol_rate);
+  if (base.layout == IntegratorOptions::kBanded) base.half_bandwidth = HalfBandwidth();
+  if (base.layout == IntegratorOptions::kBlockDiagonal) base.block_of = BlockOf();
   // a series damper's extension is a displacement: the displacements' tolerance
   for (std::size_t i = 12 * model_.bodies.size(); i < base.atol_per_state.size(); ++i)
     if (owner_[i - 12 * model_.bodies.size()] < 0) base.atol_per_state[i] = base.atol;

@@ -1,11 +1,12 @@
 // Tests for runtime/integrator: CVODE against the closed-form damped
 // oscillator, with the dense Newton solver, the kinematic (velocity-only)
-// solver and Adams.
+// solver, banded and block-diagonal Newton matrices, Adams and ERKStep.
 #include "flange/runtime/integrator.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace flange::runtime {
 namespace {
@@ -107,12 +108,114 @@ TEST(Integrator, ExplicitRungeKuttaFollowsTheDampedOscillator) {
   EXPECT_GT(st.rhs_evaluations, 3 * st.steps);
 }
 
+TEST(Integrator, BandedAndBlockDiagonalMatricesOfUncoupledOscillatorsAreExact) {
+  // [x1, x2, v1, v2]: every coupling lies within |i - j| <= 2 and within
+  // each oscillator's block {x_k, v_k}, so both layouts hold the whole
+  // Newton matrix: the dense solution and its iterations (the same 2 % of
+  // round-off in the adaptive steps as the kinematic solver's test)
+  IntegratorOptions dense;
+  dense.rtol = 1e-8;
+  dense.atol = 1e-10;
+  dense.jacobian_every = 0;
+  IntegratorOptions band = dense, blocks = dense;
+  band.layout = IntegratorOptions::kBanded;
+  band.half_bandwidth = 2;
+  blocks.layout = IntegratorOptions::kBlockDiagonal;
+  UseMechanicalLayout(&blocks, {2, 3, -1, -1}, 1e-10);
+  blocks.block_of = {0, 1, 0, 1};
+  IntegratorStats sd, sb, sk;
+  const double ed = WorstError(dense, &sd), eb = WorstError(band, &sb), ek = WorstError(blocks, &sk);
+  EXPECT_LT(ed, 1e-5);
+  EXPECT_NEAR(eb, ed, 1e-9);
+  EXPECT_NEAR(ek, ed, 1e-9);
+  for (const IntegratorStats* s : {&sb, &sk})
+    EXPECT_NEAR(static_cast<double>(s->nonlinear_iterations), static_cast<double>(sd.nonlinear_iterations),
+                0.02 * static_cast<double>(sd.nonlinear_iterations));
+}
+
+// two unit masses on springs k and dampers c to the ground, joined by a
+// spring kc and a damper cc, x1(0) = 1: the modes x1 +- x2 are
+// x'' + 2 zeta w x' + w^2 x = 0 with w^2 = k, 2 zeta w = c (in phase) and
+// w^2 = k + 2 kc, 2 zeta w = c + 2 cc (opposed, overdamped here)
+constexpr double kK = 100.0, kC = 2.0, kKc = 2500.0, kCc = 200.0;
+double ChainExact(int mass, double t) {
+  auto mode = [&](double w2, double damping) {
+    const double w = std::sqrt(w2), z = damping / (2.0 * w);
+    if (z < 1.0) {
+      const double wd = w * std::sqrt(1.0 - z * z);
+      return std::exp(-z * w * t) * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
+    }
+    const double r1 = -z * w + w * std::sqrt(z * z - 1.0), r2 = -z * w - w * std::sqrt(z * z - 1.0);
+    return (r2 * std::exp(r1 * t) - r1 * std::exp(r2 * t)) / (r2 - r1);
+  };
+  const double in_phase = mode(kK, kC), opposed = mode(kK + 2.0 * kKc, kC + 2.0 * kCc);
+  return mass == 0 ? 0.5 * (in_phase + opposed) : 0.5 * (in_phase - opposed);
+}
+
+double ChainWorstError(const IntegratorOptions& o, IntegratorStats* stats) {
+  double x[4] = {1.0, 0.0, 0.0, 0.0};  // [x1, x2, v1, v2]
+  Integrator in(4, [](double, const double* s, double* d) {
+    d[0] = s[2];
+    d[1] = s[3];
+    d[2] = -kK * s[0] - kKc * (s[0] - s[1]) - kC * s[2] - kCc * (s[2] - s[3]);
+    d[3] = -kK * s[1] - kKc * (s[1] - s[0]) - kC * s[3] - kCc * (s[3] - s[2]);
+    return 0;
+  }, o, 0.0, x);
+  double worst = 0.0;
+  for (int i = 1; i <= 200; ++i) {
+    const double t = 0.01 * i;
+    EXPECT_TRUE(in.Advance(t, x)) << in.error();
+    for (int k = 0; k < 2; ++k) worst = std::max(worst, std::abs(x[k] - ChainExact(k, t)));
+  }
+  *stats = in.Stats();
+  return worst;
+}
+
+TEST(Integrator, BlockDiagonalMatrixLeavesTheCouplingToNewton) {
+  // per-mass blocks drop the stiff, heavily damped coupling from the Newton
+  // matrix (§1.4.4.1's block-diagonal Jacobians): the solution still meets
+  // the closed form (the error test is the same), at the cost of more
+  // Newton iterations per step and, as CVODE cuts the step where the
+  // iteration converges slowly, more steps (measured 1.13 against 1.31
+  // iterations per step, 344 against 660 steps)
+  IntegratorOptions dense;
+  dense.rtol = 1e-6;
+  dense.atol = 1e-8;
+  UseMechanicalLayout(&dense, {2, 3, -1, -1}, 1e-8);
+  IntegratorOptions blocks = dense;
+  blocks.layout = IntegratorOptions::kBlockDiagonal;
+  blocks.block_of = {0, 1, 0, 1};
+  IntegratorStats sd, sk;
+  const double ed = ChainWorstError(dense, &sd), ek = ChainWorstError(blocks, &sk);
+  EXPECT_LT(ed, 1e-4);
+  EXPECT_LT(ek, 1e-4);
+  const double per_step_dense = static_cast<double>(sd.nonlinear_iterations) / static_cast<double>(sd.steps);
+  const double per_step_blocks = static_cast<double>(sk.nonlinear_iterations) / static_cast<double>(sk.steps);
+  EXPECT_GT(per_step_blocks, per_step_dense);
+  EXPECT_GT(sk.steps, sd.steps);
+  std::printf("coupled chain: error %.2e / %.2e, %ld / %ld steps, Newton iterations per step %.2f / %.2f "
+              "(dense / block-diagonal)\n", ed, ek, sd.steps, sk.steps, per_step_dense, per_step_blocks);
+}
+
 TEST(Integrator, BadLayoutsAreRefused) {
+  auto rhs = [](double, const double*, double* d) {
+    d[0] = d[1] = 0.0;
+    return 0;
+  };
+  double x[2] = {0.0, 0.0};
   IntegratorOptions o;
   o.velocity_of = {1, -1, -1};  // three entries for a 2-state system
-  double x[2] = {0.0, 0.0};
-  EXPECT_THROW(Integrator(2, [](double, const double*, double* d) { d[0] = d[1] = 0.0; return 0; }, o, 0.0, x),
-               std::invalid_argument);
+  EXPECT_THROW(Integrator(2, rhs, o, 0.0, x), std::invalid_argument);
+  IntegratorOptions band;
+  band.layout = IntegratorOptions::kBanded;  // no bandwidth
+  EXPECT_THROW(Integrator(2, rhs, band, 0.0, x), std::invalid_argument);
+  IntegratorOptions blocks;
+  blocks.layout = IntegratorOptions::kBlockDiagonal;
+  blocks.block_of = {0};  // one block id for two states
+  EXPECT_THROW(Integrator(2, rhs, blocks, 0.0, x), std::invalid_argument);
+  blocks.block_of = {0, 1};
+  blocks.velocity_of = {1, -1};  // a displacement in another block than its velocity
+  EXPECT_THROW(Integrator(2, rhs, blocks, 0.0, x), std::invalid_argument);
 }
 
 }  // namespace

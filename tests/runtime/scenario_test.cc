@@ -49,12 +49,31 @@ std::string ErrorOf(const std::filesystem::path& p, const std::vector<std::strin
 TEST(Scenario, BadInputIsRefusedBeforeTheRun) {
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\nsped = 3\n")).find("unknown key run.sped"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[solver]\nmax_order = 7\n")).find("solver.max_order"), std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile("[solver]\njacobian = \"sparse\"\n")).find("solver.jacobian: expected dense, banded"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.jacobian_outer_passes=0"}).find("contact.jacobian_outer_passes"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[vehicle]\nmass = -1\n")).find("vehicle.mass must be positive"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[wagon]\n")).find("unknown section [wagon]"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.table=missing.h5"}).find("no such file"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[contact.x]\n")).find("unknown key contact.x"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\nspeed = \"fast\"\n")).find("run.speed must be a number"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"run.speed"}).find("expected section.key=value"), std::string::npos);
+}
+
+TEST(Scenario, EveryNewtonMatrixLayoutRunsTheWheelset) {
+  // a single wheelset is one body: banded and block-diagonal hold its whole
+  // matrix, so the runs take the dense run's steps and peak (to round-off)
+  const auto file = ScenarioFile("[vehicle]\naxle_load = 1e5\n[run]\nspeed = 10\nduration = 0.2\ninitial_lateral = 0.001\n");
+  const RunSummary dense = RunScenario(ReadScenario(file), Dir() / "dense.h5");
+  for (const char* layout : {"banded", "block-diagonal"}) {
+    const Scenario s = ReadScenario(file, {std::string("solver.jacobian=") + layout});
+    const RunSummary r = RunScenario(s, Dir() / "layout.h5");
+    EXPECT_EQ(r.status, "completed") << layout;
+    EXPECT_NEAR(r.max_lateral, dense.max_lateral, 1e-9) << layout;
+    EXPECT_NEAR(static_cast<double>(r.stats.steps), static_cast<double>(dense.stats.steps),
+                0.02 * static_cast<double>(dense.stats.steps)) << layout;
+  }
 }
 
 TEST(Scenario, ShortRunWritesACompleteResultsFile) {

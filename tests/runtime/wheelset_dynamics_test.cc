@@ -191,6 +191,90 @@ TEST(VehicleDynamics, StructuredJacobianIsThePlainDifferenceQuotient) {
   EXPECT_EQ(differing, 0);
 }
 
+TEST(VehicleDynamics, HalfBandwidthHoldsEveryCouplingOfTheJacobian) {
+  // every nonzero of the structured Jacobian lies within the half bandwidth
+  // the model reports from its couplings (Vehicle 1: the rear bogie frame,
+  // states 24-35, and its rear wheelset, 72-83: 59), and the farthest one
+  // lies within that pair's twelve states of it (measured 54: the entry
+  // frame x -> wheelset yaw rate is zero by the left-right symmetry of the
+  // primary springs), also with an independently rotating wheelset whose
+  // twist states come last
+  for (bool independent : {false, true}) {
+    JacobianCase k = TransitionCase(1, 0.0);
+    if (independent) {
+      VehicleModel m = k.v->model();
+      m.bodies[3].axle_torsion = 0.0;
+      k.v = std::make_unique<VehicleDynamics>(m, Table(), k.v->track());
+      k.x = k.v->InitialState();
+    }
+    std::vector<double> inc;
+    const std::vector<double> jac = StructuredJacobian(k, &inc);
+    const int n = static_cast<int>(k.x.size());
+    int farthest = 0;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        if (jac[static_cast<std::size_t>(j * n + i)] != 0.0) farthest = std::max(farthest, std::abs(i - j));
+    EXPECT_LE(farthest, k.v->HalfBandwidth()) << independent;
+    EXPECT_GT(farthest, k.v->HalfBandwidth() - 12) << independent;
+    // the blocks: one per body, the twist with its wheelset
+    const std::vector<int> block = k.v->BlockOf();
+    ASSERT_EQ(static_cast<int>(block.size()), n);
+    for (int i = 0; i < 84; ++i) EXPECT_EQ(block[static_cast<std::size_t>(i)], i / 12);
+    if (independent) {
+      EXPECT_EQ(block[84], 3);
+    }
+  }
+}
+
+// Vehicle 1 at 50 m/s on tangent track, the front wheelset 2 mm off centre,
+// 0.5 s with the given Newton-matrix layout: the final state and the stats
+std::vector<double> RunLayout(IntegratorOptions::Layout layout, IntegratorStats* stats) {
+  ContactSettings s;
+  s.creep_model = CreepModel::kLinearKalker;
+  const VehicleDynamics v(ManchesterVehicle1(s, 50.0), Table());
+  std::vector<double> x = v.InitialState();
+  x[12 * 3 + 1] = 2e-3;
+  IntegratorOptions base;
+  base.rtol = 1e-6;
+  base.atol = 1e-9;
+  base.layout = layout;
+  Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); },
+                v.SolverOptions(base, 1e-6), 0.0, x.data());
+  for (int k = 1; k <= 100; ++k) EXPECT_TRUE(in.Advance(0.005 * k, x.data())) << in.error();
+  *stats = in.Stats();
+  return x;
+}
+
+TEST(VehicleDynamics, BandedAndBlockDiagonalJacobiansGiveTheDenseSolution) {
+  // The Newton matrix's layout changes only how the corrector converges,
+  // not the solution the error test accepts: every wheelset's lateral
+  // displacement agrees with the dense run's within 1e-7 m, 2 mm start
+  // (measured: 1.3e-10 banded, 1.5e-9 block-diagonal). The block-diagonal
+  // matrix leaves the suspension's coupling of the bodies to the Newton
+  // iteration; at Vehicle 1's steps (about 2 ms) that coupling is weak
+  // against the contacts within each wheelset's block: 1.10 iterations per
+  // step with every layout, and 258-259 steps.
+  IntegratorStats dense, band, blocks;
+  const std::vector<double> xd = RunLayout(IntegratorOptions::kDense, &dense);
+  const std::vector<double> xb = RunLayout(IntegratorOptions::kBanded, &band);
+  const std::vector<double> xk = RunLayout(IntegratorOptions::kBlockDiagonal, &blocks);
+  double db = 0.0, dk = 0.0;
+  for (int w = 3; w < 7; ++w) {
+    const std::size_t i = static_cast<std::size_t>(12 * w + 1);
+    db = std::max(db, std::abs(xb[i] - xd[i]));
+    dk = std::max(dk, std::abs(xk[i] - xd[i]));
+  }
+  EXPECT_LT(db, 1e-7);
+  EXPECT_LT(dk, 1e-7);
+  auto per_step = [](const IntegratorStats& s) {
+    return static_cast<double>(s.nonlinear_iterations) / static_cast<double>(s.steps);
+  };
+  EXPECT_LT(per_step(blocks), 1.5 * per_step(dense));
+  std::printf("Vehicle 1, 0.5 s: banded %.1e m, block-diagonal %.1e m from dense; steps %ld / %ld / %ld, "
+              "Newton iterations per step %.2f / %.2f / %.2f (dense / banded / block-diagonal)\n",
+              db, dk, dense.steps, band.steps, blocks.steps, per_step(dense), per_step(band), per_step(blocks));
+}
+
 TEST(VehicleDynamics, OnePassJacobianIsCloseToTheFullOne) {
   // The default Jacobian takes one outer pass of the rail deflection. The
   // rail's lateral spring in series with the contacts is in every pass;

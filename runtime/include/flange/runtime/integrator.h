@@ -1,5 +1,6 @@
-// Time integration of x' = f(t, x) with SUNDIALS: CVODE (BDF with a dense
-// difference-quotient Jacobian for stiff runs, Adams for non-stiff ones) or
+// Time integration of x' = f(t, x) with SUNDIALS: CVODE (BDF with a
+// difference-quotient Jacobian, dense, banded or block-diagonal, for stiff
+// runs; Adams for non-stiff ones) or
 // an explicit adaptive Runge-Kutta method (ARKODE ERKStep, the default
 // embedded pair of order 4), error-controlled; the integer flag checks live
 // here, at one boundary.
@@ -33,8 +34,19 @@ struct IntegratorOptions {
   // exactly), -1 for the others. When given, the Newton systems are solved
   // on the velocities alone (kinematic_solver.h); empty: plain dense LU.
   std::vector<int> velocity_of;
-  // empty: CVODE's dense difference quotients (one f per column)
+  // empty: CVODE's difference quotients (dense: one f per column; banded:
+  // one per 2 half_bandwidth + 1 columns)
   JacobianFunction jacobian;
+  // BDF/Adams: the Newton matrix I - gamma J
+  //   kDense: dense (with velocity_of, solved on the velocities);
+  //   kBanded: only entries with |i - j| <= half_bandwidth, band LU of
+  //     SUNDIALS (the states should be ordered so that coupled ones are near);
+  //   kBlockDiagonal: only entries within the blocks of block_of (per body,
+  //     §1.4.4.1), each block factored alone: the coupling between blocks is
+  //     left to the Newton iteration
+  enum Layout { kDense, kBanded, kBlockDiagonal } layout = kDense;
+  int half_bandwidth = -1;    // kBanded: >= 0
+  std::vector<int> block_of;  // kBlockDiagonal: one block id per state
   double max_step = 0.0;  // 0: no limit
   // BDF/Adams: the highest order (BDF 1-5, Adams 1-12; 0: CVODE's own).
   // BDF 1 and 2 are A-stable; 3-5 are not, and can amplify lightly damped

@@ -44,8 +44,11 @@
 //              (depth_mm, length_mm) | "ellipse" (da_mm, db_mm) | "harmonic"
 //              (amplitude_mm, humps) | "points" (file: degrees, mm); phase_deg;
 //              radius_difference_mm (§1.4.2.7.2)
-//   [solver]   method = "bdf" | "adams"; rtol; atol (displacements, m and rad);
-//              atol_rate (velocities, m/s and rad/s; default atol); max_step (s)
+//   [solver]   method = "bdf" | "adams" | "explicit"; rtol; atol (displacements,
+//              m and rad); atol_rate (velocities, m/s and rad/s; default atol);
+//              max_step (s); max_order; jacobian_every (steps, 20);
+//              jacobian = "dense" | "banded" | "block-diagonal" (the Newton
+//              matrix, integrator.h)
 // Paths are relative to the scenario file. Unknown keys are errors.
 #pragma once
 #include <array>

@@ -135,8 +135,16 @@ class VehicleDynamics {
   double Station(double t, int body) const;
   // The state layout for the integrator (UseMechanicalLayout).
   std::vector<int> VelocityOf() const;
-  // base with this model's mechanical layout (atol_rate on the velocities)
-  // and its structured Jacobian. The options refer to this object.
+  // Newton-matrix layouts (integrator.h): the half bandwidth that holds
+  // every coupling of the state layout (elements between bodies, series
+  // dampers, axle twists; bodies listed next to those they are joined to
+  // keep it narrow), and each state's block for a block-diagonal Jacobian:
+  // its body's (a twist its wheelset's, a series damper's extension its own).
+  int HalfBandwidth() const;
+  std::vector<int> BlockOf() const;
+  // base with this model's mechanical layout (atol_rate on the velocities),
+  // its structured Jacobian and base.layout's bandwidth or blocks. The
+  // options refer to this object.
   IntegratorOptions SolverOptions(IntegratorOptions base, double atol_rate) const;
   // Kinetic energy of the motion relative to the moving frame (J): every
   // body's translation and rotation rates, the wheelsets' spin beyond v / r0.
