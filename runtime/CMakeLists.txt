@@ -23,7 +23,8 @@ add_library(flange_runtime
   src/speed_profile.cc
   src/wheel_form.cc
   src/sensor.cc
-  src/rail_stiffness.cc)
+  src/rail_stiffness.cc
+  src/rail_friction.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)

@@ -202,6 +202,17 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     if (s.vehicle == "wheelset")
       throw InputError(file, "contact.rail_stiffness_file", "stiffness along the track needs a vehicle run (vehicle.type)");
   }
+  if (const std::string f = con.Str("friction_file", ""); !f.empty()) {
+    s.friction_file = resolve("contact.friction_file", f);
+    if (!std::filesystem::exists(s.friction_file))
+      throw InputError(file, "contact.friction_file", "no such file: " + s.friction_file.string());
+    if (s.vehicle == "wheelset")
+      throw InputError(file, "contact.friction_file", "friction along the track or in time needs a vehicle run (vehicle.type)");
+  }
+  const std::string friction_axis = con.Str("friction_axis", "distance");
+  if (friction_axis != "distance" && friction_axis != "time")
+    throw InputError(file, "contact.friction_axis", "expected distance or time, got '" + friction_axis + "'");
+  s.friction_of_time = friction_axis == "time";
   if (!(w.contact.rail_lateral_damping >= 0.0)) throw InputError(file, "contact.rail_lateral_damping", "must be >= 0");
   w.contact.rail_outer_passes = static_cast<int>(con.Num("rail_outer_passes", w.contact.rail_outer_passes));
   w.contact.jacobian_outer_passes = static_cast<int>(con.Num("jacobian_outer_passes", w.contact.jacobian_outer_passes));
@@ -550,6 +561,8 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   if (!s.track_file.empty()) covers(in.geometry.start(), in.geometry.end(), "the track", s.track_file.string());
   if (s.inline_curve) covers(in.geometry.start(), in.geometry.end(), "the inline curve", file);
   if (!s.rail_stiffness_file.empty()) in.stiffness = ReadRailStiffnessFile(s.rail_stiffness_file);
+  if (!s.friction_file.empty())
+    in.friction = ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
   if (!s.irregularity_file.empty()) {
     try {
       in.irregularities = RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale);

@@ -310,6 +310,12 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
   const TrackPoint p = track_.geometry.At(s);
   m.frame_yaw_rate = m.vx * p.curvature;
   m.frame_roll_rate = m.vx * p.roll_rate;
+  if (!track_.friction.empty())
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t i = static_cast<std::size_t>(side);
+      m.friction_running[i] = track_.friction.Running(side, s, t);
+      m.friction_side[i] = track_.friction.Side(side, s, t);
+    }
   if (!track_.stiffness.empty())
     for (int side = 0; side < 2; ++side) {
       const std::size_t i = static_cast<std::size_t>(side);

@@ -215,7 +215,10 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     in.a = r.a;
     in.b = r.b;
     in.normal_force = r.normal;
-    in.friction = r.friction = s_.friction.At(beta, std::hypot(r.xi, r.eta) * vref);
+    const FrictionLaw& law = s_.friction;
+    const double f_r = m.friction_running[si] >= 0.0 ? m.friction_running[si] : law.running;
+    const double f_s = m.friction_side[si] >= 0.0 ? m.friction_side[si] : law.side;
+    in.friction = r.friction = law.At(beta, std::hypot(r.xi, r.eta) * vref, f_r, f_s);
     in.material = s_.material;
     const Creepage cr{r.xi, r.eta, r.spin};
     CreepForce f;

@@ -190,6 +190,51 @@ TEST(Scenario, RailStiffnessAlongTheTrackSetsEachRailsDeflection) {
   }
 }
 
+TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
+  // §1.3.3's f_r(x), f_s(x) and f_r(t), f_s(t) per rail. Along the track:
+  // 0.15 on the left running surface from s = 1 m, 0.3 before and on the
+  // right; at 10 m/s the front bogie's wheelsets (s = 8 .. 16 m) run on the
+  // low value, the rear ones (s = -11 .. -3 m) on 0.3. The law has no
+  // sliding decrease (A = 1), so each tread contact reports the file's
+  // value exactly.
+  std::ofstream(Dir() / "mu_s.txt") << "# s fr_left fr_right fs_left fs_right\n-100 0.3 0.3 0.3 0.3\n"
+                                       "-1 0.3 0.3 0.3 0.3\n1 0.15 0.3 0.15 0.3\n100 0.15 0.3 0.15 0.3\n";
+  const std::string vehicle = "[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.5\n";
+  const Scenario along = ReadScenario(ScenarioFile("friction_file = \"mu_s.txt\"\n" + vehicle));
+  ASSERT_TRUE(RunScenario(along, Dir() / "mu_s.h5").ok);
+  {
+    h5::Reader f(Dir() / "mu_s.h5", "results", 1);
+    for (int k = 1; k <= 4; ++k) {
+      const std::string w = "/wheelset" + std::to_string(k);
+      EXPECT_NEAR(f.ReadDataset(w + "/left/tread/friction").values.back(), k <= 2 ? 0.15 : 0.3, 1e-12) << k;
+      EXPECT_NEAR(f.ReadDataset(w + "/right/tread/friction").values.back(), 0.3, 1e-12) << k;
+    }
+  }
+  // in time: 0.3 until 0.2 s, falling linearly to 0.1 at 0.3 s (a patch of
+  // rain), on both rails: 0.2 at 0.25 s
+  std::ofstream(Dir() / "mu_t.txt") << "0 0.3 0.3 0.3 0.3\n0.2 0.3 0.3 0.3 0.3\n0.3 0.1 0.1 0.1 0.1\n10 0.1 0.1 0.1 0.1\n";
+  const Scenario in_time = ReadScenario(ScenarioFile("friction_file = \"mu_t.txt\"\nfriction_axis = \"time\"\n" + vehicle));
+  ASSERT_TRUE(RunScenario(in_time, Dir() / "mu_t.h5").ok);
+  {
+    h5::Reader f(Dir() / "mu_t.h5", "results", 1);
+    const std::vector<double> t = f.ReadDataset("/time").values;
+    const std::vector<double> mu = f.ReadDataset("/wheelset3/right/tread/friction").values;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double expected = t[i] <= 0.2 ? 0.3 : t[i] >= 0.3 ? 0.1 : 0.3 - 2.0 * (t[i] - 0.2);
+      ASSERT_NEAR(mu[i], expected, 1e-12) << t[i];
+    }
+  }
+  // a negative coefficient is refused with its row, an unknown axis by its key
+  std::ofstream(Dir() / "bad_mu.txt") << "0 0.3 0.3 0.3 0.3\n10 0.3 -0.1 0.3 0.3\n";
+  try {
+    RunScenario(ReadScenario(ScenarioFile("friction_file = \"bad_mu.txt\"\n" + vehicle)), Dir() / "bad_mu.h5");
+    ADD_FAILURE() << "accepted a negative friction coefficient";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(ErrorOf(ScenarioFile("friction_axis = \"speed\"\n")).find("contact.friction_axis"), std::string::npos);
+}
+
 TEST(Scenario, FrameForcesCarryTheSprungMassInASteadyCurve) {
   // Vehicle 1 at 50 m/s in R 1200 m with 150 mm cant, started in the arc:
   // once settled, the wheelsets' frame forces H together hold the car body

@@ -15,6 +15,9 @@
 //              friction_angle_to_deg, friction_preset (Table 1.3, e.g. "typical-dry");
 //              rail_vertical_stiffness (N/m); rail_vertical_damping (N s/m);
 //              rail_lateral_stiffness (N/m; massless rail per wheel, Figure 1.174);
+//              rail_stiffness_file, friction_file (vehicles; five columns:
+//              s (m) or t (s) as friction_axis = "distance" | "time" says,
+//              running left, running right, side left, side right);
 //              rail_outer_passes (creep-force updates of the rail deflection, 4);
 //              jacobian_outer_passes (the same in the vehicle's Jacobians, 1);
 //              fastsim_strips; fastsim_elements; creep_speed_min (m/s);
@@ -104,6 +107,8 @@ struct Scenario {
   double track_start = 0.0;                  // m
   std::filesystem::path irregularity_file;   // empty: none
   std::filesystem::path rail_stiffness_file; // empty: the contact's constants (vehicles)
+  std::filesystem::path friction_file;       // empty: the friction law's f_r, f_s (vehicles)
+  bool friction_of_time = false;             // the friction file's first column is t (s), else s (m)
   double irregularity_scale = 1.0;
   bool speed_controller = false;
   double controller_gain = -1.0;             // N s/m; < 0: twice the vehicle's mass per second

@@ -25,6 +25,7 @@
 
 #include "flange/runtime/force_elements.h"
 #include "flange/runtime/integrator.h"
+#include "flange/runtime/rail_friction.h"
 #include "flange/runtime/rail_irregularities.h"
 #include "flange/runtime/rail_stiffness.h"
 #include "flange/runtime/sensor.h"
@@ -102,6 +103,7 @@ struct TrackInput {
   TrackGeometry geometry;               // tangent unless given
   RailIrregularities irregularities;    // none unless given
   RailStiffness stiffness;              // the contact settings' constants unless given
+  RailFriction friction;                // the contact settings' friction law's f_r, f_s unless given
   double start = 0;                     // m
 };
 

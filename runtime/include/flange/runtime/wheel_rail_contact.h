@@ -76,6 +76,10 @@ struct WheelsetMotion {
   std::array<double, 2> rail_vertical_stiffness{}, rail_lateral_stiffness{};
   // each wheel's spin beyond omega (a twisting axle or independent wheels), rad/s
   std::array<double, 2> wheel_spin{};
+  // each rail's running-surface and side friction coefficients here where
+  // they vary along the track or in time (rail_friction.h); < 0: the
+  // settings' friction law's
+  std::array<double, 2> friction_running{-1.0, -1.0}, friction_side{-1.0, -1.0};
 };
 
 struct ContactResult {
