@@ -53,6 +53,21 @@ struct Reader {
     if (auto v = n->value<bool>()) return *v;
     throw InputError(file, AtLine(n->source().begin.line), section + "." + key + " must be true or false");
   }
+  // [x, y, z] (m, vehicle frame); none: fallback
+  std::optional<Eigen::Vector3d> Point(const char* key, std::optional<Eigen::Vector3d> fallback = {}) {
+    used.insert(key);
+    const toml::node* n = t ? t->get(key) : nullptr;
+    if (!n) return fallback;
+    const toml::array* a = n->as_array();
+    Eigen::Vector3d p;
+    for (std::size_t k = 0; a && a->size() == 3 && k < 3; ++k) {
+      const auto v = (*a)[k].value<double>();
+      if (!v) break;
+      p[static_cast<Eigen::Index>(k)] = *v;
+      if (k == 2) return p;
+    }
+    throw InputError(file, AtLine(n->source().begin.line), section + "." + key + " must be [x, y, z] (m, vehicle frame)");
+  }
   void Done() {
     if (!t) return;
     for (const auto& [k, v] : *t)
@@ -287,15 +302,9 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
         throw InputError(file, AtLine(ct->source().begin.line), "coupler.axis: expected time or distance, got '" + axis + "'");
       c.of_distance = axis == "distance";
       c.sign = cr.Bool("change_sign", false) ? -1.0 : 1.0;
-      cr.used.insert("point");
-      const toml::array* pt = ct->get("point") ? ct->get("point")->as_array() : nullptr;
-      if (!pt || pt->size() != 3)
-        throw InputError(file, AtLine(ct->source().begin.line), "coupler.point must be [x, y, z] (m, vehicle frame)");
-      for (std::size_t k = 0; k < 3; ++k) {
-        const auto v = (*pt)[k].value<double>();
-        if (!v) throw InputError(file, AtLine(ct->source().begin.line), "coupler.point must hold numbers");
-        c.point[static_cast<Eigen::Index>(k)] = *v;
-      }
+      const std::optional<Eigen::Vector3d> point = cr.Point("point");
+      if (!point) throw InputError(file, AtLine(ct->source().begin.line), "coupler.point must be [x, y, z] (m, vehicle frame)");
+      c.point = *point;
       const char* keys[3] = {"fx", "fy", "fz"};
       for (std::size_t k = 0; k < 3; ++k) {
         const std::string f = cr.Str(keys[k], "");
@@ -404,14 +413,16 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
       throw InputError(file, "run.initial_state", "no such file: " + s.initial_state.string());
   }
   s.controller_gain = run.Num("controller_gain", s.controller_gain);
+  s.controller_body = run.Str("controller_body", "");
+  s.controller_point = run.Point("controller_point");
   if (run.t && run.t->contains("controller_gain") && !(s.controller_gain >= 0.0))
     throw InputError(file, "run.controller_gain", "must be >= 0");
   run.Done();
   if (s.vehicle == "wheelset" && (s.rest || s.block_wheelsets || s.settle_energy > 0.0 || !s.save_state.empty() ||
                                   !s.initial_state.empty() || s.profile || !s.couplers.empty() ||
-                                  !s.wheel_forms.empty()))
+                                  !s.wheel_forms.empty() || !s.controller_body.empty() || s.controller_point))
     throw InputError(file, "vehicle.type",
-                     "rest runs, speed profiles, couplers, wheel forms, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
+                     "rest runs, speed profiles, couplers, wheel forms, controller points, settling and state files need a vehicle; use type = \"file\" with a vehicle file "
                      "(e.g. free_wheelset.toml)");
   Positive(file, "run.duration", s.duration);
   Positive(file, "run.output_step", s.output_step);
@@ -624,6 +635,14 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
     double mass = 0.0;
     for (const BodyDef& b : model.bodies) mass += b.mass;
     model.speed_control_gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
+    if (!s.controller_body.empty()) {
+      const auto it = std::find_if(model.bodies.begin(), model.bodies.end(),
+                                   [&](const BodyDef& b) { return b.name == s.controller_body; });
+      if (it == model.bodies.end())
+        throw InputError(s.file.string(), "run.controller_body", "no body '" + s.controller_body + "' in the vehicle");
+      model.controlled_body = static_cast<int>(it - model.bodies.begin());
+    }
+    model.control_point = s.controller_point;
   }
   const VehicleDynamics v(model, table, LoadTrack(s, model), s.profile);
   const VehicleModel& m = v.model();

@@ -275,8 +275,16 @@ double VehicleDynamics::KineticEnergy(const double* x) const {
   return e;
 }
 
+Vec3 VehicleDynamics::ControlArm() const {
+  const BodyDef& b = model_.bodies[static_cast<std::size_t>(model_.controlled_body)];
+  return model_.control_point ? Vec3(*model_.control_point - b.position) : Vec3::Zero();
+}
+
 double VehicleDynamics::ControlForce(const double* x) const {
-  return -model_.speed_control_gain * x[12 * model_.controlled_body + 6];
+  // the point's speed along x beyond the frame's: u + (w x r)_x
+  const double* q = x + 12 * model_.controlled_body;
+  const Vec3 r = ControlArm();
+  return -model_.speed_control_gain * (q[6] + q[10] * r.z() - q[11] * r.y());
 }
 
 WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
@@ -448,7 +456,11 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     force[i] = -b.mass * Vec3(frame.a, ac * cp + g * sp, g * cp - ac * sp);
     moment[i] = Vec3(0.0, 0.0, -b.izz * (v * v * p.curvature_rate + frame.a * p.curvature));
   }
-  force[model_.controlled_body].x() += ControlForce(x);
+  {
+    const Vec3 f(ControlForce(x), 0.0, 0.0);
+    force[model_.controlled_body] += f;
+    moment[model_.controlled_body] += ControlArm().cross(f);
+  }
   static const BodyDef kReference{};
   auto body = [&](int i) -> const BodyDef& { return i < 0 ? kReference : model_.bodies[static_cast<std::size_t>(i)]; };
   // frame at the element point seen from body i's frame

@@ -235,6 +235,23 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
   EXPECT_NE(ErrorOf(ScenarioFile("friction_axis = \"speed\"\n")).find("contact.friction_axis"), std::string::npos);
 }
 
+TEST(Scenario, ControllerPointIsReadAndChecked) {
+  // the point must be three numbers, the body one of the vehicle's
+  EXPECT_NE(ErrorOf(ScenarioFile("[run]\ncontroller_point = [1, 2]\n")).find("run.controller_point must be [x, y, z]"),
+            std::string::npos);
+  const Scenario s = ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\n"
+                                               "duration = 0.05\nspeed_mode = \"controller\"\ncontroller_body = \"bogie 9\"\n"
+                                               "controller_point = [0, 0, 2]\n"));
+  ASSERT_TRUE(s.controller_point.has_value());
+  EXPECT_EQ(s.controller_point->z(), 2.0);
+  try {
+    RunScenario(s, Dir() / "controller.h5");
+    ADD_FAILURE() << "accepted an unknown controller body";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.controller_body"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenario, FrameForcesCarryTheSprungMassInASteadyCurve) {
   // Vehicle 1 at 50 m/s in R 1200 m with 150 mm cant, started in the arc:
   // once settled, the wheelsets' frame forces H together hold the car body

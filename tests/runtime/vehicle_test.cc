@@ -158,6 +158,30 @@ VehicleModel BlockModel() {
   return m;
 }
 
+TEST(Vehicle, SpeedControllerActsAtItsPoint) {
+  // The block 0.1 m/s ahead of the frame and pitching at 0.02 rad/s, the
+  // controller (k = 1e4 N s/m) at 2 m above and 0.5 m left of its CG: the
+  // point runs at u + q r_z - r r_y = 0.1 + 0.02 * 2 = 0.14 m/s, so
+  // F = -1400 N along x. With no element on the block, F / m is its
+  // longitudinal acceleration and the arm's moment r x F its pitch and yaw
+  // accelerations, r_z F / Iyy and -r_y F / Izz (exact: nothing else acts
+  // along x or turns it on tangent track at constant speed)
+  VehicleModel m = BlockModel();
+  m.speed_control_gain = 1e4;
+  m.controlled_body = 1;
+  m.control_point = Eigen::Vector3d(5.0, 0.5, 3.0);
+  const VehicleDynamics v(m, Table());
+  std::vector<double> x = v.InitialState(), xdot(x.size());
+  x[12 + 6] = 0.1;
+  x[12 + 10] = 0.02;
+  ASSERT_EQ(v.Rhs(0.0, x.data(), xdot.data()), 0);
+  const double f = -1e4 * (0.1 + 0.02 * 2.0);
+  EXPECT_NEAR(v.ControlForce(x.data()), f, 1e-9);
+  EXPECT_NEAR(xdot[12 + 6], f / 1000.0, 1e-12);
+  EXPECT_NEAR(xdot[12 + 10], 2.0 * f / 100.0, 1e-12);
+  EXPECT_NEAR(xdot[12 + 11], -0.5 * f / 100.0, 1e-12);
+}
+
 TEST(ForceElements, BipolarVeeCarriesTheBlockAtItsExactSag) {
   // two springs from the track at (5, +-1, 2) to the block's centre at
   // (5, 0, 1), 45 degrees each, k = 1e6 N/m, with dampers to settle. At rest

@@ -33,6 +33,8 @@
 //              speed_profile = "profile.txt" (two columns: time s or distance m, speed),
 //              speed_profile_axis = "time" | "distance", speed_profile_units = "m/s" | "km/h";
 //              controller_gain (N s/m, default twice the vehicle's mass per second);
+//              controller_body (name, default the first body); controller_point
+//              ([x, y, z] m in the vehicle frame, default that body's CG);
 //              block_wheelsets (wheelsets' x and spin held, default in rest mode);
 //              settle_energy (J; finish once the kinetic energy stays below it for
 //              settle_time s; default 1e-3 in rest mode, else 0: off); settle_time (0.2);
@@ -112,6 +114,8 @@ struct Scenario {
   double irregularity_scale = 1.0;
   bool speed_controller = false;
   double controller_gain = -1.0;             // N s/m; < 0: twice the vehicle's mass per second
+  std::string controller_body;               // the body the controller drives; empty: the first
+  std::optional<Eigen::Vector3d> controller_point;  // vehicle frame (m); none: that body's CG
   std::optional<SpeedProfile> profile;       // speed_mode = "profile"
   bool rest = false;                         // speed_mode = "rest": v = 0
   bool block_wheelsets = false;              // hold the wheelsets' x and spin

@@ -68,9 +68,12 @@ struct VehicleModel {
   double speed = 0;                     // reference speed (m/s)
   double gravity = 9.81;
   // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the
-  // speed controller F = -k (v - v0) acts along x at body controlled_body's CG
+  // speed controller F = -k (v - v0) acts along x at body controlled_body's
+  // point control_point (vehicle frame, m; none: its CG), v being that
+  // point's speed
   double speed_control_gain = 0;        // k, N s/m
   int controlled_body = 0;
+  std::optional<Eigen::Vector3d> control_point;
   // v = 0 runs (§1.4.2.2.4): the wheelsets' longitudinal displacement and
   // spin are held, so that creep at rest cannot roll them away
   bool block_wheelsets = false;
@@ -153,6 +156,8 @@ class VehicleDynamics {
   double KineticEnergy(const double* x) const;
   // Speed-controller force along x (N), 0 in neutral mode.
   double ControlForce(const double* x) const;
+  // The controller's point from the controlled body's CG (m).
+  Eigen::Vector3d ControlArm() const;
   const VehicleModel& model() const { return model_; }
   const TrackInput& track() const { return track_; }
   const SpeedProfile& profile() const { return profile_; }
