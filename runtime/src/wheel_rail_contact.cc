@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "flange/runtime/hertz.h"
@@ -24,6 +25,9 @@ WheelRailContact::WheelRailContact(const ContactTable& table, const ContactSetti
 
 struct WheelRailContact::RailState {
   ContactLookup look;
+  // where look was taken (the wheel's offset over the rail, its roll), so
+  // that a trial at the same lateral deflection reuses it
+  double look_dy = std::numeric_limits<double>::quiet_NaN(), look_dalpha = 0.0;
   double u = 0.0, dz = 0.0;                   // lateral (outward) and vertical (down) rail deflection, m
   std::array<double, 2> hertz{};              // K of N = K delta^(3/2), N/m^1.5 (0: no candidate)
   std::array<double, 2> patch_a{}, patch_b{}; // semi-axes at the reference load, m
@@ -48,7 +52,11 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
                                const std::array<double, 2>& ratio, const std::array<double, 2>* hertz,
                                const RailSprings& springs, RailState* st) const {
   const double sign = side == 0 ? 1.0 : -1.0;
-  st->look = table_.Lookup(static_cast<WheelSide>(side), dy + u, dalpha);
+  if (!(st->look_dy == dy + u && st->look_dalpha == dalpha)) {
+    st->look = table_.Lookup(static_cast<WheelSide>(side), dy + u, dalpha);
+    st->look_dy = dy + u;
+    st->look_dalpha = dalpha;
+  }
   st->u = u;
   st->dz = 0.0;
   st->outward = 0.0;
@@ -117,9 +125,9 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
 double WheelRailContact::RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
                                         double lateral_rate, const std::array<double, 2>& ratio,
                                         const std::array<double, 2>& hertz, const RailSprings& springs,
-                                        double guess) const {
+                                        double guess, RailState* trial) const {
   const double k = springs.lateral, damping = s_.rail_lateral_damping * lateral_rate;
-  RailState st;
+  RailState& st = *trial;
   // the rail giving way outward by u moves the wheel over it by +u in dy
   auto residual = [&](double u) {
     Deflect(side, dy, dalpha, height, height_rate, u, ratio, &hertz, springs, &st);
@@ -270,7 +278,10 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetCon
         const ContactResult& r = wheel[k];
         ratio[k] = r.active ? std::clamp(r.fy / r.normal, -r.friction, r.friction) : 0.0;
       }
-      u = RailDeflection(side, dy, dalpha, height, height_rate, lateral_rate, ratio, st.hertz, springs, u);
+      // (st's lookup at the guess u is reused, and the last trial's at the
+      // returned u by the Deflect that follows)
+      const std::array<double, 2> hertz = st.hertz;
+      u = RailDeflection(side, dy, dalpha, height, height_rate, lateral_rate, ratio, hertz, springs, u, &st);
       Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, springs, &st);
       Finish(m, axle, side, st, &wheel);
     }

@@ -141,10 +141,11 @@ class WheelRailContact {
   // Lateral rail deflection u (m) with k_y u + share d_y rate equal to the
   // wheel's outward load (rate: the wheel's lateral velocity toward the
   // rail's outside, share: the flange's part of the normal load), searched
-  // from guess (the previous pass's).
+  // from guess (the previous pass's); trial holds the trials (its last the
+  // returned u's, with its table lookup).
   double RailDeflection(int side, double dy, double dalpha, double height, double height_rate, double lateral_rate,
                         const std::array<double, 2>& ratio, const std::array<double, 2>& hertz, const RailSprings& k,
-                        double guess) const;
+                        double guess, RailState* trial) const;
   // the wheelset's yaw and roll, once per evaluation
   struct Axle {
     explicit Axle(const WheelsetMotion& m);
