@@ -457,6 +457,13 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
 
 namespace {
 
+// the vehicle's body named `name`, or an InputError for the scenario key
+int BodyIndex(const VehicleModel& model, const std::string& name, const Scenario& s, const char* key) {
+  const auto it = std::find_if(model.bodies.begin(), model.bodies.end(), [&](const BodyDef& b) { return b.name == name; });
+  if (it == model.bodies.end()) throw InputError(s.file.string(), key, "no body '" + name + "' in the vehicle");
+  return static_cast<int>(it - model.bodies.begin());
+}
+
 // the flange angle, friction and Nadal limit each wheel's criteria use
 void WriteLimits(h5::Writer& out, const ContactTable& table, const ContactSettings& contact) {
   for (WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
@@ -617,9 +624,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   for (const CouplerInput& c : s.couplers) {
     ExternalForce e;
     e.name = c.name;
-    const auto it = std::find_if(model.bodies.begin(), model.bodies.end(), [&](const BodyDef& b) { return b.name == c.body; });
-    if (it == model.bodies.end()) throw InputError(s.file.string(), "coupler.body", "no body '" + c.body + "' in the vehicle");
-    e.body = static_cast<int>(it - model.bodies.begin());
+    e.body = BodyIndex(model, c.body, s, "coupler.body");
     e.point = c.point;
     e.of_distance = c.of_distance;
     e.sign = c.sign;
@@ -635,13 +640,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
     double mass = 0.0;
     for (const BodyDef& b : model.bodies) mass += b.mass;
     model.speed_control_gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
-    if (!s.controller_body.empty()) {
-      const auto it = std::find_if(model.bodies.begin(), model.bodies.end(),
-                                   [&](const BodyDef& b) { return b.name == s.controller_body; });
-      if (it == model.bodies.end())
-        throw InputError(s.file.string(), "run.controller_body", "no body '" + s.controller_body + "' in the vehicle");
-      model.controlled_body = static_cast<int>(it - model.bodies.begin());
-    }
+    if (!s.controller_body.empty()) model.controlled_body = BodyIndex(model, s.controller_body, s, "run.controller_body");
     model.control_point = s.controller_point;
   }
   const VehicleDynamics v(model, table, LoadTrack(s, model), s.profile);
