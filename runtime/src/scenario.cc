@@ -111,9 +111,22 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
       t = root[sec].as_table();
     }
     from_command_line.insert(sec + "." + key);
-    if (const auto num = ParseNumber(val)) t->insert_or_assign(key, *num);
-    else if (val == "true" || val == "false") t->insert_or_assign(key, val == "true");
-    else t->insert_or_assign(key, val);
+    if (const auto num = ParseNumber(val)) {
+      t->insert_or_assign(key, *num);
+    } else if (val == "true" || val == "false") {
+      t->insert_or_assign(key, val == "true");
+    } else if (!val.empty() && val.front() == '[') {
+      // an array, e.g. run.controller_point=[0,0,2], in TOML's syntax
+      toml::table parsed;
+      try {
+        parsed = toml::parse("v = " + val);
+      } catch (const toml::parse_error&) {
+        throw InputError("<command line>", "--set", "'" + val + "' is not a TOML array, in '" + o + "'");
+      }
+      t->insert_or_assign(key, *parsed["v"].as_array());
+    } else {
+      t->insert_or_assign(key, val);
+    }
   }
   auto resolve = [&](const std::string& key, const std::string& p) {
     const std::filesystem::path fp(p);

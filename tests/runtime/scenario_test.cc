@@ -244,6 +244,12 @@ TEST(Scenario, ControllerPointIsReadAndChecked) {
                                                "controller_point = [0, 0, 2]\n"));
   ASSERT_TRUE(s.controller_point.has_value());
   EXPECT_EQ(s.controller_point->z(), 2.0);
+  // the command line sets arrays in TOML's syntax
+  const Scenario set =
+      ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n"), {"run.controller_point=[1, 0.5, 3]"});
+  ASSERT_TRUE(set.controller_point.has_value());
+  EXPECT_EQ(*set.controller_point, Eigen::Vector3d(1.0, 0.5, 3.0));
+  EXPECT_NE(ErrorOf(ScenarioFile(""), {"run.controller_point=[1, 2"}).find("is not a TOML array"), std::string::npos);
   try {
     RunScenario(s, Dir() / "controller.h5");
     ADD_FAILURE() << "accepted an unknown controller body";
