@@ -94,8 +94,9 @@ TEST(WheelsetDynamics, RightHandSideDoesNotAllocate) {
 }
 
 TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
-  // Vehicle 1 in a canted curve with irregularities: the frame offsets,
-  // track and irregularity lookups all run on the stack
+  // Vehicle 1 in a canted curve with irregularities, rail stiffness and
+  // friction along the track: the frame offsets and the track, irregularity,
+  // stiffness and friction lookups all run on the stack
   IrregularityFileData d;
   for (int i = 0; i <= 400; ++i) {
     d.s.push_back(0.25 * i);
@@ -110,6 +111,12 @@ TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
   TrackInput track;
   track.geometry = TrackGeometry::FromCurve(c);
   track.irregularities = RailIrregularities(d, 1.0);
+  // stiffness and friction varying along the track
+  for (int side = 0; side < 2; ++side) {
+    track.stiffness.vertical[static_cast<std::size_t>(side)] = Curve{{0.0, 100.0}, {4e7, 5e7}, true};
+    track.friction.running[static_cast<std::size_t>(side)] = Curve{{0.0, 100.0}, {0.3, 0.2}, true};
+    track.friction.side[static_cast<std::size_t>(side)] = Curve{{0.0, 100.0}, {0.3, 0.1}, true};
+  }
   track.start = 40.0;  // in the entry transition
   for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach, CreepModel::kMueller,
                        CreepModel::kMinov}) {
