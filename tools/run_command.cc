@@ -15,6 +15,7 @@ RunCommand::RunCommand(CLI::App& parent) {
   app_->add_option("scenario", scenario_, "scenario file (TOML, see docs/commands/run.md)");
   app_->add_option("-o,--out", out_, "results HDF5 file");
   app_->add_option("--set", sets_, "override section.key=value, e.g. run.speed=5");
+  app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
   app_->add_option("--check", check_, "check a results file's schema (units, descriptions, finite values) instead of running");
 }
 
@@ -26,7 +27,7 @@ int RunCommand::Run() {
   }
   if (scenario_.empty() || out_.empty()) throw std::invalid_argument("a scenario file and -o results.h5 are required (see --help)");
   const runtime::Scenario s = runtime::ReadScenario(scenario_, sets_);
-  const runtime::RunSummary r = runtime::RunScenario(s, out_);
+  const runtime::RunSummary r = runtime::RunScenario(s, out_, quiet_ ? runtime::ProgressFunction{} : runtime::TerminalProgress());
   std::fputs(flange::runtime::FormatRunSummary(scenario_, r, out_).c_str(), stdout);
   return r.ok ? kExitOk : 1;
 }

@@ -16,6 +16,7 @@ class RunCommand {
   CLI::App* app_{};
   std::string scenario_, out_, check_;
   std::vector<std::string> sets_;
+  bool quiet_ = false;
 };
 
 }  // namespace flange::cli

@@ -12,9 +12,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("flange-run ") + FLANGE_VERSION);
   std::string scenario, out, check;
   std::vector<std::string> sets;
+  bool quiet = false;
   app.add_option("scenario", scenario, "scenario file (TOML, see docs/commands/run.md)");
   app.add_option("-o,--out", out, "results HDF5 file");
   app.add_option("--set", sets, "override section.key=value, e.g. run.speed=5");
+  app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   app.add_option("--check", check, "check a results file's schema (units, descriptions, finite values) instead of running");
   app.footer("Examples:\n  flange-run scenario.toml -o results.h5 --set run.speed_kmh=160\n  flange-run --check results.h5");
   try {
@@ -35,7 +37,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     const flange::runtime::Scenario s = flange::runtime::ReadScenario(scenario, sets);
-    const flange::runtime::RunSummary r = flange::runtime::RunScenario(s, out);
+    const flange::runtime::RunSummary r = flange::runtime::RunScenario(
+        s, out, quiet ? flange::runtime::ProgressFunction{} : flange::runtime::TerminalProgress());
     std::fputs(flange::runtime::FormatRunSummary(scenario, r, out).c_str(), stdout);
     return r.ok ? 0 : 1;
   } catch (const flange::InputError& e) {

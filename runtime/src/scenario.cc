@@ -10,8 +10,11 @@
 #include <chrono>
 #include <functional>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <set>
+
+#include <unistd.h>
 
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/column_file.h"
@@ -527,8 +530,15 @@ struct Stop {
   bool ok = false;
 };
 void RunLoop(const Scenario& s, Integrator& in, double* x, const std::function<void(double)>& record,
-             const std::function<Stop(double)>& check, RunSummary* sum) {
+             const std::function<Stop(double)>& check, const SpeedProfile& frame, const ProgressFunction& progress,
+             RunSummary* sum) {
   const auto start = std::chrono::steady_clock::now();
+  auto report = [&](double t, bool last) {
+    if (!progress) return;
+    const SpeedProfile::Point p = frame.At(t);
+    progress({t, s.duration, p.s, p.v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              last});
+  };
   record(0.0);
   sum->status = "completed";
   sum->ok = true;
@@ -543,12 +553,14 @@ void RunLoop(const Scenario& s, Integrator& in, double* x, const std::function<v
     }
     record(t);
     sum->simulated = t;
+    report(t, false);
     if (const Stop stop = check(t); !stop.status.empty()) {
       sum->status = stop.status;
       sum->ok = stop.ok;
       break;
     }
   }
+  report(sum->simulated, true);
   sum->wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum->stats = in.Stats();
 }
@@ -605,7 +617,8 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   return in;
 }
 
-RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::filesystem::path& results) {
+RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::filesystem::path& results,
+                      const ProgressFunction& progress) {
   VehicleModel model = s.vehicle == "file"
                            ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
                            : ManchesterVehicle1(s.wheelset.contact, s.wheelset.speed);
@@ -702,7 +715,7 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
     }
     return {};
   };
-  RunLoop(s, in, x.data(), record, check, &sum);
+  RunLoop(s, in, x.data(), record, check, v.profile(), progress, &sum);
   if (!s.save_state.empty() && sum.ok) WriteStateFile(s.save_state, {m.name, sum.simulated, x, static_cast<int>(m.bodies.size())}, s.text);
   h5::Writer out(results, "results", 1);
   rec.Write(out);
@@ -714,7 +727,8 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   return sum;
 }
 
-RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::filesystem::path& results) {
+RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::filesystem::path& results,
+                       const ProgressFunction& progress) {
   const WheelsetDynamics w(table, s.wheelset);
   std::array<double, WheelsetDynamics::kStates> x = w.InitialState(s.initial_lateral);
   IntegratorOptions solver = s.solver;
@@ -746,7 +760,8 @@ RunSummary RunWheelset(const Scenario& s, const ContactTable& table, const std::
     for (std::size_t side = 0; side < 2; ++side) wheel[side].Record(c, vref, dt, p.speed * t, &sum);
     sum.max_lateral = std::max(sum.max_lateral, std::abs(x[0]));
   };
-  RunLoop(s, in, x.data(), record, [&](double t) { return BeyondTable(table, x[0], x[0]) ? Derailed(t) : Stop{}; }, &sum);
+  RunLoop(s, in, x.data(), record, [&](double t) { return BeyondTable(table, x[0], x[0]) ? Derailed(t) : Stop{}; },
+          SpeedProfile(s.wheelset.speed), progress, &sum);
   h5::Writer out(results, "results", 1);
   WriteTime(out, time, s.wheelset.speed);
   for (int i = 0; i < WheelsetDynamics::kStates; ++i)
@@ -771,9 +786,28 @@ std::string FormatRunSummary(const std::string& scenario, const RunSummary& r, c
   return buf;
 }
 
-RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results) {
+RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress) {
   const ContactTable table = ContactTable::Load(s.table, s.jump_limit);
-  return s.vehicle == "wheelset" ? RunWheelset(s, table, results) : RunVehicle(s, table, results);
+  return s.vehicle == "wheelset" ? RunWheelset(s, table, results, progress) : RunVehicle(s, table, results, progress);
+}
+
+ProgressFunction TerminalProgress() {
+  if (!isatty(2)) return {};
+  auto last = std::make_shared<double>(-1.0);
+  return [last](const RunProgress& p) {
+    if (!p.last && p.wall - *last < 0.5) return;
+    *last = p.wall;
+    std::fprintf(stderr, "\rrun: %s   ", FormatRunProgress(p).c_str());
+    if (p.last) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
+}
+
+std::string FormatRunProgress(const RunProgress& p) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "t %.2f / %.2f s, s %.1f m, v %.2f m/s, %.1fx real time", p.t, p.duration, p.distance,
+                p.speed, p.wall > 0.0 ? p.t / p.wall : 0.0);
+  return buf;
 }
 
 }  // namespace flange::runtime

@@ -76,6 +76,29 @@ TEST(Scenario, EveryNewtonMatrixLayoutRunsTheWheelset) {
   }
 }
 
+TEST(Scenario, ProgressSeesEveryOutputStep) {
+  // 0.2 s at 10 m/s in 5 ms steps: 40 reports, the frame at s = v t, and
+  // the end once more
+  const Scenario s = ReadScenario(ScenarioFile("[vehicle]\naxle_load = 1e5\n[run]\nspeed = 10\nduration = 0.2\n"));
+  std::vector<RunProgress> seen;
+  RunScenario(s, Dir() / "progress.h5", [&](const RunProgress& p) { seen.push_back(p); });
+  ASSERT_EQ(seen.size(), 41u);
+  EXPECT_TRUE(seen.back().last);
+  EXPECT_EQ(seen.back().t, 0.2);
+  seen.pop_back();
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_FALSE(seen[i].last);
+    EXPECT_NEAR(seen[i].t, 0.005 * static_cast<double>(i + 1), 1e-12);
+    EXPECT_NEAR(seen[i].distance, 10.0 * seen[i].t, 1e-9);
+    EXPECT_EQ(seen[i].speed, 10.0);
+    EXPECT_EQ(seen[i].duration, 0.2);
+    if (i > 0) {
+      EXPECT_GE(seen[i].wall, seen[i - 1].wall);
+    }
+  }
+  EXPECT_EQ(FormatRunProgress({5.2, 20.0, 260.0, 50.0, 0.5}), "t 5.20 / 20.00 s, s 260.0 m, v 50.00 m/s, 10.4x real time");
+}
+
 TEST(Scenario, ShortRunWritesACompleteResultsFile) {
   const Scenario s = ReadScenario(ScenarioFile("[vehicle]\naxle_load = 1e5\n[run]\nspeed = 10\nduration = 0.2\n"),
                                   {"run.initial_lateral=0.001", "contact.creep_model=polach"});

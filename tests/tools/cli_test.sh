@@ -162,7 +162,7 @@ one_line_error "unknown key run.sped" run-key
 check run-table 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" --set contact.table="$tmp/none.h5" -o "$tmp/res3.h5"
 one_line_error "no such file" run-table
 [ -e "$tmp/res2.h5" ] && { echo "FAIL failed run left an output"; fails=$((fails+1)); }
-check run-vehicle 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=0.2 -o "$tmp/veh.h5"
+check run-vehicle 0 "$FLANGE" run -q "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=0.2 -o "$tmp/veh.h5"
 for m in mueller minov polach; do
   check "run-$m" 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set contact.creep_model=$m --set run.duration=0.2 -o "$tmp/veh_$m.h5"
 done

@@ -58,6 +58,7 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -142,8 +143,24 @@ struct RunSummary {
 // Two summary lines (status, real-time factor, solver counts, peak values).
 std::string FormatRunSummary(const std::string& scenario, const RunSummary& r, const std::string& results);
 
+// Where a run is, for progress reports: simulated time and duration (s), the
+// frame's distance travelled (m) and speed (m/s), the wall time so far (s);
+// last: the run has ended (completed or stopped), the final report.
+struct RunProgress {
+  double t = 0, duration = 0, distance = 0, speed = 0, wall = 0;
+  bool last = false;
+};
+using ProgressFunction = std::function<void(const RunProgress&)>;
+// "t 5.20 / 20.00 s, s 260.0 m, v 50.00 m/s, 9.8x real time"
+std::string FormatRunProgress(const RunProgress& p);
+// The command lines' report: that line on stderr, rewritten in place about
+// twice a second, when stderr is a terminal (nothing otherwise), ended by a
+// newline at the end of the run.
+ProgressFunction TerminalProgress();
+
 // Runs the scenario and writes the results file (results format, see
-// docs/formats.md), also when the run stops early.
-RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results);
+// docs/formats.md), also when the run stops early; progress, when given,
+// sees every output step and then once more the end (last).
+RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress = {});
 
 }  // namespace flange::runtime
