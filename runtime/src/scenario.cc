@@ -148,6 +148,11 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   if (s.vehicle != "wheelset" && s.vehicle != "manchester-vehicle1" && s.vehicle != "file")
     throw InputError(file, "vehicle.type",
                      "expected \"wheelset\", \"manchester-vehicle1\" or \"file\", got '" + s.vehicle + "'");
+  // the profiles this run's vehicle runs on, instead of those its file names
+  s.wheel_profile = veh.Str("wheel_profile", "");
+  s.rail_profile = veh.Str("rail_profile", "");
+  if (s.vehicle == "wheelset" && (!s.wheel_profile.empty() || !s.rail_profile.empty()))
+    throw InputError(file, "vehicle.wheel_profile", "profile names are checked for vehicles (type \"file\" or \"manchester-vehicle1\")");
   if (s.vehicle == "file") {
     const std::string vf = veh.Str("file", "");
     if (vf.empty()) throw InputError(file, "vehicle.file", "type \"file\" needs file = \"vehicle.toml\"");
@@ -158,7 +163,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     if (const toml::table* vt = root["vehicle"].as_table())
       for (const auto& [k, v] : *vt) {
         const std::string key(k.str());
-        if (key == "type" || key == "file") continue;
+        if (key == "type" || key == "file" || key == "wheel_profile" || key == "rail_profile") continue;
         if (auto d = v.value<double>()) {
           s.vehicle_parameters[key] = FormatNumber(*d, 17);
         } else if (auto t = v.value<std::string>()) {
@@ -622,6 +627,11 @@ RunSummary RunVehicle(const Scenario& s, const ContactTable& table, const std::f
   VehicleModel model = s.vehicle == "file"
                            ? ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.wheelset.contact, s.wheelset.speed)
                            : ManchesterVehicle1(s.wheelset.contact, s.wheelset.speed);
+  if (!s.wheel_profile.empty()) model.wheel_profile = s.wheel_profile;
+  if (!s.rail_profile.empty()) model.rail_profile = s.rail_profile;
+  if (const std::string why = TableMismatch(model, table); !why.empty())
+    throw InputError(s.table.string(), "", why + " (a table for the vehicle's profiles, or vehicle.wheel_profile / "
+                                              "vehicle.rail_profile in the scenario to run it on this one)");
   model.block_wheelsets = s.block_wheelsets;
   if (!s.wheel_forms.empty()) {
     const double r0 = table.data().r0_m;

@@ -3,6 +3,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <cstdio>
+#include <cctype>
 #include <stdexcept>
 
 namespace flange::runtime {
@@ -46,6 +49,37 @@ bool VehicleModel::IsValid(std::string* error) const {
       return fail("friction element '" + f.name + "' is malformed (force >= 0, velocity > 0, known bodies)");
   if (Wheelsets().empty()) return fail("vehicle has no wheelset");
   return true;
+}
+
+namespace {
+
+std::string Lower(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+}  // namespace
+
+std::string TableMismatch(const VehicleModel& model, const ContactTable& table) {
+  const ContactTableData& d = table.data();
+  const char* side_name[2] = {"left", "right"};
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::string wheel = d.side[side].wheel.name, rail = d.side[side].rail.name;
+    if (!model.wheel_profile.empty() && Lower(model.wheel_profile) != Lower(wheel))
+      return std::string("the table's ") + side_name[side] + " wheel profile is '" + wheel + "' but vehicle '" +
+             model.name + "' runs on '" + model.wheel_profile + "'";
+    if (!model.rail_profile.empty() && Lower(model.rail_profile) != Lower(rail))
+      return std::string("the table's ") + side_name[side] + " rail profile is '" + rail + "' but vehicle '" + model.name +
+             "' runs on '" + model.rail_profile + "'";
+  }
+  for (const BodyDef& b : model.bodies)
+    if (b.wheelset && std::abs(b.position.z() - d.r0_m) > 1e-3) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "wheelset '%s' has its centre at z = %.4f m but the table's wheels have r0 = %.4f m",
+                    b.name.c_str(), b.position.z(), d.r0_m);
+      return buf;
+    }
+  return "";
 }
 
 int VehicleModel::SeriesDampers() const {
@@ -110,6 +144,8 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
   // ../shared/reference-data/vehicles/manchester-vehicle1.md
   VehicleModel m;
   m.name = "Manchester benchmark Vehicle 1";
+  m.wheel_profile = "s1002";  // on UIC60, EN 13674-1's 60E1
+  m.rail_profile = "60e1";
   m.speed = speed;
   m.contact = contact;
   m.bodies.push_back({"car body", 32000.0, 56800.0, 1970000.0, 1970000.0, Vec3(0.0, 0.0, 1.8), false});

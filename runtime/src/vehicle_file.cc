@@ -88,7 +88,9 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   } catch (const toml::parse_error& e) {
     throw InputError(c.file, AtLine(e.source().begin.line), std::string(e.description()));
   }
-  c.OnlyKeys(root, {"name", "source", "parameters", "body", "element", "bump_stop", "bipolar", "friction", "sensor", "load"}, "vehicle");
+  c.OnlyKeys(root, {"name", "source", "profiles", "parameters", "body", "element", "bump_stop", "bipolar", "friction", "sensor",
+                    "load"},
+             "vehicle");
   if (const toml::table* p = root["parameters"].as_table())
     for (const auto& [k, v] : *p) {
       if (auto d = v.value<double>()) {
@@ -103,6 +105,18 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   }
   VehicleModel m;
   m.name = root["name"].value_or(path.stem().string());
+  // the wheel and rail profiles the vehicle runs on, checked against the
+  // run's contact table
+  if (const toml::node* pn = root.get("profiles")) {
+    const toml::table* p = pn->as_table();
+    if (!p) throw InputError(c.file, AtLine(pn->source().begin.line), "[profiles] must be a table: wheel = \"...\", rail = \"...\"");
+    c.OnlyKeys(*p, {"wheel", "rail"}, "profiles");
+    for (const char* key : {"wheel", "rail"})
+      if (const toml::node* v = p->get(key); v && !v->is_string())
+        throw InputError(c.file, AtLine(v->source().begin.line), std::string("profiles.") + key + " must be a profile name");
+    m.wheel_profile = (*p)["wheel"].value_or(std::string());
+    m.rail_profile = (*p)["rail"].value_or(std::string());
+  }
   m.speed = speed;
   m.contact = contact;
   std::map<std::string, int> index;

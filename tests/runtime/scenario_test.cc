@@ -258,6 +258,35 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
   EXPECT_NE(ErrorOf(ScenarioFile("friction_axis = \"speed\"\n")).find("contact.friction_axis"), std::string::npos);
 }
 
+TEST(Scenario, TableForOtherProfilesThanTheVehicleSaysIsRefused) {
+  // Vehicle 1 runs on S1002 / 60E1: a table whose wheels are another
+  // profile is refused before the run, naming the table file and both
+  // profiles; the scenario can say the vehicle runs on that profile
+  ContactTableData worn = contact::testing::S1002On60E1Table();
+  for (ContactTableSide& side : worn.side) side.wheel.name = "worn s1002";
+  WriteContactTable(Dir() / "worn.h5", worn);
+  const std::string run = "[run]\nspeed = 10\nduration = 0.02\n";
+  const std::string file =
+      "type = \"file\"\nfile = \"" + (std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml").string() + "\"";
+  for (const std::string& type : {std::string("type = \"manchester-vehicle1\""), file}) {
+    const Scenario s = ReadScenario(ScenarioFile(std::string("[vehicle]\n") + type + "\n" + run), {"contact.table=" + (Dir() / "worn.h5").string()});
+    std::filesystem::remove(Dir() / "worn_run.h5");
+    try {
+      RunScenario(s, Dir() / "worn_run.h5");
+      ADD_FAILURE() << "ran Vehicle 1 on another wheel profile (" << type << ")";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("worn.h5"), std::string::npos) << what;
+      EXPECT_NE(what.find("wheel profile is 'worn s1002' but vehicle 'Manchester benchmark Vehicle 1' runs on 's1002'"),
+                std::string::npos) << what;
+    }
+    EXPECT_FALSE(std::filesystem::exists(Dir() / "worn_run.h5"));
+    const Scenario said = ReadScenario(ScenarioFile(std::string("[vehicle]\n") + type + "\nwheel_profile = \"Worn S1002\"\n" + run),
+                                       {"contact.table=" + (Dir() / "worn.h5").string()});
+    EXPECT_TRUE(RunScenario(said, Dir() / "worn_run.h5").ok) << type;
+  }
+}
+
 TEST(Scenario, ControllerPointIsReadAndChecked) {
   // the point must be three numbers, the body one of the vehicle's
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\ncontroller_point = [1, 2]\n")).find("run.controller_point must be [x, y, z]"),

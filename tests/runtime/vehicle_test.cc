@@ -158,6 +158,26 @@ VehicleModel BlockModel() {
   return m;
 }
 
+TEST(Vehicle, TableMustFitTheVehiclesProfilesAndRadius) {
+  // Vehicle 1 says S1002 on 60E1 (names compared without case) with its
+  // wheelset centres at r0 = 0.46 m, as the table has them
+  ContactSettings c;
+  VehicleModel m = ManchesterVehicle1(c, 10.0);
+  EXPECT_EQ(TableMismatch(m, Table()), "");
+  m.wheel_profile = "S1002";
+  EXPECT_EQ(TableMismatch(m, Table()), "");
+  m.rail_profile = "uic54";
+  EXPECT_NE(TableMismatch(m, Table()).find("the table's left rail profile is '60e1' but vehicle 'Manchester benchmark "
+                                           "Vehicle 1' runs on 'uic54'"),
+            std::string::npos);
+  m.rail_profile.clear();
+  m.bodies[4].position.z() += 2e-3;  // a wheelset 2 mm higher: a larger wheel than the table's
+  EXPECT_NE(TableMismatch(m, Table()).find("wheelset 'wheelset 2' has its centre at z = 0.4620 m but the table's "
+                                           "wheels have r0 = 0.4600 m"),
+            std::string::npos)
+      << TableMismatch(m, Table());
+}
+
 TEST(Vehicle, SpeedControllerActsAtItsPoint) {
   // The block 0.1 m/s ahead of the frame and pitching at 0.02 rad/s, the
   // controller (k = 1e4 N s/m) at 2 m above and 0.5 m left of its CG: the

@@ -109,6 +109,7 @@ struct Scenario {
   SimpleCurve curve;
   double track_start = 0.0;                  // m
   std::filesystem::path irregularity_file;   // empty: none
+  std::string wheel_profile, rail_profile;   // vehicles: instead of those the vehicle names (empty: its own)
   std::filesystem::path rail_stiffness_file; // empty: the contact's constants (vehicles)
   std::filesystem::path friction_file;       // empty: the friction law's f_r, f_s (vehicles)
   bool friction_of_time = false;             // the friction file's first column is t (s), else s (m)

@@ -54,6 +54,9 @@ struct BodyDef {
 
 struct VehicleModel {
   std::string name;
+  // the profiles its wheels run on (the contact table's wheel_name and
+  // rail_name must match; empty: not checked)
+  std::string wheel_profile, rail_profile;
   std::vector<BodyDef> bodies;
   std::vector<LinearElement> elements;
   std::vector<BumpStop> stops;
@@ -87,6 +90,12 @@ struct VehicleModel {
   int SeriesDampers() const;  // bipolar elements with a series stiffness
   std::vector<int> Wheelsets() const;
 };
+
+// Why the contact table does not fit the vehicle, or empty when it does:
+// each side's wheel and rail profile names against the model's (case
+// aside), and each wheelset's centre height against the table's nominal
+// rolling radius r0 (within 1 mm).
+std::string TableMismatch(const VehicleModel& model, const ContactTable& table);
 
 // Vertical preloads of the elements so that the nominal position is in
 // static equilibrium: for every body that is not a wheelset, the vertical
