@@ -168,6 +168,10 @@ for m in mueller minov polach; do
 done
 check run-vehicle-key 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set vehicle.mass=3 -o "$tmp/veh2.h5"
 one_line_error "no parameter 'mass' to override" run-vehicle-key
+# Vehicle 1 says S1002 on 60E1: the simplified table's wheel is refused before the run, unless the scenario says so
+check run-vehicle-profile 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/simplified.h5" --set run.duration=0.2 -o "$tmp/veh3.h5"
+one_line_error "wheel profile is 'simplified wheel" run-vehicle-profile
+[ ! -e "$tmp/veh3.h5" ] || { echo "FAIL run-vehicle-profile: a refused run left a file"; fails=$((fails+1)); }
 
 # the issue's Vehicle 1 cases: 20 s at 50 m/s with ERRI high irregularities,
 # on tangent track and through the R 1200 m curve with 150 mm cant; each
