@@ -19,12 +19,12 @@ bool FrictionLaw::IsValid(std::string* error) const {
   return true;
 }
 
-double FrictionLaw::At(double beta, double v, double f_r, double f_s) const {
+double FrictionLaw::At(double beta, double v) const {
   const double bb = std::abs(beta);
   double f0;
-  if (bb <= angle_from) f0 = f_r;
-  else if (bb >= angle_to) f0 = f_s;
-  else f0 = f_r + (f_s - f_r) * (bb - angle_from) / (angle_to - angle_from);
+  if (bb <= angle_from) f0 = running;
+  else if (bb >= angle_to) f0 = side;
+  else f0 = running + (side - running) * (bb - angle_from) / (angle_to - angle_from);
   return f0 * ((1.0 - a) * std::exp(-b * std::abs(v)) + a);
 }
 

@@ -16,6 +16,16 @@ double RailFriction::Side(int rail, double s, double t) const {
   return side[rail == 0 ? 0 : 1].At(axis == kDistance ? s : t);
 }
 
+RailFriction FrictionOfTrack(const TrackFileData& t) {
+  RailFriction f;
+  auto curve = [&](const std::vector<double>& y) { return Curve{t.s, y, true}; };
+  f.running = {curve(t.friction_left_running), curve(t.friction_right_running)};
+  f.side = {curve(t.friction_left_flange), curve(t.friction_right_flange)};
+  f.angle_from = curve(t.friction_angle_from);
+  f.angle_to = curve(t.friction_angle_to);
+  return f;
+}
+
 RailFriction ReadRailFrictionFile(const std::filesystem::path& file, RailFriction::Axis axis) {
   const std::vector<std::vector<double>> c = ReadColumnFile(file, 5);
   RailFriction f;

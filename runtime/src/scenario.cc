@@ -270,6 +270,12 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
     s.track_file = resolve("track.file", track_file);
     if (!std::filesystem::exists(s.track_file)) throw InputError(file, "track.file", "no such file: " + s.track_file.string());
   }
+  // the friction the track file carries along the track (flange track)
+  s.track_friction = trk.Bool("friction", false);
+  if (s.track_friction && track_file.empty())
+    throw InputError(file, "track.friction", "needs track.file (a file from flange track, which carries the friction)");
+  if (s.track_friction && !s.friction_file.empty())
+    throw InputError(file, "track.friction", "give either track.friction or contact.friction_file, not both");
   if (trk.t && trk.t->contains("radius")) {
     if (!track_file.empty()) throw InputError(file, "track", "give either track.file or an inline curve (radius ...), not both");
     SimpleCurve& c = s.curve;
@@ -588,7 +594,11 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   in.start = s.track_start;
   const std::string file = s.file.string();
   try {
-    if (!s.track_file.empty()) in.geometry = TrackGeometry::FromFile(ReadTrackFile(s.track_file));
+    if (!s.track_file.empty()) {
+    const TrackFileData t = ReadTrackFile(s.track_file);
+    in.geometry = TrackGeometry::FromFile(t);
+    if (s.track_friction) in.friction = FrictionOfTrack(t);
+  }
     if (s.inline_curve) in.geometry = TrackGeometry::FromCurve(s.curve);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.track_file.string(), "", e.what());

@@ -360,6 +360,10 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
       m.friction_running[i] = track_.friction.Running(side, s, t);
       m.friction_side[i] = track_.friction.Side(side, s, t);
     }
+  if (!track_.friction.angle_from.empty()) {
+    m.friction_angle_from = track_.friction.angle_from.At(s);
+    m.friction_angle_to = track_.friction.angle_to.At(s);
+  }
   if (!track_.stiffness.empty())
     for (int side = 0; side < 2; ++side) {
       const std::size_t i = static_cast<std::size_t>(side);

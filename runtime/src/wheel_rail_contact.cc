@@ -223,10 +223,15 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     in.a = r.a;
     in.b = r.b;
     in.normal_force = r.normal;
-    const FrictionLaw& law = s_.friction;
-    const double f_r = m.friction_running[si] >= 0.0 ? m.friction_running[si] : law.running;
-    const double f_s = m.friction_side[si] >= 0.0 ? m.friction_side[si] : law.side;
-    in.friction = r.friction = law.At(beta, std::hypot(r.xi, r.eta) * vref, f_r, f_s);
+    // the law with what varies along the track or in time here
+    FrictionLaw law = s_.friction;
+    if (m.friction_running[si] >= 0.0) law.running = m.friction_running[si];
+    if (m.friction_side[si] >= 0.0) law.side = m.friction_side[si];
+    if (m.friction_angle_from >= 0.0 && m.friction_angle_to > m.friction_angle_from) {
+      law.angle_from = m.friction_angle_from;
+      law.angle_to = m.friction_angle_to;
+    }
+    in.friction = r.friction = law.At(beta, std::hypot(r.xi, r.eta) * vref);
     in.material = s_.material;
     const Creepage cr{r.xi, r.eta, r.spin};
     CreepForce f;

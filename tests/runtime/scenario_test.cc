@@ -12,6 +12,7 @@
 #include "flange/contact/table.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/track_file.h"
 #include "profiles/contact/fixtures.h"
 
 namespace flange::runtime {
@@ -256,6 +257,42 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
     EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
   }
   EXPECT_NE(ErrorOf(ScenarioFile("friction_axis = \"speed\"\n")).find("contact.friction_axis"), std::string::npos);
+}
+
+TEST(Scenario, TrackFileFrictionActsWhenAsked) {
+  // a 1 km tangent track file with lubricated conditions: left running 0.2
+  // and side 0.1, right 0.35 and 0.15, the transition from 0.5 to 0.6 rad.
+  // With track.friction the treads (a few degrees) report the running
+  // values exactly (A = 1: no sliding decrease); without, the law's 0.3
+  TrackFileData t;
+  t.name = "lubricated tangent";
+  t.s = {0.0, 1000.0};
+  t.x = {0.0, 1000.0};
+  t.y = t.z = t.heading = t.curvature = t.cant_left = t.cant_right = t.widening = t.grade = {0.0, 0.0};
+  t.friction_left_running = {0.2, 0.2};
+  t.friction_left_flange = {0.1, 0.1};
+  t.friction_right_running = {0.35, 0.35};
+  t.friction_right_flange = {0.15, 0.15};
+  t.friction_angle_from = {0.5, 0.5};
+  t.friction_angle_to = {0.6, 0.6};
+  WriteTrackFile(Dir() / "lubricated.h5", t);
+  const std::string body = "[vehicle]\ntype = \"manchester-vehicle1\"\n[track]\nfile = \"lubricated.h5\"\nstart = 20\n"
+                           "[run]\nspeed = 10\nduration = 0.1\n";
+  for (bool use : {true, false}) {
+    const Scenario s = ReadScenario(ScenarioFile(body), {std::string("track.friction=") + (use ? "true" : "false")});
+    ASSERT_TRUE(RunScenario(s, Dir() / "lubricated_run.h5").ok);
+    h5::Reader f(Dir() / "lubricated_run.h5", "results", 1);
+    for (int k = 1; k <= 4; ++k) {
+      const std::string w = "/wheelset" + std::to_string(k);
+      EXPECT_NEAR(f.ReadDataset(w + "/left/tread/friction").values.back(), use ? 0.2 : 0.3, 1e-12) << k;
+      EXPECT_NEAR(f.ReadDataset(w + "/right/tread/friction").values.back(), use ? 0.35 : 0.3, 1e-12) << k;
+    }
+  }
+  // it needs a track file, and excludes a friction file
+  EXPECT_NE(ErrorOf(ScenarioFile("[track]\nfriction = true\n")).find("track.friction: needs track.file"), std::string::npos);
+  std::ofstream(Dir() / "mu_any.txt") << "0 0.3 0.3 0.3 0.3\n10 0.3 0.3 0.3 0.3\n";
+  EXPECT_NE(ErrorOf(ScenarioFile("friction_file = \"mu_any.txt\"\n" + body), {"track.friction=true"}).find("not both"),
+            std::string::npos);
 }
 
 TEST(Scenario, TableForOtherProfilesThanTheVehicleSaysIsRefused) {

@@ -17,9 +17,7 @@ struct FrictionLaw {
   double b = 0.0;           // B (s/m)
   bool IsValid(std::string* error) const;
   // Coefficient at contact angle beta (rad) and sliding speed (m/s).
-  double At(double beta, double sliding_speed) const { return At(beta, sliding_speed, running, side); }
-  // The same with the running and side coefficients f_r, f_s given.
-  double At(double beta, double sliding_speed, double f_r, double f_s) const;
+  double At(double beta, double sliding_speed) const;
 };
 
 struct FrictionPreset {

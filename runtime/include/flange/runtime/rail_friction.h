@@ -9,6 +9,7 @@
 #include <array>
 #include <filesystem>
 
+#include "flange/formats/track_file.h"
 #include "flange/runtime/force_elements.h"
 
 namespace flange::runtime {
@@ -16,6 +17,7 @@ namespace flange::runtime {
 struct RailFriction {
   enum Axis { kDistance, kTime } axis = kDistance;
   std::array<Curve, 2> running, side;  // [left, right]: coefficient (1) against m or s; empty: the law's
+  Curve angle_from, angle_to;          // the transition's contact angles (rad); empty: the law's
   bool empty() const { return running[0].empty(); }
   // rail `rail` (0 left, 1 right) at arc length s (m) and time t (s)
   double Running(int rail, double s, double t) const;
@@ -25,5 +27,9 @@ struct RailFriction {
 // Five columns: s (m) or t (s) by axis, running left, running right, side
 // left, side right (>= 0). Throws InputError naming the file and line.
 RailFriction ReadRailFrictionFile(const std::filesystem::path& file, RailFriction::Axis axis);
+
+// The friction a track file carries along the track (flange track:
+// /friction/{left,right}_{running,flange} and the angle transition).
+RailFriction FrictionOfTrack(const TrackFileData& track);
 
 }  // namespace flange::runtime

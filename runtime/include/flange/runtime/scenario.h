@@ -22,7 +22,8 @@
 //              jacobian_outer_passes (the same in the vehicle's Jacobians, 1);
 //              fastsim_strips; fastsim_elements; creep_speed_min (m/s);
 //              jump_limit (m, the contact jump limit of the table lookup; default blends across jumps)
-//   [track]    file = "track.h5" (flange track), or an inline curve: radius (m),
+//   [track]    file = "track.h5" (flange track; friction = true takes the
+//              friction it carries along the track), or an inline curve: radius (m),
 //              cant (m), transition (m), curve_length (m), lead_in (m), lead_out (m),
 //              direction = "left" | "right", rail_distance (m); start (m, the
 //              vehicle frame's arc length at t = 0). Tangent when absent.
@@ -105,6 +106,7 @@ struct Scenario {
   IntegratorOptions solver;
   double atol_rate = 1e-9;                   // absolute tolerance on velocities (solver.atol_rate, default atol)
   std::filesystem::path track_file;          // empty: tangent or the inline curve
+  bool track_friction = false;               // the track file's friction along the track replaces the law's
   bool inline_curve = false;
   SimpleCurve curve;
   double track_start = 0.0;                  // m

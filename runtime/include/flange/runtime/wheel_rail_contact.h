@@ -80,6 +80,7 @@ struct WheelsetMotion {
   // they vary along the track or in time (rail_friction.h); < 0: the
   // settings' friction law's
   std::array<double, 2> friction_running{-1.0, -1.0}, friction_side{-1.0, -1.0};
+  double friction_angle_from = -1.0, friction_angle_to = -1.0;  // rad, the transition's; < 0: the law's
 };
 
 struct ContactResult {
