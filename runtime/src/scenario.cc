@@ -595,10 +595,10 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   const std::string file = s.file.string();
   try {
     if (!s.track_file.empty()) {
-    const TrackFileData t = ReadTrackFile(s.track_file);
-    in.geometry = TrackGeometry::FromFile(t);
-    if (s.track_friction) in.friction = FrictionOfTrack(t);
-  }
+      const TrackFileData t = ReadTrackFile(s.track_file);
+      in.geometry = TrackGeometry::FromFile(t);
+      if (s.track_friction) in.friction = FrictionOfTrack(t);
+    }
     if (s.inline_curve) in.geometry = TrackGeometry::FromCurve(s.curve);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.track_file.string(), "", e.what());
