@@ -1,9 +1,10 @@
 #include "flange/runtime/friction.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
+
+#include "flange/formats/text_fields.h"
 
 namespace flange::runtime {
 
@@ -38,14 +39,10 @@ const std::vector<FrictionPreset>& FrictionPresets() {
 }
 
 const FrictionPreset& FindFrictionPreset(const std::string& name) {
-  auto lower = [](std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-  };
   std::string known;
   for (const FrictionPreset& p : FrictionPresets()) {
-    const std::string id = lower(std::string(p.locomotive) + "-" + p.rail);
-    if (id == lower(name)) return p;
+    const std::string id = ToLower(std::string(p.locomotive) + "-" + p.rail);
+    if (id == ToLower(name)) return p;
     known += (known.empty() ? "" : ", ") + id;
   }
   throw std::invalid_argument("unknown friction preset '" + name + "' (known: " + known + ")");

@@ -231,20 +231,18 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   w.contact.rail_vertical_damping = con.Num("rail_vertical_damping", w.contact.rail_vertical_damping);
   w.contact.rail_lateral_stiffness = con.Num("rail_lateral_stiffness", w.contact.rail_lateral_stiffness);
   w.contact.rail_lateral_damping = con.Num("rail_lateral_damping", w.contact.rail_lateral_damping);
-  if (const std::string k = con.Str("rail_stiffness_file", ""); !k.empty()) {
-    s.rail_stiffness_file = resolve("contact.rail_stiffness_file", k);
-    if (!std::filesystem::exists(s.rail_stiffness_file))
-      throw InputError(file, "contact.rail_stiffness_file", "no such file: " + s.rail_stiffness_file.string());
-    if (s.vehicle == "wheelset")
-      throw InputError(file, "contact.rail_stiffness_file", "stiffness along the track needs a vehicle run (vehicle.type)");
-  }
-  if (const std::string f = con.Str("friction_file", ""); !f.empty()) {
-    s.friction_file = resolve("contact.friction_file", f);
-    if (!std::filesystem::exists(s.friction_file))
-      throw InputError(file, "contact.friction_file", "no such file: " + s.friction_file.string());
-    if (s.vehicle == "wheelset")
-      throw InputError(file, "contact.friction_file", "friction along the track or in time needs a vehicle run (vehicle.type)");
-  }
+  // an input file that only vehicle runs read (empty: none given)
+  auto vehicle_file = [&](const char* key, const char* what) {
+    const std::string name = con.Str(key, "");
+    if (name.empty()) return std::filesystem::path();
+    const std::string where = std::string("contact.") + key;
+    const std::filesystem::path p = resolve(where, name);
+    if (!std::filesystem::exists(p)) throw InputError(file, where, "no such file: " + p.string());
+    if (s.vehicle == "wheelset") throw InputError(file, where, std::string(what) + " needs a vehicle run (vehicle.type)");
+    return p;
+  };
+  s.rail_stiffness_file = vehicle_file("rail_stiffness_file", "stiffness along the track");
+  s.friction_file = vehicle_file("friction_file", "friction along the track or in time");
   const std::string friction_axis = con.Str("friction_axis", "distance");
   if (friction_axis != "distance" && friction_axis != "time")
     throw InputError(file, "contact.friction_axis", "expected distance or time, got '" + friction_axis + "'");

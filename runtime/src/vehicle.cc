@@ -3,10 +3,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <cstdio>
-#include <cctype>
 #include <stdexcept>
+#include <string>
+
+#include "flange/formats/text_fields.h"
 
 namespace flange::runtime {
 
@@ -51,24 +52,15 @@ bool VehicleModel::IsValid(std::string* error) const {
   return true;
 }
 
-namespace {
-
-std::string Lower(std::string s) {
-  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
-
-}  // namespace
-
 std::string TableMismatch(const VehicleModel& model, const ContactTable& table) {
   const ContactTableData& d = table.data();
   const char* side_name[2] = {"left", "right"};
   for (std::size_t side = 0; side < 2; ++side) {
     const std::string wheel = d.side[side].wheel.name, rail = d.side[side].rail.name;
-    if (!model.wheel_profile.empty() && Lower(model.wheel_profile) != Lower(wheel))
+    if (!model.wheel_profile.empty() && ToLower(model.wheel_profile) != ToLower(wheel))
       return std::string("the table's ") + side_name[side] + " wheel profile is '" + wheel + "' but vehicle '" +
              model.name + "' runs on '" + model.wheel_profile + "'";
-    if (!model.rail_profile.empty() && Lower(model.rail_profile) != Lower(rail))
+    if (!model.rail_profile.empty() && ToLower(model.rail_profile) != ToLower(rail))
       return std::string("the table's ") + side_name[side] + " rail profile is '" + rail + "' but vehicle '" + model.name +
              "' runs on '" + model.rail_profile + "'";
   }

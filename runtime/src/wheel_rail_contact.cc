@@ -179,6 +179,14 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
   const Vec3 w = (m.omega + m.wheel_spin[si]) * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
   // the frame turns about its origin on the centre line at rail level
   const Vec3 frame(m.frame_roll_rate, 0.0, m.frame_yaw_rate);
+  // the friction law with what varies along the track or in time here
+  FrictionLaw law = s_.friction;
+  if (m.friction_running[si] >= 0.0) law.running = m.friction_running[si];
+  if (m.friction_side[si] >= 0.0) law.side = m.friction_side[si];
+  if (m.friction_angle_from >= 0.0 && m.friction_angle_to > m.friction_angle_from) {
+    law.angle_from = m.friction_angle_from;
+    law.angle_to = m.friction_angle_to;
+  }
   for (std::size_t k = 0; k < 2; ++k) {
     const ContactCandidate& c = k == 0 ? st.look.tread : st.look.flange;
     ContactResult& r = (*out)[k];
@@ -223,14 +231,6 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     in.a = r.a;
     in.b = r.b;
     in.normal_force = r.normal;
-    // the law with what varies along the track or in time here
-    FrictionLaw law = s_.friction;
-    if (m.friction_running[si] >= 0.0) law.running = m.friction_running[si];
-    if (m.friction_side[si] >= 0.0) law.side = m.friction_side[si];
-    if (m.friction_angle_from >= 0.0 && m.friction_angle_to > m.friction_angle_from) {
-      law.angle_from = m.friction_angle_from;
-      law.angle_to = m.friction_angle_to;
-    }
     in.friction = r.friction = law.At(beta, std::hypot(r.xi, r.eta) * vref);
     in.material = s_.material;
     const Creepage cr{r.xi, r.eta, r.spin};

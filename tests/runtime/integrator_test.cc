@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -20,23 +21,29 @@ double Exact(int k, double t) {
   return std::exp(-z * w * t) * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
 }
 
+// a system of two displacements and their rates [x1, x2, v1, v2] from x0
+// over 2 s: the largest |x_k - exact(k, t)| at the 10 ms outputs
+double WorstErrorOf(const RhsFunction& rhs, std::array<double, 4> x, double (*exact)(int, double),
+                    const IntegratorOptions& o, IntegratorStats* stats) {
+  Integrator in(4, rhs, o, 0.0, x.data());
+  double worst = 0.0;
+  for (int i = 1; i <= 200; ++i) {
+    const double t = 0.01 * i;
+    EXPECT_TRUE(in.Advance(t, x.data())) << in.error();
+    for (int k = 0; k < 2; ++k) worst = std::max(worst, std::abs(x[static_cast<std::size_t>(k)] - exact(k, t)));
+  }
+  if (stats) *stats = in.Stats();
+  return worst;
+}
+
 double WorstError(const IntegratorOptions& o, IntegratorStats* stats = nullptr) {
-  double x[4] = {1.0, 1.0, 0.0, 0.0};
-  Integrator in(4, [](double, const double* s, double* d) {
+  return WorstErrorOf([](double, const double* s, double* d) {
     for (int k = 0; k < 2; ++k) {
       d[k] = s[2 + k];
       d[2 + k] = -kW[k] * kW[k] * s[k] - 2.0 * kZeta[k] * kW[k] * s[2 + k];
     }
     return 0;
-  }, o, 0.0, x);
-  double worst = 0.0;
-  for (int i = 1; i <= 200; ++i) {
-    const double t = 0.01 * i;
-    EXPECT_TRUE(in.Advance(t, x)) << in.error();
-    for (int k = 0; k < 2; ++k) worst = std::max(worst, std::abs(x[k] - Exact(k, t)));
-  }
-  if (stats) *stats = in.Stats();
-  return worst;
+  }, {1.0, 1.0, 0.0, 0.0}, Exact, o, stats);
 }
 
 TEST(Integrator, BdfFollowsTheDampedOscillator) {
@@ -153,22 +160,13 @@ double ChainExact(int mass, double t) {
 }
 
 double ChainWorstError(const IntegratorOptions& o, IntegratorStats* stats) {
-  double x[4] = {1.0, 0.0, 0.0, 0.0};  // [x1, x2, v1, v2]
-  Integrator in(4, [](double, const double* s, double* d) {
+  return WorstErrorOf([](double, const double* s, double* d) {
     d[0] = s[2];
     d[1] = s[3];
     d[2] = -kK * s[0] - kKc * (s[0] - s[1]) - kC * s[2] - kCc * (s[2] - s[3]);
     d[3] = -kK * s[1] - kKc * (s[1] - s[0]) - kC * s[3] - kCc * (s[3] - s[2]);
     return 0;
-  }, o, 0.0, x);
-  double worst = 0.0;
-  for (int i = 1; i <= 200; ++i) {
-    const double t = 0.01 * i;
-    EXPECT_TRUE(in.Advance(t, x)) << in.error();
-    for (int k = 0; k < 2; ++k) worst = std::max(worst, std::abs(x[k] - ChainExact(k, t)));
-  }
-  *stats = in.Stats();
-  return worst;
+  }, {1.0, 0.0, 0.0, 0.0}, ChainExact, o, stats);
 }
 
 TEST(Integrator, BlockDiagonalMatrixLeavesTheCouplingToNewton) {
