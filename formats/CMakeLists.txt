@@ -11,8 +11,10 @@ add_library(flange_formats
   src/column_file.cc
   src/track_file.cc
   src/irregularity_file.cc
-  src/results_check.cc)
+  src/results_check.cc
+  src/results_schema.cc
+  src/toml_input.cc)
 add_library(flange::formats ALIAS flange_formats)
 target_include_directories(flange_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(flange_formats PUBLIC hdf5::hdf5)
+target_link_libraries(flange_formats PUBLIC hdf5::hdf5 tomlplusplus::tomlplusplus)
 flange_warnings(flange_formats)

@@ -10,7 +10,10 @@ add_library(flange_runtime
   src/wheelset_dynamics.cc
   src/vehicle.cc
   src/force_elements.cc
-  src/scenario.cc
+  src/scenario_file.cc
+  src/run_setup.cc
+  src/simulation_loop.cc
+  src/run_scenario.cc
   src/friction.cc
   src/expression.cc
   src/vehicle_file.cc
@@ -18,7 +21,7 @@ add_library(flange_runtime
   src/rail_irregularities.cc
   src/kinematic_solver.cc
   src/wheel_variables.cc
-  src/run_results.cc
+  src/results_writer.cc
   src/state_file.cc
   src/speed_profile.cc
   src/wheel_form.cc
@@ -33,8 +36,16 @@ target_link_libraries(flange_runtime PUBLIC flange::formats Eigen3::Eigen
           SUNDIALS::sunmatrixdense_shared)
 flange_warnings(flange_runtime)
 
+# the run command's front end (options, signals, progress, summary), shared
+# by flange-run and `flange run`
+add_library(flange_run_app STATIC app/run_app.cc)
+add_library(flange::run_app ALIAS flange_run_app)
+target_include_directories(flange_run_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
+target_link_libraries(flange_run_app PUBLIC flange::runtime)
+flange_warnings(flange_run_app)
+
 add_executable(flange-run app/flange_run.cc)
-target_link_libraries(flange-run PRIVATE flange::runtime)
+target_link_libraries(flange-run PRIVATE flange::run_app)
 target_compile_definitions(flange-run PRIVATE FLANGE_VERSION="${PROJECT_VERSION}")
 flange_warnings(flange-run)
 install(TARGETS flange-run RUNTIME DESTINATION bin)

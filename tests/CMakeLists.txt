@@ -37,7 +37,7 @@ flange_add_test(wheel_rail_contact_test
   LIBS flange::runtime flange::contact)
 flange_add_test(scenario_test
   SOURCES runtime/scenario_test.cc
-  LIBS flange::runtime flange::contact)
+  LIBS flange::run_app flange::runtime flange::contact)
 flange_add_test(vehicle_test
   SOURCES runtime/vehicle_test.cc
   LIBS flange::runtime flange::contact)

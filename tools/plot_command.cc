@@ -14,6 +14,7 @@
 #include "flange/formats/contact_table_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/results_schema.h"
 #include "flange/formats/irregularity_file.h"
 #include "flange/formats/profile_dataset.h"
 #include "flange/formats/text_fields.h"
@@ -101,7 +102,7 @@ int PlotCommand::Run() {
 }
 
 int PlotCommand::Results() {
-  const h5::Reader in(file_, "results", 1);
+  const h5::Reader in(file_, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = vs_ == "distance" ? "/distance" : "/time";
   const h5::Dataset x = in.ReadDataset(xname);
   // curves grouped by units, one panel per unit
@@ -216,7 +217,7 @@ int PlotCommand::Irregularities() {
 }
 
 int PlotCommand::Derailment() {
-  const h5::Reader in(file_, "results", 1);
+  const h5::Reader in(file_, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = vs_ == "distance" ? "/distance" : "/time";
   const h5::Dataset x = in.ReadDataset(xname);
   const std::string base = "/wheelset" + std::to_string(wheelset_);
@@ -277,7 +278,7 @@ int PlotCommand::Derailment() {
 }
 
 int PlotCommand::Gangway() {
-  const h5::Reader in(file_, "results", 1);
+  const h5::Reader in(file_, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = vs_ == "distance" ? "/distance" : "/time";
   const h5::Dataset x = in.ReadDataset(xname);
   const std::string base = "/wheelset" + std::to_string(wheelset_);
@@ -444,7 +445,7 @@ void AddArrow(render::Series* out, double x0, double y0, double dx, double dy, d
 }  // namespace
 
 int PlotCommand::Contact() {
-  const h5::Reader in(file_, "results", 1);
+  const h5::Reader in(file_, h5::kResultsKind, h5::kResultsVersion);
   const auto [base, side] = WheelGroup(in, file_, wheel_);
   const std::size_t digits = wheel_.size() - 1;
   std::vector<double> t;
@@ -573,7 +574,7 @@ int PlotCommand::Profiles() {
 }
 
 int PlotCommand::Patch() {
-  const h5::Reader in(file_, "results", 1);
+  const h5::Reader in(file_, h5::kResultsKind, h5::kResultsVersion);
   const auto [base, side] = WheelGroup(in, file_, wheel_);
   std::vector<double> t;
   const std::size_t k = NearestStep(in, file_, time_, &t);
@@ -668,7 +669,7 @@ ReportCommand::ReportCommand(CLI::App& parent) {
 }
 
 int ReportCommand::Run() {
-  const h5::Reader in(file_, "results", 1);
+  const h5::Reader in(file_, h5::kResultsKind, h5::kResultsVersion);
   const std::filesystem::path dir(out_);
   std::filesystem::create_directories(dir);
   PlotCommand plot;

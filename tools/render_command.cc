@@ -11,6 +11,7 @@
 #include "flange/formats/contact_table_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/results_schema.h"
 #include "flange/render/snapshot.h"
 
 namespace flange::cli {
@@ -42,7 +43,7 @@ render::RailOffsets Binned(std::vector<std::array<double, 3>> samples) {
 // A run's results read once; the scene at any output step.
 class RunScenes {
  public:
-  RunScenes(const std::string& file, const std::string& table_option) : in_(file, "results", 1), file_(file) {
+  RunScenes(const std::string& file, const std::string& table_option) : in_(file, h5::kResultsKind, h5::kResultsVersion), file_(file) {
     time_ = in_.ReadDataset("/time").values;
     speed_ = in_.ReadDataset("/speed").values;
     for (const std::string& p : in_.DatasetPaths()) {

@@ -1,8 +1,8 @@
 // `flange run`: the same as flange-run (a scenario on prebuilt tables).
 #pragma once
 #include <CLI/CLI.hpp>
-#include <string>
-#include <vector>
+
+#include "run_app.h"
 
 namespace flange::cli {
 
@@ -10,13 +10,11 @@ class RunCommand {
  public:
   explicit RunCommand(CLI::App& parent);
   bool parsed() const { return app_->parsed(); }
-  int Run();
+  int Run() { return runtime::RunFromCommandLine(options_); }
 
  private:
   CLI::App* app_{};
-  std::string scenario_, out_, check_;
-  std::vector<std::string> sets_;
-  bool quiet_ = false;
+  runtime::RunOptions options_;
 };
 
 }  // namespace flange::cli

@@ -56,3 +56,29 @@ std::string ReadTextFile(const fs::path& file) {
 }
 
 }  // namespace flange
+
+namespace flange {
+
+void CheckOutputPaths(const std::vector<fs::path>& outputs, const std::vector<fs::path>& inputs) {
+  auto same = [](const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const fs::path& out = outputs[i];
+    if (out.empty()) continue;
+    for (const fs::path& in : inputs)
+      if (!in.empty() && same(out, in))
+        throw InputError(out.string(), "", "is an input of this command too; writing it would overwrite that input (choose another output)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (same(out, outputs[j])) throw InputError(out.string(), "", "is named twice as an output");
+    const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw InputError(out.string(), "", "output folder " + dir.string() + " does not exist");
+    if (::access(dir.c_str(), W_OK) != 0) throw InputError(out.string(), "", "output folder " + dir.string() + " is not writable");
+    if (fs::is_directory(out, ec)) throw InputError(out.string(), "", "is a folder, expected a file name");
+  }
+}
+
+}  // namespace flange

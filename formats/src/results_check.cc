@@ -3,11 +3,12 @@
 #include <cmath>
 
 #include "flange/formats/h5file.h"
+#include "flange/formats/results_schema.h"
 
 namespace flange {
 
 ResultsCheck CheckResultsFile(const std::filesystem::path& path) {
-  const h5::Reader in(path, "results", 1);
+  const h5::Reader in(path, h5::kResultsKind, h5::kResultsVersion);
   ResultsCheck r;
   if (!in.HasObject("/time")) {
     r.problems.push_back("/time: missing");

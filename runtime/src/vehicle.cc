@@ -13,6 +13,12 @@ namespace flange::runtime {
 
 using Vec3 = Eigen::Vector3d;
 
+namespace {
+// the state layout (state_layout.h) in the int arithmetic of the Jacobian's structure
+constexpr int kBodyStates = static_cast<int>(StateLayout::kPerBody);
+constexpr int kCoords = static_cast<int>(StateLayout::kCoordinates);
+}  // namespace
+
 bool VehicleModel::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) {
     if (error) *error = why;
@@ -203,6 +209,9 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
       profile_(profile ? *profile : SpeedProfile(model.speed)) {
   std::string why;
   if (!model.IsValid(&why)) throw std::invalid_argument(why);
+  if (model.bodies.size() > static_cast<std::size_t>(kMaxBodies))
+    throw std::invalid_argument("vehicle has " + std::to_string(model.bodies.size()) + " bodies; the runtime takes at most " +
+                                std::to_string(kMaxBodies) + " (split the train, or raise VehicleDynamics::kMaxBodies)");
   if (model.controlled_body < 0 || model.controlled_body >= static_cast<int>(model.bodies.size()))
     throw std::invalid_argument("speed controller acts on an unknown body");
   if (!(model.speed_control_gain >= 0.0)) throw std::invalid_argument("speed controller gain must be >= 0");
@@ -215,11 +224,11 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
   const int bodies = static_cast<int>(model.bodies.size());
   owner_.assign(static_cast<std::size_t>(model.InternalStates()), -1);
   twist_of_.assign(model.bodies.size(), -1);
-  int next = 12 * bodies + model.SeriesDampers();
+  int next = kBodyStates * bodies + model.SeriesDampers();
   for (int i = 0; i < bodies; ++i)
     if (model.bodies[static_cast<std::size_t>(i)].twisting()) {
       twist_of_[static_cast<std::size_t>(i)] = next;
-      owner_[static_cast<std::size_t>(next - 12 * bodies)] = owner_[static_cast<std::size_t>(next + 1 - 12 * bodies)] = i;
+      owner_[static_cast<std::size_t>(next - kBodyStates * bodies)] = owner_[static_cast<std::size_t>(next + 1 - kBodyStates * bodies)] = i;
       next += 2;
     }
 }
@@ -234,8 +243,8 @@ std::vector<int> VehicleDynamics::VelocityOf() const {
   // the series dampers' extensions are first-order states (-1 like the
   // rates); an axle's twist has its rate as the next state
   std::vector<int> v(static_cast<std::size_t>(StateSize()), -1);
-  for (int i = 0; i < 12 * static_cast<int>(model_.bodies.size()); ++i)
-    if (i % 12 < 6) v[static_cast<std::size_t>(i)] = i + 6;
+  for (int i = 0; i < kBodyStates * static_cast<int>(model_.bodies.size()); ++i)
+    if (i % kBodyStates < kCoords) v[static_cast<std::size_t>(i)] = i + kCoords;
   for (int k : twist_of_)
     if (k >= 0) v[static_cast<std::size_t>(k)] = k + 1;
   return v;
@@ -248,21 +257,21 @@ int VehicleDynamics::HalfBandwidth() const {
     width = std::max({width, std::abs(last2 - first), std::abs(last - first2)});
   };
   auto bodies = [&](int a, int b) {
-    if (a >= 0 && b >= 0) couple(12 * a, 12 * a + 11, 12 * b, 12 * b + 11);
+    if (a >= 0 && b >= 0) couple(kBodyStates * a, kBodyStates * a + kBodyStates - 1, kBodyStates * b, kBodyStates * b + kBodyStates - 1);
   };
   for (const LinearElement& e : model_.elements) bodies(e.body_a, e.body_b);
   for (const BumpStop& e : model_.stops) bodies(e.body_a, e.body_b);
   for (const FrictionElement& e : model_.frictions) bodies(e.body_a, e.body_b);
-  int series_state = 12 * static_cast<int>(model_.bodies.size());
+  int series_state = kBodyStates * static_cast<int>(model_.bodies.size());
   for (const BipolarElement& e : model_.bipolars) {
     bodies(e.body_a, e.body_b);
     if (!e.series()) continue;
     for (int b : {e.body_a, e.body_b})
-      if (b >= 0) couple(series_state, series_state, 12 * b, 12 * b + 11);
+      if (b >= 0) couple(series_state, series_state, kBodyStates * b, kBodyStates * b + kBodyStates - 1);
     ++series_state;
   }
   for (std::size_t i = 0; i < twist_of_.size(); ++i)
-    if (const int k = twist_of_[i]; k >= 0) couple(k, k + 1, 12 * static_cast<int>(i), 12 * static_cast<int>(i) + 11);
+    if (const int k = twist_of_[i]; k >= 0) couple(k, k + 1, kBodyStates * static_cast<int>(i), kBodyStates * static_cast<int>(i) + kBodyStates - 1);
   return width;
 }
 
@@ -271,8 +280,8 @@ std::vector<int> VehicleDynamics::BlockOf() const {
   std::vector<int> block(static_cast<std::size_t>(StateSize()));
   for (std::size_t i = 0; i < block.size(); ++i) {
     const int s = static_cast<int>(i);
-    const int owner = s < 12 * n ? s / 12 : owner_[static_cast<std::size_t>(s - 12 * n)];
-    block[i] = owner >= 0 ? owner : s;  // a series damper's own block (ids >= 12 n)
+    const int owner = s < kBodyStates * n ? s / kBodyStates : owner_[static_cast<std::size_t>(s - kBodyStates * n)];
+    block[i] = owner >= 0 ? owner : s;  // a series damper's own block (ids >= kBodyStates n)
   }
   return block;
 }
@@ -282,8 +291,8 @@ IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double 
   if (base.layout == IntegratorOptions::kBanded) base.half_bandwidth = HalfBandwidth();
   if (base.layout == IntegratorOptions::kBlockDiagonal) base.block_of = BlockOf();
   // a series damper's extension is a displacement: the displacements' tolerance
-  for (std::size_t i = 12 * model_.bodies.size(); i < base.atol_per_state.size(); ++i)
-    if (owner_[i - 12 * model_.bodies.size()] < 0) base.atol_per_state[i] = base.atol;
+  for (std::size_t i = kBodyStates * model_.bodies.size(); i < base.atol_per_state.size(); ++i)
+    if (owner_[i - kBodyStates * model_.bodies.size()] < 0) base.atol_per_state[i] = base.atol;
   base.jacobian = [this](double t, const double* x, const double* fx, const double* inc, double* jac, double* work) {
     return Jacobian(t, x, fx, inc, jac, work);
   };
@@ -294,7 +303,7 @@ double VehicleDynamics::KineticEnergy(const double* x) const {
   double e = 0.0;
   for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
     const BodyDef& b = model_.bodies[i];
-    const double* q = x + 12 * i;
+    const double* q = x + kBodyStates * i;
     e += 0.5 * (b.mass * (q[6] * q[6] + q[7] * q[7] + q[8] * q[8]) + b.ixx * q[9] * q[9] + b.iyy * q[10] * q[10] +
                 b.izz * q[11] * q[11]);
     // two wheels of iyy/2 spinning -+ half the twist rate off the mean
@@ -310,13 +319,13 @@ Vec3 VehicleDynamics::ControlArm() const {
 
 double VehicleDynamics::ControlForce(const double* x) const {
   // the point's speed along x beyond the frame's: u + (w x r)_x
-  const double* q = x + 12 * model_.controlled_body;
+  const double* q = x + kBodyStates * model_.controlled_body;
   const Vec3 r = ControlArm();
   return -model_.speed_control_gain * (q[6] + q[10] * r.z() - q[11] * r.y());
 }
 
 WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
-  const double* q = x + 12 * body;
+  const double* q = x + kBodyStates * body;
   WheelsetMotion m;
   m.y = q[1];
   m.z = q[2];
@@ -391,7 +400,7 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
     vel->setZero();
     return;
   }
-  const double* q = x + 12 * i;
+  const double* q = x + kBodyStates * i;
   const Vec3 r = p - b.position;
   const Vec3 nominal(0.0, p.y(), p.z());
   *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], q[4], q[5]).cross(r) - Vec3(0.0, o.lateral, 0.0) -
@@ -421,7 +430,6 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const { return
 
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const {
   const int n = static_cast<int>(model_.bodies.size());
-  if (n > kMaxBodies) return -1;
   Wrench contact[kMaxBodies];
   for (std::size_t k = 0; k < wheelsets_.size(); ++k)
     ContactWrench(t, x, wheelsets_[k], contact_.settings().rail_outer_passes, &contact[wheelsets_[k]],
@@ -432,7 +440,6 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContac
 int VehicleDynamics::Jacobian(double t, const double* x, const double*, const double* inc, double* jac,
                               double* work) const {
   const int n = static_cast<int>(model_.bodies.size());
-  if (n > kMaxBodies) return -1;
   const std::size_t size = static_cast<std::size_t>(StateSize());
   // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
   // them as the base of every quotient
@@ -452,8 +459,8 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
     // a wheelset's contacts depend on its own state alone: only the
     // perturbed body's are evaluated again (a series damper's state touches
     // none, nor a wheelset's rotation angle unless its wheels are out of round)
-    const int b = j < 12 * static_cast<std::size_t>(n) ? static_cast<int>(j / 12) : owner_[j - 12 * static_cast<std::size_t>(n)];
-    const bool moves_contacts = b >= 0 && wheelset[b] && !(j % 12 == 4 && j < 12 * static_cast<std::size_t>(n) &&
+    const int b = j < kBodyStates * static_cast<std::size_t>(n) ? static_cast<int>(j / kBodyStates) : owner_[j - kBodyStates * static_cast<std::size_t>(n)];
+    const bool moves_contacts = b >= 0 && wheelset[b] && !(j % kBodyStates == static_cast<std::size_t>(Coordinate::kPitch) && j < kBodyStates * static_cast<std::size_t>(n) &&
                                                            form_of_[static_cast<std::size_t>(b)] < 0);
     const Wrench kept = b >= 0 ? contact[b] : Wrench{};
     xp[j] = x[j] + inc[j];
@@ -480,7 +487,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
     s_body[i] = Station(frame, i);
-    under[i] = track.At(s_body[i] + x[12 * i]);
+    under[i] = track.At(s_body[i] + x[StateLayout::Index(i, Coordinate::kX)]);
     const TrackPoint& p = under[i];
     // gravity, the frame's acceleration along the track and its centripetal
     // acceleration, in the canted frame; its yaw acceleration a k + v^2 dk/ds
@@ -510,7 +517,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   };
   auto rotation = [&](int i, const FrameOffset& o) {
     if (i < 0) return Vec3(0.0, 0.0, 0.0);
-    return Vec3(x[12 * i + 3] - o.roll, x[12 * i + 4], x[12 * i + 5] - o.yaw);
+    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll)] - o.roll, x[StateLayout::Index(i, Coordinate::kPitch)], x[StateLayout::Index(i, Coordinate::kYaw)] - o.yaw);
   };
   for (const LinearElement& e : model_.elements) {
     const FrameOffset oa = offset(e.body_a, e.point), ob = offset(e.body_b, e.point);
@@ -538,7 +545,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     along_axis(s.body_a, s.body_b, s.point, s.axis, [&](double d, double) { return s.At(d); });
   for (const FrictionElement& fr : model_.frictions)
     along_axis(fr.body_a, fr.body_b, fr.point, fr.axis, [&](double, double rate) { return fr.At(rate); });
-  int series_state = 12 * n;  // the series dampers' extensions follow the bodies
+  int series_state = kBodyStates * n;  // the series dampers' extensions follow the bodies
   for (const BipolarElement& e : model_.bipolars) {
     // along the line through its points, in the frame at their midpoint
     const Vec3 mid = 0.5 * (e.point_a + e.point_b);
@@ -565,7 +572,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   }
   // components in the body's axes, turned into its track frame (small angles)
   auto body_force = [&](int i, const Vec3& p, const Vec3& fb) {
-    const double* q = x + 12 * i;
+    const double* q = x + kBodyStates * i;
     const Vec3 f = fb + Vec3(q[3], q[4], q[5]).cross(fb);
     force[i] += f;
     moment[i] += (p - model_.bodies[static_cast<std::size_t>(i)].position).cross(f);
@@ -578,8 +585,8 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   }
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
-    const double* q = x + 12 * i;
-    double* d = xdot + 12 * i;
+    const double* q = x + kBodyStates * i;
+    double* d = xdot + kBodyStates * i;
     for (int k = 0; k < 6; ++k) d[k] = q[6 + k];
     // held: no acceleration, so x and the spin keep the (zero) rates they start with
     const bool held = b.wheelset && model_.block_wheelsets;
@@ -629,7 +636,7 @@ std::vector<double> VehicleDynamics::InitialState() const {
     const double load = 2.0 * StaticWheelLoad(w);
     // on the rails as the irregularities place them under the wheelset
     const RailOffsets r = track_.irregularities.At(Station(0.0, w));
-    double* q = x.data() + 12 * w;
+    double* q = x.data() + kBodyStates * w;
     q[1] = 0.5 * (r.y[0] + r.y[1]);
     contact_.RestPosition(0.5 * load, 0.0, &q[2], &q[3]);
     // on its rails' irregularities and on its wheels' lift (out-of-roundness)
@@ -650,7 +657,7 @@ std::vector<double> VehicleDynamics::InitialState() const {
     sink += rest_z / static_cast<double>(wheelsets_.size());
   }
   for (std::size_t i = 0; i < model_.bodies.size(); ++i)
-    if (!model_.bodies[i].wheelset) x[12 * i + 2] = sink;
+    if (!model_.bodies[i].wheelset) x[StateLayout::Index(i, Coordinate::kZ)] = sink;
   return x;
 }
 

@@ -1,6 +1,8 @@
 // Tests for runtime/scenario: scenario errors before the run, and a short
 // run whose results file has units and descriptions and no NaN.
-#include "flange/runtime/scenario.h"
+#include "flange/runtime/run_scenario.h"
+#include "run_app.h"
+#include "flange/runtime/scenario_file.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,7 @@
 #include "flange/contact/table.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/results_schema.h"
 #include "flange/formats/track_file.h"
 #include "profiles/contact/fixtures.h"
 
@@ -50,11 +53,11 @@ std::string ErrorOf(const std::filesystem::path& p, const std::vector<std::strin
 TEST(Scenario, BadInputIsRefusedBeforeTheRun) {
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\nsped = 3\n")).find("unknown key run.sped"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[solver]\nmax_order = 7\n")).find("solver.max_order"), std::string::npos);
-  EXPECT_NE(ErrorOf(ScenarioFile("[solver]\njacobian = \"sparse\"\n")).find("solver.jacobian: expected dense, banded"),
+  EXPECT_NE(ErrorOf(ScenarioFile("[solver]\njacobian = \"sparse\"\n")).find("solver.jacobian: expected one of dense, banded, block-diagonal, got 'sparse'"),
             std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.jacobian_outer_passes=0"}).find("contact.jacobian_outer_passes"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(ScenarioFile("[vehicle]\nmass = -1\n")).find("vehicle.mass must be positive"), std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile("[vehicle]\nmass = -1\n")).find("vehicle.mass must be > 0, got -1"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[wagon]\n")).find("unknown section [wagon]"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.table=missing.h5"}).find("no such file"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[contact.x]\n")).find("unknown key contact.x"), std::string::npos);
@@ -103,13 +106,13 @@ TEST(Scenario, ProgressSeesEveryOutputStep) {
 TEST(Scenario, ShortRunWritesACompleteResultsFile) {
   const Scenario s = ReadScenario(ScenarioFile("[vehicle]\naxle_load = 1e5\n[run]\nspeed = 10\nduration = 0.2\n"),
                                   {"run.initial_lateral=0.001", "contact.creep_model=polach"});
-  EXPECT_EQ(s.wheelset.contact.creep_model, CreepModel::kPolach);
+  EXPECT_EQ(s.contact.creep_model, CreepModel::kPolach);
   const auto out = Dir() / "results.h5";
   const RunSummary r = RunScenario(s, out);
   EXPECT_EQ(r.status, "completed");
   EXPECT_NEAR(r.simulated, 0.2, 1e-12);
-  h5::Reader f(out, "results", 1);
-  for (const char* name : {"/time", "/wheelset1/y", "/wheelset1/left/Q", "/wheelset1/right/L_over_V",
+  h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
+  for (const char* name : {"/time", "/bodies/wheelset/y", "/wheelset1/left/Q", "/wheelset1/right/L_over_V",
                            "/wheelset1/left/tread/creep_force_x", "/wheelset1/right/tread/semi_axis_a"}) {
     const h5::Dataset d = f.ReadDataset(name);
     EXPECT_EQ(d.values.size(), 41u) << name;
@@ -127,7 +130,7 @@ TEST(Scenario, ManchesterVehicle1RunsAndWritesEveryBody) {
   const Scenario s = ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 30\nduration = 0.1\n"));
   const auto out = Dir() / "vehicle.h5";
   EXPECT_EQ(RunScenario(s, out).status, "completed");
-  h5::Reader f(out, "results", 1);
+  h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
   EXPECT_EQ(f.ReadDataset("/bodies/car_body/z").values.size(), 21u);
   EXPECT_EQ(f.ReadDataset("/wheelset4/right/Q").units, "N");
   EXPECT_EQ(f.ReadStringAttribute("/", "vehicle"), "manchester-vehicle1");
@@ -142,13 +145,13 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
   std::filesystem::remove(state);
   const Scenario s = ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed_mode = \"rest\"\n"
                                                "duration = 5\nsave_state = \"rest_state.h5\"\n"));
-  EXPECT_TRUE(s.rest && s.block_wheelsets);
+  EXPECT_TRUE(s.rest() && s.block_wheelsets);
   const auto out = Dir() / "rest.h5";
   const RunSummary r = RunScenario(s, out);
   EXPECT_TRUE(r.ok) << r.status;
   EXPECT_EQ(r.status.rfind("settled at t = ", 0), 0u) << r.status;
   EXPECT_LT(r.simulated, 5.0);
-  h5::Reader f(out, "results", 1);
+  h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
   const double share = 44482.0 * 9.81 / 8.0;  // Vehicle 1's mass (reference data)
   for (int k = 1; k <= 4; ++k)
     for (const char* side : {"left", "right"}) {
@@ -168,7 +171,7 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
                    "initial_state = \"rest_state.h5\"\n"));
   const auto out2 = Dir() / "go.h5";
   EXPECT_TRUE(RunScenario(go, out2).ok);
-  h5::Reader g(out2, "results", 1);
+  h5::Reader g(out2, h5::kResultsKind, h5::kResultsVersion);
   for (const char* d : {"/bodies/car_body/z", "/bodies/wheelset_1/z", "/bodies/front_bogie/roll"})
     EXPECT_DOUBLE_EQ(g.ReadDataset(d).values.front(), f.ReadDataset(d).values.back()) << d;
   // a state of another vehicle is refused before the run
@@ -193,7 +196,7 @@ TEST(Scenario, RailStiffnessAlongTheTrackSetsEachRailsDeflection) {
       "rail_stiffness_file = \"stiff.txt\"\n[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.5\n"));
   const auto out = Dir() / "stiff.h5";
   ASSERT_TRUE(RunScenario(s, out).ok);
-  h5::Reader f(out, "results", 1);
+  h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
   for (int k = 1; k <= 4; ++k) {
     const std::string w = "/wheelset" + std::to_string(k);
     const double zl = f.ReadDataset(w + "/left/rail_vertical_deflection").values.back();
@@ -227,7 +230,7 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
   const Scenario along = ReadScenario(ScenarioFile("friction_file = \"mu_s.txt\"\n" + vehicle));
   ASSERT_TRUE(RunScenario(along, Dir() / "mu_s.h5").ok);
   {
-    h5::Reader f(Dir() / "mu_s.h5", "results", 1);
+    h5::Reader f(Dir() / "mu_s.h5", h5::kResultsKind, h5::kResultsVersion);
     for (int k = 1; k <= 4; ++k) {
       const std::string w = "/wheelset" + std::to_string(k);
       EXPECT_NEAR(f.ReadDataset(w + "/left/tread/friction").values.back(), k <= 2 ? 0.15 : 0.3, 1e-12) << k;
@@ -240,7 +243,7 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
   const Scenario in_time = ReadScenario(ScenarioFile("friction_file = \"mu_t.txt\"\nfriction_axis = \"time\"\n" + vehicle));
   ASSERT_TRUE(RunScenario(in_time, Dir() / "mu_t.h5").ok);
   {
-    h5::Reader f(Dir() / "mu_t.h5", "results", 1);
+    h5::Reader f(Dir() / "mu_t.h5", h5::kResultsKind, h5::kResultsVersion);
     const std::vector<double> t = f.ReadDataset("/time").values;
     const std::vector<double> mu = f.ReadDataset("/wheelset3/right/tread/friction").values;
     for (std::size_t i = 0; i < t.size(); ++i) {
@@ -281,7 +284,7 @@ TEST(Scenario, TrackFileFrictionActsWhenAsked) {
   for (bool use : {true, false}) {
     const Scenario s = ReadScenario(ScenarioFile(body), {std::string("track.friction=") + (use ? "true" : "false")});
     ASSERT_TRUE(RunScenario(s, Dir() / "lubricated_run.h5").ok);
-    h5::Reader f(Dir() / "lubricated_run.h5", "results", 1);
+    h5::Reader f(Dir() / "lubricated_run.h5", h5::kResultsKind, h5::kResultsVersion);
     for (int k = 1; k <= 4; ++k) {
       const std::string w = "/wheelset" + std::to_string(k);
       EXPECT_NEAR(f.ReadDataset(w + "/left/tread/friction").values.back(), use ? 0.2 : 0.3, 1e-12) << k;
@@ -289,7 +292,7 @@ TEST(Scenario, TrackFileFrictionActsWhenAsked) {
     }
   }
   // it needs a track file, and excludes a friction file
-  EXPECT_NE(ErrorOf(ScenarioFile("[track]\nfriction = true\n")).find("track.friction: needs track.file"), std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile("[track]\nfriction = true\n")).find("track.friction needs track.file"), std::string::npos);
   std::ofstream(Dir() / "mu_any.txt") << "0 0.3 0.3 0.3 0.3\n10 0.3 0.3 0.3 0.3\n";
   EXPECT_NE(ErrorOf(ScenarioFile("friction_file = \"mu_any.txt\"\n" + body), {"track.friction=true"}).find("not both"),
             std::string::npos);
@@ -359,7 +362,7 @@ TEST(Scenario, FrameForcesCarryTheSprungMassInASteadyCurve) {
       "[solver]\nrtol = 1e-5\natol = 1e-8\natol_rate = 1e-6\n"));
   const auto out = Dir() / "curve_h.h5";
   ASSERT_TRUE(RunScenario(s, out).ok);
-  h5::Reader f(out, "results", 1);
+  h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
   const std::size_t n = f.ReadDataset("/time").values.size();
   double h = 0.0;
   int samples = 0;

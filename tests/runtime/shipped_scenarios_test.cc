@@ -25,7 +25,8 @@
 #include <sstream>
 
 #include "flange/formats/h5file.h"
-#include "flange/runtime/scenario.h"
+#include "flange/runtime/run_scenario.h"
+#include "flange/runtime/scenario_file.h"
 
 namespace flange::runtime {
 namespace {

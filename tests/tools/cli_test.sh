@@ -236,8 +236,8 @@ check render-time 2 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --t
 one_line_error "is outside the run" render-time
 check render-kind 2 "$FLANGE" render snapshot "$tmp/pair.h5" --time 1 -o "$tmp/x.png"
 one_line_error "(expected 'results')" render-kind
-check render-wheelset 2 "$FLANGE" render snapshot "$tmp/res.h5" --time 0.1 --table "$tmp/table.h5" -o "$tmp/x.png"
-one_line_error "no bodies" render-wheelset
+# a single wheelset is a one-body vehicle: it renders like any other
+check render-wheelset 0 "$FLANGE" render snapshot "$tmp/res.h5" --time 0.1 --table "$tmp/table.h5" --width 160 --height 90 -o "$tmp/wheelset.png"
 check plot-derailment-ws 2 "$FLANGE" plot derailment "$tmp/vehicle1_curve_r1200.h5" --wheelset 9 -o "$tmp/x.png"
 one_line_error "no such wheelset" plot-derailment-ws
 check plot-irr 0 "$FLANGE" plot irregularities "$tmp/erri_high.h5" -o "$tmp/irr.pdf"
@@ -305,7 +305,7 @@ sed 's/^name = "rear coupler"/name = "rear coupler"\nbody = "tender"/' "$tmp/cou
 check run-coupler-body 2 "$FLANGE" run "$tmp/couplers2.toml" -o "$tmp/x.h5"
 one_line_error "no body 'tender' in the vehicle" run-coupler-body
 check run-coupler-set 2 "$FLANGE" run "$tmp/couplers.toml" --set coupler.body=x -o "$tmp/x.h5"
-one_line_error "--set cannot reach its entries" run-coupler-set
+one_line_error "--set cannot reach it" run-coupler-set
 
 # out-of-roundness: a 1 mm new flat on the front left wheel at 20 m/s
 # unloads the wheel and strikes the rail (§1.4.2.7.1)
@@ -315,7 +315,7 @@ check run-flat 0 "$FLANGE" run "$tmp/flat.toml" -o "$tmp/flat.h5"
 check run-flat-schema 0 "$FLANGE" run --check "$tmp/flat.h5"
 sed 's/^type = "flat"/type = "square"/' "$tmp/flat.toml" > "$tmp/flat2.toml"
 check run-flat-type 2 "$FLANGE" run "$tmp/flat2.toml" -o "$tmp/x.h5"
-one_line_error "wheel_form.type: expected round, flat" run-flat-type
+one_line_error "wheel_form.type: expected one of round, flat" run-flat-type
 
 # speed profile against distance in km/h: 150 -> 180 km/h over 1000 m
 check run-profile 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_speed_profile.toml" --set contact.table="$tmp/table.h5" -o "$tmp/prof.h5"

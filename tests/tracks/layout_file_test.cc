@@ -82,7 +82,10 @@ TEST(LayoutFile, ErrorsNameTheLine) {
     ReadLayoutFile(p);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("line 1"), std::string::npos) << e.what();
+    // the key's own line, its full name and the words it may be
+    EXPECT_NE(std::string(e.what()).find("line 2: horizontal.type: expected one of tangent, curve, switch, points"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -3,87 +3,45 @@
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <toml++/toml.h>
 
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/text_fields.h"
+#include "flange/formats/toml_input.h"
 
 namespace flange::tracks {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-struct Ctx {
-  std::string file;
-  std::string Where(const toml::node& n) const { return AtLine(n.source().begin.line); }
-};
+using toml_input::Table;
 
-double Number(const Ctx& c, const toml::table& t, const char* key, double fallback, bool required = false) {
-  const toml::node* n = t.get(key);
-  if (!n) {
-    if (required) throw InputError(c.file, AtLine(t.source().begin.line), std::string("missing '") + key + "'");
-    return fallback;
-  }
-  if (auto v = n->value<double>()) return *v;
-  throw InputError(c.file, c.Where(*n), std::string("'") + key + "' must be a number");
+// Bounds that keep a layout finite: beyond them a value is a typing error.
+constexpr double kMaxLength = 1e6;   // m, any section or total
+constexpr double kMaxRadius = 1e7;   // m
+
+double Length(Table& t, const char* key, double fallback, bool required = false) {
+  if (required && !t.Has(key)) t.Fail("", "missing '" + std::string(key) + "' in " + t.name());
+  return t.NumberIn(key, fallback, 0.0, kMaxLength);
 }
 
-std::string Text(const Ctx& c, const toml::table& t, const char* key, const std::string& fallback) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  if (auto v = n->value<std::string>()) return *v;
-  throw InputError(c.file, c.Where(*n), std::string("'") + key + "' must be a string");
-}
-
-bool Flag(const Ctx& c, const toml::table& t, const char* key, bool fallback) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  if (auto v = n->value<bool>()) return *v;
-  throw InputError(c.file, c.Where(*n), std::string("'") + key + "' must be true or false");
-}
-
-// array of rows with `width` numbers each
-std::vector<std::vector<double>> Rows(const Ctx& c, const toml::table& t, const char* key, std::size_t width) {
-  std::vector<std::vector<double>> out;
-  const toml::node* n = t.get(key);
-  if (!n) return out;
-  const toml::array* a = n->as_array();
-  if (!a) throw InputError(c.file, c.Where(*n), std::string("'") + key + "' must be an array of rows");
-  for (std::size_t i = 0; i < a->size(); ++i) {
-    const toml::array* row = (*a)[i].as_array();
-    if (!row || row->size() != width)
-      throw InputError(c.file, c.Where((*a)[i]), std::string(key) + "[" + std::to_string(i) + "] must hold " +
-                                                     std::to_string(width) + " numbers");
-    std::vector<double> r;
-    for (std::size_t k = 0; k < width; ++k) {
-      auto v = (*row)[k].value<double>();
-      if (!v) throw InputError(c.file, c.Where((*row)[k]), std::string(key) + "[" + std::to_string(i) + "] holds a non-number");
-      r.push_back(*v);
-    }
-    out.push_back(r);
-  }
-  return out;
-}
-
-Friction ReadFriction(const Ctx& c, const toml::table& t) {
+Friction ReadFriction(Table& t) {
   Friction f;
-  const toml::node* n = t.get("friction");
+  const toml::node* n = t.Node("friction");
   if (!n) return f;
-  if (auto v = n->value<double>()) {
-    f.outer = f.inner = f.flange = *v;
+  if (n->is_number()) {
+    f.outer = f.inner = f.flange = t.NumberIn("friction", 0.0, 0.0, 1.0);
     return f;
   }
-  const toml::table* ft = n->as_table();
-  if (!ft) throw InputError(c.file, c.Where(*n), "'friction' must be a number or a table");
-  f.outer = Number(c, *ft, "outer", f.outer);
-  f.inner = Number(c, *ft, "inner", f.inner);
-  f.flange = Number(c, *ft, "flange", f.flange);
-  f.angle_from = Number(c, *ft, "angle_from_deg", f.angle_from / kDeg) * kDeg;
-  f.angle_to = Number(c, *ft, "angle_to_deg", f.angle_to / kDeg) * kDeg;
-  for (double v : {f.outer, f.inner, f.flange})
-    if (!(v >= 0.0 && v <= 1.0)) throw InputError(c.file, c.Where(*n), "friction coefficients must be in [0, 1]");
-  if (!(f.angle_to >= f.angle_from)) throw InputError(c.file, c.Where(*n), "angle_to_deg must be >= angle_from_deg");
+  if (!n->is_table()) t.Fail("friction", t.Name("friction") + " must be a number or a table");
+  Table ft = t.Section("friction");
+  f.outer = ft.NumberIn("outer", f.outer, 0.0, 1.0);
+  f.inner = ft.NumberIn("inner", f.inner, 0.0, 1.0);
+  f.flange = ft.NumberIn("flange", f.flange, 0.0, 1.0);
+  f.angle_from = ft.NumberIn("angle_from_deg", f.angle_from / kDeg, 0.0, 90.0) * kDeg;
+  f.angle_to = ft.NumberIn("angle_to_deg", f.angle_to / kDeg, 0.0, 90.0) * kDeg;
+  ft.Done();
+  if (!(f.angle_to >= f.angle_from)) t.Fail("friction", "angle_to_deg must be >= angle_from_deg");
   return f;
 }
 
@@ -101,117 +59,108 @@ SwitchParameters Preset(const std::string& name, const std::string& file, const 
 }  // namespace
 
 TrackLayout ReadLayoutFile(const std::filesystem::path& path) {
-  Ctx c{path.string()};
-  toml::table root;
-  try {
-    root = toml::parse(ReadTextFile(path), path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(c.file, AtLine(e.source().begin.line), std::string(e.description()));
-  }
+  const std::string file = path.string();
+  const toml_input::Document doc = toml_input::Document::Read(path);
+  Table root = doc.Root();
   TrackLayout l;
-  l.name = Text(c, root, "name", path.stem().string());
-  l.step = Number(c, root, "step", l.step);
-  l.rail_distance = Number(c, root, "rail_distance", l.rail_distance);
-  const double gauge = Number(c, root, "gauge", 1.435);
-  const toml::array* h = root["horizontal"].as_array();
-  if (!h || h->empty()) throw InputError(c.file, "", "no [[horizontal]] sections");
-  for (std::size_t i = 0; i < h->size(); ++i) {
-    const toml::table* t = (*h)[i].as_table();
-    if (!t) throw InputError(c.file, c.Where((*h)[i]), "[[horizontal]] entries must be tables");
-    const std::string where = c.Where(*t);
-    const std::string type = Text(c, *t, "type", "");
+  l.name = root.String("name", path.stem().string());
+  l.step = root.NumberIn("step", l.step, 1e-3, 100.0);
+  l.rail_distance = root.NumberIn("rail_distance", l.rail_distance, 0.5, 3.0);
+  const double gauge = root.NumberIn("gauge", 1.435, 0.5, 3.0);
+  std::vector<Table> horizontal = root.Sections("horizontal");
+  if (horizontal.empty()) throw InputError(file, "", "no [[horizontal]] sections");
+  for (Table& t : horizontal) {
+    const std::string where = t.Where();
+    const std::string type = t.Choice("type", "", {"tangent", "curve", "switch", "points"});
     if (type == "tangent") {
-      l.horizontal.push_back(TangentSection{Number(c, *t, "length", 0, true), ReadFriction(c, *t)});
+      l.horizontal.push_back(TangentSection{Length(t, "length", 0, true), ReadFriction(t)});
     } else if (type == "curve") {
       CurveSection s;
-      const std::string side = Text(c, *t, "side", "right");
-      if (side != "right" && side != "left") throw InputError(c.file, where, "side must be 'right' or 'left'");
-      s.right = side == "right";
-      s.radius = Number(c, *t, "radius", 0, true);
-      s.entry = Number(c, *t, "entry", 0);
-      s.steady = Number(c, *t, "steady", 0);
-      s.exit = Number(c, *t, "exit", s.entry);
-      s.cant = Number(c, *t, "cant", 0);
-      if (const toml::node* w = t->get("widening")) {
-        if (auto v = w->value<double>()) s.widening = *v;
+      s.right = t.Enum("side", true, {{"right", true}, {"left", false}});
+      if (!t.Has("radius")) t.Fail("", "missing 'radius' in a curve section");
+      s.radius = t.NumberIn("radius", 0, 1.0, kMaxRadius);
+      s.entry = Length(t, "entry", 0);
+      s.steady = Length(t, "steady", 0);
+      s.exit = Length(t, "exit", s.entry);
+      s.cant = t.NumberIn("cant", 0, -0.3, 0.3);
+      if (const toml::node* w = t.Node("widening")) {
+        if (w->is_number()) s.widening = t.NumberIn("widening", 0.0, -0.05, 0.1);
         else if (w->value<std::string>() != std::optional<std::string>("auto"))
-          throw InputError(c.file, c.Where(*w), "widening must be a number (m) or \"auto\"");
+          t.Fail("widening", "widening must be a number (m) or \"auto\"");
       }
-      s.transition = ParseTransition(Text(c, *t, "transition", "clothoid"), c.file, where);
-      s.smoothing = Number(c, *t, "smoothing", 0);
-      s.friction = ReadFriction(c, *t);
+      s.transition = ParseTransition(t.String("transition", "clothoid"), file, t.Where("transition"));
+      s.smoothing = Length(t, "smoothing", 0);
+      s.friction = ReadFriction(t);
       l.horizontal.push_back(s);
     } else if (type == "switch") {
       SwitchSection s;
-      const std::string preset = Text(c, *t, "preset", "");
-      if (!preset.empty()) s.parameters = Preset(preset, c.file, where);
+      const std::string preset = t.String("preset", "");
+      if (!preset.empty()) s.parameters = Preset(preset, file, where);
       SwitchParameters& p = s.parameters;
-      p.q = Number(c, *t, "q", p.q, preset.empty());
-      p.gauge = Number(c, *t, "gauge", preset.empty() ? gauge : p.gauge);
-      p.beta_n = Number(c, *t, "beta_n", p.beta_n, preset.empty());
-      p.alpha = Number(c, *t, "alpha", p.alpha, preset.empty());
-      p.r0 = Number(c, *t, "r0", p.r0, preset.empty());
-      p.r = Number(c, *t, "r", p.r, preset.empty());
-      p.b_r = Number(c, *t, "b_r", p.b_r, preset.empty());
-      p.m = Number(c, *t, "m", p.m, preset.empty());
-      p.d = Number(c, *t, "d", p.d);
-      p.r1 = Number(c, *t, "r1", p.r1);
-      s.facing = Flag(c, *t, "facing", true);
-      s.left = Flag(c, *t, "left", false);
-      s.friction = ReadFriction(c, *t);
+      const bool need = preset.empty();
+      auto number = [&](const char* key, double fallback, bool required) {
+        if (required && !t.Has(key)) t.Fail("", "missing '" + std::string(key) + "' in a switch section");
+        return t.NumberIn(key, fallback, -kMaxLength, kMaxLength);
+      };
+      p.q = number("q", p.q, need);
+      p.gauge = t.NumberIn("gauge", need ? gauge : p.gauge, 0.5, 3.0);
+      p.beta_n = number("beta_n", p.beta_n, need);
+      p.alpha = number("alpha", p.alpha, need);
+      p.r0 = number("r0", p.r0, need);
+      p.r = number("r", p.r, need);
+      p.b_r = number("b_r", p.b_r, need);
+      p.m = number("m", p.m, need);
+      p.d = number("d", p.d, false);
+      p.r1 = number("r1", p.r1, false);
+      s.facing = t.Bool("facing", true);
+      s.left = t.Bool("left", false);
+      s.friction = ReadFriction(t);
       l.horizontal.push_back(s);
-    } else if (type == "points") {
+    } else {
       PointSection s;
-      if (const toml::node* f = t->get("file")) {
-        auto name = f->value<std::string>();
-        if (!name) throw InputError(c.file, c.Where(*f), "'file' must be a path");
-        std::filesystem::path mp(*name);
+      if (t.Has("file")) {
+        std::filesystem::path mp(t.String("file"));
         if (mp.is_relative()) mp = path.parent_path() / mp;
-        MeasuredTrack m = ReadMeasuredTrack(mp, Number(c, *t, "gauge", gauge));
+        MeasuredTrack m = ReadMeasuredTrack(mp, t.NumberIn("gauge", gauge, 0.5, 3.0));
         s = m.horizontal;
         l.vertical.push_back(m.vertical);
       } else {
-        for (const auto& r : Rows(c, *t, "xy", 2)) {
+        for (const auto& r : t.Rows("xy", 2)) {
           s.x.push_back(r[0]);
           s.y.push_back(r[1]);
         }
-        for (const auto& r : Rows(c, *t, "cant", 3)) {
+        for (const auto& r : t.Rows("cant", 3)) {
           s.cant_s.push_back(r[0]);
           s.cant_left.push_back(r[1]);
           s.cant_right.push_back(r[2]);
         }
-        for (const auto& r : Rows(c, *t, "widening", 2)) {
+        for (const auto& r : t.Rows("widening", 2)) {
           s.widening_s.push_back(r[0]);
           s.widening.push_back(r[1]);
         }
-        if (s.x.size() < 2) throw InputError(c.file, where, "a points section needs xy = [[x, y], ...] with >= 2 rows");
+        if (s.x.size() < 2) t.Fail("xy", "a points section needs xy = [[x, y], ...] with >= 2 rows");
       }
-      s.friction = ReadFriction(c, *t);
+      s.friction = ReadFriction(t);
       l.horizontal.push_back(s);
+    }
+    t.Done();
+  }
+  for (Table& t : root.Sections("vertical")) {
+    const std::string type = t.Choice("type", "", {"slope", "points"});
+    if (type == "slope") {
+      l.vertical.push_back(SlopeSection{Length(t, "length", 0, true), t.NumberIn("grade_ppt", 0, -200.0, 200.0) * 1e-3,
+                                        t.NumberIn("radius", 0, 0.0, kMaxRadius)});
     } else {
-      throw InputError(c.file, where, "section type must be tangent, curve, switch or points, got '" + type + "'");
-    }
-  }
-  if (const toml::array* v = root["vertical"].as_array()) {
-    for (std::size_t i = 0; i < v->size(); ++i) {
-      const toml::table* t = (*v)[i].as_table();
-      if (!t) throw InputError(c.file, c.Where((*v)[i]), "[[vertical]] entries must be tables");
-      const std::string type = Text(c, *t, "type", "");
-      if (type == "slope") {
-        l.vertical.push_back(SlopeSection{Number(c, *t, "length", 0, true), Number(c, *t, "grade_ppt", 0) * 1e-3,
-                                          Number(c, *t, "radius", 0)});
-      } else if (type == "points") {
-        VerticalPointSection s;
-        for (const auto& r : Rows(c, *t, "sz", 2)) {
-          s.s.push_back(r[0]);
-          s.z.push_back(r[1]);
-        }
-        l.vertical.push_back(s);
-      } else {
-        throw InputError(c.file, c.Where(*t), "vertical section type must be slope or points, got '" + type + "'");
+      VerticalPointSection s;
+      for (const auto& r : t.Rows("sz", 2)) {
+        s.s.push_back(r[0]);
+        s.z.push_back(r[1]);
       }
+      l.vertical.push_back(s);
     }
+    t.Done();
   }
+  root.Done();
   return l;
 }
 
@@ -320,7 +269,8 @@ double Get(std::map<std::string, std::string>& kv, const std::string& key, doubl
     return fallback;
   }
   const auto v = ParseNumber(it->second);
-  if (!v) throw InputError("<command line>", what, key + "=" + it->second + " is not a number");
+  if (!v || !std::isfinite(*v)) throw InputError("<command line>", what, key + "=" + it->second + " is not a finite number");
+  if (std::abs(*v) > kMaxRadius) throw InputError("<command line>", what, key + "=" + it->second + " is out of range (|value| <= 1e7)");
   kv.erase(it);
   return *v;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace flange {
 
@@ -16,6 +17,13 @@ void WriteAtomically(const std::filesystem::path& target,
 
 // Writes text through WriteAtomically.
 void WriteTextAtomically(const std::filesystem::path& target, const std::string& text);
+
+// Refuses, before any work, with one line (InputError): an output that is
+// one of the inputs (the same file, also through another path or a link),
+// two outputs that are the same file, and an output whose folder is missing
+// or not writable.
+void CheckOutputPaths(const std::vector<std::filesystem::path>& outputs,
+                      const std::vector<std::filesystem::path>& inputs);
 
 // Reads a whole text file; throws InputError naming the file if it cannot.
 std::string ReadTextFile(const std::filesystem::path& file);

@@ -5,8 +5,7 @@
 //
 // Coordinates (track-following, small angles, DESIGN.md): every body has
 // six, its displacement (dx, dy, dz) from its nominal position and its
-// rotations (roll, pitch, yaw), with their rates: state[12 i .. 12 i + 5]
-// and state[12 i + 6 .. 12 i + 11] for body i, all relative to the track
+// rotations (roll, pitch, yaw), with their rates (state_layout.h), all relative to the track
 // frame at the body's own arc length s = start + v t + x_nominal + dx. A
 // wheelset's pitch is its spin beyond v / r0. The nominal position of a
 // wheelset centre is at z = r0.
@@ -30,6 +29,7 @@
 #include "flange/runtime/rail_stiffness.h"
 #include "flange/runtime/sensor.h"
 #include "flange/runtime/speed_profile.h"
+#include "flange/runtime/state_layout.h"
 #include "flange/runtime/track_geometry.h"
 #include "flange/runtime/wheel_form.h"
 #include "flange/runtime/wheel_rail_contact.h"
@@ -125,6 +125,10 @@ class VehicleDynamics {
   VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track = {},
                   std::optional<SpeedProfile> profile = {});
   int StateSize() const { return model_.StateSize(); }
+  StateLayout Layout() const { return {model_.bodies.size()}; }
+  // the most bodies a model may have: the right-hand side's scratch is sized
+  // for them; the constructor refuses more
+  static constexpr int kMaxBodies = 64;
   // xdot = f(x); never allocates. Returns 0.
   int Rhs(double t, const double* x, double* xdot) const;
   // The same, keeping each wheelset's contacts (Wheelsets().size() entries).
@@ -173,7 +177,6 @@ class VehicleDynamics {
   const WheelRailContact& contact() const { return contact_; }
 
  private:
-  static constexpr int kMaxBodies = 64;
   struct Wrench {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
     std::array<double, 2> axle_torque{};  // each wheel's contacts' moment about the axle (N m)

@@ -1,75 +1,23 @@
-#include "run_results.h"
+#include "results_writer.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
+#include "flange/formats/results_schema.h"
+
 namespace flange::runtime {
+
 namespace {
 
-struct Info {
-  const char* name;
-  const char* units;
-  const char* description;
-};
-
-const Info kWheelInfo[WheelRecorder::kChannelCount] = {
-    {"Q", "N", "vertical force of the wheel on the rail (+ down)"},
-    {"Y", "N", "lateral force of the wheel on the rail, + toward the rail's outside (the flanging wheel's is > 0)"},
-    {"Fx", "N", "longitudinal creep force on the wheel, summed over its contacts (+ forward)"},
-    {"L_over_V", "1", "Nadal derailment quotient Y/Q (eq. 1.6), 0 without contact"},
-    {"safety_factor", "1", "Russian safety factor (Q/Y) q0 (eq. 1.8), capped at 5 (also off the rail or for Y <= 0)"},
-    {"safety_factor_refined", "1",
-     "refined safety factor (Q/Y) q(delta0, mu_y) with the steepest contact's mu_y (eq. 1.9), capped at 5"},
-    {"mu_y", "1", "lateral creep force over normal force at the steepest contact, + up the flange"},
-    {"dynamic_factor", "1", "(Q - Q0) / Q0 with Q0 the static wheel load"},
-    {"rail_lateral_deflection", "m", "lateral deflection of the rail under the wheel, + toward the rail's outside"},
-    {"rail_vertical_deflection", "m", "vertical deflection of the rail under the wheel, + down"},
-    {"wear_power", "W", "MWear: Tgamma times the creep reference speed, summed over the contacts"},
-    {"wear_work", "J", "AWear: the wear power integrated over time (trapezoidal between output steps)"},
-    {"specific_wear", "J/m", "SWear: the wear work per distance run (0 at the start)"},
-    {"wheel_lift", "m",
-     "ZLifting: rise of the wheel over its rail beyond the critical position (two-point contact, or the steepest "
-     "contact for one-point profiles), > 0 climbing"},
-    {"lift_factor", "1", "ZLiftingRelative S_z = (z_max - z) / z_max (eq. 1.10), 1 while z <= 0, 0 with the flange tip on the rail top"},
-    {"safety_factor_combined", "1", "SFC: the refined safety factor while z <= 0, S_z beyond (eq. 1.11)"},
-};
-
-const Info kContactInfo[WheelRecorder::kContactChannelCount] = {
-    {"active", "1", "1 while the contact carries load, else 0 (and every other value 0)"},
-    {"normal_force", "N", "normal force"},
-    {"contact_angle", "rad", "contact angle, + toward the flange"},
-    {"creepage_x", "1", "longitudinal creepage"},
-    {"creepage_y", "1", "lateral creepage (in the contact plane)"},
-    {"spin", "1/m", "spin creepage"},
-    {"creepage", "1", "modulus of the creepage vector"},
-    {"creep_force_x", "N", "longitudinal creep force on the wheel"},
-    {"creep_force_y", "N", "lateral creep force on the wheel, in the contact plane"},
-    {"semi_axis_a", "m", "contact patch semi-axis along the rolling direction"},
-    {"semi_axis_b", "m", "contact patch semi-axis across it"},
-    {"area", "m^2", "contact patch area pi a b"},
-    {"pressure", "Pa", "maximum (Hertz) pressure 3 N / (2 pi a b)"},
-    {"tgamma", "N", "wear number |Tx xi + Ty eta|"},
-    {"wear_index", "N/mm^2", "wear index Tgamma / area"},
-    {"approach", "m", "Hertz approach (elastic penetration) of wheel and rail"},
-    {"friction", "1", "friction coefficient at the contact"},
-    {"y_rail", "m", "contact point on the rail profile, lateral (rail profile frame)"},
-    {"z_rail", "m", "contact point on the rail profile, vertical (rail profile frame)"},
-    {"y_wheel", "m", "contact point on the wheel profile, lateral (wheel profile frame)"},
-    {"z_wheel", "m", "contact point on the wheel profile, vertical (wheel profile frame)"},
-    {"fatigue_index", "1", "surface fatigue index |(Fx, Fy)| / N - k / p0 (Ekberg; k: contact.shear_yield), > 0 beyond shakedown"},
-    {"adhesion_area", "m^2", "area of the adhesion zone (FASTSIM 20 x 40 on this patch and creepages, whatever model ran)"},
-    {"traction_max", "Pa",
-     "largest tangential traction in the patch (FASTSIM 20 x 40 as adhesion_area, under its parabolic pressure of peak 2 N / (pi a b))"},
-};
-
-std::string Slug(const std::string& name) {
-  std::string out;
-  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return out;
+// three consecutive states from body i's coordinate c (x, y, z or the rotations)
+Eigen::Vector3d Vec3At(const double* x, std::size_t i, Coordinate c, bool rate = false) {
+  return Eigen::Map<const Eigen::Vector3d>(x + StateLayout::Index(i, c, rate));
 }
 
 }  // namespace
+
+static_assert(WheelRecorder::kChannelCount == h5::kWheelVariables, "one schema entry per wheel channel");
+static_assert(WheelRecorder::kContactChannelCount == h5::kContactVariables, "one schema entry per contact channel");
 
 void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, double distance, RunSummary* sum) {
   const std::array<ContactResult, 2>& w = c[static_cast<std::size_t>(side_)];
@@ -98,14 +46,14 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
 
 void WheelRecorder::Write(h5::Writer& out, const std::string& base) const {
   for (int k = 0; k < kChannelCount; ++k)
-    out.WriteDataset(base + kWheelInfo[k].name, channel_[static_cast<std::size_t>(k)], kWheelInfo[k].units,
-                     kWheelInfo[k].description);
+    out.WriteDataset(base + h5::kWheelVariable[static_cast<std::size_t>(k)].name, channel_[static_cast<std::size_t>(k)], h5::kWheelVariable[static_cast<std::size_t>(k)].units,
+                     h5::kWheelVariable[static_cast<std::size_t>(k)].description);
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string group = base + (k == 0 ? "tread/" : "flange/");
     const std::string which = k == 0 ? "running-surface contact: " : "flange contact: ";
     for (int f = 0; f < kContactChannelCount; ++f)
-      out.WriteDataset(group + kContactInfo[f].name, contact_[k][static_cast<std::size_t>(f)], kContactInfo[f].units,
-                       which + kContactInfo[f].description);
+      out.WriteDataset(group + h5::kContactVariable[static_cast<std::size_t>(f)].name, contact_[k][static_cast<std::size_t>(f)], h5::kContactVariable[static_cast<std::size_t>(f)].units,
+                       which + h5::kContactVariable[static_cast<std::size_t>(f)].description);
   }
 }
 
@@ -128,9 +76,9 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
   control_.push_back(v_.ControlForce(x));
   v_.Rhs(t, x, xdot_.data(), contacts_.data());
   for (std::size_t i = 0; i < m.bodies.size(); ++i)
-    for (std::size_t k = 0; k < 12; ++k) {
-      body_[i][k].push_back(x[12 * i + k]);
-      if (k >= 6) body_[i][k + 6].push_back(xdot_[12 * i + k]);
+    for (std::size_t k = 0; k < StateLayout::kPerBody; ++k) {
+      body_[i][k].push_back(x[StateLayout::kPerBody * i + k]);
+      if (k >= StateLayout::kCoordinates) body_[i][k + StateLayout::kCoordinates].push_back(xdot_[StateLayout::kPerBody * i + k]);
     }
   const SpeedProfile::Point frame = v_.profile().At(t);
   for (std::size_t j = 0; j < m.sensors.size(); ++j) {
@@ -138,15 +86,15 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     const std::size_t i = static_cast<std::size_t>(sd.body);
     const BodyDef& b = m.bodies[i];
     BodyMotion bm;
-    bm.d = Eigen::Vector3d(x[12 * i], x[12 * i + 1], x[12 * i + 2]);
-    bm.theta = Eigen::Vector3d(x[12 * i + 3], x[12 * i + 4], x[12 * i + 5]);
-    bm.v = Eigen::Vector3d(x[12 * i + 6], x[12 * i + 7], x[12 * i + 8]);
-    bm.omega = Eigen::Vector3d(x[12 * i + 9], x[12 * i + 10], x[12 * i + 11]);
-    bm.a = Eigen::Vector3d(xdot_[12 * i + 6], xdot_[12 * i + 7], xdot_[12 * i + 8]);
-    bm.alpha = Eigen::Vector3d(xdot_[12 * i + 9], xdot_[12 * i + 10], xdot_[12 * i + 11]);
+    bm.d = Vec3At(x, i, Coordinate::kX);
+    bm.theta = Vec3At(x, i, Coordinate::kRoll);
+    bm.v = Vec3At(x, i, Coordinate::kX, true);
+    bm.omega = Vec3At(x, i, Coordinate::kRoll, true);
+    bm.a = Vec3At(xdot_.data(), i, Coordinate::kX, true);
+    bm.alpha = Vec3At(xdot_.data(), i, Coordinate::kRoll, true);
     if (b.wheelset) bm.omega.y() = bm.alpha.y() = 0.0;  // a wheelset's sensor sits on the axle box, not on the spinning wheel
     // the track under the sensor itself
-    const TrackPoint p = v_.track().geometry.At(v_.Station(t, sd.body) + x[12 * i] + sd.point.x() - b.position.x());
+    const TrackPoint p = v_.track().geometry.At(v_.Station(t, sd.body) + x[StateLayout::Index(i, Coordinate::kX)] + sd.point.x() - b.position.x());
     const FrameMotion fm{frame.v, frame.a, p.curvature, p.roll, m.gravity};
     const SensorReading r = ReadSensor(bm, sd.point - b.position, fm);
     for (int k = 0; k < 3; ++k) {
@@ -156,25 +104,25 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     }
   }
   distance_.push_back(frame.s);
-  speed_.push_back(frame.v + x[12 * m.controlled_body + 6]);
+  speed_.push_back(frame.v + x[StateLayout::Index(m.controlled_body, Coordinate::kX, true)]);
   const double vref = std::max(std::abs(frame.v), m.contact.creep_speed_min);
   double resistance = 0.0;
   for (std::size_t k = 0; k < ws_.size(); ++k) {
     const std::size_t w = static_cast<std::size_t>(ws_[k]);
     const WheelsetContacts& c = contacts_[k];
     WheelsetOut& o = wheelsets_[k];
-    const double st = v_.Station(t, ws_[k]) + x[12 * w];
+    const double st = v_.Station(t, ws_[k]) + x[StateLayout::Index(w, Coordinate::kX)];
     for (std::size_t side = 0; side < 2; ++side) {
       o.wheel[side].Record(c, vref, dt, frame.s, sum);
       for (const ContactResult& r : c[side]) resistance += EvaluateContact(r, vref).wear_power / vref;
     }
-    sum->max_lateral = std::max(sum->max_lateral, std::abs(x[12 * w + 1]));
+    sum->max_lateral = std::max(sum->max_lateral, std::abs(x[StateLayout::Index(w, Coordinate::kY)]));
     const TrackPoint p = v_.track().geometry.At(st);
     const RailOffsets r = v_.track().irregularities.At(st);
     o.s.push_back(st);
     o.curvature.push_back(p.curvature);
     o.cant.push_back(p.roll);
-    o.yaw.push_back(x[12 * w + 5]);
+    o.yaw.push_back(x[StateLayout::Index(w, Coordinate::kYaw)]);
     const double nl = o.wheel[0].nadal().back(), nr = o.wheel[1].nadal().back();
     // judged against the flanging wheel's flange (the one pushing its rail harder)
     o.weinstock.push_back(Weinstock(nl, nr, limits_[nl >= nr ? 0 : 1]));
@@ -191,7 +139,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
       v_.contact().Wrench(c, &fc, &mc);
       const double mass = m.bodies[w].mass, cp = std::cos(p.roll), sp = std::sin(p.roll);
       const double pseudo = -mass * (frame.v * frame.v * p.curvature * cp + m.gravity * sp);
-      o.frame_force.push_back(-(mass * xdot_[12 * w + 7] - fc.y() - pseudo));
+      o.frame_force.push_back(-(mass * xdot_[StateLayout::Index(w, Coordinate::kY, true)] - fc.y() - pseudo));
     }
     for (std::size_t side = 0; side < 2; ++side) {
       const double sign = side == 0 ? 1.0 : -1.0, u = side == 0 ? ul : ur;
@@ -204,7 +152,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
       for (const ContactResult& cr : c[side])
         if (cr.active) ny += -sign * cr.normal * std::sin(cr.angle);
       o.leading[side].push_back(ny);
-      o.offset[side].push_back(x[12 * w + 1] - r.y[side] - sign * u);
+      o.offset[side].push_back(x[StateLayout::Index(w, Coordinate::kY)] - r.y[side] - sign * u);
     }
   }
   resistance_.push_back(resistance);
@@ -212,6 +160,49 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     const Eigen::Vector3d f = m.external[i].At(t, frame.s);
     for (Eigen::Index k = 0; k < 3; ++k) external_[i][static_cast<std::size_t>(k)].push_back(f[k]);
   }
+}
+
+namespace {
+
+// the flange angle, friction and Nadal limit each wheel's criteria use
+void WriteLimits(h5::Writer& out, const ContactTable& table, const std::array<DerailmentLimits, 2>& limits) {
+  for (std::size_t k = 0; k < 2; ++k) {
+    const DerailmentLimits& l = limits[k];
+    const std::string name = k == 0 ? "left" : "right";
+    out.SetAttribute("/", "flange_angle_" + name + "_rad", l.flange_angle);
+    out.SetAttribute("/", "friction_" + name, l.friction);
+    out.SetAttribute("/", "nadal_limit_" + name, l.q0());
+    out.SetAttribute("/", "critical_height_" + name + "_m", l.critical_height);
+    out.SetAttribute("/", "lift_max_" + name + "_m", l.lift_max);
+    // the wheelset's lateral shift toward this rail at which its flange
+    // reaches two-point contact (scr_scw - dy*, dalpha = 0)
+    double dy_star = 0.0;
+    if (table.CriticalOffset(k == 0 ? WheelSide::kLeft : WheelSide::kRight, 0.0, &dy_star))
+      out.SetAttribute("/", "flange_clearance_" + name + "_m", table.data().side[k].scr_scw_m - dy_star);
+  }
+}
+
+}  // namespace
+
+void WriteResults(const std::filesystem::path& results, const Scenario& s, const RunSetup& setup,
+                  const VehicleRecorder& recorder, const RunSummary& sum) {
+  h5::Writer out(results, h5::kResultsKind, h5::kResultsVersion);
+  recorder.Write(out);
+  out.SetAttribute("/", "status", sum.status);
+  out.SetAttribute("/", "complete", static_cast<long long>(sum.interrupted ? 0 : 1));
+  out.SetAttribute("/", "scenario", s.text);
+  out.SetAttribute("/", "vehicle", std::string(VehicleKindName(s.vehicle)));
+  out.SetAttribute("/", "contact_table", s.table.string());
+  out.SetAttribute("/", "solver_steps", static_cast<long long>(sum.stats.steps));
+  out.SetAttribute("/", "solver_rhs_evaluations", static_cast<long long>(sum.stats.rhs_evaluations));
+  out.SetAttribute("/", "solver_jacobian_evaluations", static_cast<long long>(sum.stats.jacobian_evaluations));
+  out.SetAttribute("/", "solver_error_test_failures", static_cast<long long>(sum.stats.error_test_failures));
+  out.SetAttribute("/", "wall_time_s", sum.wall);
+  WriteLimits(out, *setup.table, setup.limits);
+  const VehicleDynamics& v = *setup.dynamics;
+  out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
+  out.SetAttribute("/", "vehicle_name", v.model().name);
+  out.Commit();
 }
 
 void VehicleRecorder::Write(h5::Writer& out) const {
@@ -224,7 +215,7 @@ void VehicleRecorder::Write(h5::Writer& out) const {
                    "running resistance from the creep forces: their summed wear power over the speed");
   for (std::size_t j = 0; j < m.sensors.size(); ++j) {
     const SensorDef& sd = m.sensors[j];
-    const std::string base = "/sensors/" + Slug(sd.name) + "/";
+    const std::string base = "/sensors/" + h5::Slug(sd.name) + "/";
     const std::string on = " of sensor '" + sd.name + "' on the " + m.bodies[static_cast<std::size_t>(sd.body)].name;
     const char* axis[3] = {"x", "y", "z"};
     const char* dir[3] = {" (+ ahead)", " (+ left)", " (+ up)"};
@@ -242,27 +233,22 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     out.SetAttribute(base.substr(0, base.size() - 1), "point_z_m", sd.point.z());
   }
   for (std::size_t i = 0; i < m.external.size(); ++i) {
-    const std::string base = "/couplers/" + Slug(m.external[i].name) + "/force_";
+    const std::string base = "/couplers/" + h5::Slug(m.external[i].name) + "/force_";
     const char* axis[3] = {"x", "y", "z"};
     for (std::size_t k = 0; k < 3; ++k)
       out.WriteDataset(base + axis[k], external_[i][k], "N",
                        std::string("in-train force on the ") + m.bodies[static_cast<std::size_t>(m.external[i].body)].name +
                            " at the " + m.external[i].name + ", along the body's " + axis[k] + " axis");
   }
-  const char* kName[] = {"x", "y", "z", "roll", "pitch", "yaw"};
-  const char* kUnits[] = {"m", "m", "m", "rad", "rad", "rad"};
-  const char* kDesc[] = {"longitudinal displacement from the nominal position", "lateral displacement (+ left)",
-                         "vertical displacement (+ up)", "roll (+ lifts the left side)",
-                         "pitch (wheelsets: spin angle beyond v t / r0)", "yaw (+ to the left)"};
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
-    const std::string base = "/bodies/" + Slug(m.bodies[i].name) + "/";
+    const std::string base = "/bodies/" + h5::Slug(m.bodies[i].name) + "/";
     const std::string of = " of the " + m.bodies[i].name + ", relative to the track frame at its position";
     for (std::size_t k = 0; k < 6; ++k) {
-      const std::string u = kUnits[k];
-      out.WriteDataset(base + kName[k], body_[i][k], u, std::string(kDesc[k]) + of);
-      out.WriteDataset(base + kName[k] + "_rate", body_[i][k + 6], u + "/s", std::string("rate of ") + kDesc[k] + of);
-      out.WriteDataset(base + kName[k] + "_acceleration", body_[i][k + 12], u + "/s^2",
-                       std::string("second derivative of ") + kDesc[k] + of);
+      const h5::Variable& c = h5::kBodyCoordinate[k];
+      const std::string u = c.units, name = c.name, desc = c.description;
+      out.WriteDataset(base + name, body_[i][k], u, desc + of);
+      out.WriteDataset(base + name + "_rate", body_[i][k + 6], u + "/s", "rate of " + desc + of);
+      out.WriteDataset(base + name + "_acceleration", body_[i][k + 12], u + "/s^2", "second derivative of " + desc + of);
     }
     // where the body sits nominally (vehicle frame), for renders
     const std::string group = base.substr(0, base.size() - 1);

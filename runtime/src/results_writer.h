@@ -1,7 +1,8 @@
-// Recording of a run's result variables at each output step and writing
-// them to the results file (§1.4.3.1, Tables 1.4-1.7): per contact, per
-// wheel, per wheelset, per body and for the vehicle. Internal to the
-// runtime (scenario.cc).
+// The run pipeline's last step: recording a run's result variables at each
+// output step and writing them to the results file (§1.4.3.1, Tables
+// 1.4-1.7): per contact, per wheel, per wheelset, per body and for the
+// vehicle, with the run's scenario, status and solver counts. Internal to
+// the runtime (run_scenario.cc).
 #pragma once
 #include "flange/runtime/contact_table.h"
 #include <array>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include "flange/formats/h5file.h"
+#include "flange/runtime/run_setup.h"
+#include "flange/runtime/run_summary.h"
 #include "flange/runtime/scenario.h"
 #include "flange/runtime/vehicle.h"
 #include "flange/runtime/wheel_variables.h"
@@ -79,5 +82,11 @@ class VehicleRecorder {
   std::vector<WheelsetOut> wheelsets_;
   double last_t_ = 0.0;
 };
+
+// Writes the results file (atomically): the recorder's variables, the
+// scenario and its status (`complete` 0 when the run was interrupted), the
+// solver counts and the derailment limits.
+void WriteResults(const std::filesystem::path& results, const Scenario& s, const RunSetup& setup,
+                  const VehicleRecorder& recorder, const RunSummary& summary);
 
 }  // namespace flange::runtime

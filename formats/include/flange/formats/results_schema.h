@@ -1,0 +1,46 @@
+// The results file's schema ("results", docs/formats.md): its kind and
+// version, and the names, units and descriptions of its per-wheel and
+// per-contact variables and body coordinates, shared by the runtime's
+// writer, the checker, the plots and the renders.
+//
+// Layout (every vehicle, a single wheelset too):
+//   /time, /distance, /speed, /control_force, /resistance
+//   /bodies/<body>/{x,y,z,roll,pitch,yaw}[_rate|_acceleration]
+//   /wheelset<k>/{s,curvature,cant_angle,angle_of_attack,...}
+//   /wheelset<k>/{left,right}/<wheel variable>
+//   /wheelset<k>/{left,right}/{tread,flange}/<contact variable>
+//   /sensors/<sensor>/..., /couplers/<coupler>/force_{x,y,z}
+// Root attributes: status, complete (0: interrupted), scenario, solver counts.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <string>
+
+namespace flange::h5 {
+
+inline constexpr const char* kResultsKind = "results";
+// 2: one layout for every vehicle (version 1 wrote a single wheelset's
+// motion as /wheelset1/y ... instead of /bodies/wheelset/y ...)
+inline constexpr int kResultsVersion = 2;
+
+struct Variable {
+  const char* name;
+  const char* units;
+  const char* description;
+};
+
+inline constexpr std::size_t kWheelVariables = 16;
+inline constexpr std::size_t kContactVariables = 24;
+inline constexpr std::size_t kBodyCoordinates = 6;
+// /wheelset<k>/<side>/<name>, in the runtime's channel order
+extern const std::array<Variable, kWheelVariables> kWheelVariable;
+// /wheelset<k>/<side>/{tread,flange}/<name>
+extern const std::array<Variable, kContactVariables> kContactVariable;
+// /bodies/<body>/<name> (with _rate and _acceleration)
+extern const std::array<Variable, kBodyCoordinates> kBodyCoordinate;
+
+// A body's or sensor's name as a dataset group: every character that is
+// not a letter or digit becomes '_' ("wheelset 1" -> "wheelset_1").
+std::string Slug(const std::string& name);
+
+}  // namespace flange::h5

@@ -1,0 +1,112 @@
+#include "run_app.h"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include "flange/formats/error.h"
+#include "flange/formats/results_check.h"
+#include "flange/runtime/run_scenario.h"
+#include "flange/runtime/scenario_file.h"
+
+namespace flange::runtime {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void OnSignal(int sig) {
+  g_signal = sig;
+  RequestStop(sig == SIGINT ? "SIGINT" : "SIGTERM");
+}
+
+// SIGINT and SIGTERM stop the run after its current output step for as
+// long as this lives; the previous handlers come back after.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    ClearStopRequest();
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = OnSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+}  // namespace
+
+void AddRunOptions(CLI::App& app, RunOptions* o) {
+  app.add_option("scenario", o->scenario, "scenario file (TOML, see docs/commands/run.md)");
+  app.add_option("-o,--out", o->out, "results HDF5 file");
+  app.add_option("--set", o->sets, "override section.key=value, e.g. run.speed=5");
+  app.add_flag("-q,--quiet", o->quiet, "no progress on stderr");
+  app.add_option("--check", o->check, "check a results file's schema (units, descriptions, finite values) instead of running");
+  app.footer(
+      "Examples:\n  flange run scenario.toml -o results.h5 --set run.speed_kmh=160\n  flange run --check results.h5\n"
+      "Ctrl-C (SIGINT) or SIGTERM ends a run after its current output step; the results so far are written, "
+      "marked complete = 0.");
+}
+
+int RunFromCommandLine(const RunOptions& o) {
+  if (!o.check.empty()) {
+    const ResultsCheck r = CheckResultsFile(o.check);
+    std::fputs(FormatResultsCheck(o.check, r).c_str(), r.ok() ? stdout : stderr);
+    return r.ok() ? 0 : 1;
+  }
+  if (o.scenario.empty() || o.out.empty())
+    throw InputError("<command line>", "", "a scenario file and -o results.h5 are required (see --help)");
+  const Scenario s = ReadScenario(o.scenario, o.sets);
+  CheckRunOutputs(s, o.out);
+  const StopOnSignals signals;
+  const RunSummary r = RunScenario(s, o.out, o.quiet ? ProgressFunction{} : TerminalProgress());
+  if (r.interrupted) {
+    std::fprintf(stderr, "flange-run: %s; wrote %s (complete = 0)\n", r.status.c_str(), o.out.c_str());
+    return 128 + static_cast<int>(g_signal);
+  }
+  std::fputs(FormatRunSummary(o.scenario, r, o.out).c_str(), stdout);
+  return r.ok ? 0 : 1;
+}
+
+std::string FormatRunSummary(const std::string& scenario, const RunSummary& r, const std::string& results) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s: %s after %.3f s simulated in %.3f s wall (%.1fx real time), %ld steps, %ld rhs\n"
+                "  max |y| %.2f mm, max Q %.1f kN, max |Y| %.1f kN, max |Y/Q| %.3f\n  -> %s\n",
+                scenario.c_str(), r.status.c_str(), r.simulated, r.wall, r.wall > 0 ? r.simulated / r.wall : 0.0,
+                r.stats.steps, r.stats.rhs_evaluations, r.max_lateral * 1e3, r.max_q * 1e-3, r.max_y * 1e-3,
+                r.max_l_over_v, results.c_str());
+  return buf;
+}
+
+std::string FormatRunProgress(const RunProgress& p) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "t %.2f / %.2f s, s %.1f m, v %.2f m/s, %.1fx real time", p.t, p.duration, p.distance,
+                p.speed, p.wall > 0.0 ? p.t / p.wall : 0.0);
+  return buf;
+}
+
+ProgressFunction TerminalProgress() {
+  if (!isatty(2)) return {};
+  auto last = std::make_shared<double>(-1.0);
+  return [last](const RunProgress& p) {
+    if (!p.last && p.wall - *last < 0.5) return;
+    *last = p.wall;
+    std::fprintf(stderr, "\rrun: %s   ", FormatRunProgress(p).c_str());
+    if (p.last) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
+}
+
+}  // namespace flange::runtime

@@ -1,0 +1,35 @@
+// The run command as users see it, shared by `flange-run` and `flange run`:
+// its options, the check of outputs before work, SIGINT/SIGTERM ending a run
+// cleanly, the progress line on stderr and the summary on stdout.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "flange/runtime/run_summary.h"
+#include "flange/runtime/simulation_loop.h"
+
+namespace flange::runtime {
+
+struct RunOptions {
+  std::string scenario, out, check;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+void AddRunOptions(CLI::App& app, RunOptions* o);
+
+// Runs (or checks a results file). Exit code: 0 completed or settled, 1 the
+// run stopped (derailment, solver failure) or the check failed, 130 / 143
+// interrupted by SIGINT / SIGTERM (results so far written, marked
+// incomplete). Throws InputError for bad input (exit 2 for the callers).
+int RunFromCommandLine(const RunOptions& o);
+
+// Two summary lines (status, real-time factor, solver counts, peak values).
+std::string FormatRunSummary(const std::string& scenario, const RunSummary& r, const std::string& results);
+// "t 5.20 / 20.00 s, s 260.0 m, v 50.00 m/s, 9.8x real time"
+std::string FormatRunProgress(const RunProgress& p);
+// That line on stderr, rewritten in place about twice a second, when stderr
+// is a terminal (nothing otherwise), ended by a newline at the end.
+ProgressFunction TerminalProgress();
+
+}  // namespace flange::runtime

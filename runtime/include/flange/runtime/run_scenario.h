@@ -1,0 +1,26 @@
+// A run from scenario to results file, the pipeline in one call:
+//   scenario_file.h   read and check the scenario        (ReadScenario)
+//   run_setup.h       model, track, initial state, solver (SetUpRun)
+//   simulation_loop.h steps, recording, stop criteria     (RunLoop)
+//   results_writer.h  the results file                    (WriteResults)
+// Progress lines and the summary printed are the applications' (runtime/app).
+#pragma once
+#include <filesystem>
+
+#include "flange/runtime/run_summary.h"
+#include "flange/runtime/scenario.h"
+#include "flange/runtime/simulation_loop.h"
+
+namespace flange::runtime {
+
+// Refuses, before any work, a results path (or run.save_state) that is one
+// of the run's inputs, or whose folder is missing or not writable. Throws
+// InputError.
+void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results);
+
+// Runs the scenario and writes the results file (also when the run stops
+// early or is interrupted: then its `complete` attribute is 0); progress,
+// when given, sees every output step and then once more the end.
+RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress = {});
+
+}  // namespace flange::runtime

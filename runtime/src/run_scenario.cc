@@ -1,0 +1,65 @@
+#include "flange/runtime/run_scenario.h"
+
+#include "flange/formats/atomic_file.h"
+#include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
+#include "flange/runtime/run_setup.h"
+#include "flange/runtime/state_file.h"
+#include "results_writer.h"
+
+namespace flange::runtime {
+namespace {
+
+// a wheel's offset over its rail (the wheelset's lateral position less the
+// rail's irregularity and deflection, + left) left the table's range:
+// derailment. (Against the ideal centre line instead, a wheelset riding
+// displaced rails would stop where nothing happens.)
+bool BeyondTable(const ContactTable& table, double offset_left, double offset_right) {
+  const ContactTableData& d = table.data();
+  const double dyl = d.side[0].scr_scw_m - offset_left, dyr = d.side[1].scr_scw_m + offset_right;
+  return dyl < d.side[0].dy_m.front() || dyl > d.side[0].dy_m.back() || dyr < d.side[1].dy_m.front() ||
+         dyr > d.side[1].dy_m.back();
+}
+
+}  // namespace
+
+void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results) {
+  std::vector<std::filesystem::path> outputs = {results};
+  if (!s.save_state.empty()) outputs.push_back(s.save_state);
+  CheckOutputPaths(outputs, s.Inputs());
+}
+
+RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress) {
+  CheckRunOutputs(s, results);
+  const std::unique_ptr<RunSetup> setup = SetUpRun(s);
+  const VehicleDynamics& v = *setup->dynamics;
+  std::vector<double> x = setup->x0;
+  Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup->solver, 0.0, x.data());
+  VehicleRecorder rec(v, setup->limits);
+  RunSummary sum;
+  const std::vector<int> ws = v.model().Wheelsets();
+  double calm_since = -1.0;  // start of the current stretch below settle_energy
+  auto check = [&](double t) -> Stop {
+    for (std::size_t k = 0; k < ws.size(); ++k)
+      if (BeyondTable(*setup->table, rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1)))
+        return {"stopped at t = " + FormatNumber(t) + " s: lateral shift beyond the contact table (derailment)", false};
+    if (s.settle_energy <= 0.0) return {};
+    if (v.KineticEnergy(x.data()) >= s.settle_energy) {
+      calm_since = -1.0;
+      return {};
+    }
+    if (calm_since < 0.0) calm_since = t;
+    if (t - calm_since < s.settle_time - 1e-9) return {};
+    return {"settled at t = " + FormatNumber(t) + " s (kinetic energy below " + FormatNumber(s.settle_energy) + " J for " +
+                FormatNumber(s.settle_time) + " s)",
+            true};
+  };
+  RunLoop(s.duration, s.output_step, in, x.data(), [&](double t) { rec.Record(t, x.data(), &sum); }, check, v.profile(),
+          progress, &sum);
+  if (!s.save_state.empty() && sum.ok)
+    WriteStateFile(s.save_state, {v.model().name, sum.simulated, x, static_cast<int>(v.model().bodies.size())}, s.text);
+  WriteResults(results, s, *setup, rec, sum);
+  return sum;
+}
+
+}  // namespace flange::runtime
