@@ -1,7 +1,7 @@
 include(GoogleTest)
 flange_add_test(formats_test
   SOURCES formats/profile_file_test.cc formats/h5file_test.cc formats/atomic_file_test.cc
-          formats/contact_table_file_test.cc
+          formats/contact_table_file_test.cc formats/toml_input_test.cc
   LIBS flange::formats)
 flange_add_test(profiles_test
   SOURCES profiles/smoothing_spline_test.cc profiles/piecewise_test.cc profiles/s1002_test.cc
@@ -24,7 +24,7 @@ flange_add_test(runtime_test
   SOURCES runtime/contact_table_test.cc runtime/hertz_test.cc runtime/creep_force_test.cc runtime/sensor_test.cc runtime/friction_test.cc runtime/expression_test.cc
           runtime/track_geometry_test.cc runtime/rail_irregularities_test.cc runtime/integrator_test.cc
           runtime/wheel_variables_test.cc runtime/speed_profile_test.cc
-          runtime/force_elements_test.cc runtime/wheel_form_test.cc
+          runtime/force_elements_test.cc runtime/wheel_form_test.cc runtime/simulation_loop_test.cc
   LIBS flange::runtime)
 flange_add_test(tracks_test
   SOURCES tracks/geometry_test.cc tracks/layout_file_test.cc tracks/irregularity_test.cc
@@ -55,3 +55,9 @@ flange_add_test(shipped_scenarios_test
   LIBS flange::runtime)
 target_compile_definitions(shipped_scenarios_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(shipped_scenarios_test flange)
+# malformed scenario and vehicle files (inputs made by the CLI)
+flange_add_test(input_fuzz_test
+  SOURCES runtime/input_fuzz_test.cc
+  LIBS flange::runtime)
+target_compile_definitions(input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
+add_dependencies(input_fuzz_test flange)

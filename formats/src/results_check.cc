@@ -19,6 +19,7 @@ ResultsCheck CheckResultsFile(const std::filesystem::path& path) {
     if (!in.HasObject(need)) r.problems.push_back(std::string(need) + ": missing");
   for (const char* attr : {"status", "scenario", "solver_steps", "solver_rhs_evaluations"})
     if (!in.HasAttribute("/", attr)) r.problems.push_back(std::string("/: attribute ") + attr + " missing");
+  if (in.HasAttribute("/", "complete")) r.complete = in.ReadNumberAttribute("/", "complete") != 0.0;
   for (const std::string& name : in.DatasetPaths()) {
     ++r.datasets;
     for (const char* attr : {"units", "description"}) {
@@ -38,7 +39,8 @@ ResultsCheck CheckResultsFile(const std::filesystem::path& path) {
 
 std::string FormatResultsCheck(const std::filesystem::path& path, const ResultsCheck& r) {
   std::string out;
-  if (r.ok()) return path.string() + ": ok, " + std::to_string(r.datasets) + " datasets x " + std::to_string(r.samples) + " output times\n";
+  if (r.ok()) return path.string() + ": ok, " + std::to_string(r.datasets) + " datasets x " + std::to_string(r.samples) + " output times" +
+                         (r.complete ? "" : ", incomplete: the run was interrupted") + "\n";
   for (const std::string& p : r.problems) out += path.string() + ": " + p + "\n";
   return out;
 }

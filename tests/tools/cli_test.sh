@@ -173,6 +173,43 @@ check run-vehicle-profile 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_ta
 one_line_error "wheel profile is 'simplified wheel" run-vehicle-profile
 [ ! -e "$tmp/veh3.h5" ] || { echo "FAIL run-vehicle-profile: a refused run left a file"; fails=$((fails+1)); }
 
+# outputs never clobber inputs; a missing output folder is refused before the run
+cp "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" "$tmp/ws.toml"
+cp "$tmp/ws.toml" "$tmp/ws_before.toml"
+check run-clobber-scenario 2 "$FLANGE" run "$tmp/ws.toml" --set contact.table="$tmp/table.h5" -o "$tmp/ws.toml"
+one_line_error "is an input of this command too" run-clobber-scenario
+cmp -s "$tmp/ws.toml" "$tmp/ws_before.toml" || { echo "FAIL run-clobber-scenario: the scenario was overwritten"; fails=$((fails+1)); }
+check run-clobber-table 2 "$FLANGE" run "$tmp/ws.toml" --set contact.table="$tmp/table.h5" -o "$tmp/./table.h5"
+one_line_error "is an input of this command too" run-clobber-table
+check run-no-folder 2 "$FLANGE" run "$tmp/ws.toml" --set contact.table="$tmp/table.h5" -o "$tmp/none/res.h5"
+one_line_error "output folder $tmp/none does not exist" run-no-folder
+# the duration asked is the duration run, also when the output step does not divide it
+check run-odd-duration 0 "$FLANGE" run -q "$tmp/ws.toml" --set contact.table="$tmp/table.h5" --set run.duration=0.6 --set run.output_step=0.25 -o "$tmp/odd.h5"
+grep -q "completed after 0.600 s" "$tmp/out" || { echo "FAIL run-odd-duration"; cat "$tmp/out"; fails=$((fails+1)); }
+# booleans are read strictly: a quoted "true" is an error, not false
+sed 's/^wheelset = true/wheelset = "true"/' "$SRCDIR/runtime/vehicles/free_wheelset.toml" >"$tmp/quoted.toml"
+printf '[vehicle]\ntype = "file"\nfile = "quoted.toml"\n[contact]\ntable = "table.h5"\n' >"$tmp/quoted_run.toml"
+check run-quoted-bool 2 "$FLANGE" run "$tmp/quoted_run.toml" -o "$tmp/quoted.h5"
+one_line_error "body.wheelset must be true or false (unquoted)" run-quoted-bool
+# SIGINT and SIGTERM end a run cleanly: one line, the results so far marked
+# incomplete, no part files left
+for sig in INT TERM; do
+  "$FLANGE" run -q "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=60 \
+    -o "$tmp/sig_$sig.h5" >"$tmp/out" 2>"$tmp/err" &
+  pid=$!
+  sleep 1.5
+  kill -$sig $pid
+  wait $pid
+  rc=$?
+  want=$([ $sig = INT ] && echo 130 || echo 143)
+  [ "$rc" -eq "$want" ] || { echo "FAIL run-sig$sig: exit $rc, expected $want"; cat "$tmp/err"; fails=$((fails+1)); }
+  one_line_error "interrupted at t = " "run-sig$sig"
+  grep -qF "(SIG$sig)" "$tmp/err" || { echo "FAIL run-sig$sig names the signal"; fails=$((fails+1)); }
+  check "run-sig$sig-results" 0 "$FLANGE" run --check "$tmp/sig_$sig.h5"
+  grep -q "incomplete: the run was interrupted" "$tmp/out" || { echo "FAIL run-sig$sig: results not marked incomplete"; cat "$tmp/out"; fails=$((fails+1)); }
+  ls "$tmp"/*.part-* >/dev/null 2>&1 && { echo "FAIL run-sig$sig left part files"; fails=$((fails+1)); }
+done
+
 # the issue's Vehicle 1 cases: 20 s at 50 m/s with ERRI high irregularities,
 # on tangent track and through the R 1200 m curve with 150 mm cant; each
 # results file passes the schema check (units, descriptions, finite values)
