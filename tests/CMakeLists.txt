@@ -61,3 +61,9 @@ flange_add_test(input_fuzz_test
   LIBS flange::runtime)
 target_compile_definitions(input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(input_fuzz_test flange)
+# malformed HDF5 inputs of a run (files made by the CLI)
+flange_add_test(h5_input_fuzz_test
+  SOURCES runtime/h5_input_fuzz_test.cc
+  LIBS flange::runtime)
+target_compile_definitions(h5_input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
+add_dependencies(h5_input_fuzz_test flange)

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <system_error>
 
 #include "flange/formats/error.h"
@@ -53,12 +54,22 @@ void WriteStringAttr(hid_t obj, const std::string& name, const std::string& valu
   CheckStatus(H5Awrite(attr.get(), type.get(), buf.c_str()), file, "attribute " + name);
 }
 
+// An attribute must hold one value: reading an array into one would
+// overrun the buffer.
+void RequireScalar(hid_t attr, const std::string& name, const std::string& file, const std::string& where) {
+  Handle space = Check(H5Aget_space(attr), file, where);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    throw InputError(file, where, "attribute '" + name + "' must hold one value, holds " +
+                                      std::to_string(H5Sget_simple_extent_npoints(space.get())));
+}
+
 std::string ReadStringAttr(hid_t obj, const std::string& name, const std::string& file,
                            const std::string& where) {
   if (H5Aexists(obj, name.c_str()) <= 0) {
     throw InputError(file, where, "missing attribute '" + name + "'");
   }
   Handle attr = Check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), file, where);
+  RequireScalar(attr.get(), name, file, where);
   Handle type = Check(H5Aget_type(attr.get()), file, where);
   if (H5Tget_class(type.get()) != H5T_STRING) {
     throw InputError(file, where, "attribute '" + name + "' is not a string");
@@ -280,6 +291,7 @@ Dataset Reader::ReadDataset(const std::string& path) const {
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
     throw InputError(file_name_, what, "is not numeric (expected floating point values)");
   }
+  if (count > (std::size_t{1} << 31)) throw InputError(file_name_, what, "holds " + std::to_string(count) + " values, more than flange reads");
   d.values.resize(count);
   if (count > 0) {
     CheckStatus(H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
@@ -288,6 +300,19 @@ Dataset Reader::ReadDataset(const std::string& path) const {
   d.units = ReadStringAttr(set.get(), "units", file_name_, what);
   d.description = ReadStringAttr(set.get(), "description", file_name_, what);
   return d;
+}
+
+std::vector<double> Reader::ReadVector(const std::string& path, std::size_t min_size, std::size_t size) const {
+  const std::string what = "dataset " + path;
+  Dataset d = ReadDataset(path);
+  if (d.shape.size() != 1) throw InputError(file_name_, what, "expected a 1-D dataset, got rank " + std::to_string(d.shape.size()));
+  if (size > 0 && d.values.size() != size)
+    throw InputError(file_name_, what, "expected " + std::to_string(size) + " values, got " + std::to_string(d.values.size()));
+  if (d.values.size() < min_size)
+    throw InputError(file_name_, what, "expected at least " + std::to_string(min_size) + " values, got " + std::to_string(d.values.size()));
+  for (std::size_t i = 0; i < d.values.size(); ++i)
+    if (!std::isfinite(d.values[i])) throw InputError(file_name_, what, "value " + std::to_string(i + 1) + " is not finite");
+  return std::move(d.values);
 }
 
 bool Reader::HasAttribute(const std::string& object, const std::string& name) const {
@@ -306,6 +331,7 @@ double Reader::ReadNumberAttribute(const std::string& object, const std::string&
     throw InputError(file_name_, object, "missing attribute '" + name + "'");
   }
   Handle attr = Check(H5Aopen(obj.get(), name.c_str(), H5P_DEFAULT), file_name_, object);
+  RequireScalar(attr.get(), name, file_name_, object);
   Handle type = Check(H5Aget_type(attr.get()), file_name_, object);
   const H5T_class_t cls = H5Tget_class(type.get());
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
@@ -313,6 +339,7 @@ double Reader::ReadNumberAttribute(const std::string& object, const std::string&
   }
   double v = 0.0;
   CheckStatus(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), file_name_, object);
+  if (!std::isfinite(v)) throw InputError(file_name_, object, "attribute '" + name + "' is not finite");
   return v;
 }
 

@@ -65,9 +65,10 @@ IrregularityFileData ReadIrregularityFile(const std::filesystem::path& path) {
     if (!(std::abs(d.s[i] - d.s[i - 1] - step) <= 1e-6 * std::max(1.0, step) && step > 0.0))
       throw InputError(file, "dataset /s", "expected a uniform increasing step (entry " + std::to_string(i + 1) + ")");
   if (r.HasObject("/spectrum/omega")) {
-    d.spectrum_omega = r.ReadDataset("/spectrum/omega").values;
-    d.spectrum_psd_sum = r.ReadDataset("/spectrum/psd_sum").values;
-    if (r.HasObject("/spectrum/psd_difference")) d.spectrum_psd_difference = r.ReadDataset("/spectrum/psd_difference").values;
+    d.spectrum_omega = r.ReadVector("/spectrum/omega", 1);
+    d.spectrum_psd_sum = r.ReadVector("/spectrum/psd_sum", 1, d.spectrum_omega.size());
+    if (r.HasObject("/spectrum/psd_difference"))
+      d.spectrum_psd_difference = r.ReadVector("/spectrum/psd_difference", 1, d.spectrum_omega.size());
   }
   for (const char* k : {"spectrum", "class", "spectrum_formula", "difference", "method", "source", "deterministic", "created_by"})
     if (r.HasAttribute("/", k)) d.text[k] = r.ReadStringAttribute("/", k);

@@ -4,6 +4,8 @@
 
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/text_fields.h"
+#include "flange/runtime/state_layout.h"
 
 namespace flange::runtime {
 
@@ -24,15 +26,14 @@ SavedState ReadStateFile(const std::filesystem::path& file) {
   SavedState s;
   s.vehicle = in.ReadStringAttribute("/", "vehicle");
   s.time = in.ReadNumberAttribute("/", "time");
-  const h5::Dataset d = in.ReadDataset("/state");
-  s.x = d.values;
+  s.x = in.ReadVector("/state", StateLayout::kPerBody);
   const double bodies = in.ReadNumberAttribute("/", "bodies");
+  if (!(bodies >= 1.0 && bodies <= 1e6 && bodies == std::floor(bodies)))
+    throw InputError(file.string(), "attribute /bodies", "expected a whole number of bodies >= 1, got " + FormatNumber(bodies));
   s.bodies = static_cast<int>(bodies);
-  if (!(bodies >= 1.0) || s.x.size() < 12 * static_cast<std::size_t>(s.bodies))
-    throw InputError(file.string(), "/state",
+  if (s.x.size() < StateLayout::kPerBody * static_cast<std::size_t>(s.bodies))
+    throw InputError(file.string(), "dataset /state",
                      "expected 12 values per body for its " + std::to_string(s.bodies) + " bodies, got " + std::to_string(s.x.size()));
-  for (double v : s.x)
-    if (!std::isfinite(v)) throw InputError(file.string(), "/state", "expected finite values");
   return s;
 }
 

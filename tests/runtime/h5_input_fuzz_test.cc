@@ -1,0 +1,132 @@
+// Fuzz-style robustness of every HDF5 input of a run: real files made by the
+// flange command (contact table, track, irregularities, a saved state, a
+// results file), each dataset and attribute malformed every way
+// tests/h5_mutations.h knows, must be refused with one InputError line
+// naming the file and the dataset or attribute (or still set up a run where
+// the change is harmless): never crash, hang or throw anything else.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <typeinfo>
+
+#include "../h5_mutations.h"
+#include "flange/formats/error.h"
+#include "flange/formats/results_check.h"
+#include "flange/runtime/run_setup.h"
+
+namespace flange::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Dir() {
+  static const fs::path d = [] {
+    const fs::path dir = fs::temp_directory_path() / ("flange_h5_fuzz_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string flange = FLANGE_CLI, src = FLANGE_SOURCE_DIR;
+    for (const std::string& c :
+         {flange + " contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " + (dir / "table.h5").string(),
+          flange + " irregularities --spectrum erri-high --length 200 --step 0.25 --lmin 3 --seed 1 -o " + (dir / "irr.h5").string(),
+          flange + " track --tangent 50 --curve r=600,h=0.1,p1=20,s=40 -o " + (dir / "track.h5").string(),
+          flange + " run -q " + src + "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "table.h5").string() +
+              " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " + (dir / "res.h5").string()})
+      EXPECT_EQ(std::system((c + " > /dev/null").c_str()), 0) << c;
+    return dir;
+  }();
+  return d;
+}
+
+struct Outcomes {
+  int read = 0, refused = 0;
+};
+
+// mutates every `stride`-th object of `name` every way and hands each
+// variant to use()
+template <class F>
+Outcomes FuzzFile(const std::string& name, F use, std::size_t stride = 1) {
+  Outcomes o;
+  const fs::path original = Dir() / name, variant = Dir() / ("variant_" + name);
+  const std::vector<testing::H5Object> objects = testing::ListObjects(original);
+  for (std::size_t i = 0; i < objects.size(); i += stride) {
+    const testing::H5Object& obj = objects[i];
+    for (auto m : {testing::H5Mutation::kDelete, testing::H5Mutation::kHalf, testing::H5Mutation::kNaN,
+                   testing::H5Mutation::kTwoD, testing::H5Mutation::kArray, testing::H5Mutation::kString}) {
+      if (!testing::Mutate(original, variant, obj, m)) continue;
+      const std::string what = name + " " + obj.path + (obj.attribute.empty() ? "" : " @" + obj.attribute) + " " +
+                               testing::MutationName(m);
+      try {
+        use(variant);
+        ++o.read;
+      } catch (const InputError& e) {
+        ++o.refused;
+        const std::string msg = e.what();
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << what;
+        EXPECT_NE(msg.find(variant.string()), std::string::npos) << what << ": the message names no file: " << msg;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << what << ": " << typeid(e).name() << " instead of InputError: " << e.what();
+      }
+    }
+  }
+  return o;
+}
+
+// a Vehicle 1 run on the made inputs, one of them replaced by the variant
+Scenario Base() {
+  Scenario s;
+  s.file = Dir() / "scenario.toml";
+  s.vehicle = VehicleKind::kManchesterVehicle1;
+  s.table = Dir() / "table.h5";
+  s.duration = 1.0;
+  s.speed = 10.0;
+  s.track_start = 11.0;
+  return s;
+}
+
+TEST(H5InputFuzz, ContactTable) {
+  const Outcomes o = FuzzFile("table.h5", [](const fs::path& f) {
+    Scenario s = Base();
+    s.table = f;
+    (void)SetUpRun(s);
+  });
+  EXPECT_GT(o.refused, 200);
+}
+
+TEST(H5InputFuzz, Track) {
+  const Outcomes o = FuzzFile("track.h5", [](const fs::path& f) {
+    Scenario s = Base();
+    s.track_file = f;
+    s.track_friction = true;
+    (void)SetUpRun(s);
+  });
+  EXPECT_GT(o.refused, 40);
+}
+
+TEST(H5InputFuzz, Irregularities) {
+  const Outcomes o = FuzzFile("irr.h5", [](const fs::path& f) {
+    Scenario s = Base();
+    s.irregularity_file = f;
+    (void)SetUpRun(s);
+  });
+  EXPECT_GT(o.refused, 15);
+}
+
+TEST(H5InputFuzz, SavedState) {
+  const Outcomes o = FuzzFile("state.h5", [](const fs::path& f) {
+    Scenario s = Base();
+    s.initial_state = f;
+    (void)SetUpRun(s);
+  });
+  EXPECT_GT(o.refused, 8);
+}
+
+TEST(H5InputFuzz, ResultsCheck) {
+  // the checker reads every dataset: malformed ones are problems it lists,
+  // or a refusal; never a crash. Every 25th of the file's ~800 objects (all
+  // kinds of them occur in every stretch), so that the test takes seconds.
+  const Outcomes o = FuzzFile("res.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
+  EXPECT_GT(o.read + o.refused, 100);
+}
+
+}  // namespace
+}  // namespace flange::runtime
