@@ -32,7 +32,7 @@ add_subdirectory(formats)
 add_subdirectory(profiles)
 add_subdirectory(runtime)
 add_subdirectory(tracks)
-add_subdirectory(render)
+add_subdirectory(renders)
 add_subdirectory(tools)
 
 if(FLANGE_BUILD_TESTS)

@@ -17,5 +17,5 @@ target_link_libraries(runtime_bench PRIVATE flange::runtime flange::contact flan
 flange_warnings(runtime_bench)
 
 add_executable(render_bench render_bench.cc)
-target_link_libraries(render_bench PRIVATE flange::render benchmark::benchmark)
+target_link_libraries(render_bench PRIVATE flange::renders benchmark::benchmark)
 flange_warnings(render_bench)

@@ -7,18 +7,18 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "flange/render/figure.h"
-#include "flange/render/snapshot.h"
+#include "flange/renders/figure.h"
+#include "flange/renders/snapshot.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using flange::render::SnapshotScene;
+using flange::renders::SnapshotScene;
 
 SnapshotScene Scene() {
   SnapshotScene s;
   auto add = [&](bool ws, double x, double z) {
-    flange::render::BodyState b;
+    flange::renders::BodyState b;
     b.wheelset = ws;
     b.nominal = {x, 0.0, z};
     b.s = 100.0 + x;
@@ -52,9 +52,9 @@ fs::path Out(const char* name) { return fs::temp_directory_path() / (std::string
 // the whole snapshot: context, scene, PNG; argument: anti-aliasing samples per pixel side
 void BM_Snapshot1920x1080(benchmark::State& state) {
   const SnapshotScene scene = Scene();
-  flange::render::SnapshotOptions o;
+  flange::renders::SnapshotOptions o;
   for (auto _ : state) {
-    flange::render::SnapshotRenderer r(1920, 1080, static_cast<int>(state.range(0)));
+    flange::renders::SnapshotRenderer r(1920, 1080, static_cast<int>(state.range(0)));
     r.Render(scene, o, Out("snap.png"));
   }
   fs::remove(Out("snap.png"));
@@ -64,8 +64,8 @@ BENCHMARK(BM_Snapshot1920x1080)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->
 // a frame of a sequence: the context made once
 void BM_SequenceFrame1920x1080(benchmark::State& state) {
   const SnapshotScene scene = Scene();
-  flange::render::SnapshotOptions o;
-  flange::render::SnapshotRenderer r(1920, 1080);
+  flange::renders::SnapshotOptions o;
+  flange::renders::SnapshotRenderer r(1920, 1080);
   for (auto _ : state) r.Render(scene, o, Out("frame.png"));
   fs::remove(Out("frame.png"));
 }
@@ -73,18 +73,18 @@ BENCHMARK(BM_SequenceFrame1920x1080)->Unit(benchmark::kMillisecond)->Iterations(
 
 // a report figure of four curves of 4000 points
 void BM_Figure(benchmark::State& state) {
-  flange::render::Panel p;
+  flange::renders::Panel p;
   p.x_label = "time (s)";
   p.y_label = "(N)";
   for (int k = 0; k < 4; ++k) {
-    flange::render::Series s{"curve", {}, {}};
+    flange::renders::Series s{"curve", {}, {}};
     for (int i = 0; i < 4000; ++i) {
       s.x.push_back(0.005 * i);
       s.y.push_back(5e4 + 1e4 * std::sin(0.01 * i * (k + 1)));
     }
     p.series.push_back(s);
   }
-  for (auto _ : state) flange::render::WriteFigure(Out("fig.png"), {}, {p});
+  for (auto _ : state) flange::renders::WriteFigure(Out("fig.png"), {}, {p});
   fs::remove(Out("fig.png"));
 }
 BENCHMARK(BM_Figure)->Unit(benchmark::kMillisecond)->Iterations(5);

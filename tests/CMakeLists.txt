@@ -47,8 +47,8 @@ foreach(t wheelset_dynamics_test wheel_rail_contact_test scenario_test vehicle_t
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 flange_add_test(render_test
-  SOURCES render/figure_test.cc render/snapshot_test.cc
-  LIBS flange::render PkgConfig::CAIRO)
+  SOURCES renders/figure_test.cc renders/snapshot_test.cc
+  LIBS flange::renders PkgConfig::CAIRO)
 # the shipped scenarios against their answer files (inputs made by the CLI)
 flange_add_test(shipped_scenarios_test
   SOURCES runtime/shipped_scenarios_test.cc

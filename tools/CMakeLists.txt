@@ -13,7 +13,7 @@ add_executable(flange
   run_command.cc
   plot_command.cc
   render_command.cc)
-target_link_libraries(flange PRIVATE flange::render flange::run_app flange::runtime flange::tracks flange::contact flange::profiles flange::formats nlohmann_json::nlohmann_json)
+target_link_libraries(flange PRIVATE flange::renders flange::run_app flange::runtime flange::tracks flange::contact flange::profiles flange::formats nlohmann_json::nlohmann_json)
 target_compile_definitions(flange PRIVATE FLANGE_VERSION="${PROJECT_VERSION}")
 flange_warnings(flange)
 install(TARGETS flange RUNTIME DESTINATION bin)

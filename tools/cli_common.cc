@@ -2,9 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
+#include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
 
 namespace flange::cli {
 
@@ -30,6 +34,24 @@ std::string Fmt(double v, int decimals) {
   if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
+}
+
+CLI::Validator Within(double lo, double hi) {
+  const std::string range = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::optional<double> v = ParseNumber(text);
+        if (!v) return "'" + text + "' is not a number";
+        if (!std::isfinite(*v)) return "'" + text + "' is not a finite number";
+        if (*v < lo || *v > hi) return text + " is outside " + range;
+        return "";
+      },
+      range);
+}
+
+void CheckOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
+  std::vector<std::filesystem::path> out(outputs.begin(), outputs.end()), in(inputs.begin(), inputs.end());
+  CheckOutputPaths(out, in);
 }
 
 }  // namespace flange::cli

@@ -6,6 +6,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace flange::cli {
 
@@ -21,5 +22,15 @@ int Guard(const std::function<int()>& body);
 void PrintJson(const nlohmann::json& j);
 
 std::string Fmt(double v, int decimals = 3);
+
+// CLI11 check of a numeric option: a finite number in [lo, hi]. NaN,
+// infinities and values beyond the bounds (which made commands run for
+// ever, e.g. a step of 1e-7 mm) are refused at parse time, naming the
+// option and the range.
+CLI::Validator Within(double lo, double hi);
+
+// Refuses outputs that are inputs of the command, named twice, or in a
+// missing or read-only folder, before any work (formats/atomic_file.h).
+void CheckOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
 }  // namespace flange::cli

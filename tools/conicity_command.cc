@@ -58,7 +58,7 @@ ConicityCommand::ConicityCommand(CLI::App& parent) {
   app_->add_option("--method", method_, "en15302 (integration), harmonic (linearisation) or gauss (weighted fit)")
       ->capture_default_str();
   app_->add_option("--amplitudes", amplitudes_, "amplitudes in mm: from:step:to or a,b,c")->capture_default_str();
-  app_->add_option("--sigma", sigma_mm_, "gauss method: standard deviation of the weight (mm)")->capture_default_str();
+  app_->add_option("--sigma", sigma_mm_, "gauss method: standard deviation of the weight (mm)")->capture_default_str()->check(Within(0.001, 100.0));
   app_->add_option("--csv", csv_out_, "write amplitude_mm,tan_gamma_e (or the fleet summary) to this CSV file");
   app_->add_option("wheels", wheels_, "fleet mode: wheel profile files or folders, each against --rail");
   app_->add_flag("--json", json_, "print the result as JSON");

@@ -35,18 +35,18 @@ void ContactOptions::Add(CLI::App* app, bool wheels_positional_ok) {
   app->add_option("--right-wheel", right_wheel_, "right wheel profile (overrides --wheel)");
   app->add_option("--left-rail", left_rail_, "left rail profile (overrides --rail)");
   app->add_option("--right-rail", right_rail_, "right rail profile (overrides --rail)");
-  app->add_option("--r0", r0_m_, "nominal rolling radius (m)")->capture_default_str();
+  app->add_option("--r0", r0_m_, "nominal rolling radius (m)")->capture_default_str()->check(Within(0.2, 0.8));
   app->add_option("--inclination", inclination_, "rail inclination toward the track inside: rad or 1:N")
       ->capture_default_str();
-  app->add_option("--gauge", gauge_mm_, "track gauge (mm), measured 14 mm below the crown")->capture_default_str();
-  app->add_option("--back-to-back", back_to_back_mm_, "wheelset back-to-back distance (mm)")->capture_default_str();
-  app->add_option("--tape-offset", tape_offset_mm_, "running circle to wheel inner face (mm)")->capture_default_str();
+  app->add_option("--gauge", gauge_mm_, "track gauge (mm), measured 14 mm below the crown")->capture_default_str()->check(Within(900.0, 2000.0));
+  app->add_option("--back-to-back", back_to_back_mm_, "wheelset back-to-back distance (mm)")->capture_default_str()->check(Within(900.0, 2000.0));
+  app->add_option("--tape-offset", tape_offset_mm_, "running circle to wheel inner face (mm)")->capture_default_str()->check(Within(0.0, 200.0));
   scr_scw_opt_ = app->add_option("--scr-scw", scr_scw_mm_,
-                                 "SCR-SCW distance (mm, §1.2.1.1); replaces --gauge/--back-to-back");
+                                 "SCR-SCW distance (mm, §1.2.1.1); replaces --gauge/--back-to-back")->check(Within(0.0, 1200.0));
   app->add_option("--running-circles", running_circles_mm_,
-                  "distance between running circles (mm); default back-to-back + 2 tape offsets");
-  app->add_option("--eta-y", eta_y_mm_, "two-point criterion: jump of the rail contact point (mm)")->capture_default_str();
-  app->add_option("--eta-n", eta_n_, "two-point criterion: n_y/n_z after the jump")->capture_default_str();
+                  "distance between running circles (mm); default back-to-back + 2 tape offsets")->check(Within(1000.0, 2000.0));
+  app->add_option("--eta-y", eta_y_mm_, "two-point criterion: jump of the rail contact point (mm)")->capture_default_str()->check(Within(0.001, 50.0));
+  app->add_option("--eta-n", eta_n_, "two-point criterion: n_y/n_z after the jump")->capture_default_str()->check(Within(0.001, 100.0));
 }
 
 contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> wheel_override) const {

@@ -14,12 +14,12 @@ ContactTableCommand::ContactTableCommand(CLI::App& parent) {
   app_->footer("Example: flange contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o s1002_60e1.h5");
   geometry_.Add(app_);
   app_->add_option("--dy-min", grid_.dy_min_mm, "lowest offset relative to the SCR-SCW distance (mm, toward the flange)")
-      ->capture_default_str();
+      ->capture_default_str()->check(Within(-100.0, 100.0));
   app_->add_option("--dy-max", grid_.dy_max_mm, "highest offset relative to the SCR-SCW distance (mm)")
-      ->capture_default_str();
-  app_->add_option("--dy-step", grid_.dy_step_mm, "offset step (mm)")->capture_default_str();
-  app_->add_option("--dalpha-max", grid_.dalpha_max_rad, "roll range +- (rad)")->capture_default_str();
-  app_->add_option("--dalpha-count", grid_.dalpha_count, "number of roll values (odd)")->capture_default_str();
+      ->capture_default_str()->check(Within(-100.0, 100.0));
+  app_->add_option("--dy-step", grid_.dy_step_mm, "offset step (mm)")->capture_default_str()->check(Within(0.001, 10.0));
+  app_->add_option("--dalpha-max", grid_.dalpha_max_rad, "roll range +- (rad)")->capture_default_str()->check(Within(0.0, 0.2));
+  app_->add_option("--dalpha-count", grid_.dalpha_count, "number of roll values (odd)")->capture_default_str()->check(Within(1.0, 1001.0));
   app_->add_option("-o,--out", out_, "output HDF5 file")->required();
   app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
 }

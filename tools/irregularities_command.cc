@@ -65,28 +65,28 @@ IrregularitiesCommand::IrregularitiesCommand(CLI::App& parent) {
   app_->add_option("--difference", difference_, "user spectra: spectrum of the half-differences (points: or expr:); default none");
   app_->add_flag("--cycles", cycles_, "expr: spectra take w in cycles/m and give m^2/(cycles/m) (default rad/m)");
   app_->add_option("--deterministic", deterministic_, "hump|abs-sin|lateral|slump:L=,H=,x0=,dx=,n= (m); repeatable, added to any spectrum");
-  app_->add_option("--length", length_, "length (m)")->capture_default_str();
-  app_->add_option("--step", step_, "step (m)")->capture_default_str();
+  app_->add_option("--length", length_, "length (m)")->capture_default_str()->check(Within(0.001, 1000000.0));
+  app_->add_option("--step", step_, "step (m)")->capture_default_str()->check(Within(0.001, 10.0));
   app_->add_option("--seed", seed_, "random seed (same seed, same file)")->capture_default_str();
   app_->add_option("--method", method_, "rice (harmonic sum) or fft")->capture_default_str();
-  app_->add_option("--harmonics", harmonics_, "Rice-Pearson: number of harmonics")->capture_default_str();
-  app_->add_option("--lmin", lmin_, "shortest wavelength (m)")->capture_default_str();
-  app_->add_option("--lmax", lmax_, "longest wavelength (m)")->capture_default_str();
-  app_->add_option("--scale-vertical", scale_vertical_, "factor on the vertical channels")->capture_default_str();
-  app_->add_option("--scale-lateral", scale_lateral_, "factor on the lateral channels")->capture_default_str();
-  app_->add_option("--ramp-zero", ramp_zero_, "zero irregularity over the first metres (§1.2.1.5)")->capture_default_str();
-  app_->add_option("--ramp-length", ramp_length_, "then ramp from 0 to 1 over this length (m)")->capture_default_str();
+  app_->add_option("--harmonics", harmonics_, "Rice-Pearson: number of harmonics")->capture_default_str()->check(Within(1.0, 1000000.0));
+  app_->add_option("--lmin", lmin_, "shortest wavelength (m)")->capture_default_str()->check(Within(0.001, 100000.0));
+  app_->add_option("--lmax", lmax_, "longest wavelength (m)")->capture_default_str()->check(Within(0.001, 100000.0));
+  app_->add_option("--scale-vertical", scale_vertical_, "factor on the vertical channels")->capture_default_str()->check(Within(0.0, 100.0));
+  app_->add_option("--scale-lateral", scale_lateral_, "factor on the lateral channels")->capture_default_str()->check(Within(0.0, 100.0));
+  app_->add_option("--ramp-zero", ramp_zero_, "zero irregularity over the first metres (§1.2.1.5)")->capture_default_str()->check(Within(0.0, 1000000.0));
+  app_->add_option("--ramp-length", ramp_length_, "then ramp from 0 to 1 over this length (m)")->capture_default_str()->check(Within(0.0, 1000000.0));
   app_->add_option("-o,--out", out_, "output HDF5 file");
   app_->add_flag("--json", json_, "print the summary as JSON");
 
   check_ = app_->add_subcommand("check", "Welch PSD of a realisation against its target spectrum, per octave band");
   check_->add_option("file", input_, "irregularity HDF5 file")->required()->check(CLI::ExistingFile);
-  check_->add_option("--tolerance-db", tolerance_db_, "allowed band deviation (dB)")->capture_default_str();
+  check_->add_option("--tolerance-db", tolerance_db_, "allowed band deviation (dB)")->capture_default_str()->check(Within(0.001, 100.0));
 
   import_ = app_->add_subcommand("import", "legacy .way files or two-column text (m, mm) into an irregularity file");
   import_->add_option("--way", way_, "four .way files: vertical left, vertical right, lateral left, lateral right")->expected(4);
   import_->add_option("--text", text_, "four two-column text files in the same order")->expected(4);
-  import_->add_option("--step", step_, "step for text input (m)")->capture_default_str();
+  import_->add_option("--step", step_, "step for text input (m)")->capture_default_str()->check(Within(0.001, 10.0));
   import_->add_option("-o,--out", out_, "output HDF5 file")->required();
 
   export_ = app_->add_subcommand("export", "an irregularity file to .way files (+ .tig group) or two-column text");

@@ -33,11 +33,11 @@ PairCommand::PairCommand(CLI::App& parent) {
       "-o pair.h5 --csv pair.csv");
   geometry_.Add(app_);
   app_->add_option("--y-max", options_.y_max_mm, "lateral displacements run over [-y_max, y_max] (mm)")
-      ->capture_default_str();
-  app_->add_option("--step", options_.step_mm, "step of the lateral displacement (mm)")->capture_default_str();
-  app_->add_option("--sigma", options_.sigma_mm, "standard deviation of the normal weight (mm)")->capture_default_str();
+      ->capture_default_str()->check(Within(0.001, 100.0));
+  app_->add_option("--step", options_.step_mm, "step of the lateral displacement (mm)")->capture_default_str()->check(Within(0.001, 10.0));
+  app_->add_option("--sigma", options_.sigma_mm, "standard deviation of the normal weight (mm)")->capture_default_str()->check(Within(0.001, 100.0));
   app_->add_option("--interval", options_.interval_mm, "fit interval for lambda and epsilon (mm); 0 = flange clearance")
-      ->capture_default_str();
+      ->capture_default_str()->check(Within(0.0, 100.0));
   app_->add_flag("!--no-roll", options_.wheelset_roll, "keep the wheelset level instead of rolling it onto both rails");
   app_->add_option("-o,--out", h5_out_, "write every curve to this HDF5 file");
   app_->add_option("--csv", csv_out_, "write one row per lateral displacement to this CSV file");

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "flange/renders/figures.h"
+
 namespace flange::cli {
 
 // `flange report`: a folder with the standard figures of a results file and
@@ -27,17 +29,6 @@ class PlotCommand {
   int Run();
 
  private:
-  friend class ReportCommand;
-  PlotCommand() = default;  // for the report, which sets the fields itself
-  int Results();
-  int Track();
-  int Irregularities();
-  int Derailment();
-  int Contact();
-  int Patch();
-  int Profiles();
-  int Pair();
-  int Gangway();
   CLI::App* app_{};
   CLI::App* results_{};
   CLI::App* track_{};
@@ -48,12 +39,7 @@ class PlotCommand {
   CLI::App* profile_{};
   CLI::App* pair_{};
   CLI::App* gangway_{};
-  double time_ = 0.0;
-  std::string wheel_ = "1L", table_, slot_;
-  int wheelset_ = 1;
-  std::string file_, out_, vs_ = "time", title_;
-  std::vector<std::string> vars_, profiles_;
-  int width_ = 1200, height_ = 800;
+  renders::FigureJob job_;
 };
 
 }  // namespace flange::cli

@@ -106,7 +106,7 @@ ProfileCommand::ProfileCommand(CLI::App& parent) {
   standard_->add_option("names", names_, "profile names (see 'flange profile list')")->required();
   standard_->add_option("-o,--output", output_, "output .prf (one profile)");
   standard_->add_option("--out-dir", out_dir_, "output folder (several profiles)");
-  standard_->add_option("--step", step_mm_, "sampling step along the curve, mm")->capture_default_str();
+  standard_->add_option("--step", step_mm_, "sampling step along the curve, mm")->capture_default_str()->check(Within(0.001, 10.0));
   standard_->add_flag("--json", json_, "machine-readable summary");
 
   generate_ = profile_->add_subcommand("generate-rail", "generate a new rail head from design parameters (§1.4.1.1.4)");
@@ -119,7 +119,7 @@ ProfileCommand::ProfileCommand(CLI::App& parent) {
   generate_->add_option("--head-width", head_width_, "head width D at the end of the flank, mm")->capture_default_str();
   generate_->add_option("--head-height", head_height_, "head height H at the axis to the underside line, mm")->capture_default_str();
   generate_->add_option("--name", rail_name_, "profile name")->capture_default_str();
-  generate_->add_option("--step", step_mm_, "sampling step along the curve, mm")->capture_default_str();
+  generate_->add_option("--step", step_mm_, "sampling step along the curve, mm")->capture_default_str()->check(Within(0.001, 10.0));
   generate_->add_option("-o,--output", output_, "output .prf");
   generate_->add_flag("--json", json_, "machine-readable summary");
 

@@ -20,14 +20,14 @@ TrackCommand::TrackCommand(CLI::App& parent) {
       "  flange track --switch preset=r65-1/11,facing,left -o switch.h5\n"
       "Quick forms are run through in the order tangents, curves, S-curves, switches; use a layout file for anything else.");
   app_->add_option("layout", layout_, "TOML layout file (see docs/commands/track.md)");
-  app_->add_option("--tangent", tangents_, "a tangent of this length (m)");
+  app_->add_option("--tangent", tangents_, "a tangent of this length (m)")->check(Within(0.001, 1000000.0));
   app_->add_option("--curve", curves_, "a curve: r=, h=, p1=, s=, p2=, side=right|left, dy=auto|m, l0=, l1=, transition=clothoid|cubic, smoothing=");
   app_->add_option("--s-curve", s_curves_, "the S-curve of §1.2.1.2: l0, p11, s1, r1, h1, p12, l, p21, s2, r2, h2, p22, l1, transition");
   app_->add_option("--switch", switches_, "a switch: preset=r65-1/11 or q, gauge, beta_n, alpha, r0, r, b_r, m; facing|trailing, left|right, l0, l1");
   app_->add_option("--measured", measured_, "measured track geometry (§1.4.1.3.3, tab-separated N0 X Y Z Mark TW DZ Side)");
-  app_->add_option("--gauge", gauge_, "standard track width for --measured (m)")->capture_default_str();
-  app_->add_option("--step", step_, "output step along the track (m)")->capture_default_str();
-  app_->add_option("--rail-distance", rail_distance_, "distance between rail head centres L_r (m)")->capture_default_str();
+  app_->add_option("--gauge", gauge_, "standard track width for --measured (m)")->capture_default_str()->check(Within(0.5, 3.0));
+  app_->add_option("--step", step_, "output step along the track (m)")->capture_default_str()->check(Within(0.001, 100.0));
+  app_->add_option("--rail-distance", rail_distance_, "distance between rail head centres L_r (m)")->capture_default_str()->check(Within(0.5, 3.0));
   app_->add_option("--name", name_, "track name");
   app_->add_option("-o,--out", out_, "output HDF5 file")->required();
   app_->add_flag("--json", json_, "print the summary as JSON");

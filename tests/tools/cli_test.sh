@@ -255,6 +255,18 @@ grep -q "<td>Y/Q</td>" "$tmp/report/index.html" && grep -q '<img src="patch_max_
   { echo "FAIL report: the HTML index lacks the key numbers or a figure"; fails=$((fails+1)); }
 check report-kind 2 "$FLANGE" report "$tmp/pair.h5" -o "$tmp/report2"
 one_line_error "(expected 'results')" report-kind
+# a report is built beside its folder and renamed into place: a refused one
+# leaves nothing, a second one replaces the first, a folder of other files
+# is never replaced
+check report-kind-left 2 "$FLANGE" report "$tmp/erri_high.h5" -o "$tmp/report3"
+[ ! -e "$tmp/report3" ] && ! ls -d "$tmp"/report3.part-* >/dev/null 2>&1 || { echo "FAIL report-kind-left left a folder"; fails=$((fails+1)); }
+check report-again 0 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/report"
+mkdir -p "$tmp/mine" && echo keep >"$tmp/mine/notes.txt"
+check report-not-a-report 2 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/mine"
+one_line_error "exists and is not a report folder" report-not-a-report
+[ -s "$tmp/mine/notes.txt" ] || { echo "FAIL report-not-a-report touched the folder"; fails=$((fails+1)); }
+check plot-clobber 2 "$FLANGE" plot results "$tmp/vehicle1_curve_r1200.h5" --var speed -o "$tmp/vehicle1_curve_r1200.h5"
+one_line_error "is an input of this command too" plot-clobber
 # 3D snapshots (OSMesa, headless)
 check render-snapshot 0 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --camera bird --table "$tmp/table.h5" --width 640 --height 360 -o "$tmp/shot.png"
 check render-again 0 "$FLANGE" render snapshot "$tmp/vehicle1_curve_r1200.h5" --time 5 --camera bird --table "$tmp/table.h5" --width 640 --height 360 -o "$tmp/shot2.png"

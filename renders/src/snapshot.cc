@@ -1,4 +1,4 @@
-#include "flange/render/snapshot.h"
+#include "flange/renders/snapshot.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace flange::render {
+namespace flange::renders {
 namespace {
 
 struct V3 {
@@ -432,4 +432,4 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   std::filesystem::rename(tmp, png);
 }
 
-}  // namespace flange::render
+}  // namespace flange::renders

@@ -1,7 +1,7 @@
 // Tests for render/figure: figures checked by content (size, ink, the
 // curves' colours where the axes put them), byte-identical repeats, ticks,
 // and refusals that leave no file behind.
-#include "flange/render/figure.h"
+#include "flange/renders/figure.h"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 #include <iterator>
 #include <stdexcept>
 
-namespace flange::render {
+namespace flange::renders {
 namespace {
 namespace fs = std::filesystem;
 
@@ -136,4 +136,4 @@ TEST(NiceTicks, StepsAreOneTwoOrFiveTimesAPowerOfTen) {
 }
 
 }  // namespace
-}  // namespace flange::render
+}  // namespace flange::renders

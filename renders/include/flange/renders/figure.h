@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace flange::render {
+namespace flange::renders {
 
 struct Series {
   std::string label;           // legend text
@@ -38,4 +38,4 @@ void WriteFigure(const std::filesystem::path& file, const FigureOptions& options
 // `target` of them.
 std::vector<double> NiceTicks(double lo, double hi, int target);
 
-}  // namespace flange::render
+}  // namespace flange::renders

@@ -2,7 +2,7 @@
 // content (size, ink, the car body's colour where the side camera must see
 // it, the sky above), byte-identical repeats with a reused context, and a
 // golden image of the standard scene within a tolerance.
-#include "flange/render/snapshot.h"
+#include "flange/renders/snapshot.h"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 #include <set>
 
 
-namespace flange::render {
+namespace flange::renders {
 namespace {
 namespace fs = std::filesystem;
 
@@ -133,7 +133,7 @@ TEST(Snapshot, SameSceneSameImageWithTheContextReused) {
 }
 
 TEST(Snapshot, StandardSceneMatchesItsGoldenImage) {
-  // tests/render/data/standard_side.png was rendered by this code (llvmpipe);
+  // tests/renders/data/standard_side.png was rendered by this code (llvmpipe);
   // a mean difference of 2 levels per channel allows for rasteriser details
   SnapshotRenderer r(320, 180);
   SnapshotOptions o;
@@ -141,7 +141,7 @@ TEST(Snapshot, StandardSceneMatchesItsGoldenImage) {
   o.height = 180;
   const fs::path p = Out("golden.png");
   r.Render(Standard(), o, p);
-  const fs::path golden_file = fs::path(FLANGE_SOURCE_DIR) / "tests/render/data/standard_side.png";
+  const fs::path golden_file = fs::path(FLANGE_SOURCE_DIR) / "tests/renders/data/standard_side.png";
   // FLANGE_WRITE_GOLDEN=1 renews the golden image after a deliberate change
   if (std::getenv("FLANGE_WRITE_GOLDEN")) fs::copy_file(p, golden_file, fs::copy_options::overwrite_existing);
   const Image got = Read(p), golden = Read(golden_file);
@@ -292,4 +292,4 @@ TEST(Snapshot, RefusesBadSizesAndCameras) {
 }
 
 }  // namespace
-}  // namespace flange::render
+}  // namespace flange::renders

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace flange::render {
+namespace flange::renders {
 
 // One rigid body at the snapshot time: nominal position in the vehicle
 // frame (x ahead, y left, z above rail top, m) and its motion relative to
@@ -94,4 +94,4 @@ class SnapshotRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace flange::render
+}  // namespace flange::renders

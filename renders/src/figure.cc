@@ -1,4 +1,4 @@
-#include "flange/render/figure.h"
+#include "flange/renders/figure.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace flange::render {
+namespace flange::renders {
 namespace {
 
 // a colour-blind-safe palette (Okabe and Ito)
@@ -331,4 +331,4 @@ void WriteFigure(const std::filesystem::path& file, const FigureOptions& o, cons
   std::filesystem::rename(tmp, file);
 }
 
-}  // namespace flange::render
+}  // namespace flange::renders

@@ -1,0 +1,40 @@
+// Report figures of flange's files, one function per figure (flange plot
+// ...; PNG, SVG or PDF by the output's extension, docs/commands/plot.md).
+// Each reads its input, draws, writes the figure atomically and returns the
+// line the command prints; bad input throws InputError (or
+// std::invalid_argument for a malformed request).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace flange::renders {
+
+struct FigureJob {
+  std::string file;                   // input (results, track, irregularities, pair HDF5)
+  std::string out;                    // figure file
+  std::string title;                  // empty: the input's name
+  int width = 1200, height = 800;     // pixels (PNG) or points (SVG, PDF)
+  std::string vs = "time";            // abscissa of time histories: time or distance
+  std::vector<std::string> vars;      // ResultsFigure: dataset names
+  std::vector<std::string> profiles;  // ProfilesFigure: files or standard names
+  int wheelset = 1;                   // DerailmentFigure, GangwayFigure: from the front, from 1
+  double time = 0.0;                  // ContactFigure, PatchFigure: s
+  std::string wheel = "1L";           // ContactFigure, PatchFigure: wheelset number and side
+  std::string table;                  // ContactFigure: the run's contact table (empty: the one the results name)
+  std::string slot;                   // PatchFigure: tread or flange (empty: the one carrying more load)
+};
+
+// results files
+std::string ResultsFigure(const FigureJob& j);     // time histories, one panel per unit
+std::string DerailmentFigure(const FigureJob& j);  // derailment quotients with their limits (§1.4.3.1.4)
+std::string GangwayFigure(const FigureJob& j);     // a wheelset in its flangeway (Figure 1.245)
+std::string ContactFigure(const FigureJob& j);     // a wheel on its rail with the contact forces
+std::string PatchFigure(const FigureJob& j);       // a contact patch's adhesion and slip (FASTSIM)
+// track and irregularity files
+std::string TrackFigure(const FigureJob& j);           // plan, curvature and cant
+std::string IrregularitiesFigure(const FigureJob& j);  // both rails and their PSD against the target
+// profiles
+std::string PairFigure(const FigureJob& j);      // a profile pair (flange pair -o): dr, angles, E(y), conicity
+std::string ProfilesFigure(const FigureJob& j);  // profiles to scale with their curvature
+
+}  // namespace flange::renders

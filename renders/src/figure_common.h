@@ -1,0 +1,23 @@
+// Small helpers shared by the figure files (renders/src/*_figures.cc).
+#pragma once
+#include <cstdio>
+#include <string>
+
+namespace flange::renders {
+
+// "name (units)", or the name alone for dimensionless values
+inline std::string Axis(const std::string& name, const std::string& units) {
+  return units.empty() || units == "1" ? name : name + " (" + units + ")";
+}
+
+// printf into a string: the line a figure command prints
+template <class... A>
+std::string Line(const char* format, A... args) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf, format, args...);
+  std::string s(buf);
+  if (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
+}  // namespace flange::renders

@@ -1,0 +1,203 @@
+#include "flange/renders/report.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "figure_common.h"
+#include "flange/formats/atomic_file.h"
+#include "flange/formats/error.h"
+#include "flange/formats/h5file.h"
+#include "flange/formats/results_schema.h"
+#include "flange/formats/text_fields.h"
+#include "flange/renders/figures.h"
+
+namespace flange::renders {
+namespace {
+
+// A folder being written: removed unless committed, then renamed over the
+// target (a previous report there is replaced).
+class PartFolder {
+ public:
+  explicit PartFolder(std::filesystem::path dir) : dir_(std::move(dir)) {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+    if (!std::filesystem::create_directory(dir_, ec))
+      throw InputError(dir_.string(), "", "cannot create the report folder: " + ec.message());
+  }
+  ~PartFolder() {
+    std::error_code ec;
+    if (!committed_) std::filesystem::remove_all(dir_, ec);
+  }
+  PartFolder(const PartFolder&) = delete;
+  PartFolder& operator=(const PartFolder&) = delete;
+  void Commit(const std::filesystem::path& target) {
+    std::error_code ec;
+    if (std::filesystem::exists(target, ec)) {
+      std::filesystem::path old = target;
+      old += ".old-" + std::to_string(::getpid());
+      std::filesystem::rename(target, old, ec);
+      if (ec) throw InputError(target.string(), "", "cannot replace the folder: " + ec.message());
+      std::filesystem::remove_all(old, ec);
+    }
+    std::filesystem::rename(dir_, target, ec);
+    if (ec) throw InputError(target.string(), "", "cannot move the report into place: " + ec.message());
+    committed_ = true;
+  }
+
+ private:
+  std::filesystem::path dir_;
+  bool committed_ = false;
+};
+
+}  // namespace
+
+std::string WriteReport(const std::string& file, const std::string& folder, const std::string& table) {
+  const h5::Reader in(file, h5::kResultsKind, h5::kResultsVersion);
+  // built beside the folder and renamed into place at the end, so that a
+  // report that fails leaves nothing behind
+  const std::filesystem::path target(folder);
+  std::error_code ec;
+  if (std::filesystem::exists(target, ec) &&
+      !(std::filesystem::is_directory(target, ec) &&
+        (std::filesystem::is_empty(target, ec) || std::filesystem::exists(target / "index.md", ec))))
+    throw InputError(target.string(), "", "exists and is not a report folder (choose another -o)");
+  std::filesystem::path dir = target;
+  dir += ".part-" + std::to_string(::getpid());
+  PartFolder part(dir);
+  FigureJob plot;
+  plot.file = file;
+  plot.table = table;
+  plot.vs = "distance";
+  std::vector<std::pair<std::string, std::string>> figures;  // file, caption
+  auto draw = [&](const std::string& name, const std::string& caption, std::string (*f)(const FigureJob&)) {
+    plot.out = (dir / name).string();
+    plot.title.clear();
+    (void)f(plot);
+    figures.emplace_back(name, caption);
+  };
+  // the largest values and where they are
+  struct Peak {
+    double value = -1.0, time = 0.0;
+    std::string where;
+  };
+  Peak q, y, lv, weinstock;
+  Peak safety{1e300, 0.0, ""};
+  const std::vector<double> t = in.ReadDataset("/time").values;
+  auto scan = [&](const std::string& name, const std::string& where, Peak* p, bool smallest = false) {
+    if (!in.HasObject(name)) return;
+    const std::vector<double> v = in.ReadDataset(name).values;
+    for (std::size_t i = 0; i < v.size() && i < t.size(); ++i) {
+      const double a = smallest ? v[i] : std::abs(v[i]);
+      if (smallest ? a < p->value : a > p->value) *p = {a, t[i], where};
+    }
+  };
+  int wheelsets = 0;
+  while (in.HasObject("/wheelset" + std::to_string(wheelsets + 1) + "/left/Q")) ++wheelsets;
+  if (wheelsets == 0) throw InputError(file, "/wheelset1/left/Q", "no wheel forces in the results");
+  for (int k = 1; k <= wheelsets; ++k) {
+    const std::string ws = "/wheelset" + std::to_string(k);
+    for (const char* side : {"left", "right"}) {
+      const std::string where = "wheelset " + std::to_string(k) + " " + side;
+      scan(ws + "/" + side + "/Q", where, &q);
+      scan(ws + "/" + side + "/Y", where, &y);
+      scan(ws + "/" + side + "/L_over_V", where, &lv);
+      scan(ws + "/" + side + "/safety_factor", where, &safety, true);
+    }
+    scan(ws + "/weinstock", "wheelset " + std::to_string(k), &weinstock);
+    plot.vars = {ws.substr(1) + "/left/Q", ws.substr(1) + "/right/Q", ws.substr(1) + "/left/Y", ws.substr(1) + "/right/Y"};
+    draw("wheel_forces_" + std::to_string(k) + ".png", "wheel forces Q and Y of wheelset " + std::to_string(k),
+         ResultsFigure);
+    plot.wheelset = k;
+    if (in.HasObject(ws + "/weinstock"))
+      draw("derailment_" + std::to_string(k) + ".png", "derailment criteria of wheelset " + std::to_string(k) + " with their limits",
+           DerailmentFigure);
+    if (in.HasAttribute("/", "flange_clearance_left_m") && in.HasObject("/bodies/wheelset_" + std::to_string(k) + "/y"))
+      draw("gangway_" + std::to_string(k) + ".png", "wheelset " + std::to_string(k) + " in its flangeway",
+           GangwayFigure);
+  }
+  if (in.HasObject("/bodies/car_body/y_acceleration")) {
+    plot.vars = {"bodies/car_body/y_acceleration", "bodies/car_body/z_acceleration"};
+    draw("car_body_accelerations.png", "car body accelerations at its centre of gravity (track frame)",
+         ResultsFigure);
+  }
+  // the contact window where Y/Q is largest (needs the run's contact table)
+  std::string contact_note;
+  if (lv.value > 0.0) {
+    const std::size_t sp = lv.where.rfind(' ');
+    plot.wheel = lv.where.substr(std::string("wheelset ").size(), sp - std::string("wheelset ").size()) +
+                  (lv.where.substr(sp + 1) == "left" ? "L" : "R");
+    plot.time = lv.time;
+    try {
+      draw("contact_max_y_over_q.png", "contact at the largest Y/Q (" + lv.where + ", t = " + FormatNumber(lv.time) + " s)",
+           ContactFigure);
+      draw("patch_max_y_over_q.png", "contact patch there: adhesion and slip (FASTSIM)", PatchFigure);
+    } catch (const InputError& e) {
+      contact_note = std::string("\nNo contact window: ") + e.what() + "\n";
+    }
+  }
+  // the index: the same facts as Markdown and as HTML
+  auto num = [&](const char* a) { return in.HasAttribute("/", a) ? in.ReadNumberAttribute("/", a) : 0.0; };
+  auto fmt = [](const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
+  const std::string title = "Run report: " + std::filesystem::path(file).filename().string();
+  const std::vector<std::string> facts = {
+      "status: " + in.ReadStringAttribute("/", "status"),
+      "vehicle: " + in.ReadStringAttribute("/", in.HasAttribute("/", "vehicle_name") ? "vehicle_name" : "vehicle") +
+          ", track: " + (in.HasAttribute("/", "track") ? in.ReadStringAttribute("/", "track") : std::string("tangent")),
+      "simulated " + fmt("%.3f", t.empty() ? 0.0 : t.back()) + " s in " + fmt("%.3f", num("wall_time_s")) + " s wall; " +
+          fmt("%.0f", num("solver_steps")) + " steps, " + fmt("%.0f", num("solver_rhs_evaluations")) +
+          " right-hand sides, " + fmt("%.0f", num("solver_jacobian_evaluations")) + " Jacobians"};
+  struct Row {
+    std::string quantity, value;
+    const Peak* peak;
+  };
+  const std::vector<Row> rows = {{"Q (kN)", fmt("%.1f", 1e-3 * q.value), &q},
+                                 {"Y (kN)", fmt("%.1f", 1e-3 * y.value), &y},
+                                 {"Y/Q", fmt("%.3f", lv.value), &lv},
+                                 {"Weinstock", fmt("%.3f", std::max(weinstock.value, 0.0)), &weinstock},
+                                 {"smallest safety factor S_RU", fmt("%.2f", safety.value), &safety}};
+  const std::string limits =
+      "Nadal limit q0: " + fmt("%.3f", num("nadal_limit_left")) + " left, " + fmt("%.3f", num("nadal_limit_right")) + " right.";
+  std::string md = "# " + title + "\n\n";
+  for (const std::string& f : facts) md += "- " + f + "\n";
+  md += "\n| quantity | largest | where | t (s) |\n|---|---|---|---|\n";
+  for (const Row& r : rows) md += "| " + r.quantity + " | " + r.value + " | " + r.peak->where + " | " + fmt("%.3f", r.peak->time) + " |\n";
+  md += "\n" + limits + "\n" + contact_note + "\n## Figures\n\n";
+  for (const auto& [name, caption] : figures) md += "### " + caption + "\n\n![" + caption + "](" + name + ")\n\n";
+  WriteTextAtomically(dir / "index.md", md);
+  // HTML for a browser with the figures inline; text escaped for &, < and >
+  auto esc = [](std::string v) {
+    std::string o;
+    for (char c : v) o += c == '&' ? std::string("&amp;") : c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : std::string(1, c);
+    return o;
+  };
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + esc(title) +
+                     "</title>\n<style>body{font-family:sans-serif;max-width:1250px;margin:auto}table{border-collapse:collapse}"
+                     "td,th{border:1px solid #999;padding:3px 8px}img{max-width:100%}</style></head><body>\n<h1>" +
+                     esc(title) + "</h1>\n<ul>\n";
+  for (const std::string& f : facts) html += "<li>" + esc(f) + "</li>\n";
+  html += "</ul>\n<table>\n<tr><th>quantity</th><th>largest</th><th>where</th><th>t (s)</th></tr>\n";
+  for (const Row& r : rows)
+    html += "<tr><td>" + esc(r.quantity) + "</td><td>" + r.value + "</td><td>" + esc(r.peak->where) + "</td><td>" +
+            fmt("%.3f", r.peak->time) + "</td></tr>\n";
+  html += "</table>\n<p>" + esc(limits) + "</p>\n";
+  if (!contact_note.empty()) html += "<p>" + esc(contact_note) + "</p>\n";
+  html += "<h2>Figures</h2>\n";
+  for (const auto& [name, caption] : figures)
+    html += "<h3>" + esc(caption) + "</h3>\n<img src=\"" + name + "\" alt=\"" + esc(caption) + "\">\n";
+  html += "</body></html>\n";
+  WriteTextAtomically(dir / "index.html", html);
+  part.Commit(target);
+  return Line("%s: report with %zu figures -> %s (and index.html)", file.c_str(), figures.size(),
+              (target / "index.md").c_str());
+}
+
+}  // namespace flange::renders
