@@ -54,4 +54,28 @@ void CheckOutputs(const std::vector<std::string>& outputs, const std::vector<std
   CheckOutputPaths(out, in);
 }
 
+namespace {
+
+void Collect(const CLI::App& app, std::vector<std::string>* outputs, std::vector<std::string>* inputs) {
+  const bool writes_folder = app.get_name() == "report" || app.get_name() == "sequence";
+  for (const CLI::Option* o : app.get_options()) {
+    if (o->count() == 0) continue;
+    const bool output = (o->check_name("-o") || o->check_name("--out") || o->check_name("--output")) && !writes_folder;
+    for (const std::string& v : o->results()) {
+      std::error_code ec;
+      if (output) outputs->push_back(v);
+      else if (std::filesystem::is_regular_file(v, ec)) inputs->push_back(v);
+    }
+  }
+  for (const CLI::App* sub : app.get_subcommands()) Collect(*sub, outputs, inputs);
+}
+
+}  // namespace
+
+void CheckCommandLineOutputs(const CLI::App& app) {
+  std::vector<std::string> outputs, inputs;
+  Collect(app, &outputs, &inputs);
+  CheckOutputs(outputs, inputs);
+}
+
 }  // namespace flange::cli

@@ -33,4 +33,10 @@ CLI::Validator Within(double lo, double hi);
 // missing or read-only folder, before any work (formats/atomic_file.h).
 void CheckOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
+// The same for the parsed command line as a whole: the file outputs
+// (-o/--out/--output of a command that writes one file) against every
+// other argument that names an existing file. Commands that write folders
+// (report, render sequence, --out-dir) check theirs themselves.
+void CheckCommandLineOutputs(const CLI::App& app);
+
 }  // namespace flange::cli

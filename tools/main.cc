@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     return flange::cli::kExitBadInput;
   }
   return flange::cli::Guard([&] {
+    flange::cli::CheckCommandLineOutputs(app);
     if (pair.parsed()) return pair.Run();
     if (conicity.parsed()) return conicity.Run();
     if (table.parsed()) return table.Run();

@@ -144,8 +144,31 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
     return r.y_mm[j] > r.y_mm[i] ||
            (r.y_mm[j] == r.y_mm[i] && std::abs(r.z_mm[j] - r.z_mm[i]) <= kDuplicateTolMm);
   };
-  while (lo > 0 && step_ok(lo - 1, lo)) --lo;
-  while (hi + 1 < n && step_ok(hi, hi + 1)) ++hi;
+  // A curve that turns back (a flange's back, a worn overhang) goes on the
+  // other way and is trimmed there. Rows out of order (a measuring glitch,
+  // two swapped rows) are followed within a few rows by the profile going on
+  // beyond the point they broke off at: those rows are dropped, and named,
+  // instead of the rest of the profile.
+  constexpr std::size_t kLook = 3;
+  std::vector<bool> drop(n, false);
+  std::vector<std::size_t> dropped;
+  for (;;) {
+    while (hi + 1 < n && step_ok(hi, hi + 1)) ++hi;
+    std::size_t j = hi + 2;
+    while (j < n && j <= hi + 1 + kLook && !(r.y_mm[j] > r.y_mm[hi])) ++j;
+    if (hi + 1 >= n || j >= n || j > hi + 1 + kLook) break;
+    for (std::size_t k = hi + 1; k < j; ++k) drop[k] = true, dropped.push_back(k);
+    hi = j;
+  }
+  for (;;) {
+    while (lo > 0 && step_ok(lo - 1, lo)) --lo;
+    if (lo < 2) break;
+    std::size_t j = lo - 2, seen = 1;
+    while (j > 0 && seen < kLook && !(r.y_mm[j] < r.y_mm[lo])) --j, ++seen;
+    if (!(r.y_mm[j] < r.y_mm[lo])) break;
+    for (std::size_t k = j + 1; k < lo; ++k) drop[k] = true, dropped.push_back(k);
+    lo = j;
+  }
   if (lo > 0 || hi + 1 < n) {
     r.meta.Set("trimmed_points", std::to_string(lo) + " before, " + std::to_string(n - 1 - hi) +
                                      " after the part where y increases");
@@ -155,9 +178,19 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
                      "fewer than 4 points with increasing y around the " +
                          std::string(kind == ProfileKind::kRail ? "head top" : "running circle"));
   }
+  if (!dropped.empty()) {
+    std::vector<std::size_t> at;
+    for (std::size_t k : dropped) at.push_back(r.line.empty() ? k + 1 : r.line[k]);
+    std::sort(at.begin(), at.end());
+    std::string lines;
+    for (std::size_t l : at) lines += (lines.empty() ? "" : ", ") + std::to_string(l);
+    r.meta.Set("dropped_out_of_order_points", std::to_string(dropped.size()) + " (lines " + lines + ")");
+  }
   const auto keep = [&](auto& v) {
-    v.erase(v.begin() + static_cast<long>(hi) + 1, v.end());
-    v.erase(v.begin(), v.begin() + static_cast<long>(lo));
+    std::size_t out = 0;
+    for (std::size_t i = lo; i <= hi; ++i)
+      if (!drop[i]) v[out++] = v[i];
+    v.resize(out);
   };
   keep(r.y_mm);
   keep(r.z_mm);
