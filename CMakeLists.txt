@@ -12,6 +12,15 @@ endif()
 option(FLANGE_BUILD_TESTS "Build the test suite" ON)
 option(FLANGE_BUILD_BENCH "Build the benchmarks" ON)
 option(FLANGE_WERROR "Treat warnings as errors" OFF)
+# Eigen asserts on any heap allocation in the runtime's measured stretches
+# (tests/runtime/no_allocation_test.cc; needs assertions, e.g. a Debug build)
+option(FLANGE_EIGEN_NO_MALLOC "Build the runtime with EIGEN_RUNTIME_NO_MALLOC" OFF)
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target (CI job)
+option(FLANGE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(FLANGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(cmake/FlangeHelpers.cmake)
 

@@ -35,6 +35,9 @@ target_link_libraries(flange_runtime PUBLIC flange::formats Eigen3::Eigen
   PRIVATE tomlplusplus::tomlplusplus SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared)
 flange_warnings(flange_runtime)
+if(FLANGE_EIGEN_NO_MALLOC)
+  target_compile_definitions(flange_runtime PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+endif()
 
 # the run command's front end (options, signals, progress, summary), shared
 # by flange-run and `flange run`

@@ -42,8 +42,12 @@ flange_add_test(vehicle_test
   SOURCES runtime/vehicle_test.cc
   LIBS flange::runtime flange::contact)
 
+flange_add_test(no_allocation_test
+  SOURCES runtime/no_allocation_test.cc
+  LIBS flange::runtime flange::contact)
+
 # runtime tests build their tables with the contact fixtures
-foreach(t wheelset_dynamics_test wheel_rail_contact_test scenario_test vehicle_test)
+foreach(t wheelset_dynamics_test wheel_rail_contact_test scenario_test vehicle_test no_allocation_test)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 flange_add_test(render_test

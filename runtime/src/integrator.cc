@@ -32,6 +32,23 @@ struct Integrator::Impl {
   N_Vector ewt = nullptr;            // error weights, for the increments
   std::vector<double> inc, work;     // increments (n) and the model's scratch (3n)
   std::vector<double> full;          // banded: the model's Jacobian, dense (n x n)
+  // the SUNDIALS handles are released here, so that also a constructor
+  // that throws half way (a bad option) leaks none
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {
+    if (mem) {
+      if (explicit_rk) ERKStepFree(&mem);
+      else CVodeFree(&mem);
+    }
+    if (ls) SUNLinSolFree(ls);
+    if (a) SUNMatDestroy(a);
+    if (y) N_VDestroy(y);
+    if (atol) N_VDestroy(atol);
+    if (ewt) N_VDestroy(ewt);
+    if (ctx) SUNContext_Free(&ctx);
+  }
 };
 
 namespace {
@@ -152,17 +169,7 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
   }
 }
 
-Integrator::~Integrator() {
-  if (!impl_) return;
-  if (impl_->explicit_rk) ERKStepFree(&impl_->mem);
-  else CVodeFree(&impl_->mem);
-  SUNLinSolFree(impl_->ls);
-  SUNMatDestroy(impl_->a);
-  N_VDestroy(impl_->y);
-  if (impl_->atol) N_VDestroy(impl_->atol);
-  if (impl_->ewt) N_VDestroy(impl_->ewt);
-  SUNContext_Free(&impl_->ctx);
-}
+Integrator::~Integrator() = default;
 
 bool Integrator::Advance(double t_out, double* x) {
   double t = 0.0;

@@ -17,7 +17,7 @@ struct Block {
   std::vector<int> velocity_slot;  // per displacement: the reduced index of its velocity
   Eigen::MatrixXd s;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  Eigen::VectorXd r;
+  Eigen::VectorXd r, x;  // right-hand side and solution (apart: an in-place solve allocates)
 };
 
 struct Content {
@@ -65,11 +65,11 @@ int Solve(SUNLinearSolver ls, SUNMatrix m, N_Vector x, N_Vector bv, sunrealtype)
       for (int p : b.displacement) r -= SM_ELEMENT_D(m, vi, p) * bd[p];
       b.r(i) = r;
     }
-    b.r = b.lu.solve(b.r);
-    for (int i = 0; i < n; ++i) xd[b.reduced[static_cast<std::size_t>(i)]] = b.r(i);
+    b.x = b.lu.solve(b.r);
+    for (int i = 0; i < n; ++i) xd[b.reduced[static_cast<std::size_t>(i)]] = b.x(i);
     for (std::size_t k = 0; k < b.displacement.size(); ++k) {
       const int p = b.displacement[k];
-      xd[p] = bd[p] + c.gamma * b.r(b.velocity_slot[k]);
+      xd[p] = bd[p] + c.gamma * b.x(b.velocity_slot[k]);
     }
   }
   return 0;
@@ -124,6 +124,7 @@ SUNLinearSolver NewKinematicSolver(const std::vector<int>& velocity_of, const st
     b.s.resize(r, r);
     b.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(r);
     b.r.resize(r);
+    b.x.resize(r);
   }
   SUNLinearSolver ls = SUNLinSolNewEmpty(ctx);
   ls->content = c;

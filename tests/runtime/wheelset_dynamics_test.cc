@@ -22,25 +22,8 @@
 #include "profiles/contact/fixtures.h"
 #include "flange/runtime/integrator.h"
 
-// Counts heap allocations so that a test can check that the right-hand
-// side never allocates (the brief's "the step never allocates").
-static std::size_t g_allocations = 0;
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-// (GCC takes the free() here for a mismatch with new; these replace both)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
-
 namespace flange::runtime {
 namespace {
-
-void Touch(std::vector<double>& v) { v[0] = 1.0; }
 
 contact::WheelsetSetup Cone20On60E1() { return contact::testing::Pair("cone20", "60e1", std::atan(1.0 / 20.0)); }
 
@@ -75,65 +58,6 @@ TEST(WheelsetDynamics, StaticWheelLoadsAreHalfTheWeight) {
     EXPECT_FALSE(c[static_cast<std::size_t>(side)][1].active);  // no flange contact
   }
   EXPECT_NEAR(x[0], 0.0, 1e-9);
-}
-
-TEST(WheelsetDynamics, RightHandSideDoesNotAllocate) {
-  const std::size_t start = g_allocations;
-  { std::vector<double> probe(16); Touch(probe); }
-  ASSERT_GT(g_allocations, start);  // the counter sees allocations
-  for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach}) {
-    WheelsetParameters p;
-    p.contact.creep_model = m;
-    const WheelsetDynamics w(Table(), p);
-    std::array<double, WheelsetDynamics::kStates> x = w.InitialState(2e-3), xdot{};
-    x[4] = 0.01;
-    const std::size_t before = g_allocations;
-    for (int i = 0; i < 100; ++i) w.Rhs(0.0, x.data(), xdot.data());
-    EXPECT_EQ(g_allocations, before) << static_cast<int>(m);
-  }
-}
-
-TEST(VehicleDynamics, RightHandSideDoesNotAllocateOnCurvedIrregularTrack) {
-  // Vehicle 1 in a canted curve with irregularities, rail stiffness and
-  // friction along the track: the frame offsets and the track, irregularity,
-  // stiffness and friction lookups all run on the stack
-  IrregularityFileData d;
-  for (int i = 0; i <= 400; ++i) {
-    d.s.push_back(0.25 * i);
-    d.vertical_left.push_back(1e-3 * std::sin(0.3 * i));
-    d.vertical_right.push_back(1e-3 * std::cos(0.2 * i));
-    d.lateral_left.push_back(5e-4 * std::sin(0.1 * i));
-    d.lateral_right.push_back(5e-4 * std::sin(0.1 * i));
-  }
-  SimpleCurve c;
-  c.lead_in = 10.0;
-  c.cant = 0.1;
-  TrackInput track;
-  track.geometry = TrackGeometry::FromCurve(c);
-  track.irregularities = RailIrregularities(d, 1.0);
-  // stiffness and friction varying along the track
-  for (int side = 0; side < 2; ++side) {
-    track.stiffness.vertical[static_cast<std::size_t>(side)] = Curve{{0.0, 100.0}, {4e7, 5e7}, true};
-    track.friction.running[static_cast<std::size_t>(side)] = Curve{{0.0, 100.0}, {0.3, 0.2}, true};
-    track.friction.side[static_cast<std::size_t>(side)] = Curve{{0.0, 100.0}, {0.3, 0.1}, true};
-  }
-  track.start = 40.0;  // in the entry transition
-  for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach, CreepModel::kMueller,
-                       CreepModel::kMinov}) {
-    ContactSettings s;
-    s.creep_model = m;
-    VehicleModel model = ManchesterVehicle1(s, 30.0);
-    model.speed_control_gain = 1e5;
-    const VehicleDynamics v(model, Table(), track);
-    std::vector<double> x = v.InitialState(), xdot(x.size());
-    x[12 * 3 + 7] = 0.01;
-    const std::size_t n = x.size();
-    std::vector<double> inc(n, 1e-7), jac(n * n), work(3 * n);
-    const std::size_t before = g_allocations;
-    for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
-    v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
-    EXPECT_EQ(g_allocations, before) << static_cast<int>(m);
-  }
 }
 
 // Vehicle 1 in a canted transition at 30 m/s with FASTSIM, its states
