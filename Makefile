@@ -5,15 +5,17 @@ BUILD ?= build
 RELEASE ?= build-release
 JOBS ?= 2
 OUT ?= out/demo
+WERROR ?= OFF
+SANITIZE_BUILD ?= build-sanitize
 FLANGE = $(BUILD)/tools/flange
 
-.PHONY: deps configure build demo test bench clean
+.PHONY: deps configure build demo test test-sanitize bench clean
 
 deps:
 	./scripts/install-deps.sh
 
 configure: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLANGE_WERROR=$(WERROR)
 
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)
@@ -23,6 +25,15 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+# the suite under AddressSanitizer and UndefinedBehaviorSanitizer: -O1 with
+# assertions on, Eigen asserting on any allocation in the measured stretches
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
+	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DFLANGE_SANITIZE=ON -DFLANGE_EIGEN_NO_MALLOC=ON -DFLANGE_BUILD_BENCH=OFF \
+	  -DFLANGE_WERROR=ON
+	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS)
 
 bench: deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DFLANGE_BUILD_TESTS=OFF
@@ -34,4 +45,4 @@ bench: deps
 	$(RELEASE)/bench/render_bench
 
 clean:
-	rm -rf $(BUILD) $(RELEASE) out
+	rm -rf $(BUILD) $(RELEASE) $(SANITIZE_BUILD) out

@@ -3,9 +3,9 @@
 // reused, and a report figure.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 #include "flange/renders/figure.h"
 #include "flange/renders/snapshot.h"
@@ -47,7 +47,9 @@ SnapshotScene Scene() {
   return s;
 }
 
-fs::path Out(const char* name) { return fs::temp_directory_path() / (std::string("flange_bench_") + std::to_string(::getpid()) + name); }
+fs::path Out(const char* name) {
+  return fs::temp_directory_path() / (std::string("flange_bench_") + std::to_string(::getpid()) + name);
+}
 
 // the whole snapshot: context, scene, PNG; argument: anti-aliasing samples per pixel side
 void BM_Snapshot1920x1080(benchmark::State& state) {

@@ -80,7 +80,8 @@ void WheelsetRun(benchmark::State& state, CreepModel model) {
   double wall = 0.0;
   for (auto _ : state) {
     auto x = w.InitialState(1e-3);
-    Integrator in(x.size(), [&](double t, const double* a, double* d) { return w.Rhs(t, a, d); }, {}, 0.0, x.data());
+    Integrator in(
+        x.size(), [&](double t, const double* a, double* d) { return w.Rhs(t, a, d); }, {}, 0.0, x.data());
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 1; k <= 400; ++k) in.Advance(0.005 * k, x.data());
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -140,7 +141,8 @@ void Vehicle1Run(benchmark::State& state, CreepModel model) {
   bool ok = true;
   for (auto _ : state) {
     std::vector<double> x = v.InitialState();
-    Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, o, 0.0, x.data());
+    Integrator in(
+        x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, o, 0.0, x.data());
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 1; k <= 4000 && ok; ++k) ok = in.Advance(0.005 * k, x.data());
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

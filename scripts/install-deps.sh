@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages flange builds with (only those missing).
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   libeigen3-dev libhdf5-dev libsundials-dev libcgal-dev libceres-dev
   libosmesa6-dev libcairo2-dev libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -10,11 +10,18 @@ flange_add_test(profiles_test
           profiles/thin_test.cc profiles/import_test.cc profiles/import_fuzz_test.cc
   LIBS flange::profiles)
 # command-line behaviour: exit codes, one-line errors, outputs
-add_test(NAME tools_cli_test
-  COMMAND ${CMAKE_COMMAND} -E env FLANGE=$<TARGET_FILE:flange>
-          REFDIR=${PROJECT_SOURCE_DIR}/../shared/reference-data
-          SRCDIR=${PROJECT_SOURCE_DIR}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_test.sh)
+# (one CTest entry per topic so that they run in parallel; the shared inputs
+# are the "cli" fixture, made once)
+set(FLANGE_CLI_ENV FLANGE=$<TARGET_FILE:flange> REFDIR=${PROJECT_SOURCE_DIR}/../shared/reference-data
+    SRCDIR=${PROJECT_SOURCE_DIR} INPUTS=${CMAKE_CURRENT_BINARY_DIR}/cli_inputs)
+add_test(NAME tools_cli_inputs
+  COMMAND ${CMAKE_COMMAND} -E env ${FLANGE_CLI_ENV} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_inputs.sh)
+set_tests_properties(tools_cli_inputs PROPERTIES FIXTURES_SETUP cli)
+foreach(topic profiles contact run figures)
+  add_test(NAME tools_cli_${topic}
+    COMMAND ${CMAKE_COMMAND} -E env ${FLANGE_CLI_ENV} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_${topic}.sh)
+  set_tests_properties(tools_cli_${topic} PROPERTIES FIXTURES_REQUIRED cli)
+endforeach()
 flange_add_test(contact_test
   SOURCES profiles/contact/nearest_test.cc profiles/contact/conicity_test.cc profiles/contact/pair_test.cc
           profiles/contact/table_test.cc profiles/contact/simplified_table_test.cc profiles/contact/penetration_test.cc

@@ -14,7 +14,7 @@
 namespace flange::testing {
 
 struct H5Object {
-  std::string path;  // dataset path, or the object holding the attribute
+  std::string path;       // dataset path, or the object holding the attribute
   std::string attribute;  // empty for a dataset
 };
 
@@ -54,7 +54,8 @@ inline std::vector<double> ReadAll(hid_t set) {
   return v;
 }
 
-inline void WriteDoubles(hid_t loc, const std::string& path, const std::vector<double>& v, const std::vector<hsize_t>& dims) {
+inline void WriteDoubles(hid_t loc, const std::string& path, const std::vector<double>& v,
+                         const std::vector<hsize_t>& dims) {
   const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
   const hid_t set = H5Dcreate2(loc, path.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (!v.empty()) H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
@@ -82,7 +83,8 @@ inline const char* MutationName(H5Mutation m) {
 
 // Copies `from` to `to` and applies m to object o; false when m does not
 // apply to it (e.g. 2-D of an attribute).
-inline bool Mutate(const std::filesystem::path& from, const std::filesystem::path& to, const H5Object& o, H5Mutation m) {
+inline bool Mutate(const std::filesystem::path& from, const std::filesystem::path& to, const H5Object& o,
+                   H5Mutation m) {
   std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing);
   const hid_t f = H5Fopen(to.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   bool done = true;
@@ -130,9 +132,14 @@ inline bool Mutate(const std::filesystem::path& from, const std::filesystem::pat
       H5Sclose(sp);
     };
     switch (m) {
-      case H5Mutation::kDelete: break;
-      case H5Mutation::kArray: numbers({1.0, 2.0, 3.0}); break;
-      case H5Mutation::kNaN: numbers({NAN}); break;
+      case H5Mutation::kDelete:
+        break;
+      case H5Mutation::kArray:
+        numbers({1.0, 2.0, 3.0});
+        break;
+      case H5Mutation::kNaN:
+        numbers({NAN});
+        break;
       case H5Mutation::kString:
         if (is_string) {
           numbers({7.0});
@@ -147,7 +154,8 @@ inline bool Mutate(const std::filesystem::path& from, const std::filesystem::pat
           H5Tclose(st);
         }
         break;
-      default: done = false;
+      default:
+        done = false;
     }
     H5Oclose(obj);
   }

@@ -12,8 +12,8 @@
 namespace flange::testing {
 
 inline std::vector<std::string> TomlMutations(const std::string& text, unsigned seed = 1) {
-  static const char* kBad[] = {"\"text\"", "\"true\"", "nan", "inf", "-inf", "1e308", "-1e308", "1e-300", "-1",
-                               "0", "2.5", "[]", "[[1]]", "[1, 2]", "{ a = 1 }", "true", "\"\""};
+  static const char* kBad[] = {"\"text\"", "\"true\"", "nan", "inf",   "-inf",   "1e308",     "-1e308", "1e-300", "-1",
+                               "0",        "2.5",      "[]",  "[[1]]", "[1, 2]", "{ a = 1 }", "true",   "\"\""};
   std::vector<std::string> lines;
   std::size_t start = 0;
   while (start <= text.size()) {

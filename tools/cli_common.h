@@ -11,8 +11,8 @@
 namespace flange::cli {
 
 constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;    // malformed input or arguments
-constexpr int kExitInternal = 3;    // a bug: unexpected exception
+constexpr int kExitBadInput = 2;  // malformed input or arguments
+constexpr int kExitInternal = 3;  // a bug: unexpected exception
 
 // Runs body(); InputError and invalid_argument become "flange: <message>"
 // on stderr with kExitBadInput.

@@ -19,14 +19,17 @@ namespace flange::cli {
 std::vector<double> ParseAmplitudes(const std::string& text) {
   auto num = [&](std::string_view f) {
     const auto v = ParseNumber(Trim(f));
-    if (!v || !(*v > 0.0)) throw InputError("<command line>", "--amplitudes", "expected positive numbers in mm, got '" + text + "'");
+    if (!v || !(*v > 0.0))
+      throw InputError("<command line>", "--amplitudes", "expected positive numbers in mm, got '" + text + "'");
     return *v;
   };
   std::vector<double> out;
   if (text.find(':') != std::string::npos) {
     const std::size_t a = text.find(':'), b = text.find(':', a + 1);
-    if (b == std::string::npos) throw InputError("<command line>", "--amplitudes", "expected from:step:to, got '" + text + "'");
-    const double from = num(std::string_view(text).substr(0, a)), step = num(std::string_view(text).substr(a + 1, b - a - 1)),
+    if (b == std::string::npos)
+      throw InputError("<command line>", "--amplitudes", "expected from:step:to, got '" + text + "'");
+    const double from = num(std::string_view(text).substr(0, a)),
+                 step = num(std::string_view(text).substr(a + 1, b - a - 1)),
                  to = num(std::string_view(text).substr(b + 1));
     if (to < from || (to - from) / step > 10000)
       throw InputError("<command line>", "--amplitudes", "expected from <= to and at most 10000 steps");
@@ -58,7 +61,9 @@ ConicityCommand::ConicityCommand(CLI::App& parent) {
   app_->add_option("--method", method_, "en15302 (integration), harmonic (linearisation) or gauss (weighted fit)")
       ->capture_default_str();
   app_->add_option("--amplitudes", amplitudes_, "amplitudes in mm: from:step:to or a,b,c")->capture_default_str();
-  app_->add_option("--sigma", sigma_mm_, "gauss method: standard deviation of the weight (mm)")->capture_default_str()->check(Within(0.001, 100.0));
+  app_->add_option("--sigma", sigma_mm_, "gauss method: standard deviation of the weight (mm)")
+      ->capture_default_str()
+      ->check(Within(0.001, 100.0));
   app_->add_option("--csv", csv_out_, "write amplitude_mm,tan_gamma_e (or the fleet summary) to this CSV file");
   app_->add_option("wheels", wheels_, "fleet mode: wheel profile files or folders, each against --rail");
   app_->add_flag("--json", json_, "print the result as JSON");
@@ -102,7 +107,8 @@ int ConicityCommand::Run() {
     }
   }
   if (table.columns[0].empty())
-    throw std::invalid_argument("no amplitude could be evaluated: " + (skipped.empty() ? std::string() : skipped.front()));
+    throw std::invalid_argument("no amplitude could be evaluated: " +
+                                (skipped.empty() ? std::string() : skipped.front()));
   if (!csv_out_.empty()) WriteCsvTable(csv_out_, table);
   auto at = [&](double a) {
     const auto& amp = table.columns[0];
@@ -125,7 +131,8 @@ int ConicityCommand::Run() {
             << " mm\n";
   for (double a : {2.0, 3.0, 4.0}) {
     const double v = at(a);
-    std::cout << "  tan(gamma_e) at " << Fmt(a, 0) << " mm: " << (std::isnan(v) ? std::string("n/a") : Fmt(v, 4)) << "\n";
+    std::cout << "  tan(gamma_e) at " << Fmt(a, 0) << " mm: " << (std::isnan(v) ? std::string("n/a") : Fmt(v, 4))
+              << "\n";
   }
   if (!skipped.empty())
     std::cout << "  " << skipped.size() << " amplitude(s) not evaluable, first: " << skipped.front() << "\n";
@@ -154,7 +161,8 @@ int ConicityCommand::Fleet() {
     }
   }
   if (files.empty()) throw std::invalid_argument("fleet mode: no wheel profile files found");
-  std::string csv = "wheel,file,tan_gamma_e_2mm,tan_gamma_e_3mm,tan_gamma_e_4mm,sd_mm,sh_mm,qr_mm,contact_type,clearance_mm\n";
+  std::string csv =
+      "wheel,file,tan_gamma_e_2mm,tan_gamma_e_3mm,tan_gamma_e_4mm,sd_mm,sh_mm,qr_mm,contact_type,clearance_mm\n";
   nlohmann::json rows = nlohmann::json::array();
   std::size_t n = 0;
   for (const auto& f : files) {
@@ -175,9 +183,15 @@ int ConicityCommand::Fleet() {
                   clearance);
     csv += line;
     auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
-    rows.push_back({{"wheel", wheel->name()}, {"file", f.string()}, {"tan_gamma_e_2mm", num(c2)},
-                    {"tan_gamma_e_3mm", num(c3)}, {"tan_gamma_e_4mm", num(c4)}, {"sd_mm", fd.sd_mm},
-                    {"sh_mm", fd.sh_mm}, {"qr_mm", fd.qr_mm}, {"contact_type", ContactType(r)},
+    rows.push_back({{"wheel", wheel->name()},
+                    {"file", f.string()},
+                    {"tan_gamma_e_2mm", num(c2)},
+                    {"tan_gamma_e_3mm", num(c3)},
+                    {"tan_gamma_e_4mm", num(c4)},
+                    {"sd_mm", fd.sd_mm},
+                    {"sh_mm", fd.sh_mm},
+                    {"qr_mm", fd.qr_mm},
+                    {"contact_type", ContactType(r)},
                     {"clearance_mm", num(clearance)}});
     if (!json_)
       std::cout << wheel->name() << ": tan(gamma_e) " << Fmt(c2, 3) << " / " << Fmt(c3, 3) << " / " << Fmt(c4, 3)

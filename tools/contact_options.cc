@@ -22,14 +22,15 @@ std::shared_ptr<const Profile> LoadProfileArg(const std::string& arg, ProfileKin
   }
   const StandardProfileInfo& info = FindStandardProfile(arg);  // throws with the known names
   if (info.kind != kind)
-    throw InputError("<command line>", "", "'" + arg + "' is a " + ToString(info.kind) + " profile, expected a " +
-                                               ToString(kind));
+    throw InputError("<command line>", "",
+                     "'" + arg + "' is a " + ToString(info.kind) + " profile, expected a " + ToString(kind));
   return std::make_shared<Profile>(MakeStandardProfile(info.name));
 }
 
 void ContactOptions::Add(CLI::App* app, bool wheels_positional_ok) {
   (void)wheels_positional_ok;
-  app->add_option("--wheel", wheel_, "wheel profile for both sides: file (.prf, MiniProf, SIMPACK, text) or standard name");
+  app->add_option("--wheel", wheel_,
+                  "wheel profile for both sides: file (.prf, MiniProf, SIMPACK, text) or standard name");
   app->add_option("--rail", rail_, "rail profile for both sides: file or standard name")->capture_default_str();
   app->add_option("--left-wheel", left_wheel_, "left wheel profile (overrides --wheel)");
   app->add_option("--right-wheel", right_wheel_, "right wheel profile (overrides --wheel)");
@@ -38,15 +39,27 @@ void ContactOptions::Add(CLI::App* app, bool wheels_positional_ok) {
   app->add_option("--r0", r0_m_, "nominal rolling radius (m)")->capture_default_str()->check(Within(0.2, 0.8));
   app->add_option("--inclination", inclination_, "rail inclination toward the track inside: rad or 1:N")
       ->capture_default_str();
-  app->add_option("--gauge", gauge_mm_, "track gauge (mm), measured 14 mm below the crown")->capture_default_str()->check(Within(900.0, 2000.0));
-  app->add_option("--back-to-back", back_to_back_mm_, "wheelset back-to-back distance (mm)")->capture_default_str()->check(Within(900.0, 2000.0));
-  app->add_option("--tape-offset", tape_offset_mm_, "running circle to wheel inner face (mm)")->capture_default_str()->check(Within(0.0, 200.0));
-  scr_scw_opt_ = app->add_option("--scr-scw", scr_scw_mm_,
-                                 "SCR-SCW distance (mm, §1.2.1.1); replaces --gauge/--back-to-back")->check(Within(0.0, 1200.0));
+  app->add_option("--gauge", gauge_mm_, "track gauge (mm), measured 14 mm below the crown")
+      ->capture_default_str()
+      ->check(Within(900.0, 2000.0));
+  app->add_option("--back-to-back", back_to_back_mm_, "wheelset back-to-back distance (mm)")
+      ->capture_default_str()
+      ->check(Within(900.0, 2000.0));
+  app->add_option("--tape-offset", tape_offset_mm_, "running circle to wheel inner face (mm)")
+      ->capture_default_str()
+      ->check(Within(0.0, 200.0));
+  scr_scw_opt_ =
+      app->add_option("--scr-scw", scr_scw_mm_, "SCR-SCW distance (mm, §1.2.1.1); replaces --gauge/--back-to-back")
+          ->check(Within(0.0, 1200.0));
   app->add_option("--running-circles", running_circles_mm_,
-                  "distance between running circles (mm); default back-to-back + 2 tape offsets")->check(Within(1000.0, 2000.0));
-  app->add_option("--eta-y", eta_y_mm_, "two-point criterion: jump of the rail contact point (mm)")->capture_default_str()->check(Within(0.001, 50.0));
-  app->add_option("--eta-n", eta_n_, "two-point criterion: n_y/n_z after the jump")->capture_default_str()->check(Within(0.001, 100.0));
+                  "distance between running circles (mm); default back-to-back + 2 tape offsets")
+      ->check(Within(1000.0, 2000.0));
+  app->add_option("--eta-y", eta_y_mm_, "two-point criterion: jump of the rail contact point (mm)")
+      ->capture_default_str()
+      ->check(Within(0.001, 50.0));
+  app->add_option("--eta-n", eta_n_, "two-point criterion: n_y/n_z after the jump")
+      ->capture_default_str()
+      ->check(Within(0.001, 100.0));
 }
 
 contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> wheel_override) const {
@@ -56,7 +69,8 @@ contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> whee
     s.left.wheel = s.right.wheel = wheel_override;
   } else {
     const std::string lw = pick(left_wheel_, wheel_), rw = pick(right_wheel_, wheel_);
-    if (lw.empty() || rw.empty()) throw std::invalid_argument("a wheel profile is needed: --wheel (or --left-wheel and --right-wheel)");
+    if (lw.empty() || rw.empty())
+      throw std::invalid_argument("a wheel profile is needed: --wheel (or --left-wheel and --right-wheel)");
     s.left.wheel = LoadProfileArg(lw, ProfileKind::kWheel);
     s.right.wheel = rw == lw ? s.left.wheel : LoadProfileArg(rw, ProfileKind::kWheel);
   }
@@ -67,8 +81,8 @@ contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> whee
   s.left.inclination_rad = s.right.inclination_rad = inc;
   const bool given = scr_scw_opt_ && scr_scw_opt_->count() > 0;
   for (contact::SideSetup* side : {&s.left, &s.right})
-    side->scr_scw_mm = given ? scr_scw_mm_
-                             : contact::ScrScwFromGauge(gauge_mm_, back_to_back_mm_, *side->rail, inc, tape_offset_mm_);
+    side->scr_scw_mm =
+        given ? scr_scw_mm_ : contact::ScrScwFromGauge(gauge_mm_, back_to_back_mm_, *side->rail, inc, tape_offset_mm_);
   s.r0_m = r0_m_;
   s.running_circles_mm = running_circles_mm_ > 0.0
                              ? running_circles_mm_
@@ -91,8 +105,8 @@ std::string ContactOptions::Describe(const contact::WheelsetSetup& s) const {
   std::string out = s.left.wheel->name() + " on " + s.left.rail->name();
   if (s.right.wheel != s.left.wheel || s.right.rail != s.left.rail)
     out += " (right: " + s.right.wheel->name() + " on " + s.right.rail->name() + ")";
-  out += ", inclination " + Fmt(s.left.inclination_rad, 4) + " rad, SCR-SCW " + Fmt(s.left.scr_scw_mm, 2) +
-         " mm, r0 " + Fmt(s.r0_m, 3) + " m, running circles " + Fmt(s.running_circles_mm, 1) + " mm";
+  out += ", inclination " + Fmt(s.left.inclination_rad, 4) + " rad, SCR-SCW " + Fmt(s.left.scr_scw_mm, 2) + " mm, r0 " +
+         Fmt(s.r0_m, 3) + " m, running circles " + Fmt(s.running_circles_mm, 1) + " mm";
   return out;
 }
 

@@ -51,7 +51,9 @@ std::vector<double> Resample(const std::vector<double>& s, const std::vector<dou
 }  // namespace
 
 IrregularitiesCommand::IrregularitiesCommand(CLI::App& parent) {
-  app_ = parent.add_subcommand("irregularities", "track irregularities: spectra (FRA, ERRI, points, expression), deterministic shapes, check, .way");
+  app_ = parent.add_subcommand(
+      "irregularities",
+      "track irregularities: spectra (FRA, ERRI, points, expression), deterministic shapes, check, .way");
   app_->require_subcommand(0, 1);
   app_->footer(
       "Examples:\n"
@@ -61,30 +63,46 @@ IrregularitiesCommand::IrregularitiesCommand(CLI::App& parent) {
       "  flange irregularities check irr.h5\n"
       "  flange irregularities export irr.h5 --way erri_high\n"
       "  flange irregularities import --way zl.way zr.way yl.way yr.way -o irr.h5");
-  app_->add_option("--spectrum", spectrum_, "fra-1..fra-6, erri-low, erri-high, points:FILE.csv (omega,psd or n,psd) or expr:EXPRESSION in w");
-  app_->add_option("--difference", difference_, "user spectra: spectrum of the half-differences (points: or expr:); default none");
+  app_->add_option("--spectrum", spectrum_,
+                   "fra-1..fra-6, erri-low, erri-high, points:FILE.csv (omega,psd or n,psd) or expr:EXPRESSION in w");
+  app_->add_option("--difference", difference_,
+                   "user spectra: spectrum of the half-differences (points: or expr:); default none");
   app_->add_flag("--cycles", cycles_, "expr: spectra take w in cycles/m and give m^2/(cycles/m) (default rad/m)");
-  app_->add_option("--deterministic", deterministic_, "hump|abs-sin|lateral|slump:L=,H=,x0=,dx=,n= (m); repeatable, added to any spectrum");
+  app_->add_option("--deterministic", deterministic_,
+                   "hump|abs-sin|lateral|slump:L=,H=,x0=,dx=,n= (m); repeatable, added to any spectrum");
   app_->add_option("--length", length_, "length (m)")->capture_default_str()->check(Within(0.001, 1000000.0));
   app_->add_option("--step", step_, "step (m)")->capture_default_str()->check(Within(0.001, 10.0));
   app_->add_option("--seed", seed_, "random seed (same seed, same file)")->capture_default_str();
   app_->add_option("--method", method_, "rice (harmonic sum) or fft")->capture_default_str();
-  app_->add_option("--harmonics", harmonics_, "Rice-Pearson: number of harmonics")->capture_default_str()->check(Within(1.0, 1000000.0));
+  app_->add_option("--harmonics", harmonics_, "Rice-Pearson: number of harmonics")
+      ->capture_default_str()
+      ->check(Within(1.0, 1000000.0));
   app_->add_option("--lmin", lmin_, "shortest wavelength (m)")->capture_default_str()->check(Within(0.001, 100000.0));
   app_->add_option("--lmax", lmax_, "longest wavelength (m)")->capture_default_str()->check(Within(0.001, 100000.0));
-  app_->add_option("--scale-vertical", scale_vertical_, "factor on the vertical channels")->capture_default_str()->check(Within(0.0, 100.0));
-  app_->add_option("--scale-lateral", scale_lateral_, "factor on the lateral channels")->capture_default_str()->check(Within(0.0, 100.0));
-  app_->add_option("--ramp-zero", ramp_zero_, "zero irregularity over the first metres (§1.2.1.5)")->capture_default_str()->check(Within(0.0, 1000000.0));
-  app_->add_option("--ramp-length", ramp_length_, "then ramp from 0 to 1 over this length (m)")->capture_default_str()->check(Within(0.0, 1000000.0));
+  app_->add_option("--scale-vertical", scale_vertical_, "factor on the vertical channels")
+      ->capture_default_str()
+      ->check(Within(0.0, 100.0));
+  app_->add_option("--scale-lateral", scale_lateral_, "factor on the lateral channels")
+      ->capture_default_str()
+      ->check(Within(0.0, 100.0));
+  app_->add_option("--ramp-zero", ramp_zero_, "zero irregularity over the first metres (§1.2.1.5)")
+      ->capture_default_str()
+      ->check(Within(0.0, 1000000.0));
+  app_->add_option("--ramp-length", ramp_length_, "then ramp from 0 to 1 over this length (m)")
+      ->capture_default_str()
+      ->check(Within(0.0, 1000000.0));
   app_->add_option("-o,--out", out_, "output HDF5 file");
   app_->add_flag("--json", json_, "print the summary as JSON");
 
   check_ = app_->add_subcommand("check", "Welch PSD of a realisation against its target spectrum, per octave band");
   check_->add_option("file", input_, "irregularity HDF5 file")->required()->check(CLI::ExistingFile);
-  check_->add_option("--tolerance-db", tolerance_db_, "allowed band deviation (dB)")->capture_default_str()->check(Within(0.001, 100.0));
+  check_->add_option("--tolerance-db", tolerance_db_, "allowed band deviation (dB)")
+      ->capture_default_str()
+      ->check(Within(0.001, 100.0));
 
   import_ = app_->add_subcommand("import", "legacy .way files or two-column text (m, mm) into an irregularity file");
-  import_->add_option("--way", way_, "four .way files: vertical left, vertical right, lateral left, lateral right")->expected(4);
+  import_->add_option("--way", way_, "four .way files: vertical left, vertical right, lateral left, lateral right")
+      ->expected(4);
   import_->add_option("--text", text_, "four two-column text files in the same order")->expected(4);
   import_->add_option("--step", step_, "step for text input (m)")->capture_default_str()->check(Within(0.001, 10.0));
   import_->add_option("-o,--out", out_, "output HDF5 file")->required();
@@ -162,7 +180,8 @@ int IrregularitiesCommand::Generate() {
         const double w = wmin * std::pow(wmax / wmin, k / 200.0);
         f.spectrum_omega.push_back(w);
         f.spectrum_psd_sum.push_back(spectrum->Psd(tracks::kVerticalHalfSum, w));
-        if (!difference_.empty()) f.spectrum_psd_difference.push_back(spectrum->Psd(tracks::kVerticalHalfDifference, w));
+        if (!difference_.empty())
+          f.spectrum_psd_difference.push_back(spectrum->Psd(tracks::kVerticalHalfDifference, w));
       }
     }
   }
@@ -172,22 +191,25 @@ int IrregularitiesCommand::Generate() {
     nlohmann::json j;
     j["length_m"] = c.s.back();
     j["samples"] = c.s.size();
-    j["rms_m"] = {{"vertical_left", Rms(c.vertical_left)}, {"vertical_right", Rms(c.vertical_right)},
-                  {"lateral_left", Rms(c.lateral_left)}, {"lateral_right", Rms(c.lateral_right)}};
+    j["rms_m"] = {{"vertical_left", Rms(c.vertical_left)},
+                  {"vertical_right", Rms(c.vertical_right)},
+                  {"lateral_left", Rms(c.lateral_left)},
+                  {"lateral_right", Rms(c.lateral_right)}};
     if (spectrum) j["spectrum"] = spectrum->Spec();
     PrintJson(j);
     return kExitOk;
   }
-  std::cout << (spectrum ? spectrum->Spec() + " (" + method_ + ", seed " + std::to_string(seed_) + ")" : std::string("deterministic"))
+  std::cout << (spectrum ? spectrum->Spec() + " (" + method_ + ", seed " + std::to_string(seed_) + ")"
+                         : std::string("deterministic"))
             << ": " << Fmt(c.s.back(), 1) << " m, " << c.s.size() << " samples every " << Fmt(step_, 3) << " m\n";
   if (spectrum) {
     std::cout << "  band " << Fmt(lmin_, 2) << " to " << Fmt(lmax_, 1) << " m";
     if (o.method == tracks::SynthesisMethod::kRice) std::cout << ", " << harmonics_ << " harmonics";
     std::cout << "\n";
   }
-  std::cout << "  rms vertical left/right " << Fmt(Rms(c.vertical_left) * 1e3, 2) << " / " << Fmt(Rms(c.vertical_right) * 1e3, 2)
-            << " mm, lateral left/right " << Fmt(Rms(c.lateral_left) * 1e3, 2) << " / " << Fmt(Rms(c.lateral_right) * 1e3, 2)
-            << " mm\n";
+  std::cout << "  rms vertical left/right " << Fmt(Rms(c.vertical_left) * 1e3, 2) << " / "
+            << Fmt(Rms(c.vertical_right) * 1e3, 2) << " mm, lateral left/right " << Fmt(Rms(c.lateral_left) * 1e3, 2)
+            << " / " << Fmt(Rms(c.lateral_right) * 1e3, 2) << " mm\n";
   if (!det.empty()) std::cout << "  deterministic: " << det << "\n";
   std::cout << "  -> " << out_ << "\n";
   return kExitOk;
@@ -196,12 +218,15 @@ int IrregularitiesCommand::Generate() {
 int IrregularitiesCommand::Check() {
   const IrregularityFileData d = ReadIrregularityFile(input_);
   const tracks::RealisationSpectra r = tracks::EstimateSpectra(d, input_);
-  if (r.deterministic) std::cout << "note: the file also holds deterministic irregularities; they add to the estimate\n";
+  if (r.deterministic)
+    std::cout << "note: the file also holds deterministic irregularities; they add to the estimate\n";
   bool ok = true;
-  std::cout << input_ << ": " << r.spectrum << ", Welch (Hann, " << r.segment << " samples, 50% overlap) against the target, octave bands\n";
+  std::cout << input_ << ": " << r.spectrum << ", Welch (Hann, " << r.segment
+            << " samples, 50% overlap) against the target, octave bands\n";
   for (const tracks::ComponentSpectra& c : r.components) {
     if (!c.has_target) {
-      std::cout << "  " << tracks::ComponentName(c.component) << ": target 0, rms " << Fmt(Rms(c.signal) * 1e3, 3) << " mm\n";
+      std::cout << "  " << tracks::ComponentName(c.component) << ": target 0, rms " << Fmt(Rms(c.signal) * 1e3, 3)
+                << " mm\n";
       continue;
     }
     std::cout << "  " << tracks::ComponentName(c.component) << ":";
@@ -237,14 +262,16 @@ int IrregularitiesCommand::Import() {
     std::vector<std::vector<double>> ss(4);
     double end = 1e300, begin = -1e300;
     for (int k = 0; k < 4; ++k) {
-      ReadTwoColumnText(text_[static_cast<std::size_t>(k)], &ss[static_cast<std::size_t>(k)], &ch[static_cast<std::size_t>(k)]);
+      ReadTwoColumnText(text_[static_cast<std::size_t>(k)], &ss[static_cast<std::size_t>(k)],
+                        &ch[static_cast<std::size_t>(k)]);
       end = std::min(end, ss[static_cast<std::size_t>(k)].back());
       begin = std::max(begin, ss[static_cast<std::size_t>(k)].front());
     }
     if (!(step_ > 0.0) || end - begin < step_) throw std::invalid_argument("text files overlap by less than one step");
     const std::size_t n = static_cast<std::size_t>(std::floor((end - begin) / step_ + 1e-9)) + 1;
     for (int k = 0; k < 4; ++k)
-      ch[static_cast<std::size_t>(k)] = Resample(ss[static_cast<std::size_t>(k)], ch[static_cast<std::size_t>(k)], step_, n);
+      ch[static_cast<std::size_t>(k)] =
+          Resample(ss[static_cast<std::size_t>(k)], ch[static_cast<std::size_t>(k)], step_, n);
     for (std::size_t i = 0; i < n; ++i) f.s.push_back(begin + static_cast<double>(i) * step_);
     f.numbers["step_m"] = step_;
     f.text["source"] = "text: " + text_[0] + ", " + text_[1] + ", " + text_[2] + ", " + text_[3];
@@ -261,7 +288,8 @@ int IrregularitiesCommand::Import() {
 }
 
 int IrregularitiesCommand::Export() {
-  if (way_prefix_.empty() && text_prefix_.empty()) throw std::invalid_argument("give --way PREFIX and/or --text PREFIX");
+  if (way_prefix_.empty() && text_prefix_.empty())
+    throw std::invalid_argument("give --way PREFIX and/or --text PREFIX");
   const IrregularityFileData d = ReadIrregularityFile(input_);
   const std::vector<double>* ch[4] = {&d.vertical_left, &d.vertical_right, &d.lateral_left, &d.lateral_right};
   const char* names[4] = {"_Z_Left", "_Z_Right", "_Y_Left", "_Y_Right"};

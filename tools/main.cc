@@ -10,8 +10,8 @@
 #include "plot_command.h"
 #include "profile_command.h"
 #include "render_command.h"
-#include "simplified_table_command.h"
 #include "run_command.h"
+#include "simplified_table_command.h"
 #include "track_command.h"
 
 int main(int argc, char** argv) {

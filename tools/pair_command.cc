@@ -33,11 +33,17 @@ PairCommand::PairCommand(CLI::App& parent) {
       "-o pair.h5 --csv pair.csv");
   geometry_.Add(app_);
   app_->add_option("--y-max", options_.y_max_mm, "lateral displacements run over [-y_max, y_max] (mm)")
-      ->capture_default_str()->check(Within(0.001, 100.0));
-  app_->add_option("--step", options_.step_mm, "step of the lateral displacement (mm)")->capture_default_str()->check(Within(0.001, 10.0));
-  app_->add_option("--sigma", options_.sigma_mm, "standard deviation of the normal weight (mm)")->capture_default_str()->check(Within(0.001, 100.0));
+      ->capture_default_str()
+      ->check(Within(0.001, 100.0));
+  app_->add_option("--step", options_.step_mm, "step of the lateral displacement (mm)")
+      ->capture_default_str()
+      ->check(Within(0.001, 10.0));
+  app_->add_option("--sigma", options_.sigma_mm, "standard deviation of the normal weight (mm)")
+      ->capture_default_str()
+      ->check(Within(0.001, 100.0));
   app_->add_option("--interval", options_.interval_mm, "fit interval for lambda and epsilon (mm); 0 = flange clearance")
-      ->capture_default_str()->check(Within(0.0, 100.0));
+      ->capture_default_str()
+      ->check(Within(0.0, 100.0));
   app_->add_flag("!--no-roll", options_.wheelset_roll, "keep the wheelset level instead of rolling it onto both rails");
   app_->add_option("-o,--out", h5_out_, "write every curve to this HDF5 file");
   app_->add_option("--csv", csv_out_, "write one row per lateral displacement to this CSV file");
@@ -66,7 +72,8 @@ void WriteH5(const std::string& path, const PairResult& r, const contact::Wheels
     w.WriteDataset(b + "/z_wheel", scaled(c.z_wheel, 1e-3), "m", "contact point on the wheel, SCW z");
     w.WriteDataset(b + "/contact_angle", c.angle, "rad", "contact angle beta in SCR0, + toward the flange");
     w.WriteDataset(b + "/rolling_radius", scaled(c.rolling_radius, 1e-3), "m", "rolling radius at the contact");
-    w.WriteDataset(b + "/curvature_wheel", scaled(c.curvature_wheel, 1e3), "1/m", "lateral wheel curvature, convex > 0");
+    w.WriteDataset(b + "/curvature_wheel", scaled(c.curvature_wheel, 1e3), "1/m",
+                   "lateral wheel curvature, convex > 0");
     w.WriteDataset(b + "/curvature_rail", scaled(c.curvature_rail, 1e3), "1/m", "lateral rail curvature, convex > 0");
     std::vector<double> fl(c.flange_contact.begin(), c.flange_contact.end());
     w.WriteDataset(b + "/flange_contact", fl, "1", "1 at and beyond the flange clearance of this side");
@@ -176,10 +183,9 @@ int PairCommand::Run() {
     const contact::FlangeContact& f = r.flange[static_cast<std::size_t>(k)];
     std::cout << "  " << (k == 0 ? "left " : "right") << ": ";
     if (f.found)
-      std::cout << "flange clearance " << Fmt(f.clearance_mm, 3) << " mm, flange contact at y_r " << Fmt(f.flange.y_rail, 2)
-                << " mm, angle " << Fmt(f.flange.angle, 4) << " rad\n";
-    else
-      std::cout << "no two-point contact within " << Fmt(options_.y_max_mm, 1) << " mm\n";
+      std::cout << "flange clearance " << Fmt(f.clearance_mm, 3) << " mm, flange contact at y_r "
+                << Fmt(f.flange.y_rail, 2) << " mm, angle " << Fmt(f.flange.angle, 4) << " rad\n";
+    else std::cout << "no two-point contact within " << Fmt(options_.y_max_mm, 1) << " mm\n";
   }
   std::cout << "  equivalent conicity (EN 15302): " << con(c2) << " at 2 mm, " << con(c3) << " at 3 mm, " << con(c4)
             << " at 4 mm\n";

@@ -14,7 +14,8 @@ namespace {
 void AddCommon(CLI::App* a, std::string* file, std::string* out, int* width, int* height, std::string* title) {
   a->add_option("file", *file, "input HDF5 file")->required();
   a->add_option("-o,--out", *out, "figure: .png, .svg or .pdf")->required();
-  a->add_option("--width", *width, "width in pixels (PNG) or points (SVG, PDF), default 1200")->check(Within(16.0, 20000.0));
+  a->add_option("--width", *width, "width in pixels (PNG) or points (SVG, PDF), default 1200")
+      ->check(Within(16.0, 20000.0));
   a->add_option("--height", *height, "height, default 800")->check(Within(16.0, 20000.0));
   a->add_option("--title", *title, "title above the figure (default: the file's name)");
 }
@@ -26,24 +27,31 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   app_->require_subcommand(1);
   results_ = app_->add_subcommand("results", "time histories of results variables");
   AddCommon(results_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
-  results_->add_option("--var", job_.vars, "dataset names, e.g. wheelset1/left/Q,wheelset1/right/Q (same units share a panel)")
+  results_
+      ->add_option("--var", job_.vars,
+                   "dataset names, e.g. wheelset1/left/Q,wheelset1/right/Q (same units share a panel)")
       ->required()
       ->delimiter(',');
   results_->add_option("--vs", job_.vs, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
-  results_->footer("Example: flange plot results results.h5 --var wheelset1/left/Q,wheelset1/right/Q --vs distance -o q.png");
+  results_->footer(
+      "Example: flange plot results results.h5 --var wheelset1/left/Q,wheelset1/right/Q --vs distance -o q.png");
   track_ = app_->add_subcommand("track", "plan view, curvature and cant against distance");
   AddCommon(track_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
-  irregularities_ = app_->add_subcommand("irregularities", "irregularities of both rails and their PSD against the target spectrum");
+  irregularities_ =
+      app_->add_subcommand("irregularities", "irregularities of both rails and their PSD against the target spectrum");
   AddCommon(irregularities_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
   derailment_ = app_->add_subcommand("derailment", "derailment quotients of a wheelset with their limits (§1.4.3.1.4)");
   AddCommon(derailment_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
-  derailment_->add_option("--wheelset", job_.wheelset, "wheelset, counted from the front from 1 (default 1)")->check(Within(1.0, 1000.0));
+  derailment_->add_option("--wheelset", job_.wheelset, "wheelset, counted from the front from 1 (default 1)")
+      ->check(Within(1.0, 1000.0));
   derailment_->add_option("--vs", job_.vs, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
   gangway_ = app_->add_subcommand("gangway", "a wheelset's lateral motion inside the flangeway (Figure 1.245)");
   AddCommon(gangway_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
-  gangway_->add_option("--wheelset", job_.wheelset, "wheelset, counted from the front from 1 (default 1)")->check(Within(1.0, 1000.0));
+  gangway_->add_option("--wheelset", job_.wheelset, "wheelset, counted from the front from 1 (default 1)")
+      ->check(Within(1.0, 1000.0));
   gangway_->add_option("--vs", job_.vs, "abscissa: time or distance")->check(CLI::IsMember({"time", "distance"}));
-  pair_ = app_->add_subcommand("pair", "a profile pair: contact points, rolling radius difference, contact angles, conicity");
+  pair_ = app_->add_subcommand("pair",
+                               "a profile pair: contact points, rolling radius difference, contact angles, conicity");
   AddCommon(pair_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
   contact_ = app_->add_subcommand("contact", "cross-section of a wheel on its rail at a time, with the contact forces");
   AddCommon(contact_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
@@ -51,10 +59,13 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   contact_->add_option("--wheel", job_.wheel, "wheelset number and side, e.g. 1L or 3R (default 1L)");
   contact_->add_option("--table", job_.table, "contact table of the run (default: the one the results name)");
   profile_ = app_->add_subcommand("profile", "wheel and rail profiles drawn to scale, with their curvature");
-  profile_->add_option("profiles", job_.profiles, "profile files (.prf, MiniProf, SIMPACK, text) or standard names (s1002, 60e1, ...)")
+  profile_
+      ->add_option("profiles", job_.profiles,
+                   "profile files (.prf, MiniProf, SIMPACK, text) or standard names (s1002, 60e1, ...)")
       ->required();
   profile_->add_option("-o,--out", job_.out, "figure: .png, .svg or .pdf")->required();
-  profile_->add_option("--width", job_.width, "width in pixels (PNG) or points (SVG, PDF), default 1200")->check(Within(16.0, 20000.0));
+  profile_->add_option("--width", job_.width, "width in pixels (PNG) or points (SVG, PDF), default 1200")
+      ->check(Within(16.0, 20000.0));
   profile_->add_option("--height", job_.height, "height, default 800")->check(Within(16.0, 20000.0));
   profile_->add_option("--title", job_.title, "title above the figure (default: the profiles' names)");
   profile_->footer("Example: flange plot profile s1002 worn.whl 60e1 -o profiles.png");
@@ -68,15 +79,15 @@ PlotCommand::PlotCommand(CLI::App& parent) {
 }
 
 int PlotCommand::Run() {
-  const auto figure = results_->parsed()          ? renders::ResultsFigure
-                      : track_->parsed()          ? renders::TrackFigure
-                      : derailment_->parsed()     ? renders::DerailmentFigure
-                      : contact_->parsed()        ? renders::ContactFigure
-                      : patch_->parsed()          ? renders::PatchFigure
-                      : profile_->parsed()        ? renders::ProfilesFigure
-                      : pair_->parsed()           ? renders::PairFigure
-                      : gangway_->parsed()        ? renders::GangwayFigure
-                                                  : renders::IrregularitiesFigure;
+  const auto figure = results_->parsed()      ? renders::ResultsFigure
+                      : track_->parsed()      ? renders::TrackFigure
+                      : derailment_->parsed() ? renders::DerailmentFigure
+                      : contact_->parsed()    ? renders::ContactFigure
+                      : patch_->parsed()      ? renders::PatchFigure
+                      : profile_->parsed()    ? renders::ProfilesFigure
+                      : pair_->parsed()       ? renders::PairFigure
+                      : gangway_->parsed()    ? renders::GangwayFigure
+                                              : renders::IrregularitiesFigure;
   CheckOutputs({job_.out}, profile_->parsed() ? job_.profiles : std::vector<std::string>{job_.file, job_.table});
   std::printf("%s\n", figure(job_).c_str());
   return kExitOk;
@@ -92,7 +103,8 @@ ReportCommand::ReportCommand(CLI::App& parent) {
 
 int ReportCommand::Run() {
   CheckOutputs({}, {file_, table_});
-  if (std::filesystem::path(out_) == std::filesystem::path(file_)) throw InputError(out_, "", "is the results file itself");
+  if (std::filesystem::path(out_) == std::filesystem::path(file_))
+    throw InputError(out_, "", "is the results file itself");
   std::printf("%s\n", renders::WriteReport(file_, out_, table_).c_str());
   return kExitOk;
 }

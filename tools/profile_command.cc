@@ -54,8 +54,8 @@ json Summarise(const ProfileData& data, const std::string& file) {
 void PrintSummary(const json& j) {
   std::cout << j["name"].get<std::string>() << " (" << j["kind"].get<std::string>() << ")";
   if (j.contains("file")) std::cout << " -> " << j["file"].get<std::string>();
-  std::cout << "\n  points: " << j["points"].get<std::size_t>()
-            << "   y: " << Fmt(j["y_range_mm"][0]) << " .. " << Fmt(j["y_range_mm"][1]) << " mm"
+  std::cout << "\n  points: " << j["points"].get<std::size_t>() << "   y: " << Fmt(j["y_range_mm"][0]) << " .. "
+            << Fmt(j["y_range_mm"][1]) << " mm"
             << "   z: " << Fmt(j["z_range_mm"][0]) << " .. " << Fmt(j["z_range_mm"][1]) << " mm\n";
   if (j.contains("source")) std::cout << "  source: " << j["source"].get<std::string>() << "\n";
   if (j.contains("flange")) {
@@ -63,15 +63,14 @@ void PrintSummary(const json& j) {
     if (f.contains("error")) {
       std::cout << "  flange: " << f["error"].get<std::string>() << "\n";
     } else {
-      std::cout << "  flange (EN 15313): Sd " << Fmt(f["sd_mm"], 2) << " mm, Sh "
-                << Fmt(f["sh_mm"], 2) << " mm, qR " << Fmt(f["qr_mm"], 2) << " mm\n";
+      std::cout << "  flange (EN 15313): Sd " << Fmt(f["sd_mm"], 2) << " mm, Sh " << Fmt(f["sh_mm"], 2) << " mm, qR "
+                << Fmt(f["qr_mm"], 2) << " mm\n";
     }
   }
 }
 
 // Output path for one result: -o for a single result, --out-dir otherwise.
-fs::path OutputFor(const std::string& output, const std::string& out_dir, std::size_t count,
-                   const std::string& stem) {
+fs::path OutputFor(const std::string& output, const std::string& out_dir, std::size_t count, const std::string& stem) {
   if (!output.empty()) {
     if (count > 1) throw InputError("<command line>", "", "-o takes one output; use --out-dir for several");
     return output;
@@ -106,7 +105,9 @@ ProfileCommand::ProfileCommand(CLI::App& parent) {
   standard_->add_option("names", names_, "profile names (see 'flange profile list')")->required();
   standard_->add_option("-o,--output", output_, "output .prf (one profile)");
   standard_->add_option("--out-dir", out_dir_, "output folder (several profiles)");
-  standard_->add_option("--step", step_mm_, "sampling step along the curve, mm")->capture_default_str()->check(Within(0.001, 10.0));
+  standard_->add_option("--step", step_mm_, "sampling step along the curve, mm")
+      ->capture_default_str()
+      ->check(Within(0.001, 10.0));
   standard_->add_flag("--json", json_, "machine-readable summary");
 
   generate_ = profile_->add_subcommand("generate-rail", "generate a new rail head from design parameters (§1.4.1.1.4)");
@@ -114,12 +115,16 @@ ProfileCommand::ProfileCommand(CLI::App& parent) {
   generate_->add_option("--r2", r2_, "intermediate radius R2, mm")->capture_default_str();
   generate_->add_option("--r3", r3_, "gauge corner radius R3, mm")->capture_default_str();
   generate_->add_option("--crown-width", d_, "chord d of the R1 arc, mm")->capture_default_str();
-  generate_->add_option("--flank-angle", alpha_, "flank angle alpha to the vertical, rad or 1:n")->capture_default_str();
+  generate_->add_option("--flank-angle", alpha_, "flank angle alpha to the vertical, rad or 1:n")
+      ->capture_default_str();
   generate_->add_option("--underside-angle", beta_, "head underside angle beta, rad or 1:n")->capture_default_str();
   generate_->add_option("--head-width", head_width_, "head width D at the end of the flank, mm")->capture_default_str();
-  generate_->add_option("--head-height", head_height_, "head height H at the axis to the underside line, mm")->capture_default_str();
+  generate_->add_option("--head-height", head_height_, "head height H at the axis to the underside line, mm")
+      ->capture_default_str();
   generate_->add_option("--name", rail_name_, "profile name")->capture_default_str();
-  generate_->add_option("--step", step_mm_, "sampling step along the curve, mm")->capture_default_str()->check(Within(0.001, 10.0));
+  generate_->add_option("--step", step_mm_, "sampling step along the curve, mm")
+      ->capture_default_str()
+      ->check(Within(0.001, 10.0));
   generate_->add_option("-o,--output", output_, "output .prf");
   generate_->add_flag("--json", json_, "machine-readable summary");
 
@@ -129,22 +134,28 @@ ProfileCommand::ProfileCommand(CLI::App& parent) {
   build_->add_flag("--json", json_, "machine-readable summary");
 
   import_ = profile_->add_subcommand("import", "import measured profiles (MiniProf, SIMPACK, text) into .prf");
-  import_->add_option("files", inputs_, "input files (.whl .ban .mpt .prw .prr .prf .txt)")->required()->check(CLI::ExistingFile);
+  import_->add_option("files", inputs_, "input files (.whl .ban .mpt .prw .prr .prf .txt)")
+      ->required()
+      ->check(CLI::ExistingFile);
   import_->add_option("-o,--output", output_, "output .prf (one input)");
   import_->add_option("--out-dir", out_dir_, "output folder (one .prf per input profile)");
   import_->add_option("--kind", kind_, "wheel or rail (overrides the format)");
   import_->add_option("--index", index_, "profile number in .mpt files, or 'all'")->capture_default_str();
   import_->add_flag("--reflect-y", reflect_y_, "reflect y -> -y (§1.4.1.1.7)");
   import_->add_flag("--reflect-z", reflect_z_, "reflect z -> -z (§1.4.1.1.7)");
-  import_->add_option("--rotate", rotate_, "rotate about x, rad or 1:n (e.g. 1:40 to remove a cant)")->capture_default_str();
+  import_->add_option("--rotate", rotate_, "rotate about x, rad or 1:n (e.g. 1:40 to remove a cant)")
+      ->capture_default_str();
   import_->add_option("--move", move_, "move by Y Z mm")->expected(2);
   import_->add_flag("--no-align", no_align_, "keep the coordinates as read (no orientation check, no alignment)");
-  import_->add_option("--tape-offset", tape_offset_, "MiniProf wheels: running circle distance from the inner face, mm")->capture_default_str();
+  import_->add_option("--tape-offset", tape_offset_, "MiniProf wheels: running circle distance from the inner face, mm")
+      ->capture_default_str();
   import_->add_option("--thin", thin_, "thin the points to this step, mm (0 = keep all)")->capture_default_str();
   import_->add_flag("--json", json_, "machine-readable summary");
 
   info_ = profile_->add_subcommand("info", "summarise profiles: points, ranges, flange dimensions");
-  info_->add_option("files", inputs_, "profile files (.prf or any importable format)")->required()->check(CLI::ExistingFile);
+  info_->add_option("files", inputs_, "profile files (.prf or any importable format)")
+      ->required()
+      ->check(CLI::ExistingFile);
   info_->add_option("--kind", kind_, "wheel or rail (for formats that do not say)");
   info_->add_flag("--json", json_, "machine-readable output");
 }
@@ -162,8 +173,11 @@ int ProfileCommand::Run() {
 int ProfileCommand::List() {
   json rows = json::array();
   for (const auto& s : StandardProfiles()) {
-    rows.push_back({{"name", s.name}, {"aliases", s.aliases}, {"kind", ToString(s.kind)},
-                    {"title", s.title}, {"source", s.source}});
+    rows.push_back({{"name", s.name},
+                    {"aliases", s.aliases},
+                    {"kind", ToString(s.kind)},
+                    {"title", s.title},
+                    {"source", s.source}});
   }
   if (json_) {
     PrintJson(rows);
@@ -207,10 +221,9 @@ int ProfileCommand::GenerateRail() {
   ProfileData p;
   p.name = rail_name_;
   p.kind = ProfileKind::kRail;
-  p.meta.Set("source", "flange rail generator (§1.4.1.1.4): R1 " + Fmt(r1_, 2) + ", R2 " + Fmt(r2_, 2) +
-                           ", R3 " + Fmt(r3_, 2) + ", d " + Fmt(d_, 2) + ", alpha " + Fmt(rp.alpha, 5) +
-                           " rad, beta " + Fmt(rp.beta, 5) + " rad, D " + Fmt(head_width_, 2) +
-                           ", H " + Fmt(head_height_, 2) + " mm");
+  p.meta.Set("source", "flange rail generator (§1.4.1.1.4): R1 " + Fmt(r1_, 2) + ", R2 " + Fmt(r2_, 2) + ", R3 " +
+                           Fmt(r3_, 2) + ", d " + Fmt(d_, 2) + ", alpha " + Fmt(rp.alpha, 5) + " rad, beta " +
+                           Fmt(rp.beta, 5) + " rad, D " + Fmt(head_width_, 2) + ", H " + Fmt(head_height_, 2) + " mm");
   p.meta.Set("frame", kRailFrame);
   p.meta.Set("generator_alpha2_rad", Fmt(g.alpha2, 6));
   p.meta.Set("generator_h_mm", Fmt(g.h_mm, 4));
@@ -225,10 +238,9 @@ int ProfileCommand::GenerateRail() {
     PrintJson(j);
   } else {
     PrintSummary(j);
-    std::cout << "  solved: alpha2 " << Fmt(g.alpha2, 5) << " rad, flank height h " << Fmt(g.h_mm, 3)
-              << " mm; A (" << Fmt(g.yA) << ", " << Fmt(g.zA) << ") B (" << Fmt(g.yB) << ", "
-              << Fmt(g.zB) << ") C (" << Fmt(g.yC) << ", " << Fmt(g.zC) << ") D (" << Fmt(g.yD)
-              << ", " << Fmt(g.zD) << ") mm\n";
+    std::cout << "  solved: alpha2 " << Fmt(g.alpha2, 5) << " rad, flank height h " << Fmt(g.h_mm, 3) << " mm; A ("
+              << Fmt(g.yA) << ", " << Fmt(g.zA) << ") B (" << Fmt(g.yB) << ", " << Fmt(g.zB) << ") C (" << Fmt(g.yC)
+              << ", " << Fmt(g.zC) << ") D (" << Fmt(g.yD) << ", " << Fmt(g.zD) << ") mm\n";
   }
   return kExitOk;
 }

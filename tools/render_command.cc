@@ -33,10 +33,12 @@ void RenderCommand::AddCommon(CLI::App* a) {
   a->add_option("--height", height_, "pixels, default 1080")->check(Within(16.0, 16384.0));
   a->add_option("--antialias", antialias_, "samples per pixel side, 1 .. 4 (default 1)")->check(CLI::Range(1, 4));
   a->add_flag("--forces", forces_, "draw the contact forces on the wheels: normal (orange) and creep (blue)");
-  a->add_option("--force-scale", force_scale_, "arrow length in m per 100 kN (default 1; implies --forces)")->check(Within(1e-06, 1000.0));
+  a->add_option("--force-scale", force_scale_, "arrow length in m per 100 kN (default 1; implies --forces)")
+      ->check(Within(1e-06, 1000.0));
   a->add_option("--exaggerate", exaggerate_,
                 "factor on the rails' irregularities as the wheels ran over them (default 1; 0 draws ideal rails)")
-      ->check(CLI::NonNegativeNumber)->check(Within(0.0, 10000.0));
+      ->check(CLI::NonNegativeNumber)
+      ->check(Within(0.0, 10000.0));
   a->add_flag("--no-overlay", no_overlay_, "leave out the time and speed line");
 }
 

@@ -12,18 +12,31 @@ SimplifiedTableCommand::SimplifiedTableCommand(CLI::App& parent) {
                                "contact table from equivalent conicity and contact angle parameter (no profiles)");
   app_->footer("Example: flange simplified-table --lambda 0.05 --epsilon 0 --y-star 6.5 -o simplified.h5");
   app_->add_option("--lambda", g_.lambda, "equivalent conicity")->capture_default_str();
-  app_->add_option("--epsilon", g_.epsilon, "contact angle parameter (E(y) = epsilon y)")->capture_default_str()->check(Within(-10.0, 10.0));
-  app_->add_option("--beta0", beta0_deg_, "nominal contact angle (deg; default atan(lambda), the cone's)")->check(Within(0.0, 89.0));
-  app_->add_option("--y-star", y_star_mm_, "flange clearance: two-point contact from this shift on (mm)")->capture_default_str()->check(Within(0.001, 100.0));
-  app_->add_option("--flange-angle", flange_deg_, "flange angle (deg)")->capture_default_str()->check(Within(1.0, 89.9));
-  app_->add_option("--flange-point-y", y_r_mm_, "the flange's contact point on the rail, SCR y (mm)")->capture_default_str()->check(Within(-100.0, 100.0));
+  app_->add_option("--epsilon", g_.epsilon, "contact angle parameter (E(y) = epsilon y)")
+      ->capture_default_str()
+      ->check(Within(-10.0, 10.0));
+  app_->add_option("--beta0", beta0_deg_, "nominal contact angle (deg; default atan(lambda), the cone's)")
+      ->check(Within(0.0, 89.0));
+  app_->add_option("--y-star", y_star_mm_, "flange clearance: two-point contact from this shift on (mm)")
+      ->capture_default_str()
+      ->check(Within(0.001, 100.0));
+  app_->add_option("--flange-angle", flange_deg_, "flange angle (deg)")
+      ->capture_default_str()
+      ->check(Within(1.0, 89.9));
+  app_->add_option("--flange-point-y", y_r_mm_, "the flange's contact point on the rail, SCR y (mm)")
+      ->capture_default_str()
+      ->check(Within(-100.0, 100.0));
   app_->add_option("--flange-point-z", z_r_mm_, "and SCR z (mm)")->capture_default_str()->check(Within(-100.0, 100.0));
   app_->add_option("--r0", g_.r0_m, "nominal rolling radius (m)")->capture_default_str()->check(Within(0.2, 0.8));
-  app_->add_option("--running-circles", g_.running_circles_m, "distance between the running circles (m)")->capture_default_str()->check(Within(1.0, 2.0));
+  app_->add_option("--running-circles", g_.running_circles_m, "distance between the running circles (m)")
+      ->capture_default_str()
+      ->check(Within(1.0, 2.0));
   app_->add_option("--crown-radius", g_.crown_radius_m, "rail's transverse radius under the tread, for Hertz (m)")
-      ->capture_default_str()->check(Within(0.001, 10.0));
+      ->capture_default_str()
+      ->check(Within(0.001, 10.0));
   app_->add_option("--corner-radius", g_.gauge_corner_radius_m, "rail's radius at the flange point, for Hertz (m)")
-      ->capture_default_str()->check(Within(0.001, 10.0));
+      ->capture_default_str()
+      ->check(Within(0.001, 10.0));
   app_->add_option("-o,--out", out_, "output HDF5 file (contact-table format)")->required();
 }
 

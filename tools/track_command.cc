@@ -11,23 +11,38 @@
 namespace flange::cli {
 
 TrackCommand::TrackCommand(CLI::App& parent) {
-  app_ = parent.add_subcommand("track", "build track macrogeometry (curves, switches, points, vertical profile) into HDF5");
+  app_ = parent.add_subcommand("track",
+                               "build track macrogeometry (curves, switches, points, vertical profile) into HDF5");
   app_->footer(
       "Examples:\n"
       "  flange track layout.toml -o track.h5\n"
       "  flange track --tangent 100 --curve r=600,h=0.1,p1=80,s=200,p2=80 -o curve.h5\n"
-      "  flange track --s-curve l0=10,p11=70,s1=150,r1=300,h1=0.09,p12=60,l=10,p21=50,s2=140,r2=330,h2=0.1,p22=70 -o s.h5\n"
+      "  flange track --s-curve l0=10,p11=70,s1=150,r1=300,h1=0.09,p12=60,l=10,p21=50,s2=140,r2=330,h2=0.1,p22=70 -o "
+      "s.h5\n"
       "  flange track --switch preset=r65-1/11,facing,left -o switch.h5\n"
-      "Quick forms are run through in the order tangents, curves, S-curves, switches; use a layout file for anything else.");
+      "Quick forms are run through in the order tangents, curves, S-curves, switches; use a layout file for anything "
+      "else.");
   app_->add_option("layout", layout_, "TOML layout file (see docs/commands/track.md)");
   app_->add_option("--tangent", tangents_, "a tangent of this length (m)")->check(Within(0.001, 1000000.0));
-  app_->add_option("--curve", curves_, "a curve: r=, h=, p1=, s=, p2=, side=right|left, dy=auto|m, l0=, l1=, transition=clothoid|cubic, smoothing=");
-  app_->add_option("--s-curve", s_curves_, "the S-curve of §1.2.1.2: l0, p11, s1, r1, h1, p12, l, p21, s2, r2, h2, p22, l1, transition");
-  app_->add_option("--switch", switches_, "a switch: preset=r65-1/11 or q, gauge, beta_n, alpha, r0, r, b_r, m; facing|trailing, left|right, l0, l1");
-  app_->add_option("--measured", measured_, "measured track geometry (§1.4.1.3.3, tab-separated N0 X Y Z Mark TW DZ Side)");
-  app_->add_option("--gauge", gauge_, "standard track width for --measured (m)")->capture_default_str()->check(Within(0.5, 3.0));
-  app_->add_option("--step", step_, "output step along the track (m)")->capture_default_str()->check(Within(0.001, 100.0));
-  app_->add_option("--rail-distance", rail_distance_, "distance between rail head centres L_r (m)")->capture_default_str()->check(Within(0.5, 3.0));
+  app_->add_option(
+      "--curve", curves_,
+      "a curve: r=, h=, p1=, s=, p2=, side=right|left, dy=auto|m, l0=, l1=, transition=clothoid|cubic, smoothing=");
+  app_->add_option("--s-curve", s_curves_,
+                   "the S-curve of §1.2.1.2: l0, p11, s1, r1, h1, p12, l, p21, s2, r2, h2, p22, l1, transition");
+  app_->add_option(
+      "--switch", switches_,
+      "a switch: preset=r65-1/11 or q, gauge, beta_n, alpha, r0, r, b_r, m; facing|trailing, left|right, l0, l1");
+  app_->add_option("--measured", measured_,
+                   "measured track geometry (§1.4.1.3.3, tab-separated N0 X Y Z Mark TW DZ Side)");
+  app_->add_option("--gauge", gauge_, "standard track width for --measured (m)")
+      ->capture_default_str()
+      ->check(Within(0.5, 3.0));
+  app_->add_option("--step", step_, "output step along the track (m)")
+      ->capture_default_str()
+      ->check(Within(0.001, 100.0));
+  app_->add_option("--rail-distance", rail_distance_, "distance between rail head centres L_r (m)")
+      ->capture_default_str()
+      ->check(Within(0.5, 3.0));
   app_->add_option("--name", name_, "track name");
   app_->add_option("-o,--out", out_, "output HDF5 file")->required();
   app_->add_flag("--json", json_, "print the summary as JSON");
@@ -35,12 +50,15 @@ TrackCommand::TrackCommand(CLI::App& parent) {
 
 int TrackCommand::Run() {
   tracks::TrackLayout layout;
-  const bool quick = !tangents_.empty() || !curves_.empty() || !s_curves_.empty() || !switches_.empty() || !measured_.empty();
+  const bool quick =
+      !tangents_.empty() || !curves_.empty() || !s_curves_.empty() || !switches_.empty() || !measured_.empty();
   if (!layout_.empty()) {
     if (quick) throw std::invalid_argument("give a layout file or quick forms, not both");
     layout = tracks::ReadLayoutFile(layout_);
   } else {
-    if (!quick) throw std::invalid_argument("nothing to build: give a layout file or --tangent/--curve/--s-curve/--switch/--measured");
+    if (!quick)
+      throw std::invalid_argument(
+          "nothing to build: give a layout file or --tangent/--curve/--s-curve/--switch/--measured");
     layout.step = step_;
     layout.rail_distance = rail_distance_;
     for (double l : tangents_) layout.horizontal.push_back(tracks::TangentSection{l, {}});
@@ -64,13 +82,26 @@ int TrackCommand::Run() {
   f.rail_distance_m = g.rail_distance;
   f.created_by = std::string("flange ") + FLANGE_VERSION + " track";
   for (const auto& s : g.sections)
-    f.sections += s.type + " at " + Fmt(s.start, 3) + " m, " + Fmt(s.length, 3) + " m" + (s.detail.empty() ? "" : ": " + s.detail) + "\n";
-  f.s = g.s; f.x = g.x; f.y = g.y; f.z = g.z; f.heading = g.heading; f.curvature = g.curvature;
-  f.cant_left = g.cant_left; f.cant_right = g.cant_right; f.widening = g.widening; f.grade = g.grade;
-  f.friction_left_running = g.friction_left_running; f.friction_left_flange = g.friction_left_flange;
-  f.friction_right_running = g.friction_right_running; f.friction_right_flange = g.friction_right_flange;
-  f.friction_angle_from = g.friction_angle_from; f.friction_angle_to = g.friction_angle_to;
-  f.kink_s = g.kink_s; f.kink_angle = g.kink_angle;
+    f.sections += s.type + " at " + Fmt(s.start, 3) + " m, " + Fmt(s.length, 3) + " m" +
+                  (s.detail.empty() ? "" : ": " + s.detail) + "\n";
+  f.s = g.s;
+  f.x = g.x;
+  f.y = g.y;
+  f.z = g.z;
+  f.heading = g.heading;
+  f.curvature = g.curvature;
+  f.cant_left = g.cant_left;
+  f.cant_right = g.cant_right;
+  f.widening = g.widening;
+  f.grade = g.grade;
+  f.friction_left_running = g.friction_left_running;
+  f.friction_left_flange = g.friction_left_flange;
+  f.friction_right_running = g.friction_right_running;
+  f.friction_right_flange = g.friction_right_flange;
+  f.friction_angle_from = g.friction_angle_from;
+  f.friction_angle_to = g.friction_angle_to;
+  f.kink_s = g.kink_s;
+  f.kink_angle = g.kink_angle;
   for (const auto& c : g.curves) {
     f.curve_start.push_back(c.start);
     f.curve_end.push_back(c.end);
@@ -89,8 +120,11 @@ int TrackCommand::Run() {
     j["max_cant_m"] = g.max_cant();
     j["curves"] = nlohmann::json::array();
     for (const auto& c : g.curves)
-      j["curves"].push_back({{"start_m", c.start}, {"radius_m", c.radius}, {"cant_m", c.cant},
-                             {"side", c.right ? "right" : "left"}, {"balance_speed_kmh", c.balance_speed * 3.6}});
+      j["curves"].push_back({{"start_m", c.start},
+                             {"radius_m", c.radius},
+                             {"cant_m", c.cant},
+                             {"side", c.right ? "right" : "left"},
+                             {"balance_speed_kmh", c.balance_speed * 3.6}});
     j["sections"] = nlohmann::json::array();
     for (const auto& s : g.sections)
       j["sections"].push_back({{"type", s.type}, {"start_m", s.start}, {"length_m", s.length}, {"detail", s.detail}});
@@ -106,9 +140,9 @@ int TrackCommand::Run() {
     std::cout << "  " << s.type << " at " << Fmt(s.start, 2) << " m, " << Fmt(s.length, 3) << " m"
               << (s.detail.empty() ? "" : " (" + s.detail + ")") << "\n";
   for (const auto& c : g.curves)
-    std::cout << "  curve at " << Fmt(c.start, 2) << " m: R " << Fmt(c.radius, 1) << " m " << (c.right ? "right" : "left")
-              << ", cant " << Fmt(c.cant * 1e3, 1) << " mm, widening " << Fmt(c.widening * 1e3, 1)
-              << " mm, balance speed V' " << Fmt(c.balance_speed * 3.6, 1) << " km/h\n";
+    std::cout << "  curve at " << Fmt(c.start, 2) << " m: R " << Fmt(c.radius, 1) << " m "
+              << (c.right ? "right" : "left") << ", cant " << Fmt(c.cant * 1e3, 1) << " mm, widening "
+              << Fmt(c.widening * 1e3, 1) << " mm, balance speed V' " << Fmt(c.balance_speed * 3.6, 1) << " km/h\n";
   std::cout << "  -> " << out_ << "\n";
   return kExitOk;
 }

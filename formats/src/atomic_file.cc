@@ -11,8 +11,7 @@
 namespace flange {
 namespace fs = std::filesystem;
 
-void WriteAtomically(const fs::path& target,
-                     const std::function<void(const fs::path&)>& write) {
+void WriteAtomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
   fs::path dir = target.parent_path();
   if (!dir.empty() && !fs::is_directory(dir)) {
     throw InputError(target.string(), "", "output directory does not exist");
@@ -70,13 +69,17 @@ void CheckOutputPaths(const std::vector<fs::path>& outputs, const std::vector<fs
     if (out.empty()) continue;
     for (const fs::path& in : inputs)
       if (!in.empty() && same(out, in))
-        throw InputError(out.string(), "", "is an input of this command too; writing it would overwrite that input (choose another output)");
+        throw InputError(
+            out.string(), "",
+            "is an input of this command too; writing it would overwrite that input (choose another output)");
     for (std::size_t j = 0; j < i; ++j)
       if (same(out, outputs[j])) throw InputError(out.string(), "", "is named twice as an output");
     const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw InputError(out.string(), "", "output folder " + dir.string() + " does not exist");
-    if (::access(dir.c_str(), W_OK) != 0) throw InputError(out.string(), "", "output folder " + dir.string() + " is not writable");
+    if (!fs::is_directory(dir, ec))
+      throw InputError(out.string(), "", "output folder " + dir.string() + " does not exist");
+    if (::access(dir.c_str(), W_OK) != 0)
+      throw InputError(out.string(), "", "output folder " + dir.string() + " is not writable");
     if (fs::is_directory(out, ec)) throw InputError(out.string(), "", "is a folder, expected a file name");
   }
 }

@@ -11,8 +11,7 @@ namespace {
 
 const char* const kSides[2] = {"left", "right"};
 
-void WriteSlot(h5::Writer& w, const std::string& base, const ContactSlot& slot, std::size_t na,
-               std::size_t ny) {
+void WriteSlot(h5::Writer& w, const std::string& base, const ContactSlot& slot, std::size_t na, std::size_t ny) {
   const auto& info = ContactFields();
   for (int f = 0; f < kContactFieldCount; ++f)
     w.WriteDataset(base + "/" + info[static_cast<std::size_t>(f)].name, slot.field[static_cast<std::size_t>(f)],
@@ -41,12 +40,12 @@ std::vector<double> Expect(const h5::Reader& r, const std::string& file, const s
   return d.values;
 }
 
-std::vector<double> Grid(const h5::Reader& r, const std::string& file, const std::string& path,
-                         std::size_t min_size) {
+std::vector<double> Grid(const h5::Reader& r, const std::string& file, const std::string& path, std::size_t min_size) {
   if (!r.HasObject(path)) throw InputError(file, "dataset " + path, "missing");
   h5::Dataset d = r.ReadDataset(path);
   if (d.shape.size() != 1 || d.values.size() < min_size)
-    throw InputError(file, "dataset " + path, "expected a 1-D grid of at least " + std::to_string(min_size) + " values");
+    throw InputError(file, "dataset " + path,
+                     "expected a 1-D grid of at least " + std::to_string(min_size) + " values");
   for (std::size_t i = 1; i < d.values.size(); ++i)
     if (!(d.values[i] > d.values[i - 1])) throw InputError(file, "dataset " + path, "grid must increase strictly");
   return d.values;

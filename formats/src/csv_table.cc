@@ -43,7 +43,8 @@ CsvTable ReadCsvTable(const std::filesystem::path& path, const std::vector<std::
     if (t.names.empty()) {
       for (std::string_view f : fields) {
         if (f.empty()) throw InputError(file, AtLine(line_no), "empty column name in the header row");
-        if (ParseNumber(f)) throw InputError(file, AtLine(line_no), "expected a header row of column names, got numbers");
+        if (ParseNumber(f))
+          throw InputError(file, AtLine(line_no), "expected a header row of column names, got numbers");
         t.names.emplace_back(f);
       }
       t.columns.resize(t.names.size());
@@ -54,8 +55,9 @@ CsvTable ReadCsvTable(const std::filesystem::path& path, const std::vector<std::
                        "expected " + std::to_string(t.names.size()) + " fields, got " + std::to_string(fields.size()));
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const auto v = ParseNumber(fields[i]);
-      if (!v) throw InputError(file, AtLine(line_no), "field " + std::to_string(i + 1) + " ('" +
-                                                          std::string(fields[i]) + "') is not a number");
+      if (!v)
+        throw InputError(file, AtLine(line_no),
+                         "field " + std::to_string(i + 1) + " ('" + std::string(fields[i]) + "') is not a number");
       t.columns[i].push_back(*v);
     }
   }

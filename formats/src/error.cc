@@ -2,8 +2,7 @@
 
 namespace flange {
 namespace {
-std::string Compose(const std::string& file, const std::string& where,
-                    const std::string& message) {
+std::string Compose(const std::string& file, const std::string& where, const std::string& message) {
   std::string s = file;
   if (!where.empty()) s += ":" + where;
   if (!s.empty()) s += ": ";
@@ -16,12 +15,10 @@ std::string Compose(const std::string& file, const std::string& where,
 }
 }  // namespace
 
-InputError::InputError(const std::string& file, const std::string& where,
-                       const std::string& message)
+InputError::InputError(const std::string& file, const std::string& where, const std::string& message)
     : std::runtime_error(Compose(file, where, message)) {}
 
-InputError::InputError(const std::string& message)
-    : std::runtime_error(Compose("", "", message)) {}
+InputError::InputError(const std::string& message) : std::runtime_error(Compose("", "", message)) {}
 
 std::string AtLine(std::size_t line) { return "line " + std::to_string(line); }
 

@@ -21,14 +21,29 @@ const QuietErrors kQuiet;
 void CloseId(hid_t id) {
   if (id < 0) return;
   switch (H5Iget_type(id)) {
-    case H5I_FILE: H5Fclose(id); break;
-    case H5I_GROUP: H5Gclose(id); break;
-    case H5I_DATASET: H5Dclose(id); break;
-    case H5I_DATASPACE: H5Sclose(id); break;
-    case H5I_DATATYPE: H5Tclose(id); break;
-    case H5I_ATTR: H5Aclose(id); break;
-    case H5I_GENPROP_LST: H5Pclose(id); break;
-    default: break;
+    case H5I_FILE:
+      H5Fclose(id);
+      break;
+    case H5I_GROUP:
+      H5Gclose(id);
+      break;
+    case H5I_DATASET:
+      H5Dclose(id);
+      break;
+    case H5I_DATASPACE:
+      H5Sclose(id);
+      break;
+    case H5I_DATATYPE:
+      H5Tclose(id);
+      break;
+    case H5I_ATTR:
+      H5Aclose(id);
+      break;
+    case H5I_GENPROP_LST:
+      H5Pclose(id);
+      break;
+    default:
+      break;
   }
 }
 
@@ -41,15 +56,14 @@ void CheckStatus(herr_t status, const std::string& file, const std::string& what
   if (status < 0) throw InputError(file, what, "HDF5 operation failed");
 }
 
-void WriteStringAttr(hid_t obj, const std::string& name, const std::string& value,
-                     const std::string& file) {
+void WriteStringAttr(hid_t obj, const std::string& name, const std::string& value, const std::string& file) {
   Handle type = Check(H5Tcopy(H5T_C_S1), file, "attribute " + name);
   H5Tset_size(type.get(), value.empty() ? 1 : value.size());
   H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   Handle space = Check(H5Screate(H5S_SCALAR), file, "attribute " + name);
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
-  Handle attr = Check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                                 H5P_DEFAULT), file, "attribute " + name);
+  Handle attr = Check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), file,
+                      "attribute " + name);
   const std::string buf = value.empty() ? std::string(1, '\0') : value;
   CheckStatus(H5Awrite(attr.get(), type.get(), buf.c_str()), file, "attribute " + name);
 }
@@ -59,12 +73,12 @@ void WriteStringAttr(hid_t obj, const std::string& name, const std::string& valu
 void RequireScalar(hid_t attr, const std::string& name, const std::string& file, const std::string& where) {
   Handle space = Check(H5Aget_space(attr), file, where);
   if (H5Sget_simple_extent_npoints(space.get()) != 1)
-    throw InputError(file, where, "attribute '" + name + "' must hold one value, holds " +
-                                      std::to_string(H5Sget_simple_extent_npoints(space.get())));
+    throw InputError(file, where,
+                     "attribute '" + name + "' must hold one value, holds " +
+                         std::to_string(H5Sget_simple_extent_npoints(space.get())));
 }
 
-std::string ReadStringAttr(hid_t obj, const std::string& name, const std::string& file,
-                           const std::string& where) {
+std::string ReadStringAttr(hid_t obj, const std::string& name, const std::string& file, const std::string& where) {
   if (H5Aexists(obj, name.c_str()) <= 0) {
     throw InputError(file, where, "missing attribute '" + name + "'");
   }
@@ -111,8 +125,7 @@ Handle& Handle::operator=(Handle&& o) noexcept {
   return *this;
 }
 
-Writer::Writer(const fs::path& target, const std::string& format_kind, int version)
-    : target_(target) {
+Writer::Writer(const fs::path& target, const std::string& format_kind, int version) : target_(target) {
   fs::path dir = target.parent_path();
   if (!dir.empty() && !fs::is_directory(dir)) {
     throw InputError(target.string(), "", "output directory does not exist");
@@ -141,8 +154,8 @@ void Writer::EnsureGroups(const std::string& path) {
       // no modification times in the file: the same content gives the same bytes
       Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
       H5Pset_obj_track_times(gcpl.get(), 0);
-      Check(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
-            target_.string(), "group " + group);
+      Check(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), target_.string(),
+            "group " + group);
     }
     ++pos;
   }
@@ -158,27 +171,26 @@ void Writer::WriteDataset(const std::string& path, const std::vector<double>& va
     dims.push_back(d);
   }
   if (count != values.size()) {
-    throw std::logic_error("h5::Writer: dataset " + path + " shape does not match " +
-                           std::to_string(values.size()) + " values");
+    throw std::logic_error("h5::Writer: dataset " + path + " shape does not match " + std::to_string(values.size()) +
+                           " values");
   }
   EnsureGroups(path);
   const std::string what = "dataset " + path;
-  Handle space = Check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
-                       target_.string(), what);
+  Handle space = Check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), target_.string(), what);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
   H5Pset_obj_track_times(dcpl.get(), 0);  // reproducible bytes
-  Handle set = Check(H5Dcreate2(file_.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
-                                H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), target_.string(), what);
+  Handle set =
+      Check(H5Dcreate2(file_.get(), path.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+            target_.string(), what);
   if (!values.empty()) {
-    CheckStatus(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                         values.data()), target_.string(), what);
+    CheckStatus(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), target_.string(),
+                what);
   }
   WriteStringAttr(set.get(), "units", units, target_.string());
   WriteStringAttr(set.get(), "description", description, target_.string());
 }
 
-void Writer::SetAttribute(const std::string& object, const std::string& name,
-                          const std::string& value) {
+void Writer::SetAttribute(const std::string& object, const std::string& name, const std::string& value) {
   Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
   WriteStringAttr(obj.get(), name, value, target_.string());
 }
@@ -187,8 +199,8 @@ void Writer::SetAttribute(const std::string& object, const std::string& name, do
   Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
   Handle space = Check(H5Screate(H5S_SCALAR), target_.string(), name);
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
-  Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_IEEE_F64LE, space.get(),
-                                 H5P_DEFAULT, H5P_DEFAULT), target_.string(), name);
+  Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      target_.string(), name);
   CheckStatus(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), target_.string(), name);
 }
 
@@ -196,8 +208,8 @@ void Writer::SetAttribute(const std::string& object, const std::string& name, lo
   Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
   Handle space = Check(H5Screate(H5S_SCALAR), target_.string(), name);
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
-  Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_STD_I64LE, space.get(),
-                                 H5P_DEFAULT, H5P_DEFAULT), target_.string(), name);
+  Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      target_.string(), name);
   CheckStatus(H5Awrite(attr.get(), H5T_NATIVE_LLONG, &value), target_.string(), name);
 }
 
@@ -224,19 +236,16 @@ std::string PeekFormatKind(const fs::path& file) {
   }
 }
 
-Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_version)
-    : file_name_(file.string()) {
+Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_version) : file_name_(file.string()) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file_name_, "", "no such file");
   if (H5Fis_hdf5(file.c_str()) <= 0) {
-    throw InputError(file_name_, "", "not an HDF5 file (expected a flange " + expected_kind +
-                                         " file)");
+    throw InputError(file_name_, "", "not an HDF5 file (expected a flange " + expected_kind + " file)");
   }
   file_ = Handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!file_.valid()) throw InputError(file_name_, "", "cannot open HDF5 file");
   if (H5Aexists(file_.get(), "flange_format") <= 0) {
-    throw InputError(file_name_, "/", "no flange_format attribute (not a flange file; expected " +
-                                          expected_kind + ")");
+    throw InputError(file_name_, "/", "no flange_format attribute (not a flange file; expected " + expected_kind + ")");
   }
   const std::string kind = ReadStringAttr(file_.get(), "flange_format", file_name_, "/");
   if (kind != expected_kind) {
@@ -244,15 +253,13 @@ Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_v
   }
   version_ = static_cast<int>(ReadNumberAttribute("/", "flange_format_version"));
   if (version_ > max_version) {
-    throw InputError(file_name_, "/", "format version " + std::to_string(version_) +
-                                          " is newer than this flange reads (<= " +
-                                          std::to_string(max_version) + ")");
+    throw InputError(file_name_, "/",
+                     "format version " + std::to_string(version_) +
+                         " is newer than this flange reads (<= " + std::to_string(max_version) + ")");
   }
 }
 
-bool Reader::HasObject(const std::string& path) const {
-  return H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0;
-}
+bool Reader::HasObject(const std::string& path) const { return H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0; }
 
 namespace {
 
@@ -291,11 +298,12 @@ Dataset Reader::ReadDataset(const std::string& path) const {
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
     throw InputError(file_name_, what, "is not numeric (expected floating point values)");
   }
-  if (count > (std::size_t{1} << 31)) throw InputError(file_name_, what, "holds " + std::to_string(count) + " values, more than flange reads");
+  if (count > (std::size_t{1} << 31))
+    throw InputError(file_name_, what, "holds " + std::to_string(count) + " values, more than flange reads");
   d.values.resize(count);
   if (count > 0) {
-    CheckStatus(H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                        d.values.data()), file_name_, what);
+    CheckStatus(H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.values.data()), file_name_,
+                what);
   }
   d.units = ReadStringAttr(set.get(), "units", file_name_, what);
   d.description = ReadStringAttr(set.get(), "description", file_name_, what);
@@ -305,13 +313,18 @@ Dataset Reader::ReadDataset(const std::string& path) const {
 std::vector<double> Reader::ReadVector(const std::string& path, std::size_t min_size, std::size_t size) const {
   const std::string what = "dataset " + path;
   Dataset d = ReadDataset(path);
-  if (d.shape.size() != 1) throw InputError(file_name_, what, "expected a 1-D dataset, got rank " + std::to_string(d.shape.size()));
+  if (d.shape.size() != 1)
+    throw InputError(file_name_, what, "expected a 1-D dataset, got rank " + std::to_string(d.shape.size()));
   if (size > 0 && d.values.size() != size)
-    throw InputError(file_name_, what, "expected " + std::to_string(size) + " values, got " + std::to_string(d.values.size()));
+    throw InputError(file_name_, what,
+                     "expected " + std::to_string(size) + " values, got " + std::to_string(d.values.size()));
   if (d.values.size() < min_size)
-    throw InputError(file_name_, what, "expected at least " + std::to_string(min_size) + " values, got " + std::to_string(d.values.size()));
+    throw InputError(
+        file_name_, what,
+        "expected at least " + std::to_string(min_size) + " values, got " + std::to_string(d.values.size()));
   for (std::size_t i = 0; i < d.values.size(); ++i)
-    if (!std::isfinite(d.values[i])) throw InputError(file_name_, what, "value " + std::to_string(i + 1) + " is not finite");
+    if (!std::isfinite(d.values[i]))
+      throw InputError(file_name_, what, "value " + std::to_string(i + 1) + " is not finite");
   return std::move(d.values);
 }
 

@@ -55,8 +55,9 @@ IrregularityFileData ReadIrregularityFile(const std::filesystem::path& path) {
     for (double v : ds.values)
       if (!std::isfinite(v)) throw InputError(file, std::string("dataset ") + c.path, "non-finite value");
     if (c.member != &IrregularityFileData::s && ds.values.size() != d.s.size())
-      throw InputError(file, std::string("dataset ") + c.path,
-                       "expected " + std::to_string(d.s.size()) + " values like /s, got " + std::to_string(ds.values.size()));
+      throw InputError(
+          file, std::string("dataset ") + c.path,
+          "expected " + std::to_string(d.s.size()) + " values like /s, got " + std::to_string(ds.values.size()));
     d.*c.member = std::move(ds.values);
   }
   if (d.s.size() < 2) throw InputError(file, "dataset /s", "expected at least 2 samples");
@@ -70,7 +71,8 @@ IrregularityFileData ReadIrregularityFile(const std::filesystem::path& path) {
     if (r.HasObject("/spectrum/psd_difference"))
       d.spectrum_psd_difference = r.ReadVector("/spectrum/psd_difference", 1, d.spectrum_omega.size());
   }
-  for (const char* k : {"spectrum", "class", "spectrum_formula", "difference", "method", "source", "deterministic", "created_by"})
+  for (const char* k :
+       {"spectrum", "class", "spectrum_formula", "difference", "method", "source", "deterministic", "created_by"})
     if (r.HasAttribute("/", k)) d.text[k] = r.ReadStringAttribute("/", k);
   for (const char* k : {"seed", "harmonics", "lmin_m", "lmax_m", "step_m", "length_m", "fra_k", "scale_vertical",
                         "scale_lateral", "ramp_zero_m", "ramp_length_m", "circular"})
@@ -82,8 +84,8 @@ std::vector<double> ReadWayFile(const std::filesystem::path& path) {
   const std::string file = path.string();
   const std::string bytes = ReadTextFile(path);
   if (bytes.size() % 4 != 0)
-    throw InputError(file, "", "size " + std::to_string(bytes.size()) +
-                                   " bytes is not a multiple of 4 (expected float32 values)");
+    throw InputError(
+        file, "", "size " + std::to_string(bytes.size()) + " bytes is not a multiple of 4 (expected float32 values)");
   if (bytes.empty()) throw InputError(file, "", "empty .way file");
   std::vector<double> v(bytes.size() / 4);
   for (std::size_t i = 0; i < v.size(); ++i) {

@@ -17,7 +17,8 @@ void WriteProfileDataset(h5::Writer& w, const std::string& path, const ProfileDa
   w.SetAttribute(path, "name", p.name);
 }
 
-ProfileData ReadProfileDataset(const h5::Reader& r, const std::string& file, const std::string& path, ProfileKind kind) {
+ProfileData ReadProfileDataset(const h5::Reader& r, const std::string& file, const std::string& path,
+                               ProfileKind kind) {
   if (!r.HasObject(path)) throw InputError(file, "dataset " + path, "missing");
   h5::Dataset d = r.ReadDataset(path);
   if (d.shape.size() != 2 || d.shape[1] != 2) throw InputError(file, "dataset " + path, "expected shape n x 2");

@@ -76,30 +76,28 @@ ProfileData ParseProfileText(const std::string& text, const std::string& file) {
     }
     const auto fields = SplitFields(line);
     if (fields.size() != 2) {
-      throw InputError(file, where,
-                       "expected 2 columns 'y z', got " + std::to_string(fields.size()));
+      throw InputError(file, where, "expected 2 columns 'y z', got " + std::to_string(fields.size()));
     }
     const auto y = ParseNumber(fields[0]);
     const auto z = ParseNumber(fields[1]);
     if (!y || !z) {
-      throw InputError(file, where, "'" + std::string(!y ? fields[0] : fields[1]) +
-                                        "' is not a number (expected y z in mm)");
+      throw InputError(file, where,
+                       "'" + std::string(!y ? fields[0] : fields[1]) + "' is not a number (expected y z in mm)");
     }
     if (!std::isfinite(*y) || !std::isfinite(*z)) {
       throw InputError(file, where, "non-finite coordinate (expected finite y z in mm)");
     }
     if (!p.y_mm.empty() && !(*y > p.y_mm.back())) {
-      throw InputError(file, where, "y = " + std::string(fields[0]) +
-                                        " does not increase (previous row has y = " +
-                                        std::to_string(p.y_mm.back()) + ")");
+      throw InputError(file, where,
+                       "y = " + std::string(fields[0]) +
+                           " does not increase (previous row has y = " + std::to_string(p.y_mm.back()) + ")");
     }
     p.y_mm.push_back(*y);
     p.z_mm.push_back(*z);
   }
   if (!have_kind) throw InputError(file, "", "missing '# kind: wheel|rail' header");
   if (p.y_mm.size() < 4) {
-    throw InputError(file, "", "has " + std::to_string(p.y_mm.size()) +
-                                   " points (expected at least 4)");
+    throw InputError(file, "", "has " + std::to_string(p.y_mm.size()) + " points (expected at least 4)");
   }
   if (p.name.empty()) p.name = std::filesystem::path(file).stem().string();
   return p;

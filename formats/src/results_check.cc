@@ -39,8 +39,9 @@ ResultsCheck CheckResultsFile(const std::filesystem::path& path) {
 
 std::string FormatResultsCheck(const std::filesystem::path& path, const ResultsCheck& r) {
   std::string out;
-  if (r.ok()) return path.string() + ": ok, " + std::to_string(r.datasets) + " datasets x " + std::to_string(r.samples) + " output times" +
-                         (r.complete ? "" : ", incomplete: the run was interrupted") + "\n";
+  if (r.ok())
+    return path.string() + ": ok, " + std::to_string(r.datasets) + " datasets x " + std::to_string(r.samples) +
+           " output times" + (r.complete ? "" : ", incomplete: the run was interrupted") + "\n";
   for (const std::string& p : r.problems) out += path.string() + ": " + p + "\n";
   return out;
 }

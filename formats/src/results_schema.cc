@@ -22,7 +22,8 @@ const std::array<Variable, kWheelVariables> kWheelVariable = {{
     {"wheel_lift", "m",
      "ZLifting: rise of the wheel over its rail beyond the critical position (two-point contact, or the steepest "
      "contact for one-point profiles), > 0 climbing"},
-    {"lift_factor", "1", "ZLiftingRelative S_z = (z_max - z) / z_max (eq. 1.10), 1 while z <= 0, 0 with the flange tip on the rail top"},
+    {"lift_factor", "1",
+     "ZLiftingRelative S_z = (z_max - z) / z_max (eq. 1.10), 1 while z <= 0, 0 with the flange tip on the rail top"},
     {"safety_factor_combined", "1", "SFC: the refined safety factor while z <= 0, S_z beyond (eq. 1.11)"},
 }};
 
@@ -48,12 +49,14 @@ const std::array<Variable, kContactVariables> kContactVariable = {{
     {"z_rail", "m", "contact point on the rail profile, vertical (rail profile frame)"},
     {"y_wheel", "m", "contact point on the wheel profile, lateral (wheel profile frame)"},
     {"z_wheel", "m", "contact point on the wheel profile, vertical (wheel profile frame)"},
-    {"fatigue_index", "1", "surface fatigue index |(Fx, Fy)| / N - k / p0 (Ekberg; k: contact.shear_yield), > 0 beyond shakedown"},
-    {"adhesion_area", "m^2", "area of the adhesion zone (FASTSIM 20 x 40 on this patch and creepages, whatever model ran)"},
+    {"fatigue_index", "1",
+     "surface fatigue index |(Fx, Fy)| / N - k / p0 (Ekberg; k: contact.shear_yield), > 0 beyond shakedown"},
+    {"adhesion_area", "m^2",
+     "area of the adhesion zone (FASTSIM 20 x 40 on this patch and creepages, whatever model ran)"},
     {"traction_max", "Pa",
-     "largest tangential traction in the patch (FASTSIM 20 x 40 as adhesion_area, under its parabolic pressure of peak 2 N / (pi a b))"},
+     "largest tangential traction in the patch (FASTSIM 20 x 40 as adhesion_area, under its parabolic pressure of peak "
+     "2 N / (pi a b))"},
 }};
-
 
 const std::array<Variable, kBodyCoordinates> kBodyCoordinate = {{
     {"x", "m", "longitudinal displacement from the nominal position"},

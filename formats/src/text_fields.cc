@@ -1,5 +1,5 @@
-#include <cstdio>
 #include "flange/formats/text_fields.h"
+#include <cstdio>
 
 #include <cctype>
 #include <charconv>

@@ -16,13 +16,20 @@ std::string LineOf(const toml::node& n) {
 
 const char* KindOf(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -57,7 +64,9 @@ std::string Table::Where(const std::string& key) const {
   return table_ ? LineOf(*table_) : std::string();
 }
 
-void Table::Fail(const std::string& key, const std::string& message) const { throw InputError(file_, Where(key), message); }
+void Table::Fail(const std::string& key, const std::string& message) const {
+  throw InputError(file_, Where(key), message);
+}
 
 std::string Table::Expected(const std::string& key, const std::string& what) const {
   const toml::node* n = table_->get(key);
@@ -108,7 +117,8 @@ std::int64_t Table::Integer(const std::string& key, std::int64_t fallback, std::
   const std::optional<std::int64_t> v = n.value_exact<std::int64_t>();
   if (!v) Fail(key, Expected(key, "an integer"));
   if (*v < lo || *v > hi)
-    Fail(key, Name(key) + " must be in " + std::to_string(lo) + " .. " + std::to_string(hi) + ", got " + std::to_string(*v));
+    Fail(key,
+         Name(key) + " must be in " + std::to_string(lo) + " .. " + std::to_string(hi) + ", got " + std::to_string(*v));
   return *v;
 }
 
@@ -134,7 +144,8 @@ std::string Table::String(const std::string& key) {
   return v;
 }
 
-std::string Table::Choice(const std::string& key, const std::string& fallback, std::initializer_list<const char*> choices) {
+std::string Table::Choice(const std::string& key, const std::string& fallback,
+                          std::initializer_list<const char*> choices) {
   const std::string v = String(key, fallback);
   std::string list;
   for (const char* c : choices) {
@@ -182,7 +193,8 @@ std::vector<std::vector<double>> Table::Rows(const std::string& key, std::size_t
   if (!a) Fail(key, Expected(key, "an array of rows"));
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::array* row = (*a)[i].as_array();
-    const std::string what = Name(key) + "[" + std::to_string(i) + "] must hold " + std::to_string(width) + " finite numbers";
+    const std::string what =
+        Name(key) + "[" + std::to_string(i) + "] must hold " + std::to_string(width) + " finite numbers";
     if (!row || row->size() != width) Fail(key, what);
     std::vector<double> r;
     for (std::size_t k = 0; k < width; ++k) {
@@ -255,7 +267,8 @@ std::set<std::string> ApplyOverrides(Document* doc, const std::vector<std::strin
     const std::string sec = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), val = o.substr(eq + 1);
     if (root.contains(sec) && !root[sec].is_table())
       throw InputError("<command line>", "--set",
-                       "'" + sec + "' is not a [" + sec + "] section (a list [[" + sec + "]]?); --set cannot reach it, edit the file");
+                       "'" + sec + "' is not a [" + sec + "] section (a list [[" + sec +
+                           "]]?); --set cannot reach it, edit the file");
     if (!root.contains(sec)) root.insert(sec, toml::table{});
     toml::table* t = root[sec].as_table();
     keys.insert(sec + "." + key);
@@ -265,8 +278,7 @@ std::set<std::string> ApplyOverrides(Document* doc, const std::vector<std::strin
       if (std::isfinite(*num) && std::modf(*num, &ip) == 0.0 && std::abs(*num) < 9e15 &&
           val.find_first_of(".eE") == std::string::npos)
         t->insert_or_assign(key, static_cast<std::int64_t>(*num));
-      else
-        t->insert_or_assign(key, *num);
+      else t->insert_or_assign(key, *num);
     } else if (val == "true" || val == "false") {
       t->insert_or_assign(key, val == "true");
     } else if (!val.empty() && val.front() == '[') {

@@ -26,11 +26,15 @@ const Column kAlong[] = {
     {"/cant_right", "m", "elevation of the right rail", &TrackFileData::cant_right},
     {"/widening", "m", "gauge widening, half on each rail", &TrackFileData::widening},
     {"/grade", "1", "dz/ds of the vertical profile", &TrackFileData::grade},
-    {"/friction/left_running", "1", "friction coefficient, left rail running surface", &TrackFileData::friction_left_running},
+    {"/friction/left_running", "1", "friction coefficient, left rail running surface",
+     &TrackFileData::friction_left_running},
     {"/friction/left_flange", "1", "friction coefficient, left rail gauge side", &TrackFileData::friction_left_flange},
-    {"/friction/right_running", "1", "friction coefficient, right rail running surface", &TrackFileData::friction_right_running},
-    {"/friction/right_flange", "1", "friction coefficient, right rail gauge side", &TrackFileData::friction_right_flange},
-    {"/friction/angle_from", "rad", "contact angle where running friction starts passing into flange friction", &TrackFileData::friction_angle_from},
+    {"/friction/right_running", "1", "friction coefficient, right rail running surface",
+     &TrackFileData::friction_right_running},
+    {"/friction/right_flange", "1", "friction coefficient, right rail gauge side",
+     &TrackFileData::friction_right_flange},
+    {"/friction/angle_from", "rad", "contact angle where running friction starts passing into flange friction",
+     &TrackFileData::friction_angle_from},
     {"/friction/angle_to", "rad", "contact angle where flange friction is reached", &TrackFileData::friction_angle_to},
 };
 
@@ -45,7 +49,8 @@ const Column kCurves[] = {
     {"/curves/radius", "m", "steady radius", &TrackFileData::curve_radius},
     {"/curves/cant", "m", "outer rail cant in the steady curve", &TrackFileData::curve_cant},
     {"/curves/widening", "m", "gauge widening in the steady curve", &TrackFileData::curve_widening},
-    {"/curves/balance_speed", "m/s", "speed with zero uncompensated lateral acceleration", &TrackFileData::curve_balance_speed},
+    {"/curves/balance_speed", "m/s", "speed with zero uncompensated lateral acceleration",
+     &TrackFileData::curve_balance_speed},
     {"/curves/right", "1", "1 for a right curve, 0 for a left one", &TrackFileData::curve_right},
 };
 
@@ -82,7 +87,8 @@ TrackFileData ReadTrackFile(const std::filesystem::path& path) {
   read(kAlong[0], static_cast<std::size_t>(-1));
   if (t.s.size() < 2) throw InputError(file, "dataset /s", "expected at least 2 samples");
   for (std::size_t i = 1; i < t.s.size(); ++i)
-    if (!(t.s[i] > t.s[i - 1])) throw InputError(file, "dataset /s", "must increase strictly (entry " + std::to_string(i + 1) + ")");
+    if (!(t.s[i] > t.s[i - 1]))
+      throw InputError(file, "dataset /s", "must increase strictly (entry " + std::to_string(i + 1) + ")");
   for (std::size_t k = 1; k < std::size(kAlong); ++k) read(kAlong[k], t.s.size());
   read(kKinks[0], static_cast<std::size_t>(-1));
   read(kKinks[1], t.kink_s.size());

@@ -11,7 +11,8 @@ namespace {
 double Crossing(const Profile& p, double lo, double hi, double level) {
   for (int it = 0; it < 100; ++it) {
     const double mid = 0.5 * (lo + hi);
-    if (p.Z(mid) > level) lo = mid; else hi = mid;
+    if (p.Z(mid) > level) lo = mid;
+    else hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -42,14 +43,15 @@ FlangeDimensions ComputeFlangeDimensions(const Profile& w, const FlangeReference
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   for (int it = 0; it < 80; ++it) {
     const double c = b - g * (b - a), e = a + g * (b - a);
-    if (w.Z(c) < w.Z(e)) b = e; else a = c;
+    if (w.Z(c) < w.Z(e)) b = e;
+    else a = c;
   }
   d.tip_y_mm = 0.5 * (a + b);
   d.tip_z_mm = w.Z(d.tip_y_mm);
   d.sh_mm = z0 - d.tip_z_mm;
   if (d.sh_mm < ref.sd_level_mm + 1.0) {
-    throw InputError(w.name(), "", "no flange found toward +y (lowest point only " +
-                                       std::to_string(d.sh_mm) + " mm below z(0))");
+    throw InputError(w.name(), "",
+                     "no flange found toward +y (lowest point only " + std::to_string(d.sh_mm) + " mm below z(0))");
   }
   // last crossing of each level on the flank between the tread and the tip
   auto flank_crossing = [&](double level) {

@@ -20,15 +20,13 @@ PiecewiseProfile BuildLineArcProfile(const std::vector<Vertex>& v) {
   if (n < 2) throw std::invalid_argument("line/arc profile: needs at least 2 points");
   for (std::size_t i = 0; i < n; ++i) {
     if (v[i].radius_mm < 0.0) {
-      throw std::invalid_argument("line/arc profile: point " + std::to_string(i + 1) +
-                                  " has a negative radius");
+      throw std::invalid_argument("line/arc profile: point " + std::to_string(i + 1) + " has a negative radius");
     }
     if ((i == 0 || i + 1 == n) && v[i].radius_mm != 0.0) {
       throw std::invalid_argument("line/arc profile: end points cannot carry an arc radius");
     }
     if (i > 0 && !(v[i].y_mm > v[i - 1].y_mm)) {
-      throw std::invalid_argument("line/arc profile: point " + std::to_string(i + 1) +
-                                  " does not increase in y");
+      throw std::invalid_argument("line/arc profile: point " + std::to_string(i + 1) + " does not increase in y");
     }
   }
   // tangent points around every rounded corner
@@ -61,9 +59,8 @@ PiecewiseProfile BuildLineArcProfile(const std::vector<Vertex>& v) {
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double len = std::hypot(v[i + 1].y_mm - v[i].y_mm, v[i + 1].z_mm - v[i].z_mm);
     if (t_len[i] + t_len[i + 1] > len + 1e-9) {
-      throw std::invalid_argument("line/arc profile: arcs at points " + std::to_string(i + 1) +
-                                  " and " + std::to_string(i + 2) +
-                                  " do not fit on the segment between them");
+      throw std::invalid_argument("line/arc profile: arcs at points " + std::to_string(i + 1) + " and " +
+                                  std::to_string(i + 2) + " do not fit on the segment between them");
     }
   }
   std::vector<Section> s;
@@ -72,12 +69,11 @@ PiecewiseProfile BuildLineArcProfile(const std::vector<Vertex>& v) {
     const Vec end = (i + 1 < n) ? t_in[i] : Vec{v[i].y_mm, v[i].z_mm};
     if (end.y > start.y + 1e-12) {
       const double slope = (end.z - start.z) / (end.y - start.y);
-      s.push_back(Section::Line(start.y, end.y, start.y, start.z, slope,
-                                "line" + std::to_string(i)));
+      s.push_back(Section::Line(start.y, end.y, start.y, start.z, slope, "line" + std::to_string(i)));
     }
     if (i + 1 < n && v[i].radius_mm > 0.0) {
-      s.push_back(Section::Arc(t_in[i].y, t_out[i].y, centre[i].y, centre[i].z, v[i].radius_mm,
-                               branch[i], "R" + std::to_string(v[i].radius_mm)));
+      s.push_back(Section::Arc(t_in[i].y, t_out[i].y, centre[i].y, centre[i].z, v[i].radius_mm, branch[i],
+                               "R" + std::to_string(v[i].radius_mm)));
     }
     start = (i + 1 < n) ? t_out[i] : end;
   }

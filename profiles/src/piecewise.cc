@@ -6,8 +6,7 @@
 
 namespace flange {
 
-Section Section::Line(double y0, double y1, double y_at, double z_at, double slope,
-                      std::string label) {
+Section Section::Line(double y0, double y1, double y_at, double z_at, double slope, std::string label) {
   return Polynomial(y0, y1, {z_at - slope * y_at, slope}, std::move(label));
 }
 
@@ -21,8 +20,7 @@ Section Section::Polynomial(double y0, double y1, std::vector<double> coeffs, st
   return s;
 }
 
-Section Section::Arc(double y0, double y1, double cy, double cz, double radius, int branch,
-                     std::string label) {
+Section Section::Arc(double y0, double y1, double cy, double cz, double radius, int branch, std::string label) {
   Section s;
   s.type = Type::kArc;
   s.y0 = y0;
@@ -59,8 +57,7 @@ PiecewiseProfile::PiecewiseProfile(std::vector<Section> sections) : sections_(st
   if (sections_.empty()) throw std::invalid_argument("PiecewiseProfile: no sections");
   for (std::size_t i = 0; i < sections_.size(); ++i) {
     if (!(sections_[i].y1 > sections_[i].y0)) {
-      throw std::invalid_argument("PiecewiseProfile: section " + sections_[i].label +
-                                  " has y1 <= y0");
+      throw std::invalid_argument("PiecewiseProfile: section " + sections_[i].label + " has y1 <= y0");
     }
     if (i > 0 && std::abs(sections_[i].y0 - sections_[i - 1].y1) > 1e-9) {
       throw std::invalid_argument("PiecewiseProfile: gap before section " + sections_[i].label);

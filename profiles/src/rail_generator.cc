@@ -33,12 +33,11 @@ RailGeometry SolveRail(const RailParameters& p) {
   g.alpha3 = M_PI / 2.0 - a;
   // right-hand sides of the reduced equations (named a1, a2 in §1.4.1.1.4)
   const double c1 = p.D_mm / 2.0 - (R1 - R2) * std::sin(g.alpha1) - R3 * std::cos(a);
-  const double c2 = p.H_mm - p.D_mm / 2.0 * std::tan(p.beta) - R1 +
-                    (R1 - R2) * std::cos(g.alpha1) + R3 * std::sin(a);
+  const double c2 = p.H_mm - p.D_mm / 2.0 * std::tan(p.beta) - R1 + (R1 - R2) * std::cos(g.alpha1) + R3 * std::sin(a);
   const double s = (c1 * std::cos(a) - c2 * std::sin(a)) / (R2 - R3);
   if (std::abs(s) > 1.0) {
-    throw std::invalid_argument("rail generator: no R2 arc fits (sin(alpha2 + alpha) = " +
-                                std::to_string(s) + "); check D and H against the radii");
+    throw std::invalid_argument("rail generator: no R2 arc fits (sin(alpha2 + alpha) = " + std::to_string(s) +
+                                "); check D and H against the radii");
   }
   g.alpha2 = std::asin(s) - a;
   g.h_mm = c2 + (R2 - R3) * std::cos(g.alpha2);

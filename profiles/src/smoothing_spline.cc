@@ -8,17 +8,17 @@
 
 namespace flange {
 
-SmoothingSpline::SmoothingSpline(const std::vector<double>& y, const std::vector<double>& z,
-                                 double lambda, const std::vector<double>& weights)
+SmoothingSpline::SmoothingSpline(const std::vector<double>& y, const std::vector<double>& z, double lambda,
+                                 const std::vector<double>& weights)
     : knots_(y), values_(z), second_(y.size(), 0.0) {
   const std::size_t n = y.size();
   if (n != z.size() || n < 3) {
-    throw std::invalid_argument("SmoothingSpline: expected >= 3 points with equal y/z sizes, got " +
-                                std::to_string(n) + " and " + std::to_string(z.size()));
+    throw std::invalid_argument("SmoothingSpline: expected >= 3 points with equal y/z sizes, got " + std::to_string(n) +
+                                " and " + std::to_string(z.size()));
   }
   if (!weights.empty() && weights.size() != n) {
-    throw std::invalid_argument("SmoothingSpline: expected " + std::to_string(n) +
-                                " weights, got " + std::to_string(weights.size()));
+    throw std::invalid_argument("SmoothingSpline: expected " + std::to_string(n) + " weights, got " +
+                                std::to_string(weights.size()));
   }
   if (lambda < 0.0) throw std::invalid_argument("SmoothingSpline: lambda must be >= 0");
   std::vector<double> h(n - 1);
@@ -88,8 +88,7 @@ SplineValue SmoothingSpline::Evaluate(double y) const {
   const double gi = second_[i], gj = second_[i + 1];
   SplineValue v;
   v.f = a * values_[i] + b * values_[i + 1] + ((a * a * a - a) * gi + (b * b * b - b) * gj) * h * h / 6.0;
-  v.df = (values_[i + 1] - values_[i]) / h - (3.0 * a * a - 1.0) / 6.0 * h * gi +
-         (3.0 * b * b - 1.0) / 6.0 * h * gj;
+  v.df = (values_[i + 1] - values_[i]) / h - (3.0 * a * a - 1.0) / 6.0 * h * gi + (3.0 * b * b - 1.0) / 6.0 * h * gj;
   v.d2f = a * gi + b * gj;
   return v;
 }

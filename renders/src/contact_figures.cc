@@ -47,8 +47,9 @@ std::size_t NearestStep(const h5::Reader& in, const std::string& file, double ti
   *t = in.ReadDataset("/time").values;
   const double step = t->size() > 1 ? (*t)[1] - (*t)[0] : 0.0;
   if (t->empty() || time < t->front() - 0.5 * step || time > t->back() + 0.5 * step)
-    throw InputError(file, "/time", "t = " + std::to_string(time) + " s is outside the run (" + std::to_string(t->front()) +
-                                        " .. " + std::to_string(t->back()) + " s)");
+    throw InputError(file, "/time",
+                     "t = " + std::to_string(time) + " s is outside the run (" + std::to_string(t->front()) + " .. " +
+                         std::to_string(t->back()) + " s)");
   std::size_t k = 0;
   for (std::size_t i = 1; i < t->size(); ++i)
     if (std::abs((*t)[i] - time) < std::abs((*t)[k] - time)) k = i;
@@ -60,9 +61,11 @@ void AddArrow(Series* out, double x0, double y0, double dx, double dy, double ma
   const double len = std::hypot(dx, dy), nan = std::numeric_limits<double>::quiet_NaN();
   if (len < 1e-9) return;
   const double ux = dx / len, uy = dy / len, head = std::min(max_head, 0.4 * len);
-  for (double v : {x0, x0 + dx, nan, x0 + dx, x0 + dx - head * (ux + 0.5 * uy), nan, x0 + dx, x0 + dx - head * (ux - 0.5 * uy), nan})
+  for (double v : {x0, x0 + dx, nan, x0 + dx, x0 + dx - head * (ux + 0.5 * uy), nan, x0 + dx,
+                   x0 + dx - head * (ux - 0.5 * uy), nan})
     out->x.push_back(v);
-  for (double v : {y0, y0 + dy, nan, y0 + dy, y0 + dy - head * (uy - 0.5 * ux), nan, y0 + dy, y0 + dy - head * (uy + 0.5 * ux), nan})
+  for (double v : {y0, y0 + dy, nan, y0 + dy, y0 + dy - head * (uy - 0.5 * ux), nan, y0 + dy,
+                   y0 + dy - head * (uy + 0.5 * ux), nan})
     out->y.push_back(v);
 }
 
@@ -76,11 +79,12 @@ std::string ContactFigure(const FigureJob& j) {
   const std::size_t k = NearestStep(in, j.file, j.time, &t);
   // the profiles, from the run's contact table
   std::filesystem::path table = j.table.empty() ? std::filesystem::path(in.ReadStringAttribute("/", "contact_table"))
-                                               : std::filesystem::path(j.table);
+                                                : std::filesystem::path(j.table);
   if (j.table.empty() && !std::filesystem::exists(table) && table.is_relative())
     table = std::filesystem::path(j.file).parent_path() / table;
   if (!std::filesystem::exists(table))
-    throw InputError(j.file, "contact_table", "the run's contact table " + table.string() + " is not there; give it with --table");
+    throw InputError(j.file, "contact_table",
+                     "the run's contact table " + table.string() + " is not there; give it with --table");
   const ContactTableData data = ReadContactTable(table);
   const ProfileData& rail = data.side[static_cast<std::size_t>(side)].rail;
   const ProfileData& wheel = data.side[static_cast<std::size_t>(side)].wheel;
@@ -89,13 +93,14 @@ std::string ContactFigure(const FigureJob& j) {
     double yr, zr, yw, zw, normal, fy;
   };
   auto at = [&](const std::string& slot) {
-    auto v = [&](const char* f) { return in.ReadDataset(base + slot + "/" + f).values[k] ; };
-    return Point{v("active") > 0.5, 1e3 * v("y_rail"), 1e3 * v("z_rail"), 1e3 * v("y_wheel"), 1e3 * v("z_wheel"),
-                 v("normal_force"), v("creep_force_y")};
+    auto v = [&](const char* f) { return in.ReadDataset(base + slot + "/" + f).values[k]; };
+    return Point{v("active") > 0.5,  1e3 * v("y_rail"), 1e3 * v("z_rail"), 1e3 * v("y_wheel"),
+                 1e3 * v("z_wheel"), v("normal_force"), v("creep_force_y")};
   };
   const Point tread = at("tread"), flange = at("flange");
   if (!tread.active && !flange.active)
-    throw InputError(j.file, base, "the wheel has no contact at t = " + std::to_string(t[k]) + " s (lifted off its rail)");
+    throw InputError(j.file, base,
+                     "the wheel has no contact at t = " + std::to_string(t[k]) + " s (lifted off its rail)");
   const Point& ref = tread.active && (!flange.active || tread.normal >= flange.normal) ? tread : flange;
   // the wheel turned about its contact point until its tangent is the rail's there, then moved onto it
   auto slope = [](const ProfileData& p, double y) {
@@ -160,9 +165,11 @@ std::string PatchFigure(const FigureJob& j) {
   const std::size_t k = NearestStep(in, j.file, j.time, &t);
   auto v = [&](const std::string& slot, const char* f) { return in.ReadDataset(base + slot + "/" + f).values[k]; };
   std::string slot = j.slot;
-  if (slot.empty()) slot = v("flange", "active") > 0.5 && v("flange", "normal_force") > v("tread", "normal_force") ? "flange" : "tread";
+  if (slot.empty())
+    slot = v("flange", "active") > 0.5 && v("flange", "normal_force") > v("tread", "normal_force") ? "flange" : "tread";
   if (v(slot, "active") < 0.5)
-    throw InputError(j.file, base + slot, "the " + slot + " contact carries no load at t = " + std::to_string(t[k]) + " s");
+    throw InputError(j.file, base + slot,
+                     "the " + slot + " contact carries no load at t = " + std::to_string(t[k]) + " s");
   // FASTSIM on a fine grid for the recorded patch and creepages (steel, §1.3.1.2.2)
   runtime::PatchInput p;
   p.a = v(slot, "semi_axis_a");
@@ -192,9 +199,11 @@ std::string PatchFigure(const FigureJob& j) {
     Series& zone = field.slip[i] ? slip : stick;
     zone.x.push_back(1e3 * field.x[i]);
     zone.y.push_back(1e3 * field.y[i]);
-    const std::size_t strip = i / static_cast<std::size_t>(grid.elements), element = i % static_cast<std::size_t>(grid.elements);
+    const std::size_t strip = i / static_cast<std::size_t>(grid.elements),
+                      element = i % static_cast<std::size_t>(grid.elements);
     if (strip % 3 == 1 && element % 4 == 2)
-      AddArrow(&traction, 1e3 * field.x[i], 1e3 * field.y[i], arrow_scale * field.px[i], arrow_scale * field.py[i], 0.15e3 * p.b);
+      AddArrow(&traction, 1e3 * field.x[i], 1e3 * field.y[i], arrow_scale * field.px[i], arrow_scale * field.py[i],
+               0.15e3 * p.b);
   }
   Panel map;
   map.x_label = "x along the rolling direction (mm)";
@@ -230,8 +239,9 @@ std::string PatchFigure(const FigureJob& j) {
                 "spin %.3f 1/m\nFASTSIM (24 x 48): Fx %.2f kN, Fy %.2f kN, adhesion %.0f %% of the elements; "
                 "the run: Fx %.2f kN, Fy %.2f kN",
                 j.wheel.substr(0, j.wheel.size() - 1).c_str(), side == 0 ? "left" : "right", slot.c_str(), t[k],
-                1e-3 * p.normal_force, 1e3 * p.a, 1e3 * p.b, c.xi, c.eta, c.phi, 1e-3 * field.force.fx, 1e-3 * field.force.fy,
-                100.0 * field.force.adhesion_fraction, 1e-3 * v(slot, "creep_force_x"), 1e-3 * v(slot, "creep_force_y"));
+                1e-3 * p.normal_force, 1e3 * p.a, 1e3 * p.b, c.xi, c.eta, c.phi, 1e-3 * field.force.fx,
+                1e-3 * field.force.fy, 100.0 * field.force.adhesion_fraction, 1e-3 * v(slot, "creep_force_x"),
+                1e-3 * v(slot, "creep_force_y"));
   o.title = j.title.empty() ? title : j.title;
   WriteFigure(j.out, o, {map, strip});
   std::string line(title);

@@ -5,8 +5,8 @@
 #include <cairo.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -18,8 +18,8 @@ namespace flange::renders {
 namespace {
 
 // a colour-blind-safe palette (Okabe and Ito)
-constexpr double kPalette[][3] = {{0.0, 0.447, 0.698}, {0.835, 0.369, 0.0}, {0.0, 0.620, 0.451},
-                                  {0.8, 0.475, 0.655}, {0.337, 0.706, 0.914}, {0.902, 0.624, 0.0},
+constexpr double kPalette[][3] = {{0.0, 0.447, 0.698},   {0.835, 0.369, 0.0},   {0.0, 0.620, 0.451},
+                                  {0.8, 0.475, 0.655},   {0.337, 0.706, 0.914}, {0.902, 0.624, 0.0},
                                   {0.941, 0.894, 0.259}, {0.0, 0.0, 0.0}};
 
 struct Range {
@@ -176,7 +176,8 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);
     bool pen = false;
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      const bool ok = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!p.log_x || s.x[i] > 0.0) && (!p.log_y || s.y[i] > 0.0);
+      const bool ok =
+          std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!p.log_x || s.x[i] > 0.0) && (!p.log_y || s.y[i] > 0.0);
       if (!ok) {
         pen = false;
         continue;
@@ -204,7 +205,8 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
       cairo_text_extents(cr, s.label.c_str(), &e);
       wmax = std::max(wmax, e.x_advance);
     }
-    const double line = 1.4 * font, bw = wmax + 3.5 * font, bh = line * static_cast<double>(p.series.size()) + 0.6 * font;
+    const double line = 1.4 * font, bw = wmax + 3.5 * font,
+                 bh = line * static_cast<double>(p.series.size()) + 0.6 * font;
     const double lx = right - bw - 0.5 * font, ly = top + 0.5 * font;
     cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
     cairo_rectangle(cr, lx, ly, bw, bh);
@@ -266,7 +268,8 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
 void WriteFigure(const std::filesystem::path& file, const FigureOptions& o, const std::vector<Panel>& panels) {
   if (panels.empty()) throw std::invalid_argument("figure: nothing to plot");
   std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".png" && ext != ".svg" && ext != ".pdf")
     throw std::invalid_argument(file.string() + ": expected a .png, .svg or .pdf file name");
   if (o.width < 200 || o.height < 150) throw std::invalid_argument("figure: at least 200 x 150");

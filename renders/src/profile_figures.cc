@@ -20,10 +20,10 @@
 #include "flange/formats/results_schema.h"
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
-#include "flange/renders/figure.h"
 #include "flange/profiles/import.h"
 #include "flange/profiles/profile.h"
 #include "flange/profiles/standard.h"
+#include "flange/renders/figure.h"
 
 namespace flange::renders {
 
@@ -47,7 +47,8 @@ std::string PairFigure(const FigureJob& j) {
   points.x_label = "y (mm, rail profile frame, left rail)";
   points.y_label = "z (mm)";
   points.equal_aspect = true;
-  const std::vector<double> yr = mm("/left/y_rail"), zr = mm("/left/z_rail"), yw = mm("/left/y_wheel"), zw = mm("/left/z_wheel");
+  const std::vector<double> yr = mm("/left/y_rail"), zr = mm("/left/z_rail"), yw = mm("/left/y_wheel"),
+                            zw = mm("/left/z_wheel");
   std::size_t centre = 0;
   for (std::size_t i = 1; i < y.size(); ++i)
     if (std::abs(y[i]) < std::abs(y[centre])) centre = i;
@@ -56,7 +57,8 @@ std::string PairFigure(const FigureJob& j) {
   if (in.HasObject("/left/wheel_profile")) {
     const ProfileData rail = ReadProfileDataset(in, j.file, "/left/rail_profile", ProfileKind::kRail);
     const ProfileData wheel = ReadProfileDataset(in, j.file, "/left/wheel_profile", ProfileKind::kWheel);
-    Series r{"rail " + rail.name, rail.y_mm, rail.z_mm}, w{"wheel " + wheel.name + " (centred, lifted " + FormatNumber(kGap) + " mm)", {}, {}};
+    Series r{"rail " + rail.name, rail.y_mm, rail.z_mm},
+        w{"wheel " + wheel.name + " (centred, lifted " + FormatNumber(kGap) + " mm)", {}, {}};
     r.colour = 7;
     w.colour = 0;
     for (std::size_t i = 0; i < wheel.y_mm.size(); ++i) {
@@ -66,9 +68,15 @@ std::string PairFigure(const FigureJob& j) {
     points.series = {r, w};
   }
   // about 25 shifts, and every shift in flange contact so the jump shows
-  Series links{"contact point pairs (every " + FormatNumber(std::max(1.0, std::round(static_cast<double>(y.size()) / 25.0)) * (y.size() > 1 ? y[1] - y[0] : 0.0)) + " mm of shift)", {}, {}};
+  Series links{"contact point pairs (every " +
+                   FormatNumber(std::max(1.0, std::round(static_cast<double>(y.size()) / 25.0)) *
+                                (y.size() > 1 ? y[1] - y[0] : 0.0)) +
+                   " mm of shift)",
+               {},
+               {}};
   links.colour = 1;
-  const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(static_cast<double>(y.size()) / 25.0)));
+  const std::size_t every =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(static_cast<double>(y.size()) / 25.0)));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < y.size(); ++i) {
     if ((i + centre) % every != 0) continue;
@@ -124,7 +132,8 @@ std::string ProfilesFigure(const FigureJob& j) {
     if (group->empty()) continue;
     const bool wheel = group == &wheels;
     Panel shape, curvature;
-    shape.x_label = wheel ? "y (mm, wheel profile frame: toward the flange)" : "y (mm, rail profile frame: toward the track inside)";
+    shape.x_label = wheel ? "y (mm, wheel profile frame: toward the flange)"
+                          : "y (mm, rail profile frame: toward the track inside)";
     shape.y_label = wheel ? "z (mm, wheel)" : "z (mm, rail)";
     shape.equal_aspect = true;
     curvature.x_label = shape.x_label;

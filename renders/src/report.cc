@@ -109,32 +109,32 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
       scan(ws + "/" + side + "/safety_factor", where, &safety, true);
     }
     scan(ws + "/weinstock", "wheelset " + std::to_string(k), &weinstock);
-    plot.vars = {ws.substr(1) + "/left/Q", ws.substr(1) + "/right/Q", ws.substr(1) + "/left/Y", ws.substr(1) + "/right/Y"};
+    plot.vars = {ws.substr(1) + "/left/Q", ws.substr(1) + "/right/Q", ws.substr(1) + "/left/Y",
+                 ws.substr(1) + "/right/Y"};
     draw("wheel_forces_" + std::to_string(k) + ".png", "wheel forces Q and Y of wheelset " + std::to_string(k),
          ResultsFigure);
     plot.wheelset = k;
     if (in.HasObject(ws + "/weinstock"))
-      draw("derailment_" + std::to_string(k) + ".png", "derailment criteria of wheelset " + std::to_string(k) + " with their limits",
-           DerailmentFigure);
+      draw("derailment_" + std::to_string(k) + ".png",
+           "derailment criteria of wheelset " + std::to_string(k) + " with their limits", DerailmentFigure);
     if (in.HasAttribute("/", "flange_clearance_left_m") && in.HasObject("/bodies/wheelset_" + std::to_string(k) + "/y"))
       draw("gangway_" + std::to_string(k) + ".png", "wheelset " + std::to_string(k) + " in its flangeway",
            GangwayFigure);
   }
   if (in.HasObject("/bodies/car_body/y_acceleration")) {
     plot.vars = {"bodies/car_body/y_acceleration", "bodies/car_body/z_acceleration"};
-    draw("car_body_accelerations.png", "car body accelerations at its centre of gravity (track frame)",
-         ResultsFigure);
+    draw("car_body_accelerations.png", "car body accelerations at its centre of gravity (track frame)", ResultsFigure);
   }
   // the contact window where Y/Q is largest (needs the run's contact table)
   std::string contact_note;
   if (lv.value > 0.0) {
     const std::size_t sp = lv.where.rfind(' ');
     plot.wheel = lv.where.substr(std::string("wheelset ").size(), sp - std::string("wheelset ").size()) +
-                  (lv.where.substr(sp + 1) == "left" ? "L" : "R");
+                 (lv.where.substr(sp + 1) == "left" ? "L" : "R");
     plot.time = lv.time;
     try {
-      draw("contact_max_y_over_q.png", "contact at the largest Y/Q (" + lv.where + ", t = " + FormatNumber(lv.time) + " s)",
-           ContactFigure);
+      draw("contact_max_y_over_q.png",
+           "contact at the largest Y/Q (" + lv.where + ", t = " + FormatNumber(lv.time) + " s)", ContactFigure);
       draw("patch_max_y_over_q.png", "contact patch there: adhesion and slip (FASTSIM)", PatchFigure);
     } catch (const InputError& e) {
       contact_note = std::string("\nNo contact window: ") + e.what() + "\n";
@@ -152,8 +152,8 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
       "status: " + in.ReadStringAttribute("/", "status"),
       "vehicle: " + in.ReadStringAttribute("/", in.HasAttribute("/", "vehicle_name") ? "vehicle_name" : "vehicle") +
           ", track: " + (in.HasAttribute("/", "track") ? in.ReadStringAttribute("/", "track") : std::string("tangent")),
-      "simulated " + fmt("%.3f", t.empty() ? 0.0 : t.back()) + " s in " + fmt("%.3f", num("wall_time_s")) + " s wall; " +
-          fmt("%.0f", num("solver_steps")) + " steps, " + fmt("%.0f", num("solver_rhs_evaluations")) +
+      "simulated " + fmt("%.3f", t.empty() ? 0.0 : t.back()) + " s in " + fmt("%.3f", num("wall_time_s")) +
+          " s wall; " + fmt("%.0f", num("solver_steps")) + " steps, " + fmt("%.0f", num("solver_rhs_evaluations")) +
           " right-hand sides, " + fmt("%.0f", num("solver_jacobian_evaluations")) + " Jacobians"};
   struct Row {
     std::string quantity, value;
@@ -164,25 +164,31 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
                                  {"Y/Q", fmt("%.3f", lv.value), &lv},
                                  {"Weinstock", fmt("%.3f", std::max(weinstock.value, 0.0)), &weinstock},
                                  {"smallest safety factor S_RU", fmt("%.2f", safety.value), &safety}};
-  const std::string limits =
-      "Nadal limit q0: " + fmt("%.3f", num("nadal_limit_left")) + " left, " + fmt("%.3f", num("nadal_limit_right")) + " right.";
+  const std::string limits = "Nadal limit q0: " + fmt("%.3f", num("nadal_limit_left")) + " left, " +
+                             fmt("%.3f", num("nadal_limit_right")) + " right.";
   std::string md = "# " + title + "\n\n";
   for (const std::string& f : facts) md += "- " + f + "\n";
   md += "\n| quantity | largest | where | t (s) |\n|---|---|---|---|\n";
-  for (const Row& r : rows) md += "| " + r.quantity + " | " + r.value + " | " + r.peak->where + " | " + fmt("%.3f", r.peak->time) + " |\n";
+  for (const Row& r : rows)
+    md += "| " + r.quantity + " | " + r.value + " | " + r.peak->where + " | " + fmt("%.3f", r.peak->time) + " |\n";
   md += "\n" + limits + "\n" + contact_note + "\n## Figures\n\n";
   for (const auto& [name, caption] : figures) md += "### " + caption + "\n\n![" + caption + "](" + name + ")\n\n";
   WriteTextAtomically(dir / "index.md", md);
   // HTML for a browser with the figures inline; text escaped for &, < and >
   auto esc = [](std::string v) {
     std::string o;
-    for (char c : v) o += c == '&' ? std::string("&amp;") : c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : std::string(1, c);
+    for (char c : v)
+      o += c == '&'   ? std::string("&amp;")
+           : c == '<' ? std::string("&lt;")
+           : c == '>' ? std::string("&gt;")
+                      : std::string(1, c);
     return o;
   };
-  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + esc(title) +
-                     "</title>\n<style>body{font-family:sans-serif;max-width:1250px;margin:auto}table{border-collapse:collapse}"
-                     "td,th{border:1px solid #999;padding:3px 8px}img{max-width:100%}</style></head><body>\n<h1>" +
-                     esc(title) + "</h1>\n<ul>\n";
+  std::string html =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + esc(title) +
+      "</title>\n<style>body{font-family:sans-serif;max-width:1250px;margin:auto}table{border-collapse:collapse}"
+      "td,th{border:1px solid #999;padding:3px 8px}img{max-width:100%}</style></head><body>\n<h1>" +
+      esc(title) + "</h1>\n<ul>\n";
   for (const std::string& f : facts) html += "<li>" + esc(f) + "</li>\n";
   html += "</ul>\n<table>\n<tr><th>quantity</th><th>largest</th><th>where</th><th>t (s)</th></tr>\n";
   for (const Row& r : rows)

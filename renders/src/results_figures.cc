@@ -36,11 +36,13 @@ std::string ResultsFigure(const FigureJob& j) {
   for (std::string v : j.vars) {
     if (v.empty()) continue;
     if (v.front() != '/') v = "/" + v;
-    if (!in.HasObject(v)) throw InputError(j.file, v, "no such variable (see the datasets with h5ls -r " + j.file + ")");
+    if (!in.HasObject(v))
+      throw InputError(j.file, v, "no such variable (see the datasets with h5ls -r " + j.file + ")");
     const h5::Dataset d = in.ReadDataset(v);
     if (d.values.size() != x.values.size())
-      throw InputError(j.file, v, "has " + std::to_string(d.values.size()) + " values, " + xname + " has " +
-                                     std::to_string(x.values.size()) + " (not a time history)");
+      throw InputError(j.file, v,
+                       "has " + std::to_string(d.values.size()) + " values, " + xname + " has " +
+                           std::to_string(x.values.size()) + " (not a time history)");
     if (!by_units.count(d.units)) {
       units.push_back(d.units);
       Panel p;
@@ -60,7 +62,8 @@ std::string ResultsFigure(const FigureJob& j) {
   o.height = j.height;
   o.title = j.title.empty() ? j.file : j.title;
   WriteFigure(j.out, o, panels);
-  return Line("%s: %zu variable(s) in %zu panel(s) -> %s\n", j.file.c_str(), j.vars.size(), panels.size(), j.out.c_str());
+  return Line("%s: %zu variable(s) in %zu panel(s) -> %s\n", j.file.c_str(), j.vars.size(), panels.size(),
+              j.out.c_str());
 }
 
 std::string DerailmentFigure(const FigureJob& j) {
@@ -81,7 +84,8 @@ std::string DerailmentFigure(const FigureJob& j) {
     s.colour = colour;
     return s;
   };
-  const double q0l = in.ReadNumberAttribute("/", "nadal_limit_left"), q0r = in.ReadNumberAttribute("/", "nadal_limit_right");
+  const double q0l = in.ReadNumberAttribute("/", "nadal_limit_left"),
+               q0r = in.ReadNumberAttribute("/", "nadal_limit_right");
   Panel nadal, russian;
   nadal.x_label = russian.x_label = Axis(j.vs, x.units);
   nadal.y_label = "Y/Q and Weinstock";
@@ -133,7 +137,8 @@ std::string GangwayFigure(const FigureJob& j) {
     throw InputError(j.file, base, "no such wheelset with its track data in the results (wheelsets count from 1)");
   for (const char* a : {"flange_clearance_left_m", "flange_clearance_right_m"})
     if (!in.HasAttribute("/", a))
-      throw InputError(j.file, "/", std::string("no attribute '") + a + "' (the profile pair has no two-point contact)");
+      throw InputError(j.file, "/",
+                       std::string("no attribute '") + a + "' (the profile pair has no two-point contact)");
   const double cl = in.ReadNumberAttribute("/", "flange_clearance_left_m"),
                cr = in.ReadNumberAttribute("/", "flange_clearance_right_m");
   auto mm = [&](const std::string& n) {
@@ -144,7 +149,8 @@ std::string GangwayFigure(const FigureJob& j) {
   // where each flange touches: the rail's lateral irregularity and deflection
   // (outward) and the flange clearance
   const std::vector<double> il = mm(base + "/left/irregularity_lateral"), ir = mm(base + "/right/irregularity_lateral");
-  const std::vector<double> ul = mm(base + "/left/rail_lateral_deflection"), ur = mm(base + "/right/rail_lateral_deflection");
+  const std::vector<double> ul = mm(base + "/left/rail_lateral_deflection"),
+                            ur = mm(base + "/right/rail_lateral_deflection");
   Series left{"left flange contact", x.values, {}}, right{"right flange contact", x.values, {}},
       ws{"wheelset lateral position", x.values, mm(body)};
   for (std::size_t i = 0; i < il.size(); ++i) {
@@ -163,8 +169,8 @@ std::string GangwayFigure(const FigureJob& j) {
   o.height = j.height;
   o.title = j.title.empty() ? j.file + ", wheelset " + std::to_string(j.wheelset) + " in its flangeway" : j.title;
   WriteFigure(j.out, o, {p});
-  return Line("%s: wheelset %d in its flangeway (clearance %.2f / %.2f mm) -> %s\n", j.file.c_str(), j.wheelset, 1e3 * cl,
-              1e3 * cr, j.out.c_str());
+  return Line("%s: wheelset %d in its flangeway (clearance %.2f / %.2f mm) -> %s\n", j.file.c_str(), j.wheelset,
+              1e3 * cl, 1e3 * cr, j.out.c_str());
 }
 
 }  // namespace flange::renders

@@ -42,7 +42,8 @@ RailOffsets Binned(std::vector<std::array<double, 3>> samples) {
 
 // The results read once; the scene at any output step.
 struct RunScenes::Impl {
-  Impl(const std::string& file, const std::string& table_option) : in_(file, h5::kResultsKind, h5::kResultsVersion), file_(file) {
+  Impl(const std::string& file, const std::string& table_option)
+      : in_(file, h5::kResultsKind, h5::kResultsVersion), file_(file) {
     time_ = in_.ReadDataset("/time").values;
     speed_ = in_.ReadDataset("/speed").values;
     for (const std::string& p : in_.DatasetPaths()) {
@@ -61,7 +62,8 @@ struct RunScenes::Impl {
         b.state.size = {in_.ReadNumberAttribute(group, "size_x_m"), in_.ReadNumberAttribute(group, "size_y_m"),
                         in_.ReadNumberAttribute(group, "size_z_m")};
       const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
-      for (int k = 0; k < 6; ++k) b.series[static_cast<std::size_t>(k)] = in_.ReadDataset(group + "/" + names[k]).values;
+      for (int k = 0; k < 6; ++k)
+        b.series[static_cast<std::size_t>(k)] = in_.ReadDataset(group + "/" + names[k]).values;
       bodies_.push_back(std::move(b));
     }
     if (bodies_.empty()) throw InputError(file, "/bodies", "no bodies: renders need a vehicle run");
@@ -83,17 +85,20 @@ struct RunScenes::Impl {
         const std::string w = "/wheelset" + std::to_string(k + 1) + (side == 0 ? "/left/" : "/right/");
         const std::vector<double> lat = in_.ReadDataset(w + "irregularity_lateral").values;
         const std::vector<double> vert = in_.ReadDataset(w + "irregularity_vertical").values;
-        for (std::size_t i = 0; i < lat.size() && i < track_s_[k].size(); ++i) samples.push_back({track_s_[k][i], lat[i], vert[i]});
+        for (std::size_t i = 0; i < lat.size() && i < track_s_[k].size(); ++i)
+          samples.push_back({track_s_[k][i], lat[i], vert[i]});
       }
       base_.irregularities[side] = Binned(std::move(samples));
     }
     if (wheelsets_.empty()) throw InputError(file, "/bodies", "no wheelset among the bodies");
-    std::filesystem::path table = table_option.empty() ? std::filesystem::path(in_.ReadStringAttribute("/", "contact_table"))
-                                                       : std::filesystem::path(table_option);
+    std::filesystem::path table = table_option.empty()
+                                      ? std::filesystem::path(in_.ReadStringAttribute("/", "contact_table"))
+                                      : std::filesystem::path(table_option);
     if (table_option.empty() && !std::filesystem::exists(table) && table.is_relative())
       table = std::filesystem::path(file).parent_path() / table;
     if (!std::filesystem::exists(table))
-      throw InputError(file, "contact_table", "the run's contact table " + table.string() + " is not there; give it with --table");
+      throw InputError(file, "contact_table",
+                       "the run's contact table " + table.string() + " is not there; give it with --table");
     const ContactTableData data = ReadContactTable(table);
     base_.rail_y_mm = data.side[0].rail.y_mm;
     base_.rail_z_mm = data.side[0].rail.z_mm;
@@ -105,7 +110,8 @@ struct RunScenes::Impl {
   }
   // the contact points' datasets, read once when forces are drawn
   void ReadContacts() {
-    const char* names[kChannels] = {"active", "normal_force", "contact_angle", "creep_force_x", "creep_force_y", "y_rail", "z_rail"};
+    const char* names[kChannels] = {"active",        "normal_force", "contact_angle", "creep_force_x",
+                                    "creep_force_y", "y_rail",       "z_rail"};
     for (std::size_t k = 0; k < wheelsets_.size(); ++k)
       for (const char* side : {"/left/", "/right/"})
         for (const char* slot : {"tread/", "flange/"}) {
@@ -126,8 +132,9 @@ struct RunScenes::Impl {
   SnapshotScene At(double t) const {
     const double step = time_.size() > 1 ? time_[1] - time_[0] : 0.0;
     if (t < time_.front() - 0.5 * step || t > time_.back() + 0.5 * step)
-      throw InputError(file_, "/time", "t = " + std::to_string(t) + " s is outside the run (" + std::to_string(time_.front()) +
-                                           " .. " + std::to_string(time_.back()) + " s)");
+      throw InputError(file_, "/time",
+                       "t = " + std::to_string(t) + " s is outside the run (" + std::to_string(time_.front()) + " .. " +
+                           std::to_string(time_.back()) + " s)");
     std::size_t k = static_cast<std::size_t>(std::lround((t - time_.front()) / std::max(step, 1e-12)));
     k = std::min(k, time_.size() - 1);
     SnapshotScene s = base_;
@@ -190,8 +197,8 @@ struct RunScenes::Impl {
   SnapshotScene base_;
 };
 
-
-RunScenes::RunScenes(const std::string& results, const std::string& table) : impl_(std::make_unique<Impl>(results, table)) {}
+RunScenes::RunScenes(const std::string& results, const std::string& table)
+    : impl_(std::make_unique<Impl>(results, table)) {}
 RunScenes::~RunScenes() = default;
 bool RunScenes::HasBody(const std::string& name) const { return impl_->HasBody(name); }
 double RunScenes::first() const { return impl_->first(); }

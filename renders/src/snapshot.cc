@@ -211,7 +211,8 @@ struct SnapshotRenderer::Impl {
 SnapshotRenderer::SnapshotRenderer(int width, int height, int antialias) : impl_(std::make_unique<Impl>()) {
   if (width < 64 || height < 64 || width > 8192 || height > 8192)
     throw std::invalid_argument("snapshot: size must be within 64 .. 8192 pixels");
-  if (antialias < 1 || antialias > 4) throw std::invalid_argument("snapshot: antialias must be 1 .. 4 samples per pixel side");
+  if (antialias < 1 || antialias > 4)
+    throw std::invalid_argument("snapshot: antialias must be 1 .. 4 samples per pixel side");
   impl_->width = width;
   impl_->height = height;
   impl_->antialias = antialias;
@@ -221,10 +222,12 @@ SnapshotRenderer::SnapshotRenderer(int width, int height, int antialias) : impl_
   OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
   OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
   if (width * antialias > max_w || height * antialias > max_h)
-    throw std::invalid_argument("snapshot: " + std::to_string(width * antialias) + " x " + std::to_string(height * antialias) +
-                                " samples exceed OSMesa's " + std::to_string(max_w) + " x " + std::to_string(max_h) +
+    throw std::invalid_argument("snapshot: " + std::to_string(width * antialias) + " x " +
+                                std::to_string(height * antialias) + " samples exceed OSMesa's " +
+                                std::to_string(max_w) + " x " + std::to_string(max_h) +
                                 "; lower the size or the antialias");
-  impl_->buffer.assign(static_cast<std::size_t>(width * antialias) * static_cast<std::size_t>(height * antialias) * 4, 0);
+  impl_->buffer.assign(static_cast<std::size_t>(width * antialias) * static_cast<std::size_t>(height * antialias) * 4,
+                       0);
   if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width * antialias, height * antialias))
     throw std::runtime_error("snapshot: OSMesa could not bind its buffer");
 }
@@ -234,7 +237,8 @@ SnapshotRenderer::~SnapshotRenderer() {
 }
 
 void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions& o, const std::filesystem::path& png) {
-  if (o.width != impl_->width || o.height != impl_->height) throw std::invalid_argument("snapshot: size differs from the renderer's");
+  if (o.width != impl_->width || o.height != impl_->height)
+    throw std::invalid_argument("snapshot: size differs from the renderer's");
   if (scene.bodies.empty()) throw std::invalid_argument("snapshot: no bodies");
   const int aa = impl_->antialias, W = o.width * aa, H = o.height * aa;
   OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, W, H);
@@ -279,9 +283,15 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   const V3 c = BodyFrame(focus_track, *focus).o;
   V3 eye, target = c;
   switch (o.camera) {
-    case Camera::kSide: eye = c + V3{0.0, -0.9 * framed - 6.0, 1.0}; break;
-    case Camera::kFront: eye = track.At(focus->s + 0.5 * framed + 14.0).At({0.0, 0.0, 2.2}); break;
-    case Camera::kBird: eye = c + V3{-0.6 * framed, -0.7 * framed, 0.8 * framed}; break;
+    case Camera::kSide:
+      eye = c + V3{0.0, -0.9 * framed - 6.0, 1.0};
+      break;
+    case Camera::kFront:
+      eye = track.At(focus->s + 0.5 * framed + 14.0).At({0.0, 0.0, 2.2});
+      break;
+    case Camera::kBird:
+      eye = c + V3{-0.6 * framed, -0.7 * framed, 0.8 * framed};
+      break;
     case Camera::kFollow:
       eye = track.At(focus->s - 0.5 * framed - 16.0).At({0.0, 0.0, 4.5});
       target = track.At(focus->s + 0.25 * framed).At({0.0, 0.0, 1.0});
@@ -289,7 +299,8 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
     case Camera::kExplicit:
       eye = focus_track.At({o.eye[0], o.eye[1], o.eye[2]});
       target = focus_track.At({o.target[0], o.target[1], o.target[2]});
-      if ((target - eye).dot(target - eye) < 1e-6) throw std::invalid_argument("snapshot: the eye and the target coincide");
+      if ((target - eye).dot(target - eye) < 1e-6)
+        throw std::invalid_argument("snapshot: the eye and the target coincide");
       break;
   }
   LookAt(eye, target, 35.0, static_cast<double>(o.width) / o.height);
@@ -301,7 +312,8 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   Colour(0.55, 0.60, 0.45);
   glBegin(GL_QUADS);
   Normal({0, 0, 1});
-  for (const V3& p : {V3{-300, -300, -0.6}, V3{300, -300, -0.6}, V3{300, 300, -0.6}, V3{-300, 300, -0.6}}) Vertex(c + p - V3{0, 0, c.z});
+  for (const V3& p : {V3{-300, -300, -0.6}, V3{300, -300, -0.6}, V3{300, 300, -0.6}, V3{-300, 300, -0.6}})
+    Vertex(c + p - V3{0, 0, c.z});
   glEnd();
   // ballast bed and sleepers
   const double s_from = car->s - 0.5 * length - 50.0, s_to = car->s + 0.5 * length + 50.0;

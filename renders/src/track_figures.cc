@@ -44,7 +44,8 @@ std::string TrackFigure(const FigureJob& j) {
   o.height = std::max(j.height, 900);
   o.title = j.title.empty() ? (t.name.empty() ? j.file : t.name) : j.title;
   WriteFigure(j.out, o, {plan, curv, cant});
-  return Line("%s: plan, curvature and cant over %.0f m -> %s\n", j.file.c_str(), t.s.back() - t.s.front(), j.out.c_str());
+  return Line("%s: plan, curvature and cant over %.0f m -> %s\n", j.file.c_str(), t.s.back() - t.s.front(),
+              j.out.c_str());
 }
 
 std::string IrregularitiesFigure(const FigureJob& j) {
@@ -64,34 +65,34 @@ std::string IrregularitiesFigure(const FigureJob& j) {
   // the realisation's spectra against its target, when it was made from one
   std::string note;
   if (d.text.count("spectrum")) try {
-    const tracks::RealisationSpectra r = tracks::EstimateSpectra(d, j.file);
-    Panel psd;
-    psd.x_label = "wavenumber (rad/m)";
-    psd.y_label = "PSD (m² / (rad/m))";
-    psd.log_x = psd.log_y = true;
-    int colour = 0;
-    for (const tracks::ComponentSpectra& c : r.components) {
-      if (!c.has_target) continue;
-      // inside the band it was made in (beyond it the target is 0)
-      Series e{std::string(tracks::ComponentName(c.component)) + " (Welch)", {}, {}};
-      Series t{"target", {}, {}};
-      for (std::size_t i = 0; i < c.estimate.omega.size(); ++i) {
-        const double w = c.estimate.omega[i];
-        if (w < r.omega_min || w > r.omega_max) continue;
-        e.x.push_back(w);
-        e.y.push_back(c.estimate.psd[i]);
-        t.x.push_back(w);
-        t.y.push_back(c.target[i]);
+      const tracks::RealisationSpectra r = tracks::EstimateSpectra(d, j.file);
+      Panel psd;
+      psd.x_label = "wavenumber (rad/m)";
+      psd.y_label = "PSD (m² / (rad/m))";
+      psd.log_x = psd.log_y = true;
+      int colour = 0;
+      for (const tracks::ComponentSpectra& c : r.components) {
+        if (!c.has_target) continue;
+        // inside the band it was made in (beyond it the target is 0)
+        Series e{std::string(tracks::ComponentName(c.component)) + " (Welch)", {}, {}};
+        Series t{"target", {}, {}};
+        for (std::size_t i = 0; i < c.estimate.omega.size(); ++i) {
+          const double w = c.estimate.omega[i];
+          if (w < r.omega_min || w > r.omega_max) continue;
+          e.x.push_back(w);
+          e.y.push_back(c.estimate.psd[i]);
+          t.x.push_back(w);
+          t.y.push_back(c.target[i]);
+        }
+        e.colour = t.colour = colour++;
+        t.dashed = true;
+        psd.series.push_back(e);
+        psd.series.push_back(t);
       }
-      e.colour = t.colour = colour++;
-      t.dashed = true;
-      psd.series.push_back(e);
-      psd.series.push_back(t);
+      if (!psd.series.empty()) panels.push_back(psd);
+    } catch (const InputError& e) {
+      note = std::string(" (no PSD panel: ") + e.what() + ")";
     }
-    if (!psd.series.empty()) panels.push_back(psd);
-  } catch (const InputError& e) {
-    note = std::string(" (no PSD panel: ") + e.what() + ")";
-  }
   FigureOptions o;
   o.width = j.width;
   o.height = panels.size() > 2 ? std::max(j.height, 1100) : j.height;

@@ -42,7 +42,8 @@ class StopOnSignals {
   StopOnSignals& operator=(const StopOnSignals&) = delete;
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 }  // namespace
@@ -52,7 +53,8 @@ void AddRunOptions(CLI::App& app, RunOptions* o) {
   app.add_option("-o,--out", o->out, "results HDF5 file");
   app.add_option("--set", o->sets, "override section.key=value, e.g. run.speed=5");
   app.add_flag("-q,--quiet", o->quiet, "no progress on stderr");
-  app.add_option("--check", o->check, "check a results file's schema (units, descriptions, finite values) instead of running");
+  app.add_option("--check", o->check,
+                 "check a results file's schema (units, descriptions, finite values) instead of running");
   app.footer(
       "Examples:\n  flange run scenario.toml -o results.h5 --set run.speed_kmh=160\n  flange run --check results.h5\n"
       "Ctrl-C (SIGINT) or SIGTERM ends a run after its current output step; the results so far are written, "

@@ -21,7 +21,8 @@ std::size_t Cell(const std::vector<double>& g, double x, double* t, bool* clampe
   // g[i] <= x < g[i + 1], from the index of a uniform grid (exact for one),
   // walked to the right cell otherwise
   const std::size_t n = g.size();
-  std::size_t i = std::min(static_cast<std::size_t>((x - g.front()) / (g.back() - g.front()) * static_cast<double>(n - 1)), n - 2);
+  std::size_t i =
+      std::min(static_cast<std::size_t>((x - g.front()) / (g.back() - g.front()) * static_cast<double>(n - 1)), n - 2);
   while (i > 0 && g[i] > x) --i;
   while (i + 2 < n && g[i + 1] <= x) ++i;
   *t = (x - g[i]) / (g[i + 1] - g[i]);
@@ -50,8 +51,8 @@ ContactCandidate Entry(const ContactSlot& s, std::size_t k) {
 
 // along dy within the two dalpha rows first (where the contact jumps), then
 // across dalpha (where it moves smoothly, roughly R * dalpha per step)
-ContactCandidate Blend(const ContactSlot& s, std::size_t ny, std::size_t i, std::size_t j, std::size_t j1,
-                       double tb, double ta, double jump_dy, double jump_da) {
+ContactCandidate Blend(const ContactSlot& s, std::size_t ny, std::size_t i, std::size_t j, std::size_t j1, double tb,
+                       double ta, double jump_dy, double jump_da) {
   const std::size_t i1 = i + 1 < ny ? i + 1 : i;
   const ContactCandidate r0 = Pair(Entry(s, j * ny + i), Entry(s, j * ny + i1), tb, jump_dy);
   if (j1 == j) return r0;

@@ -120,7 +120,8 @@ PatchTraction FastsimTraction(const PatchInput& p, const Creepage& c, const Fast
   PatchTraction t;
   t.strips = o.strips;
   t.elements = o.elements;
-  const std::size_t n = static_cast<std::size_t>(std::max(o.strips, 0)) * static_cast<std::size_t>(std::max(o.elements, 0));
+  const std::size_t n =
+      static_cast<std::size_t>(std::max(o.strips, 0)) * static_cast<std::size_t>(std::max(o.elements, 0));
   t.x.resize(n);
   t.y.resize(n);
   t.px.resize(n);
@@ -151,8 +152,8 @@ CreepForce Polach(const PatchInput& p, const Creepage& c, const PolachOptions& o
   if (s > 0.0) {
     const double cjj = std::hypot(k.c11 * c.xi, k.c22 * c.eta) / s;
     const double eps = std::numbers::pi * G * a * b * cjj * s_c / (4.0 * qmu);
-    const double F = 2.0 * qmu / std::numbers::pi *
-                     (o.k_a * eps / (1.0 + (o.k_a * eps) * (o.k_a * eps)) + std::atan(o.k_s * eps));
+    const double F =
+        2.0 * qmu / std::numbers::pi * (o.k_a * eps / (1.0 + (o.k_a * eps) * (o.k_a * eps)) + std::atan(o.k_s * eps));
     f.fx = -F * c.xi / s_c;
     f.fy = -F * c.eta / s_c;
   }
@@ -161,7 +162,8 @@ CreepForce Polach(const PatchInput& p, const Creepage& c, const PolachOptions& o
     const double ks = 1.0 + 6.3 * (1.0 - std::exp(-a / b));
     const double eps_m = 8.0 * G * b * std::sqrt(a * b) * k.c23 * std::abs(eta_c) / (3.0 * ks * qmu);
     const double d = (eps_m * eps_m - 1.0) / (eps_m * eps_m + 1.0);
-    const double km = eps_m * (d * d * d / 3.0 - d * d / 2.0 + 1.0 / 6.0) - std::pow(std::max(0.0, 1.0 - d * d), 1.5) / 3.0;
+    const double km =
+        eps_m * (d * d * d / 3.0 - d * d / 2.0 + 1.0 / 6.0) - std::pow(std::max(0.0, 1.0 - d * d), 1.5) / 3.0;
     // along the spin's own direction: K_M < 0, so this opposes phi as Kalker's C23 term does
     f.fy += 9.0 / 16.0 * a * qmu * ks * km * c.phi / s_c;
   }

@@ -10,7 +10,8 @@ namespace {
 
 class Parser {
  public:
-  Parser(const std::string& t, const std::function<bool(const std::string&, double*)>& lookup) : t_(t), lookup_(lookup) {}
+  Parser(const std::string& t, const std::function<bool(const std::string&, double*)>& lookup)
+      : t_(t), lookup_(lookup) {}
 
   double Parse() {
     const double v = Sum();

@@ -13,8 +13,10 @@ bool FrictionLaw::IsValid(std::string* error) const {
     if (error) *error = why;
     return false;
   };
-  if (!(running >= 0.0 && running <= 1.0 && side >= 0.0 && side <= 1.0)) return fail("friction coefficients must be in [0, 1]");
-  if (!(angle_to >= angle_from && angle_from >= 0.0)) return fail("friction transition angles must satisfy 0 <= from <= to");
+  if (!(running >= 0.0 && running <= 1.0 && side >= 0.0 && side <= 1.0))
+    return fail("friction coefficients must be in [0, 1]");
+  if (!(angle_to >= angle_from && angle_from >= 0.0))
+    return fail("friction transition angles must satisfy 0 <= from <= to");
   if (!(a > 0.0 && a <= 1.0)) return fail("friction A must be in (0, 1]");
   if (!(b >= 0.0)) return fail("friction B must be >= 0 s/m");
   return true;

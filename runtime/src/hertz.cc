@@ -92,8 +92,8 @@ struct CoefficientTable {
 
 void FastCoefficients(double ratio, double* m, double* n, double* k) {
   static const CoefficientTable t;
-  const double u = std::clamp(std::log(ratio), 0.0, CoefficientTable::kUMax) / CoefficientTable::kUMax *
-                   CoefficientTable::kN;
+  const double u =
+      std::clamp(std::log(ratio), 0.0, CoefficientTable::kUMax) / CoefficientTable::kUMax * CoefficientTable::kN;
   const int i = std::min(static_cast<int>(u), CoefficientTable::kN - 1);
   const double f = u - i;
   *m = t.m[i] + f * (t.m[i + 1] - t.m[i]);

@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "kinematic_solver.h"
 #include <stdexcept>
+#include "kinematic_solver.h"
 
 namespace flange::runtime {
 
@@ -25,13 +25,13 @@ struct Integrator::Impl {
   SUNMatrix a = nullptr;
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
-  bool explicit_rk = false;          // ERKStep instead of CVODE
+  bool explicit_rk = false;  // ERKStep instead of CVODE
   std::size_t n = 0;
   RhsFunction rhs;
   JacobianFunction jacobian;
-  N_Vector ewt = nullptr;            // error weights, for the increments
-  std::vector<double> inc, work;     // increments (n) and the model's scratch (3n)
-  std::vector<double> full;          // banded: the model's Jacobian, dense (n x n)
+  N_Vector ewt = nullptr;         // error weights, for the increments
+  std::vector<double> inc, work;  // increments (n) and the model's scratch (3n)
+  std::vector<double> full;       // banded: the model's Jacobian, dense (n x n)
   // the SUNDIALS handles are released here, so that also a constructor
   // that throws half way (a bad option) leaks none
   Impl() = default;
@@ -76,7 +76,8 @@ int CvodeJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* u
   if (SUNMatGetID(jac) == SUNMATRIX_DENSE)
     return impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), SUNDenseMatrix_Data(jac), impl->work.data());
   // banded: the model's columns, kept within the band
-  const int flag = impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), impl->full.data(), impl->work.data());
+  const int flag =
+      impl->jacobian(t, yv, N_VGetArrayPointer(fy), impl->inc.data(), impl->full.data(), impl->work.data());
   if (flag != 0) return flag;
   const sunindextype n_s = static_cast<sunindextype>(impl->n), mu = SUNBandMatrix_UpperBandwidth(jac),
                      ml = SUNBandMatrix_LowerBandwidth(jac);
@@ -153,7 +154,8 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
       if (o.jacobian) m.full.assign(n * n, 0.0);
       break;
     case IntegratorOptions::kBlockDiagonal:
-      if (o.block_of.size() != n) throw std::invalid_argument("CVODE: a block-diagonal Jacobian needs one block per state");
+      if (o.block_of.size() != n)
+        throw std::invalid_argument("CVODE: a block-diagonal Jacobian needs one block per state");
       m.a = SUNDenseMatrix(ns, ns, m.ctx);
       m.ls = NewKinematicSolver(o.velocity_of.empty() ? std::vector<int>(n, -1) : o.velocity_of, o.block_of, m.ctx);
       break;
@@ -179,7 +181,8 @@ bool Integrator::Advance(double t_out, double* x) {
   for (std::size_t i = 0; i < impl_->n; ++i) x[i] = N_VGetArrayPointer(impl_->y)[i];
   if (flag < 0) {
     char* name = rk ? ERKStepGetReturnFlagName(flag) : CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
-    error_ = std::string(rk ? "ERKStep" : "CVODE") + " stopped at t = " + std::to_string(t) + " s: " + (name ? name : "?");
+    error_ =
+        std::string(rk ? "ERKStep" : "CVODE") + " stopped at t = " + std::to_string(t) + " s: " + (name ? name : "?");
     std::free(name);
     return false;
   }

@@ -104,7 +104,8 @@ SUNLinearSolver NewKinematicSolver(const std::vector<int>& velocity_of, const st
   std::vector<int> slot(static_cast<std::size_t>(n), -1);
   std::vector<int> pos_of_vel(static_cast<std::size_t>(n), -1);
   for (int i = 0; i < n; ++i)
-    if (velocity_of[static_cast<std::size_t>(i)] >= 0) pos_of_vel[static_cast<std::size_t>(velocity_of[static_cast<std::size_t>(i)])] = i;
+    if (velocity_of[static_cast<std::size_t>(i)] >= 0)
+      pos_of_vel[static_cast<std::size_t>(velocity_of[static_cast<std::size_t>(i)])] = i;
   for (int i = 0; i < n; ++i) {
     if (velocity_of[static_cast<std::size_t>(i)] >= 0) continue;
     Block& b = c->blocks[index[block(i)]];

@@ -24,19 +24,51 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
   const WheelVariables v = EvaluateWheel(w, side_, vref, limits_);
   if (dt > 0.0) work_ += 0.5 * (v.wear_power + last_power_) * dt;
   last_power_ = v.wear_power;
-  const double values[kChannelCount] = {
-      v.q, v.y, v.fx, v.nadal, v.safety, v.safety_refined, v.mu_y,
-      static_load_ > 0.0 ? (v.q - static_load_) / static_load_ : 0.0, w[0].rail_lateral, w[0].rail_vertical,
-      v.wear_power, work_, distance > 0.0 ? work_ / distance : 0.0, v.lift, v.lift_factor, v.safety_combined};
+  const double values[kChannelCount] = {v.q,
+                                        v.y,
+                                        v.fx,
+                                        v.nadal,
+                                        v.safety,
+                                        v.safety_refined,
+                                        v.mu_y,
+                                        static_load_ > 0.0 ? (v.q - static_load_) / static_load_ : 0.0,
+                                        w[0].rail_lateral,
+                                        w[0].rail_vertical,
+                                        v.wear_power,
+                                        work_,
+                                        distance > 0.0 ? work_ / distance : 0.0,
+                                        v.lift,
+                                        v.lift_factor,
+                                        v.safety_combined};
   for (int k = 0; k < kChannelCount; ++k) channel_[static_cast<std::size_t>(k)].push_back(values[k]);
   for (std::size_t k = 0; k < 2; ++k) {
     const ContactResult& r = w[k];
     const ContactVariables cv = EvaluateContact(r, vref, settings_->shear_yield);
     const PatchSummary pz = EvaluatePatch(r, settings_->material);
-    const double cvalues[kContactChannelCount] = {
-        r.active ? 1.0 : 0.0, r.normal, r.angle, r.xi, r.eta, r.spin, cv.creepage, r.fx, r.fy, r.a, r.b, cv.area,
-        cv.pressure, cv.tgamma, cv.wear_index, r.penetration, r.friction, r.y_rail, r.z_rail, r.y_wheel, r.z_wheel,
-        cv.fatigue_index, pz.adhesion_area, pz.traction_max};
+    const double cvalues[kContactChannelCount] = {r.active ? 1.0 : 0.0,
+                                                  r.normal,
+                                                  r.angle,
+                                                  r.xi,
+                                                  r.eta,
+                                                  r.spin,
+                                                  cv.creepage,
+                                                  r.fx,
+                                                  r.fy,
+                                                  r.a,
+                                                  r.b,
+                                                  cv.area,
+                                                  cv.pressure,
+                                                  cv.tgamma,
+                                                  cv.wear_index,
+                                                  r.penetration,
+                                                  r.friction,
+                                                  r.y_rail,
+                                                  r.z_rail,
+                                                  r.y_wheel,
+                                                  r.z_wheel,
+                                                  cv.fatigue_index,
+                                                  pz.adhesion_area,
+                                                  pz.traction_max};
     for (int f = 0; f < kContactChannelCount; ++f) contact_[k][static_cast<std::size_t>(f)].push_back(cvalues[f]);
   }
   sum->max_q = std::max(sum->max_q, v.q);
@@ -46,24 +78,48 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
 
 void WheelRecorder::Write(h5::Writer& out, const std::string& base) const {
   for (int k = 0; k < kChannelCount; ++k)
-    out.WriteDataset(base + h5::kWheelVariable[static_cast<std::size_t>(k)].name, channel_[static_cast<std::size_t>(k)], h5::kWheelVariable[static_cast<std::size_t>(k)].units,
+    out.WriteDataset(base + h5::kWheelVariable[static_cast<std::size_t>(k)].name, channel_[static_cast<std::size_t>(k)],
+                     h5::kWheelVariable[static_cast<std::size_t>(k)].units,
                      h5::kWheelVariable[static_cast<std::size_t>(k)].description);
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string group = base + (k == 0 ? "tread/" : "flange/");
     const std::string which = k == 0 ? "running-surface contact: " : "flange contact: ";
     for (int f = 0; f < kContactChannelCount; ++f)
-      out.WriteDataset(group + h5::kContactVariable[static_cast<std::size_t>(f)].name, contact_[k][static_cast<std::size_t>(f)], h5::kContactVariable[static_cast<std::size_t>(f)].units,
+      out.WriteDataset(group + h5::kContactVariable[static_cast<std::size_t>(f)].name,
+                       contact_[k][static_cast<std::size_t>(f)],
+                       h5::kContactVariable[static_cast<std::size_t>(f)].units,
                        which + h5::kContactVariable[static_cast<std::size_t>(f)].description);
   }
 }
 
 VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits)
-    : v_(v), limits_(limits), ws_(v.model().Wheelsets()), xdot_(static_cast<std::size_t>(v.StateSize())),
-      contacts_(ws_.size()), external_(v.model().external.size()), body_(v.model().bodies.size()), sensor_(v.model().sensors.size()) {
+    : v_(v),
+      limits_(limits),
+      ws_(v.model().Wheelsets()),
+      xdot_(static_cast<std::size_t>(v.StateSize())),
+      contacts_(ws_.size()),
+      external_(v.model().external.size()),
+      body_(v.model().bodies.size()),
+      sensor_(v.model().sensors.size()) {
   for (int w : ws_) {
     const double q0 = v.StaticWheelLoad(w);
-    WheelsetOut o{{WheelRecorder(0, q0, limits[0], v.model().contact), WheelRecorder(1, q0, limits[1], v.model().contact)},
-                  {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+    WheelsetOut o{
+        {WheelRecorder(0, q0, limits[0], v.model().contact), WheelRecorder(1, q0, limits[1], v.model().contact)},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {},
+        {}};
     wheelsets_.push_back(std::move(o));
   }
 }
@@ -78,7 +134,8 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
   for (std::size_t i = 0; i < m.bodies.size(); ++i)
     for (std::size_t k = 0; k < StateLayout::kPerBody; ++k) {
       body_[i][k].push_back(x[StateLayout::kPerBody * i + k]);
-      if (k >= StateLayout::kCoordinates) body_[i][k + StateLayout::kCoordinates].push_back(xdot_[StateLayout::kPerBody * i + k]);
+      if (k >= StateLayout::kCoordinates)
+        body_[i][k + StateLayout::kCoordinates].push_back(xdot_[StateLayout::kPerBody * i + k]);
     }
   const SpeedProfile::Point frame = v_.profile().At(t);
   for (std::size_t j = 0; j < m.sensors.size(); ++j) {
@@ -92,9 +149,11 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     bm.omega = Vec3At(x, i, Coordinate::kRoll, true);
     bm.a = Vec3At(xdot_.data(), i, Coordinate::kX, true);
     bm.alpha = Vec3At(xdot_.data(), i, Coordinate::kRoll, true);
-    if (b.wheelset) bm.omega.y() = bm.alpha.y() = 0.0;  // a wheelset's sensor sits on the axle box, not on the spinning wheel
+    if (b.wheelset)
+      bm.omega.y() = bm.alpha.y() = 0.0;  // a wheelset's sensor sits on the axle box, not on the spinning wheel
     // the track under the sensor itself
-    const TrackPoint p = v_.track().geometry.At(v_.Station(t, sd.body) + x[StateLayout::Index(i, Coordinate::kX)] + sd.point.x() - b.position.x());
+    const TrackPoint p = v_.track().geometry.At(v_.Station(t, sd.body) + x[StateLayout::Index(i, Coordinate::kX)] +
+                                                sd.point.x() - b.position.x());
     const FrameMotion fm{frame.v, frame.a, p.curvature, p.roll, m.gravity};
     const SensorReading r = ReadSensor(bm, sd.point - b.position, fm);
     for (int k = 0; k < 3; ++k) {
@@ -224,9 +283,10 @@ void VehicleRecorder::Write(h5::Writer& out) const {
                        std::string("displacement") + dir[k] + on + ", relative to the track frame");
       out.WriteDataset(base + "acceleration_" + axis[k], sensor_[j][k + 3], "m/s^2",
                        std::string("acceleration") + dir[k] + on + ", relative to the track frame");
-      out.WriteDataset(base + "accelerometer_" + axis[k], sensor_[j][k + 6], "m/s^2",
-                       std::string("accelerometer reading along the body's ") + axis[k] + " axis" + on +
-                           ": specific force with the frame's curving and gravity, less 1 g on z (a level body at rest reads 0)");
+      out.WriteDataset(
+          base + "accelerometer_" + axis[k], sensor_[j][k + 6], "m/s^2",
+          std::string("accelerometer reading along the body's ") + axis[k] + " axis" + on +
+              ": specific force with the frame's curving and gravity, less 1 g on z (a level body at rest reads 0)");
     }
     out.SetAttribute(base.substr(0, base.size() - 1), "point_x_m", sd.point.x());
     out.SetAttribute(base.substr(0, base.size() - 1), "point_y_m", sd.point.y());
@@ -237,8 +297,9 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     const char* axis[3] = {"x", "y", "z"};
     for (std::size_t k = 0; k < 3; ++k)
       out.WriteDataset(base + axis[k], external_[i][k], "N",
-                       std::string("in-train force on the ") + m.bodies[static_cast<std::size_t>(m.external[i].body)].name +
-                           " at the " + m.external[i].name + ", along the body's " + axis[k] + " axis");
+                       std::string("in-train force on the ") +
+                           m.bodies[static_cast<std::size_t>(m.external[i].body)].name + " at the " +
+                           m.external[i].name + ", along the body's " + axis[k] + " axis");
   }
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     const std::string base = "/bodies/" + h5::Slug(m.bodies[i].name) + "/";
@@ -248,7 +309,8 @@ void VehicleRecorder::Write(h5::Writer& out) const {
       const std::string u = c.units, name = c.name, desc = c.description;
       out.WriteDataset(base + name, body_[i][k], u, desc + of);
       out.WriteDataset(base + name + "_rate", body_[i][k + 6], u + "/s", "rate of " + desc + of);
-      out.WriteDataset(base + name + "_acceleration", body_[i][k + 12], u + "/s^2", "second derivative of " + desc + of);
+      out.WriteDataset(base + name + "_acceleration", body_[i][k + 12], u + "/s^2",
+                       "second derivative of " + desc + of);
     }
     // where the body sits nominally (vehicle frame), for renders
     const std::string group = base.substr(0, base.size() - 1);
@@ -269,10 +331,14 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     const WheelsetOut& o = wheelsets_[k];
     out.WriteDataset(base + "/s", o.s, "m", "arc length of the wheelset along the track");
     out.WriteDataset(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
-    out.WriteDataset(base + "/cant_angle", o.cant, "rad", "cant angle of the track under the wheelset (+ lifts the left rail)");
-    out.WriteDataset(base + "/angle_of_attack", o.yaw, "rad", "yaw of the wheelset relative to the track (+ to the left)");
-    out.WriteDataset(base + "/weinstock", o.weinstock, "1", "Weinstock's axle sum |(L/V)_l - (L/V)_r| / (mu + q0), eq. 1.7");
-    out.WriteDataset(base + "/load_ratio", o.load_ratio, "1", "wheel load difference ratio (Q_l - Q_r) / (Q_l + Q_r) (EN 14363)");
+    out.WriteDataset(base + "/cant_angle", o.cant, "rad",
+                     "cant angle of the track under the wheelset (+ lifts the left rail)");
+    out.WriteDataset(base + "/angle_of_attack", o.yaw, "rad",
+                     "yaw of the wheelset relative to the track (+ to the left)");
+    out.WriteDataset(base + "/weinstock", o.weinstock, "1",
+                     "Weinstock's axle sum |(L/V)_l - (L/V)_r| / (mu + q0), eq. 1.7");
+    out.WriteDataset(base + "/load_ratio", o.load_ratio, "1",
+                     "wheel load difference ratio (Q_l - Q_r) / (Q_l + Q_r) (EN 14363)");
     out.WriteDataset(base + "/track_shift_force", o.track_shift, "N",
                      "lateral force of the wheelset on the track, sum of both wheels (+ left)");
     out.WriteDataset(base + "/frame_force", o.frame_force, "N",
@@ -290,9 +356,10 @@ void VehicleRecorder::Write(h5::Writer& out) const {
                        "derivative of the lateral irregularity along the track under the wheel (DerivYTrack)");
       out.WriteDataset(sb + "irregularity_vertical_slope", o.vertical_slope[side], "1",
                        "derivative of the vertical irregularity along the track under the wheel (DerivZTrack)");
-      out.WriteDataset(sb + "leading_force", o.leading[side], "N",
-                       "Ny: the wheel's normal forces projected on the axle, -N sin(beta) on the left wheel, +N sin(beta) on "
-                       "the right (Table 1.6)");
+      out.WriteDataset(
+          sb + "leading_force", o.leading[side], "N",
+          "Ny: the wheel's normal forces projected on the axle, -N sin(beta) on the left wheel, +N sin(beta) on "
+          "the right (Table 1.6)");
       out.WriteDataset(sb + "offset_on_rail", o.offset[side], "m",
                        "lateral displacement of the wheelset relative to this rail, its irregularity and deflection "
                        "included (+ left)");

@@ -4,10 +4,10 @@
 // vehicle, with the run's scenario, status and solver counts. Internal to
 // the runtime (run_scenario.cc).
 #pragma once
-#include "flange/runtime/contact_table.h"
 #include <array>
 #include <string>
 #include <vector>
+#include "flange/runtime/contact_table.h"
 
 #include "flange/formats/h5file.h"
 #include "flange/runtime/run_setup.h"
@@ -17,7 +17,6 @@
 #include "flange/runtime/wheel_variables.h"
 
 namespace flange::runtime {
-
 
 // One wheel: its forces, derailment criteria, wear and its two contacts.
 class WheelRecorder {
@@ -35,12 +34,49 @@ class WheelRecorder {
   const std::vector<double>& rail_lateral() const { return channel_[kRailLateral]; }
 
   enum Channel {
-    kQ, kY, kFx, kNadal, kSafety, kSafetyRefined, kMuY, kDynamicFactor, kRailLateral, kRailVertical,
-    kWearPower, kWearWork, kSpecificWear, kLift, kLiftFactor, kSafetyCombined, kChannelCount
+    kQ,
+    kY,
+    kFx,
+    kNadal,
+    kSafety,
+    kSafetyRefined,
+    kMuY,
+    kDynamicFactor,
+    kRailLateral,
+    kRailVertical,
+    kWearPower,
+    kWearWork,
+    kSpecificWear,
+    kLift,
+    kLiftFactor,
+    kSafetyCombined,
+    kChannelCount
   };
   enum ContactChannel {
-    kActive, kNormal, kAngle, kXi, kEta, kSpin, kCreepage, kFx1, kFy1, kA, kB, kArea, kPressure, kTgamma,
-    kWearIndex, kApproach, kFriction, kYRail, kZRail, kYWheel, kZWheel, kFatigue, kAdhesionArea, kTractionMax,
+    kActive,
+    kNormal,
+    kAngle,
+    kXi,
+    kEta,
+    kSpin,
+    kCreepage,
+    kFx1,
+    kFy1,
+    kA,
+    kB,
+    kArea,
+    kPressure,
+    kTgamma,
+    kWearIndex,
+    kApproach,
+    kFriction,
+    kYRail,
+    kZRail,
+    kYWheel,
+    kZWheel,
+    kFatigue,
+    kAdhesionArea,
+    kTractionMax,
     kContactChannelCount
   };
 
@@ -62,13 +98,15 @@ class VehicleRecorder {
   void Record(double t, const double* x, RunSummary* sum);
   void Write(h5::Writer& out) const;
   // the last recorded offset of wheelset k (Wheelsets() order) over its rail on side 0 left / 1 right (m)
-  double OffsetOnRail(std::size_t k, int side) const { return wheelsets_[k].offset[static_cast<std::size_t>(side)].back(); }
+  double OffsetOnRail(std::size_t k, int side) const {
+    return wheelsets_[k].offset[static_cast<std::size_t>(side)].back();
+  }
 
  private:
   struct WheelsetOut {
     std::array<WheelRecorder, 2> wheel;
     std::vector<double> s, curvature, cant, yaw, weinstock, load_ratio, track_shift, gauge_widening, frame_force;
-    std::array<std::vector<double>, 2> lateral, vertical, offset;  // irregularities, wheel over rail
+    std::array<std::vector<double>, 2> lateral, vertical, offset;               // irregularities, wheel over rail
     std::array<std::vector<double>, 2> lateral_slope, vertical_slope, leading;  // their d/ds; N_y per wheel
   };
   const VehicleDynamics& v_;
@@ -77,8 +115,8 @@ class VehicleRecorder {
   std::vector<double> time_, distance_, speed_, control_, resistance_, xdot_;
   std::vector<WheelsetContacts> contacts_;
   std::vector<std::array<std::vector<double>, 3>> external_;  // per external force, body axes
-  std::vector<std::array<std::vector<double>, 18>> body_;  // 6 displacements, 6 rates, 6 accelerations
-  std::vector<std::array<std::vector<double>, 9>> sensor_;  // displacement, acceleration, accelerometer (x y z each)
+  std::vector<std::array<std::vector<double>, 18>> body_;     // 6 displacements, 6 rates, 6 accelerations
+  std::vector<std::array<std::vector<double>, 9>> sensor_;    // displacement, acceleration, accelerometer (x y z each)
   std::vector<WheelsetOut> wheelsets_;
   double last_t_ = 0.0;
 };

@@ -34,7 +34,8 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
   const std::unique_ptr<RunSetup> setup = SetUpRun(s);
   const VehicleDynamics& v = *setup->dynamics;
   std::vector<double> x = setup->x0;
-  Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup->solver, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup->solver, 0.0, x.data());
   VehicleRecorder rec(v, setup->limits);
   RunSummary sum;
   const std::vector<int> ws = v.model().Wheelsets();
@@ -50,12 +51,13 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
     }
     if (calm_since < 0.0) calm_since = t;
     if (t - calm_since < s.settle_time - 1e-9) return {};
-    return {"settled at t = " + FormatNumber(t) + " s (kinetic energy below " + FormatNumber(s.settle_energy) + " J for " +
-                FormatNumber(s.settle_time) + " s)",
+    return {"settled at t = " + FormatNumber(t) + " s (kinetic energy below " + FormatNumber(s.settle_energy) +
+                " J for " + FormatNumber(s.settle_time) + " s)",
             true};
   };
-  RunLoop(s.duration, s.output_step, in, x.data(), [&](double t) { rec.Record(t, x.data(), &sum); }, check, v.profile(),
-          progress, &sum);
+  RunLoop(
+      s.duration, s.output_step, in, x.data(), [&](double t) { rec.Record(t, x.data(), &sum); }, check, v.profile(),
+      progress, &sum);
   if (!s.save_state.empty() && sum.ok)
     WriteStateFile(s.save_state, {v.model().name, sum.simulated, x, static_cast<int>(v.model().bodies.size())}, s.text);
   WriteResults(results, s, *setup, rec, sum);

@@ -14,7 +14,8 @@ namespace {
 
 // the vehicle's body named `name`, or an InputError for the scenario key
 int BodyIndex(const VehicleModel& model, const std::string& name, const Scenario& s, const char* key) {
-  const auto it = std::find_if(model.bodies.begin(), model.bodies.end(), [&](const BodyDef& b) { return b.name == name; });
+  const auto it =
+      std::find_if(model.bodies.begin(), model.bodies.end(), [&](const BodyDef& b) { return b.name == name; });
   if (it == model.bodies.end()) throw InputError(s.file.string(), key, "no body '" + name + "' in the vehicle");
   return static_cast<int>(it - model.bodies.begin());
 }
@@ -34,18 +35,25 @@ VehicleModel WheelsetModel(const Scenario& s, const ContactTable& table) {
   b.position = Eigen::Vector3d(0.0, 0.0, table.data().r0_m);
   b.wheelset = true;
   m.bodies.push_back(b);
-  if (s.wheelset.axle_load > 0.0) m.loads.push_back({"axle load", 0, b.position, Eigen::Vector3d(0.0, 0.0, -s.wheelset.axle_load)});
+  if (s.wheelset.axle_load > 0.0)
+    m.loads.push_back({"axle load", 0, b.position, Eigen::Vector3d(0.0, 0.0, -s.wheelset.axle_load)});
   return m;
 }
 
 WheelForm MakeForm(const WheelFormInput& f, double r0) {
   switch (f.type) {
-    case WheelFormKind::kRound: return WheelForm();
-    case WheelFormKind::kFlat: return WheelForm::NewFlat(r0, f.depth, f.phase);
-    case WheelFormKind::kRoundedFlat: return WheelForm::RoundedFlat(r0, f.depth, f.length, f.phase);
-    case WheelFormKind::kEllipse: return WheelForm::Ellipse(r0, f.da, f.db, f.phase);
-    case WheelFormKind::kHarmonic: return WheelForm::Harmonic(r0, f.amplitude, f.humps, f.phase);
-    case WheelFormKind::kPoints: return WheelForm::Points(r0, f.phi, f.dr, f.phase);
+    case WheelFormKind::kRound:
+      return WheelForm();
+    case WheelFormKind::kFlat:
+      return WheelForm::NewFlat(r0, f.depth, f.phase);
+    case WheelFormKind::kRoundedFlat:
+      return WheelForm::RoundedFlat(r0, f.depth, f.length, f.phase);
+    case WheelFormKind::kEllipse:
+      return WheelForm::Ellipse(r0, f.da, f.db, f.phase);
+    case WheelFormKind::kHarmonic:
+      return WheelForm::Harmonic(r0, f.amplitude, f.humps, f.phase);
+    case WheelFormKind::kPoints:
+      return WheelForm::Points(r0, f.phi, f.dr, f.phase);
   }
   return WheelForm();
 }
@@ -95,15 +103,23 @@ void AddCouplers(const Scenario& s, VehicleModel* model) {
 VehicleModel BuildVehicleModel(const Scenario& s, const ContactTable& table) {
   VehicleModel model;
   switch (s.vehicle) {
-    case VehicleKind::kFile: model = ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.contact, s.speed); break;
-    case VehicleKind::kManchesterVehicle1: model = ManchesterVehicle1(s.contact, s.speed); break;
-    case VehicleKind::kWheelset: model = WheelsetModel(s, table); break;
+    case VehicleKind::kFile:
+      model = ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.contact, s.speed);
+      break;
+    case VehicleKind::kManchesterVehicle1:
+      model = ManchesterVehicle1(s.contact, s.speed);
+      break;
+    case VehicleKind::kWheelset:
+      model = WheelsetModel(s, table);
+      break;
   }
   if (!s.wheel_profile.empty()) model.wheel_profile = s.wheel_profile;
   if (!s.rail_profile.empty()) model.rail_profile = s.rail_profile;
   if (const std::string why = TableMismatch(model, table); !why.empty())
-    throw InputError(s.table.string(), "", why + " (a table for the vehicle's profiles, or vehicle.wheel_profile / "
-                                              "vehicle.rail_profile in the scenario to run it on this one)");
+    throw InputError(s.table.string(), "",
+                     why +
+                         " (a table for the vehicle's profiles, or vehicle.wheel_profile / "
+                         "vehicle.rail_profile in the scenario to run it on this one)");
   model.block_wheelsets = s.block_wheelsets;
   AddWheelForms(s, table.data().r0_m, &model);
   AddCouplers(s, &model);
@@ -111,7 +127,8 @@ VehicleModel BuildVehicleModel(const Scenario& s, const ContactTable& table) {
     double mass = 0.0;
     for (const BodyDef& b : model.bodies) mass += b.mass;
     model.speed_control_gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
-    if (!s.controller_body.empty()) model.controlled_body = BodyIndex(model, s.controller_body, s, "run.controller_body");
+    if (!s.controller_body.empty())
+      model.controlled_body = BodyIndex(model, s.controller_body, s, "run.controller_body");
     model.control_point = s.controller_point;
   } else if (!s.controller_body.empty() || s.controller_point) {
     throw InputError(s.file.string(), "run.controller_body",
@@ -143,14 +160,16 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   auto covers = [&](double a, double b, const std::string& what, const std::string& where) {
     if (from < a - 1e-9 || to > b + 1e-9)
       throw InputError(where, "",
-                       what + " covers s = " + FormatNumber(a) + " .. " + FormatNumber(b) + " m but the run needs s = " +
-                           FormatNumber(from) + " .. " + FormatNumber(to) + " m (track.start, run.speed, run.duration)");
+                       what + " covers s = " + FormatNumber(a) + " .. " + FormatNumber(b) +
+                           " m but the run needs s = " + FormatNumber(from) + " .. " + FormatNumber(to) +
+                           " m (track.start, run.speed, run.duration)");
   };
   if (!s.track_file.empty()) covers(in.geometry.start(), in.geometry.end(), "the track", s.track_file.string());
   if (s.inline_curve) covers(in.geometry.start(), in.geometry.end(), "the inline curve", s.file.string());
   if (!s.rail_stiffness_file.empty()) in.stiffness = ReadRailStiffnessFile(s.rail_stiffness_file);
   if (!s.friction_file.empty())
-    in.friction = ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
+    in.friction =
+        ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
   if (!s.irregularity_file.empty()) {
     try {
       in.irregularities = RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale);
@@ -182,11 +201,12 @@ std::unique_ptr<RunSetup> SetUpRun(const Scenario& s) {
   } else {
     const SavedState saved = ReadStateFile(s.initial_state);
     if (saved.vehicle != m.name || saved.x.size() != x.size())
-      throw InputError(s.initial_state.string(), "",
-                       "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.bodies) + " bodies and " +
-                           std::to_string(saved.x.size() - StateLayout::kPerBody * static_cast<std::size_t>(saved.bodies)) +
-                           " internal states, but this run's vehicle is '" + m.name + "' with " +
-                           std::to_string(m.bodies.size()) + " bodies and " + std::to_string(m.InternalStates()));
+      throw InputError(
+          s.initial_state.string(), "",
+          "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.bodies) + " bodies and " +
+              std::to_string(saved.x.size() - StateLayout::kPerBody * static_cast<std::size_t>(saved.bodies)) +
+              " internal states, but this run's vehicle is '" + m.name + "' with " + std::to_string(m.bodies.size()) +
+              " bodies and " + std::to_string(m.InternalStates()));
     x = saved.x;
   }
   if (m.block_wheelsets)

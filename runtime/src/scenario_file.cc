@@ -19,12 +19,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Physical bounds that keep a run finite: beyond them a value is a typing
 // error (a speed of 1e9 m/s, an output step of 1e-300 s), not a study.
-constexpr double kMaxSpeed = 200.0;       // m/s (720 km/h)
-constexpr double kMaxDuration = 1e6;      // s
-constexpr double kMinStep = 1e-6;         // s, output and largest solver step
-constexpr double kMaxOutputs = 1e8;       // output steps per run
-constexpr double kMaxLength = 1e6;        // m, inline curve parts
-constexpr double kMaxStiffness = 1e12;    // N/m, N s/m
+constexpr double kMaxSpeed = 200.0;     // m/s (720 km/h)
+constexpr double kMaxDuration = 1e6;    // s
+constexpr double kMinStep = 1e-6;       // s, output and largest solver step
+constexpr double kMaxOutputs = 1e8;     // output steps per run
+constexpr double kMaxLength = 1e6;      // m, inline curve parts
+constexpr double kMaxStiffness = 1e12;  // N/m, N s/m
 
 // Resolves the scenario's paths: relative to the scenario's folder, or to
 // the working directory when the key came from the command line.
@@ -69,12 +69,9 @@ void ReadVehicle(Table v, const Paths& paths, Scenario* s) {
     for (const std::string& key : v.Keys()) {
       if (key == "type" || key == "file" || key == "wheel_profile" || key == "rail_profile") continue;
       const toml::node* n = v.Node(key);
-      if (n->is_number())
-        s->vehicle_parameters[key] = FormatNumber(v.Number(key), 17);
-      else if (n->is_string())
-        s->vehicle_parameters[key] = v.String(key);
-      else
-        v.Fail(key, "vehicle." + key + " must be a number or an expression (a parameter of the vehicle file)");
+      if (n->is_number()) s->vehicle_parameters[key] = FormatNumber(v.Number(key), 17);
+      else if (n->is_string()) s->vehicle_parameters[key] = v.String(key);
+      else v.Fail(key, "vehicle." + key + " must be a number or an expression (a parameter of the vehicle file)");
     }
   }
   WheelsetInput& w = s->wheelset;
@@ -165,8 +162,7 @@ void ReadTrack(Table t, const Paths& paths, Scenario* s) {
 }
 
 void ReadIrregularities(Table t, const Paths& paths, Scenario* s) {
-  if (t.present() && !t.Has("file"))
-    t.Fail("", "irregularities.file is required (a file from flange irregularities)");
+  if (t.present() && !t.Has("file")) t.Fail("", "irregularities.file is required (a file from flange irregularities)");
   s->irregularity_file = paths.Input(t, "file");
   s->irregularity_scale = t.NumberIn("scale", 1.0, 0.0, 100.0);
   t.Done();
@@ -196,8 +192,9 @@ void ReadWheelForm(Table w, const Paths& paths, Scenario* s) {
   WheelFormInput f;
   f.line = static_cast<int>(w.line());
   f.wheelset = static_cast<int>(w.Integer("wheelset", 1, 1, 1000));
-  f.side = w.Enum("side", WheelSideChoice::kBoth,
-                  {{"left", WheelSideChoice::kLeft}, {"right", WheelSideChoice::kRight}, {"both", WheelSideChoice::kBoth}});
+  f.side =
+      w.Enum("side", WheelSideChoice::kBoth,
+             {{"left", WheelSideChoice::kLeft}, {"right", WheelSideChoice::kRight}, {"both", WheelSideChoice::kBoth}});
   f.type = w.Enum("type", WheelFormKind::kRound,
                   {{"round", WheelFormKind::kRound},
                    {"flat", WheelFormKind::kFlat},
@@ -252,7 +249,8 @@ void ReadRun(Table r, const Paths& paths, Scenario* s) {
     for (double& v : c[1]) {
       v /= per;
       if (!(v >= 0.0 && v <= kMaxSpeed))
-        throw InputError(profile.string(), "", "speeds must be in [0, " + FormatNumber(kMaxSpeed) + "] m/s, got " + FormatNumber(v));
+        throw InputError(profile.string(), "",
+                         "speeds must be in [0, " + FormatNumber(kMaxSpeed) + "] m/s, got " + FormatNumber(v));
     }
     try {
       s->profile = of_distance ? SpeedProfile::OverDistance(c[0], c[1]) : SpeedProfile::OverTime(c[0], c[1]);
@@ -279,7 +277,9 @@ void ReadRun(Table r, const Paths& paths, Scenario* s) {
 void ReadSolver(Table t, Scenario* s) {
   IntegratorOptions& o = s->solver;
   o.method = t.Enum("method", IntegratorOptions::kBdf,
-                    {{"bdf", IntegratorOptions::kBdf}, {"adams", IntegratorOptions::kAdams}, {"explicit", IntegratorOptions::kExplicit}});
+                    {{"bdf", IntegratorOptions::kBdf},
+                     {"adams", IntegratorOptions::kAdams},
+                     {"explicit", IntegratorOptions::kExplicit}});
   o.layout = t.Enum("jacobian", IntegratorOptions::kDense,
                     {{"dense", IntegratorOptions::kDense},
                      {"banded", IntegratorOptions::kBanded},
@@ -299,16 +299,19 @@ void ReadSolver(Table t, Scenario* s) {
 
 const char* VehicleKindName(VehicleKind k) {
   switch (k) {
-    case VehicleKind::kWheelset: return "wheelset";
-    case VehicleKind::kManchesterVehicle1: return "manchester-vehicle1";
-    case VehicleKind::kFile: return "file";
+    case VehicleKind::kWheelset:
+      return "wheelset";
+    case VehicleKind::kManchesterVehicle1:
+      return "manchester-vehicle1";
+    case VehicleKind::kFile:
+      return "file";
   }
   return "?";
 }
 
 std::vector<std::filesystem::path> Scenario::Inputs() const {
-  std::vector<std::filesystem::path> in = {file, table, vehicle_file, rail_stiffness_file, friction_file,
-                                           track_file, irregularity_file, initial_state};
+  std::vector<std::filesystem::path> in = {file,          table,      vehicle_file,      rail_stiffness_file,
+                                           friction_file, track_file, irregularity_file, initial_state};
   std::erase_if(in, [](const std::filesystem::path& p) { return p.empty(); });
   return in;
 }

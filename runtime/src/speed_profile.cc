@@ -9,7 +9,8 @@ namespace flange::runtime {
 namespace {
 
 void CheckAxis(const std::vector<double>& x, const std::vector<double>& v, const char* what) {
-  if (x.size() != v.size() || x.empty()) throw std::invalid_argument(std::string("speed profile: one speed per ") + what);
+  if (x.size() != v.size() || x.empty())
+    throw std::invalid_argument(std::string("speed profile: one speed per ") + what);
   if (x.front() != 0.0) throw std::invalid_argument(std::string("speed profile: the ") + what + " must start at 0");
   for (std::size_t i = 1; i < x.size(); ++i)
     if (!(x[i] > x[i - 1])) throw std::invalid_argument(std::string("speed profile: the ") + what + " must increase");
@@ -42,7 +43,8 @@ SpeedProfile SpeedProfile::OverDistance(const std::vector<double>& s, const std:
   p.knots_.clear();
   double t = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!(v[i] > 0.0)) throw std::invalid_argument("speed profile over distance: speeds must be > 0 (the vehicle must move)");
+    if (!(v[i] > 0.0))
+      throw std::invalid_argument("speed profile over distance: speeds must be > 0 (the vehicle must move)");
     const double c = i + 1 < s.size() ? (v[i + 1] - v[i]) / (s[i + 1] - s[i]) : 0.0;
     p.knots_.push_back({t, s[i], v[i], c, true});
     if (i + 1 < s.size()) t += c != 0.0 ? std::log(v[i + 1] / v[i]) / c : (s[i + 1] - s[i]) / v[i];

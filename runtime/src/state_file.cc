@@ -29,11 +29,13 @@ SavedState ReadStateFile(const std::filesystem::path& file) {
   s.x = in.ReadVector("/state", StateLayout::kPerBody);
   const double bodies = in.ReadNumberAttribute("/", "bodies");
   if (!(bodies >= 1.0 && bodies <= 1e6 && bodies == std::floor(bodies)))
-    throw InputError(file.string(), "attribute /bodies", "expected a whole number of bodies >= 1, got " + FormatNumber(bodies));
+    throw InputError(file.string(), "attribute /bodies",
+                     "expected a whole number of bodies >= 1, got " + FormatNumber(bodies));
   s.bodies = static_cast<int>(bodies);
   if (s.x.size() < StateLayout::kPerBody * static_cast<std::size_t>(s.bodies))
     throw InputError(file.string(), "dataset /state",
-                     "expected 12 values per body for its " + std::to_string(s.bodies) + " bodies, got " + std::to_string(s.x.size()));
+                     "expected 12 values per body for its " + std::to_string(s.bodies) + " bodies, got " +
+                         std::to_string(s.x.size()));
   return s;
 }
 

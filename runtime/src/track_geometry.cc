@@ -30,7 +30,8 @@ TrackGeometry TrackGeometry::FromFile(const TrackFileData& t) {
 TrackGeometry TrackGeometry::FromCurve(const SimpleCurve& c) {
   if (!(c.radius > 0.0) || c.transition < 0.0 || c.length < 0.0 || c.lead_in < 0.0 || c.lead_out < 0.0 ||
       !(c.rail_distance > 0.0) || std::abs(c.cant) >= c.rail_distance)
-    throw std::invalid_argument("curve: radius and rail distance must be positive, lengths >= 0, |cant| < rail distance");
+    throw std::invalid_argument(
+        "curve: radius and rail distance must be positive, lengths >= 0, |cant| < rail distance");
   const double k = (c.right ? -1.0 : 1.0) / c.radius;
   // the outer rail is raised: the right rail in a left curve (roll < 0)
   const double phi = (c.right ? 1.0 : -1.0) * std::asin(c.cant / c.rail_distance);

@@ -44,7 +44,8 @@ bool VehicleModel::IsValid(std::string* error) const {
     if (!e.force_of_extension.IsValid(&why) || !e.force_of_rate.IsValid(&why))
       return fail("bipolar element '" + e.name + "': " + why);
     if (e.series_stiffness < 0.0 || (e.series() && !e.force_of_rate.Increasing()))
-      return fail("bipolar element '" + e.name + "': a series stiffness needs a damper whose force rises with the rate");
+      return fail("bipolar element '" + e.name +
+                  "': a series stiffness needs a damper whose force rises with the rate");
   }
   for (const ExternalForce& e : external)
     if (e.body < 0 || e.body >= n) return fail("external force '" + e.name + "' acts on an unknown body");
@@ -67,13 +68,14 @@ std::string TableMismatch(const VehicleModel& model, const ContactTable& table) 
       return std::string("the table's ") + side_name[side] + " wheel profile is '" + wheel + "' but vehicle '" +
              model.name + "' runs on '" + model.wheel_profile + "'";
     if (!model.rail_profile.empty() && ToLower(model.rail_profile) != ToLower(rail))
-      return std::string("the table's ") + side_name[side] + " rail profile is '" + rail + "' but vehicle '" + model.name +
-             "' runs on '" + model.rail_profile + "'";
+      return std::string("the table's ") + side_name[side] + " rail profile is '" + rail + "' but vehicle '" +
+             model.name + "' runs on '" + model.rail_profile + "'";
   }
   for (const BodyDef& b : model.bodies)
     if (b.wheelset && std::abs(b.position.z() - d.r0_m) > 1e-3) {
       char buf[256];
-      std::snprintf(buf, sizeof buf, "wheelset '%s' has its centre at z = %.4f m but the table's wheels have r0 = %.4f m",
+      std::snprintf(buf, sizeof buf,
+                    "wheelset '%s' has its centre at z = %.4f m but the table's wheels have r0 = %.4f m",
                     b.name.c_str(), b.position.z(), d.r0_m);
       return buf;
     }
@@ -81,12 +83,13 @@ std::string TableMismatch(const VehicleModel& model, const ContactTable& table) 
 }
 
 int VehicleModel::SeriesDampers() const {
-  return static_cast<int>(std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); }));
+  return static_cast<int>(
+      std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); }));
 }
 
 int VehicleModel::InternalStates() const {
-  return SeriesDampers() +
-         2 * static_cast<int>(std::count_if(bodies.begin(), bodies.end(), [](const BodyDef& b) { return b.twisting(); }));
+  return SeriesDampers() + 2 * static_cast<int>(std::count_if(bodies.begin(), bodies.end(),
+                                                              [](const BodyDef& b) { return b.twisting(); }));
 }
 
 std::vector<int> VehicleModel::Wheelsets() const {
@@ -127,13 +130,14 @@ void ComputePreloads(VehicleModel* m) {
       if (e.body_a == body) sign = -1.0;
       if (sign == 0.0) continue;
       const Vec3 arm = e.point - b.position;
-      A(3 * r, c) = sign;               // F_z
-      A(3 * r + 1, c) = sign * arm.y(); // M_x = y F_z
-      A(3 * r + 2, c) = -sign * arm.x(); // M_y = -x F_z
+      A(3 * r, c) = sign;                 // F_z
+      A(3 * r + 1, c) = sign * arm.y();   // M_x = y F_z
+      A(3 * r + 2, c) = -sign * arm.x();  // M_y = -x F_z
     }
   }
   const Eigen::VectorXd p = A.completeOrthogonalDecomposition().solve(rhs);
-  for (int c = 0; c < cols; ++c) m->elements[static_cast<std::size_t>(idx[static_cast<std::size_t>(c)])].preload.z() = p(c);
+  for (int c = 0; c < cols; ++c)
+    m->elements[static_cast<std::size_t>(idx[static_cast<std::size_t>(c)])].preload.z() = p(c);
 }
 
 VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
@@ -149,8 +153,8 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
   m.bodies.push_back({"car body", 32000.0, 56800.0, 1970000.0, 1970000.0, Vec3(0.0, 0.0, 1.8), false});
   const double bogie_x[2] = {9.5, -9.5};
   for (int b = 0; b < 2; ++b)
-    m.bodies.push_back({b == 0 ? "front bogie" : "rear bogie", 2615.0, 1722.0, 1476.0, 3067.0,
-                        Vec3(bogie_x[b], 0.0, 0.6), false});
+    m.bodies.push_back(
+        {b == 0 ? "front bogie" : "rear bogie", 2615.0, 1722.0, 1476.0, 3067.0, Vec3(bogie_x[b], 0.0, 0.6), false});
   for (int b = 0; b < 2; ++b)
     for (int a = 0; a < 2; ++a)
       m.bodies.push_back({"wheelset " + std::to_string(2 * b + a + 1), 1813.0, 1120.0, 112.0, 1120.0,
@@ -175,7 +179,8 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
       // secondary suspension per bogie side; anti-roll bar (940 kN m/rad) and
       // bogie yaw stiffness (10.5 kN m/rad) shared by the two sides
       LinearElement e;
-      e.name = std::string("secondary ") + m.bodies[static_cast<std::size_t>(bogie)].name + (y > 0 ? " left" : " right");
+      e.name =
+          std::string("secondary ") + m.bodies[static_cast<std::size_t>(bogie)].name + (y > 0 ? " left" : " right");
       e.body_a = bogie;
       e.body_b = 0;
       e.point = Vec3(bogie_x[b], y, 0.8275);
@@ -197,7 +202,8 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
   }
   // ride-comfort points (EN 12299: over the bogie centres and at the centre;
   // the benchmark gives no floor height, so at the car body's CG height)
-  m.sensors = {{"car body front", 0, Vec3(9.5, 0.0, 1.8)}, {"car body centre", 0, Vec3(0.0, 0.0, 1.8)},
+  m.sensors = {{"car body front", 0, Vec3(9.5, 0.0, 1.8)},
+               {"car body centre", 0, Vec3(0.0, 0.0, 1.8)},
                {"car body rear", 0, Vec3(-9.5, 0.0, 1.8)}};
   ComputePreloads(&m);
   return m;
@@ -205,13 +211,16 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
 
 VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track,
                                  std::optional<SpeedProfile> profile)
-    : model_(model), contact_(table, model.contact), track_(std::move(track)),
+    : model_(model),
+      contact_(table, model.contact),
+      track_(std::move(track)),
       profile_(profile ? *profile : SpeedProfile(model.speed)) {
   std::string why;
   if (!model.IsValid(&why)) throw std::invalid_argument(why);
   if (model.bodies.size() > static_cast<std::size_t>(kMaxBodies))
-    throw std::invalid_argument("vehicle has " + std::to_string(model.bodies.size()) + " bodies; the runtime takes at most " +
-                                std::to_string(kMaxBodies) + " (split the train, or raise VehicleDynamics::kMaxBodies)");
+    throw std::invalid_argument("vehicle has " + std::to_string(model.bodies.size()) +
+                                " bodies; the runtime takes at most " + std::to_string(kMaxBodies) +
+                                " (split the train, or raise VehicleDynamics::kMaxBodies)");
   if (model.controlled_body < 0 || model.controlled_body >= static_cast<int>(model.bodies.size()))
     throw std::invalid_argument("speed controller acts on an unknown body");
   if (!(model.speed_control_gain >= 0.0)) throw std::invalid_argument("speed controller gain must be >= 0");
@@ -219,7 +228,8 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
   if (!model.wheel_forms.empty() && model.wheel_forms.size() != wheelsets_.size())
     throw std::invalid_argument("wheel forms: one pair per wheelset");
   form_of_.assign(model.bodies.size(), -1);
-  for (std::size_t k = 0; k < model.wheel_forms.size(); ++k) form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
+  for (std::size_t k = 0; k < model.wheel_forms.size(); ++k)
+    form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
   // internal states: the series dampers', then the axle twists
   const int bodies = static_cast<int>(model.bodies.size());
   owner_.assign(static_cast<std::size_t>(model.InternalStates()), -1);
@@ -228,7 +238,8 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
   for (int i = 0; i < bodies; ++i)
     if (model.bodies[static_cast<std::size_t>(i)].twisting()) {
       twist_of_[static_cast<std::size_t>(i)] = next;
-      owner_[static_cast<std::size_t>(next - kBodyStates * bodies)] = owner_[static_cast<std::size_t>(next + 1 - kBodyStates * bodies)] = i;
+      owner_[static_cast<std::size_t>(next - kBodyStates * bodies)] =
+          owner_[static_cast<std::size_t>(next + 1 - kBodyStates * bodies)] = i;
       next += 2;
     }
 }
@@ -257,7 +268,8 @@ int VehicleDynamics::HalfBandwidth() const {
     width = std::max({width, std::abs(last2 - first), std::abs(last - first2)});
   };
   auto bodies = [&](int a, int b) {
-    if (a >= 0 && b >= 0) couple(kBodyStates * a, kBodyStates * a + kBodyStates - 1, kBodyStates * b, kBodyStates * b + kBodyStates - 1);
+    if (a >= 0 && b >= 0)
+      couple(kBodyStates * a, kBodyStates * a + kBodyStates - 1, kBodyStates * b, kBodyStates * b + kBodyStates - 1);
   };
   for (const LinearElement& e : model_.elements) bodies(e.body_a, e.body_b);
   for (const BumpStop& e : model_.stops) bodies(e.body_a, e.body_b);
@@ -271,7 +283,8 @@ int VehicleDynamics::HalfBandwidth() const {
     ++series_state;
   }
   for (std::size_t i = 0; i < twist_of_.size(); ++i)
-    if (const int k = twist_of_[i]; k >= 0) couple(k, k + 1, kBodyStates * static_cast<int>(i), kBodyStates * static_cast<int>(i) + kBodyStates - 1);
+    if (const int k = twist_of_[i]; k >= 0)
+      couple(k, k + 1, kBodyStates * static_cast<int>(i), kBodyStates * static_cast<int>(i) + kBodyStates - 1);
   return width;
 }
 
@@ -429,7 +442,6 @@ void VehicleDynamics::ContactWrench(double t, const double* x, int w, int passes
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const { return Rhs(t, x, xdot, nullptr); }
 
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const {
-  const int n = static_cast<int>(model_.bodies.size());
   Wrench contact[kMaxBodies];
   for (std::size_t k = 0; k < wheelsets_.size(); ++k)
     ContactWrench(t, x, wheelsets_[k], contact_.settings().rail_outer_passes, &contact[wheelsets_[k]],
@@ -459,9 +471,12 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
     // a wheelset's contacts depend on its own state alone: only the
     // perturbed body's are evaluated again (a series damper's state touches
     // none, nor a wheelset's rotation angle unless its wheels are out of round)
-    const int b = j < kBodyStates * static_cast<std::size_t>(n) ? static_cast<int>(j / kBodyStates) : owner_[j - kBodyStates * static_cast<std::size_t>(n)];
-    const bool moves_contacts = b >= 0 && wheelset[b] && !(j % kBodyStates == static_cast<std::size_t>(Coordinate::kPitch) && j < kBodyStates * static_cast<std::size_t>(n) &&
-                                                           form_of_[static_cast<std::size_t>(b)] < 0);
+    const int b = j < kBodyStates * static_cast<std::size_t>(n) ? static_cast<int>(j / kBodyStates)
+                                                                : owner_[j - kBodyStates * static_cast<std::size_t>(n)];
+    const bool moves_contacts =
+        b >= 0 && wheelset[b] &&
+        !(j % kBodyStates == static_cast<std::size_t>(Coordinate::kPitch) &&
+          j < kBodyStates * static_cast<std::size_t>(n) && form_of_[static_cast<std::size_t>(b)] < 0);
     const Wrench kept = b >= 0 ? contact[b] : Wrench{};
     xp[j] = x[j] + inc[j];
     if (moves_contacts) ContactWrench(t, xp, b, passes, &contact[b]);
@@ -517,7 +532,8 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   };
   auto rotation = [&](int i, const FrameOffset& o) {
     if (i < 0) return Vec3(0.0, 0.0, 0.0);
-    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll)] - o.roll, x[StateLayout::Index(i, Coordinate::kPitch)], x[StateLayout::Index(i, Coordinate::kYaw)] - o.yaw);
+    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll)] - o.roll, x[StateLayout::Index(i, Coordinate::kPitch)],
+                x[StateLayout::Index(i, Coordinate::kYaw)] - o.yaw);
   };
   for (const LinearElement& e : model_.elements) {
     const FrameOffset oa = offset(e.body_a, e.point), ob = offset(e.body_b, e.point);
@@ -613,9 +629,10 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
       const std::array<double, 2>& torque = contact[i].axle_torque;
       const double theta = x[k], rate = x[k + 1];
       xdot[k] = rate;
-      xdot[k + 1] = held ? 0.0
-                         : (torque[1] - torque[0] - 2.0 * b.axle_torsion * theta - 2.0 * b.axle_torsion_damping * rate) /
-                               (0.5 * b.iyy);
+      xdot[k + 1] = held
+                        ? 0.0
+                        : (torque[1] - torque[0] - 2.0 * b.axle_torsion * theta - 2.0 * b.axle_torsion_damping * rate) /
+                              (0.5 * b.iyy);
     }
   }
   return 0;

@@ -16,15 +16,16 @@ using toml_input::Table;
 
 struct Context {
   std::string file;
-  std::map<std::string, std::string> raw;   // parameter expressions
-  std::map<std::string, double> values;     // evaluated parameters
+  std::map<std::string, std::string> raw;  // parameter expressions
+  std::map<std::string, double> values;    // evaluated parameters
   std::set<std::string> evaluating;
 
   double Parameter(const std::string& name, std::size_t line) {
     if (const auto it = values.find(name); it != values.end()) return it->second;
     const auto it = raw.find(name);
     if (it == raw.end()) return NAN;
-    if (!evaluating.insert(name).second) throw InputError(file, AtLine(line), "parameter '" + name + "' refers to itself");
+    if (!evaluating.insert(name).second)
+      throw InputError(file, AtLine(line), "parameter '" + name + "' refers to itself");
     const double v = Evaluate(it->second, line, "parameter '" + name + "'");
     evaluating.erase(name);
     values[name] = v;
@@ -150,8 +151,10 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     if (t.Has("axle_torsion") && !(b.axle_torsion >= 0.0))
       t.Fail("axle_torsion", where + ".axle_torsion must be >= 0 (0: independent wheels)");
     if (!(b.axle_torsion_damping >= 0.0)) t.Fail("axle_torsion_damping", where + ".axle_torsion_damping must be >= 0");
-    if (t.Has("size") && !(b.size.minCoeff() > 0.0)) t.Fail("size", where + ".size: length, width and height must be > 0");
-    if (!(b.mass > 0.0 && b.ixx > 0.0 && b.iyy > 0.0 && b.izz > 0.0)) t.Fail("mass", where + ": mass and inertias must be positive");
+    if (t.Has("size") && !(b.size.minCoeff() > 0.0))
+      t.Fail("size", where + ".size: length, width and height must be > 0");
+    if (!(b.mass > 0.0 && b.ixx > 0.0 && b.iyy > 0.0 && b.izz > 0.0))
+      t.Fail("mass", where + ": mass and inertias must be positive");
     if (!index.emplace(name, static_cast<int>(m.bodies.size())).second) t.Fail("name", where + " is defined twice");
     t.Done();
     m.bodies.push_back(b);
@@ -198,7 +201,8 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   auto curve = [&](Table& t, const char* linear, const char* xs, const char* ys, const std::string& where) {
     Curve k;
     const bool has_lists = t.Has(xs) || t.Has(ys);
-    if (t.Has(linear) && has_lists) t.Fail(linear, where + ": give " + linear + " or " + xs + " with " + ys + ", not both");
+    if (t.Has(linear) && has_lists)
+      t.Fail(linear, where + ": give " + linear + " or " + xs + " with " + ys + ", not both");
     if (t.Has(linear)) {
       k.x = {0.0, 1.0};
       k.y = {0.0, c.Required(t, linear, where)};

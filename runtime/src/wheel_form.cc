@@ -25,7 +25,8 @@ WheelForm WheelForm::FromRadius(const std::string& kind, double radius, double p
   std::vector<double> contour(kContour);
   for (int k = 0; k < kContour; ++k) contour[static_cast<std::size_t>(k)] = r(kTwoPi * k / kContour);
   for (double c : contour)
-    if (!(c > 0.5 * radius && c < 1.5 * radius)) throw std::invalid_argument("wheel form: deviation beyond half the radius");
+    if (!(c > 0.5 * radius && c < 1.5 * radius))
+      throw std::invalid_argument("wheel form: deviation beyond half the radius");
   // support function over a window wide enough for any flat (0.3 rad)
   const int window = static_cast<int>(0.3 / (kTwoPi / kContour));
   WheelForm f;
@@ -73,11 +74,11 @@ WheelForm WheelForm::Ellipse(double radius, double da, double db, double phase) 
 
 WheelForm WheelForm::Harmonic(double radius, double amplitude, int humps, double phase) {
   if (humps < 1) throw std::invalid_argument("harmonic wheel form: N must be at least 1");
-  return FromRadius("harmonic", radius, phase,
-                    [&](double phi) { return radius + amplitude * std::sin(humps * phi); });
+  return FromRadius("harmonic", radius, phase, [&](double phi) { return radius + amplitude * std::sin(humps * phi); });
 }
 
-WheelForm WheelForm::Points(double radius, const std::vector<double>& phi, const std::vector<double>& dr, double phase) {
+WheelForm WheelForm::Points(double radius, const std::vector<double>& phi, const std::vector<double>& dr,
+                            double phase) {
   if (phi.size() != dr.size() || phi.size() < 4) throw std::invalid_argument("wheel form by points: at least 4 points");
   for (std::size_t i = 0; i < phi.size(); ++i)
     if (phi[i] < 0.0 || phi[i] >= kTwoPi || (i > 0 && !(phi[i] > phi[i - 1])))

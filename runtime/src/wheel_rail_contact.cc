@@ -28,11 +28,11 @@ struct WheelRailContact::RailState {
   // where look was taken (the wheel's offset over the rail, its roll), so
   // that a trial at the same lateral deflection reuses it
   double look_dy = std::numeric_limits<double>::quiet_NaN(), look_dalpha = 0.0;
-  double u = 0.0, dz = 0.0;                   // lateral (outward) and vertical (down) rail deflection, m
-  std::array<double, 2> hertz{};              // K of N = K delta^(3/2), N/m^1.5 (0: no candidate)
-  std::array<double, 2> patch_a{}, patch_b{}; // semi-axes at the reference load, m
-  std::array<double, 2> normal{}, approach{}; // N, m
-  double outward = 0.0;                       // the wheel's load on the rail toward its outside, N
+  double u = 0.0, dz = 0.0;                    // lateral (outward) and vertical (down) rail deflection, m
+  std::array<double, 2> hertz{};               // K of N = K delta^(3/2), N/m^1.5 (0: no candidate)
+  std::array<double, 2> patch_a{}, patch_b{};  // semi-axes at the reference load, m
+  std::array<double, 2> normal{}, approach{};  // N, m
+  double outward = 0.0;                        // the wheel's load on the rail toward its outside, N
 };
 
 namespace {
@@ -124,8 +124,8 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
 
 double WheelRailContact::RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
                                         double lateral_rate, const std::array<double, 2>& ratio,
-                                        const std::array<double, 2>& hertz, const RailSprings& springs,
-                                        double guess, RailState* trial) const {
+                                        const std::array<double, 2>& hertz, const RailSprings& springs, double guess,
+                                        RailState* trial) const {
   const double k = springs.lateral, damping = s_.rail_lateral_damping * lateral_rate;
   RailState& st = *trial;
   // the rail giving way outward by u moves the wheel over it by +u in dy
@@ -176,7 +176,8 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
   const std::size_t si = static_cast<std::size_t>(side);
   // spin about the axle a = (-sin(yaw) cos(roll), cos(yaw) cos(roll), sin(roll)) plus roll and yaw rates
   const Vec3 axle(-ax.sin_yaw * ax.cos_roll, ax.cos_yaw * ax.cos_roll, ax.sin_roll);
-  const Vec3 w = (m.omega + m.wheel_spin[si]) * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
+  const Vec3 w =
+      (m.omega + m.wheel_spin[si]) * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
   // the frame turns about its origin on the centre line at rail level
   const Vec3 frame(m.frame_roll_rate, 0.0, m.frame_yaw_rate);
   // the friction law with what varies along the track or in time here
@@ -236,11 +237,21 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     const Creepage cr{r.xi, r.eta, r.spin};
     CreepForce f;
     switch (s_.creep_model) {
-      case CreepModel::kLinearKalker: f = LinearKalker(in, cr); break;
-      case CreepModel::kFastsim: f = Fastsim(in, cr, s_.fastsim); break;
-      case CreepModel::kPolach: f = Polach(in, cr, s_.polach); break;
-      case CreepModel::kMueller: f = Mueller(r.normal, in.friction, cr, s_.mueller_exponent); break;
-      case CreepModel::kMinov: f = Minov(r.normal, in.friction, cr, vref); break;
+      case CreepModel::kLinearKalker:
+        f = LinearKalker(in, cr);
+        break;
+      case CreepModel::kFastsim:
+        f = Fastsim(in, cr, s_.fastsim);
+        break;
+      case CreepModel::kPolach:
+        f = Polach(in, cr, s_.polach);
+        break;
+      case CreepModel::kMueller:
+        f = Mueller(r.normal, in.friction, cr, s_.mueller_exponent);
+        break;
+      case CreepModel::kMinov:
+        f = Minov(r.normal, in.friction, cr, vref);
+        break;
     }
     r.fx = f.fx;
     r.fy = f.fy;
@@ -263,8 +274,9 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetCon
     const double height_rate =
         m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si] - m.wheel_lift_rate[si];
     const double lateral_rate = sign * (m.vy - m.rail_vy[si]);  // toward the rail's outside
-    const RailSprings springs{m.rail_vertical_stiffness[si] > 0.0 ? m.rail_vertical_stiffness[si] : s_.rail_vertical_stiffness,
-                              m.rail_lateral_stiffness[si] > 0.0 ? m.rail_lateral_stiffness[si] : s_.rail_lateral_stiffness};
+    const RailSprings springs{
+        m.rail_vertical_stiffness[si] > 0.0 ? m.rail_vertical_stiffness[si] : s_.rail_vertical_stiffness,
+        m.rail_lateral_stiffness[si] > 0.0 ? m.rail_lateral_stiffness[si] : s_.rail_lateral_stiffness};
     std::array<ContactResult, 2>& wheel = (*out)[si];
     // outer passes: the creep forces of the previous pass (first at the
     // laterally undeflected rail) give the ratios with which the inner
@@ -353,7 +365,8 @@ void WheelRailContact::RestPosition(double load_per_wheel, double y, double* z, 
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;
     const ContactCandidate c =
-        table_.Lookup(static_cast<WheelSide>(side), d.side[static_cast<std::size_t>(side)].scr_scw_m - sign * y, 0.0).tread;
+        table_.Lookup(static_cast<WheelSide>(side), d.side[static_cast<std::size_t>(side)].scr_scw_m - sign * y, 0.0)
+            .tread;
     // the rail spring and the Hertz approach in series under the tread
     const double a_curv = 0.5 * std::max(c[kCurvatureRolling], 1e-6);
     const double b_curv = 0.5 * std::max(c[kCurvatureWheel] + c[kCurvatureRail], 0.02 * a_curv);

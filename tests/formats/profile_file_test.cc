@@ -80,13 +80,11 @@ TEST(ProfileFile, ErrorsNameFileLineAndProblem) {
             std::string::npos);
   EXPECT_NE(Message(std::string(kHeader) + "0 0\n1 nan\n2 0\n3 0\n").find("p.prf:line 4: non-finite"),
             std::string::npos);
-  EXPECT_NE(Message(std::string(kHeader) + "0 0 0\n").find("p.prf:line 3: expected 2 columns"),
-            std::string::npos);
+  EXPECT_NE(Message(std::string(kHeader) + "0 0 0\n").find("p.prf:line 3: expected 2 columns"), std::string::npos);
   EXPECT_NE(Message("0 0\n1 0\n2 0\n3 0\n").find("missing '# kind"), std::string::npos);
   EXPECT_NE(Message("# kind: axle\n").find("kind 'axle'"), std::string::npos);
   EXPECT_NE(Message("# kind: rail\n# units: m\n").find("units 'm' not supported"), std::string::npos);
-  EXPECT_NE(Message(std::string(kHeader) + "0 0\n1 0\n").find("has 2 points (expected at least 4)"),
-            std::string::npos);
+  EXPECT_NE(Message(std::string(kHeader) + "0 0\n1 0\n").find("has 2 points (expected at least 4)"), std::string::npos);
   EXPECT_NE(Message("").find("missing '# kind"), std::string::npos);
 }
 

@@ -46,7 +46,8 @@ TEST(TomlInput, IntegersBooleansAndChoicesAreStrict) {
   // a quoted "true" is not true: it was read as false by a lax reader
   auto flag = [](Table& r) { (void)r.Bool("wheelset", false); };
   EXPECT_EQ(ErrorOf("wheelset = true\n", flag), "");
-  EXPECT_EQ(ErrorOf("wheelset = \"true\"\n", flag), "in.toml:line 1: wheelset must be true or false (unquoted), got a string");
+  EXPECT_EQ(ErrorOf("wheelset = \"true\"\n", flag),
+            "in.toml:line 1: wheelset must be true or false (unquoted), got a string");
   EXPECT_TRUE(Says(ErrorOf("wheelset = 1\n", flag), "must be true or false"));
   auto mode = [](Table& r) { (void)r.Choice("mode", "a", {"a", "b"}); };
   EXPECT_EQ(ErrorOf("mode = \"c\"\n", mode), "in.toml:line 1: mode: expected one of a, b, got 'c'");
@@ -61,8 +62,10 @@ TEST(TomlInput, SectionsOfTheWrongShapeAreRefused) {
   EXPECT_TRUE(Says(ErrorOf("run = 5\n", run), "run must be a table [run], got an integer"));
   auto elements = [](Table& r) { (void)r.Sections("element"); };
   EXPECT_EQ(ErrorOf("[[element]]\n[[element]]\n", elements), "");
-  EXPECT_EQ(ErrorOf("element = 5\n", elements), "in.toml:line 1: element must be a list of tables [[element]], got an integer");
-  EXPECT_TRUE(Says(ErrorOf("element = [1, 2]\n", elements), "element must be a list of tables [[element]], but holds an integer"));
+  EXPECT_EQ(ErrorOf("element = 5\n", elements),
+            "in.toml:line 1: element must be a list of tables [[element]], got an integer");
+  EXPECT_TRUE(Says(ErrorOf("element = [1, 2]\n", elements),
+                   "element must be a list of tables [[element]], but holds an integer"));
   EXPECT_TRUE(Says(ErrorOf("[element]\n", elements), "element must be a list of tables"));
 }
 
@@ -103,8 +106,8 @@ TEST(TomlInput, SyntaxErrorsNameTheLine) {
 
 TEST(TomlInput, OverridesKeepIntegersAndRefuseMalformedOnes) {
   Document doc("in.toml", "[run]\nspeed = 3\n");
-  const auto keys = ApplyOverrides(&doc, {"run.speed=5", "solver.every=20", "run.point=[0, 0, 2]", "run.mode=rest",
-                                          "run.on=true"});
+  const auto keys =
+      ApplyOverrides(&doc, {"run.speed=5", "solver.every=20", "run.point=[0, 0, 2]", "run.mode=rest", "run.on=true"});
   EXPECT_EQ(keys.size(), 5u);
   Table run = doc.Root().Section("run");
   EXPECT_EQ(run.Number("speed"), 5.0);

@@ -28,8 +28,8 @@ void ExpectCleanOutcome(const std::string& text, const std::string& name) {
 
 TEST(ImportFuzz, TruncatedAndMutatedRealFiles) {
   std::mt19937 rng(20261213);
-  const std::vector<std::string> files = {"avg_wheel.whl", "Car7216_0001r.whl", "MBench_S1002_v3.prw",
-                                          "MBench_UIC60_v3.prr", "avg_HR.BAN", "avg_low2.ban",
+  const std::vector<std::string> files = {"avg_wheel.whl",       "Car7216_0001r.whl", "MBench_S1002_v3.prw",
+                                          "MBench_UIC60_v3.prr", "avg_HR.BAN",        "avg_low2.ban",
                                           "MBench_UIC60_v3.ban", "SNX00500.mpt"};
   for (const std::string& f : files) {
     const std::string text = ReadTextFile(testing::ContactRepo() + f);

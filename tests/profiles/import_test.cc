@@ -126,8 +126,7 @@ TEST(Import, TransformationsOfSection_1_4_1_1_7) {
   EXPECT_NEAR(d.z_mm.front(), 1.0, 1e-12);
 }
 
-std::string ImportError(const std::string& text, const std::string& name,
-                        const ImportOptions& o = {}) {
+std::string ImportError(const std::string& text, const std::string& name, const ImportOptions& o = {}) {
   try {
     ImportProfileText(text, name, o);
   } catch (const InputError& e) {
@@ -140,8 +139,7 @@ TEST(Import, MalformedInputNamesFileLineAndProblem) {
   const std::string whl = ReadTextFile(testing::ContactRepo() + "avg_wheel.whl");
   const std::string ban = ReadTextFile(testing::ContactRepo() + "MBench_UIC60_v3.ban");
   // truncated file: fewer rows than XYPoints
-  EXPECT_NE(ImportError(ban.substr(0, ban.size() / 2), "cut.ban").find("truncated: XYPoints=495"),
-            std::string::npos);
+  EXPECT_NE(ImportError(ban.substr(0, ban.size() / 2), "cut.ban").find("truncated: XYPoints=495"), std::string::npos);
   // text in a number column
   std::string bad = whl;
   bad.replace(bad.find("1.60 15.59"), 10, "1.60 abcde");
@@ -155,15 +153,13 @@ TEST(Import, MalformedInputNamesFileLineAndProblem) {
   nan.replace(nan.find("1.60 15.59"), 10, "1.60 nan  ");
   EXPECT_NE(ImportError(nan, "nan.whl").find("nan.whl:line 10:"), std::string::npos);
   // descending y in a .prf
-  EXPECT_NE(ImportError("# kind: wheel\n0 0\n2 0\n1 0\n3 0\n", "d.prf").find("d.prf:line 4"),
-            std::string::npos);
+  EXPECT_NE(ImportError("# kind: wheel\n0 0\n2 0\n1 0\n3 0\n", "d.prf").find("d.prf:line 4"), std::string::npos);
   // plain text without a kind
   EXPECT_NE(ImportError("0 0\n1 0\n2 0\n3 0\n", "p.txt").find("pass --kind"), std::string::npos);
   // empty and header-only files
   EXPECT_NE(ImportError("", "e.whl").find("empty file"), std::string::npos);
   EXPECT_NE(ImportError("#MINIWHEELPROF\nname\n", "h.whl").find("no data rows"), std::string::npos);
-  EXPECT_NE(ImportError("  header.begin\n  type = 1\n  header.end\n", "s.prw").find("truncated"),
-            std::string::npos);
+  EXPECT_NE(ImportError("  header.begin\n  type = 1\n  header.end\n", "s.prw").find("truncated"), std::string::npos);
   EXPECT_NE(ImportError("[FileInfo]\nA=1\n", "m.mpt").find("has 0 profiles"), std::string::npos);
   // all messages are single lines
   EXPECT_EQ(ImportError(bad, "bad.whl").find('\n'), std::string::npos);

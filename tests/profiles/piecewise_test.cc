@@ -27,8 +27,7 @@ TEST(Piecewise, PolynomialDerivatives) {
 }
 
 TEST(Piecewise, SamplingKeepsJointsAndStep) {
-  const PiecewiseProfile p({Section::Line(-10, 0, 0, 0, -0.05, "a"),
-                            Section::Arc(0, 9, 0, -10, 10, +1, "b")});
+  const PiecewiseProfile p({Section::Line(-10, 0, 0, 0, -0.05, "a"), Section::Arc(0, 9, 0, -10, 10, +1, "b")});
   std::vector<double> y, z;
   p.Sample(0.5, y, z);
   ASSERT_GT(y.size(), 30u);

@@ -32,8 +32,10 @@ TEST(RailGenerator, SolutionSatisfiesBothProjectionEquations) {
     EXPECT_NEAR((p.r1_mm - p.r2_mm) * std::sin(g.alpha1) + (p.r2_mm - p.r3_mm) * std::sin(g.alpha2) +
                     p.r3_mm * std::cos(a) + g.h_mm * std::tan(a),
                 p.D_mm / 2, kTol);
-    EXPECT_NEAR(p.r1_mm - ((p.r1_mm - p.r2_mm) * std::cos(g.alpha1) + (p.r2_mm - p.r3_mm) * std::cos(g.alpha2) +
-                           p.r3_mm * std::sin(a)) + g.h_mm,
+    EXPECT_NEAR(p.r1_mm -
+                    ((p.r1_mm - p.r2_mm) * std::cos(g.alpha1) + (p.r2_mm - p.r3_mm) * std::cos(g.alpha2) +
+                     p.r3_mm * std::sin(a)) +
+                    g.h_mm,
                 p.H_mm - p.D_mm / 2 * std::tan(p.beta), kTol);
     EXPECT_NEAR(g.yD, p.D_mm / 2, kTol);
     EXPECT_NEAR(g.yA, p.d_mm / 2, kTol);

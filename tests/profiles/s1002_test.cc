@@ -18,14 +18,12 @@ double F(double S) {
   if (S >= 32.15796) return 1.364323640 - 0.066666667 * S;
   if (S >= -26.0) {
     return 0.0 - 3.358537058e-02 * S + 1.565681624e-03 * std::pow(S, 2) - 2.810427944e-05 * std::pow(S, 3) +
-           5.844240864e-08 * std::pow(S, 4) - 1.562379023e-08 * std::pow(S, 5) +
-           5.309217349e-15 * std::pow(S, 6) - 5.957839843e-12 * std::pow(S, 7) +
-           2.646656573e-13 * std::pow(S, 8);
+           5.844240864e-08 * std::pow(S, 4) - 1.562379023e-08 * std::pow(S, 5) + 5.309217349e-15 * std::pow(S, 6) -
+           5.957839843e-12 * std::pow(S, 7) + 2.646656573e-13 * std::pow(S, 8);
   }
   if (S >= -35.0) {
-    return -4.320221063e+03 - 1.038384026e+03 * S - 1.065501873e+02 * std::pow(S, 2) -
-           6.051367875 * std::pow(S, 3) - 2.054332446e-01 * std::pow(S, 4) -
-           4.169739389e-03 * std::pow(S, 5) - 4.687195829e-05 * std::pow(S, 6) -
+    return -4.320221063e+03 - 1.038384026e+03 * S - 1.065501873e+02 * std::pow(S, 2) - 6.051367875 * std::pow(S, 3) -
+           2.054332446e-01 * std::pow(S, 4) - 4.169739389e-03 * std::pow(S, 5) - 4.687195829e-05 * std::pow(S, 6) -
            2.252755540e-07 * std::pow(S, 7);
   }
   if (S >= -38.426669071) return 16.446 - std::sqrt(13.0 * 13.0 - std::pow(S + 26.210665, 2));
@@ -60,9 +58,9 @@ TEST(S1002, JointsAreContinuousInValueAndSlope) {
 
 TEST(S1002, RunningCircleTreadAndFlangeTip) {
   const PiecewiseProfile p = S1002Definition();
-  EXPECT_NEAR(p.Evaluate(0.0).f, 0.0, 1e-12);        // origin on the running circle
+  EXPECT_NEAR(p.Evaluate(0.0).f, 0.0, 1e-12);              // origin on the running circle
   EXPECT_NEAR(p.Evaluate(-45.0).df, -0.066666667, 1e-12);  // section A: the 1:15 outer tread as published
-  EXPECT_NEAR(p.Evaluate(55.0).f, -28.0, 1e-9);       // section G bottom: flange tip 28 mm
+  EXPECT_NEAR(p.Evaluate(55.0).f, -28.0, 1e-9);            // section G bottom: flange tip 28 mm
 }
 
 TEST(S1002, FlangeDimensionsAreNominal) {
@@ -87,7 +85,7 @@ TEST(S1002, SampledSplineFollowsTheDefinition) {
   const PiecewiseProfile p = S1002Definition();
   for (double y = -59.0; y < 69.0; y += 0.11) EXPECT_NEAR(w.Z(y), p.Evaluate(y).f, 1e-3) << y;
   EXPECT_NEAR(w.Curvature(36.5), -1.0 / 13.0, 0.02 / 13.0);  // root R13: z'' < 0
-  EXPECT_NEAR(w.Curvature(56.0), 1.0 / 12.0, 0.02 / 12.0);  // G: flange tip R12
+  EXPECT_NEAR(w.Curvature(56.0), 1.0 / 12.0, 0.02 / 12.0);   // G: flange tip R12
 }
 
 }  // namespace

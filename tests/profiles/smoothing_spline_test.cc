@@ -38,7 +38,10 @@ TEST(SmoothingSpline, LargeLambdaTendsToLeastSquaresLine) {
   }
   double sy = 0, sz = 0, syy = 0, syz = 0;
   for (int i = 0; i < 50; ++i) {
-    sy += y[i]; sz += z[i]; syy += y[i] * y[i]; syz += y[i] * z[i];
+    sy += y[i];
+    sz += z[i];
+    syy += y[i] * y[i];
+    syz += y[i] * z[i];
   }
   const double b = (50 * syz - sy * sz) / (50 * syy - sy * sy), a = (sz - b * sy) / 50;
   const SmoothingSpline s(y, z, 1e12);

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 fs::path Dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / ("flange_fig_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("flange_fig_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }

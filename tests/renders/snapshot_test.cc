@@ -15,7 +15,6 @@
 #include <iterator>
 #include <set>
 
-
 namespace flange::renders {
 namespace {
 namespace fs = std::filesystem;
@@ -194,7 +193,8 @@ TEST(Snapshot, AntialiasingAveragesSamplesOfTheSameScene) {
   EXPECT_LT(diff / static_cast<double>(one.rgb.size()), 6.0);
   auto distinct = [](const Image& im) {
     std::set<int> colours;
-    for (std::size_t i = 0; i + 2 < im.rgb.size(); i += 3) colours.insert((im.rgb[i] << 16) | (im.rgb[i + 1] << 8) | im.rgb[i + 2]);
+    for (std::size_t i = 0; i + 2 < im.rgb.size(); i += 3)
+      colours.insert((im.rgb[i] << 16) | (im.rgb[i + 1] << 8) | im.rgb[i + 2]);
     return colours.size();
   };
   EXPECT_GT(distinct(three), 2 * distinct(one));
@@ -239,7 +239,8 @@ TEST(Snapshot, ExaggeratedIrregularitiesMoveOnlyTheirRail) {
   for (int y = 0; y < moved.h; ++y)
     for (int x = 0; x < moved.w; ++x) {
       const unsigned char *a = moved.At(x, y), *b = ideal.At(x, y);
-      if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 30) ++(x < moved.w / 2 ? left_half : right_half);
+      if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 30)
+        ++(x < moved.w / 2 ? left_half : right_half);
     }
   EXPECT_GT(right_half, 200);
   EXPECT_LT(left_half, right_half / 20);

@@ -25,7 +25,7 @@ TEST(FrictionElement, IsRegularisedCoulomb) {
   FrictionElement f;
   f.force = 500.0;
   f.velocity = 1e-3;
-  EXPECT_NEAR(f.At(1.0), -500.0, 1e-9);      // sliding: the full force against the motion
+  EXPECT_NEAR(f.At(1.0), -500.0, 1e-9);  // sliding: the full force against the motion
   EXPECT_NEAR(f.At(-1.0), 500.0, 1e-9);
   EXPECT_NEAR(f.At(1e-3), -500.0 * std::tanh(1.0), 1e-12);
   EXPECT_DOUBLE_EQ(f.At(0.0), 0.0);

@@ -27,10 +27,13 @@ fs::path Dir() {
     const std::string flange = FLANGE_CLI, src = FLANGE_SOURCE_DIR;
     for (const std::string& c :
          {flange + " contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " + (dir / "table.h5").string(),
-          flange + " irregularities --spectrum erri-high --length 200 --step 0.25 --lmin 3 --seed 1 -o " + (dir / "irr.h5").string(),
+          flange + " irregularities --spectrum erri-high --length 200 --step 0.25 --lmin 3 --seed 1 -o " +
+              (dir / "irr.h5").string(),
           flange + " track --tangent 50 --curve r=600,h=0.1,p1=20,s=40 -o " + (dir / "track.h5").string(),
-          flange + " run -q " + src + "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "table.h5").string() +
-              " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " + (dir / "res.h5").string()})
+          flange + " run -q " + src +
+              "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "table.h5").string() +
+              " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " +
+              (dir / "res.h5").string()})
       EXPECT_EQ(std::system((c + " > /dev/null").c_str()), 0) << c;
     return dir;
   }();
@@ -53,8 +56,8 @@ Outcomes FuzzFile(const std::string& name, F use, std::size_t stride = 1) {
     for (auto m : {testing::H5Mutation::kDelete, testing::H5Mutation::kHalf, testing::H5Mutation::kNaN,
                    testing::H5Mutation::kTwoD, testing::H5Mutation::kArray, testing::H5Mutation::kString}) {
       if (!testing::Mutate(original, variant, obj, m)) continue;
-      const std::string what = name + " " + obj.path + (obj.attribute.empty() ? "" : " @" + obj.attribute) + " " +
-                               testing::MutationName(m);
+      const std::string what =
+          name + " " + obj.path + (obj.attribute.empty() ? "" : " @" + obj.attribute) + " " + testing::MutationName(m);
       try {
         use(variant);
         ++o.read;
@@ -124,7 +127,8 @@ TEST(H5InputFuzz, ResultsCheck) {
   // the checker reads every dataset: malformed ones are problems it lists,
   // or a refusal; never a crash. Every 25th of the file's ~800 objects (all
   // kinds of them occur in every stretch), so that the test takes seconds.
-  const Outcomes o = FuzzFile("res.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
+  const Outcomes o = FuzzFile(
+      "res.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
   EXPECT_GT(o.read + o.refused, 100);
 }
 

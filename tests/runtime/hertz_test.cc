@@ -25,7 +25,9 @@ TEST(Elliptic, KnownValues) {
 TEST(Hertz, CoefficientsMatchThePublishedTable) {
   // Hertz coefficients m, n versus theta (Timoshenko & Goodier; reproduced
   // in most wheel-rail texts), given to 3 decimals
-  struct Row { double deg, m, n; };
+  struct Row {
+    double deg, m, n;
+  };
   const Row rows[] = {{90, 1.000, 1.000}, {60, 1.486, 0.717}, {30, 2.731, 0.493}};
   for (const Row& r : rows) {
     double m, n;
@@ -99,7 +101,7 @@ TEST(Kalker, AsymptotesJoinTheTable) {
   const KalkerCoefficients t = Kalker(0.1, 0.25), s = Kalker(0.0999, 0.25);
   EXPECT_NEAR(s.c11, std::pow(std::numbers::pi, 2) / 3.0, 1e-12);
   EXPECT_NEAR(s.c11, t.c11, 0.025);  // 3.290 vs 3.31
-  EXPECT_NEAR(s.c22, t.c22, 0.06);  // 2.467 vs 2.52
+  EXPECT_NEAR(s.c22, t.c22, 0.06);   // 2.467 vs 2.52
   EXPECT_NEAR(s.c23, t.c23, 0.03);
   EXPECT_THROW(Kalker(0.0, 0.25), std::invalid_argument);
   EXPECT_THROW(Kalker(1.0, 0.6), std::invalid_argument);

@@ -28,16 +28,22 @@ fs::path Dir() {
     fs::create_directories(dir);
     const std::string flange = FLANGE_CLI;
     EXPECT_EQ(std::system((flange + " contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " +
-                           (dir / "s1002_60e1.h5").string() + " > /dev/null").c_str()), 0);
-    EXPECT_EQ(std::system((flange + " irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o " +
-                           (dir / "erri_high.h5").string() + " > /dev/null").c_str()), 0);
+                           (dir / "s1002_60e1.h5").string() + " > /dev/null")
+                              .c_str()),
+              0);
+    EXPECT_EQ(
+        std::system((flange + " irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o " +
+                     (dir / "erri_high.h5").string() + " > /dev/null")
+                        .c_str()),
+        0);
     return dir;
   }();
   return d;
 }
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -110,13 +116,18 @@ TEST(InputFuzz, FoundCasesAreRefused) {
     return std::string();
   };
   const std::string body = "[[body]]\nname = \"ws\"\nmass = 1\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\n";
-  EXPECT_NE(vehicle_error("body = [1, 2]\n").find("body must be a list of tables [[body]], but holds an integer"), std::string::npos);
-  EXPECT_NE(vehicle_error(body + "wheelset = \"true\"\n").find("body.wheelset must be true or false (unquoted)"), std::string::npos);
-  EXPECT_NE(vehicle_error("element = 5\n" + body + "wheelset = true\n").find("element must be a list of tables"), std::string::npos);
-  EXPECT_NE(vehicle_error("friction = [[1]]\n" + body + "wheelset = true\n").find("friction must be a list of tables"), std::string::npos);
+  EXPECT_NE(vehicle_error("body = [1, 2]\n").find("body must be a list of tables [[body]], but holds an integer"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error(body + "wheelset = \"true\"\n").find("body.wheelset must be true or false (unquoted)"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error("element = 5\n" + body + "wheelset = true\n").find("element must be a list of tables"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error("friction = [[1]]\n" + body + "wheelset = true\n").find("friction must be a list of tables"),
+            std::string::npos);
   const fs::path s = Dir() / "found_scenario.toml";
   auto scenario_error = [&](const std::string& text) {
-    std::ofstream(s, std::ios::trunc) << "[contact]\ntable = \"" << (Dir() / "s1002_60e1.h5").string() << "\"\n" << text;
+    std::ofstream(s, std::ios::trunc) << "[contact]\ntable = \"" << (Dir() / "s1002_60e1.h5").string() << "\"\n"
+                                      << text;
     try {
       ReadScenario(s);
     } catch (const InputError& e) {
@@ -124,12 +135,17 @@ TEST(InputFuzz, FoundCasesAreRefused) {
     }
     return std::string();
   };
-  EXPECT_NE(scenario_error("[[vehicle]]\ntype = \"manchester-vehicle1\"\n").find("vehicle must be a table [vehicle]"), std::string::npos);
-  EXPECT_NE(scenario_error("[[run]]\nspeed = 3\n").find("run must be a table [run]"), std::string::npos);
-  EXPECT_NE(scenario_error("[solver]\nmax_step = 1e-300\n").find("solver.max_step must be 0 (no limit) or at least 1e-06 s"), std::string::npos);
-  EXPECT_NE(scenario_error("[run]\nspeed_kmh = nan\n").find("run.speed_kmh must be a finite number"), std::string::npos);
-  EXPECT_NE(scenario_error("[run]\nduration = 0.6\noutput_step = 0.7\n").find("run.output_step must be in [1e-06, 0.6]"),
+  EXPECT_NE(scenario_error("[[vehicle]]\ntype = \"manchester-vehicle1\"\n").find("vehicle must be a table [vehicle]"),
             std::string::npos);
+  EXPECT_NE(scenario_error("[[run]]\nspeed = 3\n").find("run must be a table [run]"), std::string::npos);
+  EXPECT_NE(
+      scenario_error("[solver]\nmax_step = 1e-300\n").find("solver.max_step must be 0 (no limit) or at least 1e-06 s"),
+      std::string::npos);
+  EXPECT_NE(scenario_error("[run]\nspeed_kmh = nan\n").find("run.speed_kmh must be a finite number"),
+            std::string::npos);
+  EXPECT_NE(
+      scenario_error("[run]\nduration = 0.6\noutput_step = 0.7\n").find("run.output_step must be in [1e-06, 0.6]"),
+      std::string::npos);
   EXPECT_NE(scenario_error("[vehicle]\ntype = \"file\"\nfile = \"none.toml\"\n").find("vehicle.file: no such file"),
             std::string::npos);
 }

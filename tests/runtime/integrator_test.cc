@@ -37,13 +37,15 @@ double WorstErrorOf(const RhsFunction& rhs, std::array<double, 4> x, double (*ex
 }
 
 double WorstError(const IntegratorOptions& o, IntegratorStats* stats = nullptr) {
-  return WorstErrorOf([](double, const double* s, double* d) {
-    for (int k = 0; k < 2; ++k) {
-      d[k] = s[2 + k];
-      d[2 + k] = -kW[k] * kW[k] * s[k] - 2.0 * kZeta[k] * kW[k] * s[2 + k];
-    }
-    return 0;
-  }, {1.0, 1.0, 0.0, 0.0}, Exact, o, stats);
+  return WorstErrorOf(
+      [](double, const double* s, double* d) {
+        for (int k = 0; k < 2; ++k) {
+          d[k] = s[2 + k];
+          d[2 + k] = -kW[k] * kW[k] * s[k] - 2.0 * kZeta[k] * kW[k] * s[2 + k];
+        }
+        return 0;
+      },
+      {1.0, 1.0, 0.0, 0.0}, Exact, o, stats);
 }
 
 TEST(Integrator, BdfFollowsTheDampedOscillator) {
@@ -160,13 +162,15 @@ double ChainExact(int mass, double t) {
 }
 
 double ChainWorstError(const IntegratorOptions& o, IntegratorStats* stats) {
-  return WorstErrorOf([](double, const double* s, double* d) {
-    d[0] = s[2];
-    d[1] = s[3];
-    d[2] = -kK * s[0] - kKc * (s[0] - s[1]) - kC * s[2] - kCc * (s[2] - s[3]);
-    d[3] = -kK * s[1] - kKc * (s[1] - s[0]) - kC * s[3] - kCc * (s[3] - s[2]);
-    return 0;
-  }, {1.0, 0.0, 0.0, 0.0}, ChainExact, o, stats);
+  return WorstErrorOf(
+      [](double, const double* s, double* d) {
+        d[0] = s[2];
+        d[1] = s[3];
+        d[2] = -kK * s[0] - kKc * (s[0] - s[1]) - kC * s[2] - kCc * (s[2] - s[3]);
+        d[3] = -kK * s[1] - kKc * (s[1] - s[0]) - kC * s[3] - kCc * (s[3] - s[2]);
+        return 0;
+      },
+      {1.0, 0.0, 0.0, 0.0}, ChainExact, o, stats);
 }
 
 TEST(Integrator, BlockDiagonalMatrixLeavesTheCouplingToNewton) {
@@ -191,8 +195,10 @@ TEST(Integrator, BlockDiagonalMatrixLeavesTheCouplingToNewton) {
   const double per_step_blocks = static_cast<double>(sk.nonlinear_iterations) / static_cast<double>(sk.steps);
   EXPECT_GT(per_step_blocks, per_step_dense);
   EXPECT_GT(sk.steps, sd.steps);
-  std::printf("coupled chain: error %.2e / %.2e, %ld / %ld steps, Newton iterations per step %.2f / %.2f "
-              "(dense / block-diagonal)\n", ed, ek, sd.steps, sk.steps, per_step_dense, per_step_blocks);
+  std::printf(
+      "coupled chain: error %.2e / %.2e, %ld / %ld steps, Newton iterations per step %.2f / %.2f "
+      "(dense / block-diagonal)\n",
+      ed, ek, sd.steps, sk.steps, per_step_dense, per_step_blocks);
 }
 
 TEST(Integrator, BadLayoutsAreRefused) {

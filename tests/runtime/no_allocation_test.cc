@@ -98,7 +98,8 @@ const ContactTable& Table() {
     g.dy_max_mm = 10.0;
     g.dalpha_max_rad = 0.01;
     g.dalpha_count = 11;
-    return ContactTable(contact::BuildContactTable(contact::testing::Pair("s1002", "60e1", std::atan(1.0 / 40.0)), {}, g));
+    return ContactTable(
+        contact::BuildContactTable(contact::testing::Pair("s1002", "60e1", std::atan(1.0 / 40.0)), {}, g));
   }();
   return t;
 }
@@ -111,7 +112,10 @@ TEST(NoAllocation, TheCounterSeesMallocAndNew) {
   void* volatile p = std::malloc(24);
   std::free(p);
   const long b = NoHeap::Count();
-  { std::vector<double> v(16); v[3] = 1.0; }
+  {
+    std::vector<double> v(16);
+    v[3] = 1.0;
+  }
   Eigen::MatrixXd m = Eigen::MatrixXd::Random(4, 4);
   EXPECT_EQ(b - a, 1);
   EXPECT_GE(NoHeap::Count() - b, 2);  // operator new and Eigen's aligned malloc
@@ -210,7 +214,8 @@ TEST(NoAllocation, IntegratorStepsOfEveryNewtonLayoutAndMethod) {
       base.atol = 1e-6;
       const IntegratorOptions o = v.SolverOptions(base, 1e-3);
       std::vector<double> x = v.InitialState();
-      Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, o, 0.0, x.data());
+      Integrator in(
+          x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, o, 0.0, x.data());
       ASSERT_TRUE(in.Advance(0.01, x.data()));  // first steps, set-up of the solver's own workspace
       const NoHeap guard;
       for (int k = 2; k <= 10; ++k) ASSERT_TRUE(in.Advance(0.005 * k + 0.005, x.data()));

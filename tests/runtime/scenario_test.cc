@@ -1,8 +1,8 @@
 // Tests for runtime/scenario: scenario errors before the run, and a short
 // run whose results file has units and descriptions and no NaN.
 #include "flange/runtime/run_scenario.h"
-#include "run_app.h"
 #include "flange/runtime/scenario_file.h"
+#include "run_app.h"
 
 #include <gtest/gtest.h>
 
@@ -53,11 +53,13 @@ std::string ErrorOf(const std::filesystem::path& p, const std::vector<std::strin
 TEST(Scenario, BadInputIsRefusedBeforeTheRun) {
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\nsped = 3\n")).find("unknown key run.sped"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[solver]\nmax_order = 7\n")).find("solver.max_order"), std::string::npos);
-  EXPECT_NE(ErrorOf(ScenarioFile("[solver]\njacobian = \"sparse\"\n")).find("solver.jacobian: expected one of dense, banded, block-diagonal, got 'sparse'"),
+  EXPECT_NE(ErrorOf(ScenarioFile("[solver]\njacobian = \"sparse\"\n"))
+                .find("solver.jacobian: expected one of dense, banded, block-diagonal, got 'sparse'"),
             std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.jacobian_outer_passes=0"}).find("contact.jacobian_outer_passes"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(ScenarioFile("[vehicle]\nmass = -1\n")).find("vehicle.mass must be > 0, got -1"), std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile("[vehicle]\nmass = -1\n")).find("vehicle.mass must be > 0, got -1"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[wagon]\n")).find("unknown section [wagon]"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.table=missing.h5"}).find("no such file"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[contact.x]\n")).find("unknown key contact.x"), std::string::npos);
@@ -68,7 +70,8 @@ TEST(Scenario, BadInputIsRefusedBeforeTheRun) {
 TEST(Scenario, EveryNewtonMatrixLayoutRunsTheWheelset) {
   // a single wheelset is one body: banded and block-diagonal hold its whole
   // matrix, so the runs take the dense run's steps and peak (to round-off)
-  const auto file = ScenarioFile("[vehicle]\naxle_load = 1e5\n[run]\nspeed = 10\nduration = 0.2\ninitial_lateral = 0.001\n");
+  const auto file =
+      ScenarioFile("[vehicle]\naxle_load = 1e5\n[run]\nspeed = 10\nduration = 0.2\ninitial_lateral = 0.001\n");
   const RunSummary dense = RunScenario(ReadScenario(file), Dir() / "dense.h5");
   for (const char* layout : {"banded", "block-diagonal"}) {
     const Scenario s = ReadScenario(file, {std::string("solver.jacobian=") + layout});
@@ -76,7 +79,8 @@ TEST(Scenario, EveryNewtonMatrixLayoutRunsTheWheelset) {
     EXPECT_EQ(r.status, "completed") << layout;
     EXPECT_NEAR(r.max_lateral, dense.max_lateral, 1e-9) << layout;
     EXPECT_NEAR(static_cast<double>(r.stats.steps), static_cast<double>(dense.stats.steps),
-                0.02 * static_cast<double>(dense.stats.steps)) << layout;
+                0.02 * static_cast<double>(dense.stats.steps))
+        << layout;
   }
 }
 
@@ -100,7 +104,8 @@ TEST(Scenario, ProgressSeesEveryOutputStep) {
       EXPECT_GE(seen[i].wall, seen[i - 1].wall);
     }
   }
-  EXPECT_EQ(FormatRunProgress({5.2, 20.0, 260.0, 50.0, 0.5}), "t 5.20 / 20.00 s, s 260.0 m, v 50.00 m/s, 10.4x real time");
+  EXPECT_EQ(FormatRunProgress({5.2, 20.0, 260.0, 50.0, 0.5}),
+            "t 5.20 / 20.00 s, s 260.0 m, v 50.00 m/s, 10.4x real time");
 }
 
 TEST(Scenario, ShortRunWritesACompleteResultsFile) {
@@ -127,7 +132,8 @@ TEST(Scenario, ShortRunWritesACompleteResultsFile) {
 }
 
 TEST(Scenario, ManchesterVehicle1RunsAndWritesEveryBody) {
-  const Scenario s = ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 30\nduration = 0.1\n"));
+  const Scenario s =
+      ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 30\nduration = 0.1\n"));
   const auto out = Dir() / "vehicle.h5";
   EXPECT_EQ(RunScenario(s, out).status, "completed");
   h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
@@ -143,8 +149,9 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
   // and a later run starts from the saved state
   const auto state = Dir() / "rest_state.h5";
   std::filesystem::remove(state);
-  const Scenario s = ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed_mode = \"rest\"\n"
-                                               "duration = 5\nsave_state = \"rest_state.h5\"\n"));
+  const Scenario s =
+      ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed_mode = \"rest\"\n"
+                                "duration = 5\nsave_state = \"rest_state.h5\"\n"));
   EXPECT_TRUE(s.rest() && s.block_wheelsets);
   const auto out = Dir() / "rest.h5";
   const RunSummary r = RunScenario(s, out);
@@ -161,28 +168,31 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
       const std::string c = "/wheelset" + std::to_string(k) + "/" + side + "/";
       const double n = f.ReadDataset(c + "tread/normal_force").values.back();
       const double beta = f.ReadDataset(c + "tread/contact_angle").values.back();
-      EXPECT_NEAR(f.ReadDataset(c + "leading_force").values.back(), (side[0] == 'l' ? -1.0 : 1.0) * n * std::sin(beta), 1e-6 * n)
+      EXPECT_NEAR(f.ReadDataset(c + "leading_force").values.back(), (side[0] == 'l' ? -1.0 : 1.0) * n * std::sin(beta),
+                  1e-6 * n)
           << k << side;
     }
   ASSERT_TRUE(std::filesystem::exists(state));
   // start at speed from the rest state: the first output is that state
-  const Scenario go = ReadScenario(
-      ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 20\nduration = 0.05\n"
-                   "initial_state = \"rest_state.h5\"\n"));
+  const Scenario go =
+      ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 20\nduration = 0.05\n"
+                                "initial_state = \"rest_state.h5\"\n"));
   const auto out2 = Dir() / "go.h5";
   EXPECT_TRUE(RunScenario(go, out2).ok);
   h5::Reader g(out2, h5::kResultsKind, h5::kResultsVersion);
   for (const char* d : {"/bodies/car_body/z", "/bodies/wheelset_1/z", "/bodies/front_bogie/roll"})
     EXPECT_DOUBLE_EQ(g.ReadDataset(d).values.front(), f.ReadDataset(d).values.back()) << d;
   // a state of another vehicle is refused before the run
-  const Scenario wrong = ReadScenario(ScenarioFile("[vehicle]\ntype = \"file\"\nfile = \"" +
-                                                   (std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml").string() +
-                                                   "\"\n[run]\nspeed = 20\nduration = 0.05\ninitial_state = \"rest_state.h5\"\n"));
+  const Scenario wrong = ReadScenario(
+      ScenarioFile("[vehicle]\ntype = \"file\"\nfile = \"" +
+                   (std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml").string() +
+                   "\"\n[run]\nspeed = 20\nduration = 0.05\ninitial_state = \"rest_state.h5\"\n"));
   try {
     RunScenario(wrong, Dir() / "wrong.h5");
     ADD_FAILURE() << "accepted a state of another vehicle";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("saved for vehicle 'Manchester benchmark Vehicle 1'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("saved for vehicle 'Manchester benchmark Vehicle 1'"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -192,8 +202,9 @@ TEST(Scenario, RailStiffnessAlongTheTrackSetsEachRailsDeflection) {
   // deflection is its load over its rail's stiffness (eq. 1.2), so the left
   // ones sink twice as far; 0.5 % for the loads' small difference
   std::ofstream(Dir() / "stiff.txt") << "# s kz_left kz_right ky_left ky_right\n0 2.2e7 0 0 0\n1000 2.2e7 0 0 0\n";
-  const Scenario s = ReadScenario(ScenarioFile(
-      "rail_stiffness_file = \"stiff.txt\"\n[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.5\n"));
+  const Scenario s =
+      ReadScenario(ScenarioFile("rail_stiffness_file = \"stiff.txt\"\n[vehicle]\ntype = "
+                                "\"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.5\n"));
   const auto out = Dir() / "stiff.h5";
   ASSERT_TRUE(RunScenario(s, out).ok);
   h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
@@ -207,8 +218,9 @@ TEST(Scenario, RailStiffnessAlongTheTrackSetsEachRailsDeflection) {
   }
   // a negative stiffness is refused with its row
   std::ofstream(Dir() / "bad_stiff.txt") << "0 -1 0 0 0\n10 1 0 0 0\n";
-  const Scenario bad = ReadScenario(ScenarioFile(
-      "rail_stiffness_file = \"bad_stiff.txt\"\n[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.1\n"));
+  const Scenario bad =
+      ReadScenario(ScenarioFile("rail_stiffness_file = \"bad_stiff.txt\"\n[vehicle]\ntype = "
+                                "\"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.1\n"));
   try {
     RunScenario(bad, Dir() / "bad.h5");
     ADD_FAILURE() << "accepted a negative stiffness";
@@ -239,8 +251,10 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
   }
   // in time: 0.3 until 0.2 s, falling linearly to 0.1 at 0.3 s (a patch of
   // rain), on both rails: 0.2 at 0.25 s
-  std::ofstream(Dir() / "mu_t.txt") << "0 0.3 0.3 0.3 0.3\n0.2 0.3 0.3 0.3 0.3\n0.3 0.1 0.1 0.1 0.1\n10 0.1 0.1 0.1 0.1\n";
-  const Scenario in_time = ReadScenario(ScenarioFile("friction_file = \"mu_t.txt\"\nfriction_axis = \"time\"\n" + vehicle));
+  std::ofstream(Dir() / "mu_t.txt")
+      << "0 0.3 0.3 0.3 0.3\n0.2 0.3 0.3 0.3 0.3\n0.3 0.1 0.1 0.1 0.1\n10 0.1 0.1 0.1 0.1\n";
+  const Scenario in_time =
+      ReadScenario(ScenarioFile("friction_file = \"mu_t.txt\"\nfriction_axis = \"time\"\n" + vehicle));
   ASSERT_TRUE(RunScenario(in_time, Dir() / "mu_t.h5").ok);
   {
     h5::Reader f(Dir() / "mu_t.h5", h5::kResultsKind, h5::kResultsVersion);
@@ -279,8 +293,9 @@ TEST(Scenario, TrackFileFrictionActsWhenAsked) {
   t.friction_angle_from = {0.5, 0.5};
   t.friction_angle_to = {0.6, 0.6};
   WriteTrackFile(Dir() / "lubricated.h5", t);
-  const std::string body = "[vehicle]\ntype = \"manchester-vehicle1\"\n[track]\nfile = \"lubricated.h5\"\nstart = 20\n"
-                           "[run]\nspeed = 10\nduration = 0.1\n";
+  const std::string body =
+      "[vehicle]\ntype = \"manchester-vehicle1\"\n[track]\nfile = \"lubricated.h5\"\nstart = 20\n"
+      "[run]\nspeed = 10\nduration = 0.1\n";
   for (bool use : {true, false}) {
     const Scenario s = ReadScenario(ScenarioFile(body), {std::string("track.friction=") + (use ? "true" : "false")});
     ASSERT_TRUE(RunScenario(s, Dir() / "lubricated_run.h5").ok);
@@ -292,7 +307,8 @@ TEST(Scenario, TrackFileFrictionActsWhenAsked) {
     }
   }
   // it needs a track file, and excludes a friction file
-  EXPECT_NE(ErrorOf(ScenarioFile("[track]\nfriction = true\n")).find("track.friction needs track.file"), std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile("[track]\nfriction = true\n")).find("track.friction needs track.file"),
+            std::string::npos);
   std::ofstream(Dir() / "mu_any.txt") << "0 0.3 0.3 0.3 0.3\n10 0.3 0.3 0.3 0.3\n";
   EXPECT_NE(ErrorOf(ScenarioFile("friction_file = \"mu_any.txt\"\n" + body), {"track.friction=true"}).find("not both"),
             std::string::npos);
@@ -307,9 +323,11 @@ TEST(Scenario, TableForOtherProfilesThanTheVehicleSaysIsRefused) {
   WriteContactTable(Dir() / "worn.h5", worn);
   const std::string run = "[run]\nspeed = 10\nduration = 0.02\n";
   const std::string file =
-      "type = \"file\"\nfile = \"" + (std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml").string() + "\"";
+      "type = \"file\"\nfile = \"" +
+      (std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml").string() + "\"";
   for (const std::string& type : {std::string("type = \"manchester-vehicle1\""), file}) {
-    const Scenario s = ReadScenario(ScenarioFile(std::string("[vehicle]\n") + type + "\n" + run), {"contact.table=" + (Dir() / "worn.h5").string()});
+    const Scenario s = ReadScenario(ScenarioFile(std::string("[vehicle]\n") + type + "\n" + run),
+                                    {"contact.table=" + (Dir() / "worn.h5").string()});
     std::filesystem::remove(Dir() / "worn_run.h5");
     try {
       RunScenario(s, Dir() / "worn_run.h5");
@@ -318,11 +336,13 @@ TEST(Scenario, TableForOtherProfilesThanTheVehicleSaysIsRefused) {
       const std::string what = e.what();
       EXPECT_NE(what.find("worn.h5"), std::string::npos) << what;
       EXPECT_NE(what.find("wheel profile is 'worn s1002' but vehicle 'Manchester benchmark Vehicle 1' runs on 's1002'"),
-                std::string::npos) << what;
+                std::string::npos)
+          << what;
     }
     EXPECT_FALSE(std::filesystem::exists(Dir() / "worn_run.h5"));
-    const Scenario said = ReadScenario(ScenarioFile(std::string("[vehicle]\n") + type + "\nwheel_profile = \"Worn S1002\"\n" + run),
-                                       {"contact.table=" + (Dir() / "worn.h5").string()});
+    const Scenario said =
+        ReadScenario(ScenarioFile(std::string("[vehicle]\n") + type + "\nwheel_profile = \"Worn S1002\"\n" + run),
+                     {"contact.table=" + (Dir() / "worn.h5").string()});
     EXPECT_TRUE(RunScenario(said, Dir() / "worn_run.h5").ok) << type;
   }
 }
@@ -331,9 +351,10 @@ TEST(Scenario, ControllerPointIsReadAndChecked) {
   // the point must be three numbers, the body one of the vehicle's
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\ncontroller_point = [1, 2]\n")).find("run.controller_point must be [x, y, z]"),
             std::string::npos);
-  const Scenario s = ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\n"
-                                               "duration = 0.05\nspeed_mode = \"controller\"\ncontroller_body = \"bogie 9\"\n"
-                                               "controller_point = [0, 0, 2]\n"));
+  const Scenario s =
+      ReadScenario(ScenarioFile("[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\n"
+                                "duration = 0.05\nspeed_mode = \"controller\"\ncontroller_body = \"bogie 9\"\n"
+                                "controller_point = [0, 0, 2]\n"));
   ASSERT_TRUE(s.controller_point.has_value());
   EXPECT_EQ(s.controller_point->z(), 2.0);
   // the command line sets arrays in TOML's syntax

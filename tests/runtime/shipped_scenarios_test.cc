@@ -47,7 +47,8 @@ fs::path Inputs() {
     const std::string flange = FLANGE_CLI;
     const std::string table = flange + " contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " +
                               (d / "s1002_60e1.h5").string() + " > /dev/null";
-    const std::string irr = flange + " irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o " +
+    const std::string irr = flange +
+                            " irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o " +
                             (d / "erri_high.h5").string() + " > /dev/null";
     EXPECT_EQ(std::system(table.c_str()), 0) << table;
     EXPECT_EQ(std::system(irr.c_str()), 0) << irr;
@@ -59,7 +60,8 @@ fs::path Inputs() {
 // the sampled variables: body motions and wheel forces
 bool Compared(const std::string& path) {
   static const std::regex kPick(
-      "^/(bodies/[^/]+/(y|z|roll|yaw)|wheelset[0-9]+/(y|z|roll|yaw)|wheelset[0-9]+/(left|right)/(Q|Y)|speed|distance)$");
+      "^/(bodies/[^/]+/(y|z|roll|yaw)|wheelset[0-9]+/(y|z|roll|yaw)|wheelset[0-9]+/(left|right)/"
+      "(Q|Y)|speed|distance)$");
   return std::regex_match(path, kPick);
 }
 
@@ -72,8 +74,10 @@ Samples Run(const std::string& name) {
   const fs::path file = kScenarios / (name + ".toml");
   std::ifstream text(file);
   const std::string body((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
-  if (body.find("[irregularities]") != std::string::npos) sets.push_back("irregularities.file=" + (in / "erri_high.h5").string());
-  if (body.find("save_state") != std::string::npos) sets.push_back("run.save_state=" + (in / (name + "_state.h5")).string());
+  if (body.find("[irregularities]") != std::string::npos)
+    sets.push_back("irregularities.file=" + (in / "erri_high.h5").string());
+  if (body.find("save_state") != std::string::npos)
+    sets.push_back("run.save_state=" + (in / (name + "_state.h5")).string());
   const fs::path results = in / (name + ".h5");
   const RunSummary sum = RunScenario(ReadScenario(file, sets), results);
   EXPECT_TRUE(sum.ok) << name << ": " << sum.status;

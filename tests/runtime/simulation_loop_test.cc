@@ -34,7 +34,13 @@ struct Decay {
     options.atol = 1e-12;
   }
   Integrator Make() {
-    return Integrator(1, [](double, const double* a, double* d) { d[0] = -a[0]; return 0; }, options, 0.0, &x);
+    return Integrator(
+        1,
+        [](double, const double* a, double* d) {
+          d[0] = -a[0];
+          return 0;
+        },
+        options, 0.0, &x);
   }
 };
 
@@ -43,8 +49,13 @@ TEST(RunLoop, RecordsEveryOutputAndStopsOnAVerdict) {
   Integrator in = d.Make();
   std::vector<double> times, values;
   RunSummary sum;
-  RunLoop(0.35, 0.1, in, &d.x, [&](double t) { times.push_back(t); values.push_back(d.x); }, [](double) { return Stop{}; },
-          SpeedProfile(2.0), {}, &sum);
+  RunLoop(
+      0.35, 0.1, in, &d.x,
+      [&](double t) {
+        times.push_back(t);
+        values.push_back(d.x);
+      },
+      [](double) { return Stop{}; }, SpeedProfile(2.0), {}, &sum);
   EXPECT_EQ(sum.status, "completed");
   EXPECT_TRUE(sum.ok);
   EXPECT_EQ(sum.simulated, 0.35);
@@ -52,8 +63,12 @@ TEST(RunLoop, RecordsEveryOutputAndStopsOnAVerdict) {
   for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(values[i], std::exp(-times[i]), 1e-8);
   Decay e;
   Integrator again = e.Make();
-  RunLoop(1.0, 0.1, again, &e.x, [](double) {},
-          [&](double t) { return t > 0.25 ? Stop{"below", true} : Stop{}; }, SpeedProfile(2.0), {}, &sum);
+  RunLoop(
+      1.0, 0.1, again, &e.x, [](double) {},
+      [&](double t) {
+        return t > 0.25 ? Stop{"below", true} : Stop{};
+      },
+      SpeedProfile(2.0), {}, &sum);
   EXPECT_EQ(sum.status, "below");
   EXPECT_NEAR(sum.simulated, 0.3, 1e-12);
 }
@@ -64,11 +79,12 @@ TEST(RunLoop, AStopRequestEndsTheRunWhereItIs) {
   RunSummary sum;
   int records = 0;
   std::vector<RunProgress> seen;
-  RunLoop(1.0, 0.1, in, &d.x,
-          [&](double) {
-            if (++records == 4) RequestStop("SIGINT");  // during the output at 0.3 s
-          },
-          [](double) { return Stop{}; }, SpeedProfile(2.0), [&](const RunProgress& p) { seen.push_back(p); }, &sum);
+  RunLoop(
+      1.0, 0.1, in, &d.x,
+      [&](double) {
+        if (++records == 4) RequestStop("SIGINT");  // during the output at 0.3 s
+      },
+      [](double) { return Stop{}; }, SpeedProfile(2.0), [&](const RunProgress& p) { seen.push_back(p); }, &sum);
   ClearStopRequest();
   EXPECT_TRUE(sum.interrupted);
   EXPECT_FALSE(sum.ok);

@@ -9,13 +9,13 @@
 #include <chrono>
 #include <cmath>
 
-#include "flange/contact/table.h"
-#include "profiles/contact/fixtures.h"
-#include "flange/runtime/integrator.h"
-#include "flange/runtime/vehicle_file.h"
-#include "flange/formats/error.h"
 #include <filesystem>
 #include <fstream>
+#include "flange/contact/table.h"
+#include "flange/formats/error.h"
+#include "flange/runtime/integrator.h"
+#include "flange/runtime/vehicle_file.h"
+#include "profiles/contact/fixtures.h"
 
 namespace flange::runtime {
 namespace {
@@ -44,7 +44,8 @@ TEST(Vehicle, StaticWheelLoadsAreTheWeightShares) {
   const VehicleModel m = ManchesterVehicle1(c, 0.0);
   const VehicleDynamics v(m, Table());
   std::vector<double> x = v.InitialState();
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
   ASSERT_TRUE(in.Advance(2.0, x.data())) << in.error();
   const double share = (32000.0 + 2 * 2615.0 + 4 * 1813.0) * m.gravity / 8.0;
   for (int k = 0; k < 4; ++k) {
@@ -64,7 +65,8 @@ TEST(Vehicle, RunsOnTangentTrackAt50MetresPerSecond) {
   const VehicleDynamics v(m, Table());
   std::vector<double> x = v.InitialState();
   x[12 * 3 + 1] = 2e-3;  // front wheelset 2 mm off centre
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
   const auto t0 = std::chrono::steady_clock::now();
   double peak = 0.0;
   for (int k = 1; k <= 400; ++k) {
@@ -97,8 +99,9 @@ TEST(Vehicle, SpeedProfileAcceleratesTheMassAndTheWheelsetsInertia) {
   IntegratorOptions base;
   base.rtol = 1e-6;
   base.atol = 1e-9;
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); },
-                v.SolverOptions(base, 1e-6), 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, v.SolverOptions(base, 1e-6), 0.0,
+      x.data());
   double ramp = 0.0, after = 0.0;
   int n_ramp = 0, n_after = 0;
   for (int k = 1; k <= 1600; ++k) {
@@ -135,8 +138,9 @@ TEST(Vehicle, CouplerForceDrivesTheVehiclesMomentum) {
   IntegratorOptions base;
   base.rtol = 1e-7;
   base.atol = 1e-10;
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); },
-                v.SolverOptions(base, 1e-8), 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, v.SolverOptions(base, 1e-8), 0.0,
+      x.data());
   ASSERT_TRUE(in.Advance(3.0, x.data())) << in.error();
   double p = 0.0;
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
@@ -167,13 +171,15 @@ TEST(Vehicle, TableMustFitTheVehiclesProfilesAndRadius) {
   m.wheel_profile = "S1002";
   EXPECT_EQ(TableMismatch(m, Table()), "");
   m.rail_profile = "uic54";
-  EXPECT_NE(TableMismatch(m, Table()).find("the table's left rail profile is '60e1' but vehicle 'Manchester benchmark "
-                                           "Vehicle 1' runs on 'uic54'"),
+  EXPECT_NE(TableMismatch(m, Table())
+                .find("the table's left rail profile is '60e1' but vehicle 'Manchester benchmark "
+                      "Vehicle 1' runs on 'uic54'"),
             std::string::npos);
   m.rail_profile.clear();
   m.bodies[4].position.z() += 2e-3;  // a wheelset 2 mm higher: a larger wheel than the table's
-  EXPECT_NE(TableMismatch(m, Table()).find("wheelset 'wheelset 2' has its centre at z = 0.4620 m but the table's "
-                                           "wheels have r0 = 0.4600 m"),
+  EXPECT_NE(TableMismatch(m, Table())
+                .find("wheelset 'wheelset 2' has its centre at z = 0.4620 m but the table's "
+                      "wheels have r0 = 0.4600 m"),
             std::string::npos)
       << TableMismatch(m, Table());
 }
@@ -224,7 +230,8 @@ TEST(ForceElements, BipolarVeeCarriesTheBlockAtItsExactSag) {
   IntegratorOptions o;
   o.rtol = 1e-8;
   o.atol = 1e-11;
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
   ASSERT_TRUE(in.Advance(3.0, x.data())) << in.error();
   const double k = 1e6, mg = 1000.0 * 9.81;
   double d = mg / k;
@@ -263,11 +270,12 @@ TEST(ForceElements, SeriesSpringDamperCreepsAtTheDampersRate) {
   o.rtol = 1e-8;
   o.atol = 1e-11;
   o = v.SolverOptions(o, 1e-9);
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
   ASSERT_TRUE(in.Advance(3.0, x.data())) << in.error();
-  EXPECT_NEAR(x[12 + 8], -mg / c, 1e-4 * mg / c);               // sinking speed
+  EXPECT_NEAR(x[12 + 8], -mg / c, 1e-4 * mg / c);  // sinking speed
   const double extension = x[12 + 2], damper = x[24];
-  EXPECT_NEAR(k * (extension - damper), -mg, 1e-4 * mg);        // the spring carries the weight
+  EXPECT_NEAR(k * (extension - damper), -mg, 1e-4 * mg);  // the spring carries the weight
   // the step response's ramp asymptote (Laplace, s -> 0): -(mg/c) t - mg/k + m mg / c^2
   EXPECT_NEAR(extension, -mg / c * 3.0 - mg / k + 1000.0 * mg / (c * c), 1e-6);
   // a damper whose force does not rise with the rate cannot sit in series
@@ -298,7 +306,8 @@ TEST(ForceElements, FrictionHoldsOrSlipsAsCoulombSays) {
     IntegratorOptions o;
     o.rtol = 1e-8;
     o.atol = 1e-11;
-    Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+    Integrator in(
+        x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
     ASSERT_TRUE(in.Advance(0.5, x.data())) << in.error();
     v.Rhs(0.5, x.data(), xdot.data());
     if (ratio > 1.0) {
@@ -348,7 +357,8 @@ TEST(Vehicle, SteadyCurvingBalancesTheUncompensatedAcceleration) {
   track.start = 11.0;  // the rear wheelset on the track's first metre
   const VehicleDynamics v(m, Table(), track);
   std::vector<double> x = v.InitialState();
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
   double mean = 0.0, lateral_front = 0.0;
   int samples = 0;
   for (int k = 1; k <= 1400; ++k) {
@@ -405,7 +415,8 @@ TEST(Vehicle, WheelsetsRideTheVerticalIrregularities) {
   IntegratorOptions o;
   o.rtol = 1e-5;
   o.atol = 1e-8;
-  Integrator in(x.size(), [&](double t, const double* s, double* dd) { return v.Rhs(t, s, dd); }, o, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* dd) { return v.Rhs(t, s, dd); }, o, 0.0, x.data());
   double worst_z = 0.0, worst_roll = 0.0;
   for (int k = 1; k <= 200; ++k) {
     const double t = 0.01 * k;
@@ -437,7 +448,8 @@ TEST(VehicleFile, ShippedManchesterFileMatchesTheBuiltInModel) {
     EXPECT_EQ(f.bodies[i].wheelset, b.bodies[i].wheelset);
   }
   for (const LinearElement& fe : f.elements) {
-    const auto it = std::find_if(b.elements.begin(), b.elements.end(), [&](const LinearElement& e) { return e.name == fe.name; });
+    const auto it =
+        std::find_if(b.elements.begin(), b.elements.end(), [&](const LinearElement& e) { return e.name == fe.name; });
     ASSERT_NE(it, b.elements.end()) << fe.name;
     EXPECT_EQ(fe.body_a, it->body_a) << fe.name;
     EXPECT_EQ(fe.body_b, it->body_b) << fe.name;
@@ -472,7 +484,8 @@ TEST(Vehicle, EccentricWheelsLiftTheWheelsetOnceARevolution) {
   const VehicleDynamics v(m, Table());
   std::vector<double> x = v.InitialState();
   const double z0 = x[2] - ecc.Lift(0.0);
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
   double worst = 0.0;
   for (int k = 1; k <= 150; ++k) {
     const double t = 0.01 * k;
@@ -513,7 +526,8 @@ TEST(VehicleFile, FreeWheelsetRestsOnItsWheels) {
   ASSERT_EQ(m.bodies.size(), 1u);
   const VehicleDynamics v(m, Table());
   std::vector<double> x = v.InitialState();
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
   ASSERT_TRUE(in.Advance(0.5, x.data())) << in.error();
   WheelsetContacts wc;
   v.Contacts(0.0, x.data(), 0, &wc);
@@ -535,16 +549,28 @@ TEST(VehicleFile, BadFilesAreRefusedWithTheLine) {
     }
     return "";
   };
-  const std::string ws = "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n";
-  EXPECT_NE(error("[[body]]\nname = \"b\"\nmass = -5\ninertia = [1, 1, 1]\nposition = [0, 0, 1]\n" + ws).find("mass and inertias must be positive"), std::string::npos);
-  EXPECT_NE(error("[parameters]\nm = \"2 * q\"\n[[body]]\nname = \"b\"\nmass = \"m\"\ninertia = [1, 1, 1]\nposition = [0, 0, 1]\n" + ws).find("unknown name 'q'"), std::string::npos);
-  EXPECT_NE(error(ws + "[[element]]\na = \"w\"\nb = \"nobody\"\npoint = [0, 0, 0]\n").find("unknown body 'nobody'"), std::string::npos);
+  const std::string ws =
+      "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n";
+  EXPECT_NE(error("[[body]]\nname = \"b\"\nmass = -5\ninertia = [1, 1, 1]\nposition = [0, 0, 1]\n" + ws)
+                .find("mass and inertias must be positive"),
+            std::string::npos);
+  EXPECT_NE(error("[parameters]\nm = \"2 * q\"\n[[body]]\nname = \"b\"\nmass = \"m\"\ninertia = [1, 1, 1]\nposition = "
+                  "[0, 0, 1]\n" +
+                  ws)
+                .find("unknown name 'q'"),
+            std::string::npos);
+  EXPECT_NE(error(ws + "[[element]]\na = \"w\"\nb = \"nobody\"\npoint = [0, 0, 0]\n").find("unknown body 'nobody'"),
+            std::string::npos);
   EXPECT_NE(error(ws + "colour = 3\n").find("unknown key"), std::string::npos);
   EXPECT_THROW(ReadVehicleFile(dir / "v.toml", {{"nope", "1"}}, {}, 10.0), InputError);
-  const std::string bip = ws + "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n";
-  EXPECT_NE(error(bip + "stiffness = 1e6\nextension = [0, 1]\nextension_force = [0, 5]\n").find("not both"), std::string::npos);
+  const std::string bip =
+      ws + "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n";
+  EXPECT_NE(error(bip + "stiffness = 1e6\nextension = [0, 1]\nextension_force = [0, 5]\n").find("not both"),
+            std::string::npos);
   EXPECT_NE(error(bip + "extension = [0, 0]\nextension_force = [0, 5]\n").find("must increase"), std::string::npos);
-  EXPECT_NE(error(ws + "[[friction]]\na = \"track\"\nb = \"w\"\npoint = [0, 0, 0]\naxis = \"y\"\nforce = -3\n").find("force must be >= 0"), std::string::npos);
+  EXPECT_NE(error(ws + "[[friction]]\na = \"track\"\nb = \"w\"\npoint = [0, 0, 0]\naxis = \"y\"\nforce = -3\n")
+                .find("force must be >= 0"),
+            std::string::npos);
 }
 
 TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
@@ -555,7 +581,8 @@ TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
          "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
          "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n"
          "stiffness = \"k\"\nrate = [-1, 0, 1]\nrate_force = [-300, 0, 100]\npreload = 50\n"
-         "[[friction]]\nname = \"lenoir\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"z\"\nforce = 800\n";
+         "[[friction]]\nname = \"lenoir\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"z\"\nforce = "
+         "800\n";
   const VehicleModel m = ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
   ASSERT_EQ(m.bipolars.size(), 1u);
   EXPECT_DOUBLE_EQ(m.bipolars[0].force_of_extension.At(1e-3), 2e3);

@@ -66,7 +66,9 @@ TEST(MasslessRail, AtRestTheRailSpringAndHertzCarryTheLoad) {
     const double sign = side == 0 ? 1.0 : -1.0;
     const ContactTableSide& ts = Table().data().side[static_cast<std::size_t>(side)];
     const ContactCandidate k =
-        Table().Lookup(static_cast<WheelSide>(side), ts.scr_scw_m - sign * m.y + w[0].rail_lateral, -sign * m.roll).tread;
+        Table()
+            .Lookup(static_cast<WheelSide>(side), ts.scr_scw_m - sign * m.y + w[0].rail_lateral, -sign * m.roll)
+            .tread;
     const HertzPatch p = Hertz(0.5 * k[kCurvatureRolling], 0.5 * (k[kCurvatureWheel] + k[kCurvatureRail]), w[0].normal);
     EXPECT_NEAR(w[0].penetration / p.penetration, 1.0, 1e-9);
     EXPECT_NEAR(w[0].a / p.a, 1.0, 1e-9);

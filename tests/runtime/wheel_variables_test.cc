@@ -150,7 +150,7 @@ TEST(ContactVariables, WearNumbersFollowTheirDefinitions) {
   const double area = std::numbers::pi * 6e-3 * 4e-3;
   EXPECT_NEAR(v.area, area, 1e-18);
   EXPECT_NEAR(v.pressure, 1.5 * 5e4 / area, 1e-6);  // p0 = 3 N / (2 pi a b)
-  EXPECT_NEAR(v.tgamma, 13.0, 1e-12);                // |(-3e3)(1e-3) + (5e3)(-2e-3)|
+  EXPECT_NEAR(v.tgamma, 13.0, 1e-12);               // |(-3e3)(1e-3) + (5e3)(-2e-3)|
   EXPECT_NEAR(v.wear_index, 13.0 / (area * 1e6), 1e-12);
   EXPECT_NEAR(v.wear_power, 13.0 * 40.0, 1e-12);
   EXPECT_NEAR(v.creepage, std::hypot(1e-3, 2e-3), 1e-18);

@@ -19,8 +19,8 @@
 #include "flange/contact/pair.h"
 #include "flange/contact/simplified_table.h"
 #include "flange/contact/table.h"
-#include "profiles/contact/fixtures.h"
 #include "flange/runtime/integrator.h"
+#include "profiles/contact/fixtures.h"
 
 namespace flange::runtime {
 namespace {
@@ -46,7 +46,8 @@ TEST(WheelsetDynamics, StaticWheelLoadsAreHalfTheWeight) {
   const WheelsetDynamics w(Table(), p);
   std::array<double, WheelsetDynamics::kStates> x = w.InitialState(0.0);
   x[1] += 1e-5;  // start 10 um off equilibrium and let it settle
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
   ASSERT_TRUE(in.Advance(1.0, x.data())) << in.error();
   std::array<std::array<ContactResult, 2>, 2> c;
   w.Contacts(x.data(), &c);
@@ -55,7 +56,7 @@ TEST(WheelsetDynamics, StaticWheelLoadsAreHalfTheWeight) {
     const ContactResult& r = c[static_cast<std::size_t>(side)][0];
     ASSERT_TRUE(r.active);
     EXPECT_NEAR(r.normal * std::cos(r.angle) / half, 1.0, 0.005) << side;  // issue: within 0.5 %
-    EXPECT_FALSE(c[static_cast<std::size_t>(side)][1].active);  // no flange contact
+    EXPECT_FALSE(c[static_cast<std::size_t>(side)][1].active);             // no flange contact
   }
   EXPECT_NEAR(x[0], 0.0, 1e-9);
 }
@@ -169,8 +170,9 @@ std::vector<double> RunLayout(IntegratorOptions::Layout layout, IntegratorStats*
   base.rtol = 1e-6;
   base.atol = 1e-9;
   base.layout = layout;
-  Integrator in(x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); },
-                v.SolverOptions(base, 1e-6), 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, v.SolverOptions(base, 1e-6), 0.0,
+      x.data());
   for (int k = 1; k <= 100; ++k) EXPECT_TRUE(in.Advance(0.005 * k, x.data())) << in.error();
   *stats = in.Stats();
   return x;
@@ -201,9 +203,10 @@ TEST(VehicleDynamics, BandedAndBlockDiagonalJacobiansGiveTheDenseSolution) {
     return static_cast<double>(s.nonlinear_iterations) / static_cast<double>(s.steps);
   };
   EXPECT_LT(per_step(blocks), 1.5 * per_step(dense));
-  std::printf("Vehicle 1, 0.5 s: banded %.1e m, block-diagonal %.1e m from dense; steps %ld / %ld / %ld, "
-              "Newton iterations per step %.2f / %.2f / %.2f (dense / banded / block-diagonal)\n",
-              db, dk, dense.steps, band.steps, blocks.steps, per_step(dense), per_step(band), per_step(blocks));
+  std::printf(
+      "Vehicle 1, 0.5 s: banded %.1e m, block-diagonal %.1e m from dense; steps %ld / %ld / %ld, "
+      "Newton iterations per step %.2f / %.2f / %.2f (dense / banded / block-diagonal)\n",
+      db, dk, dense.steps, band.steps, blocks.steps, per_step(dense), per_step(band), per_step(blocks));
 }
 
 TEST(VehicleDynamics, OnePassJacobianIsCloseToTheFullOne) {
@@ -217,7 +220,8 @@ TEST(VehicleDynamics, OnePassJacobianIsCloseToTheFullOne) {
   // digits per iteration, so 10 % still gains one (and CVODE's modified
   // Newton iteration already works with Jacobians up to 20 steps old).
   for (double shift : {0.0, -7e-3}) {
-    const JacobianCase one = TransitionCase(1, shift), full = TransitionCase(ContactSettings{}.rail_outer_passes, shift);
+    const JacobianCase one = TransitionCase(1, shift),
+                       full = TransitionCase(ContactSettings{}.rail_outer_passes, shift);
     std::vector<double> inc;
     const std::vector<double> a = StructuredJacobian(one, &inc), b = StructuredJacobian(full, &inc);
     const std::size_t n = one.x.size();
@@ -240,7 +244,8 @@ TEST(VehicleDynamics, OnePassJacobianIsCloseToTheFullOne) {
 // stay on its treads (|y| < 5 mm)
 void UpwardCrossings(const WheelsetDynamics& w, std::vector<double>* crossings, IntegratorStats* stats = nullptr) {
   std::array<double, WheelsetDynamics::kStates> x = w.InitialState(1e-3);
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return w.Rhs(t, s, d); }, {}, 0.0, x.data());
   double prev = x[0], t_prev = 0.0;
   const double dt = 0.005;
   for (double t = dt; t <= 20.0 + 1e-9; t += dt) {
@@ -308,7 +313,8 @@ std::vector<double> FreeWheelsetCrossings(double axle_torsion, std::vector<doubl
   o.rtol = 1e-7;
   o.atol = 1e-10;
   o = v->SolverOptions(o, 1e-9);
-  Integrator in(x.size(), [&](double t, const double* s, double* d) { return v->Rhs(t, s, d); }, o, 0.0, x.data());
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v->Rhs(t, s, d); }, o, 0.0, x.data());
   std::vector<double> crossings;
   double prev = x[1];
   for (double t = 0.005; t <= 20.0 + 1e-9; t += 0.005) {
@@ -352,8 +358,10 @@ TEST(WheelsetDynamics, StiffAxleHuntsLikeARigidOneAndIndependentWheelsDoNot) {
   };
   const double rolling = spin(c[1][0]) - spin(c[0][0]);
   EXPECT_NEAR(xi[13] / rolling, 1.0, 0.01);
-  std::printf("axle twist: rigid period %.3f s, stiff %.3f s, independent wheels %zu crossings, twist rate %.4g rad/s "
-              "against %.4g\n", period_rigid, period_stiff, irw.size(), xi[13], rolling);
+  std::printf(
+      "axle twist: rigid period %.3f s, stiff %.3f s, independent wheels %zu crossings, twist rate %.4g rad/s "
+      "against %.4g\n",
+      period_rigid, period_stiff, irw.size(), xi[13], rolling);
 }
 
 TEST(WheelsetDynamics, SimplifiedGeometryTableGivesKlingelsWavelength) {

@@ -44,7 +44,8 @@ TEST(TrackGeometry, ClothoidCurvatureIsLinearAndHeadingIsItsIntegral) {
   // rule on 0.25 m samples of a piecewise linear curvature is exact except
   // in the four samples holding a kink: error <= h^2 |dk| / 8)
   double psi = 0.0;
-  for (std::size_t i = 1; i < g.s.size(); ++i) psi += 0.5 * (g.curvature[i] + g.curvature[i - 1]) * (g.s[i] - g.s[i - 1]);
+  for (std::size_t i = 1; i < g.s.size(); ++i)
+    psi += 0.5 * (g.curvature[i] + g.curvature[i - 1]) * (g.s[i] - g.s[i - 1]);
   EXPECT_NEAR(psi, g.heading.back(), 1e-6);
 }
 
@@ -175,8 +176,10 @@ TEST(Switch, DivergingRouteTurnsByTheSwitchAngle) {
       // the route is measured along its curves (34.913 m), a little longer
       // than the switch's length projected on the main line (34.862 m)
       const double route = g.sections[1].length;
-      EXPECT_NEAR(route, 2.769 + 300.0 * (s.parameters.alpha - s.parameters.beta_n) +
-                             DeriveSwitch(s.parameters).k + s.parameters.m, 1e-9);
+      EXPECT_NEAR(
+          route,
+          2.769 + 300.0 * (s.parameters.alpha - s.parameters.beta_n) + DeriveSwitch(s.parameters).k + s.parameters.m,
+          1e-9);
       EXPECT_NEAR(g.kink_s[0], facing ? 5.0 + 2.769 : 5.0 + route - 2.769, 1e-9);
     }
 }

@@ -33,7 +33,8 @@ TEST(Spectrum, FraClass4MatchesItsDefinition) {
   for (double w : {0.05, 0.3, 1.0, 3.0}) {
     EXPECT_DOUBLE_EQ(s->Psd(kVerticalHalfSum, w), k * av * wc * wc / (w * w * (w * w + wc * wc))) << w;
     EXPECT_DOUBLE_EQ(s->Psd(kLateralHalfSum, w), k * aa * wc * wc / (w * w * (w * w + wc * wc))) << w;
-    EXPECT_DOUBLE_EQ(s->Psd(kVerticalHalfDifference, w), 4 * k * av * wc * wc / ((w * w + wc * wc) * (w * w + ws * ws)));
+    EXPECT_DOUBLE_EQ(s->Psd(kVerticalHalfDifference, w),
+                     4 * k * av * wc * wc / ((w * w + wc * wc) * (w * w + ws * ws)));
     EXPECT_DOUBLE_EQ(s->Psd(kLateralHalfDifference, w), s->Psd(kVerticalHalfDifference, w));
   }
   EXPECT_NE(s->Describe().find("k = 0.25"), std::string::npos);
@@ -166,9 +167,9 @@ TEST(Irregularity, StartRampIsZeroThenLinear) {
   IrregularityChannels c = ZeroChannels(100.0, 0.5);
   for (auto* v : {&c.vertical_left, &c.vertical_right, &c.lateral_left, &c.lateral_right}) v->assign(c.s.size(), 1e-3);
   ApplyStartRamp(c, {10.0, 20.0});
-  EXPECT_EQ(c.vertical_left[20], 0.0);                  // 10 m
-  EXPECT_NEAR(c.lateral_right[40], 0.5e-3, 1e-15);      // 20 m: halfway
-  EXPECT_NEAR(c.vertical_right[60], 1e-3, 1e-15);       // 30 m: full
+  EXPECT_EQ(c.vertical_left[20], 0.0);              // 10 m
+  EXPECT_NEAR(c.lateral_right[40], 0.5e-3, 1e-15);  // 20 m: halfway
+  EXPECT_NEAR(c.vertical_right[60], 1e-3, 1e-15);   // 30 m: full
 }
 
 TEST(Irregularity, DeterministicShapes) {

@@ -1,5 +1,5 @@
-#include "flange/formats/text_fields.h"
 #include "flange/tracks/geometry.h"
+#include "flange/formats/text_fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,8 +108,9 @@ class PointCurve : public ParamCurve {
     std::vector<double> t{0.0};
     for (std::size_t i = 1; i < x.size(); ++i) {
       const double c = std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
-      if (!(c > 0.0)) throw std::invalid_argument("point curve: points " + std::to_string(i) + " and " +
-                                                  std::to_string(i + 1) + " coincide");
+      if (!(c > 0.0))
+        throw std::invalid_argument("point curve: points " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                                    " coincide");
       t.push_back(t.back() + c);
     }
     sx_ = CubicSpline(t, x);
@@ -132,8 +133,8 @@ class PointCurve : public ParamCurve {
 struct Piece {
   enum Kind { kLine, kArc, kClothoid, kParametric, kKink } kind = kLine;
   double length = 0;
-  double k0 = 0, k1 = 0;       // curvature at start / end (analytic pieces)
-  double kink = 0;             // heading jump (kKink)
+  double k0 = 0, k1 = 0;  // curvature at start / end (analytic pieces)
+  double kink = 0;        // heading jump (kKink)
   std::shared_ptr<const ParamCurve> curve;
   std::size_t section = 0;
   // placement, filled while sampling
@@ -336,10 +337,11 @@ TrackGeometry BuildTrack(const TrackLayout& layout) {
               r->Add(s, 0.0);
             }
             if (sec.smoothing > 0.0 && sec.cant != 0.0) {
-              Require(sec.smoothing <= std::min(sec.entry, sec.exit) &&
-                          (sec.steady == 0.0 || sec.smoothing <= sec.steady),
-                      i, "cant smoothing length " + FormatNumber(sec.smoothing) +
-                             " m exceeds the shortest transition or the steady curve");
+              Require(
+                  sec.smoothing <= std::min(sec.entry, sec.exit) && (sec.steady == 0.0 || sec.smoothing <= sec.steady),
+                  i,
+                  "cant smoothing length " + FormatNumber(sec.smoothing) +
+                      " m exceeds the shortest transition or the steady curve");
               Require(sec.entry > 0.0 && sec.exit > 0.0, i, "cant smoothing needs both transitions");
               const double m_in = sec.cant / (s_entry_end - start), m_out = -sec.cant / (s - s_steady_end);
               outer.blends.push_back({start, 0.0, m_in, sec.smoothing});

@@ -15,7 +15,8 @@ constexpr double kPi = std::numbers::pi;
 }  // namespace
 
 IrregularityChannels ZeroChannels(double length, double step) {
-  if (!(step > 0.0) || !(length >= step)) throw std::invalid_argument("length and step must be positive, length >= step");
+  if (!(step > 0.0) || !(length >= step))
+    throw std::invalid_argument("length and step must be positive, length >= step");
   IrregularityChannels c;
   const std::size_t n = static_cast<std::size_t>(std::floor(length / step + 1e-9)) + 1;
   for (std::size_t i = 0; i < n; ++i) c.s.push_back(static_cast<double>(i) * step);
@@ -61,8 +62,9 @@ void ApplyStartRamp(IrregularityChannels& c, const StartRamp& r) {
 
 std::string Deterministic::Describe() const {
   static const char* kNames[] = {"hump", "abs-sin", "lateral", "slump"};
-  return std::string(kNames[kind]) + ": L = " + FormatNumber(wavelength) + " m, H = " + FormatNumber(height) + " m, x0 = " + FormatNumber(start) +
-         " m, dx = " + FormatNumber(right_shift) + " m, N = " + std::to_string(waves);
+  return std::string(kNames[kind]) + ": L = " + FormatNumber(wavelength) + " m, H = " + FormatNumber(height) +
+         " m, x0 = " + FormatNumber(start) + " m, dx = " + FormatNumber(right_shift) +
+         " m, N = " + std::to_string(waves);
 }
 
 Deterministic ParseDeterministic(const std::string& spec) {
@@ -73,14 +75,17 @@ Deterministic ParseDeterministic(const std::string& spec) {
   else if (kind == "abs-sin") d.kind = Deterministic::kAbsSine;
   else if (kind == "lateral") d.kind = Deterministic::kLateral;
   else if (kind == "slump") d.kind = Deterministic::kSlump;
-  else throw std::invalid_argument("deterministic irregularity '" + spec + "': type must be hump, abs-sin, lateral or slump");
+  else
+    throw std::invalid_argument("deterministic irregularity '" + spec +
+                                "': type must be hump, abs-sin, lateral or slump");
   if (colon != std::string::npos) {
     std::size_t start = colon + 1;
     while (start <= spec.size()) {
       const std::size_t comma = spec.find(',', start);
       const std::string item = spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       const std::size_t eq = item.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument("deterministic irregularity: expected key=value, got '" + item + "'");
+      if (eq == std::string::npos)
+        throw std::invalid_argument("deterministic irregularity: expected key=value, got '" + item + "'");
       const std::string key = ToLower(item.substr(0, eq));
       const auto v = ParseNumber(item.substr(eq + 1));
       if (!v) throw std::invalid_argument("deterministic irregularity: " + key + " is not a number");

@@ -17,8 +17,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 using toml_input::Table;
 
 // Bounds that keep a layout finite: beyond them a value is a typing error.
-constexpr double kMaxLength = 1e6;   // m, any section or total
-constexpr double kMaxRadius = 1e7;   // m
+constexpr double kMaxLength = 1e6;  // m, any section or total
+constexpr double kMaxRadius = 1e7;  // m
 
 double Length(Table& t, const char* key, double fallback, bool required = false) {
   if (required && !t.Has(key)) t.Fail("", "missing '" + std::string(key) + "' in " + t.name());
@@ -190,18 +190,21 @@ MeasuredTrack ReadMeasuredTrack(const std::filesystem::path& path, double gauge_
       start = tab + 1;
     }
     if (f.size() != 8)
-      throw InputError(file, AtLine(line_no), "expected 8 tab-separated fields (N0 X Y Z Mark TW DZ Side), got " +
-                                                  std::to_string(f.size()));
+      throw InputError(file, AtLine(line_no),
+                       "expected 8 tab-separated fields (N0 X Y Z Mark TW DZ Side), got " + std::to_string(f.size()));
     double v[6];
     const int cols[6] = {1, 2, 3, 5, 6, 0};
     for (int k = 0; k < 5; ++k) {
       const auto x = ParseNumber(f[static_cast<std::size_t>(cols[k])]);
-      if (!x) throw InputError(file, AtLine(line_no), "field " + std::to_string(cols[k] + 1) + " ('" +
-                                                          std::string(f[static_cast<std::size_t>(cols[k])]) + "') is not a number");
+      if (!x)
+        throw InputError(file, AtLine(line_no),
+                         "field " + std::to_string(cols[k] + 1) + " ('" +
+                             std::string(f[static_cast<std::size_t>(cols[k])]) + "') is not a number");
       v[k] = *x;
     }
     const std::string s = ToLower(f[7]);
-    if (s != "left" && s != "right") throw InputError(file, AtLine(line_no), "Side must be Left or Right, got '" + std::string(f[7]) + "'");
+    if (s != "left" && s != "right")
+      throw InputError(file, AtLine(line_no), "Side must be Left or Right, got '" + std::string(f[7]) + "'");
     X.push_back(v[0]);
     Y.push_back(v[1]);
     Z.push_back(v[2]);
@@ -248,7 +251,8 @@ std::map<std::string, std::string> KeyValues(const std::string& spec, const char
   std::size_t start = 0;
   while (start <= spec.size()) {
     const std::size_t comma = spec.find(',', start);
-    const std::string item(Trim(std::string_view(spec).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    const std::string item(
+        Trim(std::string_view(spec).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (!item.empty()) {
       const std::size_t eq = item.find('=');
       if (eq == std::string::npos) kv[ToLower(item)] = "";
@@ -269,8 +273,10 @@ double Get(std::map<std::string, std::string>& kv, const std::string& key, doubl
     return fallback;
   }
   const auto v = ParseNumber(it->second);
-  if (!v || !std::isfinite(*v)) throw InputError("<command line>", what, key + "=" + it->second + " is not a finite number");
-  if (std::abs(*v) > kMaxRadius) throw InputError("<command line>", what, key + "=" + it->second + " is out of range (|value| <= 1e7)");
+  if (!v || !std::isfinite(*v))
+    throw InputError("<command line>", what, key + "=" + it->second + " is not a finite number");
+  if (std::abs(*v) > kMaxRadius)
+    throw InputError("<command line>", what, key + "=" + it->second + " is out of range (|value| <= 1e7)");
   kv.erase(it);
   return *v;
 }
@@ -301,7 +307,8 @@ std::vector<HorizontalSection> ParseQuickCurve(const std::string& spec) {
   c.smoothing = Get(kv, "smoothing", 0, what);
   const double l0 = Get(kv, "l0", 50, what), l1 = Get(kv, "l1", 50, what);
   if (auto it = kv.find("side"); it != kv.end()) {
-    if (it->second != "right" && it->second != "left") throw InputError("<command line>", what, "side must be right or left");
+    if (it->second != "right" && it->second != "left")
+      throw InputError("<command line>", what, "side must be right or left");
     c.right = it->second == "right";
     kv.erase(it);
   }

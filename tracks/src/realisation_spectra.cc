@@ -20,9 +20,9 @@ RealisationSpectra EstimateSpectra(const IrregularityFileData& d, const std::str
     return n->second;
   };
   if (!d.spectrum_omega.empty())
-    out.target = MakeTableSpectrum(it->second, {d.spectrum_omega, d.spectrum_psd_sum},
-                                   {d.spectrum_psd_difference.empty() ? std::vector<double>{} : d.spectrum_omega,
-                                    d.spectrum_psd_difference});
+    out.target = MakeTableSpectrum(
+        it->second, {d.spectrum_omega, d.spectrum_psd_sum},
+        {d.spectrum_psd_difference.empty() ? std::vector<double>{} : d.spectrum_omega, d.spectrum_psd_difference});
   else {
     const auto diff = d.text.find("difference");
     out.target = MakeSpectrum(it->second, diff == d.text.end() ? "" : diff->second, num("circular") > 0.5);
@@ -38,7 +38,8 @@ RealisationSpectra EstimateSpectra(const IrregularityFileData& d, const std::str
   while (static_cast<double>(out.segment) * step < 4.0 * num("lmax_m")) out.segment <<= 1;
   const std::size_t n = d.s.size() - std::min(from, d.s.size());
   if (out.segment > n / 3)
-    throw InputError(file, "", "record too short for a Welch estimate down to Lmax (need about 12 Lmax after the ramp)");
+    throw InputError(file, "",
+                     "record too short for a Welch estimate down to Lmax (need about 12 Lmax after the ramp)");
   for (int ci = 0; ci < kComponentCount; ++ci) {
     ComponentSpectra c;
     c.component = static_cast<Component>(ci);
@@ -47,7 +48,8 @@ RealisationSpectra EstimateSpectra(const IrregularityFileData& d, const std::str
     const std::vector<double>& l = vertical ? d.vertical_left : d.lateral_left;
     const std::vector<double>& r = vertical ? d.vertical_right : d.lateral_right;
     const double scale = vertical ? sv : sl;
-    for (std::size_t i = from; i < d.s.size(); ++i) c.signal.push_back((sum ? l[i] + r[i] : l[i] - r[i]) / (2.0 * scale));
+    for (std::size_t i = from; i < d.s.size(); ++i)
+      c.signal.push_back((sum ? l[i] + r[i] : l[i] - r[i]) / (2.0 * scale));
     c.has_target = BandVariance(*out.target, c.component, out.omega_min, out.omega_max) > 0.0;
     if (c.has_target) {
       c.estimate = Welch(c.signal, step, out.segment);

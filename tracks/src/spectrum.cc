@@ -1,5 +1,5 @@
-#include "flange/formats/text_fields.h"
 #include "flange/tracks/spectrum.h"
+#include "flange/formats/text_fields.h"
 
 #include <muParser.h>
 
@@ -32,18 +32,24 @@ class Fra : public Spectrum {
   double Psd(Component c, double w) const override {
     const double w2 = w * w, wc2 = wc_ * wc_, ws2 = ws_ * ws_;
     switch (c) {
-      case kVerticalHalfSum: return kK * av_ * wc2 / (w2 * (w2 + wc2));
-      case kLateralHalfSum: return kK * aa_ * wc2 / (w2 * (w2 + wc2));
+      case kVerticalHalfSum:
+        return kK * av_ * wc2 / (w2 * (w2 + wc2));
+      case kLateralHalfSum:
+        return kK * aa_ * wc2 / (w2 * (w2 + wc2));
       case kVerticalHalfDifference:
-      case kLateralHalfDifference: return 4.0 * kK * av_ * wc2 / ((w2 + wc2) * (w2 + ws2));
-      default: return 0.0;
+      case kLateralHalfDifference:
+        return 4.0 * kK * av_ * wc2 / ((w2 + wc2) * (w2 + ws2));
+      default:
+        return 0.0;
     }
   }
   std::string Describe() const override {
-    return "FRA class " + std::to_string(cls_) + " (Hamid et al., FRA 1983), k = 0.25, W in rad/m, S in m^2/(rad/m): "
+    return "FRA class " + std::to_string(cls_) +
+           " (Hamid et al., FRA 1983), k = 0.25, W in rad/m, S in m^2/(rad/m): "
            "vertical half-sum k*Av*Wc^2/(W^2*(W^2+Wc^2)); lateral half-sum k*Aa*Wc^2/(W^2*(W^2+Wc^2)); "
-           "vertical and lateral half-difference 4*k*Av*Wc^2/((W^2+Wc^2)*(W^2+Ws^2)); Av = " + FormatNumber(av_) +
-           " m^2 rad/m, Aa = " + FormatNumber(aa_) + " m^2 rad/m, Ws = " + FormatNumber(ws_) + " rad/m, Wc = " + FormatNumber(wc_) + " rad/m";
+           "vertical and lateral half-difference 4*k*Av*Wc^2/((W^2+Wc^2)*(W^2+Ws^2)); Av = " +
+           FormatNumber(av_) + " m^2 rad/m, Aa = " + FormatNumber(aa_) + " m^2 rad/m, Ws = " + FormatNumber(ws_) +
+           " rad/m, Wc = " + FormatNumber(wc_) + " rad/m";
   }
   std::string Spec() const override { return "fra-" + std::to_string(cls_); }
 
@@ -60,18 +66,23 @@ class Erri : public Spectrum {
     const double w2 = w * w;
     const double base = kWc * kWc / ((w2 + kWr * kWr) * (w2 + kWc * kWc));
     switch (c) {
-      case kVerticalHalfSum: return av_ * base;
-      case kLateralHalfSum: return aa_ * base;
-      case kVerticalHalfDifference: return w2 / (w2 + kWs * kWs) * av_ * base;
-      default: return 0.0;
+      case kVerticalHalfSum:
+        return av_ * base;
+      case kLateralHalfSum:
+        return aa_ * base;
+      case kVerticalHalfDifference:
+        return w2 / (w2 + kWs * kWs) * av_ * base;
+      default:
+        return 0.0;
     }
   }
   std::string Describe() const override {
     return std::string("ERRI B176 ") + (high_ ? "high" : "low") +
            " level, W in rad/m, S in m^2/(rad/m): vertical half-sum Av*Wc^2/((W^2+Wr^2)*(W^2+Wc^2)); lateral "
            "half-sum Aa*Wc^2/((W^2+Wr^2)*(W^2+Wc^2)); vertical half-difference W^2/(W^2+Ws^2) times the vertical "
-           "half-sum (cross-level angle PSD times b^2); lateral half-difference 0; Av = " + FormatNumber(av_) +
-           " m rad, Aa = " + FormatNumber(aa_) + " m rad, Wc = 0.8246, Wr = 0.0206, Ws = 0.438 rad/m";
+           "half-sum (cross-level angle PSD times b^2); lateral half-difference 0; Av = " +
+           FormatNumber(av_) + " m rad, Aa = " + FormatNumber(aa_) +
+           " m rad, Wc = 0.8246, Wr = 0.0206, Ws = 0.438 rad/m";
   }
   std::string Spec() const override { return high_ ? "erri-high" : "erri-low"; }
 
@@ -135,12 +146,13 @@ class ExprPsd : public UserPsd {
     }
     if (!circular_) v /= kTwoPi;
     if (!(v >= 0.0) || !std::isfinite(v))
-      throw std::invalid_argument("spectrum expression '" + expr_ + "' gives " + FormatNumber(v) + " at w = " + FormatNumber(w_));
+      throw std::invalid_argument("spectrum expression '" + expr_ + "' gives " + FormatNumber(v) +
+                                  " at w = " + FormatNumber(w_));
     return v;
   }
   std::string Describe() const override {
-    return "expression S(w) = " + expr_ + (circular_ ? " with w in rad/m, S in m^2/(rad/m)"
-                                                      : " with w in cycles/m, S in m^2/(cycles/m)");
+    return "expression S(w) = " + expr_ +
+           (circular_ ? " with w in rad/m, S in m^2/(rad/m)" : " with w in cycles/m, S in m^2/(cycles/m)");
   }
 
  private:
@@ -181,11 +193,16 @@ class User : public Spectrum {
 
 const char* ComponentName(Component c) {
   switch (c) {
-    case kVerticalHalfSum: return "vertical half-sum";
-    case kLateralHalfSum: return "lateral half-sum";
-    case kVerticalHalfDifference: return "vertical half-difference";
-    case kLateralHalfDifference: return "lateral half-difference";
-    default: return "?";
+    case kVerticalHalfSum:
+      return "vertical half-sum";
+    case kLateralHalfSum:
+      return "lateral half-sum";
+    case kVerticalHalfDifference:
+      return "vertical half-difference";
+    case kLateralHalfDifference:
+      return "lateral half-difference";
+    default:
+      return "?";
   }
 }
 
@@ -198,7 +215,8 @@ PsdTable ReadPsdTable(const std::string& file) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!(x[i] > 0.0) || !(s[i] > 0.0))
       throw InputError(file, "row " + std::to_string(i + 1), "frequency and psd must be positive");
-    if (i > 0 && !(x[i] > x[i - 1])) throw InputError(file, "row " + std::to_string(i + 1), "frequencies must increase");
+    if (i > 0 && !(x[i] > x[i - 1]))
+      throw InputError(file, "row " + std::to_string(i + 1), "frequencies must increase");
     out.omega.push_back(circular ? x[i] : x[i] * kTwoPi);
     out.psd.push_back(circular ? s[i] : s[i] / kTwoPi);
   }

@@ -12,7 +12,8 @@ bool SwitchParameters::IsValid(std::string* error) const {
   };
   if (!(q >= 0.0)) return fail("stock rail overhang q must be >= 0 m");
   if (!(gauge > 0.5 && gauge < 2.0)) return fail("gauge must be between 0.5 and 2 m");
-  if (!(beta_n >= 0.0 && alpha > beta_n && alpha < 0.5)) return fail("angles must satisfy 0 <= beta_n < alpha < 0.5 rad");
+  if (!(beta_n >= 0.0 && alpha > beta_n && alpha < 0.5))
+    return fail("angles must satisfy 0 <= beta_n < alpha < 0.5 rad");
   if (!(r0 > 0.0 && r > 0.0)) return fail("radii R0 and R must be positive");
   if (!(b_r >= 0.0 && b_r < gauge)) return fail("switch deviation b_r must be in [0, gauge)");
   if (!(m >= 0.0)) return fail("frog tail m must be >= 0 m");

@@ -15,9 +15,7 @@ constexpr double kPi = std::numbers::pi;
 
 // uniform in [-pi, pi) from 53 random bits (independent of the library's
 // distribution implementations)
-double Phase(std::mt19937_64& rng) {
-  return (static_cast<double>(rng() >> 11) * 0x1.0p-53) * 2.0 * kPi - kPi;
-}
+double Phase(std::mt19937_64& rng) { return (static_cast<double>(rng() >> 11) * 0x1.0p-53) * 2.0 * kPi - kPi; }
 
 std::size_t FftSize(std::size_t n) {
   std::size_t m = 1;

@@ -65,8 +65,8 @@ ConicityResult En15302(const RrdCurve& c, double a, int n) {
     const double y = r.y1_mm + a * (1.0 - std::cos(t));
     const double w = top - Integral(c, cum, y);
     if (w < -1e-9 * scale)
-      throw std::domain_error("amplitude " + FormatNumber(a, 3) + " mm: dr(y) does not restore the wheelset (W < 0 at y = " +
-                              FormatNumber(y, 3) + " mm)");
+      throw std::domain_error("amplitude " + FormatNumber(a, 3) +
+                              " mm: dr(y) does not restore the wheelset (W < 0 at y = " + FormatNumber(y, 3) + " mm)");
     if (w <= 1e-12 * scale) {
       // dr = 0 over part of the motion: no restoring force, the wavelength is
       // infinite and tan(gamma_e) = 0 (EN 15302 case E4 below 1.7 mm)
@@ -91,7 +91,8 @@ ConicityResult Harmonic(const RrdCurve& c, double a, int n) {
     return s / n;
   };
   if (mean(lo) > 0.0 || mean(hi) < 0.0)
-    throw std::domain_error("amplitude " + FormatNumber(a, 3) + " mm: no centre with zero mean dr inside the data range");
+    throw std::domain_error("amplitude " + FormatNumber(a, 3) +
+                            " mm: no centre with zero mean dr inside the data range");
   ConicityResult r;
   r.amplitude_mm = a;
   r.centre_mm = Bisect(mean, lo, hi);
@@ -138,15 +139,17 @@ ConicityMethod ParseConicityMethod(const std::string& name) {
 
 const char* ConicityMethodName(ConicityMethod m) {
   switch (m) {
-    case ConicityMethod::kEn15302: return "en15302";
-    case ConicityMethod::kHarmonic: return "harmonic";
-    case ConicityMethod::kGauss: return "gauss";
+    case ConicityMethod::kEn15302:
+      return "en15302";
+    case ConicityMethod::kHarmonic:
+      return "harmonic";
+    case ConicityMethod::kGauss:
+      return "gauss";
   }
   return "?";
 }
 
-double GaussSlope(const std::vector<double>& y, const std::vector<double>& v, double interval,
-                  double sigma) {
+double GaussSlope(const std::vector<double>& y, const std::vector<double>& v, double interval, double sigma) {
   if (!(interval > 0.0) || !(sigma > 0.0))
     throw std::invalid_argument("Gauss fit: interval and sigma must be positive");
   const double edge = interval * (1.0 - 1e-9);
@@ -173,8 +176,10 @@ ConicityResult EquivalentConicity(const RrdCurve& curve, double a, const Conicit
   if (!(a > 0.0)) throw std::invalid_argument("amplitude must be positive");
   if (o.quadrature_points < 16) throw std::invalid_argument("quadrature needs at least 16 points");
   switch (o.method) {
-    case ConicityMethod::kEn15302: return En15302(curve, a, o.quadrature_points);
-    case ConicityMethod::kHarmonic: return Harmonic(curve, a, o.quadrature_points);
+    case ConicityMethod::kEn15302:
+      return En15302(curve, a, o.quadrature_points);
+    case ConicityMethod::kHarmonic:
+      return Harmonic(curve, a, o.quadrature_points);
     case ConicityMethod::kGauss: {
       // resample at 0.01 mm so that the weights follow the normal density
       if (-a < curve.y_mm.front() || a > curve.y_mm.back())

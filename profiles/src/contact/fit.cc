@@ -35,18 +35,15 @@ ceres::Solver::Options QuietOptions() {
 
 }  // namespace
 
-LineFit WeightedLineFit(const std::vector<double>& x, const std::vector<double>& v,
-                        const std::vector<double>& w) {
-  if (x.size() != v.size() || x.size() != w.size())
-    throw std::invalid_argument("line fit: x, v and w differ in size");
+LineFit WeightedLineFit(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& w) {
+  if (x.size() != v.size() || x.size() != w.size()) throw std::invalid_argument("line fit: x, v and w differ in size");
   double p[2] = {0.0, 0.0};
   ceres::Problem problem;
   int used = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!(w[i] > 0.0)) continue;
     problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<LineResidual, 1, 2>(new LineResidual(x[i], v[i], std::sqrt(w[i]))),
-        nullptr, p);
+        new ceres::AutoDiffCostFunction<LineResidual, 1, 2>(new LineResidual(x[i], v[i], std::sqrt(w[i]))), nullptr, p);
     ++used;
   }
   if (used < 2) throw std::invalid_argument("line fit needs at least two weighted points");
@@ -59,12 +56,10 @@ LineFit WeightedLineFit(const std::vector<double>& x, const std::vector<double>&
   return {p[0], p[1], summary.IsSolutionUsable()};
 }
 
-bool SolveTwo(const std::function<bool(const double* x, double* residual)>& residuals, double x[2],
-              double tolerance) {
+bool SolveTwo(const std::function<bool(const double* x, double* residual)>& residuals, double x[2], double tolerance) {
   ceres::Problem problem;
   problem.AddResidualBlock(
-      new ceres::NumericDiffCostFunction<TwoResidual, ceres::CENTRAL, 2, 2>(new TwoResidual(&residuals)),
-      nullptr, x);
+      new ceres::NumericDiffCostFunction<TwoResidual, ceres::CENTRAL, 2, 2>(new TwoResidual(&residuals)), nullptr, x);
   ceres::Solver::Options o = QuietOptions();
   o.max_num_iterations = 50;
   o.function_tolerance = 1e-20;

@@ -7,8 +7,10 @@
 namespace flange::contact {
 
 NearestPoints::NearestPoints(const SideSetup& side, const ContactCriteria& criteria)
-    : side_(side), criteria_(criteria),
-      cos_a_(std::cos(side.inclination_rad)), sin_a_(std::sin(side.inclination_rad)) {}
+    : side_(side),
+      criteria_(criteria),
+      cos_a_(std::cos(side.inclination_rad)),
+      sin_a_(std::sin(side.inclination_rad)) {}
 
 bool NearestPoints::Evaluate(double y_rail, double dy, double dalpha, PointPair* out) const {
   const Profile& wheel = *side_.wheel;
@@ -51,11 +53,17 @@ double NearestPoints::Polish(double lo, double hi, double dy, double dalpha) con
   double f1 = f(x1), f2 = f(x2);
   while (b - a > criteria_.tolerance_mm) {
     if (f1 <= f2) {
-      b = x2; x2 = x1; f2 = f1;
-      x1 = b - kInvPhi * (b - a); f1 = f(x1);
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - kInvPhi * (b - a);
+      f1 = f(x1);
     } else {
-      a = x1; x1 = x2; f1 = f2;
-      x2 = a + kInvPhi * (b - a); f2 = f(x2);
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + kInvPhi * (b - a);
+      f2 = f(x2);
     }
   }
   return 0.5 * (a + b);
@@ -63,8 +71,7 @@ double NearestPoints::Polish(double lo, double hi, double dy, double dalpha) con
 
 ContactPoint NearestPoints::Describe(double y_rail, double dy, double dalpha) const {
   PointPair p;
-  if (!Evaluate(y_rail, dy, dalpha, &p))
-    throw std::invalid_argument("rail point outside the wheel profile");
+  if (!Evaluate(y_rail, dy, dalpha, &p)) throw std::invalid_argument("rail point outside the wheel profile");
   const SplineValue r = side_.rail->Evaluate(y_rail);
   const SplineValue w = side_.wheel->Evaluate(p.y_wheel);
   ContactPoint c;
@@ -100,8 +107,8 @@ std::vector<ContactPoint> NearestPoints::Minima(double dy, double dalpha) const 
     if (y >= rail.y_max()) break;
   }
   if (ys.size() < 3)
-    throw std::invalid_argument("wheel and rail profiles do not overlap laterally at dy = " +
-                                std::to_string(dy) + " mm");
+    throw std::invalid_argument("wheel and rail profiles do not overlap laterally at dy = " + std::to_string(dy) +
+                                " mm");
   const double lo_edge = ys.front(), hi_edge = ys.back();
   std::vector<ContactPoint> out;
   const std::size_t m = ys.size();

@@ -30,9 +30,9 @@ FlangeContact FindFlangeContact(const WheelsetGeometry& g, Side side, double y_m
   const std::size_t before = static_cast<std::size_t>(t.jump - 1), after = static_cast<std::size_t>(t.jump);
   const ContactPoint& tread = steps[before][static_cast<std::size_t>(t.tread[before])];
   const ContactPoint& flange = steps[after][static_cast<std::size_t>(t.flange[after])];
-  const CriticalPosition c = RefineCritical(
-      [&](double s) { return g.SideMinima(side, sign * s, roll); }, static_cast<double>(before) * step,
-      static_cast<double>(after) * step, tread, flange, 1e-6);
+  const CriticalPosition c =
+      RefineCritical([&](double s) { return g.SideMinima(side, sign * s, roll); }, static_cast<double>(before) * step,
+                     static_cast<double>(after) * step, tread, flange, 1e-6);
   f.found = true;
   f.clearance_mm = c.s;
   f.tread = c.tread;

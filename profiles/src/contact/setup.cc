@@ -16,10 +16,8 @@ bool SideValid(const SideSetup& s, const char* name, std::string* error) {
   };
   if (!s.wheel) return fail("no wheel profile");
   if (!s.rail) return fail("no rail profile");
-  if (s.wheel->kind() != ProfileKind::kWheel)
-    return fail("profile '" + s.wheel->name() + "' is not a wheel profile");
-  if (s.rail->kind() != ProfileKind::kRail)
-    return fail("profile '" + s.rail->name() + "' is not a rail profile");
+  if (s.wheel->kind() != ProfileKind::kWheel) return fail("profile '" + s.wheel->name() + "' is not a wheel profile");
+  if (s.rail->kind() != ProfileKind::kRail) return fail("profile '" + s.rail->name() + "' is not a rail profile");
   if (!std::isfinite(s.inclination_rad) || std::abs(s.inclination_rad) > 0.2)
     return fail("rail inclination must be within +-0.2 rad, got " + std::to_string(s.inclination_rad));
   if (!std::isfinite(s.scr_scw_mm) || std::abs(s.scr_scw_mm) > 50.0)
@@ -37,8 +35,8 @@ bool WheelsetSetup::IsValid(std::string* error) const {
   }
   if (!(running_circles_mm > 500.0 && running_circles_mm < 3000.0)) {
     if (error)
-      *error = "distance between running circles must be between 500 and 3000 mm, got " +
-               std::to_string(running_circles_mm);
+      *error =
+          "distance between running circles must be between 500 and 3000 mm, got " + std::to_string(running_circles_mm);
     return false;
   }
   return true;
@@ -83,8 +81,8 @@ double RunningCirclesFromBackToBack(double back_to_back_mm, double tape_offset_m
   return back_to_back_mm + 2.0 * tape_offset_mm;
 }
 
-double ScrScwFromGauge(double gauge_mm, double back_to_back_mm, const Profile& rail,
-                       double inclination_rad, double tape_offset_mm) {
+double ScrScwFromGauge(double gauge_mm, double back_to_back_mm, const Profile& rail, double inclination_rad,
+                       double tape_offset_mm) {
   const double lr = gauge_mm + 2.0 * GaugePointMm(rail, inclination_rad);
   return (lr - RunningCirclesFromBackToBack(back_to_back_mm, tape_offset_mm)) / 2.0;
 }

@@ -36,11 +36,15 @@ bool SimplifiedGeometry::IsValid(std::string* why) const {
   };
   if (!(lambda > 0.0 && lambda < 1.0)) return fail("lambda (equivalent conicity) must lie in (0, 1)");
   if (!std::isfinite(epsilon)) return fail("epsilon must be finite");
-  if (!(flange_clearance_m > 0.0 && flange_clearance_m < range_m)) return fail("the flange clearance must lie in (0, range)");
-  if (!(flange_angle_rad > std::atan(lambda) && flange_angle_rad < 1.5)) return fail("the flange angle must lie between the tread's and 86 degrees");
-  if (!(r0_m > 0.0 && running_circles_m > 0.0 && crown_radius_m > 0.0 && gauge_corner_radius_m > 0.0 && flange_height_m > 0.0))
+  if (!(flange_clearance_m > 0.0 && flange_clearance_m < range_m))
+    return fail("the flange clearance must lie in (0, range)");
+  if (!(flange_angle_rad > std::atan(lambda) && flange_angle_rad < 1.5))
+    return fail("the flange angle must lie between the tread's and 86 degrees");
+  if (!(r0_m > 0.0 && running_circles_m > 0.0 && crown_radius_m > 0.0 && gauge_corner_radius_m > 0.0 &&
+        flange_height_m > 0.0))
     return fail("radii, running-circle distance and flange height must be positive");
-  if (!(step_m > 0.0 && range_m > 10.0 * step_m)) return fail("the offset step must be positive and well below the range");
+  if (!(step_m > 0.0 && range_m > 10.0 * step_m))
+    return fail("the offset step must be positive and well below the range");
   return true;
 }
 
@@ -89,7 +93,9 @@ ContactTableData BuildSimplifiedTable(const SimplifiedGeometry& g) {
       w.y_mm.push_back(y);
       w.z_mm.push_back(-g.lambda * y);
     }
-    for (auto [y, z] : {std::pair{root, -g.lambda * root}, {tip, -g.flange_height_m * 1e3}, {tip + 3.0, -g.flange_height_m * 1e3},
+    for (auto [y, z] : {std::pair{root, -g.lambda * root},
+                        {tip, -g.flange_height_m * 1e3},
+                        {tip + 3.0, -g.flange_height_m * 1e3},
                         {tip + 10.0, 0.0}}) {
       w.y_mm.push_back(y);
       w.z_mm.push_back(z);

@@ -1,5 +1,5 @@
-#include "flange/formats/text_fields.h"
 #include "flange/contact/table.h"
+#include "flange/formats/text_fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,17 +69,16 @@ void FillRow(ContactSlot& slot, const ContactSlot& fallback, std::size_t row, st
   }
 }
 
-ContactTableSide BuildSide(Side s, const WheelsetSetup& setup, const ContactCriteria& criteria,
-                           const TableGrid& grid, const std::function<void(double)>& tick) {
+ContactTableSide BuildSide(Side s, const WheelsetSetup& setup, const ContactCriteria& criteria, const TableGrid& grid,
+                           const std::function<void(double)>& tick) {
   const SideSetup& ss = setup.side(s);
   const NearestPoints np(ss, criteria);
   ContactTableSide out;
   const int ny = static_cast<int>(std::lround((grid.dy_max_mm - grid.dy_min_mm) / grid.dy_step_mm)) + 1;
   for (int i = 0; i < ny; ++i) out.dy_m.push_back((ss.scr_scw_mm + grid.dy_min_mm + i * grid.dy_step_mm) * 1e-3);
   for (int j = 0; j < grid.dalpha_count; ++j)
-    out.dalpha_rad.push_back(grid.dalpha_count == 1 ? 0.0
-                                                    : -grid.dalpha_max_rad + 2.0 * grid.dalpha_max_rad * j /
-                                                                                 (grid.dalpha_count - 1));
+    out.dalpha_rad.push_back(
+        grid.dalpha_count == 1 ? 0.0 : -grid.dalpha_max_rad + 2.0 * grid.dalpha_max_rad * j / (grid.dalpha_count - 1));
   const std::size_t na = out.dalpha_rad.size(), n = static_cast<std::size_t>(ny);
   for (ContactSlot* slot : {&out.tread, &out.flange}) {
     for (auto& f : slot->field) f.assign(na * n, 0.0);
@@ -103,8 +102,8 @@ ContactTableSide BuildSide(Side s, const WheelsetSetup& setup, const ContactCrit
       try {
         steps[k] = np.Minima(dy, da);
       } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(side_name + " side, dy = " + FormatNumber(dy, 4) + " mm, dalpha = " + FormatNumber(da, 4) + " rad: " +
-                                    e.what() + " (narrow the dy grid)");
+        throw std::invalid_argument(side_name + " side, dy = " + FormatNumber(dy, 4) + " mm, dalpha = " +
+                                    FormatNumber(da, 4) + " rad: " + e.what() + " (narrow the dy grid)");
       }
       double lowest = 1e300;
       bool edge = false;
@@ -115,12 +114,13 @@ ContactTableSide BuildSide(Side s, const WheelsetSetup& setup, const ContactCrit
         }
       const double tip_y0 = dy + tip_y * std::cos(da) - tip_z * std::sin(da);
       if (tip_y0 < gauge_y)
-        throw std::invalid_argument(side_name + " side, dy = " + FormatNumber(dy, 4) + " mm, dalpha = " + FormatNumber(da, 4) +
-                                    " rad: the flange tip (SCR0 y = " + FormatNumber(tip_y0, 4) +
+        throw std::invalid_argument(side_name + " side, dy = " + FormatNumber(dy, 4) + " mm, dalpha = " +
+                                    FormatNumber(da, 4) + " rad: the flange tip (SCR0 y = " + FormatNumber(tip_y0, 4) +
                                     " mm) is over the rail head (gauge point at " + FormatNumber(gauge_y, 4) +
                                     " mm): the wheel is derailed there; raise --dy-min");
       if (edge)
-        throw std::invalid_argument(side_name + " side, dy = " + FormatNumber(dy, 4) + " mm, dalpha = " + FormatNumber(da, 4) +
+        throw std::invalid_argument(side_name + " side, dy = " + FormatNumber(dy, 4) +
+                                    " mm, dalpha = " + FormatNumber(da, 4) +
                                     " rad: the contact lies at the end of the common extent of the wheel and rail "
                                     "profiles; the grid exceeds the profiles (narrow --dy-min/--dy-max)");
     }
@@ -153,8 +153,8 @@ ContactTableSide BuildSide(Side s, const WheelsetSetup& setup, const ContactCrit
 
 }  // namespace
 
-ContactTableData BuildContactTable(const WheelsetSetup& setup, const ContactCriteria& criteria,
-                                   const TableGrid& grid, const std::function<void(double)>& progress) {
+ContactTableData BuildContactTable(const WheelsetSetup& setup, const ContactCriteria& criteria, const TableGrid& grid,
+                                   const std::function<void(double)>& progress) {
   std::string why;
   if (!setup.IsValid(&why)) throw std::invalid_argument(why);
   if (!criteria.IsValid(&why)) throw std::invalid_argument(why);

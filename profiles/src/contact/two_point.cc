@@ -30,8 +30,7 @@ int NearestTo(const std::vector<ContactPoint>& m, double y_rail, int skip, doubl
 
 }  // namespace
 
-TwoPointTrack TrackTwoPoint(const std::vector<std::vector<ContactPoint>>& steps,
-                            const ContactCriteria& criteria) {
+TwoPointTrack TrackTwoPoint(const std::vector<std::vector<ContactPoint>>& steps, const ContactCriteria& criteria) {
   const int n = static_cast<int>(steps.size());
   TwoPointTrack t;
   t.tread.assign(static_cast<std::size_t>(n), -1);
@@ -40,8 +39,10 @@ TwoPointTrack TrackTwoPoint(const std::vector<std::vector<ContactPoint>>& steps,
   for (int i = 0; i < n; ++i) low[static_cast<std::size_t>(i)] = Lowest(steps[static_cast<std::size_t>(i)]);
   // jump criterion: y_r,i - y_r,i-1 > eta_y and n_y / n_z > eta_n
   for (int i = 1; i < n && t.jump < 0; ++i) {
-    const ContactPoint& prev = steps[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(low[static_cast<std::size_t>(i - 1)])];
-    const ContactPoint& cur = steps[static_cast<std::size_t>(i)][static_cast<std::size_t>(low[static_cast<std::size_t>(i)])];
+    const ContactPoint& prev =
+        steps[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(low[static_cast<std::size_t>(i - 1)])];
+    const ContactPoint& cur =
+        steps[static_cast<std::size_t>(i)][static_cast<std::size_t>(low[static_cast<std::size_t>(i)])];
     if (cur.y_rail - prev.y_rail > criteria.eta_y_mm && std::tan(cur.angle) > criteria.eta_n) t.jump = i;
   }
   const int split = t.jump < 0 ? n : t.jump;
@@ -55,22 +56,24 @@ TwoPointTrack TrackTwoPoint(const std::vector<std::vector<ContactPoint>>& steps,
     const int prev = t.tread[static_cast<std::size_t>(i - 1)];
     if (prev < 0) break;
     const double y = steps[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(prev)].y_rail;
-    t.tread[static_cast<std::size_t>(i)] = NearestTo(steps[static_cast<std::size_t>(i)], y, low[static_cast<std::size_t>(i)], reach);
+    t.tread[static_cast<std::size_t>(i)] =
+        NearestTo(steps[static_cast<std::size_t>(i)], y, low[static_cast<std::size_t>(i)], reach);
   }
   for (int i = t.jump - 1; i >= 0; --i) {
     const int next = t.flange[static_cast<std::size_t>(i + 1)];
     if (next < 0) break;
     const double y = steps[static_cast<std::size_t>(i + 1)][static_cast<std::size_t>(next)].y_rail;
     const int k = NearestTo(steps[static_cast<std::size_t>(i)], y, low[static_cast<std::size_t>(i)], reach);
-    if (k >= 0 && std::tan(steps[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].angle) <= criteria.eta_n) break;
+    if (k >= 0 && std::tan(steps[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].angle) <= criteria.eta_n)
+      break;
     t.flange[static_cast<std::size_t>(i)] = k;
   }
   return t;
 }
 
-CriticalPosition RefineCritical(const std::function<std::vector<ContactPoint>(double)>& minima,
-                                double s_before, double s_after, const ContactPoint& tread,
-                                const ContactPoint& flange, double tolerance) {
+CriticalPosition RefineCritical(const std::function<std::vector<ContactPoint>(double)>& minima, double s_before,
+                                double s_after, const ContactPoint& tread, const ContactPoint& flange,
+                                double tolerance) {
   CriticalPosition c;
   c.tread = tread;
   c.flange = flange;

@@ -90,7 +90,8 @@ void Transform(RawProfile& r, const ImportOptions& o) {
   if (o.reflect_y) t += "reflect y; ";
   if (o.reflect_z) t += "reflect z; ";
   if (o.rotate_rad != 0.0) t += "rotate " + FormatNumber(o.rotate_rad) + " rad; ";
-  if (o.move_y_mm != 0.0 || o.move_z_mm != 0.0) t += "move (" + FormatNumber(o.move_y_mm) + ", " + FormatNumber(o.move_z_mm) + ") mm; ";
+  if (o.move_y_mm != 0.0 || o.move_z_mm != 0.0)
+    t += "move (" + FormatNumber(o.move_y_mm) + ", " + FormatNumber(o.move_z_mm) + ") mm; ";
   if (!t.empty()) r.meta.Set("transform", t.substr(0, t.size() - 2));
 }
 
@@ -127,7 +128,10 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
   } else {
     double best = INFINITY;
     for (std::size_t i = 0; i < n; ++i) {
-      if (std::abs(r.y_mm[i]) < best) { best = std::abs(r.y_mm[i]); a = i; }
+      if (std::abs(r.y_mm[i]) < best) {
+        best = std::abs(r.y_mm[i]);
+        a = i;
+      }
     }
   }
   // point order so that y increases at the anchor
@@ -141,8 +145,7 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
   // equal y (rounded measurements) does not end the run; merged below
   std::size_t lo = a, hi = a;
   auto step_ok = [&](std::size_t i, std::size_t j) {  // j follows i in y order
-    return r.y_mm[j] > r.y_mm[i] ||
-           (r.y_mm[j] == r.y_mm[i] && std::abs(r.z_mm[j] - r.z_mm[i]) <= kDuplicateTolMm);
+    return r.y_mm[j] > r.y_mm[i] || (r.y_mm[j] == r.y_mm[i] && std::abs(r.z_mm[j] - r.z_mm[i]) <= kDuplicateTolMm);
   };
   // A curve that turns back (a flange's back, a worn overhang) goes on the
   // other way and is trimmed there. Rows out of order (a measuring glitch,
@@ -170,8 +173,8 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
     lo = j;
   }
   if (lo > 0 || hi + 1 < n) {
-    r.meta.Set("trimmed_points", std::to_string(lo) + " before, " + std::to_string(n - 1 - hi) +
-                                     " after the part where y increases");
+    r.meta.Set("trimmed_points",
+               std::to_string(lo) + " before, " + std::to_string(n - 1 - hi) + " after the part where y increases");
   }
   if (hi - lo + 1 < 4) {
     throw InputError(file, r.line.empty() ? "" : AtLine(r.line[a]),
@@ -198,10 +201,9 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
   MergeDuplicates(r);
 }
 
-
 // y where the flank on one side (dir = +1 / -1 from `from`) first drops below `level`.
-bool FlankCrossing(const std::vector<double>& y, const std::vector<double>& z, std::size_t from,
-                   int dir, double level, double* out) {
+bool FlankCrossing(const std::vector<double>& y, const std::vector<double>& z, std::size_t from, int dir, double level,
+                   double* out) {
   for (std::size_t i = from;;) {
     const std::size_t j = dir > 0 ? i + 1 : i - 1;
     if ((dir > 0 && j >= y.size()) || (dir < 0 && i == 0)) return false;
@@ -222,8 +224,9 @@ void Align(RawProfile& r, ProfileKind kind, const std::string& file) {
   double dy = 0.0;
   if (kind == ProfileKind::kWheel) {
     if (!(y.front() <= 0.0 && y.back() >= 0.0)) {
-      throw InputError(file, "", "wheel profile spans y = " + FormatNumber(y.front()) + " .. " + FormatNumber(y.back()) +
-                                     " mm and misses the running circle y = 0 (check --tape-offset)");
+      throw InputError(file, "",
+                       "wheel profile spans y = " + FormatNumber(y.front()) + " .. " + FormatNumber(y.back()) +
+                           " mm and misses the running circle y = 0 (check --tape-offset)");
     }
     r.meta.Set("alignment", "running circle point y = 0 moved to z = 0");
   } else {
@@ -232,8 +235,9 @@ void Align(RawProfile& r, ProfileKind kind, const std::string& file) {
     double yl = 0.0, yr = 0.0;
     if (FlankCrossing(y, z, top, -1, level, &yl) && FlankCrossing(y, z, top, +1, level, &yr)) {
       dy = -0.5 * (yl + yr);
-      r.meta.Set("alignment", "symmetry axis midway between the flanks 14 mm below the top; "
-                              "head top on the axis moved to the origin");
+      r.meta.Set("alignment",
+                 "symmetry axis midway between the flanks 14 mm below the top; "
+                 "head top on the axis moved to the origin");
     } else {
       dy = -y[top];
       r.meta.Set("alignment", "highest point moved to the origin (one flank not measured to 14 mm)");
@@ -283,29 +287,43 @@ ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o
 
 const char* ToString(ImportFormat f) {
   switch (f) {
-    case ImportFormat::kAuto: return "auto";
-    case ImportFormat::kMiniProfWheel: return "miniprof-whl";
-    case ImportFormat::kMiniProfRail: return "miniprof-ban";
-    case ImportFormat::kMiniProfMpt: return "miniprof-mpt";
-    case ImportFormat::kSimpack: return "simpack";
-    case ImportFormat::kPrf: return "prf";
-    case ImportFormat::kText: return "text";
+    case ImportFormat::kAuto:
+      return "auto";
+    case ImportFormat::kMiniProfWheel:
+      return "miniprof-whl";
+    case ImportFormat::kMiniProfRail:
+      return "miniprof-ban";
+    case ImportFormat::kMiniProfMpt:
+      return "miniprof-mpt";
+    case ImportFormat::kSimpack:
+      return "simpack";
+    case ImportFormat::kPrf:
+      return "prf";
+    case ImportFormat::kText:
+      return "text";
   }
   return "?";
 }
 
-ProfileData ImportProfileText(const std::string& text, const std::string& file,
-                              const ImportOptions& o) {
+ProfileData ImportProfileText(const std::string& text, const std::string& file, const ImportOptions& o) {
   const ImportFormat f = o.format == ImportFormat::kAuto ? Detect(text, file) : o.format;
   RawProfile raw;
   switch (f) {
-    case ImportFormat::kMiniProfWheel: raw = import::ReadMiniProfWheel(text, file, o.wheel_tape_offset_mm); break;
-    case ImportFormat::kMiniProfRail: raw = import::ReadMiniProfRail(text, file); break;
+    case ImportFormat::kMiniProfWheel:
+      raw = import::ReadMiniProfWheel(text, file, o.wheel_tape_offset_mm);
+      break;
+    case ImportFormat::kMiniProfRail:
+      raw = import::ReadMiniProfRail(text, file);
+      break;
     case ImportFormat::kMiniProfMpt:
       raw = import::ReadMiniProfMpt(text, file, o.index, o.kind, o.wheel_tape_offset_mm);
       break;
-    case ImportFormat::kSimpack: raw = import::ReadSimpack(text, file); break;
-    case ImportFormat::kText: raw = import::ReadPlainText(text, file); break;
+    case ImportFormat::kSimpack:
+      raw = import::ReadSimpack(text, file);
+      break;
+    case ImportFormat::kText:
+      raw = import::ReadPlainText(text, file);
+      break;
     case ImportFormat::kPrf: {
       ProfileData p = ParseProfileText(text, file);
       raw.kind = p.kind;
@@ -319,7 +337,8 @@ ProfileData ImportProfileText(const std::string& text, const std::string& file,
       keep.align = false;  // already in the flange frame
       return Finish(std::move(raw), file, keep);
     }
-    case ImportFormat::kAuto: break;
+    case ImportFormat::kAuto:
+      break;
   }
   return Finish(std::move(raw), file, o);
 }

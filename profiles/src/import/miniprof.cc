@@ -99,8 +99,9 @@ void ReadRailRows(const std::vector<std::string_view>& lines, std::size_t first,
 void CheckCount(const RawProfile& raw, std::size_t declared, const std::string& file) {
   if (declared == 0) return;
   if (raw.y_mm.size() < declared) {
-    throw InputError(file, "", "truncated: XYPoints=" + std::to_string(declared) + " but only " +
-                                   std::to_string(raw.y_mm.size()) + " rows");
+    throw InputError(
+        file, "",
+        "truncated: XYPoints=" + std::to_string(declared) + " but only " + std::to_string(raw.y_mm.size()) + " rows");
   }
 }
 
@@ -120,8 +121,9 @@ RawProfile ReadMiniProfWheel(const std::string& text, const std::string& file, d
   } else if (first.rfind("MINIPROF", 0) == 0) {
     raw.format = "MiniProf .whl (old MINIPROF header)";
   } else {
-    throw InputError(file, AtLine(i + 1), "unknown MiniProf wheel variant (expected 'MINIPROF ...' "
-                                          "or '#MINIWHEELPROF' on the first line)");
+    throw InputError(file, AtLine(i + 1),
+                     "unknown MiniProf wheel variant (expected 'MINIPROF ...' "
+                     "or '#MINIWHEELPROF' on the first line)");
   }
   raw.meta.Set("miniprof_header", first);
   // header: up to the first blank line
@@ -144,8 +146,7 @@ RawProfile ReadMiniProfWheel(const std::string& text, const std::string& file, d
     if (s.find("Sd/Sh/qR") != std::string::npos) {
       const auto f = SplitFields(s);
       if (f.size() >= 3 && ParseNumber(f[0])) {
-        raw.meta.Set("miniprof_sd_sh_qr_mm", std::string(f[0]) + " " + std::string(f[1]) + " " +
-                                                 std::string(f[2]));
+        raw.meta.Set("miniprof_sd_sh_qr_mm", std::string(f[0]) + " " + std::string(f[1]) + " " + std::string(f[2]));
       }
       continue;
     }
@@ -184,8 +185,9 @@ RawProfile ReadMiniProfRail(const std::string& text, const std::string& file) {
   if (i == lines.size()) throw InputError(file, "", "empty file (expected a MiniProf rail profile)");
   for (; i < lines.size() && !Trim(lines[i]).empty(); ++i) {
     if (!kv.Parse(lines[i])) {
-      throw InputError(file, AtLine(i + 1), "unknown MiniProf rail variant (expected key=value "
-                                            "header lines, then a blank line)");
+      throw InputError(file, AtLine(i + 1),
+                       "unknown MiniProf rail variant (expected key=value "
+                       "header lines, then a blank line)");
     }
   }
   if (!kv.values.Has("XYPoints") && !kv.values.Has("ColumnDef")) {
@@ -206,8 +208,7 @@ struct MptSection {
   std::string name;
   std::size_t first{}, end{};  // body lines [first, end)
 };
-std::vector<MptSection> MptSections(const std::vector<std::string_view>& lines,
-                                    const std::string& file) {
+std::vector<MptSection> MptSections(const std::vector<std::string_view>& lines, const std::string& file) {
   std::vector<MptSection> out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string_view l = Trim(lines[i]);
@@ -227,23 +228,22 @@ int CountMptProfiles(const std::string& text, const std::string& file) {
   const auto lines = SplitLines(text);
   int n = 0;
   for (const auto& s : MptSections(lines, file)) {
-    if (s.name.rfind("Profile", 0) == 0 && s.name.size() > 13 &&
-        s.name.compare(s.name.size() - 6, 6, "Points") == 0) {
+    if (s.name.rfind("Profile", 0) == 0 && s.name.size() > 13 && s.name.compare(s.name.size() - 6, 6, "Points") == 0) {
       ++n;
     }
   }
   return n;
 }
 
-RawProfile ReadMiniProfMpt(const std::string& text, const std::string& file, int index,
-                           std::optional<ProfileKind> kind, double tape) {
+RawProfile ReadMiniProfMpt(const std::string& text, const std::string& file, int index, std::optional<ProfileKind> kind,
+                           double tape) {
   const auto lines = SplitLines(text);
   const auto sections = MptSections(lines, file);
   if (sections.empty()) throw InputError(file, "", "empty file (expected a MiniProf .mpt file)");
   const int count = CountMptProfiles(text, file);
   if (index < 1 || index > count) {
-    throw InputError(file, "", "has " + std::to_string(count) + " profiles (asked for number " +
-                                   std::to_string(index) + ")");
+    throw InputError(file, "",
+                     "has " + std::to_string(count) + " profiles (asked for number " + std::to_string(index) + ")");
   }
   const std::string info_name = "Profile" + std::to_string(index) + "Info";
   const std::string points_name = "Profile" + std::to_string(index) + "Points";

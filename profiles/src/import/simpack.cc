@@ -45,16 +45,30 @@ RawProfile ReadSimpack(const std::string& text, const std::string& file) {
     const std::string_view l = StripComment(lines[i]);
     if (l.empty()) continue;
     const std::string where = AtLine(i + 1);
-    if (l == "header.begin") { block = Block::kHeader; saw_header = true; continue; }
-    if (l == "header.end" || l == "spline.end") { block = Block::kNone; continue; }
-    if (l == "spline.begin") { block = Block::kSpline; continue; }
+    if (l == "header.begin") {
+      block = Block::kHeader;
+      saw_header = true;
+      continue;
+    }
+    if (l == "header.end" || l == "spline.end") {
+      block = Block::kNone;
+      continue;
+    }
+    if (l == "spline.begin") {
+      block = Block::kSpline;
+      continue;
+    }
     if (l == "point.begin") {
       if (block != Block::kSpline) throw InputError(file, where, "point.begin outside spline.begin/end");
       block = Block::kPoints;
       saw_points = true;
       continue;
     }
-    if (l == "point.end") { block = Block::kSpline; closed_points = true; continue; }
+    if (l == "point.end") {
+      block = Block::kSpline;
+      closed_points = true;
+      continue;
+    }
     if (block == Block::kPoints) {
       double v[2];
       std::string bad;
@@ -66,8 +80,9 @@ RawProfile ReadSimpack(const std::string& text, const std::string& file) {
     }
     const auto eq = l.find('=');
     if (block == Block::kNone || eq == std::string_view::npos) {
-      throw InputError(file, where, "unexpected '" + std::string(l.substr(0, 40)) +
-                                        "' (expected a SIMPACK header.begin/spline.begin block)");
+      throw InputError(
+          file, where,
+          "unexpected '" + std::string(l.substr(0, 40)) + "' (expected a SIMPACK header.begin/spline.begin block)");
     }
     const std::string key(Trim(l.substr(0, eq)));
     std::string value(Trim(l.substr(eq + 1)));
@@ -165,15 +180,13 @@ RawProfile ReadPlainText(const std::string& text, const std::string& file) {
     std::string bad;
     if (!ParseRow(l, 2, v, &bad)) {
       // a single header row of column names is allowed at the top
-      if (raw.y_mm.empty() && !ParseNumber(SplitFields(l).empty() ? "" : SplitFields(l)[0]) &&
-          i == 0) {
+      if (raw.y_mm.empty() && !ParseNumber(SplitFields(l).empty() ? "" : SplitFields(l)[0]) && i == 0) {
         continue;
       }
       throw InputError(file, AtLine(i + 1), bad + " (expected y z in mm)");
     }
     if (SplitFields(l).size() > 2) {
-      throw InputError(file, AtLine(i + 1), "expected 2 columns 'y z', got " +
-                                                std::to_string(SplitFields(l).size()));
+      throw InputError(file, AtLine(i + 1), "expected 2 columns 'y z', got " + std::to_string(SplitFields(l).size()));
     }
     raw.y_mm.push_back(v[0]);
     raw.z_mm.push_back(v[1]);

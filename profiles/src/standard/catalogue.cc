@@ -5,22 +5,35 @@
 
 namespace flange {
 
-const char* const kWheelFrame =
-    "SCW: origin on the running circle, y along the axle toward the flange, z up (mm)";
-const char* const kRailFrame =
-    "SCR: origin at the head top on the symmetry axis, y toward the track inside, z up (mm)";
+const char* const kWheelFrame = "SCW: origin on the running circle, y along the axle toward the flange, z up (mm)";
+const char* const kRailFrame = "SCR: origin at the head top on the symmetry axis, y toward the track inside, z up (mm)";
 
 const std::vector<StandardProfileInfo>& StandardProfiles() {
   static const std::vector<StandardProfileInfo> kList = {
-      {"s1002", {}, ProfileKind::kWheel, "S1002 wheel",
+      {"s1002",
+       {},
+       ProfileKind::kWheel,
+       "S1002 wheel",
        "EN 13715 / UIC 510-2 S1002, sections A-H from their published equations"},
-      {"cone20", {"wagon-1-20"}, ProfileKind::kWheel, "1:20 coned wagon wheel",
+      {"cone20",
+       {"wagon-1-20"},
+       ProfileKind::kWheel,
+       "1:20 coned wagon wheel",
        "1:20 cone, R12 root, 70 deg flank, Sd 32.5 / Sh 28 (EN 15313), line/arc construction"},
-      {"cone40", {}, ProfileKind::kWheel, "1:40 coned wheel",
+      {"cone40",
+       {},
+       ProfileKind::kWheel,
+       "1:40 coned wheel",
        "1:40 cone, R12 root, 70 deg flank, Sd 32.5 / Sh 28 (EN 15313), line/arc construction"},
-      {"60e1", {"uic60"}, ProfileKind::kRail, "60E1 (UIC60) rail head",
+      {"60e1",
+       {"uic60"},
+       ProfileKind::kRail,
+       "60E1 (UIC60) rail head",
        "EN 13674-1 60E1: R300 (|y| <= 10), R80, R13, 1:20 flank, 72 mm at 14 mm below crown"},
-      {"54e1", {"uic54"}, ProfileKind::kRail, "54E1 (UIC54) rail head",
+      {"54e1",
+       {"uic54"},
+       ProfileKind::kRail,
+       "54E1 (UIC54) rail head",
        "EN 13674-1 54E1: R300, R80, R13, 1:20 flank, 70 mm at 14 mm below crown; crown chord "
        "and flank end as for 60E1"},
   };

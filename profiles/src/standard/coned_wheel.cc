@@ -11,7 +11,7 @@
 
 namespace flange {
 namespace {
-constexpr double kInnerFaceY = 70.0;   // mm from the running circle
+constexpr double kInnerFaceY = 70.0;  // mm from the running circle
 constexpr double kSd = 32.5, kSh = 28.0;
 constexpr double kFlankAngleDeg = 70.0;
 constexpr double kRootRadius = 12.0;
@@ -53,7 +53,8 @@ PiecewiseProfile ConedWheelDefinition(double cone) {
     } catch (const std::invalid_argument&) {
       deeper = false;  // the arc no longer fits: too large
     }
-    if (deeper) lo = mid; else hi = mid;
+    if (deeper) lo = mid;
+    else hi = mid;
   }
   return BuildLineArcProfile(Vertices(cone, 0.5 * (lo + hi)));
 }

@@ -17,9 +17,9 @@ RailParameters E1Head(double head_width_mm, double flank_end_depth_mm) {
   p.r1_mm = 300.0;
   p.r2_mm = 80.0;
   p.r3_mm = 13.0;
-  p.d_mm = 20.0;             // R300 spans |y| <= 10 mm
+  p.d_mm = 20.0;  // R300 spans |y| <= 10 mm
   p.alpha = std::atan(1.0 / 20.0);
-  p.beta = 0.0;              // the profile stops at the end of the flank
+  p.beta = 0.0;  // the profile stops at the end of the flank
   p.D_mm = head_width_mm + 2.0 * (flank_end_depth_mm - kGaugePointDepthMm) * std::tan(p.alpha);
   p.H_mm = flank_end_depth_mm;
   return p;

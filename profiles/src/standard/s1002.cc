@@ -21,17 +21,22 @@ Section ArcScw(double s_from, double s_to, double A, int b, double R, double C, 
 
 PiecewiseProfile S1002Definition() {
   // section bounds in S, from the field side to the inner face
-  const double sA = 60.0, sB = 32.15796, sC = -26.0, sD = -35.0, sE = -38.426669071,
-               sF = -39.764473993, sG = -49.662510381, sH = -62.764705882;
+  const double sA = 60.0, sB = 32.15796, sC = -26.0, sD = -35.0, sE = -38.426669071, sF = -39.764473993,
+               sG = -49.662510381, sH = -62.764705882;
   // the flange back (H) becomes vertical at S = -70; stop where the slope is ~10
   const double sEnd = -69.9;
   const std::vector<double> A = {1.364323640, -0.066666667};
-  const std::vector<double> B = {0.0,           -3.358537058e-02, 1.565681624e-03,
-                                 -2.810427944e-05, 5.844240864e-08, -1.562379023e-08,
-                                 5.309217349e-15, -5.957839843e-12, 2.646656573e-13};
-  const std::vector<double> C = {-4.320221063e+03, -1.038384026e+03, -1.065501873e+02,
-                                 -6.051367875,     -2.054332446e-01, -4.169739389e-03,
-                                 -4.687195829e-05, -2.252755540e-07};
+  const std::vector<double> B = {0.0,
+                                 -3.358537058e-02,
+                                 1.565681624e-03,
+                                 -2.810427944e-05,
+                                 5.844240864e-08,
+                                 -1.562379023e-08,
+                                 5.309217349e-15,
+                                 -5.957839843e-12,
+                                 2.646656573e-13};
+  const std::vector<double> C = {-4.320221063e+03, -1.038384026e+03, -1.065501873e+02, -6.051367875,
+                                 -2.054332446e-01, -4.169739389e-03, -4.687195829e-05, -2.252755540e-07};
   std::vector<Section> s;
   s.push_back(Section::Polynomial(-sA, -sB, ToScw(A), "A"));
   s.push_back(Section::Polynomial(-sB, -sC, ToScw(B), "B"));

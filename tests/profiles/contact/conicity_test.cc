@@ -153,7 +153,8 @@ TEST(Conicity, En15302AnnexEBenchmarkCurves) {
       const double a = 1.0 + 0.5 * i;
       try {
         const double got = EquivalentConicity(c, a).tan_gamma_e;
-        EXPECT_NEAR(got, kAnnexE[k][i], asym ? kDiameterDifferenceTol : kEqualDiameterTol) << "E" << k + 1 << " a=" << a;
+        EXPECT_NEAR(got, kAnnexE[k][i], asym ? kDiameterDifferenceTol : kEqualDiameterTol)
+            << "E" << k + 1 << " a=" << a;
         worst[asym] = std::max(worst[asym], std::abs(got - kAnnexE[k][i]));
       } catch (const std::domain_error&) {
         EXPECT_TRUE(k >= 4 && k <= 6 && a >= 5.5) << "E" << k + 1 << " a=" << a << " not evaluable";

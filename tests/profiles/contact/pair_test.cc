@@ -127,8 +127,7 @@ TEST_F(S1002On60E1, ManchesterBenchmarkWheelFileGivesTheSamePair) {
   auto wheel = std::make_shared<Profile>(ImportProfile(flange::testing::ContactRepo() + "MBench_S1002_v3.prw", o));
   const PairResult m = AnalysePair(Symmetric(wheel, Standard("60e1"), std::atan(1.0 / 40.0)), {});
   EXPECT_NEAR(m.flange[0].clearance_mm, result_->flange[0].clearance_mm, 0.01);
-  EXPECT_NEAR(EquivalentConicity(m.Rrd(), 3.0).tan_gamma_e, EquivalentConicity(result_->Rrd(), 3.0).tan_gamma_e,
-              1e-3);
+  EXPECT_NEAR(EquivalentConicity(m.Rrd(), 3.0).tan_gamma_e, EquivalentConicity(result_->Rrd(), 3.0).tan_gamma_e, 1e-3);
 }
 
 TEST(Pair, ManualJumpCriteriaMissTheGaugeCornerJump) {

@@ -56,8 +56,8 @@ TEST(Penetration, TwoPointPositionPressedDownGivesTreadAndFlangeRegions) {
   const ContactPoint tread = np.Nearest(dy_star + 1e-3, 0.0);
   const std::vector<PenetrationRegion> r = PenetrationRegions(np, dy_star, 0.0, -tread.delta_z - 0.005);
   ASSERT_EQ(r.size(), 2u);
-  EXPECT_LT(r[0].deepest.angle, 0.2);  // running surface
-  EXPECT_GT(r[1].deepest.angle, 0.25); // gauge corner / flange root
+  EXPECT_LT(r[0].deepest.angle, 0.2);   // running surface
+  EXPECT_GT(r[1].deepest.angle, 0.25);  // gauge corner / flange root
   for (const PenetrationRegion& q : r) {
     EXPECT_NEAR(q.depth_mm, 0.005, 2e-4);
     EXPECT_TRUE(q.normal_converged);

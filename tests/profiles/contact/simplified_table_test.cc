@@ -44,7 +44,8 @@ TEST(SimplifiedTable, HoldsTheLinearGeometryAndTheFlangeRamp) {
     EXPECT_NEAR(lowest, -28.0, 1e-12);
   }
   // it is a table like any other: written, read back the same
-  const auto file = std::filesystem::temp_directory_path() / ("flange_simplified_" + std::to_string(::getpid()) + ".h5");
+  const auto file =
+      std::filesystem::temp_directory_path() / ("flange_simplified_" + std::to_string(::getpid()) + ".h5");
   WriteContactTable(file, t);
   const ContactTableData back = ReadContactTable(file);
   EXPECT_EQ(back.side[1].tread.field[kRollingRadius], t.side[1].tread.field[kRollingRadius]);

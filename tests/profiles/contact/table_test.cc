@@ -76,9 +76,11 @@ TEST_F(S1002Table, InterpolationAgreesWithDirectComputation) {
     const double dy = s.dy_m.front() + (s.dy_m.back() - s.dy_m.front()) * u(rng);
     const double da = s.dalpha_rad.front() + (s.dalpha_rad.back() - s.dalpha_rad.front()) * u(rng);
     const std::size_t ny = s.dy_m.size();
-    const std::size_t i = static_cast<std::size_t>(std::upper_bound(s.dy_m.begin(), s.dy_m.end(), dy) - s.dy_m.begin()) - 1;
-    const std::size_t j =
-        static_cast<std::size_t>(std::upper_bound(s.dalpha_rad.begin(), s.dalpha_rad.end(), da) - s.dalpha_rad.begin()) - 1;
+    const std::size_t i =
+        static_cast<std::size_t>(std::upper_bound(s.dy_m.begin(), s.dy_m.end(), dy) - s.dy_m.begin()) - 1;
+    const std::size_t j = static_cast<std::size_t>(std::upper_bound(s.dalpha_rad.begin(), s.dalpha_rad.end(), da) -
+                                                   s.dalpha_rad.begin()) -
+                          1;
     const std::size_t corner[4] = {j * ny + i, j * ny + i + 1, (j + 1) * ny + i, (j + 1) * ny + i + 1};
     double lo = 1e9, hi = -1e9;
     bool valid = true;

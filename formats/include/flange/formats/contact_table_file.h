@@ -27,18 +27,18 @@ inline constexpr const char* kContactTableKind = "contact-table";
 inline constexpr int kContactTableVersion = 1;
 
 enum ContactField : int {
-  kYRail = 0,        // contact point on the rail, SCR y (m)
-  kZRail,            // SCR z (m)
-  kYWheel,           // contact point on the wheel, SCW y (m)
-  kZWheel,           // SCW z (m)
-  kAngle,            // contact angle in SCR0 (rad)
-  kRollingRadius,    // r0 - z_wheel (m)
-  kCurvatureWheel,   // lateral curvature of the wheel, convex > 0 (1/m)
-  kCurvatureRail,    // lateral curvature of the rail, convex > 0 (1/m)
-  kCurvatureRolling, // wheel curvature along the rolling direction, cos(angle) / r (1/m)
-  kWheelHeight,      // height of the wheel origin over SCR0 at which this point touches (m)
-  kGap,              // vertical gap to the lowest point at the same position (m), >= 0
-  kOverswing,        // flange overswing per unit yaw angle, r tan(angle) (m/rad), §1.3.1.1.2
+  kYRail = 0,         // contact point on the rail, SCR y (m)
+  kZRail,             // SCR z (m)
+  kYWheel,            // contact point on the wheel, SCW y (m)
+  kZWheel,            // SCW z (m)
+  kAngle,             // contact angle in SCR0 (rad)
+  kRollingRadius,     // r0 - z_wheel (m)
+  kCurvatureWheel,    // lateral curvature of the wheel, convex > 0 (1/m)
+  kCurvatureRail,     // lateral curvature of the rail, convex > 0 (1/m)
+  kCurvatureRolling,  // wheel curvature along the rolling direction, cos(angle) / r (1/m)
+  kWheelHeight,       // height of the wheel origin over SCR0 at which this point touches (m)
+  kGap,               // vertical gap to the lowest point at the same position (m), >= 0
+  kOverswing,         // flange overswing per unit yaw angle, r tan(angle) (m/rad), §1.3.1.1.2
   kContactFieldCount
 };
 
@@ -55,16 +55,16 @@ struct ContactSlot {
 };
 
 struct ContactTableSide {
-  std::vector<double> dy_m;          // [n_dy], increasing
-  std::vector<double> dalpha_rad;    // [n_da], increasing
+  std::vector<double> dy_m;        // [n_dy], increasing
+  std::vector<double> dalpha_rad;  // [n_da], increasing
   ContactSlot tread;
   ContactSlot flange;
-  std::vector<double> dy_star_m;     // [n_da]
-  std::vector<double> has_two_point; // [n_da]
+  std::vector<double> dy_star_m;      // [n_da]
+  std::vector<double> has_two_point;  // [n_da]
   double inclination_rad = 0;
   double scr_scw_m = 0;
-  ProfileData wheel;                 // mm
-  ProfileData rail;                  // mm
+  ProfileData wheel;  // mm
+  ProfileData rail;   // mm
 };
 
 struct ContactTableData {

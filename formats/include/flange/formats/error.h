@@ -11,8 +11,7 @@ class InputError : public std::runtime_error {
  public:
   // file: the file (or "<stdin>", "<command line>"); where: "line 12",
   // "dataset /y" or empty; message: what was wrong and what was expected.
-  InputError(const std::string& file, const std::string& where,
-             const std::string& message);
+  InputError(const std::string& file, const std::string& where, const std::string& message);
   explicit InputError(const std::string& message);
 };
 

@@ -34,8 +34,8 @@ class Handle {
 
 // A dataset read back: row-major values and their shape.
 struct Dataset {
-  std::vector<double> values;       // row-major, product(shape) entries
-  std::vector<std::size_t> shape;   // e.g. {n} or {rows, cols}
+  std::vector<double> values;      // row-major, product(shape) entries
+  std::vector<std::size_t> shape;  // e.g. {n} or {rows, cols}
   std::string units;
   std::string description;
 };
@@ -49,11 +49,10 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   // path like "/y" or "/left/y"; intermediate groups are created.
-  void WriteDataset(const std::string& path, const std::vector<double>& values,
-                    const std::vector<std::size_t>& shape, const std::string& units,
-                    const std::string& description);
-  void WriteDataset(const std::string& path, const std::vector<double>& values,
-                    const std::string& units, const std::string& description) {
+  void WriteDataset(const std::string& path, const std::vector<double>& values, const std::vector<std::size_t>& shape,
+                    const std::string& units, const std::string& description);
+  void WriteDataset(const std::string& path, const std::vector<double>& values, const std::string& units,
+                    const std::string& description) {
     WriteDataset(path, values, {values.size()}, units, description);
   }
   // String / number attribute on an object ("/" for the root).

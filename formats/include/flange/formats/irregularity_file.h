@@ -25,9 +25,9 @@ inline constexpr double kWayStep = 0.1;  // m
 
 struct IrregularityFileData {
   std::vector<double> s, vertical_left, vertical_right, lateral_left, lateral_right;  // m
-  std::vector<double> spectrum_omega, spectrum_psd_sum, spectrum_psd_difference;     // optional
-  std::map<std::string, std::string> text;    // string attributes
-  std::map<std::string, double> numbers;      // number attributes
+  std::vector<double> spectrum_omega, spectrum_psd_sum, spectrum_psd_difference;      // optional
+  std::map<std::string, std::string> text;                                            // string attributes
+  std::map<std::string, double> numbers;                                              // number attributes
 };
 
 void WriteIrregularityFile(const std::filesystem::path& path, const IrregularityFileData& d);
@@ -43,6 +43,7 @@ void WriteWayFile(const std::filesystem::path& path, const std::vector<double>& 
 // Two-column text (m, mm): returns distance (m) and value (m). Distances
 // must increase. Throws InputError naming the line.
 void ReadTwoColumnText(const std::filesystem::path& path, std::vector<double>* s_m, std::vector<double>* v_m);
-void WriteTwoColumnText(const std::filesystem::path& path, const std::vector<double>& s_m, const std::vector<double>& v_m);
+void WriteTwoColumnText(const std::filesystem::path& path, const std::vector<double>& s_m,
+                        const std::vector<double>& v_m);
 
 }  // namespace flange

@@ -43,11 +43,11 @@ class Metadata {
 
 // A profile as stored: points in mm in the profile's own frame.
 struct ProfileData {
-  std::string name;                 // display name
+  std::string name;  // display name
   ProfileKind kind{ProfileKind::kWheel};
-  Metadata meta;                    // source, frame, import history, ...
-  std::vector<double> y_mm;         // lateral coordinate, mm (n), strictly increasing
-  std::vector<double> z_mm;         // vertical coordinate, mm (n)
+  Metadata meta;             // source, frame, import history, ...
+  std::vector<double> y_mm;  // lateral coordinate, mm (n), strictly increasing
+  std::vector<double> z_mm;  // vertical coordinate, mm (n)
 };
 
 // Reads a .prf file. Throws InputError naming the file and line.

@@ -10,9 +10,9 @@
 namespace flange {
 
 struct ResultsCheck {
-  std::size_t datasets = 0;       // checked
-  std::size_t samples = 0;        // output times
-  bool complete = true;           // false: the run was interrupted (its `complete` attribute is 0)
+  std::size_t datasets = 0;           // checked
+  std::size_t samples = 0;            // output times
+  bool complete = true;               // false: the run was interrupted (its `complete` attribute is 0)
   std::vector<std::string> problems;  // one line each: dataset and what is wrong
   bool ok() const { return problems.empty(); }
 };

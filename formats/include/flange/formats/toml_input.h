@@ -57,7 +57,8 @@ class Table {
   double Positive(const std::string& key, double fallback);     // > 0
   double NonNegative(const std::string& key, double fallback);  // >= 0
   // A TOML integer (2, not 2.0 or "2") within [lo, hi].
-  std::int64_t Integer(const std::string& key, std::int64_t fallback, std::int64_t lo = std::numeric_limits<std::int64_t>::min(),
+  std::int64_t Integer(const std::string& key, std::int64_t fallback,
+                       std::int64_t lo = std::numeric_limits<std::int64_t>::min(),
                        std::int64_t hi = std::numeric_limits<std::int64_t>::max());
   bool Bool(const std::string& key, bool fallback);
   std::string String(const std::string& key, const std::string& fallback);

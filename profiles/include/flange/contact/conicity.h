@@ -47,15 +47,14 @@ struct ConicityOptions {
 struct ConicityResult {
   double amplitude_mm = 0;
   double tan_gamma_e = 0;
-  double centre_mm = 0;          // centre of the oscillation (y1 + y2) / 2
-  double y1_mm = 0, y2_mm = 0;   // turning points (kEn15302), c -+ a otherwise
-  double half_wave_integral = 0; // kEn15302: integral(dy / sqrt(W)), dimensionless
+  double centre_mm = 0;           // centre of the oscillation (y1 + y2) / 2
+  double y1_mm = 0, y2_mm = 0;    // turning points (kEn15302), c -+ a otherwise
+  double half_wave_integral = 0;  // kEn15302: integral(dy / sqrt(W)), dimensionless
 };
 
 // Throws std::domain_error when the amplitude cannot be evaluated on this
 // curve (the motion leaves the data range, or dr does not restore).
-ConicityResult EquivalentConicity(const RrdCurve& curve, double amplitude_mm,
-                                  const ConicityOptions& options = {});
+ConicityResult EquivalentConicity(const RrdCurve& curve, double amplitude_mm, const ConicityOptions& options = {});
 
 // Kinematic wavelength (mm) by the EN 15302 integration; e0 = half the
 // distance between contact points, r0 the nominal rolling radius, both mm.
@@ -64,8 +63,7 @@ double KinematicWavelengthMm(const RrdCurve& curve, double amplitude_mm, double 
 // Slope of the normal-weighted least-squares line through v(y) on
 // [-interval, interval] (the manual's formula (1.1) generalised to any
 // curve): for dr(y) it is 2 lambda, for E(y) it is epsilon.
-double GaussSlope(const std::vector<double>& y_mm, const std::vector<double>& v, double interval_mm,
-                  double sigma_mm);
+double GaussSlope(const std::vector<double>& y_mm, const std::vector<double>& v, double interval_mm, double sigma_mm);
 
 // Amplitudes from `from` up in `step` (mm) as far as the curve allows for
 // the method (at most to_mm).

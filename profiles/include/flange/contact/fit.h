@@ -14,13 +14,11 @@ struct LineFit {
 
 // Minimises sum_i w_i (v_i - intercept - slope * x_i)^2. x, v, w: same size
 // (>= 2 points with positive weight).
-LineFit WeightedLineFit(const std::vector<double>& x, const std::vector<double>& v,
-                        const std::vector<double>& w);
+LineFit WeightedLineFit(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& w);
 
 // Solves residuals(x) = 0 for two unknowns from the start x (Levenberg-
 // Marquardt on numeric derivatives). residuals returns false where it cannot
 // be evaluated. True when the residual norm falls below tolerance.
-bool SolveTwo(const std::function<bool(const double* x, double* residual)>& residuals, double x[2],
-              double tolerance);
+bool SolveTwo(const std::function<bool(const double* x, double* residual)>& residuals, double x[2], double tolerance);
 
 }  // namespace flange::contact

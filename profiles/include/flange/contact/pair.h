@@ -14,10 +14,10 @@
 namespace flange::contact {
 
 struct PairOptions {
-  double y_max_mm = 10.0;     // curves run over [-y_max, y_max]
-  double step_mm = 0.1;       // step of the lateral displacement
-  double sigma_mm = 2.5;      // normal weight of the least-squares fits
-  double interval_mm = 0.0;   // fit interval; 0 = the smaller flange clearance (or y_max)
+  double y_max_mm = 10.0;    // curves run over [-y_max, y_max]
+  double step_mm = 0.1;      // step of the lateral displacement
+  double sigma_mm = 2.5;     // normal weight of the least-squares fits
+  double interval_mm = 0.0;  // fit interval; 0 = the smaller flange clearance (or y_max)
   // Roll the rigid wheelset so that both wheels touch (true), or keep it
   // level (false: the textbook dr(y) = 2 lambda y of a cone on any rail).
   bool wheelset_roll = true;
@@ -26,13 +26,13 @@ struct PairOptions {
 
 // Curves of one wheel versus the wheelset displacement.
 struct SideCurves {
-  std::vector<double> y_rail, z_rail;    // contact on the rail, SCR
-  std::vector<double> y_wheel, z_wheel;  // contact on the wheel, SCW
-  std::vector<double> angle;             // contact angle beta (rad)
-  std::vector<double> rolling_radius;    // r0 - z_wheel (mm)
-  std::vector<double> delta_z;           // lowest delta_z (mm), see nearest.h
+  std::vector<double> y_rail, z_rail;                   // contact on the rail, SCR
+  std::vector<double> y_wheel, z_wheel;                 // contact on the wheel, SCW
+  std::vector<double> angle;                            // contact angle beta (rad)
+  std::vector<double> rolling_radius;                   // r0 - z_wheel (mm)
+  std::vector<double> delta_z;                          // lowest delta_z (mm), see nearest.h
   std::vector<double> curvature_wheel, curvature_rail;  // 1/mm
-  std::vector<int> flange_contact;       // 1 past the flange clearance (two-point side)
+  std::vector<int> flange_contact;                      // 1 past the flange clearance (two-point side)
 };
 
 // Flange (two-point) contact of one side, reached as the wheelset moves
@@ -50,36 +50,35 @@ struct FlangeContact {
 // angle beta*. The manual's E(y) = (beta_l - beta_r)/2 * S/2 ~ epsilon y is
 // fitted without its stray factor 2 (Wickens' definition).
 struct SimplifiedContact {
-  double lambda = 0;      // equivalent conicity (normal-weighted fit)
-  double epsilon = 0;     // contact angle parameter
-  double beta0 = 0;       // contact angle at y = 0 (mean of the sides), rad
-  double e0_mm = 0;       // half the distance between running circles
-  std::array<double, 2> y_star_mm{};   // flange clearance per side (left, right); 0 if none
-  std::array<double, 2> beta_star{};   // flange contact angle per side
-  std::array<double, 2> y_r_star_mm{}; // flange contact point on the rail, SCR y
-  std::array<double, 2> z_r_star_mm{}; // flange contact point on the rail, SCR z
+  double lambda = 0;                    // equivalent conicity (normal-weighted fit)
+  double epsilon = 0;                   // contact angle parameter
+  double beta0 = 0;                     // contact angle at y = 0 (mean of the sides), rad
+  double e0_mm = 0;                     // half the distance between running circles
+  std::array<double, 2> y_star_mm{};    // flange clearance per side (left, right); 0 if none
+  std::array<double, 2> beta_star{};    // flange contact angle per side
+  std::array<double, 2> y_r_star_mm{};  // flange contact point on the rail, SCR y
+  std::array<double, 2> z_r_star_mm{};  // flange contact point on the rail, SCR z
 };
 
 struct PairResult {
-  std::vector<double> y_mm;      // wheelset displacement (+ left)
-  std::vector<double> roll_rad;  // wheelset roll
-  std::vector<double> dr_mm;     // r_left - r_right
-  std::vector<double> e_mm;      // E(y) = (beta_l - beta_r) / 2 * e0 (mm rad)
-  std::array<SideCurves, 2> side;      // left, right
-  std::array<FlangeContact, 2> flange; // left, right
+  std::vector<double> y_mm;             // wheelset displacement (+ left)
+  std::vector<double> roll_rad;         // wheelset roll
+  std::vector<double> dr_mm;            // r_left - r_right
+  std::vector<double> e_mm;             // E(y) = (beta_l - beta_r) / 2 * e0 (mm rad)
+  std::array<SideCurves, 2> side;       // left, right
+  std::array<FlangeContact, 2> flange;  // left, right
   SimplifiedContact simplified;
-  double interval_mm = 0;        // interval used for lambda and epsilon
+  double interval_mm = 0;  // interval used for lambda and epsilon
   double sigma_mm = 0;
   bool two_point() const { return flange[0].found || flange[1].found; }
   RrdCurve Rrd() const { return {y_mm, dr_mm}; }
 };
 
-PairResult AnalysePair(const WheelsetSetup& setup, const ContactCriteria& criteria,
-                       const PairOptions& options = {});
+PairResult AnalysePair(const WheelsetSetup& setup, const ContactCriteria& criteria, const PairOptions& options = {});
 
 // Flange contact of one side found by sweeping the wheelset toward that rail
 // from y = 0 to y_max (step mm) and refining the critical displacement.
-FlangeContact FindFlangeContact(const WheelsetGeometry& geometry, Side side, double y_max_mm,
-                                double step_mm, bool wheelset_roll = true);
+FlangeContact FindFlangeContact(const WheelsetGeometry& geometry, Side side, double y_max_mm, double step_mm,
+                                bool wheelset_roll = true);
 
 }  // namespace flange::contact

@@ -26,8 +26,8 @@ struct SideSetup {
 struct WheelsetSetup {
   SideSetup left;
   SideSetup right;
-  double r0_m = 0.46;                   // nominal rolling radius
-  double running_circles_mm = 1500.0;   // L, distance between the running circles
+  double r0_m = 0.46;                  // nominal rolling radius
+  double running_circles_mm = 1500.0;  // L, distance between the running circles
   // Checks the set-up; on failure returns false and says why in *error.
   bool IsValid(std::string* error) const;
   const SideSetup& side(Side s) const { return s == Side::kLeft ? left : right; }
@@ -41,11 +41,11 @@ struct WheelsetSetup {
 // (n_y/n_z = 0.30), the classic two-point case, which those values would
 // miss; the defaults here are 5 mm and 0.25, and both can be set.
 struct ContactCriteria {
-  double eta_y_mm = 5.0;         // minimum jump of the rail contact coordinate
-  double eta_n = 0.25;           // minimum n_y/n_z (tan of the contact angle) after the jump
-  double coarse_step_mm = 1.0;   // first scan of the rail profile
-  double fine_step_mm = 0.1;     // second scan around each minimum
-  double tolerance_mm = 1e-6;    // final polish of each minimum (golden section)
+  double eta_y_mm = 5.0;        // minimum jump of the rail contact coordinate
+  double eta_n = 0.25;          // minimum n_y/n_z (tan of the contact angle) after the jump
+  double coarse_step_mm = 1.0;  // first scan of the rail profile
+  double fine_step_mm = 0.1;    // second scan around each minimum
+  double tolerance_mm = 1e-6;   // final polish of each minimum (golden section)
   bool IsValid(std::string* error) const;
 };
 
@@ -58,8 +58,8 @@ double GaugePointMm(const Profile& rail, double inclination_rad);
 // Δy = (S + 2 y_g - L) / 2 with L = back-to-back + 2 * tape offset, the tape
 // circle lying tape_offset_mm from the wheel's inner face (70 mm for
 // EN 13715 profiles) and y_g the gauge point above.
-double ScrScwFromGauge(double gauge_mm, double back_to_back_mm, const Profile& rail,
-                       double inclination_rad, double tape_offset_mm = 70.0);
+double ScrScwFromGauge(double gauge_mm, double back_to_back_mm, const Profile& rail, double inclination_rad,
+                       double tape_offset_mm = 70.0);
 
 // The same wheel and rail on both sides of a standard-gauge track
 // (defaults: 1435 mm gauge, 1360 mm back-to-back, r0 0.46 m), the SCR-SCW

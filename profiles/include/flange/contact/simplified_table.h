@@ -18,18 +18,18 @@
 namespace flange::contact {
 
 struct SimplifiedGeometry {
-  double lambda = 0.05;                // equivalent conicity
-  double epsilon = 0.0;                // contact angle parameter
-  double beta0_rad = -1.0;             // nominal contact angle; < 0: atan(lambda), the cone's
-  double flange_clearance_m = 0.0065;  // y*: two-point contact from this shift on
-  double flange_angle_rad = 1.2217304763960306;  // beta*: 70 degrees
+  double lambda = 0.05;                                      // equivalent conicity
+  double epsilon = 0.0;                                      // contact angle parameter
+  double beta0_rad = -1.0;                                   // nominal contact angle; < 0: atan(lambda), the cone's
+  double flange_clearance_m = 0.0065;                        // y*: two-point contact from this shift on
+  double flange_angle_rad = 1.2217304763960306;              // beta*: 70 degrees
   double flange_y_rail_m = 0.035, flange_z_rail_m = -0.012;  // the flange's point on the rail (SCR)
   double r0_m = 0.46;
   double running_circles_m = 1.5;
-  double crown_radius_m = 0.3;         // the rail's transverse radius under the tread (Hertz)
+  double crown_radius_m = 0.3;           // the rail's transverse radius under the tread (Hertz)
   double gauge_corner_radius_m = 0.013;  // and at the flange point
-  double flange_height_m = 0.028;      // for the drawn wheel and the wheel-lift reference
-  double range_m = 0.016;              // offsets run over +- this
+  double flange_height_m = 0.028;        // for the drawn wheel and the wheel-lift reference
+  double range_m = 0.016;                // offsets run over +- this
   double step_m = 1e-4;
   bool IsValid(std::string* why) const;
 };

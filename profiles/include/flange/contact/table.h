@@ -17,19 +17,18 @@
 namespace flange::contact {
 
 struct TableGrid {
-  double dy_min_mm = -16.0;      // lowest offset, relative to the SCR-SCW distance (toward the flange)
-  double dy_max_mm = 16.0;       // highest offset: the wheel away from its rail while the other one climbs
+  double dy_min_mm = -16.0;  // lowest offset, relative to the SCR-SCW distance (toward the flange)
+  double dy_max_mm = 16.0;   // highest offset: the wheel away from its rail while the other one climbs
   double dy_step_mm = 0.1;
-  double dalpha_max_rad = 0.025; // dalpha runs over [-max, max] (the manual's tool: +-1.4 deg)
-  int dalpha_count = 21;         // odd, so that dalpha = 0 is a grid line (step 0.0025 rad)
+  double dalpha_max_rad = 0.025;  // dalpha runs over [-max, max] (the manual's tool: +-1.4 deg)
+  int dalpha_count = 21;          // odd, so that dalpha = 0 is a grid line (step 0.0025 rad)
   bool IsValid(std::string* error) const;
 };
 
 // Builds both sides. progress(fraction) is called as the work advances.
 // Throws std::invalid_argument naming the side and grid point when the
 // profiles do not overlap or the contact leaves their common extent.
-ContactTableData BuildContactTable(const WheelsetSetup& setup, const ContactCriteria& criteria,
-                                   const TableGrid& grid,
+ContactTableData BuildContactTable(const WheelsetSetup& setup, const ContactCriteria& criteria, const TableGrid& grid,
                                    const std::function<void(double)>& progress = {});
 
 }  // namespace flange::contact

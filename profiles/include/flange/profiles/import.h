@@ -34,9 +34,9 @@ struct ImportOptions {
   double rotate_rad = 0.0;
   double move_y_mm = 0.0;
   double move_z_mm = 0.0;
-  bool align = true;                  // align to the reference frame (see above)
-  double wheel_tape_offset_mm = 70.0; // MiniProf wheels: running circle to inner face
-  double thin_step_mm = 0.0;          // > 0: thin to this arc-length step (§1.4.2.7.3)
+  bool align = true;                   // align to the reference frame (see above)
+  double wheel_tape_offset_mm = 70.0;  // MiniProf wheels: running circle to inner face
+  double thin_step_mm = 0.0;           // > 0: thin to this arc-length step (§1.4.2.7.3)
 };
 
 // Reads, converts and validates one profile. Throws InputError naming the
@@ -45,8 +45,7 @@ ProfileData ImportProfile(const std::filesystem::path& file, const ImportOptions
 
 // Same, from text already in memory; `name` stands for the file in messages
 // and decides the format by its extension when options.format is kAuto.
-ProfileData ImportProfileText(const std::string& text, const std::string& name,
-                              const ImportOptions& options = {});
+ProfileData ImportProfileText(const std::string& text, const std::string& name, const ImportOptions& options = {});
 
 // Number of profiles in a file (1 for all formats but .mpt).
 int CountProfiles(const std::filesystem::path& file);

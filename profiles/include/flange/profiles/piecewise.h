@@ -21,11 +21,9 @@ struct Section {
   double cy{}, cz{}, radius{};  // arc centre and radius, mm
   int branch{+1};               // arc: +1 upper half (centre below), -1 lower half
 
-  static Section Line(double y0, double y1, double y_at, double z_at, double slope,
-                      std::string label);
+  static Section Line(double y0, double y1, double y_at, double z_at, double slope, std::string label);
   static Section Polynomial(double y0, double y1, std::vector<double> coeffs, std::string label);
-  static Section Arc(double y0, double y1, double cy, double cz, double radius, int branch,
-                     std::string label);
+  static Section Arc(double y0, double y1, double cy, double cz, double radius, int branch, std::string label);
 
   // z, dz/dy, d2z/dy2 at y (mm).
   SplineValue Evaluate(double y) const;

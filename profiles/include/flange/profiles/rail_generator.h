@@ -12,14 +12,14 @@
 namespace flange {
 
 struct RailParameters {
-  double r1_mm = 300.0;   // crown radius R1
-  double r2_mm = 80.0;    // intermediate radius R2
-  double r3_mm = 13.0;    // gauge corner radius R3
-  double d_mm = 20.0;     // chord of the R1 arc (crown width)
-  double alpha = 0.05;    // flank angle to the vertical, rad
-  double beta = 0.0;      // underside of head to the horizontal, rad
-  double D_mm = 74.35;    // head width at point D (end of the flank)
-  double H_mm = 37.5;     // head height at the axis down to the underside line
+  double r1_mm = 300.0;  // crown radius R1
+  double r2_mm = 80.0;   // intermediate radius R2
+  double r3_mm = 13.0;   // gauge corner radius R3
+  double d_mm = 20.0;    // chord of the R1 arc (crown width)
+  double alpha = 0.05;   // flank angle to the vertical, rad
+  double beta = 0.0;     // underside of head to the horizontal, rad
+  double D_mm = 74.35;   // head width at point D (end of the flank)
+  double H_mm = 37.5;    // head height at the axis down to the underside line
   bool IsValid(std::string* error) const;
 };
 
@@ -29,7 +29,7 @@ struct RailGeometry {
   double alpha1{}, alpha2{}, alpha3{};  // rad, measured from the vertical
   double h_mm{};                        // vertical length of the flank
   double yA{}, zA{}, yB{}, zB{}, yC{}, zC{}, yD{}, zD{};
-  double c2y{}, c2z{}, c3y{}, c3z{};    // centres of R2 and R3
+  double c2y{}, c2z{}, c3y{}, c3z{};  // centres of R2 and R3
 };
 
 // Solves the two projection equations of §1.4.1.1.4. Throws

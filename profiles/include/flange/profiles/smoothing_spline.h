@@ -33,9 +33,9 @@ class SmoothingSpline {
   const std::vector<double>& values() const { return values_; }
 
  private:
-  std::vector<double> knots_;    // y_i (n)
-  std::vector<double> values_;   // f(y_i) (n)
-  std::vector<double> second_;   // f''(y_i) (n), zero at both ends
+  std::vector<double> knots_;   // y_i (n)
+  std::vector<double> values_;  // f(y_i) (n)
+  std::vector<double> second_;  // f''(y_i) (n), zero at both ends
 };
 
 }  // namespace flange

@@ -14,8 +14,8 @@ struct StandardProfileInfo {
   std::string name;                  // lowercase id, e.g. "s1002"
   std::vector<std::string> aliases;  // e.g. {"uic60"}
   ProfileKind kind;
-  std::string title;                 // human name
-  std::string source;                // where the definition comes from
+  std::string title;   // human name
+  std::string source;  // where the definition comes from
 };
 
 const std::vector<StandardProfileInfo>& StandardProfiles();

@@ -16,7 +16,7 @@ struct ValidationOptions {
 
 // Throws InputError("<source>: point N: ...") on fewer than min_points,
 // NaN/inf, duplicate or decreasing y, or a spike.
-void ValidateProfilePoints(const std::vector<double>& y_mm, const std::vector<double>& z_mm,
-                           const std::string& source, const ValidationOptions& options = {});
+void ValidateProfilePoints(const std::vector<double>& y_mm, const std::vector<double>& z_mm, const std::string& source,
+                           const ValidationOptions& options = {});
 
 }  // namespace flange

@@ -11,18 +11,18 @@
 namespace flange::renders {
 
 struct Series {
-  std::string label;           // legend text
-  std::vector<double> x, y;    // same length; non-finite points break the line
-  bool dashed = false;         // limits and references
-  double markers = 0;          // > 0: a filled square of this many font heights at each point, no line
-  int colour = -1;             // palette index; -1: by position in the panel
+  std::string label;         // legend text
+  std::vector<double> x, y;  // same length; non-finite points break the line
+  bool dashed = false;       // limits and references
+  double markers = 0;        // > 0: a filled square of this many font heights at each point, no line
+  int colour = -1;           // palette index; -1: by position in the panel
 };
 
 struct Panel {
   std::string x_label, y_label;  // with units, e.g. "distance (m)"
   std::vector<Series> series;
   bool log_x = false, log_y = false;
-  bool equal_aspect = false;     // one unit is as long on both axes (cross-sections)
+  bool equal_aspect = false;  // one unit is as long on both axes (cross-sections)
 };
 
 struct FigureOptions {

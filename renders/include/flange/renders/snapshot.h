@@ -21,8 +21,8 @@ struct BodyState {
   std::string name;
   bool wheelset = false;
   std::array<double, 3> nominal{}, displacement{}, rotation{};  // x y z; roll pitch yaw
-  double s = 0;                       // arc length of its frame (m)
-  std::array<double, 3> size{};       // box length, width, height (m); 0: a default by its role
+  double s = 0;                                                 // arc length of its frame (m)
+  std::array<double, 3> size{};  // box length, width, height (m); 0: a default by its role
 };
 
 // A force of the rail on a wheel at its contact point: where (track frame at
@@ -44,7 +44,7 @@ struct RailOffsets {
 // increasing arc lengths, interpolated linearly and held beyond the ends.
 struct TrackSamples {
   std::vector<double> s, curvature, cant;
-  double rail_distance = 1.5;         // between the rail heads' centres (m)
+  double rail_distance = 1.5;  // between the rail heads' centres (m)
 };
 
 struct SnapshotScene {
@@ -74,8 +74,8 @@ struct SnapshotOptions {
   // kExplicit: eye and target in the focus body's track frame (x ahead along
   // the track from the body, y left, z up from the rail top plane, m)
   std::array<double, 3> eye{-20.0, -12.0, 6.0}, target{0.0, 0.0, 1.0};
-  double force_scale = 0;   // m per N of the contact-force arrows; 0 leaves them out
-  double exaggerate = 1;    // factor on the rails' irregularities (0 draws them ideal)
+  double force_scale = 0;  // m per N of the contact-force arrows; 0 leaves them out
+  double exaggerate = 1;   // factor on the rails' irregularities (0 draws them ideal)
 };
 
 // Keeps the OSMesa context and the buffer: a sequence of frames reuses them.

@@ -22,9 +22,9 @@ struct ContactCandidate {
 };
 
 struct ContactLookup {
-  ContactCandidate tread;    // running-surface candidate
-  ContactCandidate flange;   // flange candidate
-  bool clamped = false;      // (dy, dalpha) lay outside the grid and was clamped to it
+  ContactCandidate tread;   // running-surface candidate
+  ContactCandidate flange;  // flange candidate
+  bool clamped = false;     // (dy, dalpha) lay outside the grid and was clamped to it
 };
 
 // Entries further apart on the rail than the jump limit are not blended

@@ -23,9 +23,9 @@ struct CreepForce {
 };
 
 struct PatchInput {
-  double a = 0, b = 0;           // semi-axes (m)
-  double normal_force = 0;       // N
-  double friction = 0.3;         // coefficient of friction
+  double a = 0, b = 0;      // semi-axes (m)
+  double normal_force = 0;  // N
+  double friction = 0.3;    // coefficient of friction
   Material material;
 };
 

@@ -46,10 +46,10 @@ struct BumpStop {
   std::string name;
   int body_a = -1, body_b = 0;
   Eigen::Vector3d point{0, 0, 0};
-  int axis = 1;                         // 0 x, 1 y, 2 z
-  double clearance = 0;                 // m
+  int axis = 1;          // 0 x, 1 y, 2 z
+  double clearance = 0;  // m
   std::vector<double> displacement, force;
-  double At(double d) const;            // signed force on b for displacement d
+  double At(double d) const;  // signed force on b for displacement d
 };
 
 // Bipolar element (§1.1.5): a spring and damper along the line through a
@@ -63,10 +63,10 @@ struct BipolarElement {
   std::string name;
   int body_a = -1, body_b = 0;
   Eigen::Vector3d point_a{0, 0, 0}, point_b{0, 0, 0};  // vehicle frame (m), distinct
-  Curve force_of_extension;   // N against m (empty: none)
-  Curve force_of_rate;        // N against m/s (empty: none)
-  double preload = 0;         // tension at the nominal length (N)
-  double series_stiffness = 0;  // N/m; > 0: the damper g in series with it
+  Curve force_of_extension;                            // N against m (empty: none)
+  Curve force_of_rate;                                 // N against m/s (empty: none)
+  double preload = 0;                                  // tension at the nominal length (N)
+  double series_stiffness = 0;                         // N/m; > 0: the damper g in series with it
   bool series() const { return series_stiffness > 0.0; }
 };
 
@@ -77,10 +77,10 @@ struct FrictionElement {
   std::string name;
   int body_a = -1, body_b = 0;
   Eigen::Vector3d point{0, 0, 0};
-  int axis = 1;                // 0 x, 1 y, 2 z
-  double force = 0;            // F0 (N)
-  double velocity = 1e-3;      // v_reg (m/s)
-  double At(double v) const;   // signed force on b
+  int axis = 1;               // 0 x, 1 y, 2 z
+  double force = 0;           // F0 (N)
+  double velocity = 1e-3;     // v_reg (m/s)
+  double At(double v) const;  // signed force on b
 };
 
 // A dead load on a body, constant in the body's axes (N): what a body not
@@ -89,20 +89,20 @@ struct FrictionElement {
 struct StaticLoad {
   std::string name;
   int body = 0;
-  Eigen::Vector3d point{0, 0, 0};   // vehicle frame (m)
-  Eigen::Vector3d force{0, 0, 0};   // N, body axes (a weight is (0, 0, -m g))
+  Eigen::Vector3d point{0, 0, 0};  // vehicle frame (m)
+  Eigen::Vector3d force{0, 0, 0};  // N, body axes (a weight is (0, 0, -m g))
 };
 
 // An external force on a body (§1.4.2.6: in-train forces at the front and
 // rear couplers), its components in the body's axes given as histories
 // against time or against the distance run, held beyond their ends.
 struct ExternalForce {
-  std::string name;                 // e.g. "front coupler"
+  std::string name;  // e.g. "front coupler"
   int body = 0;
-  Eigen::Vector3d point{0, 0, 0};   // vehicle frame (m)
-  Curve x, y, z;                    // N against s or m (hold = true)
+  Eigen::Vector3d point{0, 0, 0};  // vehicle frame (m)
+  Curve x, y, z;                   // N against s or m (hold = true)
   bool of_distance = false;
-  double sign = 1.0;                // -1: the file's forces act the other way (change sign)
+  double sign = 1.0;  // -1: the file's forces act the other way (change sign)
   Eigen::Vector3d At(double t, double distance) const;
 };
 

@@ -9,12 +9,12 @@
 namespace flange::runtime {
 
 struct FrictionLaw {
-  double running = 0.3;     // f_r on the running surface
-  double side = 0.3;        // f_s on the rail's inward side
+  double running = 0.3;        // f_r on the running surface
+  double side = 0.3;           // f_s on the rail's inward side
   double angle_from = 0.5236;  // beta_r (rad): running value up to here (30 deg)
   double angle_to = 0.6981;    // beta_s (rad): side value from here (40 deg)
-  double a = 1.0;           // A = f_inf / f_0 (1: no decrease with sliding)
-  double b = 0.0;           // B (s/m)
+  double a = 1.0;              // A = f_inf / f_0 (1: no decrease with sliding)
+  double b = 0.0;              // B (s/m)
   bool IsValid(std::string* error) const;
   // Coefficient at contact angle beta (rad) and sliding speed (m/s).
   double At(double beta, double sliding_speed) const;

@@ -20,18 +20,18 @@ double EllipticK(double k);
 double EllipticE(double k);
 
 struct Material {
-  double young = 2.1e11;   // Pa (both bodies)
+  double young = 2.1e11;  // Pa (both bodies)
   double poisson = 0.28;
   double shear() const { return young / (2.0 * (1.0 + poisson)); }
 };
 
 struct HertzPatch {
-  double a = 0;              // semi-axis along the rolling direction (m)
-  double b = 0;              // semi-axis across it (m)
-  double penetration = 0;    // approach of the bodies (m)
-  double max_pressure = 0;   // p0 = 3 N / (2 pi a b) (Pa)
-  double m = 1, n = 1;       // Hertz coefficients of the major / minor axis
-  double area() const;       // pi a b
+  double a = 0;             // semi-axis along the rolling direction (m)
+  double b = 0;             // semi-axis across it (m)
+  double penetration = 0;   // approach of the bodies (m)
+  double max_pressure = 0;  // p0 = 3 N / (2 pi a b) (Pa)
+  double m = 1, n = 1;      // Hertz coefficients of the major / minor axis
+  double area() const;      // pi a b
 };
 
 // a_curvature, b_curvature: A and B (1/m, half sums of the principal

@@ -20,8 +20,8 @@ using RhsFunction = std::function<int(double t, const double* x, double* xdot)>;
 // structure: fills jac (column-major n x n) at (t, x) with fx = f(t, x),
 // perturbing state j by inc[j] (CVODE's own increments); work holds 3n
 // doubles. Returns 0, or like RhsFunction.
-using JacobianFunction = std::function<int(double t, const double* x, const double* fx, const double* inc,
-                                           double* jac, double* work)>;
+using JacobianFunction =
+    std::function<int(double t, const double* x, const double* fx, const double* inc, double* jac, double* work)>;
 
 struct IntegratorOptions {
   enum Method { kBdf, kAdams, kExplicit } method = kBdf;
@@ -47,7 +47,7 @@ struct IntegratorOptions {
   enum Layout { kDense, kBanded, kBlockDiagonal } layout = kDense;
   int half_bandwidth = -1;    // kBanded: >= 0
   std::vector<int> block_of;  // kBlockDiagonal: one block id per state
-  double max_step = 0.0;  // 0: no limit
+  double max_step = 0.0;      // 0: no limit
   // BDF/Adams: the highest order (BDF 1-5, Adams 1-12; 0: CVODE's own).
   // BDF 1 and 2 are A-stable; 3-5 are not, and can amplify lightly damped
   // stiff modes (flange contact on a laterally elastic rail).

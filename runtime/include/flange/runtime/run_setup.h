@@ -30,9 +30,9 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& model);
 struct RunSetup {
   std::unique_ptr<ContactTable> table;
   std::unique_ptr<VehicleDynamics> dynamics;
-  std::vector<double> x0;                     // initial state
+  std::vector<double> x0;  // initial state
   IntegratorOptions solver;
-  std::array<DerailmentLimits, 2> limits;     // [left, right]
+  std::array<DerailmentLimits, 2> limits;  // [left, right]
 };
 std::unique_ptr<RunSetup> SetUpRun(const Scenario& s);
 

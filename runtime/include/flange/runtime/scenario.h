@@ -61,24 +61,24 @@ struct CouplerInput {
 enum class WheelFormKind { kRound, kFlat, kRoundedFlat, kEllipse, kHarmonic, kPoints };
 enum class WheelSideChoice { kLeft, kRight, kBoth };
 struct WheelFormInput {
-  int line = 0;                    // in the scenario file, for messages
-  int wheelset = 1;                // counted from the front, from 1
+  int line = 0;      // in the scenario file, for messages
+  int wheelset = 1;  // counted from the front, from 1
   WheelSideChoice side = WheelSideChoice::kBoth;
   WheelFormKind type = WheelFormKind::kRound;
   double depth = 0, length = 0, da = 0, db = 0, amplitude = 0, phase = 0, radius_difference = 0;  // m, rad
   int humps = 1;
-  std::vector<double> phi, dr;     // points: rad, m
+  std::vector<double> phi, dr;  // points: rad, m
 };
 
 struct Scenario {
   std::filesystem::path file;
-  std::string text;                // the scenario as read (stored with the results)
+  std::string text;  // the scenario as read (stored with the results)
   // [vehicle]
   VehicleKind vehicle = VehicleKind::kWheelset;
-  std::filesystem::path vehicle_file;                      // kFile
+  std::filesystem::path vehicle_file;                     // kFile
   std::map<std::string, std::string> vehicle_parameters;  // kFile: overrides of its parameters
-  WheelsetInput wheelset;                                  // kWheelset
-  std::string wheel_profile, rail_profile;                 // instead of those the vehicle names (empty: its own)
+  WheelsetInput wheelset;                                 // kWheelset
+  std::string wheel_profile, rail_profile;                // instead of those the vehicle names (empty: its own)
   // [contact]
   std::filesystem::path table;
   ContactSettings contact;
@@ -87,33 +87,33 @@ struct Scenario {
   std::filesystem::path friction_file;        // empty: the friction law's f_r, f_s
   bool friction_of_time = false;              // the friction file's first column is t (s), else s (m)
   // [track]
-  std::filesystem::path track_file;           // empty: tangent or the inline curve
-  bool track_friction = false;                // the track file's friction replaces the law's
+  std::filesystem::path track_file;  // empty: tangent or the inline curve
+  bool track_friction = false;       // the track file's friction replaces the law's
   bool inline_curve = false;
   SimpleCurve curve;
-  double track_start = 0.0;                   // m
+  double track_start = 0.0;  // m
   // [irregularities]
-  std::filesystem::path irregularity_file;    // empty: none
+  std::filesystem::path irregularity_file;  // empty: none
   double irregularity_scale = 1.0;
   // [run]
-  double speed = 10.0;                        // m/s, reference (0 at rest, the profile's first value)
-  double duration = 10.0;                     // s; the last output is at exactly this time
-  double output_step = 0.005;                 // s
-  double initial_lateral = 0.0;               // m, front wheelset
+  double speed = 10.0;           // m/s, reference (0 at rest, the profile's first value)
+  double duration = 10.0;        // s; the last output is at exactly this time
+  double output_step = 0.005;    // s
+  double initial_lateral = 0.0;  // m, front wheelset
   SpeedMode speed_mode = SpeedMode::kNeutral;
-  std::optional<SpeedProfile> profile;        // kProfile
-  double controller_gain = -1.0;              // N s/m; < 0: twice the vehicle's mass per second
-  std::string controller_body;                // the body the controller drives; empty: the first
+  std::optional<SpeedProfile> profile;              // kProfile
+  double controller_gain = -1.0;                    // N s/m; < 0: twice the vehicle's mass per second
+  std::string controller_body;                      // the body the controller drives; empty: the first
   std::optional<Eigen::Vector3d> controller_point;  // vehicle frame (m); none: that body's CG
-  bool block_wheelsets = false;               // hold the wheelsets' x and spin
-  double settle_energy = 0.0;                 // J; 0: run the full duration
-  double settle_time = 0.2;                   // s below settle_energy before finishing
+  bool block_wheelsets = false;                     // hold the wheelsets' x and spin
+  double settle_energy = 0.0;                       // J; 0: run the full duration
+  double settle_time = 0.2;                         // s below settle_energy before finishing
   std::filesystem::path save_state, initial_state;  // empty: none
   std::vector<CouplerInput> couplers;
   std::vector<WheelFormInput> wheel_forms;
   // [solver]
   IntegratorOptions solver;
-  double atol_rate = 1e-9;                    // absolute tolerance on velocities (default atol)
+  double atol_rate = 1e-9;  // absolute tolerance on velocities (default atol)
 
   bool speed_controlled() const { return speed_mode == SpeedMode::kController || speed_mode == SpeedMode::kProfile; }
   bool rest() const { return speed_mode == SpeedMode::kRest; }

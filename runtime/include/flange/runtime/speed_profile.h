@@ -27,8 +27,8 @@ class SpeedProfile {
  private:
   struct Knot {
     double t, s, v;
-    double rate;        // dv/dt (over time) or dv/ds (over distance) up to the next knot
-    bool exponential;   // over distance
+    double rate;       // dv/dt (over time) or dv/ds (over distance) up to the next knot
+    bool exponential;  // over distance
   };
   std::vector<Knot> knots_;
 };

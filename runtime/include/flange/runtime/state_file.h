@@ -13,10 +13,10 @@
 namespace flange::runtime {
 
 struct SavedState {
-  std::string vehicle;     // the model's name
-  double time = 0;         // s, when it was saved
-  std::vector<double> x;   // 12 per body, then the internal states (series dampers)
-  int bodies = 0;          // how many bodies x holds
+  std::string vehicle;    // the model's name
+  double time = 0;        // s, when it was saved
+  std::vector<double> x;  // 12 per body, then the internal states (series dampers)
+  int bodies = 0;         // how many bodies x holds
 };
 
 // Writes beside and renames (atomic); scenario is stored with it.

@@ -32,14 +32,14 @@ struct FrameOffset {
 // A simple curve given inline in a scenario: tangent, entry transition
 // (clothoid with a linear cant ramp), full curve, exit transition, tangent.
 struct SimpleCurve {
-  double lead_in = 100;       // m of tangent before the entry transition
-  double transition = 100;    // m, each transition
-  double length = 500;        // m of full curve
-  double radius = 1200;       // m, > 0
-  double cant = 0;            // m, elevation of the outer rail
-  bool right = false;         // a right-hand curve (curvature < 0)
-  double lead_out = 100;      // m of tangent after the exit transition
-  double rail_distance = 1.5; // m between the rails' contact points (cant base)
+  double lead_in = 100;        // m of tangent before the entry transition
+  double transition = 100;     // m, each transition
+  double length = 500;         // m of full curve
+  double radius = 1200;        // m, > 0
+  double cant = 0;             // m, elevation of the outer rail
+  bool right = false;          // a right-hand curve (curvature < 0)
+  double lead_out = 100;       // m of tangent after the exit transition
+  double rail_distance = 1.5;  // m between the rails' contact points (cant base)
 };
 
 class TrackGeometry {

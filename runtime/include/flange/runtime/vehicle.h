@@ -38,11 +38,11 @@ namespace flange::runtime {
 
 struct BodyDef {
   std::string name;
-  double mass = 0;                      // kg
-  double ixx = 0, iyy = 0, izz = 0;     // kg m^2 about the centre of gravity
-  Eigen::Vector3d position{0, 0, 0};    // nominal CG in the vehicle frame: x ahead, y left, z above rail top (m)
-  bool wheelset = false;                // carries wheel-rail contact from the vehicle's table
-  Eigen::Vector3d size{0, 0, 0};        // length, width, height of its box in renders (m); 0: a default
+  double mass = 0;                    // kg
+  double ixx = 0, iyy = 0, izz = 0;   // kg m^2 about the centre of gravity
+  Eigen::Vector3d position{0, 0, 0};  // nominal CG in the vehicle frame: x ahead, y left, z above rail top (m)
+  bool wheelset = false;              // carries wheel-rail contact from the vehicle's table
+  Eigen::Vector3d size{0, 0, 0};      // length, width, height of its box in renders (m); 0: a default
   // wheelsets (§1.1.3.3, §1.1.3.7): the axle's torsional stiffness and
   // damping between the two wheels (N m/rad, N m s/rad). < 0: a rigid
   // axle; 0: independently rotating wheels; > 0: a torsionally flexible
@@ -68,13 +68,13 @@ struct VehicleModel {
   // out-of-roundness and radius differences per wheelset (in Wheelsets()
   // order) and side [left, right]; empty: all round
   std::vector<std::array<WheelForm, 2>> wheel_forms;
-  double speed = 0;                     // reference speed (m/s)
+  double speed = 0;  // reference speed (m/s)
   double gravity = 9.81;
   // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the
   // speed controller F = -k (v - v0) acts along x at body controlled_body's
   // point control_point (vehicle frame, m; none: its CG), v being that
   // point's speed
-  double speed_control_gain = 0;        // k, N s/m
+  double speed_control_gain = 0;  // k, N s/m
   int controlled_body = 0;
   std::optional<Eigen::Vector3d> control_point;
   // v = 0 runs (§1.4.2.2.4): the wheelsets' longitudinal displacement and
@@ -112,11 +112,11 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed);
 // Where the vehicle runs: the ideal track, the irregularities and the arc
 // length of the vehicle frame's origin at t = 0.
 struct TrackInput {
-  TrackGeometry geometry;               // tangent unless given
-  RailIrregularities irregularities;    // none unless given
-  RailStiffness stiffness;              // the contact settings' constants unless given
-  RailFriction friction;                // the contact settings' friction law's f_r, f_s unless given
-  double start = 0;                     // m
+  TrackGeometry geometry;             // tangent unless given
+  RailIrregularities irregularities;  // none unless given
+  RailStiffness stiffness;            // the contact settings' constants unless given
+  RailFriction friction;              // the contact settings' friction law's f_r, f_s unless given
+  double start = 0;                   // m
 };
 
 class VehicleDynamics {
@@ -194,7 +194,7 @@ class VehicleDynamics {
   TrackInput track_;
   SpeedProfile profile_;
   std::vector<int> wheelsets_;
-  std::vector<int> form_of_;  // per body: its entry in model.wheel_forms, or -1
+  std::vector<int> form_of_;   // per body: its entry in model.wheel_forms, or -1
   std::vector<int> twist_of_;  // per body: the state index of its axle twist, or -1
   std::vector<int> owner_;     // per internal state: the wheelset body it belongs to, or -1
 };

@@ -32,7 +32,7 @@ namespace flange::runtime {
 enum class CreepModel { kLinearKalker, kFastsim, kPolach, kMueller, kMinov };
 
 struct ContactSettings {
-  double creep_speed_min = 0.1;            // v0* (§1.3.1.2.2), m/s
+  double creep_speed_min = 0.1;  // v0* (§1.3.1.2.2), m/s
   // massless rail per wheel (defaults of Figure 1.174)
   double rail_vertical_stiffness = 4.4e7;  // N/m per rail
   double rail_vertical_damping = 4.0e5;    // N s/m per rail
@@ -40,7 +40,7 @@ struct ContactSettings {
   // N s/m per rail; acts in two-point contact only (§1.3.1.2.1), weighted by
   // the flange's share of the wheel's normal load so it sets in smoothly
   double rail_lateral_damping = 1.0e5;
-  int rail_outer_passes = 4;               // creep-force updates of the rail deflection (>= 1)
+  int rail_outer_passes = 4;  // creep-force updates of the rail deflection (>= 1)
   // the same in the difference-quotient Jacobians of the vehicle model
   // (>= 1): they need the derivatives only roughly, and the rail's lateral
   // spring in series with the flange, which sets the flange's stiffness, is
@@ -49,19 +49,19 @@ struct ContactSettings {
   FrictionLaw friction;
   CreepModel creep_model = CreepModel::kLinearKalker;
   FastsimOptions fastsim;
-  double mueller_exponent = 3.0;           // m of Mueller's model (§1.3.1.2.2.1)
-  PolachOptions polach;                    // kA, kS and the spin correction
-  double shear_yield = 3.0e8;              // k of the surface fatigue index (Pa), a rail steel's
+  double mueller_exponent = 3.0;  // m of Mueller's model (§1.3.1.2.2.1)
+  PolachOptions polach;           // kA, kS and the spin correction
+  double shear_yield = 3.0e8;     // k of the surface fatigue index (Pa), a rail steel's
   Material material;
 };
 
 // Wheelset centre motion relative to the track (z = 0 with the running
 // circles at rail level).
 struct WheelsetMotion {
-  double y = 0, z = 0, roll = 0, yaw = 0;      // m, rad
-  double vx = 0;                               // forward speed of the centre, m/s
+  double y = 0, z = 0, roll = 0, yaw = 0;  // m, rad
+  double vx = 0;                           // forward speed of the centre, m/s
   double vy = 0, vz = 0, roll_rate = 0, yaw_rate = 0;
-  double omega = 0;                            // spin about the axle, rad/s
+  double omega = 0;  // spin about the axle, rad/s
   // rotation rates of the track frame itself (v times curvature and cant
   // rate), added to the wheelset's absolute angular velocity
   double frame_roll_rate = 0, frame_yaw_rate = 0;
@@ -85,18 +85,18 @@ struct WheelsetMotion {
 
 struct ContactResult {
   bool active = false;
-  double normal = 0;           // N along the contact normal
-  double fx = 0, fy = 0;       // creep forces in the contact plane (N)
+  double normal = 0;      // N along the contact normal
+  double fx = 0, fy = 0;  // creep forces in the contact plane (N)
   double xi = 0, eta = 0, spin = 0;
-  double angle = 0;            // contact angle (rad)
-  double friction = 0;         // friction coefficient at the contact (1)
-  double a = 0, b = 0;         // patch semi-axes (m)
-  double penetration = 0;      // Hertz approach at this contact (m)
-  double rail_vertical = 0;    // vertical deflection of the wheel's rail, down (m)
-  double rail_lateral = 0;     // lateral deflection of the wheel's rail, toward the track outside (m)
+  double angle = 0;                        // contact angle (rad)
+  double friction = 0;                     // friction coefficient at the contact (1)
+  double a = 0, b = 0;                     // patch semi-axes (m)
+  double penetration = 0;                  // Hertz approach at this contact (m)
+  double rail_vertical = 0;                // vertical deflection of the wheel's rail, down (m)
+  double rail_lateral = 0;                 // lateral deflection of the wheel's rail, toward the track outside (m)
   double arm_x = 0, arm_y = 0, arm_z = 0;  // contact point relative to the wheelset centre (m)
-  double y_rail = 0, z_rail = 0;          // contact point in the rail profile's frame (SCR, m)
-  double y_wheel = 0, z_wheel = 0;        // and in the wheel profile's (SCW, m)
+  double y_rail = 0, z_rail = 0;           // contact point in the rail profile's frame (SCR, m)
+  double y_wheel = 0, z_wheel = 0;         // and in the wheel profile's (SCW, m)
   // the wheel's running circle over its deflected rail (the table's wheel
   // height frame, m); set on both candidates whether they touch or not
   double height = 0;

@@ -34,12 +34,12 @@ DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contac
 inline constexpr double kSafetyFactorCap = 5.0;
 
 struct ContactVariables {
-  double creepage = 0;     // |(xi, eta)| (1)
-  double tgamma = 0;       // |Tx xi + Ty eta| (N)
-  double wear_index = 0;   // Tgamma / area (N/mm^2)
-  double area = 0;         // pi a b (m^2)
-  double pressure = 0;     // Hertz peak pressure 3 N / (2 pi a b) (Pa)
-  double wear_power = 0;   // Tgamma times the creep reference speed (W), MWear
+  double creepage = 0;       // |(xi, eta)| (1)
+  double tgamma = 0;         // |Tx xi + Ty eta| (N)
+  double wear_index = 0;     // Tgamma / area (N/mm^2)
+  double area = 0;           // pi a b (m^2)
+  double pressure = 0;       // Hertz peak pressure 3 N / (2 pi a b) (Pa)
+  double wear_power = 0;     // Tgamma times the creep reference speed (W), MWear
   double fatigue_index = 0;  // FI_surf = |(Tx, Ty)| / N - k / p0 (Table 1.4), > 0: beyond shakedown
 };
 // vref: the speed the creepages are referred to (max(|v|, v0*)); k: the

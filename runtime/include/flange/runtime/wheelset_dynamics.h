@@ -26,12 +26,12 @@ namespace flange::runtime {
 
 struct WheelsetParameters {
   // Manchester benchmark Vehicle 1 wheelset (Iwnicki 1998)
-  double mass = 1813.0;           // kg
+  double mass = 1813.0;                            // kg
   double ixx = 1120.0, iyy = 112.0, izz = 1120.0;  // kg m^2
-  double axle_load = 0.0;         // N, vertical load carried at the centre (the vehicle's share)
-  double speed = 10.0;            // m/s, constant
+  double axle_load = 0.0;                          // N, vertical load carried at the centre (the vehicle's share)
+  double speed = 10.0;                             // m/s, constant
   double gravity = 9.81;
-  ContactSettings contact;        // rails, friction, creep model, material
+  ContactSettings contact;  // rails, friction, creep model, material
 };
 
 class WheelsetDynamics {

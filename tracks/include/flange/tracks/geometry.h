@@ -13,15 +13,15 @@ struct CurveSummary {
   double radius = 0;          // m
   double cant = 0;            // outer rail (m)
   bool right = true;
-  double widening = 0;        // m
-  double balance_speed = 0;   // m/s
+  double widening = 0;       // m
+  double balance_speed = 0;  // m/s
 };
 
 struct SectionSummary {
-  std::string type;   // tangent, curve, switch, points
-  double start = 0;   // m
-  double length = 0;  // m
-  std::string detail; // derived values (e.g. switch lengths)
+  std::string type;    // tangent, curve, switch, points
+  double start = 0;    // m
+  double length = 0;   // m
+  std::string detail;  // derived values (e.g. switch lengths)
 };
 
 struct TrackGeometry {
@@ -38,7 +38,7 @@ struct TrackGeometry {
   std::vector<double> friction_left_running, friction_left_flange;
   std::vector<double> friction_right_running, friction_right_flange;
   std::vector<double> friction_angle_from, friction_angle_to;  // rad
-  std::vector<double> kink_s, kink_angle;  // heading jumps (switch points), m and rad
+  std::vector<double> kink_s, kink_angle;                      // heading jumps (switch points), m and rad
   std::vector<CurveSummary> curves;
   std::vector<SectionSummary> sections;
   double length() const { return s.empty() ? 0.0 : s.back(); }

@@ -30,15 +30,15 @@ struct TangentSection {
 };
 
 struct CurveSection {
-  bool right = true;            // right curve (curvature < 0, outer rail = left)
-  double entry = 0;             // entry transition length
-  double steady = 0;            // steady curve length
-  double exit = 0;              // exit transition length
+  bool right = true;  // right curve (curvature < 0, outer rail = left)
+  double entry = 0;   // entry transition length
+  double steady = 0;  // steady curve length
+  double exit = 0;    // exit transition length
   double radius = 0;
-  double cant = 0;              // outer rail cant in the steady curve
+  double cant = 0;                 // outer rail cant in the steady curve
   std::optional<double> widening;  // gauge widening; empty: automatic rule of §1.2.1.2
   Transition transition = Transition::kClothoid;
-  double smoothing = 0;         // length of the arc smoothing each cant kink (0: none)
+  double smoothing = 0;  // length of the arc smoothing each cant kink (0: none)
   Friction friction;
 };
 
@@ -63,8 +63,8 @@ using HorizontalSection = std::variant<TangentSection, CurveSection, SwitchSecti
 
 struct SlopeSection {
   double length = 0;
-  double grade = 0;      // dz/ds (a ppt value / 1000)
-  double radius = 0;     // radius of the vertical arc smoothing the change into this grade (0: none)
+  double grade = 0;   // dz/ds (a ppt value / 1000)
+  double radius = 0;  // radius of the vertical arc smoothing the change into this grade (0: none)
 };
 
 struct VerticalPointSection {
@@ -75,8 +75,8 @@ using VerticalSection = std::variant<SlopeSection, VerticalPointSection>;
 
 struct TrackLayout {
   std::string name = "track";
-  double step = 0.25;            // output step along the track
-  double rail_distance = 1.5;    // L_r, distance between rail head centres (cant angle asin(h / L_r))
+  double step = 0.25;          // output step along the track
+  double rail_distance = 1.5;  // L_r, distance between rail head centres (cant angle asin(h / L_r))
   std::vector<HorizontalSection> horizontal;
   std::vector<VerticalSection> vertical;
 };

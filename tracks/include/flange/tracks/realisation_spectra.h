@@ -15,18 +15,18 @@ namespace flange::tracks {
 
 struct ComponentSpectra {
   Component component = kVerticalHalfSum;
-  std::vector<double> signal;       // the component's samples past the ramp, divided by its scale (m)
-  bool has_target = false;          // false: the spectrum gives this component no variance
-  PsdEstimate estimate;             // empty without a target
-  std::vector<double> target;       // target PSD at estimate.omega (m^2/(rad/m))
+  std::vector<double> signal;  // the component's samples past the ramp, divided by its scale (m)
+  bool has_target = false;     // false: the spectrum gives this component no variance
+  PsdEstimate estimate;        // empty without a target
+  std::vector<double> target;  // target PSD at estimate.omega (m^2/(rad/m))
 };
 
 struct RealisationSpectra {
-  std::string spectrum;             // its name, as in the file
+  std::string spectrum;  // its name, as in the file
   std::unique_ptr<Spectrum> target;
   double omega_min = 0, omega_max = 0;  // the band it was synthesised in (rad/m)
-  std::size_t segment = 0;          // Welch segment (samples), four Lmax at least
-  bool deterministic = false;       // deterministic shapes were added (they add to the estimate)
+  std::size_t segment = 0;              // Welch segment (samples), four Lmax at least
+  bool deterministic = false;           // deterministic shapes were added (they add to the estimate)
   std::vector<ComponentSpectra> components;
 };
 

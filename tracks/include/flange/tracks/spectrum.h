@@ -28,7 +28,13 @@
 
 namespace flange::tracks {
 
-enum Component : int { kVerticalHalfSum = 0, kLateralHalfSum, kVerticalHalfDifference, kLateralHalfDifference, kComponentCount };
+enum Component : int {
+  kVerticalHalfSum = 0,
+  kLateralHalfSum,
+  kVerticalHalfDifference,
+  kLateralHalfDifference,
+  kComponentCount
+};
 const char* ComponentName(Component c);
 
 class Spectrum {

@@ -15,22 +15,22 @@
 namespace flange::tracks {
 
 struct SwitchParameters {
-  double q = 0;        // stock rail overhang before the switch point
+  double q = 0;  // stock rail overhang before the switch point
   double gauge = 1.52;
-  double beta_n = 0;   // initial angle
-  double alpha = 0;    // switch (frog) angle
-  double r0 = 0;       // radius of the point curve
-  double r = 0;        // radius of the switch curve
-  double b_r = 0;      // deviation at the end of the point curve
-  double m = 0;        // frog tail length
-  double d = 0;        // track spacing (for crossovers; not used by one switch)
-  double r1 = 0;       // radius of the frog tail m (0: straight)
+  double beta_n = 0;  // initial angle
+  double alpha = 0;   // switch (frog) angle
+  double r0 = 0;      // radius of the point curve
+  double r = 0;       // radius of the switch curve
+  double b_r = 0;     // deviation at the end of the point curve
+  double m = 0;       // frog tail length
+  double d = 0;       // track spacing (for crossovers; not used by one switch)
+  double r1 = 0;      // radius of the frog tail m (0: straight)
   bool IsValid(std::string* error) const;
 };
 
 struct SwitchDerived {
-  double beta_1 = 0;            // angle at the end of the point curve
-  double k = 0;                 // straight before the frog
+  double beta_1 = 0;  // angle at the end of the point curve
+  double k = 0;       // straight before the frog
   double theoretical_length = 0;
   double full_length = 0;
   double point_curve_length = 0;   // arc R0

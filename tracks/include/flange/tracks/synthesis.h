@@ -22,11 +22,11 @@ SynthesisMethod ParseSynthesisMethod(const std::string& name);  // rice | fft
 const char* SynthesisMethodName(SynthesisMethod m);
 
 struct SynthesisOptions {
-  double length = 1000.0;   // m
-  double step = 0.1;        // m
-  double lmin = 1.0;        // shortest wavelength (m)
-  double lmax = 100.0;      // longest wavelength (m)
-  int harmonics = 3000;     // Rice-Pearson only
+  double length = 1000.0;  // m
+  double step = 0.1;       // m
+  double lmin = 1.0;       // shortest wavelength (m)
+  double lmax = 100.0;     // longest wavelength (m)
+  int harmonics = 3000;    // Rice-Pearson only
   std::uint64_t seed = 1;
   SynthesisMethod method = SynthesisMethod::kRice;
   bool IsValid(std::string* error) const;
