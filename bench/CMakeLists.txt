@@ -14,6 +14,7 @@ flange_warnings(tracks_bench)
 
 add_executable(runtime_bench runtime_bench.cc)
 target_link_libraries(runtime_bench PRIVATE flange::runtime flange::contact flange::tracks benchmark::benchmark)
+target_compile_definitions(runtime_bench PRIVATE FLANGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 flange_warnings(runtime_bench)
 
 add_executable(render_bench render_bench.cc)

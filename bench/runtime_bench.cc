@@ -2,15 +2,23 @@
 // 10 x 20 discretisation, Polach and linear Kalker, as called per contact
 // per right-hand side.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "flange/contact/table.h"
+#include "flange/formats/contact_table_file.h"
+#include "flange/formats/irregularity_file.h"
 #include "flange/profiles/standard.h"
 #include "flange/runtime/creep_force.h"
 #include "flange/runtime/integrator.h"
+#include "flange/runtime/run_scenario.h"
+#include "flange/runtime/scenario_file.h"
 #include "flange/runtime/vehicle.h"
 #include "flange/runtime/wheelset_dynamics.h"
 #include "flange/tracks/irregularity.h"
@@ -100,8 +108,8 @@ BENCHMARK_CAPTURE(WheelsetRun, kalker, CreepModel::kLinearKalker)->Unit(benchmar
 // step, seed 1, the standard 10 m + 20 m start ramp), speed controller,
 // the shipped scenario's tolerances (runtime/scenarios/vehicle1_erri_high.toml).
 // Target: 20x real time on one core.
-const RailIrregularities& ErriHigh() {
-  static const RailIrregularities r = [] {
+const flange::IrregularityFileData& ErriHighData() {
+  static const flange::IrregularityFileData data = [] {
     flange::tracks::SynthesisOptions o;
     o.length = 1100.0;
     o.step = 0.25;
@@ -117,8 +125,12 @@ const RailIrregularities& ErriHigh() {
     d.vertical_right = c.vertical_right;
     d.lateral_left = c.lateral_left;
     d.lateral_right = c.lateral_right;
-    return RailIrregularities(d, 1.0);
+    return d;
   }();
+  return data;
+}
+const RailIrregularities& ErriHigh() {
+  static const RailIrregularities r(ErriHighData(), 1.0);
   return r;
 }
 
@@ -157,6 +169,60 @@ void Vehicle1Run(benchmark::State& state, CreepModel model) {
 }
 BENCHMARK_CAPTURE(Vehicle1Run, fastsim, CreepModel::kFastsim)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(Vehicle1Run, kalker, CreepModel::kLinearKalker)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Through the same code path as `flange run` (scenario file, run set-up,
+// loop, results file written): a single wheelset, now a one-body vehicle,
+// against Vehicle 1, per wheelset. Same case as WheelsetRun (2 s at 20 m/s,
+// 100 kN axle load, 1 mm off centre) at Vehicle 1's scenario tolerances
+// (rtol 1e-4, atol 1e-6 m, atol_rate 1e-3 m/s) so that the per-wheelset
+// figures compare, and Vehicle 1's shipped ERRI-high scenario.
+std::filesystem::path BenchDir() {
+  static const std::filesystem::path d = [] {
+    const auto dir = std::filesystem::temp_directory_path() / ("flange_bench_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    flange::WriteContactTable(dir / "s1002_60e1.h5", S1002Table().data());
+    flange::WriteIrregularityFile(dir / "erri_high.h5", ErriHighData());
+    return dir;
+  }();
+  return d;
+}
+
+void ReportScenario(benchmark::State& state, const char* what, const RunSummary& r, int wheelsets) {
+  const double rtf = r.simulated / r.wall;
+  state.counters["steps"] = static_cast<double>(r.stats.steps);
+  state.counters["rhs"] = static_cast<double>(r.stats.rhs_evaluations);
+  std::printf("flange run (%s): %s, %.1fx real time, %.1f wheelset-seconds per second, %ld steps, %ld rhs\n", what,
+              r.status.c_str(), rtf, rtf * wheelsets, r.stats.steps, r.stats.rhs_evaluations);
+}
+
+void WheelsetScenarioRun(benchmark::State& state, const char* creep) {
+  const auto dir = BenchDir();
+  const auto file = dir / "wheelset.toml";
+  std::ofstream(file) << "[vehicle]\ntype = \"wheelset\"\naxle_load = 1e5\n[contact]\ntable = \"s1002_60e1.h5\"\n"
+                      << "creep_model = \"" << creep
+                      << "\"\n[run]\nspeed = 20.0\nduration = 2.0\ninitial_lateral = 0.001\n"
+                      << "[solver]\nrtol = 1e-4\natol = 1e-6\natol_rate = 1e-3\n";
+  RunSummary r;
+  for (auto _ : state) r = RunScenario(ReadScenario(file), dir / "wheelset.h5");
+  ReportScenario(state, (std::string("single wheelset, ") + creep).c_str(), r, 1);
+}
+BENCHMARK_CAPTURE(WheelsetScenarioRun, fastsim, "fastsim")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(WheelsetScenarioRun, kalker, "kalker")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void Vehicle1ScenarioRun(benchmark::State& state, const char* creep) {
+  const auto dir = BenchDir();
+  const std::string src = FLANGE_SOURCE_DIR;
+  RunSummary r;
+  for (auto _ : state)
+    r = RunScenario(ReadScenario(src + "/runtime/scenarios/vehicle1_erri_high.toml",
+                                 {"contact.table=" + (dir / "s1002_60e1.h5").string(),
+                                  "irregularities.file=" + (dir / "erri_high.h5").string(),
+                                  std::string("contact.creep_model=") + creep}),
+                    dir / "vehicle1.h5");
+  ReportScenario(state, (std::string("Vehicle 1, ERRI high, 20 s, ") + creep).c_str(), r, 4);
+}
+BENCHMARK_CAPTURE(Vehicle1ScenarioRun, fastsim, "fastsim")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(Vehicle1ScenarioRun, kalker, "kalker")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

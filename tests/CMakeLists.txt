@@ -34,7 +34,7 @@ flange_add_test(runtime_test
           runtime/force_elements_test.cc runtime/wheel_form_test.cc runtime/simulation_loop_test.cc
   LIBS flange::runtime)
 flange_add_test(tracks_test
-  SOURCES tracks/geometry_test.cc tracks/layout_file_test.cc tracks/irregularity_test.cc
+  SOURCES tracks/geometry_test.cc tracks/layout_file_test.cc tracks/irregularity_test.cc tracks/layout_fuzz_test.cc
   LIBS flange::tracks)
 flange_add_test(wheelset_dynamics_test
   SOURCES runtime/wheelset_dynamics_test.cc

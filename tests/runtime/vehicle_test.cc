@@ -64,14 +64,14 @@ TEST(Vehicle, RunsOnTangentTrackAt50MetresPerSecond) {
   const VehicleModel m = ManchesterVehicle1(c, 50.0);
   const VehicleDynamics v(m, Table());
   std::vector<double> x = v.InitialState();
-  x[12 * 3 + 1] = 2e-3;  // front wheelset 2 mm off centre
+  x[StateLayout::Index(3, Coordinate::kY)] = 2e-3;  // front wheelset 2 mm off centre
   Integrator in(
       x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
   const auto t0 = std::chrono::steady_clock::now();
   double peak = 0.0;
   for (int k = 1; k <= 400; ++k) {
     ASSERT_TRUE(in.Advance(0.005 * k, x.data())) << in.error();
-    for (int w = 3; w < 7; ++w) peak = std::max(peak, std::abs(x[static_cast<std::size_t>(12 * w + 1)]));
+    for (int w = 3; w < 7; ++w) peak = std::max(peak, std::abs(x[StateLayout::Index(w, Coordinate::kY)]));
     for (double s : x) ASSERT_TRUE(std::isfinite(s));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -144,8 +144,8 @@ TEST(Vehicle, CouplerForceDrivesTheVehiclesMomentum) {
   ASSERT_TRUE(in.Advance(3.0, x.data())) << in.error();
   double p = 0.0;
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
-    p += m.bodies[i].mass * x[12 * i + 6];
-    if (m.bodies[i].wheelset) p += m.bodies[i].iyy / 0.46 * x[12 * i + 10];
+    p += m.bodies[i].mass * x[StateLayout::Index(i, Coordinate::kX, true)];
+    if (m.bodies[i].wheelset) p += m.bodies[i].iyy / 0.46 * x[StateLayout::Index(i, Coordinate::kPitch, true)];
   }
   EXPECT_NEAR(p / (1e4 * (3.0 - 0.5e-3)), 1.0, 1e-3);
 }
@@ -366,7 +366,7 @@ TEST(Vehicle, SteadyCurvingBalancesTheUncompensatedAcceleration) {
     ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
     if (t > 10.0 + 1e-9) {
       mean += LateralContactForce(v, t, x.data());
-      lateral_front += x[12 * 3 + 1];
+      lateral_front += x[StateLayout::Index(3, Coordinate::kY)];
       ++samples;
     }
   }
@@ -410,7 +410,7 @@ TEST(Vehicle, WheelsetsRideTheVerticalIrregularities) {
   std::vector<double> z_static(7);
   for (int w = 3; w < 7; ++w) {
     const RailOffsets r = track.irregularities.At(v.Station(0.0, w));
-    z_static[w] = x[12 * w + 2] - 0.5 * (r.z[0] + r.z[1]);
+    z_static[w] = x[StateLayout::Index(w, Coordinate::kZ)] - 0.5 * (r.z[0] + r.z[1]);
   }
   IntegratorOptions o;
   o.rtol = 1e-5;
@@ -422,7 +422,7 @@ TEST(Vehicle, WheelsetsRideTheVerticalIrregularities) {
     const double t = 0.01 * k;
     ASSERT_TRUE(in.Advance(t, x.data())) << in.error();
     for (int w = 3; w < 7; ++w) {
-      const double* q = x.data() + 12 * w;
+      const double* q = x.data() + StateLayout::Index(w, Coordinate::kX);
       const RailOffsets r = track.irregularities.At(v.Station(t, w) + q[0]);
       worst_z = std::max(worst_z, std::abs(q[2] - z_static[w] - 0.5 * (r.z[0] + r.z[1])));
       worst_roll = std::max(worst_roll, std::abs(q[3] - (r.z[0] - r.z[1]) / (2.0 * b)));

@@ -82,7 +82,7 @@ JacobianCase TransitionCase(int jacobian_passes, double shift) {
   k.v = std::make_unique<VehicleDynamics>(ManchesterVehicle1(s, 30.0), Table(), track);
   k.x = k.v->InitialState();
   for (std::size_t i = 0; i < k.x.size(); ++i) k.x[i] += 1e-4 * std::sin(1.7 * static_cast<double>(i));
-  k.x[12 * 3 + 1] += shift;
+  k.x[StateLayout::Index(3, Coordinate::kY)] += shift;
   return k;
 }
 
@@ -165,7 +165,7 @@ std::vector<double> RunLayout(IntegratorOptions::Layout layout, IntegratorStats*
   s.creep_model = CreepModel::kLinearKalker;
   const VehicleDynamics v(ManchesterVehicle1(s, 50.0), Table());
   std::vector<double> x = v.InitialState();
-  x[12 * 3 + 1] = 2e-3;
+  x[StateLayout::Index(3, Coordinate::kY)] = 2e-3;
   IntegratorOptions base;
   base.rtol = 1e-6;
   base.atol = 1e-9;
@@ -193,7 +193,7 @@ TEST(VehicleDynamics, BandedAndBlockDiagonalJacobiansGiveTheDenseSolution) {
   const std::vector<double> xk = RunLayout(IntegratorOptions::kBlockDiagonal, &blocks);
   double db = 0.0, dk = 0.0;
   for (int w = 3; w < 7; ++w) {
-    const std::size_t i = static_cast<std::size_t>(12 * w + 1);
+    const std::size_t i = StateLayout::Index(w, Coordinate::kY);
     db = std::max(db, std::abs(xb[i] - xd[i]));
     dk = std::max(dk, std::abs(xk[i] - xd[i]));
   }
@@ -230,7 +230,7 @@ TEST(VehicleDynamics, OnePassJacobianIsCloseToTheFullOne) {
     EXPECT_EQ(c[1][1].active, shift != 0.0) << "the front wheelset's right flange";
     double diff = 0.0, norm = 0.0;
     for (std::size_t j = 0; j < n; ++j)
-      for (std::size_t i = 12 * 3; i < 12 * 7; ++i) {
+      for (std::size_t i = StateLayout::Index(3, Coordinate::kX); i < StateLayout::Index(7, Coordinate::kX); ++i) {
         diff += (a[j * n + i] - b[j * n + i]) * (a[j * n + i] - b[j * n + i]);
         norm += b[j * n + i] * b[j * n + i];
       }

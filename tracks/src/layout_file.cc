@@ -161,6 +161,18 @@ TrackLayout ReadLayoutFile(const std::filesystem::path& path) {
     t.Done();
   }
   root.Done();
+  // the samples BuildTrack will make: bounded, so that a long layout with a
+  // fine step is refused, not a memory exhaustion
+  double length = 0.0;
+  for (const HorizontalSection& h : l.horizontal) {
+    if (const auto* t = std::get_if<TangentSection>(&h)) length += t->length;
+    if (const auto* c = std::get_if<CurveSection>(&h)) length += c->entry + c->steady + c->exit;
+  }
+  constexpr double kMaxSamples = 2e7;
+  if (length / l.step > kMaxSamples)
+    throw InputError(file, "",
+                     "the layout's " + FormatNumber(length) + " m at step " + FormatNumber(l.step) + " m make over " +
+                         FormatNumber(kMaxSamples) + " samples (raise step)");
   return l;
 }
 
