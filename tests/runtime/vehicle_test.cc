@@ -36,6 +36,23 @@ TEST(Vehicle, PreloadsCarryEveryBodyEvenly) {
   }
 }
 
+TEST(Vehicle, MoreBodiesThanTheWorkspaceHoldsAreRefused) {
+  // the right-hand side's scratch holds kMaxBodies bodies: a longer train
+  // is refused when the model is made, not left to fail in the run
+  VehicleModel m = ManchesterVehicle1(ContactSettings(), 10.0);
+  while (m.bodies.size() <= static_cast<std::size_t>(VehicleDynamics::kMaxBodies)) {
+    BodyDef extra = m.bodies.front();
+    extra.name = "wagon " + std::to_string(m.bodies.size());
+    m.bodies.push_back(extra);
+  }
+  try {
+    const VehicleDynamics v(m, Table());
+    FAIL() << "accepted " << m.bodies.size() << " bodies";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the runtime takes at most 64"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Vehicle, StaticWheelLoadsAreTheWeightShares) {
   // v = 0 mode: released at rest, every wheel carries an eighth of the
   // vehicle's weight (the issue asks for 0.5 %)
