@@ -28,10 +28,12 @@ test: build
 
 # the suite under AddressSanitizer and UndefinedBehaviorSanitizer: -O1 with
 # assertions on, Eigen asserting on any allocation in the measured stretches
+# (warnings are not errors here: GCC 12's -Wmaybe-uninitialized misfires in
+# CGAL's headers under the sanitizers; `make test WERROR=ON` holds the line)
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
 	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DFLANGE_SANITIZE=ON -DFLANGE_EIGEN_NO_MALLOC=ON -DFLANGE_BUILD_BENCH=OFF \
-	  -DFLANGE_WERROR=ON
+	  -DFLANGE_WERROR=OFF
 	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS)
 

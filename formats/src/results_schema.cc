@@ -73,4 +73,8 @@ std::string Slug(const std::string& name) {
   return out;
 }
 
+std::string BodyGroup(const std::string& body_name) { return "/bodies/" + Slug(body_name); }
+std::string WheelsetGroup(int k) { return "/wheelset" + std::to_string(k); }
+std::string WheelGroup(int k, int side) { return WheelsetGroup(k) + (side == 0 ? "/left/" : "/right/"); }
+
 }  // namespace flange::h5

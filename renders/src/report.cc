@@ -97,10 +97,10 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
     }
   };
   int wheelsets = 0;
-  while (in.HasObject("/wheelset" + std::to_string(wheelsets + 1) + "/left/Q")) ++wheelsets;
+  while (in.HasObject(h5::WheelGroup(wheelsets + 1, 0) + "Q")) ++wheelsets;
   if (wheelsets == 0) throw InputError(file, "/wheelset1/left/Q", "no wheel forces in the results");
   for (int k = 1; k <= wheelsets; ++k) {
-    const std::string ws = "/wheelset" + std::to_string(k);
+    const std::string ws = h5::WheelsetGroup(k);
     for (const char* side : {"left", "right"}) {
       const std::string where = "wheelset " + std::to_string(k) + " " + side;
       scan(ws + "/" + side + "/Q", where, &q);

@@ -70,7 +70,7 @@ std::string DerailmentFigure(const FigureJob& j) {
   const h5::Reader in(j.file, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = j.vs == "distance" ? "/distance" : "/time";
   const h5::Dataset x = in.ReadDataset(xname);
-  const std::string base = "/wheelset" + std::to_string(j.wheelset);
+  const std::string base = h5::WheelsetGroup(j.wheelset);
   if (!in.HasObject(base + "/left/L_over_V"))
     throw InputError(j.file, base, "no such wheelset in the results (wheelsets count from 1)");
   auto series = [&](const std::string& name, const std::string& label, int colour) {
@@ -131,7 +131,7 @@ std::string GangwayFigure(const FigureJob& j) {
   const h5::Reader in(j.file, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = j.vs == "distance" ? "/distance" : "/time";
   const h5::Dataset x = in.ReadDataset(xname);
-  const std::string base = "/wheelset" + std::to_string(j.wheelset);
+  const std::string base = h5::WheelsetGroup(j.wheelset);
   const std::string body = "/bodies/wheelset_" + std::to_string(j.wheelset) + "/y";
   if (!in.HasObject(base + "/left/irregularity_lateral") || !in.HasObject(body))
     throw InputError(j.file, base, "no such wheelset with its track data in the results (wheelsets count from 1)");

@@ -73,7 +73,7 @@ struct RunScenes::Impl {
     std::sort(wheelsets_.begin(), wheelsets_.end(),
               [](const Body* a, const Body* b) { return a->state.nominal[0] > b->state.nominal[0]; });
     for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
-      const std::string w = "/wheelset" + std::to_string(k + 1);
+      const std::string w = h5::WheelsetGroup(static_cast<int>(k) + 1);
       track_s_.push_back(in_.ReadDataset(w + "/s").values);
       track_k_.push_back(in_.ReadDataset(w + "/curvature").values);
       track_c_.push_back(in_.ReadDataset(w + "/cant_angle").values);
@@ -82,7 +82,7 @@ struct RunScenes::Impl {
     for (std::size_t side = 0; side < 2; ++side) {
       std::vector<std::array<double, 3>> samples;
       for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
-        const std::string w = "/wheelset" + std::to_string(k + 1) + (side == 0 ? "/left/" : "/right/");
+        const std::string w = h5::WheelGroup(static_cast<int>(k) + 1, static_cast<int>(side));
         const std::vector<double> lat = in_.ReadDataset(w + "irregularity_lateral").values;
         const std::vector<double> vert = in_.ReadDataset(w + "irregularity_vertical").values;
         for (std::size_t i = 0; i < lat.size() && i < track_s_[k].size(); ++i)

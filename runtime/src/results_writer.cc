@@ -302,7 +302,7 @@ void VehicleRecorder::Write(h5::Writer& out) const {
                            m.external[i].name + ", along the body's " + axis[k] + " axis");
   }
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
-    const std::string base = "/bodies/" + h5::Slug(m.bodies[i].name) + "/";
+    const std::string base = h5::BodyGroup(m.bodies[i].name) + "/";
     const std::string of = " of the " + m.bodies[i].name + ", relative to the track frame at its position";
     for (std::size_t k = 0; k < 6; ++k) {
       const h5::Variable& c = h5::kBodyCoordinate[k];
@@ -327,7 +327,7 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     out.SetAttribute(group, "wheelset", static_cast<long long>(b.wheelset ? 1 : 0));
   }
   for (std::size_t k = 0; k < ws_.size(); ++k) {
-    const std::string base = "/wheelset" + std::to_string(k + 1);
+    const std::string base = h5::WheelsetGroup(static_cast<int>(k) + 1);
     const WheelsetOut& o = wheelsets_[k];
     out.WriteDataset(base + "/s", o.s, "m", "arc length of the wheelset along the track");
     out.WriteDataset(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
@@ -346,7 +346,7 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     out.WriteDataset(base + "/gauge_widening", o.gauge_widening, "m",
                      "gauge under the wheelset beyond nominal: lateral irregularities and rail deflections");
     for (std::size_t side = 0; side < 2; ++side) {
-      const std::string sb = base + (side == 0 ? "/left/" : "/right/");
+      const std::string sb = h5::WheelGroup(static_cast<int>(k) + 1, static_cast<int>(side));
       o.wheel[side].Write(out, sb);
       out.WriteDataset(sb + "irregularity_lateral", o.lateral[side], "m",
                        "lateral irregularity of the rail under the wheel (+ left)");

@@ -43,4 +43,11 @@ extern const std::array<Variable, kBodyCoordinates> kBodyCoordinate;
 // not a letter or digit becomes '_' ("wheelset 1" -> "wheelset_1").
 std::string Slug(const std::string& name);
 
+// The groups, spelt once: "/bodies/<slug>", "/wheelset<k>" (k from 1, front
+// to rear) and "/wheelset<k>/left/" or ".../right/" (side 0 left, 1 right;
+// with the trailing '/', ready for a variable's name).
+std::string BodyGroup(const std::string& body_name);
+std::string WheelsetGroup(int k);
+std::string WheelGroup(int k, int side);
+
 }  // namespace flange::h5
