@@ -35,7 +35,7 @@ test-sanitize: deps
 	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DFLANGE_SANITIZE=ON -DFLANGE_EIGEN_NO_MALLOC=ON -DFLANGE_BUILD_BENCH=OFF \
 	  -DFLANGE_WERROR=OFF
 	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
-	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
 
 bench: deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DFLANGE_BUILD_TESTS=OFF
