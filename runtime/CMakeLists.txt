@@ -8,6 +8,8 @@ add_library(flange_runtime
   src/integrator.cc
   src/wheel_rail_contact.cc
   src/wheelset_dynamics.cc
+  src/vehicle_model.cc
+  src/manchester_vehicle1.cc
   src/vehicle.cc
   src/force_elements.cc
   src/scenario_file.cc
