@@ -49,14 +49,10 @@ CLI::Validator Within(double lo, double hi) {
       range);
 }
 
-void CheckOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
-  std::vector<std::filesystem::path> out(outputs.begin(), outputs.end()), in(inputs.begin(), inputs.end());
-  CheckOutputPaths(out, in);
-}
-
 namespace {
 
-void Collect(const CLI::App& app, std::vector<std::string>* outputs, std::vector<std::string>* inputs) {
+void Collect(const CLI::App& app, std::vector<std::filesystem::path>* outputs,
+             std::vector<std::filesystem::path>* inputs) {
   const bool writes_folder = app.get_name() == "report" || app.get_name() == "sequence";
   for (const CLI::Option* o : app.get_options()) {
     if (o->count() == 0) continue;
@@ -73,9 +69,9 @@ void Collect(const CLI::App& app, std::vector<std::string>* outputs, std::vector
 }  // namespace
 
 void CheckCommandLineOutputs(const CLI::App& app) {
-  std::vector<std::string> outputs, inputs;
+  std::vector<std::filesystem::path> outputs, inputs;
   Collect(app, &outputs, &inputs);
-  CheckOutputs(outputs, inputs);
+  CheckOutputPaths(outputs, inputs);
 }
 
 }  // namespace flange::cli

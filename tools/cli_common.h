@@ -29,11 +29,9 @@ std::string Fmt(double v, int decimals = 3);
 // option and the range.
 CLI::Validator Within(double lo, double hi);
 
-// Refuses outputs that are inputs of the command, named twice, or in a
-// missing or read-only folder, before any work (formats/atomic_file.h).
-void CheckOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
-
-// The same for the parsed command line as a whole: the file outputs
+// Refuses, before any work, outputs that are inputs of the command, named
+// twice, or in a missing or read-only folder (formats/atomic_file.h), for
+// the parsed command line as a whole: the file outputs
 // (-o/--out/--output of a command that writes one file) against every
 // other argument that names an existing file. Commands that write folders
 // (report, render sequence, --out-dir) check theirs themselves.

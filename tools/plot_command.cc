@@ -88,7 +88,6 @@ int PlotCommand::Run() {
                       : pair_->parsed()       ? renders::PairFigure
                       : gangway_->parsed()    ? renders::GangwayFigure
                                               : renders::IrregularitiesFigure;
-  CheckOutputs({job_.out}, profile_->parsed() ? job_.profiles : std::vector<std::string>{job_.file, job_.table});
   std::printf("%s\n", figure(job_).c_str());
   return kExitOk;
 }
@@ -102,9 +101,6 @@ ReportCommand::ReportCommand(CLI::App& parent) {
 }
 
 int ReportCommand::Run() {
-  CheckOutputs({}, {file_, table_});
-  if (std::filesystem::path(out_) == std::filesystem::path(file_))
-    throw InputError(out_, "", "is the results file itself");
   std::printf("%s\n", renders::WriteReport(file_, out_, table_).c_str());
   return kExitOk;
 }

@@ -59,7 +59,6 @@ RenderCommand::RenderCommand(CLI::App& parent) {
 }
 
 int RenderCommand::Run() {
-  CheckOutputs(snapshot_->parsed() ? std::vector<std::string>{out_} : std::vector<std::string>{}, {file_, table_});
   renders::RunScenes run(file_, table_);
   renders::SnapshotOptions o;
   o.width = width_;

@@ -315,7 +315,7 @@ std::vector<double> Reader::ReadVector(const std::string& path, std::size_t min_
   Dataset d = ReadDataset(path);
   if (d.shape.size() != 1)
     throw InputError(file_name_, what, "expected a 1-D dataset, got rank " + std::to_string(d.shape.size()));
-  if (size > 0 && d.values.size() != size)
+  if (size != kAnySize && d.values.size() != size)
     throw InputError(file_name_, what,
                      "expected " + std::to_string(size) + " values, got " + std::to_string(d.values.size()));
   if (d.values.size() < min_size)

@@ -49,16 +49,8 @@ IrregularityFileData ReadIrregularityFile(const std::filesystem::path& path) {
   h5::Reader r(path, kIrregularityKind, kIrregularityVersion);
   IrregularityFileData d;
   for (const Channel& c : kChannels) {
-    if (!r.HasObject(c.path)) throw InputError(file, std::string("dataset ") + c.path, "missing");
-    h5::Dataset ds = r.ReadDataset(c.path);
-    if (ds.shape.size() != 1) throw InputError(file, std::string("dataset ") + c.path, "expected a 1-D dataset");
-    for (double v : ds.values)
-      if (!std::isfinite(v)) throw InputError(file, std::string("dataset ") + c.path, "non-finite value");
-    if (c.member != &IrregularityFileData::s && ds.values.size() != d.s.size())
-      throw InputError(
-          file, std::string("dataset ") + c.path,
-          "expected " + std::to_string(d.s.size()) + " values like /s, got " + std::to_string(ds.values.size()));
-    d.*c.member = std::move(ds.values);
+    // every channel as long as /s
+    d.*c.member = r.ReadVector(c.path, 0, c.member == &IrregularityFileData::s ? h5::Reader::kAnySize : d.s.size());
   }
   if (d.s.size() < 2) throw InputError(file, "dataset /s", "expected at least 2 samples");
   const double step = d.s[1] - d.s[0];

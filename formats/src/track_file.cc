@@ -73,26 +73,17 @@ TrackFileData ReadTrackFile(const std::filesystem::path& path) {
   const std::string file = path.string();
   h5::Reader r(path, kTrackKind, kTrackVersion);
   TrackFileData t;
-  auto read = [&](const Column& c, std::size_t expect) {
-    if (!r.HasObject(c.path)) throw InputError(file, std::string("dataset ") + c.path, "missing");
-    h5::Dataset d = r.ReadDataset(c.path);
-    if (d.shape.size() != 1) throw InputError(file, std::string("dataset ") + c.path, "expected a 1-D dataset");
-    if (expect != static_cast<std::size_t>(-1) && d.values.size() != expect)
-      throw InputError(file, std::string("dataset ") + c.path,
-                       "expected " + std::to_string(expect) + " values, got " + std::to_string(d.values.size()));
-    for (double v : d.values)
-      if (!std::isfinite(v)) throw InputError(file, std::string("dataset ") + c.path, "non-finite value");
-    t.*c.member = std::move(d.values);
-  };
-  read(kAlong[0], static_cast<std::size_t>(-1));
+  // expect: the number of values (or any)
+  auto read = [&](const Column& c, std::size_t expect) { t.*c.member = r.ReadVector(c.path, 0, expect); };
+  read(kAlong[0], h5::Reader::kAnySize);
   if (t.s.size() < 2) throw InputError(file, "dataset /s", "expected at least 2 samples");
   for (std::size_t i = 1; i < t.s.size(); ++i)
     if (!(t.s[i] > t.s[i - 1]))
       throw InputError(file, "dataset /s", "must increase strictly (entry " + std::to_string(i + 1) + ")");
   for (std::size_t k = 1; k < std::size(kAlong); ++k) read(kAlong[k], t.s.size());
-  read(kKinks[0], static_cast<std::size_t>(-1));
+  read(kKinks[0], h5::Reader::kAnySize);
   read(kKinks[1], t.kink_s.size());
-  read(kCurves[0], static_cast<std::size_t>(-1));
+  read(kCurves[0], h5::Reader::kAnySize);
   for (std::size_t k = 1; k < std::size(kCurves); ++k) read(kCurves[k], t.curve_start.size());
   t.name = r.ReadStringAttribute("/", "name");
   t.sections = r.ReadStringAttribute("/", "sections");

@@ -70,7 +70,6 @@ int RunFromCommandLine(const RunOptions& o) {
   if (o.scenario.empty() || o.out.empty())
     throw InputError("<command line>", "", "a scenario file and -o results.h5 are required (see --help)");
   const Scenario s = ReadScenario(o.scenario, o.sets);
-  CheckRunOutputs(s, o.out);
   const StopOnSignals signals;
   const RunSummary r = RunScenario(s, o.out, o.quiet ? ProgressFunction{} : TerminalProgress());
   if (r.interrupted) {

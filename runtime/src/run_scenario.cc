@@ -31,18 +31,18 @@ void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results) {
 
 RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress) {
   CheckRunOutputs(s, results);
-  const std::unique_ptr<RunSetup> setup = SetUpRun(s);
-  const VehicleDynamics& v = *setup->dynamics;
-  std::vector<double> x = setup->x0;
+  const RunSetup setup = SetUpRun(s);
+  const VehicleDynamics& v = *setup.dynamics;
+  std::vector<double> x = setup.x0;
   Integrator in(
-      x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup->solver, 0.0, x.data());
-  VehicleRecorder rec(v, setup->limits);
+      x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup.solver, 0.0, x.data());
+  VehicleRecorder rec(v, setup.limits);
   RunSummary sum;
   const std::vector<int> ws = v.model().Wheelsets();
   double calm_since = -1.0;  // start of the current stretch below settle_energy
   auto check = [&](double t) -> Stop {
     for (std::size_t k = 0; k < ws.size(); ++k)
-      if (BeyondTable(*setup->table, rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1)))
+      if (BeyondTable(*setup.table, rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1)))
         return {"stopped at t = " + FormatNumber(t) + " s: lateral shift beyond the contact table (derailment)", false};
     if (s.settle_energy <= 0.0) return {};
     if (v.KineticEnergy(x.data()) >= s.settle_energy) {
@@ -60,7 +60,7 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
       progress, &sum);
   if (!s.save_state.empty() && sum.ok)
     WriteStateFile(s.save_state, {v.model().name, sum.simulated, x, static_cast<int>(v.model().bodies.size())}, s.text);
-  WriteResults(results, s, *setup, rec, sum);
+  WriteResults(results, s, setup, rec, sum);
   return sum;
 }
 

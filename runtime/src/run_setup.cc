@@ -181,17 +181,17 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   return in;
 }
 
-std::unique_ptr<RunSetup> SetUpRun(const Scenario& s) {
-  auto setup = std::make_unique<RunSetup>();
-  setup->table = std::make_unique<ContactTable>(ContactTable::Load(s.table, s.jump_limit));
-  const ContactTable& table = *setup->table;
+RunSetup SetUpRun(const Scenario& s) {
+  RunSetup setup;
+  setup.table = std::make_unique<ContactTable>(ContactTable::Load(s.table, s.jump_limit));
+  const ContactTable& table = *setup.table;
   const VehicleModel model = BuildVehicleModel(s, table);
   try {
-    setup->dynamics = std::make_unique<VehicleDynamics>(model, table, LoadTrack(s, model), s.profile);
+    setup.dynamics = std::make_unique<VehicleDynamics>(model, table, LoadTrack(s, model), s.profile);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file.string(), "", e.what());
   }
-  const VehicleDynamics& v = *setup->dynamics;
+  const VehicleDynamics& v = *setup.dynamics;
   const VehicleModel& m = v.model();
   const StateLayout layout = v.Layout();
   std::vector<double> x = v.InitialState();
@@ -211,9 +211,9 @@ std::unique_ptr<RunSetup> SetUpRun(const Scenario& s) {
   }
   if (m.block_wheelsets)
     for (int w : ws) x[layout.Index(w, Coordinate::kX, true)] = x[layout.Index(w, Coordinate::kPitch, true)] = 0.0;
-  setup->x0 = x;
-  setup->solver = v.SolverOptions(s.solver, s.atol_rate);
-  setup->limits = {Limits(table, m.contact, WheelSide::kLeft), Limits(table, m.contact, WheelSide::kRight)};
+  setup.x0 = x;
+  setup.solver = v.SolverOptions(s.solver, s.atol_rate);
+  setup.limits = {Limits(table, m.contact, WheelSide::kLeft), Limits(table, m.contact, WheelSide::kRight)};
   return setup;
 }
 

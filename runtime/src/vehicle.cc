@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace flange::runtime {
 
 using Vec3 = Eigen::Vector3d;

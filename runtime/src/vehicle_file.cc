@@ -84,9 +84,8 @@ struct Context {
     for (const toml::node& v : *a) out.push_back(Number(v, where + "." + key));
     return out;
   }
-  int Axis(Table& t, const std::string& where) {
+  int Axis(Table& t) {
     const std::string axis = t.Choice("axis", "y", {"x", "y", "z"});
-    (void)where;
     return axis == "x" ? 0 : axis == "y" ? 1 : 2;
   }
 };
@@ -188,7 +187,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     s.body_a = body_of(t, "a", where, true);
     s.body_b = body_of(t, "b", where, false);
     s.point = c.Vector(t, "point", where, true);
-    s.axis = c.Axis(t, where);
+    s.axis = c.Axis(t);
     s.clearance = c.Required(t, "clearance", where);
     s.displacement = c.List(t, "displacement", where);
     s.force = c.List(t, "force", where);
@@ -236,7 +235,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     f.body_a = body_of(t, "a", where, true);
     f.body_b = body_of(t, "b", where, false);
     f.point = c.Vector(t, "point", where, true);
-    f.axis = c.Axis(t, where);
+    f.axis = c.Axis(t);
     f.force = c.Required(t, "force", where);
     f.velocity = c.Optional(t, "velocity", where, f.velocity);
     if (!(f.force >= 0.0) || !(f.velocity > 0.0)) t.Fail("force", where + ": force must be >= 0 and velocity > 0");

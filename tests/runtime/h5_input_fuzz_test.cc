@@ -14,6 +14,7 @@
 #include "flange/formats/error.h"
 #include "flange/formats/results_check.h"
 #include "flange/runtime/run_setup.h"
+#include "run_inputs.h"
 
 namespace flange::runtime {
 namespace {
@@ -22,19 +23,13 @@ namespace fs = std::filesystem;
 
 fs::path Dir() {
   static const fs::path d = [] {
-    const fs::path dir = fs::temp_directory_path() / ("flange_h5_fuzz_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const std::string flange = FLANGE_CLI, src = FLANGE_SOURCE_DIR;
-    for (const std::string& c :
-         {flange + " contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " + (dir / "table.h5").string(),
-          flange + " irregularities --spectrum erri-high --length 200 --step 0.25 --lmin 3 --seed 1 -o " +
-              (dir / "irr.h5").string(),
-          flange + " track --tangent 50 --curve r=600,h=0.1,p1=20,s=40 -o " + (dir / "track.h5").string(),
-          flange + " run -q " + src +
-              "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "table.h5").string() +
-              " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " +
-              (dir / "res.h5").string()})
-      EXPECT_EQ(std::system((c + " > /dev/null").c_str()), 0) << c;
+    const fs::path dir = testing::RunInputs("h5_fuzz");
+    const std::string src = FLANGE_SOURCE_DIR;
+    testing::Flange("track --tangent 50 --curve r=600,h=0.1,p1=20,s=40 -o " + (dir / "track.h5").string());
+    testing::Flange("run -q " + src +
+                    "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "s1002_60e1.h5").string() +
+                    " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " +
+                    (dir / "res.h5").string());
     return dir;
   }();
   return d;
@@ -79,7 +74,7 @@ Scenario Base() {
   Scenario s;
   s.file = Dir() / "scenario.toml";
   s.vehicle = VehicleKind::kManchesterVehicle1;
-  s.table = Dir() / "table.h5";
+  s.table = Dir() / "s1002_60e1.h5";
   s.duration = 1.0;
   s.speed = 10.0;
   s.track_start = 11.0;
@@ -87,7 +82,7 @@ Scenario Base() {
 }
 
 TEST(H5InputFuzz, ContactTable) {
-  const Outcomes o = FuzzFile("table.h5", [](const fs::path& f) {
+  const Outcomes o = FuzzFile("s1002_60e1.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.table = f;
     (void)SetUpRun(s);
@@ -106,7 +101,7 @@ TEST(H5InputFuzz, Track) {
 }
 
 TEST(H5InputFuzz, Irregularities) {
-  const Outcomes o = FuzzFile("irr.h5", [](const fs::path& f) {
+  const Outcomes o = FuzzFile("erri_high.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.irregularity_file = f;
     (void)SetUpRun(s);

@@ -15,6 +15,7 @@
 #include "flange/runtime/run_setup.h"
 #include "flange/runtime/scenario_file.h"
 #include "flange/runtime/vehicle_file.h"
+#include "run_inputs.h"
 
 namespace flange::runtime {
 namespace {
@@ -22,24 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kSource = FLANGE_SOURCE_DIR;
 
-fs::path Dir() {
-  static const fs::path d = [] {
-    const fs::path dir = fs::temp_directory_path() / ("flange_input_fuzz_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const std::string flange = FLANGE_CLI;
-    EXPECT_EQ(std::system((flange + " contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " +
-                           (dir / "s1002_60e1.h5").string() + " > /dev/null")
-                              .c_str()),
-              0);
-    EXPECT_EQ(
-        std::system((flange + " irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o " +
-                     (dir / "erri_high.h5").string() + " > /dev/null")
-                        .c_str()),
-        0);
-    return dir;
-  }();
-  return d;
-}
+fs::path Dir() { return testing::RunInputs("input_fuzz"); }
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))

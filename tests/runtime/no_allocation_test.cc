@@ -92,15 +92,7 @@ class NoHeap {
 };
 
 const ContactTable& Table() {
-  static const ContactTable t = [] {
-    contact::TableGrid g;
-    g.dy_min_mm = -10.0;
-    g.dy_max_mm = 10.0;
-    g.dalpha_max_rad = 0.01;
-    g.dalpha_count = 11;
-    return ContactTable(
-        contact::BuildContactTable(contact::testing::Pair("s1002", "60e1", std::atan(1.0 / 40.0)), {}, g));
-  }();
+  static const ContactTable t(contact::testing::S1002On60E1Table());
   return t;
 }
 

@@ -27,6 +27,7 @@
 #include "flange/formats/h5file.h"
 #include "flange/runtime/run_scenario.h"
 #include "flange/runtime/scenario_file.h"
+#include "run_inputs.h"
 
 namespace flange::runtime {
 namespace {
@@ -39,23 +40,7 @@ constexpr double kDuration = 0.5;   // s simulated per scenario
 constexpr std::size_t kEvery = 20;  // rows between samples (0.1 s at 5 ms)
 constexpr double kRelative = 1e-6;  // of each variable's largest sample
 
-fs::path Inputs() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("flange_shipped_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    // the commands the scenarios' headers give
-    const std::string flange = FLANGE_CLI;
-    const std::string table = flange + " contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " +
-                              (d / "s1002_60e1.h5").string() + " > /dev/null";
-    const std::string irr = flange +
-                            " irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o " +
-                            (d / "erri_high.h5").string() + " > /dev/null";
-    EXPECT_EQ(std::system(table.c_str()), 0) << table;
-    EXPECT_EQ(std::system(irr.c_str()), 0) << irr;
-    return d;
-  }();
-  return dir;
-}
+fs::path Inputs() { return testing::RunInputs("shipped"); }
 
 // the sampled variables: body motions and wheel forces
 bool Compared(const std::string& path) {

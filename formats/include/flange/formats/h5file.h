@@ -84,8 +84,9 @@ class Reader {
   bool HasAttribute(const std::string& object, const std::string& name) const;
   Dataset ReadDataset(const std::string& path) const;
   // A 1-D dataset of finite values with at least min_size of them (and
-  // exactly `size` unless that is 0); InputError naming it otherwise.
-  std::vector<double> ReadVector(const std::string& path, std::size_t min_size = 0, std::size_t size = 0) const;
+  // exactly `size` unless that is kAnySize); InputError naming it otherwise.
+  static constexpr std::size_t kAnySize = static_cast<std::size_t>(-1);
+  std::vector<double> ReadVector(const std::string& path, std::size_t min_size = 0, std::size_t size = kAnySize) const;
   std::string ReadStringAttribute(const std::string& object, const std::string& name) const;
   double ReadNumberAttribute(const std::string& object, const std::string& name) const;
 

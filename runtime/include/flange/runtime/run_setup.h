@@ -26,7 +26,9 @@ VehicleModel BuildVehicleModel(const Scenario& s, const ContactTable& table);
 // checked to cover the run of `model`. Throws InputError.
 TrackInput LoadTrack(const Scenario& s, const VehicleModel& model);
 
-// Everything set up; not movable (the solver options refer to dynamics).
+// Everything set up. The table and the dynamics live on the heap: the
+// dynamics refer to the table and the solver options to the dynamics, so a
+// RunSetup may move.
 struct RunSetup {
   std::unique_ptr<ContactTable> table;
   std::unique_ptr<VehicleDynamics> dynamics;
@@ -34,6 +36,6 @@ struct RunSetup {
   IntegratorOptions solver;
   std::array<DerailmentLimits, 2> limits;  // [left, right]
 };
-std::unique_ptr<RunSetup> SetUpRun(const Scenario& s);
+RunSetup SetUpRun(const Scenario& s);
 
 }  // namespace flange::runtime

@@ -1,0 +1,33 @@
+// Inputs for tests that run scenarios, made by the flange command itself
+// (FLANGE_CLI) exactly as the shipped scenarios' headers give them: the
+// S1002 / 60E1 1:40 contact table and ERRI-high irregularities over 1100 m.
+#pragma once
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace flange::testing {
+
+// Runs `flange <arguments>` quietly; a test failure when it does not exit 0.
+inline void Flange(const std::string& arguments) {
+  const std::string command = std::string(FLANGE_CLI) + " " + arguments + " > /dev/null";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+// A folder of this process (named after `what`) holding s1002_60e1.h5 and
+// erri_high.h5, made once.
+inline std::filesystem::path RunInputs(const std::string& what) {
+  const auto dir = std::filesystem::temp_directory_path() / ("flange_" + what + "_" + std::to_string(::getpid()));
+  if (!std::filesystem::exists(dir / "erri_high.h5")) {
+    std::filesystem::create_directories(dir);
+    Flange("contact-table --wheel s1002 --rail 60e1 --inclination 1:40 -o " + (dir / "s1002_60e1.h5").string());
+    Flange("irregularities --spectrum erri-high --length 1100 --step 0.25 --lmin 3 --seed 1 -o " +
+           (dir / "erri_high.h5").string());
+  }
+  return dir;
+}
+
+}  // namespace flange::testing
