@@ -224,9 +224,11 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
   const double* q = x + kBodyStates * i;
   const Vec3 r = p - b.position;
   const Vec3 nominal(0.0, p.y(), p.z());
-  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], q[4], q[5]).cross(r) - Vec3(0.0, o.lateral, 0.0) -
+  // a wheelset's pitch is its spin: its axle boxes and loads do not turn with it
+  const double pitch = b.wheelset ? 0.0 : q[4], pitch_rate = b.wheelset ? 0.0 : q[10];
+  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], pitch, q[5]).cross(r) - Vec3(0.0, o.lateral, 0.0) -
        Vec3(o.roll, 0.0, o.yaw).cross(nominal);
-  *vel = Vec3(q[6], q[7], q[8]) + Vec3(q[9], q[10], q[11]).cross(r) -
+  *vel = Vec3(q[6], q[7], q[8]) + Vec3(q[9], pitch_rate, q[11]).cross(r) -
          v * (Vec3(0.0, o.lateral_rate, 0.0) + Vec3(o.roll_rate, 0.0, o.yaw_rate).cross(nominal));
 }
 
@@ -441,7 +443,8 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   // components in the body's axes, turned into its track frame (small angles)
   auto body_force = [&](int i, const Vec3& p, const Vec3& fb) {
     const double* q = x + kBodyStates * i;
-    const Vec3 f = fb + Vec3(q[3], q[4], q[5]).cross(fb);
+    const double pitch = model_.bodies[static_cast<std::size_t>(i)].wheelset ? 0.0 : q[4];  // a wheelset's: its spin
+    const Vec3 f = fb + Vec3(q[3], pitch, q[5]).cross(fb);
     force[i] += f;
     moment[i] += (p - model_.bodies[static_cast<std::size_t>(i)].position).cross(f);
   };
