@@ -42,6 +42,7 @@ add_subdirectory(profiles)
 add_subdirectory(runtime)
 add_subdirectory(tracks)
 add_subdirectory(analysis)
+add_subdirectory(stability)
 add_subdirectory(renders)
 add_subdirectory(tools)
 

@@ -12,6 +12,8 @@ add_library(flange_formats
   src/track_file.cc
   src/irregularity_file.cc
   src/creep_curves_file.cc
+  src/modes_file.cc
+  src/critical_speed_file.cc
   src/results_check.cc
   src/results_schema.cc
   src/toml_input.cc)

@@ -81,3 +81,10 @@ add_dependencies(h5_input_fuzz_test flange)
 flange_add_test(analysis_test
   SOURCES analysis/weighting_test.cc analysis/functionals_test.cc analysis/comfort_test.cc
   LIBS flange::analysis)
+# linear modes and critical speeds (inputs made by the CLI)
+flange_add_test(stability_test
+  SOURCES stability/linear_test.cc
+  LIBS flange::stability flange::contact flange::tracks)
+target_include_directories(stability_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(stability_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
+add_dependencies(stability_test flange)

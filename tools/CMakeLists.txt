@@ -14,9 +14,11 @@ add_executable(flange
   track_command.cc
   irregularities_command.cc
   run_command.cc
+  modes_command.cc
+  critical_speed_command.cc
   plot_command.cc
   render_command.cc)
-target_link_libraries(flange PRIVATE flange::renders flange::analysis flange::run_app flange::runtime flange::tracks flange::contact flange::profiles flange::formats nlohmann_json::nlohmann_json)
+target_link_libraries(flange PRIVATE flange::renders flange::analysis flange::stability flange::run_app flange::runtime flange::tracks flange::contact flange::profiles flange::formats nlohmann_json::nlohmann_json)
 target_compile_definitions(flange PRIVATE FLANGE_VERSION="${PROJECT_VERSION}")
 flange_warnings(flange)
 install(TARGETS flange RUNTIME DESTINATION bin)

@@ -7,7 +7,9 @@
 #include "conicity_command.h"
 #include "contact_table_command.h"
 #include "creep_command.h"
+#include "critical_speed_command.h"
 #include "irregularities_command.h"
+#include "modes_command.h"
 #include "pair_command.h"
 #include "plot_command.h"
 #include "profile_command.h"
@@ -33,6 +35,8 @@ int main(int argc, char** argv) {
   flange::cli::TrackCommand track(app);
   flange::cli::IrregularitiesCommand irregularities(app);
   flange::cli::RunCommand run(app);
+  flange::cli::ModesCommand modes(app);
+  flange::cli::CriticalSpeedCommand critical(app);
   flange::cli::PlotCommand plot(app);
   flange::cli::ReportCommand report(app);
   flange::cli::RenderCommand render(app);
@@ -60,6 +64,8 @@ int main(int argc, char** argv) {
     if (track.parsed()) return track.Run();
     if (irregularities.parsed()) return irregularities.Run();
     if (run.parsed()) return run.Run();
+    if (modes.parsed()) return modes.Run();
+    if (critical.parsed()) return critical.Run();
     if (plot.parsed()) return plot.Run();
     if (report.parsed()) return report.Run();
     if (render.parsed()) return render.Run();

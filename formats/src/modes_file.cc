@@ -1,0 +1,123 @@
+#include "flange/formats/modes_file.h"
+
+#include <cmath>
+
+#include "flange/formats/error.h"
+#include "flange/formats/h5file.h"
+#include "flange/formats/text_fields.h"
+
+namespace flange {
+namespace {
+
+std::string JoinLines(const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i > 0 ? "\n" : "") + v[i];
+  return s;
+}
+
+std::vector<std::string> Lines(const std::string& s) {
+  std::vector<std::string> v;
+  if (s.empty()) return v;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t nl = s.find('\n', from);
+    v.push_back(s.substr(from, nl - from));
+    if (nl == std::string::npos) return v;
+    from = nl + 1;
+  }
+}
+
+struct Column {
+  const char* path;
+  const char* units;
+  const char* description;
+  std::vector<double> ModesData::*member;
+};
+const Column kModeColumns[] = {
+    {"/modes/speed", "m/s", "the speed of the linear model the mode belongs to", &ModesData::mode_speed},
+    {"/modes/real", "1/s", "real part of the eigenvalue", &ModesData::real},
+    {"/modes/imag", "1/s", "imaginary part of the eigenvalue (>= 0)", &ModesData::imag},
+    {"/modes/damped_frequency", "Hz", "damped frequency |Im| / 2 pi", &ModesData::damped_hz},
+    {"/modes/natural_frequency", "Hz", "natural frequency |lambda| / 2 pi", &ModesData::natural_hz},
+    {"/modes/damping_ratio", "1", "damping ratio -Re / |lambda|", &ModesData::damping},
+    {"/modes/rigid", "1", "1 for a rigid-body (cyclic) mode, |lambda| < 1e-3 1/s", &ModesData::rigid},
+};
+
+}  // namespace
+
+void WriteModesFile(const std::filesystem::path& path, const ModesData& d) {
+  h5::Writer w(path, kModesKind, kModesVersion);
+  const std::size_t s = d.speeds.size(), m = d.modes(), nb = d.bodies.size();
+  w.WriteDataset("/speed", d.speeds, "m/s", "the speeds of the linear models");
+  w.WriteDataset("/eigenvalues/real", d.eigen_real, {s, d.states}, "1/s", "real parts of all eigenvalues per speed");
+  w.WriteDataset("/eigenvalues/imag", d.eigen_imag, {s, d.states}, "1/s",
+                 "imaginary parts of all eigenvalues per speed");
+  for (const Column& c : kModeColumns) w.WriteDataset(c.path, d.*c.member, c.units, c.description);
+  const char* coords = " over each body's dx, dy, dz (m), roll, pitch, yaw (rad); the largest share's amplitude is 1";
+  w.WriteDataset("/modes/shape_real", d.shape_real, {m, nb, 6}, "m or rad",
+                 std::string("mode shape, real part") + coords);
+  w.WriteDataset("/modes/shape_imag", d.shape_imag, {m, nb, 6}, "m or rad",
+                 std::string("mode shape, imaginary part") + coords);
+  w.WriteDataset("/modes/share", d.share, {m, nb, 6}, "1",
+                 "each body's coordinate's share of the mode's kinetic energy (m |q|^2 or I |q|^2 over the sum)");
+  w.SetAttribute("/", "vehicle", d.vehicle);
+  w.SetAttribute("/", "scenario", d.scenario);
+  w.SetAttribute("/", "hold", d.hold);
+  w.SetAttribute("/", "bodies", JoinLines(d.bodies));
+  w.SetAttribute("/", "descriptions", JoinLines(d.descriptions));
+  if (d.critical_found) {
+    w.SetAttribute("/", "critical_speed_m_s", d.critical);
+    w.SetAttribute("/", "critical_low_m_s", d.critical_low);
+    w.SetAttribute("/", "critical_high_m_s", d.critical_high);
+    w.SetAttribute("/", "critical_mode", d.critical_mode);
+  }
+  w.Commit();
+}
+
+ModesData ReadModesFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  h5::Reader r(path, kModesKind, kModesVersion);
+  ModesData d;
+  d.vehicle = r.ReadStringAttribute("/", "vehicle");
+  d.scenario = r.HasAttribute("/", "scenario") ? r.ReadStringAttribute("/", "scenario") : std::string();
+  d.hold = r.ReadStringAttribute("/", "hold");
+  d.bodies = Lines(r.ReadStringAttribute("/", "bodies"));
+  if (d.bodies.empty()) throw InputError(file, "attribute bodies", "expected at least one body name");
+  d.speeds = r.ReadVector("/speed", 1);
+  const std::size_t s = d.speeds.size();
+  const h5::Dataset re = r.ReadDataset("/eigenvalues/real"), im = r.ReadDataset("/eigenvalues/imag");
+  if (re.shape.size() != 2 || re.shape[0] != s || im.shape != re.shape)
+    throw InputError(file, "/eigenvalues", "expected real and imag of shape [speeds x states]");
+  for (const h5::Dataset* ds : {&re, &im})
+    for (double v : ds->values)
+      if (!std::isfinite(v)) throw InputError(file, "/eigenvalues", "expected finite values");
+  d.states = re.shape[1];
+  d.eigen_real = re.values;
+  d.eigen_imag = im.values;
+  d.mode_speed = r.ReadVector("/modes/speed", 1);
+  const std::size_t m = d.mode_speed.size(), nb = d.bodies.size();
+  for (const Column& c : kModeColumns) d.*c.member = r.ReadVector(c.path, m, m);
+  for (auto [ds_path, member] :
+       {std::pair{"/modes/shape_real", &ModesData::shape_real}, std::pair{"/modes/shape_imag", &ModesData::shape_imag},
+        std::pair{"/modes/share", &ModesData::share}}) {
+    const h5::Dataset ds = r.ReadDataset(ds_path);
+    if (ds.shape != std::vector<std::size_t>{m, nb, 6})
+      throw InputError(file, ds_path, "expected shape [" + std::to_string(m) + " x " + std::to_string(nb) + " x 6]");
+    for (double v : ds.values)
+      if (!std::isfinite(v)) throw InputError(file, ds_path, "expected finite values");
+    d.*member = ds.values;
+  }
+  d.descriptions = Lines(r.ReadStringAttribute("/", "descriptions"));
+  if (d.descriptions.size() != m)
+    throw InputError(file, "attribute descriptions", "expected one line per mode (" + std::to_string(m) + ")");
+  if (r.HasAttribute("/", "critical_speed_m_s")) {
+    d.critical_found = true;
+    d.critical = r.ReadNumberAttribute("/", "critical_speed_m_s");
+    d.critical_low = r.ReadNumberAttribute("/", "critical_low_m_s");
+    d.critical_high = r.ReadNumberAttribute("/", "critical_high_m_s");
+    d.critical_mode = r.ReadStringAttribute("/", "critical_mode");
+  }
+  return d;
+}
+
+}  // namespace flange

@@ -1,0 +1,40 @@
+// A scenario prepared for stability studies: its contact table, vehicle
+// and ideal track read once, and the vehicle model built at any speed on
+// them. The scenario's irregularities are left out (the linear analysis is
+// about the ideal track; the nonlinear methods bring their own excitation).
+// Immutable once made: the dynamics of several speeds may run on it from
+// several threads.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "flange/runtime/contact_table.h"
+#include "flange/runtime/rail_irregularities.h"
+#include "flange/runtime/run_setup.h"
+#include "flange/runtime/scenario.h"
+#include "flange/runtime/vehicle.h"
+
+namespace flange::stability {
+
+class StabilityCase {
+ public:
+  // length: the longest distance (m) any run of the study travels, for the
+  // track's coverage check. Throws InputError (as SetUpRun).
+  StabilityCase(runtime::Scenario s, double length);
+  // The model at constant `speed` (m/s) in `mode` (kNeutral or kController).
+  runtime::VehicleModel Model(double speed, runtime::SpeedMode mode) const;
+  // Its dynamics on the case's track with `irregularities`, and with a
+  // speed profile of the frame when given.
+  std::unique_ptr<runtime::VehicleDynamics> Dynamics(const runtime::VehicleModel& model,
+                                                     runtime::RailIrregularities irregularities = {},
+                                                     std::optional<runtime::SpeedProfile> profile = {}) const;
+  const runtime::Scenario& scenario() const { return s_; }
+  const runtime::ContactTable& table() const { return *table_; }
+
+ private:
+  runtime::Scenario s_;
+  std::unique_ptr<runtime::ContactTable> table_;
+  runtime::TrackInput track_;
+};
+
+}  // namespace flange::stability

@@ -1,0 +1,140 @@
+#include "flange/stability/linearisation.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <stdexcept>
+
+#include "flange/formats/text_fields.h"
+
+namespace flange::stability {
+namespace {
+
+using runtime::Coordinate;
+using runtime::StateLayout;
+
+// f(0, x) into out; throws on a failed evaluation
+void Evaluate(const runtime::VehicleDynamics& v, const std::vector<double>& x, std::vector<double>* out) {
+  out->assign(x.size(), 0.0);
+  if (v.Rhs(0.0, x.data(), out->data()) != 0)
+    throw std::runtime_error("the right-hand side failed at the state tried (contact lost or off the table)");
+  for (double d : *out)
+    if (!std::isfinite(d)) throw std::runtime_error("the right-hand side is not finite at the state tried");
+}
+
+double Residual(const std::vector<double>& f, const std::vector<int>& kept) {
+  double r = 0.0;
+  for (int k : kept) r = std::max(r, std::abs(f[static_cast<std::size_t>(k)]));
+  return r;
+}
+
+double Norm(const std::vector<double>& f, const std::vector<int>& kept) {
+  double r = 0.0;
+  for (int k : kept) r += f[static_cast<std::size_t>(k)] * f[static_cast<std::size_t>(k)];
+  return std::sqrt(r);
+}
+
+}  // namespace
+
+Hold ParseHold(const std::string& text) {
+  Hold h{false, false};
+  if (ToLower(std::string(Trim(text))) == "none") return h;
+  for (std::string_view f : SplitFields(text)) {
+    const std::string name = ToLower(std::string(f));
+    if (name == "longitudinal") h.longitudinal = true;
+    else if (name == "spin") h.spin = true;
+    else throw std::invalid_argument("expected 'none' or a comma list of longitudinal, spin; got '" + text + "'");
+  }
+  return h;
+}
+
+std::string HoldName(const Hold& h) {
+  if (h.longitudinal && h.spin) return "longitudinal,spin";
+  if (h.longitudinal) return "longitudinal";
+  if (h.spin) return "spin";
+  return "none";
+}
+
+std::vector<int> KeptStates(const runtime::VehicleDynamics& v, const Hold& hold) {
+  const runtime::VehicleModel& m = v.model();
+  const StateLayout layout = v.Layout();
+  std::vector<bool> held(static_cast<std::size_t>(v.StateSize()), false);
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    for (bool rate : {false, true}) {
+      if (hold.longitudinal) held[layout.Index(b, Coordinate::kX, rate)] = true;
+      if (hold.spin && m.bodies[b].wheelset) held[layout.Index(b, Coordinate::kPitch, rate)] = true;
+    }
+  }
+  std::vector<int> kept;
+  for (std::size_t i = 0; i < held.size(); ++i)
+    if (!held[i]) kept.push_back(static_cast<int>(i));
+  return kept;
+}
+
+Eigen::MatrixXd KeptJacobian(const runtime::VehicleDynamics& v, const std::vector<double>& x,
+                             const std::vector<int>& kept, double step) {
+  const Eigen::Index n = static_cast<Eigen::Index>(kept.size());
+  Eigen::MatrixXd a(n, n);
+  std::vector<double> xp = x, fp, fm;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const std::size_t sj = static_cast<std::size_t>(kept[static_cast<std::size_t>(j)]);
+    xp[sj] = x[sj] + step;
+    Evaluate(v, xp, &fp);
+    xp[sj] = x[sj] - step;
+    Evaluate(v, xp, &fm);
+    xp[sj] = x[sj];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::size_t si = static_cast<std::size_t>(kept[static_cast<std::size_t>(i)]);
+      a(i, j) = (fp[si] - fm[si]) / (2.0 * step);
+    }
+  }
+  return a;
+}
+
+LinearModel Linearise(const runtime::VehicleDynamics& v, std::vector<double> x0, const Hold& hold,
+                      const EquilibriumOptions& o) {
+  LinearModel lm;
+  lm.kept = KeptStates(v, hold);
+  lm.x = std::move(x0);
+  std::vector<double> f, trial_f;
+  Evaluate(v, lm.x, &f);
+  lm.residual = Residual(f, lm.kept);
+  const Eigen::Index n = static_cast<Eigen::Index>(lm.kept.size());
+  while (lm.residual > o.tolerance) {
+    if (lm.iterations == o.max_iterations)
+      throw std::runtime_error("no equilibrium: Newton's method left a residual of " + FormatNumber(lm.residual) +
+                               " after " + std::to_string(o.max_iterations) + " iterations (tolerance " +
+                               FormatNumber(o.tolerance) + ")");
+    ++lm.iterations;
+    const Eigen::MatrixXd j = KeptJacobian(v, lm.x, lm.kept, o.step);
+    Eigen::VectorXd rhs(n);
+    for (Eigen::Index i = 0; i < n; ++i) rhs(i) = -f[static_cast<std::size_t>(lm.kept[static_cast<std::size_t>(i)])];
+    // least squares (minimum norm) where a cyclic coordinate is kept
+    const Eigen::VectorXd dx = j.completeOrthogonalDecomposition().solve(rhs);
+    // backtracking on the residual's norm
+    const double norm = Norm(f, lm.kept);
+    double scale = 1.0;
+    std::vector<double> trial;
+    bool better = false;
+    for (int k = 0; k < 12 && !better; ++k, scale *= 0.5) {
+      trial = lm.x;
+      for (Eigen::Index i = 0; i < n; ++i)
+        trial[static_cast<std::size_t>(lm.kept[static_cast<std::size_t>(i)])] += scale * dx(i);
+      try {
+        Evaluate(v, trial, &trial_f);
+      } catch (const std::runtime_error&) {
+        continue;
+      }
+      better = Norm(trial_f, lm.kept) < norm;
+    }
+    if (!better)
+      throw std::runtime_error("no equilibrium: Newton's method stalled at a residual of " + FormatNumber(lm.residual) +
+                               " (tolerance " + FormatNumber(o.tolerance) + ")");
+    lm.x = trial;
+    f = trial_f;
+    lm.residual = Residual(f, lm.kept);
+  }
+  lm.a = KeptJacobian(v, lm.x, lm.kept, o.step);
+  return lm;
+}
+
+}  // namespace flange::stability

@@ -1,0 +1,289 @@
+#include "critical_speed_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "cli_common.h"
+#include "flange/formats/critical_speed_file.h"
+#include "flange/formats/csv_table.h"
+#include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
+#include "flange/runtime/scenario_file.h"
+#include "flange/stability/nonlinear_critical_speed.h"
+#include "flange/stability/root_locus.h"
+#include "flange/tracks/irregularity.h"
+
+namespace flange::cli {
+namespace {
+
+constexpr const char* kCommandLine = "<command line>";
+constexpr double kStep = 0.25;  // m, the excitation's sampling
+
+// the leading wheelset's nominal station at t = 0 (m)
+double LeadingStation(const stability::StabilityCase& c) {
+  const runtime::VehicleModel m = c.Model(1.0, runtime::SpeedMode::kNeutral);
+  return c.scenario().track_start + m.bodies[static_cast<std::size_t>(m.Wheelsets().front())].position.x();
+}
+
+}  // namespace
+
+CriticalSpeedCommand::CriticalSpeedCommand(CLI::App& parent) {
+  app_ = parent.add_subcommand("critical-speed",
+                               "nonlinear critical speed: slow decrease of speed or multivariant runs (§1.7)");
+  app_->footer(
+      "Multivariant:   flange critical-speed scenario.toml --speeds 40:110:5 --jobs 2 -o cs.h5 --csv cs.csv\n"
+      "Slow decrease:  flange critical-speed scenario.toml --method slow-decrease --from 110 --to 40 -o cs.h5\n"
+      "Then:           flange plot critical-speed cs.h5 -o bifurcation.png\n"
+      "The excitation: one lateral wave (--kick-mm, --kick-length) ahead of the leading wheelset, and\n"
+      "vertical waves on both rails over the whole run (--vertical-mm, --vertical-length); or --irregularities.");
+  app_->add_option("scenario", scenario_, "scenario file (TOML), as for flange run")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app_->add_option("--set", overrides_, "override a scenario key, section.key=value (repeatable)");
+  app_->add_option("--method", method_, "slow-decrease or multivariant")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"slow-decrease", "multivariant"}));
+  app_->add_option("--speeds", speeds_, "multivariant: the speeds FROM:TO:STEP or a comma list (m/s)");
+  app_->add_option("--speeds-kmh", speeds_kmh_, "the same in km/h");
+  app_->add_option("--duration", duration_, "multivariant: seconds per run")
+      ->capture_default_str()
+      ->check(Within(0.1, 1e4));
+  app_->add_option("--last", last_, "multivariant: seconds at each run's end that are judged")
+      ->capture_default_str()
+      ->check(Within(0.01, 1e4));
+  app_->add_option("--jobs", jobs_, "multivariant: runs at a time (default the machine's cores)")
+      ->check(CLI::Range(1, 1024));
+  app_->add_option("--from", from_, "slow decrease: the start speed, above the critical speed (m/s)")
+      ->check(Within(1e-3, 1e3));
+  app_->add_option("--to", to_, "slow decrease: the end speed, below it (m/s)")->check(Within(1e-3, 1e3));
+  app_->add_option("--deceleration", deceleration_, "slow decrease: m/s^2 (the manual: 0.1-0.2)")
+      ->capture_default_str()
+      ->check(Within(1e-4, 10.0));
+  app_->add_option("--window", window_, "slow decrease: the amplitude's trailing window (s)")
+      ->capture_default_str()
+      ->check(Within(0.01, 100.0));
+  app_->add_option("--threshold-mm", threshold_mm_, "an amplitude of the leading wheelset at or above this is hunting")
+      ->capture_default_str()
+      ->check(Within(1e-3, 100.0));
+  app_->add_option("--kick-mm", kick_mm_, "height of the single lateral wave (mm, both rails)")
+      ->capture_default_str()
+      ->check(Within(0.0, 100.0));
+  app_->add_option("--kick-length", kick_length_, "its wavelength (m)")->capture_default_str()->check(Within(0.5, 1e3));
+  app_->add_option("--kick-at", kick_at_, "its start ahead of the leading wheelset (m)")
+      ->capture_default_str()
+      ->check(Within(0.0, 1e4));
+  app_->add_option("--vertical-mm", vertical_mm_, "height of the vertical waves (mm, both rails; 0: none)")
+      ->capture_default_str()
+      ->check(Within(0.0, 100.0));
+  app_->add_option("--vertical-length", vertical_length_, "their wavelength (m)")
+      ->capture_default_str()
+      ->check(Within(0.5, 1e3));
+  app_->add_option("--irregularities", irregularities_, "an irregularity file instead of the excitation above")
+      ->check(CLI::ExistingFile);
+  app_->add_flag("--linear", linear_, "also the linear critical speed (flange modes) over the same speeds");
+  app_->add_flag("--json", json_, "print the result as JSON");
+  app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
+  app_->add_option("-o,--out", out_, "write the curve (amplitude against speed) to this HDF5 file");
+  app_->add_option("--csv", csv_, "write the curve to this CSV file");
+}
+
+IrregularityFileData CriticalSpeedCommand::Excitation(const stability::StabilityCase& c, double length) const {
+  if (!irregularities_.empty()) return ReadIrregularityFile(irregularities_);
+  tracks::IrregularityChannels ch = tracks::ZeroChannels(length, kStep);
+  const double lead = LeadingStation(c);
+  if (kick_mm_ > 0.0) {
+    tracks::Deterministic d;
+    d.kind = tracks::Deterministic::kLateral;
+    d.wavelength = kick_length_;
+    d.height = kick_mm_ * 1e-3;
+    d.start = lead + kick_at_;
+    d.waves = 1;
+    tracks::AddDeterministic(ch, d);
+  }
+  if (vertical_mm_ > 0.0) {
+    tracks::Deterministic d;
+    d.kind = tracks::Deterministic::kHump;
+    d.wavelength = vertical_length_;
+    d.height = vertical_mm_ * 1e-3;
+    d.start = 0.0;
+    d.waves = static_cast<int>(std::ceil(length / vertical_length_)) + 1;
+    tracks::AddDeterministic(ch, d);
+  }
+  IrregularityFileData f;
+  f.s = ch.s;
+  f.vertical_left = ch.vertical_left;
+  f.vertical_right = ch.vertical_right;
+  f.lateral_left = ch.lateral_left;
+  f.lateral_right = ch.lateral_right;
+  return f;
+}
+
+int CriticalSpeedCommand::Run() {
+  const bool slow = method_ == "slow-decrease";
+  std::vector<double> speeds;
+  if (slow) {
+    if (!speeds_.empty() || !speeds_kmh_.empty())
+      throw InputError(kCommandLine, "--speeds", "the slow decrease takes --from and --to, not speeds");
+    if (!(from_ > 0.0) || !(to_ > 0.0))
+      throw InputError(kCommandLine, "--from", "the slow decrease needs --from and --to");
+    if (!(from_ > to_)) throw InputError(kCommandLine, "--from", "expected --from above --to (the speed decreases)");
+  } else {
+    if (from_ > 0.0 || to_ > 0.0)
+      throw InputError(kCommandLine, "--from", "--from and --to belong to --method slow-decrease");
+    if (speeds_.empty() == speeds_kmh_.empty())
+      throw InputError(kCommandLine, "--speeds", "the multivariant method needs one of --speeds or --speeds-kmh");
+    try {
+      speeds = stability::ParseSpeeds(speeds_.empty() ? speeds_kmh_ : speeds_, speeds_.empty());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(kCommandLine, speeds_.empty() ? "--speeds-kmh" : "--speeds", e.what());
+    }
+    if (!(duration_ > last_)) throw InputError(kCommandLine, "--last", "expected --last shorter than --duration");
+  }
+  const runtime::Scenario s = runtime::ReadScenario(scenario_, overrides_);
+  const double top = slow ? from_ : speeds.back();
+  const double run = slow ? (from_ * from_ - to_ * to_) / (2.0 * deceleration_) : top * duration_;
+  const stability::StabilityCase c(s, run + 100.0);
+  const double length = LeadingStation(c) + run + 100.0;
+  runtime::RailIrregularities excitation;
+  try {
+    excitation = runtime::RailIrregularities(Excitation(c, length), 1.0);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(irregularities_.empty() ? kCommandLine : irregularities_, "", e.what());
+  }
+  if (!irregularities_.empty() && excitation.end() < length - 100.0)
+    throw InputError(irregularities_, "",
+                     "covers up to s = " + FormatNumber(excitation.end()) + " m but the runs need " +
+                         FormatNumber(length - 100.0) + " m");
+  stability::NonlinearSettings n;
+  n.threshold = threshold_mm_ * 1e-3;
+  const bool progress = !quiet_ && isatty(2);
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto report = [&](const std::string& what, double speed, double t, double duration) {
+    if (!progress) return;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::fprintf(stderr, "\rcritical-speed: %s, t = %.0f of %.0f s, v = %.2f m/s, %.0f s elapsed   ", what.c_str(), t,
+                 duration, speed, wall);
+  };
+  CriticalSpeedData d;
+  d.method = method_;
+  d.vehicle = c.Model(top, s.speed_mode).name;
+  d.scenario = s.text;
+  d.numbers["threshold_m"] = n.threshold;
+  if (slow) {
+    stability::SlowDecreaseSettings o;
+    o.start_speed = from_;
+    o.end_speed = to_;
+    o.deceleration = deceleration_;
+    o.window = window_;
+    const stability::SlowDecreaseResult r = stability::SlowDecrease(c, excitation, o, n, report);
+    if (progress) std::fprintf(stderr, "\n");
+    if (!r.ok && r.time.size() < 2)
+      throw InputError(s.file.string(), "", "the run fails at the start speed: " + r.status);
+    if (!r.ok && !r.found)
+      throw InputError(s.file.string(), "", "the run at the start speed " + FormatNumber(from_) + " m/s " + r.status);
+    d.time = r.time;
+    d.speed = r.speed;
+    d.lateral = r.lateral;
+    d.amplitude = r.amplitude;
+    d.status = r.status;
+    d.found = r.found;
+    d.critical = r.critical;
+    d.numbers["deceleration_m_s2"] = deceleration_;
+    d.numbers["window_s"] = window_;
+    d.numbers["start_speed_m_s"] = from_;
+    d.numbers["end_speed_m_s"] = to_;
+  } else {
+    stability::MultivariantSettings o;
+    o.speeds = speeds;
+    o.duration = duration_;
+    o.last = last_;
+    o.jobs = jobs_ > 0 ? jobs_ : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const stability::MultivariantResult r = stability::Multivariant(c, excitation, o, n, report);
+    if (progress) std::fprintf(stderr, "\n");
+    for (const stability::VariantResult& v : r.variants) {
+      d.speed.push_back(v.speed);
+      d.amplitude.push_back(v.amplitude);
+      d.rms.push_back(v.rms);
+      d.stable.push_back(v.stable ? 1.0 : 0.0);
+      d.statuses.push_back(v.status);
+    }
+    d.found = r.found;
+    d.critical = r.critical;
+    d.low = r.low;
+    d.high = r.high;
+    d.status = r.found                     ? "bracketed"
+               : r.variants.front().stable ? "stable at every speed"
+                                           : "unstable from the lowest speed";
+    d.numbers["duration_s"] = duration_;
+    d.numbers["last_s"] = last_;
+  }
+  if (linear_) {
+    const double lo = slow ? to_ : speeds.front(), hi = top;
+    std::vector<double> grid;
+    for (double v = lo; v < hi + 1e-9; v += 1.0) grid.push_back(v);
+    if (grid.back() < hi - 1e-9) grid.push_back(hi);
+    try {
+      const stability::RootLocus locus = stability::ComputeRootLocus(c, grid, {});
+      if (locus.critical.found) d.linear = locus.critical.speed;
+    } catch (const std::runtime_error& e) {
+      throw InputError(s.file.string(), "", std::string("--linear: ") + e.what());
+    }
+  }
+  if (!out_.empty()) WriteCriticalSpeedFile(out_, d);
+  if (!csv_.empty()) {
+    CsvTable t;
+    t.names = slow ? std::vector<std::string>{"time_s", "speed_m_s", "lateral_m", "amplitude_m"}
+                   : std::vector<std::string>{"speed_m_s", "amplitude_m", "rms_m", "stable"};
+    t.columns = slow ? std::vector<std::vector<double>>{d.time, d.speed, d.lateral, d.amplitude}
+                     : std::vector<std::vector<double>>{d.speed, d.amplitude, d.rms, d.stable};
+    WriteCsvTable(csv_, t);
+  }
+  if (json_) {
+    nlohmann::json j = {{"method", method_}, {"vehicle", d.vehicle}, {"found", d.found}, {"status", d.status}};
+    if (d.found) j["critical_speed_m_s"] = d.critical;
+    if (d.found && !slow) {
+      j["low_m_s"] = d.low;
+      j["high_m_s"] = d.high;
+    }
+    if (d.linear) j["linear_critical_speed_m_s"] = *d.linear;
+    if (!slow) {
+      j["runs"] = nlohmann::json::array();
+      for (std::size_t i = 0; i < d.speed.size(); ++i)
+        j["runs"].push_back({{"speed_m_s", d.speed[i]},
+                             {"amplitude_m", d.amplitude[i]},
+                             {"rms_m", d.rms[i]},
+                             {"stable", d.stable[i] > 0.5},
+                             {"status", d.statuses[i]}});
+    }
+    PrintJson(j);
+    return kExitOk;
+  }
+  if (!slow) {
+    std::printf("multivariant runs of %s: amplitude of the leading wheelset over the last %s s\n", d.vehicle.c_str(),
+                Fmt(last_, 2).c_str());
+    std::printf("  %9s  %9s  %14s  %10s  %s\n", "v (m/s)", "v (km/h)", "amplitude (mm)", "RMS (mm)", "");
+    for (std::size_t i = 0; i < d.speed.size(); ++i)
+      std::printf("  %9s  %9s  %14s  %10s  %s\n", Fmt(d.speed[i], 2).c_str(), Fmt(3.6 * d.speed[i], 1).c_str(),
+                  Fmt(1e3 * d.amplitude[i], 3).c_str(), Fmt(1e3 * d.rms[i], 3).c_str(),
+                  d.stable[i] > 0.5 ? "stable" : ("unstable: " + d.statuses[i]).c_str());
+  }
+  if (d.found) {
+    std::printf("critical speed (%s): %s m/s (%s km/h)", method_.c_str(), Fmt(d.critical, 2).c_str(),
+                Fmt(3.6 * d.critical, 1).c_str());
+    if (!slow) std::printf(", between %s and %s m/s", Fmt(d.low, 2).c_str(), Fmt(d.high, 2).c_str());
+    std::printf("\n");
+  } else {
+    std::printf("critical speed (%s): not found: %s\n", method_.c_str(), d.status.c_str());
+  }
+  if (linear_)
+    std::printf(
+        "linear critical speed: %s\n",
+        d.linear ? (Fmt(*d.linear, 2) + " m/s (" + Fmt(3.6 * *d.linear, 1) + " km/h)").c_str() : "none in the range");
+  return kExitOk;
+}
+
+}  // namespace flange::cli
