@@ -83,8 +83,8 @@ flange_add_test(analysis_test
   LIBS flange::analysis)
 # linear modes and critical speeds (inputs made by the CLI)
 flange_add_test(stability_test
-  SOURCES stability/linear_test.cc
-  LIBS flange::stability flange::contact flange::tracks)
+  SOURCES stability/linear_test.cc stability/nonlinear_test.cc
+  LIBS flange::stability flange::contact)
 target_include_directories(stability_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(stability_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(stability_test flange)

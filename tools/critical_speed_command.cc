@@ -11,23 +11,16 @@
 #include "flange/formats/critical_speed_file.h"
 #include "flange/formats/csv_table.h"
 #include "flange/formats/error.h"
+#include "flange/formats/irregularity_file.h"
 #include "flange/formats/text_fields.h"
 #include "flange/runtime/scenario_file.h"
 #include "flange/stability/nonlinear_critical_speed.h"
 #include "flange/stability/root_locus.h"
-#include "flange/tracks/irregularity.h"
 
 namespace flange::cli {
 namespace {
 
 constexpr const char* kCommandLine = "<command line>";
-constexpr double kStep = 0.25;  // m, the excitation's sampling
-
-// the leading wheelset's nominal station at t = 0 (m)
-double LeadingStation(const stability::StabilityCase& c) {
-  const runtime::VehicleModel m = c.Model(1.0, runtime::SpeedMode::kNeutral);
-  return c.scenario().track_start + m.bodies[static_cast<std::size_t>(m.Wheelsets().front())].position.x();
-}
 
 }  // namespace
 
@@ -91,37 +84,6 @@ CriticalSpeedCommand::CriticalSpeedCommand(CLI::App& parent) {
   app_->add_option("--csv", csv_, "write the curve to this CSV file");
 }
 
-IrregularityFileData CriticalSpeedCommand::Excitation(const stability::StabilityCase& c, double length) const {
-  if (!irregularities_.empty()) return ReadIrregularityFile(irregularities_);
-  tracks::IrregularityChannels ch = tracks::ZeroChannels(length, kStep);
-  const double lead = LeadingStation(c);
-  if (kick_mm_ > 0.0) {
-    tracks::Deterministic d;
-    d.kind = tracks::Deterministic::kLateral;
-    d.wavelength = kick_length_;
-    d.height = kick_mm_ * 1e-3;
-    d.start = lead + kick_at_;
-    d.waves = 1;
-    tracks::AddDeterministic(ch, d);
-  }
-  if (vertical_mm_ > 0.0) {
-    tracks::Deterministic d;
-    d.kind = tracks::Deterministic::kHump;
-    d.wavelength = vertical_length_;
-    d.height = vertical_mm_ * 1e-3;
-    d.start = 0.0;
-    d.waves = static_cast<int>(std::ceil(length / vertical_length_)) + 1;
-    tracks::AddDeterministic(ch, d);
-  }
-  IrregularityFileData f;
-  f.s = ch.s;
-  f.vertical_left = ch.vertical_left;
-  f.vertical_right = ch.vertical_right;
-  f.lateral_left = ch.lateral_left;
-  f.lateral_right = ch.lateral_right;
-  return f;
-}
-
 int CriticalSpeedCommand::Run() {
   const bool slow = method_ == "slow-decrease";
   std::vector<double> speeds;
@@ -147,12 +109,22 @@ int CriticalSpeedCommand::Run() {
   const double top = slow ? from_ : speeds.back();
   const double run = slow ? (from_ * from_ - to_ * to_) / (2.0 * deceleration_) : top * duration_;
   const stability::StabilityCase c(s, run + 100.0);
-  const double length = LeadingStation(c) + run + 100.0;
+  const double length = stability::LeadingStation(c) + run + 100.0;
   runtime::RailIrregularities excitation;
-  try {
-    excitation = runtime::RailIrregularities(Excitation(c, length), 1.0);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(irregularities_.empty() ? kCommandLine : irregularities_, "", e.what());
+  if (irregularities_.empty()) {
+    stability::Excitation e;
+    e.kick_height = kick_mm_ * 1e-3;
+    e.kick_wavelength = kick_length_;
+    e.kick_ahead = kick_at_;
+    e.vertical_height = vertical_mm_ * 1e-3;
+    e.vertical_wavelength = vertical_length_;
+    excitation = stability::MakeExcitation(e, stability::LeadingStation(c), length);
+  } else {
+    try {
+      excitation = runtime::RailIrregularities(ReadIrregularityFile(irregularities_), 1.0);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(irregularities_, "", e.what());
+    }
   }
   if (!irregularities_.empty() && excitation.end() < length - 100.0)
     throw InputError(irregularities_, "",

@@ -6,12 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "flange/formats/irregularity_file.h"
-
-namespace flange::stability {
-class StabilityCase;
-}
-
 namespace flange::cli {
 
 class CriticalSpeedCommand {
@@ -21,13 +15,11 @@ class CriticalSpeedCommand {
   int Run();
 
  private:
-  // the excitation over [0, length] m of track
-  IrregularityFileData Excitation(const stability::StabilityCase& c, double length) const;
   CLI::App* app_{};
   std::string scenario_, method_ = "multivariant", speeds_, speeds_kmh_, irregularities_, out_, csv_;
   std::vector<std::string> overrides_;
   double from_ = 0, to_ = 0, deceleration_ = 0.15, window_ = 2.0;
-  double duration_ = 10.0, last_ = 3.0, threshold_mm_ = 1.0;
+  double duration_ = 10.0, last_ = 3.0, threshold_mm_ = 0.5;
   double kick_mm_ = 8.0, kick_length_ = 10.0, kick_at_ = 5.0, vertical_mm_ = 1.0, vertical_length_ = 20.0;
   int jobs_ = 0;
   bool linear_ = false, quiet_ = false, json_ = false;

@@ -4,9 +4,11 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 #include <thread>
 
+#include "flange/formats/irregularity_file.h"
 #include "flange/formats/text_fields.h"
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/simulation_loop.h"
@@ -81,6 +83,31 @@ LateralRun Run(const runtime::VehicleDynamics& v, const runtime::Scenario& s, do
 }
 
 }  // namespace
+
+runtime::RailIrregularities MakeExcitation(const Excitation& e, double lead, double length) {
+  constexpr double kStep = 0.25;
+  const std::size_t n = static_cast<std::size_t>(std::ceil(length / kStep)) + 1;
+  IrregularityFileData d;
+  auto wave = [](double u, double height, double wavelength) {
+    return 0.5 * height * (1.0 - std::cos(2.0 * std::numbers::pi * u / wavelength));
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) * kStep, u = s - lead - e.kick_ahead;
+    const double y = u >= 0.0 && u <= e.kick_wavelength ? wave(u, e.kick_height, e.kick_wavelength) : 0.0;
+    const double z = e.vertical_height > 0.0 ? wave(s, e.vertical_height, e.vertical_wavelength) : 0.0;
+    d.s.push_back(s);
+    d.lateral_left.push_back(y);
+    d.lateral_right.push_back(y);
+    d.vertical_left.push_back(z);
+    d.vertical_right.push_back(z);
+  }
+  return runtime::RailIrregularities(d, 1.0);
+}
+
+double LeadingStation(const StabilityCase& c) {
+  const runtime::VehicleModel m = c.Model(1.0, runtime::SpeedMode::kNeutral);
+  return c.scenario().track_start + m.bodies[static_cast<std::size_t>(m.Wheelsets().front())].position.x();
+}
 
 std::vector<double> TrailingAmplitude(const std::vector<double>& y, std::size_t samples) {
   std::vector<double> a(y.size(), 0.0);
@@ -177,6 +204,8 @@ MultivariantResult Multivariant(const StabilityCase& c, const runtime::RailIrreg
         vr.amplitude = 0.5 * (hi - lo);
         vr.rms = count > 0 ? std::sqrt(std::max(0.0, sum2 / static_cast<double>(count) - mean * mean)) : 0.0;
         vr.stable = vr.ok && vr.amplitude < n.threshold;
+        if (vr.ok && !vr.stable)
+          vr.status = "hunting: amplitude " + FormatNumber(vr.amplitude * 1e3, 3) + " mm at or above the threshold";
       } catch (const std::exception& e) {
         vr.ok = vr.stable = false;
         vr.status = e.what();

@@ -28,8 +28,24 @@
 
 namespace flange::stability {
 
+// The manual's excitation for critical-speed runs (§1.7, Figure 1.301): a
+// single lateral wave H/2 (1 - cos(2 pi u / L)) of both rails a little
+// ahead of the leading wheelset, and vertical waves of the same shape on
+// both rails, equal, over the whole run (the deterministic shapes
+// "lateral" and "hump" of flange irregularities, §1.4.2.4.3.2).
+struct Excitation {
+  double kick_height = 0.008, kick_wavelength = 10.0;          // m
+  double kick_ahead = 5.0;                                     // m from the leading wheelset's start to the wave's
+  double vertical_height = 0.001, vertical_wavelength = 20.0;  // m; height 0: none
+};
+// The excitation's rails over s = 0 .. length (m, sampled every 0.25 m)
+// for a case whose leading wheelset starts at s = lead (m).
+runtime::RailIrregularities MakeExcitation(const Excitation& e, double lead, double length);
+// The leading wheelset's station at t = 0 (m).
+double LeadingStation(const StabilityCase& c);
+
 struct NonlinearSettings {
-  double threshold = 1e-3;    // m: an amplitude at or above this is a limit cycle
+  double threshold = 5e-4;    // m: an amplitude at or above this is a limit cycle
   double output_step = 0.01;  // s: sampling of the lateral motion
 };
 
