@@ -11,6 +11,7 @@ add_library(flange_renders
   src/results_figures.cc
   src/contact_figures.cc
   src/creep_figures.cc
+  src/stability_figures.cc
   src/comfort_figures.cc
   src/track_figures.cc
   src/profile_figures.cc

@@ -77,7 +77,9 @@ CriticalSpeedCommand::CriticalSpeedCommand(CLI::App& parent) {
       ->check(Within(0.5, 1e3));
   app_->add_option("--irregularities", irregularities_, "an irregularity file instead of the excitation above")
       ->check(CLI::ExistingFile);
-  app_->add_flag("--linear", linear_, "also the linear critical speed (flange modes) over the same speeds");
+  app_->add_flag("--linear", linear_,
+                 "also the linear critical speed (flange modes' root locus from the lowest speed to three times the "
+                 "highest)");
   app_->add_flag("--json", json_, "print the result as JSON");
   app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
   app_->add_option("-o,--out", out_, "write the curve (amplitude against speed) to this HDF5 file");
@@ -194,10 +196,11 @@ int CriticalSpeedCommand::Run() {
     d.numbers["last_s"] = last_;
   }
   if (linear_) {
-    const double lo = slow ? to_ : speeds.front(), hi = top;
+    // from the lowest speed up to three times the highest: the linear
+    // critical speed often lies well above the nonlinear one
+    const double lo = slow ? to_ : speeds.front(), hi = 3.0 * top, step = std::max(1.0, (hi - lo) / 100.0);
     std::vector<double> grid;
-    for (double v = lo; v < hi + 1e-9; v += 1.0) grid.push_back(v);
-    if (grid.back() < hi - 1e-9) grid.push_back(hi);
+    for (double v = lo; v < hi + 1e-9; v += step) grid.push_back(v);
     try {
       const stability::RootLocus locus = stability::ComputeRootLocus(c, grid, {});
       if (locus.critical.found) d.linear = locus.critical.speed;
@@ -252,9 +255,9 @@ int CriticalSpeedCommand::Run() {
     std::printf("critical speed (%s): not found: %s\n", method_.c_str(), d.status.c_str());
   }
   if (linear_)
-    std::printf(
-        "linear critical speed: %s\n",
-        d.linear ? (Fmt(*d.linear, 2) + " m/s (" + Fmt(3.6 * *d.linear, 1) + " km/h)").c_str() : "none in the range");
+    std::printf("linear critical speed: %s\n",
+                d.linear ? (Fmt(*d.linear, 2) + " m/s (" + Fmt(3.6 * *d.linear, 1) + " km/h)").c_str()
+                         : "none up to three times the highest speed");
   return kExitOk;
 }
 

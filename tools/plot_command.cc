@@ -88,6 +88,16 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   creep_->footer(
       "Example: flange creep --curvatures 1.09,1.67 --load 8e4 --sweep xi_y=0:0.01:101 -o curves.h5\n"
       "         flange plot creep curves.h5 --at 0.002 -o creep.png");
+  modes_ = app_->add_subcommand("modes", "root locus, damping and frequency against speed of a flange modes file");
+  AddCommon(modes_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
+  modes_->footer(
+      "Example: flange modes scenario.toml --speeds 5:80:2.5 -o modes.h5\n"
+      "         flange plot modes modes.h5 -o root_locus.png");
+  critical_ = app_->add_subcommand("critical-speed", "bifurcation diagram of a flange critical-speed file");
+  AddCommon(critical_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
+  critical_->footer(
+      "Example: flange critical-speed scenario.toml --speeds 40:110:5 --linear -o cs.h5\n"
+      "         flange plot critical-speed cs.h5 -o bifurcation.png");
 }
 
 int PlotCommand::Run() {
@@ -98,6 +108,8 @@ int PlotCommand::Run() {
                       : patch_->parsed()      ? renders::PatchFigure
                       : creep_->parsed()      ? renders::CreepFigure
                       : comfort_->parsed()    ? renders::ComfortFigure
+                      : modes_->parsed()      ? renders::ModesFigure
+                      : critical_->parsed()   ? renders::CriticalSpeedFigure
                       : profile_->parsed()    ? renders::ProfilesFigure
                       : pair_->parsed()       ? renders::PairFigure
                       : gangway_->parsed()    ? renders::GangwayFigure

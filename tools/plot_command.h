@@ -38,6 +38,8 @@ class PlotCommand {
   CLI::App* patch_{};
   CLI::App* creep_{};
   CLI::App* comfort_{};
+  CLI::App* modes_{};
+  CLI::App* critical_{};
   CLI::App* profile_{};
   CLI::App* pair_{};
   CLI::App* gangway_{};

@@ -37,6 +37,9 @@ std::string TrackFigure(const FigureJob& j);           // plan, curvature and ca
 std::string IrregularitiesFigure(const FigureJob& j);  // both rails and their PSD against the target
 // assessment
 std::string ComfortFigure(const FigureJob& j);  // Cc(t) with the classes, P_DE(t), P_CT's means (flange comfort -o)
+// stability
+std::string ModesFigure(const FigureJob& j);  // root locus, damping and frequency against speed (flange modes -o)
+std::string CriticalSpeedFigure(const FigureJob& j);  // bifurcation diagram (flange critical-speed -o)
 // contact mechanics
 std::string CreepFigure(const FigureJob& j);  // creep curves of a sweep (flange creep -o) and one patch
 // profiles
