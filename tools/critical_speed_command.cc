@@ -59,6 +59,9 @@ CriticalSpeedCommand::CriticalSpeedCommand(CLI::App& parent) {
   app_->add_option("--window", window_, "slow decrease: the amplitude's trailing window (s)")
       ->capture_default_str()
       ->check(Within(0.01, 100.0));
+  app_->add_option("--dwell", dwell_, "slow decrease: seconds at the start speed before braking")
+      ->capture_default_str()
+      ->check(Within(0.0, 1e4));
   app_->add_option("--threshold-mm", threshold_mm_, "an amplitude of the leading wheelset at or above this is hunting")
       ->capture_default_str()
       ->check(Within(1e-3, 100.0));
@@ -90,7 +93,7 @@ int CriticalSpeedCommand::Run() {
   const bool slow = method_ == "slow-decrease";
   std::vector<double> speeds;
   if (slow) {
-    if (!speeds_.empty() || !speeds_kmh_.empty())
+    if (app_->count("--speeds") > 0 || app_->count("--speeds-kmh") > 0)
       throw InputError(kCommandLine, "--speeds", "the slow decrease takes --from and --to, not speeds");
     if (!(from_ > 0.0) || !(to_ > 0.0))
       throw InputError(kCommandLine, "--from", "the slow decrease needs --from and --to");
@@ -98,18 +101,19 @@ int CriticalSpeedCommand::Run() {
   } else {
     if (from_ > 0.0 || to_ > 0.0)
       throw InputError(kCommandLine, "--from", "--from and --to belong to --method slow-decrease");
-    if (speeds_.empty() == speeds_kmh_.empty())
+    if ((app_->count("--speeds") > 0) == (app_->count("--speeds-kmh") > 0))
       throw InputError(kCommandLine, "--speeds", "the multivariant method needs one of --speeds or --speeds-kmh");
     try {
-      speeds = stability::ParseSpeeds(speeds_.empty() ? speeds_kmh_ : speeds_, speeds_.empty());
+      const bool kmh = app_->count("--speeds-kmh") > 0;
+      speeds = stability::ParseSpeeds(kmh ? speeds_kmh_ : speeds_, kmh);
     } catch (const std::invalid_argument& e) {
-      throw InputError(kCommandLine, speeds_.empty() ? "--speeds-kmh" : "--speeds", e.what());
+      throw InputError(kCommandLine, app_->count("--speeds-kmh") > 0 ? "--speeds-kmh" : "--speeds", e.what());
     }
     if (!(duration_ > last_)) throw InputError(kCommandLine, "--last", "expected --last shorter than --duration");
   }
   const runtime::Scenario s = runtime::ReadScenario(scenario_, overrides_);
   const double top = slow ? from_ : speeds.back();
-  const double run = slow ? (from_ * from_ - to_ * to_) / (2.0 * deceleration_) : top * duration_;
+  const double run = slow ? from_ * dwell_ + (from_ * from_ - to_ * to_) / (2.0 * deceleration_) : top * duration_;
   const stability::StabilityCase c(s, run + 100.0);
   const double length = stability::LeadingStation(c) + run + 100.0;
   runtime::RailIrregularities excitation;
@@ -153,6 +157,7 @@ int CriticalSpeedCommand::Run() {
     o.end_speed = to_;
     o.deceleration = deceleration_;
     o.window = window_;
+    o.dwell = dwell_;
     const stability::SlowDecreaseResult r = stability::SlowDecrease(c, excitation, o, n, report);
     if (progress) std::fprintf(stderr, "\n");
     if (!r.ok && r.time.size() < 2)
@@ -168,6 +173,7 @@ int CriticalSpeedCommand::Run() {
     d.critical = r.critical;
     d.numbers["deceleration_m_s2"] = deceleration_;
     d.numbers["window_s"] = window_;
+    d.numbers["dwell_s"] = dwell_;
     d.numbers["start_speed_m_s"] = from_;
     d.numbers["end_speed_m_s"] = to_;
   } else {

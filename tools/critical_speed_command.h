@@ -18,7 +18,7 @@ class CriticalSpeedCommand {
   CLI::App* app_{};
   std::string scenario_, method_ = "multivariant", speeds_, speeds_kmh_, irregularities_, out_, csv_;
   std::vector<std::string> overrides_;
-  double from_ = 0, to_ = 0, deceleration_ = 0.15, window_ = 2.0;
+  double from_ = 0, to_ = 0, deceleration_ = 0.15, window_ = 2.0, dwell_ = 10.0;
   double duration_ = 10.0, last_ = 3.0, threshold_mm_ = 0.5;
   double kick_mm_ = 8.0, kick_length_ = 10.0, kick_at_ = 5.0, vertical_mm_ = 1.0, vertical_length_ = 20.0;
   int jobs_ = 0;

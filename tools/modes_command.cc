@@ -91,7 +91,8 @@ ModesCommand::ModesCommand(CLI::App& parent) {
 }
 
 int ModesCommand::Run() {
-  const int given = (speed_ > 0.0) + (speed_kmh_ > 0.0) + !speeds_.empty() + !speeds_kmh_.empty();
+  const int given =
+      (speed_ > 0.0) + (speed_kmh_ > 0.0) + (app_->count("--speeds") > 0) + (app_->count("--speeds-kmh") > 0);
   if (given > 1) throw InputError(kCommandLine, "--speed", "give one of --speed, --speed-kmh, --speeds, --speeds-kmh");
   stability::LinearSettings settings;
   try {
@@ -104,8 +105,8 @@ int ModesCommand::Run() {
   const runtime::Scenario s = runtime::ReadScenario(scenario_, overrides_);
   std::vector<double> speeds;
   try {
-    if (!speeds_.empty()) speeds = stability::ParseSpeeds(speeds_, false);
-    if (!speeds_kmh_.empty()) speeds = stability::ParseSpeeds(speeds_kmh_, true);
+    if (app_->count("--speeds") > 0) speeds = stability::ParseSpeeds(speeds_, false);
+    if (app_->count("--speeds-kmh") > 0) speeds = stability::ParseSpeeds(speeds_kmh_, true);
   } catch (const std::invalid_argument& e) {
     throw InputError(kCommandLine, speeds_.empty() ? "--speeds-kmh" : "--speeds", e.what());
   }

@@ -6,8 +6,8 @@
 namespace flange {
 namespace {
 
-const char* const kNumbers[] = {"threshold_m",   "deceleration_m_s2", "window_s", "start_speed_m_s",
-                                "end_speed_m_s", "duration_s",        "last_s"};
+const char* const kNumbers[] = {"threshold_m",     "deceleration_m_s2", "window_s",   "dwell_s",
+                                "start_speed_m_s", "end_speed_m_s",     "duration_s", "last_s"};
 
 }  // namespace
 
@@ -26,9 +26,7 @@ void WriteCriticalSpeedFile(const std::filesystem::path& path, const CriticalSpe
                    "half the peak-to-peak lateral motion of the leading wheelset over the run's last part");
     w.WriteDataset("/rms", d.rms, "m", "RMS about the mean of the leading wheelset's lateral motion, last part");
     w.WriteDataset("/stable", d.stable, "1", "1 when the run stayed below the threshold and ran to its end");
-    std::string lines;
-    for (std::size_t i = 0; i < d.statuses.size(); ++i) lines += (i > 0 ? "\n" : "") + d.statuses[i];
-    w.SetAttribute("/", "statuses", lines);
+    w.WriteStrings("/run_status", d.statuses, "how each run ended");
   }
   w.SetAttribute("/", "method", d.method);
   w.SetAttribute("/", "vehicle", d.vehicle);
@@ -65,6 +63,7 @@ CriticalSpeedData ReadCriticalSpeedFile(const std::filesystem::path& path) {
   } else {
     d.rms = r.ReadVector("/rms", n, n);
     d.stable = r.ReadVector("/stable", n, n);
+    d.statuses = r.ReadStrings("/run_status", n);
   }
   for (const char* k : kNumbers)
     if (r.HasAttribute("/", k)) d.numbers[k] = r.ReadNumberAttribute("/", k);

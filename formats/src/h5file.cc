@@ -1,5 +1,7 @@
 #include "flange/formats/h5file.h"
 
+#include <cstring>
+
 #include <unistd.h>
 
 #include <cmath>
@@ -190,6 +192,31 @@ void Writer::WriteDataset(const std::string& path, const std::vector<double>& va
   WriteStringAttr(set.get(), "description", description, target_.string());
 }
 
+void Writer::WriteStrings(const std::string& path, const std::vector<std::string>& values,
+                          const std::string& description) {
+  std::size_t width = 1;
+  for (const std::string& v : values) width = std::max(width, v.size() + 1);
+  std::vector<char> buffer(width * values.size(), '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) std::copy(values[i].begin(), values[i].end(), &buffer[i * width]);
+  EnsureGroups(path);
+  const std::string what = "dataset " + path;
+  const hsize_t n = values.size();
+  Handle space = Check(H5Screate_simple(1, &n, nullptr), target_.string(), what);
+  Handle type = Check(H5Tcopy(H5T_C_S1), target_.string(), what);
+  CheckStatus(H5Tset_size(type.get(), width), target_.string(), what);
+  CheckStatus(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), target_.string(), what);
+  CheckStatus(H5Tset_cset(type.get(), H5T_CSET_UTF8), target_.string(), what);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(dcpl.get(), 0);
+  Handle set =
+      Check(H5Dcreate2(file_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+            target_.string(), what);
+  if (!values.empty())
+    CheckStatus(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()), target_.string(), what);
+  WriteStringAttr(set.get(), "units", "1", target_.string());
+  WriteStringAttr(set.get(), "description", description, target_.string());
+}
+
 void Writer::SetAttribute(const std::string& object, const std::string& name, const std::string& value) {
   Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
   WriteStringAttr(obj.get(), name, value, target_.string());
@@ -331,6 +358,35 @@ std::vector<double> Reader::ReadVector(const std::string& path, std::size_t min_
 bool Reader::HasAttribute(const std::string& object, const std::string& name) const {
   Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), file_name_, object);
   return H5Aexists(obj.get(), name.c_str()) > 0;
+}
+
+std::vector<std::string> Reader::ReadStrings(const std::string& path, std::size_t size) const {
+  if (!HasObject(path)) throw InputError(file_name_, path, "missing dataset");
+  Handle set = Check(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), file_name_, path);
+  Handle type = Check(H5Dget_type(set.get()), file_name_, path);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) != 0)
+    throw InputError(file_name_, path, "expected a dataset of fixed-length strings");
+  Handle space = Check(H5Dget_space(set.get()), file_name_, path);
+  if (H5Sget_simple_extent_ndims(space.get()) != 1) throw InputError(file_name_, path, "expected one dimension");
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+  if (size != kAnySize && n != size)
+    throw InputError(file_name_, path, "expected " + std::to_string(size) + " entries, got " + std::to_string(n));
+  const std::size_t width = H5Tget_size(type.get());
+  if (width == 0 || width > (std::size_t{1} << 20)) throw InputError(file_name_, path, "string width out of range");
+  Handle memory = Check(H5Tcopy(H5T_C_S1), file_name_, path);
+  CheckStatus(H5Tset_size(memory.get(), width), file_name_, path);
+  CheckStatus(H5Tset_strpad(memory.get(), H5T_STR_NULLTERM), file_name_, path);
+  CheckStatus(H5Tset_cset(memory.get(), H5Tget_cset(type.get())), file_name_, path);
+  std::vector<char> buffer(width * static_cast<std::size_t>(n) + 1, '\0');
+  if (n > 0)
+    CheckStatus(H5Dread(set.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()), file_name_, path);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const char* p = &buffer[i * width];
+    out.emplace_back(p, strnlen(p, width));
+  }
+  return out;
 }
 
 std::string Reader::ReadStringAttribute(const std::string& object, const std::string& name) const {

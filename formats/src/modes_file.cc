@@ -64,7 +64,8 @@ void WriteModesFile(const std::filesystem::path& path, const ModesData& d) {
   w.SetAttribute("/", "scenario", d.scenario);
   w.SetAttribute("/", "hold", d.hold);
   w.SetAttribute("/", "bodies", JoinLines(d.bodies));
-  w.SetAttribute("/", "descriptions", JoinLines(d.descriptions));
+  w.WriteStrings("/modes/description", d.descriptions,
+                 "each mode in words, from the bodies and directions that carry it");
   if (d.critical_found) {
     w.SetAttribute("/", "critical_speed_m_s", d.critical);
     w.SetAttribute("/", "critical_low_m_s", d.critical_low);
@@ -107,9 +108,7 @@ ModesData ReadModesFile(const std::filesystem::path& path) {
       if (!std::isfinite(v)) throw InputError(file, ds_path, "expected finite values");
     d.*member = ds.values;
   }
-  d.descriptions = Lines(r.ReadStringAttribute("/", "descriptions"));
-  if (d.descriptions.size() != m)
-    throw InputError(file, "attribute descriptions", "expected one line per mode (" + std::to_string(m) + ")");
+  d.descriptions = r.ReadStrings("/modes/description", m);
   if (r.HasAttribute("/", "critical_speed_m_s")) {
     d.critical_found = true;
     d.critical = r.ReadNumberAttribute("/", "critical_speed_m_s");

@@ -95,44 +95,61 @@ LinearModel Linearise(const runtime::VehicleDynamics& v, std::vector<double> x0,
   LinearModel lm;
   lm.kept = KeptStates(v, hold);
   lm.x = std::move(x0);
+  // solved for: the kept states less the wheelsets' spin angles, which
+  // nothing depends on (cyclic): a steady motion may roll a wheelset a
+  // little faster or slower than v / r0 (FASTSIM's small longitudinal force
+  // of the spin creepage needs a little creepage to balance), its angle
+  // then growing steadily
+  std::vector<int> solve;
+  for (int k : lm.kept) {
+    const std::size_t b = static_cast<std::size_t>(k) / StateLayout::kPerBody;
+    const bool spin_angle = static_cast<std::size_t>(k) < v.Layout().BodyStates() && v.model().bodies[b].wheelset &&
+                            static_cast<std::size_t>(k) == StateLayout::Index(b, Coordinate::kPitch);
+    if (!spin_angle) solve.push_back(k);
+  }
   std::vector<double> f, trial_f;
   Evaluate(v, lm.x, &f);
-  lm.residual = Residual(f, lm.kept);
-  const Eigen::Index n = static_cast<Eigen::Index>(lm.kept.size());
+  lm.residual = Residual(f, solve);
+  const Eigen::Index n = static_cast<Eigen::Index>(solve.size());
   while (lm.residual > o.tolerance) {
     if (lm.iterations == o.max_iterations)
       throw std::runtime_error("no equilibrium: Newton's method left a residual of " + FormatNumber(lm.residual) +
                                " after " + std::to_string(o.max_iterations) + " iterations (tolerance " +
                                FormatNumber(o.tolerance) + ")");
     ++lm.iterations;
-    const Eigen::MatrixXd j = KeptJacobian(v, lm.x, lm.kept, o.step);
+    const Eigen::MatrixXd j = KeptJacobian(v, lm.x, solve, o.step);
     Eigen::VectorXd rhs(n);
-    for (Eigen::Index i = 0; i < n; ++i) rhs(i) = -f[static_cast<std::size_t>(lm.kept[static_cast<std::size_t>(i)])];
+    for (Eigen::Index i = 0; i < n; ++i) rhs(i) = -f[static_cast<std::size_t>(solve[static_cast<std::size_t>(i)])];
     // least squares (minimum norm) where a cyclic coordinate is kept
     const Eigen::VectorXd dx = j.completeOrthogonalDecomposition().solve(rhs);
     // backtracking on the residual's norm
-    const double norm = Norm(f, lm.kept);
+    const double norm = Norm(f, solve);
     double scale = 1.0;
     std::vector<double> trial;
     bool better = false;
     for (int k = 0; k < 12 && !better; ++k, scale *= 0.5) {
       trial = lm.x;
       for (Eigen::Index i = 0; i < n; ++i)
-        trial[static_cast<std::size_t>(lm.kept[static_cast<std::size_t>(i)])] += scale * dx(i);
+        trial[static_cast<std::size_t>(solve[static_cast<std::size_t>(i)])] += scale * dx(i);
       try {
         Evaluate(v, trial, &trial_f);
       } catch (const std::runtime_error&) {
         continue;
       }
-      better = Norm(trial_f, lm.kept) < norm;
+      better = Norm(trial_f, solve) < norm;
     }
-    if (!better)
+    if (!better) {
+      std::size_t worst = 0;
+      for (int k : solve)
+        if (std::abs(f[static_cast<std::size_t>(k)]) > std::abs(f[worst])) worst = static_cast<std::size_t>(k);
       throw std::runtime_error("no equilibrium: Newton's method stalled at a residual of " + FormatNumber(lm.residual) +
-                               " (tolerance " + FormatNumber(o.tolerance) + ")");
+                               " in state " + std::to_string(worst) + " (tolerance " + FormatNumber(o.tolerance) + ")");
+    }
     lm.x = trial;
     f = trial_f;
-    lm.residual = Residual(f, lm.kept);
+    lm.residual = Residual(f, solve);
   }
+  lm.residual = Residual(f, solve);
   lm.a = KeptJacobian(v, lm.x, lm.kept, o.step);
   return lm;
 }

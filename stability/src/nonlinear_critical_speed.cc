@@ -127,9 +127,13 @@ SlowDecreaseResult SlowDecrease(const StabilityCase& c, const runtime::RailIrreg
   if (!(o.start_speed > o.end_speed) || !(o.end_speed > 0.0))
     throw std::invalid_argument("the start speed must exceed the end speed, and both be > 0 m/s");
   if (!(o.deceleration > 0.0)) throw std::invalid_argument("the deceleration must be > 0 m/s^2");
-  const double duration = (o.start_speed - o.end_speed) / o.deceleration;
-  const auto v = c.Dynamics(c.Model(o.start_speed, runtime::SpeedMode::kController), excitation,
-                            runtime::SpeedProfile::OverTime({0.0, duration}, {o.start_speed, o.end_speed}));
+  if (!(o.window > 0.0) || !(o.dwell >= 0.0)) throw std::invalid_argument("the window must be > 0 s, the dwell >= 0 s");
+  const double braking = (o.start_speed - o.end_speed) / o.deceleration, duration = o.dwell + braking;
+  const auto v = c.Dynamics(
+      c.Model(o.start_speed, runtime::SpeedMode::kController), excitation,
+      o.dwell > 0.0
+          ? runtime::SpeedProfile::OverTime({0.0, o.dwell, duration}, {o.start_speed, o.start_speed, o.end_speed})
+          : runtime::SpeedProfile::OverTime({0.0, duration}, {o.start_speed, o.end_speed}));
   LateralRun run = Run(*v, c.scenario(), duration, n.output_step, "slow decrease", progress);
   SlowDecreaseResult r;
   r.ok = run.ok;
@@ -139,12 +143,15 @@ SlowDecreaseResult SlowDecrease(const StabilityCase& c, const runtime::RailIrreg
   r.lateral = std::move(run.lateral);
   const std::size_t window = static_cast<std::size_t>(std::lround(o.window / n.output_step));
   r.amplitude = TrailingAmplitude(r.lateral, window);
-  // the last output with a limit cycle in its window, once past the first window
+  // a limit cycle at the dwell's end, then the last output with one in its window
+  const std::size_t start = std::min(r.amplitude.size() - 1,
+                                     std::max(window, static_cast<std::size_t>(std::lround(o.dwell / n.output_step))));
   std::size_t last = r.amplitude.size();
-  for (std::size_t i = window; i < r.amplitude.size(); ++i)
+  for (std::size_t i = start; i < r.amplitude.size(); ++i)
     if (r.amplitude[i] >= n.threshold) last = i;
-  if (last == r.amplitude.size()) {
-    r.status += "; no limit cycle at or above the threshold after the first window: start higher";
+  if (r.amplitude[start] < n.threshold) {
+    r.status += "; no limit cycle at the start speed after the dwell of " + FormatNumber(o.dwell) +
+                " s: start higher (or kick harder)";
   } else if (last + 1 == r.amplitude.size()) {
     r.status += "; still at or above the threshold at the end: end lower";
   } else {

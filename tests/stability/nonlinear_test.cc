@@ -31,9 +31,9 @@ TEST(NonlinearCriticalSpeed, TheTwoMethodsAgreeOnTheManchesterBogie) {
   // every 2 m/s from 50 to 64 m/s, each kicked by the same 8 mm lateral
   // wave, bracket it between the last that settles and the first that
   // keeps hunting. The tolerance: the two within 5 %.
-  const StabilityCase c(Bogie(), 66.0 * 90.0 + 200.0);
+  const StabilityCase c(Bogie(), 66.0 * 100.0 + 200.0);
   const double lead = LeadingStation(c);
-  const runtime::RailIrregularities excitation = MakeExcitation({}, lead, lead + 66.0 * 90.0 + 100.0);
+  const runtime::RailIrregularities excitation = MakeExcitation({}, lead, lead + 66.0 * 100.0 + 100.0);
   SlowDecreaseSettings slow;
   slow.start_speed = 66.0;
   slow.end_speed = 48.0;

@@ -7,9 +7,9 @@
 //   /speed, /amplitude, /rms, /stable     [k] per run: m/s, the amplitude
 //                     and RMS about the mean of the leading wheelset's
 //                     lateral motion over the run's last part (m), 1 stable
-//   attribute statuses: each run's end, one per line
+//   /run_status                           [k] how each run ended (strings)
 // Root attributes: vehicle, scenario (its text), status, threshold_m, and
-// the method's settings (deceleration_m_s2, window_s, start_speed_m_s,
+// the method's settings (deceleration_m_s2, window_s, dwell_s, start_speed_m_s,
 // end_speed_m_s; duration_s, last_s); where found critical_speed_m_s (and
 // for the multivariant method critical_low_m_s, critical_high_m_s); where
 // computed linear_critical_speed_m_s.

@@ -55,6 +55,10 @@ class Writer {
                     const std::string& description) {
     WriteDataset(path, values, {values.size()}, units, description);
   }
+  // A 1-D dataset of strings (fixed length, null-terminated, UTF-8), with a
+  // description (units "1"): for many names, where one attribute would pass
+  // HDF5's 64 KiB limit.
+  void WriteStrings(const std::string& path, const std::vector<std::string>& values, const std::string& description);
   // String / number attribute on an object ("/" for the root).
   void SetAttribute(const std::string& object, const std::string& name, const std::string& value);
   void SetAttribute(const std::string& object, const std::string& name, double value);
@@ -87,6 +91,9 @@ class Reader {
   // exactly `size` unless that is kAnySize); InputError naming it otherwise.
   static constexpr std::size_t kAnySize = static_cast<std::size_t>(-1);
   std::vector<double> ReadVector(const std::string& path, std::size_t min_size = 0, std::size_t size = kAnySize) const;
+  // A 1-D dataset of strings (WriteStrings) with exactly `size` entries
+  // unless kAnySize; InputError naming it otherwise.
+  std::vector<std::string> ReadStrings(const std::string& path, std::size_t size = kAnySize) const;
   std::string ReadStringAttribute(const std::string& object, const std::string& name) const;
   double ReadNumberAttribute(const std::string& object, const std::string& name) const;
 

@@ -14,8 +14,9 @@
 //                                 dx, dy, dz (m), roll, pitch, yaw (rad),
 //                                 the largest share's amplitude 1
 //   /modes/share                  [M x bodies x 6] kinetic-energy shares (1)
-// Root attributes: vehicle, scenario (its text), hold, bodies and
-// descriptions (one per line), and where found critical_speed_m_s,
+//   /modes/description            [M]  the mode in words (strings)
+// Root attributes: vehicle, scenario (its text), hold, bodies (one per
+// line), and where found critical_speed_m_s,
 // critical_low_m_s, critical_high_m_s, critical_mode.
 #pragma once
 #include <filesystem>

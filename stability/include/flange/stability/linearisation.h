@@ -46,7 +46,7 @@ struct LinearModel {
   std::vector<double> x;  // the equilibrium, full state (state_layout.h)
   std::vector<int> kept;  // the states of the linear model, indices into x
   Eigen::MatrixXd a;      // d f_kept / d x_kept at x [kept x kept] (1/s)
-  double residual = 0;    // largest |f| over the kept equations at x
+  double residual = 0;    // largest |f| over the kept equations at x, the wheelsets' spin angles excepted
   int iterations = 0;     // Newton iterations taken
 };
 

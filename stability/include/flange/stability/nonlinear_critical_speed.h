@@ -10,7 +10,9 @@
 //  keeps the vehicle on the profile). The limit cycle's amplitude, half the
 //  peak-to-peak lateral motion over a trailing window, dies out at the
 //  critical speed: the speed at the window's middle the last time the
-//  amplitude was at or above the threshold.
+//  amplitude was at or above the threshold. The run first dwells at the
+//  start speed, and a limit cycle must be there at the dwell's end (the
+//  kick's decaying motion is none).
 //
 //  Multivariant (§1.7.2): one run per speed at constant speed, each with
 //  the same excitation; the amplitude (and RMS about the mean) over the
@@ -56,6 +58,9 @@ struct SlowDecreaseSettings {
   double start_speed = 0, end_speed = 0;  // m/s, start > end > 0
   double deceleration = 0.15;             // m/s^2
   double window = 2.0;                    // s, the amplitude's trailing window
+  // s at the start speed before the braking: the kick's own motion, if it
+  // decays, has time to, and a limit cycle must still be there at its end
+  double dwell = 10.0;
 };
 
 struct SlowDecreaseResult {
