@@ -41,7 +41,7 @@ test-sanitize: deps
 
 bench: deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DFLANGE_BUILD_TESTS=OFF
-	cmake --build $(RELEASE) -j$(JOBS) --target profiles_bench contact_bench tracks_bench runtime_bench render_bench creep_bench analysis_bench
+	cmake --build $(RELEASE) -j$(JOBS) --target profiles_bench contact_bench tracks_bench runtime_bench render_bench creep_bench analysis_bench stability_bench
 	$(RELEASE)/bench/profiles_bench
 	$(RELEASE)/bench/contact_bench
 	$(RELEASE)/bench/tracks_bench
@@ -49,6 +49,7 @@ bench: deps
 	$(RELEASE)/bench/render_bench
 	$(RELEASE)/bench/creep_bench
 	$(RELEASE)/bench/analysis_bench
+	$(RELEASE)/bench/stability_bench
 
 clean:
 	rm -rf $(BUILD) $(RELEASE) $(SANITIZE_BUILD) out

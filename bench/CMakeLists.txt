@@ -28,3 +28,8 @@ flange_warnings(creep_bench)
 add_executable(analysis_bench analysis_bench.cc)
 target_link_libraries(analysis_bench PRIVATE flange::analysis benchmark::benchmark)
 flange_warnings(analysis_bench)
+
+add_executable(stability_bench stability_bench.cc)
+target_link_libraries(stability_bench PRIVATE flange::stability flange::contact benchmark::benchmark)
+target_compile_definitions(stability_bench PRIVATE FLANGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+flange_warnings(stability_bench)

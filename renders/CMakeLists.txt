@@ -17,7 +17,8 @@ add_library(flange_renders
   src/profile_figures.cc
   src/report.cc
   src/report_tables.cc
-  src/run_scenes.cc)
+  src/run_scenes.cc
+  src/mode_scenes.cc)
 add_library(flange::renders ALIAS flange_renders)
 target_include_directories(flange_renders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # OSMesa exports the GL API itself: no libGL

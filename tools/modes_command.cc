@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <numbers>
 
@@ -52,10 +53,11 @@ void PrintModes(const stability::SpeedModes& p, bool all) {
   std::printf("  %3s  %10s  %10s  %9s  %s\n", "#", "f_d (Hz)", "f_n (Hz)", "zeta (%)", "mode");
   int k = 0;
   for (const stability::Mode& md : p.modes) {
+    ++k;  // the mode's number in the modes file at this speed (flange render mode --mode)
     if (md.rigid && !all) continue;
     // the heavily damped real modes of the stiff contact say little
     if (!all && !md.oscillatory && md.natural_hz > 50.0) continue;
-    std::printf("  %3d  %10s  %10s  %9s  %s\n", ++k, md.oscillatory ? Fmt(md.damped_hz, 3).c_str() : "-",
+    std::printf("  %3d  %10s  %10s  %9s  %s\n", k, md.oscillatory ? Fmt(md.damped_hz, 3).c_str() : "-",
                 Fmt(md.natural_hz, 3).c_str(), Fmt(100.0 * md.damping, 2).c_str(), md.description.c_str());
   }
 }
@@ -131,7 +133,15 @@ int ModesCommand::Run() {
     d.vehicle = model.name;
     d.scenario = s.text;
     d.hold = stability::HoldName(settings.hold);
-    for (const runtime::BodyDef& b : model.bodies) d.bodies.push_back(b.name);
+    for (const runtime::BodyDef& b : model.bodies) {
+      d.bodies.push_back(b.name);
+      for (int k = 0; k < 3; ++k) {
+        d.body_position.push_back(b.position[k]);
+        d.body_size.push_back(b.size[k]);
+      }
+      d.body_wheelset.push_back(b.wheelset ? 1.0 : 0.0);
+    }
+    d.contact_table = std::filesystem::absolute(s.table).lexically_normal().string();
     d.states = locus.points.front().linear.kept.size();
     for (const stability::SpeedModes& p : locus.points) {
       d.speeds.push_back(p.speed);

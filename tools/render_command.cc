@@ -12,6 +12,7 @@
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/results_schema.h"
+#include "flange/renders/mode_scenes.h"
 #include "flange/renders/run_scenes.h"
 #include "flange/renders/snapshot.h"
 
@@ -56,9 +57,30 @@ RenderCommand::RenderCommand(CLI::App& parent) {
   sequence_->add_option("--to", to_, "last time (s, default the run's end)")->check(Within(0.0, 10000000.0));
   sequence_->add_option("--step", step_, "time between frames (s, default 0.1)")->check(Within(0.0001, 1000000.0));
   sequence_->add_option("-o,--out", out_, "folder for frame_00000.png, frame_00001.png, ...")->required();
+  mode_ = app_->add_subcommand("mode", "frames of one cycle of a linear mode, exaggerated (a flange modes -o file)");
+  mode_->add_option("file", file_, "modes HDF5 file (flange modes -o)")->required();
+  mode_->add_option("--mode", mode_number_, "the mode's number at the speed, as flange modes lists it")
+      ->required()
+      ->check(CLI::Range(1, 100000));
+  mode_->add_option("--speed", mode_speed_, "the speed (m/s) of a root locus's modes (default the first)")
+      ->check(Within(1e-6, 1e4));
+  mode_->add_option("--amplitude", amplitude_, "the largest coordinate's amplitude (m or rad), default 0.03")
+      ->check(Within(1e-6, 10.0));
+  mode_->add_option("--frames", frames_, "frames per cycle, default 24")->check(CLI::Range(1, 10000));
+  mode_->add_option("--camera", camera_, "side, front, bird or follow (default side)")
+      ->check(CLI::IsMember({"side", "front", "bird", "follow"}));
+  mode_->add_option("--body", focus_, "body the camera looks at (default the car body)");
+  mode_->add_option("--table", table_, "contact table for the profiles (default the one the file names)");
+  mode_->add_option("--width", width_, "pixels, default 1920")->check(Within(16.0, 16384.0));
+  mode_->add_option("--height", height_, "pixels, default 1080")->check(Within(16.0, 16384.0));
+  mode_->add_option("--antialias", antialias_, "samples per pixel side, 1 .. 4 (default 1)")->check(CLI::Range(1, 4));
+  mode_->add_option("-o,--out", out_, "folder for frame_00000.png, ...")->required();
+  mode_->footer(
+      "Example: flange modes scenario.toml --speed 40 -o modes.h5; flange render mode modes.h5 --mode 3 -o frames/");
 }
 
 int RenderCommand::Run() {
+  if (mode_->parsed()) return RunMode();
   renders::RunScenes run(file_, table_);
   renders::SnapshotOptions o;
   o.width = width_;
@@ -102,6 +124,30 @@ int RenderCommand::Run() {
   }
   std::fprintf(stderr, "\n");
   std::printf("%s: %d frames from %.3f s every %.3f s -> %s\n", file_.c_str(), frames, from_, step_, out_.c_str());
+  return kExitOk;
+}
+
+int RenderCommand::RunMode() {
+  const renders::ModeScenes mode(file_, table_, mode_number_, mode_speed_ > 0.0 ? mode_speed_ : std::nan(""),
+                                 amplitude_);
+  renders::SnapshotOptions o;
+  o.width = width_;
+  o.height = height_;
+  o.camera = renders::CameraFromName(camera_);
+  o.focus = focus_;
+  std::replace(o.focus.begin(), o.focus.end(), ' ', '_');
+  if (!o.focus.empty() && !mode.HasBody(o.focus))
+    throw InputError(file_, "attribute bodies", "no body '" + focus_ + "'");
+  o.exaggerate = 0.0;
+  renders::SnapshotRenderer renderer(width_, height_, antialias_);
+  std::filesystem::create_directories(out_);
+  for (int i = 0; i < frames_; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", i);
+    renderer.Render(mode.At(2.0 * 3.14159265358979323846 * i / frames_), o, std::filesystem::path(out_) / name);
+  }
+  std::printf("%s: mode %d (%s), %d frames of one cycle, amplitude %g -> %s\n", file_.c_str(), mode_number_,
+              mode.Describe().c_str(), frames_, amplitude_, out_.c_str());
   return kExitOk;
 }
 

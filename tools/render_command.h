@@ -18,6 +18,10 @@ class RenderCommand {
   CLI::App* app_{};
   CLI::App* snapshot_{};
   CLI::App* sequence_{};
+  CLI::App* mode_{};
+  int mode_number_ = 0, frames_ = 24;
+  double mode_speed_ = -1.0, amplitude_ = 0.03;
+  int RunMode();
   std::string file_, out_, camera_ = "side", table_, focus_;
   std::vector<double> eye_, target_;
   double time_ = 0.0, from_ = 0.0, to_ = -1.0, step_ = 0.1;

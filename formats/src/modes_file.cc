@@ -1,6 +1,7 @@
 #include "flange/formats/modes_file.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
@@ -60,6 +61,10 @@ void WriteModesFile(const std::filesystem::path& path, const ModesData& d) {
                  std::string("mode shape, imaginary part") + coords);
   w.WriteDataset("/modes/share", d.share, {m, nb, 6}, "1",
                  "each body's coordinate's share of the mode's kinetic energy (m |q|^2 or I |q|^2 over the sum)");
+  w.WriteDataset("/bodies/position", d.body_position, {nb, 3}, "m", "each body's nominal centre, vehicle frame");
+  w.WriteDataset("/bodies/size", d.body_size, {nb, 3}, "m", "each body's box for renders (0: a default)");
+  w.WriteDataset("/bodies/wheelset", d.body_wheelset, "1", "1 for a wheelset");
+  w.SetAttribute("/", "contact_table", d.contact_table);
   w.SetAttribute("/", "vehicle", d.vehicle);
   w.SetAttribute("/", "scenario", d.scenario);
   w.SetAttribute("/", "hold", d.hold);
@@ -109,6 +114,17 @@ ModesData ReadModesFile(const std::filesystem::path& path) {
     d.*member = ds.values;
   }
   d.descriptions = r.ReadStrings("/modes/description", m);
+  for (auto [ds_path, member, width] : {std::tuple{"/bodies/position", &ModesData::body_position, std::size_t{3}},
+                                        std::tuple{"/bodies/size", &ModesData::body_size, std::size_t{3}}}) {
+    const h5::Dataset ds = r.ReadDataset(ds_path);
+    if (ds.shape != std::vector<std::size_t>{nb, width})
+      throw InputError(file, ds_path, "expected shape [" + std::to_string(nb) + " x 3]");
+    for (double v : ds.values)
+      if (!std::isfinite(v)) throw InputError(file, ds_path, "expected finite values");
+    d.*member = ds.values;
+  }
+  d.body_wheelset = r.ReadVector("/bodies/wheelset", nb, nb);
+  d.contact_table = r.ReadStringAttribute("/", "contact_table");
   if (r.HasAttribute("/", "critical_speed_m_s")) {
     d.critical_found = true;
     d.critical = r.ReadNumberAttribute("/", "critical_speed_m_s");

@@ -423,8 +423,10 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
     cairo_t* cr = cairo_create(surf);
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
     cairo_set_font_size(cr, std::max(14.0, o.height / 36.0));
-    char text[128];
-    std::snprintf(text, sizeof text, "t = %.3f s    v = %.1f km/h", scene.time, 3.6 * scene.speed);
+    char text[256];
+    if (scene.caption.empty())
+      std::snprintf(text, sizeof text, "t = %.3f s    v = %.1f km/h", scene.time, 3.6 * scene.speed);
+    else std::snprintf(text, sizeof text, "%s", scene.caption.c_str());
     cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
     cairo_rectangle(cr, 0, 0, o.width, o.height / 14.0);
     cairo_fill(cr);

@@ -22,6 +22,12 @@ check critical-slow 0 "$FLANGE" critical-speed "$bogie" $t --method slow-decreas
   --json -o "$tmp/sd.h5"
 grep -q '"found": true' "$tmp/out" || { echo "FAIL slow decrease json"; cat "$tmp/out"; fails=$((fails+1)); }
 check plot-slow 0 "$FLANGE" plot critical-speed "$tmp/sd.h5" -o "$tmp/sd.png"
+check modes-one-file 0 "$FLANGE" modes "$bogie" $t --speed 40 -o "$tmp/m40.h5"
+check render-mode 0 "$FLANGE" render mode "$tmp/m40.h5" --mode 1 --frames 2 --width 160 --height 90 -o "$tmp/frames"
+[ -s "$tmp/frames/frame_00001.png" ] || { echo "FAIL render mode frames"; fails=$((fails+1)); }
+check render-mode-out-of-range 2 "$FLANGE" render mode "$tmp/m40.h5" --mode 999 -o "$tmp/noframes"
+one_line_error "--mode 999: expected 1 .." render-mode-out-of-range
+[ ! -e "$tmp/noframes" ] || { echo "FAIL render mode left a folder"; fails=$((fails+1)); }
 check modes-help 0 "$FLANGE" modes --help
 check critical-help 0 "$FLANGE" critical-speed --help
 

@@ -15,8 +15,11 @@
 //                                 the largest share's amplitude 1
 //   /modes/share                  [M x bodies x 6] kinetic-energy shares (1)
 //   /modes/description            [M]  the mode in words (strings)
+//   /bodies/position, /bodies/size [bodies x 3] each body's nominal centre
+//                                 (vehicle frame) and box (m, 0: a default),
+//   /bodies/wheelset              [bodies] 1 for a wheelset (for renders)
 // Root attributes: vehicle, scenario (its text), hold, bodies (one per
-// line), and where found critical_speed_m_s,
+// line), contact_table (its path), and where found critical_speed_m_s,
 // critical_low_m_s, critical_high_m_s, critical_mode.
 #pragma once
 #include <filesystem>
@@ -29,11 +32,12 @@ inline constexpr const char* kModesKind = "modes";
 inline constexpr int kModesVersion = 1;
 
 struct ModesData {
-  std::string vehicle, scenario, hold;
+  std::string vehicle, scenario, hold, contact_table;
   std::vector<std::string> bodies;
-  std::vector<double> speeds;                                                         // [s]
-  std::size_t states = 0;                                                             // n
-  std::vector<double> eigen_real, eigen_imag;                                         // [s x n]
+  std::vector<double> body_position, body_size, body_wheelset;  // [bodies x 3], [bodies x 3], [bodies]
+  std::vector<double> speeds;                                   // [s]
+  std::size_t states = 0;                                       // n
+  std::vector<double> eigen_real, eigen_imag;                   // [s x n]
   std::vector<double> mode_speed, real, imag, damped_hz, natural_hz, damping, rigid;  // [M]
   std::vector<double> shape_real, shape_imag, share;                                  // [M x bodies x 6]
   std::vector<std::string> descriptions;                                              // [M]

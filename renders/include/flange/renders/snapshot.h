@@ -54,6 +54,7 @@ struct SnapshotScene {
   std::vector<double> wheel_y_mm, wheel_z_mm;  // wheel profile (z down is a larger radius)
   double r0 = 0.46, running_circles = 1.5;     // m
   double time = 0, speed = 0;                  // for the overlay
+  std::string caption;                         // the overlay's text instead of time and speed when not empty
   std::vector<ContactForce> contacts;          // drawn when SnapshotOptions::force_scale > 0
   std::array<RailOffsets, 2> irregularities;   // left, right rail; drawn times SnapshotOptions::exaggerate
 };
