@@ -1,6 +1,7 @@
 #include "flange/stability/linearisation.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -100,12 +101,17 @@ LinearModel Linearise(const runtime::VehicleDynamics& v, std::vector<double> x0,
   // little faster or slower than v / r0 (FASTSIM's small longitudinal force
   // of the spin creepage needs a little creepage to balance), its angle
   // then growing steadily
+  // then the spin rates too when the spin is held: each wheelset is held
+  // at its steady rate (in a curve, the rate its rolling radii and the
+  // longitudinal creep forces settle at), not at v / r0
   std::vector<int> solve;
-  for (int k : lm.kept) {
-    const std::size_t b = static_cast<std::size_t>(k) / StateLayout::kPerBody;
-    const bool spin_angle = static_cast<std::size_t>(k) < v.Layout().BodyStates() && v.model().bodies[b].wheelset &&
-                            static_cast<std::size_t>(k) == StateLayout::Index(b, Coordinate::kPitch);
-    if (!spin_angle) solve.push_back(k);
+  for (std::size_t k = 0; k < lm.x.size(); ++k) {
+    const bool kept = std::binary_search(lm.kept.begin(), lm.kept.end(), static_cast<int>(k));
+    const std::size_t b = k / StateLayout::kPerBody;
+    const bool wheelset = k < v.Layout().BodyStates() && v.model().bodies[b].wheelset;
+    const bool spin_angle = wheelset && k == StateLayout::Index(b, Coordinate::kPitch);
+    const bool spin_rate = wheelset && k == StateLayout::Index(b, Coordinate::kPitch, true);
+    if ((kept && !spin_angle) || (spin_rate && hold.spin)) solve.push_back(static_cast<int>(k));
   }
   std::vector<double> f, trial_f;
   Evaluate(v, lm.x, &f);

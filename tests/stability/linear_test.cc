@@ -14,6 +14,7 @@
 #include <numbers>
 
 #include "flange/contact/simplified_table.h"
+#include "flange/runtime/integrator.h"
 #include "flange/runtime/kalker_coefficients.h"
 #include "flange/runtime/scenario_file.h"
 #include "flange/stability/linearisation.h"
@@ -299,6 +300,53 @@ TEST(LinearModes, HoldAndSpeedsAreParsedStrictly) {
   EXPECT_THROW(ParseSpeeds("5:10:0", false), std::invalid_argument);
   EXPECT_THROW(ParseSpeeds("10,5", false), std::invalid_argument);
   EXPECT_THROW(ParseSpeeds("nan", false), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flange::stability
+
+namespace flange::stability {
+namespace {
+
+TEST(LinearModes, CurvingEquilibriumIsWhereATimeRunSettles) {
+  // Vehicle 1 in the R 1200 m curve (150 mm cant, 50 m/s: 1.1 m/s^2 cant
+  // deficiency; the circular part lengthened to 2 km so that every body
+  // stays in it for the run): the equilibrium Newton's method finds
+  // (longitudinal motion and spin held, each wheelset at its steady spin
+  // rate) against the state a 30 s time run without irregularities, speed
+  // controlled, comes to rest in. The wheelsets' lateral shifts and yaws
+  // agree within 1 % of the largest (held at v / r0 instead, the spin
+  // moved them by 3.4 %; the held longitudinal motion is the rest: the
+  // run's suspension carries the curving resistance).
+  const std::filesystem::path dir = testing::RunInputs("stability_linear");
+  const StabilityCase c(
+      runtime::ReadScenario(FLANGE_SOURCE_DIR "/runtime/scenarios/vehicle1_curve_r1200.toml",
+                            {"contact.table=" + (dir / "s1002_60e1.h5").string(),
+                             "irregularities.file=" + (dir / "erri_high.h5").string(), "track.curve_length=2000",
+                             "track.start=165",
+                             "contact.creep_model=kalker"}),
+      50.0 * 30.0);
+  const SpeedModes p = ModesAtSpeed(c, 50.0, LinearSettings{});
+  const auto v = c.Dynamics(c.Model(50.0, runtime::SpeedMode::kController));
+  std::vector<double> x = v->InitialState();
+  runtime::Integrator in(
+      x.size(), [&](double t, const double* a, double* d) { return v->Rhs(t, a, d); },
+      v->SolverOptions(c.scenario().solver, c.scenario().atol_rate), 0.0, x.data());
+  ASSERT_TRUE(in.Advance(30.0, x.data())) << in.error();
+  const runtime::StateLayout layout = v->Layout();
+  double largest = 0.0, worst = 0.0;
+  for (int w : v->model().Wheelsets())
+    for (Coordinate k : {Coordinate::kY, Coordinate::kYaw}) {
+      const std::size_t i = layout.Index(static_cast<std::size_t>(w), k);
+      // m and rad, both of order 1e-3
+      largest = std::max(largest, std::abs(x[i]));
+      worst = std::max(worst, std::abs(x[i] - p.linear.x[i]));
+      std::printf("wheelset body %d %s: equilibrium %.4g, settled run %.4g\n", w,
+                  k == Coordinate::kY ? "y (m)" : "yaw (rad)", p.linear.x[i], x[i]);
+    }
+  const std::size_t lead = layout.Index(static_cast<std::size_t>(v->model().Wheelsets().front()), Coordinate::kY);
+  EXPECT_LT(p.linear.x[lead], -1e-3);  // out toward the curve's outer (right) rail
+  EXPECT_LT(worst, 0.01 * largest);
 }
 
 }  // namespace
