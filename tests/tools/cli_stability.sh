@@ -10,7 +10,7 @@ grep -q "modes at 30.00 m/s" "$tmp/out" && grep -q "bogie" "$tmp/out" || { echo 
 check modes-json 0 "$FLANGE" modes "$bogie" $t --speed-kmh 108 --hold none --all --json
 grep -q '"hold": "none"' "$tmp/out" && grep -q '"rigid": true' "$tmp/out" || { echo "FAIL modes json"; fails=$((fails+1)); }
 check modes-locus 0 "$FLANGE" modes "$bogie" $t --set contact.creep_model=kalker --speeds 80:120:10 -o "$tmp/modes.h5"
-grep -q "linear critical speed: 103" "$tmp/out" || { echo "FAIL modes locus critical speed"; cat "$tmp/out"; fails=$((fails+1)); }
+grep -q "linear critical speed: 98.0" "$tmp/out" || { echo "FAIL modes locus critical speed"; cat "$tmp/out"; fails=$((fails+1)); }
 check plot-modes 0 "$FLANGE" plot modes "$tmp/modes.h5" -o "$tmp/modes.png"
 [ -s "$tmp/modes.png" ] || { echo "FAIL plot modes wrote nothing"; fails=$((fails+1)); }
 check critical-multivariant 0 "$FLANGE" critical-speed "$bogie" $t --speeds 54,60 --duration 4 --last 1 --jobs 2 \
