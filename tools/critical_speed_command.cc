@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <thread>
 
 #include "cli_common.h"
@@ -140,11 +141,19 @@ int CriticalSpeedCommand::Run() {
   n.threshold = threshold_mm_ * 1e-3;
   const bool progress = !quiet_ && isatty(2);
   const auto wall0 = std::chrono::steady_clock::now();
+  // each run's share done, for the whole study's share and its ETA
+  std::map<std::string, double> done;
+  const double runs = slow ? 1.0 : static_cast<double>(speeds.size());
   auto report = [&](const std::string& what, double speed, double t, double duration) {
     if (!progress) return;
+    done[what] = duration > 0.0 ? t / duration : 1.0;
+    double share = 0.0;
+    for (const auto& [name, f] : done) share += f;
+    share /= runs;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::fprintf(stderr, "\rcritical-speed: %s, t = %.0f of %.0f s, v = %.2f m/s, %.0f s elapsed   ", what.c_str(), t,
-                 duration, speed, wall);
+    const double eta = share > 0.0 ? wall * (1.0 - share) / share : 0.0;
+    std::fprintf(stderr, "\rcritical-speed: %s, t = %.0f of %.0f s, v = %.2f m/s; %.0f %% done, ETA %.0f s   ",
+                 what.c_str(), t, duration, speed, 100.0 * share, eta);
   };
   CriticalSpeedData d;
   d.method = method_;

@@ -34,6 +34,15 @@ double Norm(const std::vector<double>& f, const std::vector<int>& kept) {
   return std::sqrt(r);
 }
 
+// "wheelset 1 pitch rate", "car body dy", "internal state 3"
+std::string StateName(const runtime::VehicleDynamics& v, std::size_t k) {
+  if (k >= v.Layout().BodyStates()) return "internal state " + std::to_string(k - v.Layout().BodyStates());
+  static const char* const kNames[] = {"dx", "dy", "dz", "roll", "pitch", "yaw"};
+  const std::size_t b = k / StateLayout::kPerBody, c = k % StateLayout::kPerBody;
+  return v.model().bodies[b].name + " " + kNames[c % StateLayout::kCoordinates] +
+         (c >= StateLayout::kCoordinates ? " acceleration" : " rate");
+}
+
 }  // namespace
 
 Hold ParseHold(const std::string& text) {
@@ -149,7 +158,9 @@ LinearModel Linearise(const runtime::VehicleDynamics& v, std::vector<double> x0,
       for (int k : solve)
         if (std::abs(f[static_cast<std::size_t>(k)]) > std::abs(f[worst])) worst = static_cast<std::size_t>(k);
       throw std::runtime_error("no equilibrium: Newton's method stalled at a residual of " + FormatNumber(lm.residual) +
-                               " in state " + std::to_string(worst) + " (tolerance " + FormatNumber(o.tolerance) + ")");
+                               " in the " + StateName(v, worst) + " (tolerance " + FormatNumber(o.tolerance) +
+                               "; a vehicle that coasts through a curve has none unless its longitudinal motion is "
+                               "held)");
     }
     lm.x = trial;
     f = trial_f;

@@ -323,8 +323,7 @@ TEST(LinearModes, CurvingEquilibriumIsWhereATimeRunSettles) {
       runtime::ReadScenario(FLANGE_SOURCE_DIR "/runtime/scenarios/vehicle1_curve_r1200.toml",
                             {"contact.table=" + (dir / "s1002_60e1.h5").string(),
                              "irregularities.file=" + (dir / "erri_high.h5").string(), "track.curve_length=2000",
-                             "track.start=165",
-                             "contact.creep_model=kalker"}),
+                             "track.start=165", "contact.creep_model=kalker"}),
       50.0 * 30.0);
   const SpeedModes p = ModesAtSpeed(c, 50.0, LinearSettings{});
   const auto v = c.Dynamics(c.Model(50.0, runtime::SpeedMode::kController));

@@ -42,7 +42,11 @@ check modes-hold 2 "$FLANGE" modes "$bogie" $t --hold lateral
 one_line_error "--hold" modes-hold
 check modes-two-speeds 2 "$FLANGE" modes "$bogie" $t --speed 5 --speeds 5:10:1
 one_line_error "give one of" modes-two-speeds
-check modes-no-equilibrium 2 "$FLANGE" modes "$bogie" $t --speed 30 --settle 0 --set track.curve_radius=-1
+# a coasting vehicle in a curve decelerates: with its longitudinal motion free there is no equilibrium
+check modes-no-equilibrium 2 "$FLANGE" modes "$SRCDIR/runtime/scenarios/vehicle1_stability.toml" $t --speed 30 \
+  --hold none --settle 0 --set track.radius=600 --set track.curve_length=500 --set track.lead_in=0 \
+  --set track.transition=50 --set track.start=150 -o "$tmp/no.h5"
+one_line_error "no equilibrium" modes-no-equilibrium
 check critical-from-below-to 2 "$FLANGE" critical-speed "$bogie" $t --method slow-decrease --from 40 --to 60
 one_line_error "expected --from above --to" critical-from-below-to
 check critical-no-speeds 2 "$FLANGE" critical-speed "$bogie" $t -o "$tmp/no.h5"
