@@ -75,6 +75,15 @@ echo; echo "== one contact on its own: the S1002/60E1 tread 2 mm off centre unde
 "$flange" creep --table "$out/contact/s1002_60e1_table.h5" --dy 0.002 --wheel-load 8e4 --sweep xi_y=0:0.01:101 \
   -o "$out/contact/creep_curves.h5"
 
+echo; echo "== stability: Vehicle 1's modes at 40 m/s, its root locus and linear critical speed, the bogie's nonlinear one"
+"$flange" modes "$here/runtime/scenarios/vehicle1_stability.toml" --set contact.table="$out/contact/s1002_60e1_table.h5" \
+  --speed 40
+"$flange" modes "$here/runtime/scenarios/vehicle1_stability.toml" --set contact.table="$out/contact/s1002_60e1_table.h5" \
+  --speeds 5:120:5 -o "$out/contact/vehicle1_modes.h5"
+"$flange" critical-speed "$here/runtime/scenarios/bogie_stability.toml" \
+  --set contact.table="$out/contact/s1002_60e1_table.h5" --speeds 50:62:2 --jobs 2 --linear \
+  -o "$out/contact/bogie_critical_speed.h5" --csv "$out/contact/bogie_critical_speed.csv"
+
 echo; echo "== figures: wheel forces through the curve, the track, the irregularities"
 mkdir -p "$out/figures"
 "$flange" plot results "$out/contact/vehicle1_curve_600.h5" --vs distance \
@@ -91,6 +100,8 @@ mkdir -p "$out/figures"
   --antialias 2 --table "$out/contact/s1002_60e1_table.h5" -o "$out/figures/vehicle1_curve_600_front_forces.png"
 "$flange" plot comfort "$out/contact/comfort_centre.h5" -o "$out/figures/comfort_centre.png"
 "$flange" plot creep "$out/contact/creep_curves.h5" --at 0.002 -o "$out/figures/creep_curves.png"
+"$flange" plot modes "$out/contact/vehicle1_modes.h5" -o "$out/figures/vehicle1_root_locus.png"
+"$flange" plot critical-speed "$out/contact/bogie_critical_speed.h5" -o "$out/figures/bogie_bifurcation.png"
 
 echo; echo "== summaries of everything written"
 "$flange" profile info "$out"/profiles/*.prf
