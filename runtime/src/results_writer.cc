@@ -179,7 +179,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     }
     sum->max_lateral = std::max(sum->max_lateral, std::abs(x[StateLayout::Index(w, Coordinate::kY)]));
     const TrackPoint p = v_.track().geometry.At(st);
-    const RailOffsets r = v_.track().irregularities.At(st);
+    const RailOffsets r = v_.Rails(st);
     o.s.push_back(st);
     o.curvature.push_back(p.curvature);
     o.cant.push_back(p.roll);
@@ -360,13 +360,16 @@ void VehicleRecorder::Write(h5::Writer& out) const {
                      "lateral force of the wheelset on the track, sum of both wheels (+ left)");
     out.WriteDataset(base + "/frame_force", o.frame_force, "N",
                      "frame force H: lateral force of the wheelset on its frame through the suspension (+ left)");
-    out.WriteDataset(base + "/gauge_widening", o.gauge_widening, "m",
-                     "gauge under the wheelset beyond nominal: lateral irregularities and rail deflections");
+    out.WriteDataset(
+        base + "/gauge_widening", o.gauge_widening, "m",
+        "gauge under the wheelset beyond nominal: lateral irregularities, the track's gauge widening and rail "
+        "deflections");
     for (std::size_t side = 0; side < 2; ++side) {
       const std::string sb = h5::WheelGroup(static_cast<int>(k) + 1, static_cast<int>(side));
       o.wheel[side].Write(out, sb);
       out.WriteDataset(sb + "irregularity_lateral", o.lateral[side], "m",
-                       "lateral irregularity of the rail under the wheel (+ left)");
+                       "lateral displacement of the rail under the wheel: its irregularity and half the track's gauge "
+                       "widening, outward (+ left)");
       out.WriteDataset(sb + "irregularity_vertical", o.vertical[side], "m",
                        "vertical irregularity of the rail under the wheel (+ up)");
       out.WriteDataset(sb + "irregularity_lateral_slope", o.lateral_slope[side], "1",

@@ -10,10 +10,17 @@ namespace flange::runtime {
 TrackGeometry::TrackGeometry() = default;
 
 TrackGeometry::TrackGeometry(std::string name, std::vector<double> s, std::vector<double> curvature,
-                             std::vector<double> roll)
-    : name_(std::move(name)), s_(std::move(s)), curvature_(std::move(curvature)), roll_(std::move(roll)) {
+                             std::vector<double> roll, std::vector<double> widening)
+    : name_(std::move(name)),
+      s_(std::move(s)),
+      curvature_(std::move(curvature)),
+      roll_(std::move(roll)),
+      widening_(std::move(widening)) {
   if (s_.size() < 2 || curvature_.size() != s_.size() || roll_.size() != s_.size())
     throw std::invalid_argument("track: s, curvature and cant need the same length, at least 2");
+  if (!widening_.empty() && widening_.size() != s_.size())
+    throw std::invalid_argument("track: the widening needs one value per s");
+  if (std::all_of(widening_.begin(), widening_.end(), [](double w) { return w == 0.0; })) widening_.clear();
   for (std::size_t i = 1; i < s_.size(); ++i)
     if (!(s_[i] > s_[i - 1])) throw std::invalid_argument("track: s must increase");
   tangent_ = std::all_of(curvature_.begin(), curvature_.end(), [](double k) { return k == 0.0; }) &&
@@ -24,7 +31,7 @@ TrackGeometry TrackGeometry::FromFile(const TrackFileData& t) {
   std::vector<double> roll(t.s.size());
   for (std::size_t i = 0; i < t.s.size(); ++i)
     roll[i] = std::asin(std::clamp((t.cant_left[i] - t.cant_right[i]) / t.rail_distance_m, -1.0, 1.0));
-  return TrackGeometry(t.name, t.s, t.curvature, roll);
+  return TrackGeometry(t.name, t.s, t.curvature, roll, t.widening);
 }
 
 TrackGeometry TrackGeometry::FromCurve(const SimpleCurve& c) {
@@ -71,12 +78,17 @@ double TrackGeometry::Curvature(double s) const {
 
 TrackPoint TrackGeometry::At(double s) const {
   TrackPoint p;
-  if (tangent_) return p;
+  if (tangent_ && widening_.empty()) return p;
   const std::size_t i = Segment(s);
   const double h = s_[i + 1] - s_[i];
   const double u = (s - s_[i]) / h;
   const bool inside = u >= 0.0 && u <= 1.0;  // beyond the ends: constant
   const double uc = std::clamp(u, 0.0, 1.0);
+  if (!widening_.empty()) {
+    p.widening = widening_[i] + uc * (widening_[i + 1] - widening_[i]);
+    if (inside) p.widening_rate = (widening_[i + 1] - widening_[i]) / h;
+  }
+  if (tangent_) return p;
   p.curvature = curvature_[i] + uc * (curvature_[i + 1] - curvature_[i]);
   p.roll = roll_[i] + uc * (roll_[i + 1] - roll_[i]);
   if (inside) {

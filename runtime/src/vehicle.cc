@@ -54,6 +54,16 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
 
 double VehicleDynamics::Station(double t, int body) const { return Station(profile_.At(t), body); }
 
+RailOffsets VehicleDynamics::Rails(double s) const {
+  RailOffsets r = track_.irregularities.At(s);
+  const TrackPoint p = track_.geometry.At(s);
+  r.y[0] += 0.5 * p.widening;
+  r.y[1] -= 0.5 * p.widening;
+  r.y_slope[0] += 0.5 * p.widening_rate;
+  r.y_slope[1] -= 0.5 * p.widening_rate;
+  return r;
+}
+
 double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) const {
   return track_.start + frame.s + model_.bodies[static_cast<std::size_t>(body)].position.x();
 }
@@ -192,8 +202,8 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
       m.rail_vertical_stiffness[i] = track_.stiffness.Vertical(side, s, 0.0);
       m.rail_lateral_stiffness[i] = track_.stiffness.Lateral(side, s, 0.0);
     }
-  if (!track_.irregularities.empty()) {
-    const RailOffsets r = track_.irregularities.At(s);
+  if (!track_.irregularities.empty() || p.widening != 0.0 || p.widening_rate != 0.0) {
+    const RailOffsets r = Rails(s);
     m.rail_y = r.y;
     m.rail_z = r.z;
     for (std::size_t k = 0; k < 2; ++k) {
@@ -507,10 +517,11 @@ std::vector<double> VehicleDynamics::InitialState() const {
   for (int w : wheelsets_) {
     const double load = 2.0 * StaticWheelLoad(w);
     // on the rails as the irregularities place them under the wheelset
-    const RailOffsets r = track_.irregularities.At(Station(0.0, w));
+    const RailOffsets r = Rails(Station(0.0, w));
     double* q = x.data() + kBodyStates * w;
     q[1] = 0.5 * (r.y[0] + r.y[1]);
-    contact_.RestPosition(0.5 * load, 0.0, &q[2], &q[3]);
+    // each wheel over its own rail (a gauge widening shifts both outward)
+    contact_.RestPosition(0.5 * load, {q[1] - r.y[0], q[1] - r.y[1]}, &q[2], &q[3]);
     // on its rails' irregularities and on its wheels' lift (out-of-roundness)
     std::array<double, 2> lift{};
     if (const int k = form_of_[static_cast<std::size_t>(w)]; k >= 0)

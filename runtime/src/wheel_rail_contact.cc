@@ -344,13 +344,18 @@ void WheelRailContact::WheelForces(const WheelsetContacts& c, std::array<double,
 }
 
 void WheelRailContact::RestPosition(double load_per_wheel, double y, double* z, double* roll) const {
+  RestPosition(load_per_wheel, {y, y}, z, roll);
+}
+
+void WheelRailContact::RestPosition(double load_per_wheel, const std::array<double, 2>& y, double* z,
+                                    double* roll) const {
   const ContactTableData& d = table_.data();
   std::array<double, 2> h{};
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;
+    const std::size_t i = static_cast<std::size_t>(side);
     const ContactCandidate c =
-        table_.Lookup(static_cast<WheelSide>(side), d.side[static_cast<std::size_t>(side)].scr_scw_m - sign * y, 0.0)
-            .tread;
+        table_.Lookup(static_cast<WheelSide>(side), d.side[i].scr_scw_m - sign * y[i], 0.0).tread;
     // the rail spring and the Hertz approach in series under the tread
     const PatchCurvatures curv = CurvaturesFromContact(c);
     const double normal = load_per_wheel / std::cos(c[kAngle]);

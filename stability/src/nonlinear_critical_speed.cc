@@ -63,8 +63,7 @@ LateralRun Run(const runtime::VehicleDynamics& v, const runtime::Scenario& s, do
     record(t);
     for (int w : ws) {
       const std::size_t b = static_cast<std::size_t>(w);
-      const runtime::RailOffsets rail =
-          v.track().irregularities.At(v.Station(t, w) + x[layout.Index(b, Coordinate::kX)]);
+      const runtime::RailOffsets rail = v.Rails(v.Station(t, w) + x[layout.Index(b, Coordinate::kX)]);
       const double y = x[layout.Index(b, Coordinate::kY)];
       if (OffTable(v.contact().table(), y - rail.y[0], y - rail.y[1])) {
         r.ok = false;

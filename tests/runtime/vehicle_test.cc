@@ -446,3 +446,53 @@ TEST(Vehicle, EccentricWheelsLiftTheWheelsetOnceARevolution) {
 
 }  // namespace
 }  // namespace flange::runtime
+
+namespace flange::runtime {
+namespace {
+
+TEST(Vehicle, GaugeWideningMovesEachRailOutwardByHalf) {
+  // Vehicle 1 on tangent track with 20 mm of gauge widening (a track
+  // file's /widening) at rest: each rail lies 10 mm outward (Rails), the
+  // wheelsets stay centred, and each wheel touches its rail where the
+  // contact table puts a wheel 10 mm off its rail toward the track's
+  // inside (SCR-SCW distance + 10 mm on both sides), within 0.1 mm (the
+  // rail's small lateral deflection); 13.8 mm further along the wheel
+  // profile than without the widening. The rest position is an
+  // equilibrium there: after 2 s at rest the wheels still carry an eighth
+  // of the weight each, centred.
+  ContactSettings c;
+  c.creep_model = CreepModel::kLinearKalker;
+  const VehicleModel m = ManchesterVehicle1(c, 0.0);
+  TrackInput widened;
+  widened.geometry = TrackGeometry("widened", {-100.0, 100.0}, {0.0, 0.0}, {0.0, 0.0}, {0.02, 0.02});
+  const VehicleDynamics v(m, Table(), widened), nominal(m, Table());
+  const RailOffsets r = v.Rails(3.0);
+  EXPECT_DOUBLE_EQ(r.y[0], 0.01);
+  EXPECT_DOUBLE_EQ(r.y[1], -0.01);
+  std::vector<double> x = v.InitialState();
+  const std::vector<double> x0 = nominal.InitialState();
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
+  ASSERT_TRUE(in.Advance(2.0, x.data())) << in.error();
+  const double share = (32000.0 + 2 * 2615.0 + 4 * 1813.0) * m.gravity / 8.0;
+  for (int k = 0; k < 4; ++k) {
+    WheelsetContacts wide, normal;
+    v.Contacts(2.0, x.data(), k, &wide);
+    nominal.Contacts(0.0, x0.data(), k, &normal);
+    std::array<double, 2> q, y;
+    WheelRailContact::WheelForces(wide, &q, &y);
+    for (std::size_t side = 0; side < 2; ++side) {
+      EXPECT_NEAR(q[side] / share, 1.0, 0.005) << k;
+      const auto& d = Table().data().side[side];
+      const ContactCandidate want = Table().Lookup(static_cast<WheelSide>(side), d.scr_scw_m + 0.01, 0.0).tread;
+      EXPECT_NEAR(wide[side][0].y_wheel, want[kYWheel], 1e-4) << k << " side " << side;
+      EXPECT_GT(normal[side][0].y_wheel - wide[side][0].y_wheel, 0.005) << k << " side " << side;
+    }
+    EXPECT_NEAR(
+        x[StateLayout::Index(static_cast<std::size_t>(m.Wheelsets()[static_cast<std::size_t>(k)]), Coordinate::kY)],
+        0.0, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace flange::runtime

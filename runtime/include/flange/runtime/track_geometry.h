@@ -19,6 +19,8 @@ struct TrackPoint {
   double curvature_rate = 0;  // d curvature / ds, 1/m^2
   double roll = 0;            // cant angle phi, rad
   double roll_rate = 0;       // d phi / ds, rad/m
+  double widening = 0;        // gauge widening, m (half on each rail, outward)
+  double widening_rate = 0;   // d widening / ds (1)
 };
 
 // Frame at s_b seen from the frame at s_a, to first order in the angles.
@@ -45,14 +47,16 @@ struct SimpleCurve {
 class TrackGeometry {
  public:
   TrackGeometry();  // tangent and level, unbounded
-  // s, curvature (1/m) and cant angle (rad) samples; s strictly increasing.
-  TrackGeometry(std::string name, std::vector<double> s, std::vector<double> curvature, std::vector<double> roll);
+  // s, curvature (1/m) and cant angle (rad) samples, and the gauge
+  // widening (m; empty: none); s strictly increasing.
+  TrackGeometry(std::string name, std::vector<double> s, std::vector<double> curvature, std::vector<double> roll,
+                std::vector<double> widening = {});
   static TrackGeometry FromFile(const TrackFileData& t);
   static TrackGeometry FromCurve(const SimpleCurve& c);
 
   TrackPoint At(double s) const;
   FrameOffset Relative(double s_a, double s_b) const;
-  bool tangent() const { return tangent_; }
+  bool tangent() const { return tangent_; }  // no curvature and no cant (widening may be there)
   double start() const { return s_.empty() ? -1e300 : s_.front(); }
   double end() const { return s_.empty() ? 1e300 : s_.back(); }
   const std::string& name() const { return name_; }
@@ -61,7 +65,7 @@ class TrackGeometry {
   std::size_t Segment(double s) const;
   double Curvature(double s) const;
   std::string name_;
-  std::vector<double> s_, curvature_, roll_;
+  std::vector<double> s_, curvature_, roll_, widening_;
   bool tangent_ = true;
 };
 

@@ -121,6 +121,9 @@ class WheelRailContact {
   // centre height z compressing both rails and the roll that puts both
   // treads on them.
   void RestPosition(double load_per_wheel, double y, double* z, double* roll) const;
+  // The same with each wheel's own offset over its rail (the wheelset's
+  // lateral position less that rail's displacement, m; [0 left, 1 right]).
+  void RestPosition(double load_per_wheel, const std::array<double, 2>& y, double* z, double* roll) const;
   const ContactTable& table() const { return table_; }
   double half_running() const { return half_running_; }
   double r0() const { return r0_; }
