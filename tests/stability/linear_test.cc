@@ -158,7 +158,8 @@ TEST(LinearModes, WheelsetOnSpringsLosesStabilityWhereItsPolynomialSays) {
       const runtime::KalkerCoefficients kc = runtime::Kalker(p.a / p.b, v.model().contact.material.poisson);
       *f = {G * ab * kc.c11, G * ab * kc.c22, G * std::pow(ab, 1.5) * kc.c23};
     }
-    const Mode* k = Kinematic(ComputeModes(v, lm));
+    const std::vector<Mode> modes = ComputeModes(v, lm);
+    const Mode* k = Kinematic(modes);
     return k == nullptr ? 1.0 : k->damping;
   };
   Creep f{};

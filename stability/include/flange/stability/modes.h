@@ -48,6 +48,7 @@ std::vector<Mode> ComputeModes(const runtime::VehicleDynamics& v, const LinearMo
 // The least damped mode that is not rigid (lowest damping ratio; a real
 // mode's is 1, or -1 when it grows), or nullptr when there is none.
 const Mode* LeastDamped(const std::vector<Mode>& modes);
+const Mode* LeastDamped(std::vector<Mode>&&) = delete;  // the pointer would outlive the modes
 
 // The words for a mode's shape (used by ComputeModes).
 std::string DescribeMode(const runtime::VehicleModel& m, const std::vector<std::complex<double>>& shape,
