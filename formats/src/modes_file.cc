@@ -16,18 +16,6 @@ std::string JoinLines(const std::vector<std::string>& v) {
   return s;
 }
 
-std::vector<std::string> Lines(const std::string& s) {
-  std::vector<std::string> v;
-  if (s.empty()) return v;
-  std::size_t from = 0;
-  while (true) {
-    const std::size_t nl = s.find('\n', from);
-    v.push_back(s.substr(from, nl - from));
-    if (nl == std::string::npos) return v;
-    from = nl + 1;
-  }
-}
-
 struct Column {
   const char* path;
   const char* units;
@@ -87,7 +75,7 @@ ModesData ReadModesFile(const std::filesystem::path& path) {
   d.vehicle = r.ReadStringAttribute("/", "vehicle");
   d.scenario = r.HasAttribute("/", "scenario") ? r.ReadStringAttribute("/", "scenario") : std::string();
   d.hold = r.ReadStringAttribute("/", "hold");
-  d.bodies = Lines(r.ReadStringAttribute("/", "bodies"));
+  for (std::string_view line : SplitLines(r.ReadStringAttribute("/", "bodies"))) d.bodies.emplace_back(line);
   if (d.bodies.empty()) throw InputError(file, "attribute bodies", "expected at least one body name");
   d.speeds = r.ReadVector("/speed", 1);
   const std::size_t s = d.speeds.size();

@@ -1,4 +1,5 @@
 #include "flange/runtime/contact_table.h"
+#include "flange/runtime/table_range.h"
 
 #include <algorithm>
 #include <cmath>
@@ -121,6 +122,13 @@ bool ContactTable::CriticalOffset(WheelSide side, double dalpha_rad, double* dy_
   if (s.has_two_point[j] < 0.5 || s.has_two_point[j1] < 0.5) return false;
   *dy_star_m = (1 - t) * s.dy_star_m[j] + t * s.dy_star_m[j1];
   return true;
+}
+
+bool BeyondTable(const ContactTable& table, double offset_left, double offset_right) {
+  const ContactTableData& d = table.data();
+  const double dyl = d.side[0].scr_scw_m - offset_left, dyr = d.side[1].scr_scw_m + offset_right;
+  return dyl < d.side[0].dy_m.front() || dyl > d.side[0].dy_m.back() || dyr < d.side[1].dy_m.front() ||
+         dyr > d.side[1].dy_m.back();
 }
 
 }  // namespace flange::runtime

@@ -5,24 +5,10 @@
 #include "flange/formats/text_fields.h"
 #include "flange/runtime/run_setup.h"
 #include "flange/runtime/state_file.h"
+#include "flange/runtime/table_range.h"
 #include "results_writer.h"
 
 namespace flange::runtime {
-namespace {
-
-// a wheel's offset over its rail (the wheelset's lateral position less the
-// rail's irregularity and deflection, + left) left the table's range:
-// derailment. (Against the ideal centre line instead, a wheelset riding
-// displaced rails would stop where nothing happens.)
-bool BeyondTable(const ContactTable& table, double offset_left, double offset_right) {
-  const ContactTableData& d = table.data();
-  const double dyl = d.side[0].scr_scw_m - offset_left, dyr = d.side[1].scr_scw_m + offset_right;
-  return dyl < d.side[0].dy_m.front() || dyl > d.side[0].dy_m.back() || dyr < d.side[1].dy_m.front() ||
-         dyr > d.side[1].dy_m.back();
-}
-
-}  // namespace
-
 void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results) {
   std::vector<std::filesystem::path> outputs = {results};
   if (!s.save_state.empty()) outputs.push_back(s.save_state);

@@ -54,14 +54,19 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
 
 double VehicleDynamics::Station(double t, int body) const { return Station(profile_.At(t), body); }
 
-RailOffsets VehicleDynamics::Rails(double s) const {
-  RailOffsets r = track_.irregularities.At(s);
-  const TrackPoint p = track_.geometry.At(s);
+namespace {
+// the rails' irregularities with half the gauge widening at p, outward
+RailOffsets Widened(RailOffsets r, const TrackPoint& p) {
   r.y[0] += 0.5 * p.widening;
   r.y[1] -= 0.5 * p.widening;
   r.y_slope[0] += 0.5 * p.widening_rate;
   r.y_slope[1] -= 0.5 * p.widening_rate;
   return r;
+}
+}  // namespace
+
+RailOffsets VehicleDynamics::Rails(double s) const {
+  return Widened(track_.irregularities.At(s), track_.geometry.At(s));
 }
 
 double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) const {
@@ -203,7 +208,7 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
       m.rail_lateral_stiffness[i] = track_.stiffness.Lateral(side, s, 0.0);
     }
   if (!track_.irregularities.empty() || p.widening != 0.0 || p.widening_rate != 0.0) {
-    const RailOffsets r = Rails(s);
+    const RailOffsets r = Widened(track_.irregularities.At(s), p);  // p: the track here, looked up once
     m.rail_y = r.y;
     m.rail_z = r.z;
     for (std::size_t k = 0; k < 2; ++k) {

@@ -12,6 +12,7 @@
 #include "flange/formats/text_fields.h"
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/simulation_loop.h"
+#include "flange/runtime/table_range.h"
 
 namespace flange::stability {
 namespace {
@@ -23,14 +24,6 @@ struct LateralRun {
   bool ok = true;
   std::string status;
 };
-
-// a wheel's offset over its rail beyond the table's range (derailment)
-bool OffTable(const runtime::ContactTable& table, double offset_left, double offset_right) {
-  const auto& d = table.data();
-  const double dyl = d.side[0].scr_scw_m - offset_left, dyr = d.side[1].scr_scw_m + offset_right;
-  return dyl < d.side[0].dy_m.front() || dyl > d.side[0].dy_m.back() || dyr < d.side[1].dy_m.front() ||
-         dyr > d.side[1].dy_m.back();
-}
 
 // Runs v from its initial state for `duration`, sampling the leading
 // wheelset's lateral position and the controlled body's speed; stops on
@@ -46,38 +39,35 @@ LateralRun Run(const runtime::VehicleDynamics& v, const runtime::Scenario& s, do
   runtime::Integrator in(
       x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); },
       v.SolverOptions(s.solver, s.atol_rate), 0.0, x.data());
-  const std::vector<double> times = runtime::OutputTimes(duration, step);
   auto record = [&](double t) {
     r.time.push_back(t);
     r.speed.push_back(v.profile().At(t).v + x[surge]);
     r.lateral.push_back(x[lead]);
   };
-  record(0.0);
-  double reported = 0.0;
-  for (double t : times) {
-    if (!in.Advance(t, x.data())) {
-      r.ok = false;
-      r.status = "the solver failed at t = " + FormatNumber(t) + " s: " + in.error();
-      return r;
-    }
-    record(t);
+  auto check = [&](double t) -> runtime::Stop {
     for (int w : ws) {
       const std::size_t b = static_cast<std::size_t>(w);
       const runtime::RailOffsets rail = v.Rails(v.Station(t, w) + x[layout.Index(b, Coordinate::kX)]);
       const double y = x[layout.Index(b, Coordinate::kY)];
-      if (OffTable(v.contact().table(), y - rail.y[0], y - rail.y[1])) {
-        r.ok = false;
-        r.status = "derailed at t = " + FormatNumber(t) + " s, " + FormatNumber(r.speed.back()) +
-                   " m/s: a wheel's shift left the contact table";
-        return r;
-      }
+      if (runtime::BeyondTable(v.contact().table(), y - rail.y[0], y - rail.y[1]))
+        return {"derailed at t = " + FormatNumber(t) + " s, " + FormatNumber(r.speed.back()) +
+                    " m/s: a wheel's shift left the contact table",
+                false};
     }
-    if (progress && (t - reported >= 1.0 || t >= duration)) {
-      progress(what, r.speed.back(), t, duration);
-      reported = t;
-    }
-  }
-  r.status = "completed";
+    return {};
+  };
+  double reported = 0.0;  // progress once per simulated second
+  runtime::ProgressFunction report;
+  if (progress)
+    report = [&](const runtime::RunProgress& p) {
+      if (p.t - reported < 1.0 && !p.last) return;
+      progress(what, r.speed.back(), p.t, duration);
+      reported = p.t;
+    };
+  runtime::RunSummary sum;
+  runtime::RunLoop(duration, step, in, x.data(), record, check, v.profile(), report, &sum);
+  r.ok = sum.ok;
+  r.status = sum.status;
   return r;
 }
 
