@@ -75,7 +75,8 @@ ModesData ReadModesFile(const std::filesystem::path& path) {
   d.vehicle = r.ReadStringAttribute("/", "vehicle");
   d.scenario = r.HasAttribute("/", "scenario") ? r.ReadStringAttribute("/", "scenario") : std::string();
   d.hold = r.ReadStringAttribute("/", "hold");
-  for (std::string_view line : SplitLines(r.ReadStringAttribute("/", "bodies"))) d.bodies.emplace_back(line);
+  const std::string bodies = r.ReadStringAttribute("/", "bodies");  // outlives the views
+  for (std::string_view line : SplitLines(bodies)) d.bodies.emplace_back(line);
   if (d.bodies.empty()) throw InputError(file, "attribute bodies", "expected at least one body name");
   d.speeds = r.ReadVector("/speed", 1);
   const std::size_t s = d.speeds.size();
