@@ -104,24 +104,8 @@ VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<Dera
       elements_(v) {
   for (int w : ws_) {
     const double q0 = v.StaticWheelLoad(w);
-    WheelsetOut o{
-        {WheelRecorder(0, q0, limits[0], v.model().contact), WheelRecorder(1, q0, limits[1], v.model().contact)},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {},
-        {}};
-    wheelsets_.push_back(std::move(o));
+    wheelsets_.emplace_back(std::array<WheelRecorder, 2>{WheelRecorder(0, q0, limits[0], v.model().contact),
+                                                         WheelRecorder(1, q0, limits[1], v.model().contact)});
   }
 }
 
@@ -156,7 +140,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     // the track under the sensor itself
     const TrackPoint p = v_.track().geometry.At(v_.Station(t, sd.body) + x[StateLayout::Index(i, Coordinate::kX)] +
                                                 sd.point.x() - b.position.x());
-    const FrameMotion fm{frame.v, frame.a, p.curvature, p.roll, m.gravity};
+    const FrameMotion fm{frame.v, frame.a, m.gravity, p};
     const SensorReading r = ReadSensor(bm, sd.point - b.position, fm);
     for (int k = 0; k < 3; ++k) {
       sensor_[j][static_cast<std::size_t>(k)].push_back(r.displacement[k]);
@@ -183,6 +167,8 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     o.s.push_back(st);
     o.curvature.push_back(p.curvature);
     o.cant.push_back(p.roll);
+    o.grade.push_back(p.grade);
+    o.vertical_curvature.push_back(p.vertical_curvature);
     o.yaw.push_back(x[StateLayout::Index(w, Coordinate::kYaw)]);
     const double nl = o.wheel[0].nadal().back(), nr = o.wheel[1].nadal().back();
     // judged against the flanging wheel's flange (the one pushing its rail harder)
@@ -198,8 +184,8 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     {
       Eigen::Vector3d fc, mc;
       v_.contact().Wrench(c, &fc, &mc);
-      const double mass = m.bodies[w].mass, cp = std::cos(p.roll), sp = std::sin(p.roll);
-      const double pseudo = -mass * (frame.v * frame.v * p.curvature * cp + m.gravity * sp);
+      const double mass = m.bodies[w].mass;
+      const double pseudo = -mass * SpecificForce(p, frame.v, frame.a, m.gravity).y;
       o.frame_force.push_back(-(mass * xdot_[StateLayout::Index(w, Coordinate::kY, true)] - fc.y() - pseudo));
     }
     for (std::size_t side = 0; side < 2; ++side) {
@@ -350,6 +336,9 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     out.WriteDataset(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
     out.WriteDataset(base + "/cant_angle", o.cant, "rad",
                      "cant angle of the track under the wheelset (+ lifts the left rail)");
+    out.WriteDataset(base + "/grade", o.grade, "1", "grade of the track under the wheelset, dz/ds (+ rising ahead)");
+    out.WriteDataset(base + "/vertical_curvature", o.vertical_curvature, "1/m",
+                     "vertical curvature of the track under the wheelset (+ in a hollow)");
     out.WriteDataset(base + "/angle_of_attack", o.yaw, "rad",
                      "yaw of the wheelset relative to the track (+ to the left)");
     out.WriteDataset(base + "/weinstock", o.weinstock, "1",

@@ -105,8 +105,10 @@ class VehicleRecorder {
 
  private:
   struct WheelsetOut {
+    explicit WheelsetOut(std::array<WheelRecorder, 2> w) : wheel(std::move(w)) {}
     std::array<WheelRecorder, 2> wheel;
-    std::vector<double> s, curvature, cant, yaw, weinstock, load_ratio, track_shift, gauge_widening, frame_force;
+    std::vector<double> s, curvature, cant, grade, vertical_curvature, yaw, weinstock, load_ratio, track_shift,
+        gauge_widening, frame_force;
     std::array<std::vector<double>, 2> lateral, vertical, offset;               // irregularities, wheel over rail
     std::array<std::vector<double>, 2> lateral_slope, vertical_slope, leading;  // their d/ds; N_y per wheel
   };

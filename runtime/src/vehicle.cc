@@ -227,8 +227,9 @@ namespace {
 
 // Displacement and velocity of body i's material point p in the track frame
 // at the point's own arc length, which is turned by o from body i's frame
-// (small angles): u = q + theta x r - versine - Delta x p, with r = p - CG
-// and Delta = (o.roll, 0, o.yaw); v the speed that moves both frames.
+// (small angles): u = q + theta x r - offset - Delta x p, with r = p - CG,
+// the offset (0, lateral, vertical) and Delta = (o.roll, o.pitch, o.yaw); v
+// the speed that moves both frames.
 void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const FrameOffset& o, double v, Vec3* u,
                  Vec3* vel) {
   if (i < 0) {
@@ -241,10 +242,10 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
   const Vec3 nominal(0.0, p.y(), p.z());
   // a wheelset's pitch is its spin: its axle boxes and loads do not turn with it
   const double pitch = b.wheelset ? 0.0 : q[4], pitch_rate = b.wheelset ? 0.0 : q[10];
-  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], pitch, q[5]).cross(r) - Vec3(0.0, o.lateral, 0.0) -
-       Vec3(o.roll, 0.0, o.yaw).cross(nominal);
+  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], pitch, q[5]).cross(r) - Vec3(0.0, o.lateral, o.vertical) -
+       Vec3(o.roll, o.pitch, o.yaw).cross(nominal);
   *vel = Vec3(q[6], q[7], q[8]) + Vec3(q[9], pitch_rate, q[11]).cross(r) -
-         v * (Vec3(0.0, o.lateral_rate, 0.0) + Vec3(o.roll_rate, 0.0, o.yaw_rate).cross(nominal));
+         v * (Vec3(0.0, o.lateral_rate, o.vertical_rate) + Vec3(o.roll_rate, o.pitch_rate, o.yaw_rate).cross(nominal));
 }
 
 }  // namespace
@@ -340,11 +341,15 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     s_body[i] = Station(frame, i);
     under[i] = track.At(s_body[i] + x[StateLayout::Index(i, Coordinate::kX)]);
     const TrackPoint& p = under[i];
-    // gravity, the frame's acceleration along the track and its centripetal
-    // acceleration, in the canted frame; its yaw acceleration a k + v^2 dk/ds
-    const double cp = std::cos(p.roll), sp = std::sin(p.roll), ac = v * v * p.curvature;
-    force[i] = -b.mass * Vec3(frame.a, ac * cp + g * sp, g * cp - ac * sp);
-    moment[i] = Vec3(0.0, 0.0, -b.izz * (v * v * p.curvature_rate + frame.a * p.curvature));
+    // gravity and the frame's acceleration (along the track, centripetal in
+    // the curve and over the vertical curve) on the frame's axes; its yaw
+    // acceleration a k + v^2 dk/ds and its pitch acceleration -(a k_v +
+    // v^2 dk_v/ds), which a wheelset's spin, kept relative to v / r0, leaves out
+    const FrameSpecificForce sf = SpecificForce(p, v, frame.a, g);
+    force[i] = -b.mass * Vec3(sf.x, sf.y, sf.z);
+    const double pitch =
+        b.wheelset ? 0.0 : b.iyy * (v * v * p.vertical_curvature_rate + frame.a * p.vertical_curvature);
+    moment[i] = Vec3(0.0, pitch, -b.izz * (v * v * p.curvature_rate + frame.a * p.curvature));
   }
   {
     const Vec3 f(ControlForce(x), 0.0, 0.0);
@@ -361,14 +366,15 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   // a force f and moment m (element frame, on body i at p) into body i's frame
   auto apply = [&](int i, const Vec3& p, const FrameOffset& o, const Vec3& f, const Vec3& m) {
     if (i < 0) return;
-    const Vec3 delta(o.roll, 0.0, o.yaw);
+    const Vec3 delta(o.roll, o.pitch, o.yaw);
     const Vec3 fi = f + delta.cross(f);
     force[i] += fi;
     moment[i] += (p - body(i).position).cross(fi) + m + delta.cross(m);
   };
   auto rotation = [&](int i, const FrameOffset& o) {
     if (i < 0) return Vec3(0.0, 0.0, 0.0);
-    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll)] - o.roll, x[StateLayout::Index(i, Coordinate::kPitch)],
+    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll)] - o.roll,
+                x[StateLayout::Index(i, Coordinate::kPitch)] - o.pitch,
                 x[StateLayout::Index(i, Coordinate::kYaw)] - o.yaw);
   };
   for (std::size_t k = 0; k < model_.elements.size(); ++k) {

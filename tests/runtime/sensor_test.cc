@@ -34,15 +34,15 @@ TEST(Sensor, LevelBodyAtRestOnCantReadsNothingAndBalanceSpeedCancelsTheLateral) 
   BodyMotion b;
   b.theta = {-phi, 0.0, 0.0};
   FrameMotion f;
-  f.cant = phi;
+  f.track.roll = phi;
   const SensorReading rest = ReadSensor(b, {0.0, 0.0, 1.0}, f);
   EXPECT_NEAR(rest.accelerometer.y(), 0.0, g * phi * phi * phi);
   EXPECT_NEAR(rest.accelerometer.z(), 0.0, g * phi * phi);
   // a left curve of R 600 m canted for it (right rail up, phi < 0) at its
   // balance speed v^2 = g tan|phi| R: no lateral reading in the track
   // plane, and the vertical g (1/cos phi - 1) exactly
-  f.cant = -phi;
-  f.curvature = 1.0 / 600.0;
+  f.track.roll = -phi;
+  f.track.curvature = 1.0 / 600.0;
   f.speed = std::sqrt(g * std::tan(phi) * 600.0);
   const SensorReading balanced = ReadSensor(BodyMotion{}, {0.0, 0.0, 1.0}, f);
   EXPECT_NEAR(balanced.accelerometer.y(), 0.0, 1e-12);
@@ -55,6 +55,22 @@ TEST(Sensor, LevelBodyAtRestOnCantReadsNothingAndBalanceSpeedCancelsTheLateral) 
   // braking at 1 m/s^2 reads along x
   f.acceleration = -1.0;
   EXPECT_NEAR(ReadSensor(BodyMotion{}, {0.0, 0.0, 0.0}, f).accelerometer.x(), -1.0, 1e-12);
+}
+
+TEST(Sensor, GradeAndVerticalCurveReadAsGravityAlongAndCentripetalNormal) {
+  // at rest on a 40 per mille up-grade, pitched with the frame: the
+  // accelerometer reads g sin(atan 0.04) ahead and g (cos - 1) vertically
+  const double g = 9.81, alpha = std::atan(0.04);
+  FrameMotion f;
+  f.track.grade = 0.04;
+  const SensorReading rest = ReadSensor(BodyMotion{}, {0.0, 0.0, 1.0}, f);
+  EXPECT_NEAR(rest.accelerometer.x(), g * std::sin(alpha), 1e-12);
+  EXPECT_NEAR(rest.accelerometer.z(), g * (std::cos(alpha) - 1.0), 1e-12);
+  // through the bottom of a hollow of R 2000 m at 40 m/s: v^2 / R upward
+  f.track.grade = 0.0;
+  f.track.vertical_curvature = 1.0 / 2000.0;
+  f.speed = 40.0;
+  EXPECT_NEAR(ReadSensor(BodyMotion{}, {0.0, 0.0, 1.0}, f).accelerometer.z(), 1600.0 / 2000.0, 1e-12);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "flange/runtime/track_geometry.h"
+
 namespace flange::runtime {
 
 struct SensorDef {
@@ -24,10 +26,11 @@ struct BodyMotion {
 };
 
 // The track frame at the sensor: speed (m/s), its acceleration along the
-// track (m/s^2), curvature (1/m, + left), cant angle (rad, + lifts the left
-// rail), gravity (m/s^2).
+// track (m/s^2), gravity (m/s^2) and the track there (curvature, cant,
+// grade, vertical curvature).
 struct FrameMotion {
-  double speed = 0, acceleration = 0, curvature = 0, cant = 0, gravity = 9.81;
+  double speed = 0, acceleration = 0, gravity = 9.81;
+  TrackPoint track;
 };
 
 struct SensorReading {
