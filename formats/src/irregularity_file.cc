@@ -29,6 +29,12 @@ const Channel kChannels[] = {
 
 }  // namespace
 
+double StartRampWeight(double distance, double zero, double length) {
+  if (distance <= zero) return 0.0;
+  if (length > 0.0 && distance < zero + length) return (distance - zero) / length;
+  return 1.0;
+}
+
 void WriteIrregularityFile(const std::filesystem::path& path, const IrregularityFileData& d) {
   h5::Writer w(path, kIrregularityKind, kIrregularityVersion);
   for (const Channel& c : kChannels) w.WriteDataset(c.path, d.*c.member, "m", c.description);

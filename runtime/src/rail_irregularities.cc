@@ -7,7 +7,10 @@ namespace flange::runtime {
 
 RailIrregularities::RailIrregularities() = default;
 
-RailIrregularities::RailIrregularities(const IrregularityFileData& d, double scale) {
+RailIrregularities::RailIrregularities(const IrregularityFileData& d, double scale, double ramp_zero,
+                                       double ramp_length) {
+  if (!(ramp_zero >= 0.0) || !(ramp_length >= 0.0))
+    throw std::invalid_argument("irregularities: the start ramp's lengths must be >= 0");
   n_ = d.s.size();
   if (n_ < 2) throw std::invalid_argument("irregularities: need at least 2 samples");
   s0_ = d.s.front();
@@ -17,7 +20,8 @@ RailIrregularities::RailIrregularities(const IrregularityFileData& d, double sca
   for (int c = 0; c < 4; ++c) {
     if (ch[c]->size() != n_) throw std::invalid_argument("irregularities: channels of different lengths");
     v_[static_cast<std::size_t>(c)] = *ch[c];
-    for (double& x : v_[static_cast<std::size_t>(c)]) x *= scale;
+    std::vector<double>& v = v_[static_cast<std::size_t>(c)];
+    for (std::size_t i = 0; i < n_; ++i) v[i] *= scale * StartRampWeight(d.s[i] - s0_, ramp_zero, ramp_length);
   }
 }
 

@@ -172,7 +172,10 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
         ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
   if (!s.irregularity_file.empty()) {
     try {
-      in.irregularities = RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale);
+      in.irregularities = s.irregularity_ramp
+                              ? RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale,
+                                                   s.irregularity_ramp_zero, s.irregularity_ramp_length)
+                              : RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale);
     } catch (const std::invalid_argument& e) {
       throw InputError(s.irregularity_file.string(), "", e.what());
     }

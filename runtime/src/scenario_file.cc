@@ -165,6 +165,14 @@ void ReadIrregularities(Table t, const Paths& paths, Scenario* s) {
   if (t.present() && !t.Has("file")) t.Fail("", "irregularities.file is required (a file from flange irregularities)");
   s->irregularity_file = paths.Input(t, "file");
   s->irregularity_scale = t.NumberIn("scale", 1.0, 0.0, 100.0);
+  s->irregularity_ramp = t.Bool("start_ramp", false);
+  if (s->irregularity_ramp) {
+    s->irregularity_ramp_zero = t.NumberIn("ramp_zero", s->irregularity_ramp_zero, 0.0, 1e5);
+    s->irregularity_ramp_length = t.NumberIn("ramp_length", s->irregularity_ramp_length, 0.0, 1e5);
+  } else if (t.Has("ramp_zero") || t.Has("ramp_length")) {
+    t.Fail(t.Has("ramp_zero") ? "ramp_zero" : "ramp_length",
+           "the ramp's lengths need irregularities.start_ramp = true");
+  }
   t.Done();
 }
 

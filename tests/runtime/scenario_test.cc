@@ -14,6 +14,7 @@
 #include "flange/contact/table.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/irregularity_file.h"
 #include "flange/formats/results_schema.h"
 #include "flange/formats/track_file.h"
 #include "profiles/contact/fixtures.h"
@@ -311,6 +312,44 @@ TEST(Scenario, TrackFileFrictionActsWhenAsked) {
             std::string::npos);
   std::ofstream(Dir() / "mu_any.txt") << "0 0.3 0.3 0.3 0.3\n10 0.3 0.3 0.3 0.3\n";
   EXPECT_NE(ErrorOf(ScenarioFile("friction_file = \"mu_any.txt\"\n" + body), {"track.friction=true"}).find("not both"),
+            std::string::npos);
+}
+
+TEST(Scenario, TheStartRampFadesInAnImportedFileAtRunTime) {
+  // a file of 2 mm vertical on both rails from s = 0 to 200 m, with no ramp
+  // of its own: with irregularities.start_ramp the wheelset sees none for
+  // the first 10 m past the file's start, half at 20 m (halfway up the
+  // 20 m ramp) and all past 30 m (§1.2.1.5); without, 2 mm everywhere
+  IrregularityFileData d;
+  for (double q = 0.0; q <= 200.0 + 1e-9; q += 0.25) {
+    d.s.push_back(q);
+    d.vertical_left.push_back(2e-3);
+    d.vertical_right.push_back(2e-3);
+    d.lateral_left.push_back(0.0);
+    d.lateral_right.push_back(0.0);
+  }
+  WriteIrregularityFile(Dir() / "flat2mm.h5", d);
+  const std::string body =
+      "[vehicle]\naxle_load = 1e5\n[irregularities]\nfile = \"flat2mm.h5\"\nstart_ramp = true\n"
+      "[run]\nspeed = 10\nduration = 0.1\n";
+  const std::vector<std::pair<double, double>> cases = {{5.0, 0.0}, {19.0, 1e-3}, {40.0, 2e-3}};
+  for (const auto& [start, want] : cases) {
+    const Scenario s = ReadScenario(ScenarioFile(body), {"track.start=" + std::to_string(start)});
+    ASSERT_TRUE(RunScenario(s, Dir() / "ramped.h5").ok);
+    h5::Reader f(Dir() / "ramped.h5", h5::kResultsKind, h5::kResultsVersion);
+    // 1 m run in 0.1 s at 10 m/s: from 19 m to the ramp's middle (1e-8 m:
+    // 0.1 mm of the wheelset's own drift along the 1e-4 slope)
+    EXPECT_NEAR(f.ReadDataset("/wheelset1/left/irregularity_vertical").values.back(), want, 1e-8) << start;
+  }
+  const Scenario plain = ReadScenario(ScenarioFile(body), {"track.start=5", "irregularities.start_ramp=false"});
+  ASSERT_TRUE(RunScenario(plain, Dir() / "plain.h5").ok);
+  h5::Reader f(Dir() / "plain.h5", h5::kResultsKind, h5::kResultsVersion);
+  EXPECT_NEAR(f.ReadDataset("/wheelset1/left/irregularity_vertical").values.back(), 2e-3, 1e-12);
+  // its lengths only with the ramp, and not negative
+  EXPECT_NE(ErrorOf(ScenarioFile(body), {"irregularities.start_ramp=false", "irregularities.ramp_zero=5"})
+                .find("need irregularities.start_ramp = true"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile(body), {"irregularities.ramp_length=-1"}).find("irregularities.ramp_length"),
             std::string::npos);
 }
 

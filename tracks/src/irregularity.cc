@@ -1,5 +1,7 @@
 #include "flange/tracks/irregularity.h"
 
+#include "flange/formats/irregularity_file.h"
+
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -49,10 +51,7 @@ IrregularityChannels Combine(const Realisation& r, double sv, double sl) {
 void ApplyStartRamp(IrregularityChannels& c, const StartRamp& r) {
   if (!(r.zero >= 0.0) || !(r.ramp >= 0.0)) throw std::invalid_argument("ramp lengths must be >= 0");
   for (std::size_t i = 0; i < c.s.size(); ++i) {
-    const double s = c.s[i];
-    double f = 1.0;
-    if (s <= r.zero) f = 0.0;
-    else if (r.ramp > 0.0 && s < r.zero + r.ramp) f = (s - r.zero) / r.ramp;
+    const double f = StartRampWeight(c.s[i], r.zero, r.ramp);
     c.vertical_left[i] *= f;
     c.vertical_right[i] *= f;
     c.lateral_left[i] *= f;

@@ -30,6 +30,11 @@ struct IrregularityFileData {
   std::map<std::string, double> numbers;                                              // number attributes
 };
 
+// The start ramp of §1.2.1.5 (ramp_zero_m, ramp_length_m): the factor on
+// the irregularities at `distance` m past their start, 0 up to `zero` m,
+// then rising linearly to 1 over `length` m (m >= 0).
+double StartRampWeight(double distance, double zero, double length);
+
 void WriteIrregularityFile(const std::filesystem::path& path, const IrregularityFileData& d);
 // Throws InputError naming the dataset on missing channels, different
 // lengths, non-finite values or a non-uniform s.

@@ -21,8 +21,10 @@ struct RailOffsets {
 class RailIrregularities {
  public:
   RailIrregularities();  // none
-  // scale multiplies every channel (1 = as in the file).
-  RailIrregularities(const IrregularityFileData& d, double scale);
+  // scale multiplies every channel (1 = as in the file); ramp_zero and
+  // ramp_length (m) fade them in from the file's first sample as the start
+  // ramp of §1.2.1.5 does (0 and 0: as in the file).
+  RailIrregularities(const IrregularityFileData& d, double scale, double ramp_zero = 0.0, double ramp_length = 0.0);
   RailOffsets At(double s) const;
   bool empty() const { return n_ == 0; }
   double start() const { return s0_; }

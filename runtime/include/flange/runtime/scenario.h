@@ -95,6 +95,10 @@ struct Scenario {
   // [irregularities]
   std::filesystem::path irregularity_file;  // empty: none
   double irregularity_scale = 1.0;
+  // the start ramp applied at run time from the file's first sample
+  // (§1.2.1.5): zero over ramp_zero m, then linear to full over ramp_length
+  bool irregularity_ramp = false;
+  double irregularity_ramp_zero = 10.0, irregularity_ramp_length = 20.0;  // m
   // [run]
   double speed = 10.0;           // m/s, reference (0 at rest, the profile's first value)
   double duration = 10.0;        // s; the last output is at exactly this time
