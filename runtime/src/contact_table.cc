@@ -94,18 +94,27 @@ double ContactTable::FlangeAngle(WheelSide side) const {
 
 void ContactTable::CriticalPosition(WheelSide side, double* dy_m, double* height_m) const {
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
-  if (!CriticalOffset(side, 0.0, dy_m)) {
-    std::size_t j = 0;
-    for (std::size_t k = 1; k < s.dalpha_rad.size(); ++k)
-      if (std::abs(s.dalpha_rad[k]) < std::abs(s.dalpha_rad[j])) j = k;
-    const std::size_t ny = s.dy_m.size();
-    double steepest = -1.0;
-    for (const ContactSlot* slot : {&s.tread, &s.flange})
-      for (std::size_t i = 0; i < ny; ++i)
-        if (slot->valid[j * ny + i] > 0.5 && slot->field[kAngle][j * ny + i] > steepest) {
-          steepest = slot->field[kAngle][j * ny + i];
-          *dy_m = s.dy_m[i];
-        }
+  std::size_t j = 0;
+  for (std::size_t k = 1; k < s.dalpha_rad.size(); ++k)
+    if (std::abs(s.dalpha_rad[k]) < std::abs(s.dalpha_rad[j])) j = k;
+  const std::size_t ny = s.dy_m.size();
+  // the steepest contact angle at each offset of the row
+  std::vector<double> angle(ny, -1e300);
+  for (const ContactSlot* slot : {&s.tread, &s.flange})
+    for (std::size_t i = 0; i < ny; ++i)
+      if (slot->valid[j * ny + i] > 0.5) angle[i] = std::max(angle[i], slot->field[kAngle][j * ny + i]);
+  // from the centred wheel (dy = SCR-SCW distance) toward the flange
+  // (smaller dy): the first offset where the angle reaches the flange angle
+  const double reach = FlangeAngle(side) - kCriticalAngleTolerance;
+  std::size_t start = 0;
+  while (start + 1 < ny && s.dy_m[start + 1] <= s.scr_scw_m) ++start;
+  *dy_m = s.dy_m.front();
+  for (std::size_t i = start + 1; i-- > 0;) {
+    if (angle[i] < reach) continue;
+    *dy_m = s.dy_m[i];
+    if (i + 1 < ny && angle[i + 1] > -1e299 && angle[i + 1] < angle[i])
+      *dy_m = s.dy_m[i + 1] + (reach - angle[i + 1]) / (angle[i] - angle[i + 1]) * (s.dy_m[i] - s.dy_m[i + 1]);
+    break;
   }
   const ContactLookup at = Lookup(side, *dy_m, 0.0);
   *height_m = -1e300;

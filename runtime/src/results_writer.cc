@@ -221,6 +221,9 @@ void WriteLimits(h5::Writer& out, const ContactTable& table, const std::array<De
     out.SetAttribute("/", "nadal_limit_" + name, l.q0());
     out.SetAttribute("/", "critical_height_" + name + "_m", l.critical_height);
     out.SetAttribute("/", "lift_max_" + name + "_m", l.lift_max);
+    // the wheelset's lateral shift toward this rail at which its wheel
+    // reaches the critical position (flange contact at the flange angle)
+    out.SetAttribute("/", "critical_shift_" + name + "_m", table.data().side[k].scr_scw_m - l.critical_offset);
     // the wheelset's lateral shift toward this rail at which its flange
     // reaches two-point contact (scr_scw - dy*, dalpha = 0)
     double dy_star = 0.0;

@@ -74,8 +74,7 @@ DerailmentLimits Limits(const ContactTable& table, const ContactSettings& contac
   DerailmentLimits l;
   l.flange_angle = table.FlangeAngle(side);
   l.friction = contact.friction.At(l.flange_angle, 0.0);
-  double dy = 0.0;
-  table.CriticalPosition(side, &dy, &l.critical_height);
+  table.CriticalPosition(side, &l.critical_offset, &l.critical_height);
   // the flange tip (the wheel profile's lowest point) on the rail's top
   const ProfileData& wheel = table.data().side[side == WheelSide::kLeft ? 0 : 1].wheel;
   const double tip = *std::min_element(wheel.z_mm.begin(), wheel.z_mm.end()) * 1e-3;

@@ -16,6 +16,8 @@
 namespace flange::runtime {
 namespace {
 
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
 const ContactTable& Table() {
   static const ContactTable t(contact::testing::S1002On60E1Table());
   return t;
@@ -168,21 +170,73 @@ TEST(ContactTable, FlangeAngleOfS1002IsItsSeventyDegrees) {
     EXPECT_NEAR(Table().FlangeAngle(side) * 180.0 / 3.14159265358979, 70.0, 1.0);
 }
 
-TEST(WheelLift, IsMeasuredFromTheTwoPointPositionUpToTheFlangeTipOnTheRail) {
-  // S1002/60E1 has two-point contact: the critical position is the offset
-  // where tread and flange touch together, so there both candidates give
-  // the same wheel height (to the table's interpolation, 10 um); z_max puts
+TEST(WheelLift, FlangeRootContactIsNoLiftAndClimbingPastTheFlankIs) {
+  // the wheelset moved toward its left rail in 0.1 mm steps: up to the
+  // critical shift (flange-root and gauge-corner contact, the two-point
+  // jump included) the left wheel has no lift and S_comb is S_RU,r; from
+  // 0.5 mm beyond it the wheel rides up the flank (tan 70 deg: 1.4 mm of
+  // rise), S_comb = S_z < 1 and falls as it climbs. The rail is laterally
+  // rigid here so that the offset is the wheelset's shift (the massless
+  // rail would give way by about Q tan 70 deg / k_y = 11 mm instead).
+  ContactSettings s;
+  s.rail_lateral_stiffness = 1e13;
+  const WheelRailContact c(Table(), s);
+  const DerailmentLimits l = Limits(Table(), s, WheelSide::kLeft);
+  const double shift = Table().data().side[0].scr_scw_m - l.critical_offset;
+  double last = 2.0;
+  for (double y = 0.0; y < shift + 2e-3; y += 1e-4) {
+    WheelsetContacts out;
+    c.Contacts(Rolling(c, y, 0.0), &out);
+    const WheelVariables v = EvaluateWheel(out[0], 0, 50.0, l);
+    if (y < shift - 1e-4) {
+      EXPECT_LE(v.lift, 1e-5) << y;  // the rail's lateral give (tens of um) moves the offset a little
+      if (v.lift <= 0.0) EXPECT_EQ(v.safety_combined, v.safety_refined) << y;
+    }
+    if (y > shift + 5e-4) {
+      EXPECT_GT(v.lift, 5e-4) << y;
+      EXPECT_LT(v.safety_combined, 1.0) << y;
+      EXPECT_LT(v.safety_combined, last) << y;
+      last = v.safety_combined;
+    }
+  }
+}
+
+TEST(WheelLift, IsMeasuredFromTheFlangeContactAtTheFlangeAngleUpToTheFlangeTip) {
+  // The critical position (Figure 1.233) is where the wheel starts to
+  // climb: its contact at the flange angle. S1002/60E1 at 1:40 has a
+  // "two-point" jump much earlier, onto the gauge corner at a shallow
+  // angle; taken as the critical position it reported lift on every
+  // flange-root contact of an ordinary curve. So: at the critical position
+  // the steepest contact is within the tolerance of the flange angle; the
+  // two-point offset lies between the centred wheel and it, at a contact
+  // angle below 45 degrees and below the critical height; z_max puts
   // S1002's flange tip (28 mm below its running circle, EN 13715) on the
-  // rail top
+  // rail top.
   const ContactSettings s;
   for (WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
     const DerailmentLimits l = Limits(Table(), s, side);
+    const ContactLookup at = Table().Lookup(side, l.critical_offset, 0.0);
+    double steepest = 0.0;
+    for (const ContactCandidate* c : {&at.tread, &at.flange})
+      if (c->valid) steepest = std::max(steepest, (*c)[kAngle]);
+    EXPECT_NEAR(steepest, l.flange_angle, kCriticalAngleTolerance + 1e-9);
     double dy_star = 0.0;
     ASSERT_TRUE(Table().CriticalOffset(side, 0.0, &dy_star));
-    const ContactLookup at = Table().Lookup(side, dy_star, 0.0);
-    ASSERT_TRUE(at.tread.valid && at.flange.valid);
-    EXPECT_NEAR(at.tread[kWheelHeight], at.flange[kWheelHeight], 1e-5);
-    EXPECT_NEAR(l.critical_height, std::max(at.tread[kWheelHeight], at.flange[kWheelHeight]), 1e-12);
+    const double scr_scw = Table().data().side[static_cast<std::size_t>(side)].scr_scw_m;
+    EXPECT_GT(dy_star, l.critical_offset);
+    EXPECT_LT(dy_star, scr_scw);
+    const ContactLookup jump = Table().Lookup(side, dy_star - 1e-5, 0.0);
+    double jump_angle = 0.0, jump_height = -1.0;
+    for (const ContactCandidate* c : {&jump.tread, &jump.flange})
+      if (c->valid)
+        jump_angle = std::max(jump_angle, (*c)[kAngle]), jump_height = std::max(jump_height, (*c)[kWheelHeight]);
+    EXPECT_LT(jump_angle, 45.0 * kDeg);
+    EXPECT_LT(jump_height, l.critical_height);
+    std::printf(
+        "%s: two-point jump %.1f mm from centred at %.1f deg; critical position %.1f mm at %.1f deg, "
+        "%.2f mm up\n",
+        side == WheelSide::kLeft ? "left" : "right", (scr_scw - dy_star) * 1e3, jump_angle / kDeg,
+        (scr_scw - l.critical_offset) * 1e3, steepest / kDeg, l.critical_height * 1e3);
     EXPECT_NEAR(l.lift_max + l.critical_height, 0.028, 3e-4);
     EXPECT_GT(l.lift_max, 0.02);
   }

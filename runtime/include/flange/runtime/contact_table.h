@@ -33,6 +33,10 @@ struct ContactLookup {
 // unblended lookup would switch between its branches.
 inline constexpr double kBlendAcrossJumps = 1.0;  // m
 
+// How close to the flange angle the contact angle must come for the
+// critical position (rad): the tabulated flank's scatter, 0.25 degrees.
+inline constexpr double kCriticalAngleTolerance = 0.25 * 3.14159265358979323846 / 180.0;
+
 class ContactTable {
  public:
   explicit ContactTable(ContactTableData data, double jump_limit_m = kBlendAcrossJumps);
@@ -51,9 +55,14 @@ class ContactTable {
   // when this side has no two-point contact there.
   bool CriticalOffset(WheelSide side, double dalpha_rad, double* dy_star_m) const;
 
-  // The critical position of a side at dalpha = 0 (Figure 1.233): the
-  // two-point offset, or for one-point profiles the offset of the steepest
-  // contact; and the wheel's height over the rail there (m).
+  // The critical position of a side at dalpha = 0 (Figure 1.233, the
+  // position where the wheel "starts to climb"): moving the wheel from
+  // centred toward its flange, the first offset at which its steepest
+  // contact reaches the flange angle (within kCriticalAngleTolerance,
+  // linear between the table's offsets); and the wheel's height over the
+  // rail there (m). For every pair of profiles the flange contact at the
+  // flange angle, not an earlier jump of the contact onto the gauge corner
+  // (S1002/60E1 at 1:40 jumps at about 18 degrees).
   void CriticalPosition(WheelSide side, double* dy_m, double* height_m) const;
 
   const ContactTableData& data() const { return data_; }

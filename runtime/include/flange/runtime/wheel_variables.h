@@ -22,6 +22,7 @@ struct DerailmentLimits {
   // 1.233) and the lift beyond it that sets the flange tip on the rail top
   // (z_max of eq. 1.10), m
   double critical_height = 0, lift_max = 0;
+  double critical_offset = 0;  // the wheel's offset over its rail there (the table's dy, m)
   double q0() const { return NadalQuotient(flange_angle, friction); }
 };
 
