@@ -111,6 +111,9 @@ void ReadContact(Table c, const Paths& paths, Scenario* s) {
       c.Fail("friction_preset", std::string("contact.friction_preset: ") + e.what());
     }
   }
+  // the sliding-velocity decrease f0 ((1 - A) exp(-B v) + A) (§1.3.3), over a preset's
+  f.a = c.NumberIn("friction_a", f.a, 0.0, 1.0);
+  f.b = c.NumberIn("friction_b", f.b, 0.0, 1e3);
   f.running = c.NumberIn("friction", f.running, 0.0, 2.0);
   f.side = c.NumberIn("friction_side", f.running, 0.0, 2.0);
   f.angle_from = c.NumberIn("friction_angle_from_deg", f.angle_from / kDeg, 0.0, 90.0) * kDeg;

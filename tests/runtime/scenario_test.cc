@@ -17,6 +17,7 @@
 #include "flange/formats/irregularity_file.h"
 #include "flange/formats/results_schema.h"
 #include "flange/formats/track_file.h"
+#include "flange/runtime/friction.h"
 #include "profiles/contact/fixtures.h"
 
 namespace flange::runtime {
@@ -107,6 +108,22 @@ TEST(Scenario, ProgressSeesEveryOutputStep) {
   }
   EXPECT_EQ(FormatRunProgress({5.2, 20.0, 260.0, 50.0, 0.5}),
             "t 5.20 / 20.00 s, s 260.0 m, v 50.00 m/s, 10.4x real time");
+}
+
+TEST(Scenario, TheSlidingFrictionLawsAAndBAreSettable) {
+  // a preset sets A and B (SD45X wet: 0.1, 0.2), the keys override it, and
+  // the law then gives f0 ((1 - A) exp(-B v) + A): 0.3 (0.6 e^-1 + 0.4) at
+  // 2 m/s of sliding with A 0.4, B 0.5
+  const std::string body = "[vehicle]\naxle_load = 1e5\n";
+  const Scenario preset = ReadScenario(ScenarioFile(body), {"contact.friction_preset=sd45x-wet"});
+  EXPECT_EQ(preset.contact.friction.a, FindFrictionPreset("sd45x-wet").a);
+  const Scenario s = ReadScenario(ScenarioFile(body), {"contact.friction_preset=sd45x-wet", "contact.friction_a=0.4",
+                                                       "contact.friction_b=0.5", "contact.friction=0.3"});
+  EXPECT_EQ(s.contact.friction.a, 0.4);
+  EXPECT_EQ(s.contact.friction.b, 0.5);
+  EXPECT_NEAR(s.contact.friction.At(0.0, 2.0), 0.3 * (0.6 * std::exp(-1.0) + 0.4), 1e-15);
+  EXPECT_NE(ErrorOf(ScenarioFile(body), {"contact.friction_a=1.5"}).find("contact.friction_a"), std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile(body), {"contact.friction_b=-1"}).find("contact.friction_b"), std::string::npos);
 }
 
 TEST(Scenario, ShortRunWritesACompleteResultsFile) {

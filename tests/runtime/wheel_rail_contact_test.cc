@@ -190,7 +190,9 @@ TEST(WheelLift, FlangeRootContactIsNoLiftAndClimbingPastTheFlankIs) {
     const WheelVariables v = EvaluateWheel(out[0], 0, 50.0, l);
     if (y < shift - 1e-4) {
       EXPECT_LE(v.lift, 1e-5) << y;  // the rail's lateral give (tens of um) moves the offset a little
-      if (v.lift <= 0.0) EXPECT_EQ(v.safety_combined, v.safety_refined) << y;
+      if (v.lift <= 0.0) {
+        EXPECT_EQ(v.safety_combined, v.safety_refined) << y;
+      }
     }
     if (y > shift + 5e-4) {
       EXPECT_GT(v.lift, 5e-4) << y;
