@@ -6,7 +6,7 @@
 // Layout (every vehicle, a single wheelset too):
 //   /time, /distance, /speed, /control_force, /resistance
 //   /bodies/<body>/{x,y,z,roll,pitch,yaw}[_rate|_acceleration]
-//   /wheelset<k>/{s,curvature,cant_angle,angle_of_attack,...}
+//   /wheelset<k>/{s,curvature,cant_angle,grade,vertical_curvature,angle_of_attack,...}
 //   /wheelset<k>/{left,right}/<wheel variable>
 //   /wheelset<k>/{left,right}/{tread,flange}/<contact variable>
 //   /sensors/<sensor>/... (attributes name, body, point_{x,y,z}_m), /couplers/<coupler>/force_{x,y,z}
