@@ -131,6 +131,7 @@ TrackGeometry::Integrals TrackGeometry::Integrate(double s) const {
     const std::size_t i = s <= s_.front() ? 0 : last;
     const long double u = s - s_[i];
     r.curvature = curvature_[i];
+    r.roll = roll_[i];
     r.grade = graded ? grade_[i] : 0.0;
     r.heading = heading_[i] + r.curvature * u;
     r.offset = offset_[i] + heading_[i] * u + r.curvature * u * u / 2;
@@ -140,6 +141,8 @@ TrackGeometry::Integrals TrackGeometry::Integrate(double s) const {
   const std::size_t i = Segment(s);
   const long double h = s_[i + 1] - s_[i], u = s - s_[i], k = curvature_[i], c = (curvature_[i + 1] - k) / h;
   r.curvature = static_cast<double>(k + c * u);
+  r.roll_rate = (roll_[i + 1] - roll_[i]) / static_cast<double>(h);
+  r.roll = roll_[i] + static_cast<double>(u) * r.roll_rate;
   r.heading = heading_[i] + k * u + c * u * u / 2;
   r.offset = offset_[i] + heading_[i] * u + k * u * u / 2 + c * u * u * u / 6;
   r.height = height_[i];
@@ -198,9 +201,8 @@ FrameOffset TrackGeometry::Relative(double s_a, double s_b) const {
   o.vertical = static_cast<double>(b.height - a.height - a.grade * dx);
   o.pitch_rate = -(b.grade_slope - a.grade_slope);
   o.vertical_rate = (b.grade - a.grade) - static_cast<double>(dx) * a.grade_slope;
-  const TrackPoint pa = At(s_a), pb = At(s_b);
-  o.roll = pb.roll - pa.roll;
-  o.roll_rate = pb.roll_rate - pa.roll_rate;
+  o.roll = b.roll - a.roll;
+  o.roll_rate = b.roll_rate - a.roll_rate;
   return o;
 }
 

@@ -105,6 +105,7 @@ class TrackGeometry {
   struct Integrals {
     long double heading = 0, offset = 0, height = 0;
     double curvature = 0, grade = 0, grade_slope = 0;  // at s: curvature, grade and d grade / ds
+    double roll = 0, roll_rate = 0;                    // and the cant angle with its rate
   };
   Integrals Integrate(double s) const;
   std::string name_;
