@@ -61,6 +61,14 @@ ContactCandidate Blend(const ContactSlot& s, std::size_t ny, std::size_t i, std:
   return Pair(r0, r1, ta, jump_da);
 }
 
+// the dalpha row nearest zero relative roll
+std::size_t RowNearestZero(const ContactTableSide& s) {
+  std::size_t j = 0;
+  for (std::size_t k = 1; k < s.dalpha_rad.size(); ++k)
+    if (std::abs(s.dalpha_rad[k]) < std::abs(s.dalpha_rad[j])) j = k;
+  return j;
+}
+
 }  // namespace
 
 ContactTable::ContactTable(ContactTableData data, double jump_limit_m)
@@ -81,9 +89,7 @@ ContactLookup ContactTable::Lookup(WheelSide side, double dy_m, double dalpha_ra
 
 double ContactTable::FlangeAngle(WheelSide side) const {
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
-  std::size_t j = 0;
-  for (std::size_t k = 1; k < s.dalpha_rad.size(); ++k)
-    if (std::abs(s.dalpha_rad[k]) < std::abs(s.dalpha_rad[j])) j = k;
+  const std::size_t j = RowNearestZero(s);
   const std::size_t ny = s.dy_m.size();
   double steepest = 0.0;
   for (const ContactSlot* slot : {&s.tread, &s.flange})
@@ -94,9 +100,7 @@ double ContactTable::FlangeAngle(WheelSide side) const {
 
 void ContactTable::CriticalPosition(WheelSide side, double* dy_m, double* height_m) const {
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
-  std::size_t j = 0;
-  for (std::size_t k = 1; k < s.dalpha_rad.size(); ++k)
-    if (std::abs(s.dalpha_rad[k]) < std::abs(s.dalpha_rad[j])) j = k;
+  const std::size_t j = RowNearestZero(s);
   const std::size_t ny = s.dy_m.size();
   // the steepest contact angle at each offset of the row
   std::vector<double> angle(ny, -1e300);

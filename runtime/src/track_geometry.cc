@@ -1,5 +1,7 @@
 #include "flange/runtime/track_geometry.h"
 
+#include "flange/runtime/force_elements.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,14 +12,6 @@ namespace flange::runtime {
 TrackGeometry::TrackGeometry() = default;
 
 namespace {
-
-// y over x at q, linear between the samples and held beyond them
-double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double q) {
-  if (q <= x.front()) return y.front();
-  if (q >= x.back()) return y.back();
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), q) - x.begin()) - 1;
-  return y[i] + (q - x[i]) / (x[i + 1] - x[i]) * (y[i + 1] - y[i]);
-}
 
 bool AllZero(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double a) { return a == 0.0; });
@@ -53,16 +47,19 @@ TrackGeometry::TrackGeometry(std::string name, TrackSamples t) : name_(std::move
   std::sort(nodes.begin(), nodes.end());
   for (double q : nodes)
     if (s_.empty() || q - s_.back() > 1e-9) s_.push_back(q);
+  // the samples' values at the nodes, linear between them and held beyond
+  const Curve curvature{t.s, t.curvature, true}, roll{t.s, t.roll, true}, widening{t.s, t.widening, true},
+      grade{t.s, t.grade, true};
   for (double q : s_) {
-    double k = Interpolate(t.s, t.curvature, q);
+    double k = curvature.At(q);
     for (std::size_t j = 0; j < t.kink_s.size(); ++j) {
       const double half = 0.5 * kKinkLength, d = std::abs(q - t.kink_s[j]);
       if (d < half) k += 2.0 * t.kink_angle[j] / kKinkLength * (1.0 - d / half);  // area: the angle
     }
     curvature_.push_back(k);
-    roll_.push_back(Interpolate(t.s, t.roll, q));
-    if (!t.widening.empty()) widening_.push_back(Interpolate(t.s, t.widening, q));
-    if (!t.grade.empty()) grade_.push_back(Interpolate(t.s, t.grade, q));
+    roll_.push_back(roll.At(q));
+    if (!t.widening.empty()) widening_.push_back(widening.At(q));
+    if (!t.grade.empty()) grade_.push_back(grade.At(q));
   }
   if (AllZero(widening_)) widening_.clear();
   if (AllZero(grade_)) grade_.clear();
