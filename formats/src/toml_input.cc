@@ -171,6 +171,21 @@ std::vector<double> Table::Numbers(const std::string& key, std::size_t min_size)
   return out;
 }
 
+std::vector<std::string> Table::Strings(const std::string& key) {
+  used_.insert(key);
+  std::vector<std::string> out;
+  if (!Has(key)) return out;
+  const toml::array* a = table_->get(key)->as_array();
+  if (!a) Fail(key, Expected(key, "an array of strings"));
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::optional<std::string> v = (*a)[i].value<std::string>();
+    if (!(*a)[i].is_string() || !v)
+      Fail(key, Name(key) + "[" + std::to_string(i) + "] must be a string, got " + KindOf((*a)[i]));
+    out.push_back(*v);
+  }
+  return out;
+}
+
 std::optional<std::array<double, 3>> Table::Triple(const std::string& key) {
   used_.insert(key);
   if (!Has(key)) return std::nullopt;

@@ -77,8 +77,11 @@ std::string ContactFigure(const FigureJob& j) {
   const std::size_t digits = j.wheel.size() - 1;
   std::vector<double> t;
   const std::size_t k = NearestStep(in, j.file, j.time, &t);
-  // the profiles, from the run's contact table
-  std::filesystem::path table = j.table.empty() ? std::filesystem::path(in.ReadStringAttribute("/", "contact_table"))
+  // the profiles, from the wheelset's contact table (results before
+  // per-wheelset tables: the run's)
+  const std::string wheelset = base.substr(0, base.find('/', 1));
+  const std::string named = in.HasAttribute(wheelset, "contact_table") ? wheelset : "/";
+  std::filesystem::path table = j.table.empty() ? std::filesystem::path(in.ReadStringAttribute(named, "contact_table"))
                                                 : std::filesystem::path(j.table);
   if (j.table.empty() && !std::filesystem::exists(table) && table.is_relative())
     table = std::filesystem::path(j.file).parent_path() / table;

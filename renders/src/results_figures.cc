@@ -84,8 +84,10 @@ std::string DerailmentFigure(const FigureJob& j) {
     s.colour = colour;
     return s;
   };
-  const double q0l = in.ReadNumberAttribute("/", "nadal_limit_left"),
-               q0r = in.ReadNumberAttribute("/", "nadal_limit_right");
+  // the wheelset's own table's limits (results before per-wheelset tables: the run's)
+  const std::string limits = in.HasAttribute(base, "nadal_limit_left") ? base : "/";
+  const double q0l = in.ReadNumberAttribute(limits, "nadal_limit_left"),
+               q0r = in.ReadNumberAttribute(limits, "nadal_limit_right");
   Panel nadal, russian;
   nadal.x_label = russian.x_label = Axis(j.vs, x.units);
   nadal.y_label = "Y/Q and Weinstock";

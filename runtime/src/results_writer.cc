@@ -92,9 +92,8 @@ void WheelRecorder::Write(h5::Writer& out, const std::string& base) const {
   }
 }
 
-VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits)
+VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::vector<std::array<DerailmentLimits, 2>>& limits)
     : v_(v),
-      limits_(limits),
       ws_(v.model().Wheelsets()),
       xdot_(static_cast<std::size_t>(v.StateSize())),
       contacts_(ws_.size()),
@@ -102,10 +101,12 @@ VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::array<Dera
       body_(v.model().bodies.size()),
       sensor_(v.model().sensors.size()),
       elements_(v) {
-  for (int w : ws_) {
-    const double q0 = v.StaticWheelLoad(w);
-    wheelsets_.emplace_back(std::array<WheelRecorder, 2>{WheelRecorder(0, q0, limits[0], v.model().contact),
-                                                         WheelRecorder(1, q0, limits[1], v.model().contact)});
+  for (std::size_t k = 0; k < ws_.size(); ++k) {
+    const double q0 = v.StaticWheelLoad(ws_[k]);
+    const std::array<DerailmentLimits, 2>& l = limits.at(k);
+    wheelsets_.emplace_back(std::array<WheelRecorder, 2>{WheelRecorder(0, q0, l[0], v.model().contact),
+                                                         WheelRecorder(1, q0, l[1], v.model().contact)},
+                            l);
   }
 }
 
@@ -172,7 +173,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     o.yaw.push_back(x[StateLayout::Index(w, Coordinate::kYaw)]);
     const double nl = o.wheel[0].nadal().back(), nr = o.wheel[1].nadal().back();
     // judged against the flanging wheel's flange (the one pushing its rail harder)
-    o.weinstock.push_back(Weinstock(nl, nr, limits_[nl >= nr ? 0 : 1]));
+    o.weinstock.push_back(Weinstock(nl, nr, o.limits[nl >= nr ? 0 : 1]));
     const double ql = o.wheel[0].q().back(), qr = o.wheel[1].q().back();
     o.load_ratio.push_back(ql + qr > 0.0 ? (ql - qr) / (ql + qr) : 0.0);
     o.track_shift.push_back(o.wheel[0].y().back() - o.wheel[1].y().back());
@@ -183,7 +184,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     // frame: m y'' = contact + gravity and centripetal + suspension
     {
       Eigen::Vector3d fc, mc;
-      v_.contact().Wrench(c, &fc, &mc);
+      v_.contact(k).Wrench(c, &fc, &mc);
       const double mass = m.bodies[w].mass;
       const double pseudo = -mass * SpecificForce(p, frame.v, frame.a, m.gravity).y;
       o.frame_force.push_back(-(mass * xdot_[StateLayout::Index(w, Coordinate::kY, true)] - fc.y() - pseudo));
@@ -211,24 +212,26 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
 
 namespace {
 
-// the flange angle, friction and Nadal limit each wheel's criteria use
-void WriteLimits(h5::Writer& out, const ContactTable& table, const std::array<DerailmentLimits, 2>& limits) {
+// the flange angle, friction and Nadal limit each wheel's criteria use on
+// `table`, as attributes of `group`
+void WriteLimits(h5::Writer& out, const std::string& group, const ContactTable& table, const ContactSettings& contact) {
   for (std::size_t k = 0; k < 2; ++k) {
-    const DerailmentLimits& l = limits[k];
+    const WheelSide side = k == 0 ? WheelSide::kLeft : WheelSide::kRight;
+    const DerailmentLimits l = Limits(table, contact, side);
     const std::string name = k == 0 ? "left" : "right";
-    out.SetAttribute("/", "flange_angle_" + name + "_rad", l.flange_angle);
-    out.SetAttribute("/", "friction_" + name, l.friction);
-    out.SetAttribute("/", "nadal_limit_" + name, l.q0());
-    out.SetAttribute("/", "critical_height_" + name + "_m", l.critical_height);
-    out.SetAttribute("/", "lift_max_" + name + "_m", l.lift_max);
+    out.SetAttribute(group, "flange_angle_" + name + "_rad", l.flange_angle);
+    out.SetAttribute(group, "friction_" + name, l.friction);
+    out.SetAttribute(group, "nadal_limit_" + name, l.q0());
+    out.SetAttribute(group, "critical_height_" + name + "_m", l.critical_height);
+    out.SetAttribute(group, "lift_max_" + name + "_m", l.lift_max);
     // the wheelset's lateral shift toward this rail at which its wheel
     // reaches the critical position (flange contact at the flange angle)
-    out.SetAttribute("/", "critical_shift_" + name + "_m", table.data().side[k].scr_scw_m - l.critical_offset);
+    out.SetAttribute(group, "critical_shift_" + name + "_m", table.data().side[k].scr_scw_m - l.critical_offset);
     // the wheelset's lateral shift toward this rail at which its flange
     // reaches two-point contact (scr_scw - dy*, dalpha = 0)
     double dy_star = 0.0;
-    if (table.CriticalOffset(k == 0 ? WheelSide::kLeft : WheelSide::kRight, 0.0, &dy_star))
-      out.SetAttribute("/", "flange_clearance_" + name + "_m", table.data().side[k].scr_scw_m - dy_star);
+    if (table.CriticalOffset(side, 0.0, &dy_star))
+      out.SetAttribute(group, "flange_clearance_" + name + "_m", table.data().side[k].scr_scw_m - dy_star);
   }
 }
 
@@ -248,8 +251,14 @@ void WriteResults(const std::filesystem::path& results, const Scenario& s, const
   out.SetAttribute("/", "solver_jacobian_evaluations", static_cast<long long>(sum.stats.jacobian_evaluations));
   out.SetAttribute("/", "solver_error_test_failures", static_cast<long long>(sum.stats.error_test_failures));
   out.SetAttribute("/", "wall_time_s", sum.wall);
-  WriteLimits(out, *setup.table, setup.limits);
   const VehicleDynamics& v = *setup.dynamics;
+  // the scenario's table's limits at the root; each wheelset's own with it
+  WriteLimits(out, "/", setup.tables->common(), v.model().contact);
+  for (std::size_t k = 0; k < v.model().Wheelsets().size(); ++k) {
+    const std::string group = h5::WheelsetGroup(static_cast<int>(k) + 1);
+    out.SetAttribute(group, "contact_table", setup.tables->PathOf(k).string());
+    WriteLimits(out, group, setup.tables->Of(k), v.model().contact);
+  }
   out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
   out.SetAttribute("/", "vehicle_name", v.model().name);
   out.Commit();

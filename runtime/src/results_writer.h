@@ -94,8 +94,8 @@ class WheelRecorder {
 // A vehicle run: bodies, wheelsets with their wheels, vehicle variables.
 class VehicleRecorder {
  public:
-  // limits per side [left, right]
-  VehicleRecorder(const VehicleDynamics& v, const std::array<DerailmentLimits, 2>& limits);
+  // limits per wheelset (Wheelsets() order) and side [left, right]
+  VehicleRecorder(const VehicleDynamics& v, const std::vector<std::array<DerailmentLimits, 2>>& limits);
   void Record(double t, const double* x, RunSummary* sum);
   void Write(h5::Writer& out) const;
   // the last recorded offset of wheelset k (Wheelsets() order) over its rail on side 0 left / 1 right (m)
@@ -105,15 +105,16 @@ class VehicleRecorder {
 
  private:
   struct WheelsetOut {
-    explicit WheelsetOut(std::array<WheelRecorder, 2> w) : wheel(std::move(w)) {}
+    WheelsetOut(std::array<WheelRecorder, 2> w, const std::array<DerailmentLimits, 2>& l)
+        : wheel(std::move(w)), limits(l) {}
     std::array<WheelRecorder, 2> wheel;
+    std::array<DerailmentLimits, 2> limits;  // [left, right]
     std::vector<double> s, curvature, cant, grade, vertical_curvature, yaw, weinstock, load_ratio, track_shift,
         gauge_widening, frame_force;
     std::array<std::vector<double>, 2> lateral, vertical, offset;               // irregularities, wheel over rail
     std::array<std::vector<double>, 2> lateral_slope, vertical_slope, leading;  // their d/ds; N_y per wheel
   };
   const VehicleDynamics& v_;
-  std::array<DerailmentLimits, 2> limits_;
   std::vector<int> ws_;
   std::vector<double> time_, distance_, speed_, control_, resistance_, xdot_;
   std::vector<WheelsetContacts> contacts_;

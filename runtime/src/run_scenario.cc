@@ -28,7 +28,7 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
   double calm_since = -1.0;  // start of the current stretch below settle_energy
   auto check = [&](double t) -> Stop {
     for (std::size_t k = 0; k < ws.size(); ++k)
-      if (BeyondTable(*setup.table, rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1)))
+      if (BeyondTable(v.contact(k).table(), rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1)))
         return {"stopped at t = " + FormatNumber(t) + " s: lateral shift beyond the contact table (derailment)", false};
     if (s.settle_energy <= 0.0) return {};
     if (v.KineticEnergy(x.data()) >= s.settle_energy) {

@@ -58,7 +58,8 @@ WheelForm MakeForm(const WheelFormInput& f, double r0) {
   return WheelForm();
 }
 
-void AddWheelForms(const Scenario& s, double r0, VehicleModel* model) {
+// r0: each wheelset's table's nominal rolling radius
+void AddWheelForms(const Scenario& s, const std::vector<double>& r0, VehicleModel* model) {
   if (s.wheel_forms.empty()) return;
   model->wheel_forms.assign(model->Wheelsets().size(), {WheelForm(), WheelForm()});
   for (const WheelFormInput& f : s.wheel_forms) {
@@ -69,7 +70,7 @@ void AddWheelForms(const Scenario& s, double r0, VehicleModel* model) {
                            std::to_string(model->wheel_forms.size()) + " wheelsets");
     WheelForm w;
     try {
-      w = MakeForm(f, r0);
+      w = MakeForm(f, r0[static_cast<std::size_t>(f.wheelset - 1)]);
     } catch (const std::invalid_argument& e) {
       throw InputError(s.file.string(), where, e.what());
     }
@@ -100,7 +101,8 @@ void AddCouplers(const Scenario& s, VehicleModel* model) {
 
 }  // namespace
 
-VehicleModel BuildVehicleModel(const Scenario& s, const ContactTable& table) {
+VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables) {
+  const ContactTable& table = tables.common();
   VehicleModel model;
   switch (s.vehicle) {
     case VehicleKind::kFile:
@@ -120,8 +122,12 @@ VehicleModel BuildVehicleModel(const Scenario& s, const ContactTable& table) {
                      why +
                          " (a table for the vehicle's profiles, or vehicle.wheel_profile / "
                          "vehicle.rail_profile in the scenario to run it on this one)");
+  if (const std::string why = tables.Mismatch(model); !why.empty())
+    throw InputError(s.file.string(), "contact.wheelset_tables", why);
   model.block_wheelsets = s.block_wheelsets;
-  AddWheelForms(s, table.data().r0_m, &model);
+  std::vector<double> r0;
+  for (std::size_t k = 0; k < model.Wheelsets().size(); ++k) r0.push_back(tables.Of(k).data().r0_m);
+  AddWheelForms(s, r0, &model);
   AddCouplers(s, &model);
   if (s.speed_controlled()) {
     double mass = 0.0;
@@ -186,11 +192,10 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
 
 RunSetup SetUpRun(const Scenario& s) {
   RunSetup setup;
-  setup.table = std::make_unique<ContactTable>(ContactTable::Load(s.table, s.jump_limit));
-  const ContactTable& table = *setup.table;
-  const VehicleModel model = BuildVehicleModel(s, table);
+  setup.tables = std::make_unique<WheelsetTables>(s);
+  const VehicleModel model = BuildVehicleModel(s, *setup.tables);
   try {
-    setup.dynamics = std::make_unique<VehicleDynamics>(model, table, LoadTrack(s, model), s.profile);
+    setup.dynamics = std::make_unique<VehicleDynamics>(model, setup.tables->For(model), LoadTrack(s, model), s.profile);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file.string(), "", e.what());
   }
@@ -216,7 +221,10 @@ RunSetup SetUpRun(const Scenario& s) {
     for (int w : ws) x[layout.Index(w, Coordinate::kX, true)] = x[layout.Index(w, Coordinate::kPitch, true)] = 0.0;
   setup.x0 = x;
   setup.solver = v.SolverOptions(s.solver, s.atol_rate);
-  setup.limits = {Limits(table, m.contact, WheelSide::kLeft), Limits(table, m.contact, WheelSide::kRight)};
+  for (std::size_t k = 0; k < ws.size(); ++k) {
+    const ContactTable& table = setup.tables->Of(k);
+    setup.limits.push_back({Limits(table, m.contact, WheelSide::kLeft), Limits(table, m.contact, WheelSide::kRight)});
+  }
   return setup;
 }
 

@@ -88,6 +88,17 @@ void ReadVehicle(Table v, const Paths& paths, Scenario* s) {
 void ReadContact(Table c, const Paths& paths, Scenario* s) {
   if (!c.Has("table")) c.Fail("", "contact.table is required (a file from flange contact-table)");
   s->table = paths.Input(c, "table");
+  const std::vector<std::string> own = c.Strings("wheelset_tables");
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    if (own[i].empty()) {
+      s->wheelset_tables.emplace_back();
+      continue;
+    }
+    const std::filesystem::path p = paths.Resolve(c.Name("wheelset_tables"), own[i]);
+    if (!std::filesystem::exists(p))
+      c.Fail("wheelset_tables", c.Name("wheelset_tables") + "[" + std::to_string(i) + "]: no such file: " + p.string());
+    s->wheelset_tables.push_back(p);
+  }
   ContactSettings& k = s->contact;
   k.creep_model = c.Enum("creep_model", CreepModel::kLinearKalker,
                          {{"kalker", CreepModel::kLinearKalker},

@@ -19,10 +19,12 @@ constexpr int kCoords = static_cast<int>(StateLayout::kCoordinates);
 
 VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track,
                                  std::optional<SpeedProfile> profile)
-    : model_(model),
-      contact_(table, model.contact),
-      track_(std::move(track)),
-      profile_(profile ? *profile : SpeedProfile(model.speed)) {
+    : VehicleDynamics(model, std::vector<const ContactTable*>(model.Wheelsets().size(), &table), std::move(track),
+                      std::move(profile)) {}
+
+VehicleDynamics::VehicleDynamics(const VehicleModel& model, const std::vector<const ContactTable*>& tables,
+                                 TrackInput track, std::optional<SpeedProfile> profile)
+    : model_(model), track_(std::move(track)), profile_(profile ? *profile : SpeedProfile(model.speed)) {
   std::string why;
   if (!model.IsValid(&why)) throw std::invalid_argument(why);
   if (model.bodies.size() > static_cast<std::size_t>(kMaxBodies))
@@ -33,6 +35,16 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& 
     throw std::invalid_argument("speed controller acts on an unknown body");
   if (!(model.speed_control_gain >= 0.0)) throw std::invalid_argument("speed controller gain must be >= 0");
   wheelsets_ = model.Wheelsets();
+  if (tables.size() != wheelsets_.size() ||
+      std::any_of(tables.begin(), tables.end(), [](const ContactTable* t) { return t == nullptr; }))
+    throw std::invalid_argument("contact tables: one per wheelset");
+  contacts_.reserve(wheelsets_.size());
+  wheelset_of_.assign(model.bodies.size(), -1);
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+    contacts_.emplace_back(*tables[k], model.contact);
+    wheelset_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
+    centre_above_.push_back(model.bodies[static_cast<std::size_t>(wheelsets_[k])].position.z() - contacts_[k].r0());
+  }
   if (!model.wheel_forms.empty() && model.wheel_forms.size() != wheelsets_.size())
     throw std::invalid_argument("wheel forms: one pair per wheelset");
   form_of_.assign(model.bodies.size(), -1);
@@ -163,8 +175,11 @@ double VehicleDynamics::ControlForce(const double* x) const {
 WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
   const double* q = x + kBodyStates * body;
   WheelsetMotion m;
+  const int k_ws = wheelset_of_[static_cast<std::size_t>(body)];
+  const WheelRailContact& contact = contacts_[static_cast<std::size_t>(k_ws)];
   m.y = q[1];
-  m.z = q[2];
+  // over its table's nominal, centre at r0 on the rails
+  m.z = q[2] + centre_above_[static_cast<std::size_t>(k_ws)];
   m.roll = q[3];
   m.yaw = q[5];
   const SpeedProfile::Point f = profile_.At(t);
@@ -173,14 +188,14 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
   m.vz = q[8];
   m.roll_rate = q[9];
   m.yaw_rate = q[11];
-  m.omega = f.v / contact_.r0() + q[10];
+  m.omega = f.v / contact.r0() + q[10];
   if (const int k = twist_of_[static_cast<std::size_t>(body)]; k >= 0) {
     // each wheel spins half the twist rate off the mean
     m.wheel_spin = {-0.5 * x[k + 1], 0.5 * x[k + 1]};
   }
   if (const int k = form_of_[static_cast<std::size_t>(body)]; k >= 0) {
     // the wheel's rotation: v t / r0 along the frame plus the spin state
-    const double theta = f.s / contact_.r0() + q[4];
+    const double theta = f.s / contact.r0() + q[4];
     for (std::size_t side = 0; side < 2; ++side) {
       const WheelForm& form = model_.wheel_forms[static_cast<std::size_t>(k)][side];
       m.wheel_lift[side] = form.Lift(theta);
@@ -220,7 +235,7 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
 }
 
 void VehicleDynamics::Contacts(double t, const double* x, int k, WheelsetContacts* out) const {
-  contact_.Contacts(Motion(t, x, wheelsets_[static_cast<std::size_t>(k)]), out);
+  contacts_[static_cast<std::size_t>(k)].Contacts(Motion(t, x, wheelsets_[static_cast<std::size_t>(k)]), out);
 }
 
 namespace {
@@ -253,8 +268,9 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
 void VehicleDynamics::ContactWrench(double t, const double* x, int w, int passes, Wrench* out,
                                     WheelsetContacts* keep) const {
   WheelsetContacts c;
-  contact_.Contacts(Motion(t, x, w), passes, &c);
-  contact_.Wrench(c, &out->force, &out->moment);
+  const WheelRailContact& contact = ContactOf(w);
+  contact.Contacts(Motion(t, x, w), passes, &c);
+  contact.Wrench(c, &out->force, &out->moment);
   // a twisting axle needs each wheel's torque about it
   if (twist_of_[static_cast<std::size_t>(w)] >= 0)
     for (int side = 0; side < 2; ++side) {
@@ -270,7 +286,7 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const { return
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const {
   Wrench contact[kMaxBodies];
   for (std::size_t k = 0; k < wheelsets_.size(); ++k)
-    ContactWrench(t, x, wheelsets_[k], contact_.settings().rail_outer_passes, &contact[wheelsets_[k]],
+    ContactWrench(t, x, wheelsets_[k], model_.contact.rail_outer_passes, &contact[wheelsets_[k]],
                   contacts != nullptr ? contacts + k : nullptr);
   return Evaluate(t, x, contact, xdot);
 }
@@ -281,7 +297,7 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
   const std::size_t size = static_cast<std::size_t>(StateSize());
   // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
   // them as the base of every quotient
-  const int passes = contact_.settings().jacobian_outer_passes;
+  const int passes = model_.contact.jacobian_outer_passes;
   Wrench contact[kMaxBodies];
   bool wheelset[kMaxBodies] = {};
   for (int w : wheelsets_) {
@@ -490,14 +506,14 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
       // gyroscopic coupling of the spin with the absolute roll and yaw rates
       // (§1.1.3.2), the frame's own rates included
       const TrackPoint& p = under[i];
-      const double omega = v / contact_.r0() + q[10];
+      const double omega = v / ContactOf(i).r0() + q[10];
       mx += b.iyy * omega * (q[11] + v * p.curvature);
       mz -= b.iyy * omega * (q[9] + v * p.roll_rate);
     }
     d[9] = mx / b.ixx;
     // a wheelset's spin is kept relative to v / r0, which the frame's
     // acceleration changes
-    d[10] = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / contact_.r0() : 0.0);
+    d[10] = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / ContactOf(i).r0() : 0.0);
     d[11] = mz / b.izz;
     // the axle's twist theta (right wheel less left), each wheel iyy/2:
     // theta'' = (T_r - T_l - 2 k theta - 2 c theta') / (iyy / 2)
@@ -525,30 +541,34 @@ double VehicleDynamics::StaticWheelLoad(int w) const {
 
 std::vector<double> VehicleDynamics::InitialState() const {
   std::vector<double> x(static_cast<std::size_t>(StateSize()), 0.0);
-  for (int w : wheelsets_) {
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+    const int w = wheelsets_[k];
+    const WheelRailContact& contact = contacts_[k];
     const double load = 2.0 * StaticWheelLoad(w);
     // on the rails as the irregularities place them under the wheelset
     const RailOffsets r = Rails(Station(0.0, w));
     double* q = x.data() + kBodyStates * w;
     q[1] = 0.5 * (r.y[0] + r.y[1]);
-    // each wheel over its own rail (a gauge widening shifts both outward)
-    contact_.RestPosition(0.5 * load, {q[1] - r.y[0], q[1] - r.y[1]}, &q[2], &q[3]);
+    // each wheel over its own rail (a gauge widening shifts both outward),
+    // its centre at its table's r0 over them
+    contact.RestPosition(0.5 * load, {q[1] - r.y[0], q[1] - r.y[1]}, &q[2], &q[3]);
+    q[2] -= centre_above_[k];
     // on its rails' irregularities and on its wheels' lift (out-of-roundness)
     std::array<double, 2> lift{};
-    if (const int k = form_of_[static_cast<std::size_t>(w)]; k >= 0)
+    if (const int f = form_of_[static_cast<std::size_t>(w)]; f >= 0)
       for (std::size_t side = 0; side < 2; ++side)
-        lift[side] = model_.wheel_forms[static_cast<std::size_t>(k)][side].Lift(profile_.At(0.0).s / contact_.r0());
+        lift[side] = model_.wheel_forms[static_cast<std::size_t>(f)][side].Lift(profile_.At(0.0).s / contact.r0());
     q[2] += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
-    q[3] += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact_.half_running());
+    q[3] += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact.half_running());
   }
   // the suspended bodies sink with the wheelsets' mean compression of the
   // rails, so their springs start at the preloads that carry them (exact
   // for a symmetric vehicle on level rails)
   double sink = 0.0;
-  for (int w : wheelsets_) {
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
     double rest_z = 0.0, rest_roll = 0.0;
-    contact_.RestPosition(StaticWheelLoad(w), 0.0, &rest_z, &rest_roll);
-    sink += rest_z / static_cast<double>(wheelsets_.size());
+    contacts_[k].RestPosition(StaticWheelLoad(wheelsets_[k]), 0.0, &rest_z, &rest_roll);
+    sink += (rest_z - centre_above_[k]) / static_cast<double>(wheelsets_.size());
   }
   for (std::size_t i = 0; i < model_.bodies.size(); ++i)
     if (!model_.bodies[i].wheelset) x[StateLayout::Index(i, Coordinate::kZ)] = sink;

@@ -45,11 +45,11 @@ LateralRun Run(const runtime::VehicleDynamics& v, const runtime::Scenario& s, do
     r.lateral.push_back(x[lead]);
   };
   auto check = [&](double t) -> runtime::Stop {
-    for (int w : ws) {
-      const std::size_t b = static_cast<std::size_t>(w);
-      const runtime::RailOffsets rail = v.Rails(v.Station(t, w) + x[layout.Index(b, Coordinate::kX)]);
+    for (std::size_t k = 0; k < ws.size(); ++k) {
+      const std::size_t b = static_cast<std::size_t>(ws[k]);
+      const runtime::RailOffsets rail = v.Rails(v.Station(t, ws[k]) + x[layout.Index(b, Coordinate::kX)]);
       const double y = x[layout.Index(b, Coordinate::kY)];
-      if (runtime::BeyondTable(v.contact().table(), y - rail.y[0], y - rail.y[1]))
+      if (runtime::BeyondTable(v.contact(k).table(), y - rail.y[0], y - rail.y[1]))
         return {"derailed at t = " + FormatNumber(t) + " s, " + FormatNumber(r.speed.back()) +
                     " m/s: a wheel's shift left the contact table",
                 false};

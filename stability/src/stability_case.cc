@@ -13,19 +13,19 @@ StabilityCase::StabilityCase(runtime::Scenario s, double length) : s_(std::move(
   s_.initial_lateral = 0.0;
   s_.profile.reset();
   if (s_.speed_mode != runtime::SpeedMode::kController) s_.speed_mode = runtime::SpeedMode::kNeutral;
-  table_ = std::make_unique<runtime::ContactTable>(runtime::ContactTable::Load(s_.table, s_.jump_limit));
+  tables_ = std::make_unique<runtime::WheelsetTables>(s_);
   // the track's coverage for a run of `length` metres
   runtime::Scenario cover = s_;
   cover.speed = std::max(length, 1.0);
   cover.duration = 1.0;
-  track_ = runtime::LoadTrack(cover, runtime::BuildVehicleModel(cover, *table_));
+  track_ = runtime::LoadTrack(cover, runtime::BuildVehicleModel(cover, *tables_));
 }
 
 runtime::VehicleModel StabilityCase::Model(double speed, runtime::SpeedMode mode) const {
   runtime::Scenario s = s_;
   s.speed = speed;
   s.speed_mode = mode;
-  return runtime::BuildVehicleModel(s, *table_);
+  return runtime::BuildVehicleModel(s, *tables_);
 }
 
 std::unique_ptr<runtime::VehicleDynamics> StabilityCase::Dynamics(const runtime::VehicleModel& model,
@@ -34,7 +34,7 @@ std::unique_ptr<runtime::VehicleDynamics> StabilityCase::Dynamics(const runtime:
   runtime::TrackInput track = track_;
   track.irregularities = std::move(irregularities);
   try {
-    return std::make_unique<runtime::VehicleDynamics>(model, *table_, std::move(track), std::move(profile));
+    return std::make_unique<runtime::VehicleDynamics>(model, tables_->For(model), std::move(track), std::move(profile));
   } catch (const std::invalid_argument& e) {
     throw InputError(s_.file.string(), "", e.what());
   }

@@ -16,6 +16,7 @@
 #include "flange/formats/h5file.h"
 #include "flange/formats/irregularity_file.h"
 #include "flange/formats/results_schema.h"
+#include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
 #include "flange/runtime/friction.h"
 #include "profiles/contact/fixtures.h"
@@ -401,6 +402,84 @@ TEST(Scenario, TableForOtherProfilesThanTheVehicleSaysIsRefused) {
                      {"contact.table=" + (Dir() / "worn.h5").string()});
     EXPECT_TRUE(RunScenario(said, Dir() / "worn_run.h5").ok) << type;
   }
+}
+
+// the 1:20 cone on 60E1 at 1:40 with nominal radius r0 (m), written once per radius
+std::filesystem::path ConeTable(double r0) {
+  const auto p = Dir() / ("cone_" + FormatNumber(1e3 * r0) + ".h5");
+  if (std::filesystem::exists(p)) return p;
+  contact::TableGrid g;
+  g.dalpha_count = 11;
+  g.dalpha_max_rad = 0.01;
+  WriteContactTable(p, contact::BuildContactTable(contact::SymmetricSetup(contact::testing::Standard("cone20"),
+                                                                          contact::testing::Standard("60e1"),
+                                                                          std::atan(1.0 / 40.0), 1435.0, 1360.0, r0),
+                                                  {}, g));
+  return p;
+}
+
+TEST(Scenario, EachWheelsetRunsOnTheTableTheScenarioGivesIt) {
+  // Vehicle 1 with its third wheelset on turned coned wheels (1:20,
+  // r0 = 0.45 m) and the others on the scenario's S1002 table. The results
+  // name each wheelset's table and its limits; the cone wheelset's tread
+  // contact sits on the cone, its contact angle the cone's atan(1/20) to
+  // within the wheelset's roll and the tabulated slope's round-off (1e-3 rad),
+  // while the S1002 wheelsets' is S1002's (0.024 rad)
+  const std::filesystem::path cone = ConeTable(0.45);
+  const std::string vehicle = "[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 30\nduration = 0.3\n";
+  const Scenario s =
+      ReadScenario(ScenarioFile(vehicle), {"contact.wheelset_tables=[\"\", \"\", \"" + cone.string() + "\"]"});
+  ASSERT_EQ(s.wheelset_tables.size(), 3u);
+  const auto out = Dir() / "two_tables.h5";
+  EXPECT_EQ(RunScenario(s, out).status, "completed");
+  h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
+  EXPECT_EQ(std::filesystem::path(f.ReadStringAttribute(h5::WheelsetGroup(3), "contact_table")), cone);
+  for (int k : {1, 2, 4})
+    EXPECT_EQ(std::filesystem::path(f.ReadStringAttribute(h5::WheelsetGroup(k), "contact_table")).filename(),
+              "table.h5");
+  const ContactTable cone_table = ContactTable::Load(cone);
+  EXPECT_DOUBLE_EQ(f.ReadNumberAttribute(h5::WheelsetGroup(3), "flange_angle_left_rad"),
+                   cone_table.FlangeAngle(WheelSide::kLeft));
+  EXPECT_DOUBLE_EQ(f.ReadNumberAttribute(h5::WheelsetGroup(1), "flange_angle_left_rad"),
+                   f.ReadNumberAttribute("/", "flange_angle_left_rad"));
+  for (const char* side : {"left", "right"}) {
+    const std::string tread = h5::WheelsetGroup(3) + "/" + side + "/tread/contact_angle";
+    const std::vector<double> angle = f.ReadDataset(tread).values;
+    EXPECT_NEAR(std::abs(angle.back()), std::atan(0.05), 1e-3) << tread;
+    const std::string s1002 = h5::WheelsetGroup(1) + "/" + side + "/tread/contact_angle";
+    EXPECT_GT(std::abs(std::abs(f.ReadDataset(s1002).values.back()) - std::atan(0.05)), 0.01) << s1002;
+  }
+
+  // refused, naming the key: more tables than wheelsets, other rails, a
+  // radius far from the wheelsets' centre height, not strings, missing files
+  auto refused = [&](const std::vector<std::string>& sets) {
+    try {
+      const Scenario bad = ReadScenario(ScenarioFile(vehicle), sets);
+      RunScenario(bad, Dir() / "refused.h5");
+    } catch (const InputError& e) {
+      EXPECT_FALSE(std::filesystem::exists(Dir() / "refused.h5"));
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string t = "\"" + cone.string() + "\"";
+  EXPECT_NE(refused({"contact.wheelset_tables=[" + t + "," + t + "," + t + "," + t + "," + t + "]"})
+                .find("contact.wheelset_tables lists 5 tables but vehicle 'Manchester benchmark Vehicle 1' has 4 "
+                      "wheelsets"),
+            std::string::npos);
+  ContactTableData other = ReadContactTable(cone);
+  for (ContactTableSide& side : other.side) side.rail.name = "worn 60E1";
+  WriteContactTable(Dir() / "other_rails.h5", other);
+  EXPECT_NE(refused({"contact.wheelset_tables=[\"" + (Dir() / "other_rails.h5").string() + "\"]"})
+                .find("is for the left rail 'worn 60E1' but the run's rails are"),
+            std::string::npos);
+  EXPECT_NE(refused({"contact.wheelset_tables=[\"" + ConeTable(0.40).string() + "\"]"})
+                .find("has r0 = 0.4 m but the wheelset's centre is at z = 0.46 m"),
+            std::string::npos);
+  EXPECT_NE(refused({"contact.wheelset_tables=[1]"}).find("contact.wheelset_tables[0] must be a string"),
+            std::string::npos);
+  EXPECT_NE(refused({"contact.wheelset_tables=[\"missing.h5\"]"}).find("contact.wheelset_tables[0]: no such file"),
+            std::string::npos);
 }
 
 TEST(Scenario, ControllerPointIsReadAndChecked) {

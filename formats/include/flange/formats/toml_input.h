@@ -70,6 +70,8 @@ class Table {
   E Enum(const std::string& key, E fallback, std::initializer_list<std::pair<const char*, E>> choices);
   // An array of finite numbers of at least min_size entries (absent: empty).
   std::vector<double> Numbers(const std::string& key, std::size_t min_size = 0);
+  // An array of strings (absent: empty).
+  std::vector<std::string> Strings(const std::string& key);
   // [x, y, z], three finite numbers.
   std::optional<std::array<double, 3>> Triple(const std::string& key);
   // An array of rows of `width` finite numbers each (absent: empty).

@@ -1,5 +1,5 @@
 // The run pipeline's second step: from a read scenario to everything a run
-// needs, checked before it starts: the contact table, the vehicle model (a
+// needs, checked before it starts: the contact tables, the vehicle model (a
 // single wheelset is a one-body vehicle like any other), the track with its
 // irregularities, stiffness and friction along it, the initial state and
 // the solver options.
@@ -13,28 +13,30 @@
 #include "flange/runtime/scenario.h"
 #include "flange/runtime/vehicle.h"
 #include "flange/runtime/wheel_variables.h"
+#include "flange/runtime/wheelset_tables.h"
 
 namespace flange::runtime {
 
 // The vehicle a scenario runs: the built-in one, a vehicle file's, or the
 // one-body wheelset (its centre at the table's r0, its axle load a dead
 // load at the centre); with the scenario's profiles, wheel forms, couplers,
-// speed controller and contact settings. Throws InputError.
-VehicleModel BuildVehicleModel(const Scenario& s, const ContactTable& table);
+// speed controller and contact settings, checked against the tables (the
+// wheelsets' own included). Throws InputError.
+VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables);
 
 // The track, irregularities, rail stiffness and friction of the scenario,
 // checked to cover the run of `model`. Throws InputError.
 TrackInput LoadTrack(const Scenario& s, const VehicleModel& model);
 
-// Everything set up. The table and the dynamics live on the heap: the
-// dynamics refer to the table and the solver options to the dynamics, so a
+// Everything set up. The tables and the dynamics live on the heap: the
+// dynamics refer to the tables and the solver options to the dynamics, so a
 // RunSetup may move.
 struct RunSetup {
-  std::unique_ptr<ContactTable> table;
+  std::unique_ptr<WheelsetTables> tables;
   std::unique_ptr<VehicleDynamics> dynamics;
   std::vector<double> x0;  // initial state
   IntegratorOptions solver;
-  std::array<DerailmentLimits, 2> limits;  // [left, right]
+  std::vector<std::array<DerailmentLimits, 2>> limits;  // per wheelset (Wheelsets() order): [left, right]
 };
 RunSetup SetUpRun(const Scenario& s);
 

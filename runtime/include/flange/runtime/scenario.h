@@ -81,6 +81,9 @@ struct Scenario {
   std::string wheel_profile, rail_profile;                // instead of those the vehicle names (empty: its own)
   // [contact]
   std::filesystem::path table;
+  // the wheelsets' own tables from the front (empty entries and wheelsets
+  // past the list: `table`)
+  std::vector<std::filesystem::path> wheelset_tables;
   ContactSettings contact;
   double jump_limit = kBlendAcrossJumps;      // m, table lookup (contact_table.h)
   std::filesystem::path rail_stiffness_file;  // empty: the contact's constants

@@ -66,8 +66,15 @@ struct ElementStates {
 
 class VehicleDynamics {
  public:
-  // profile: the moving frame's speed (speed_profile.h); none: model.speed
+  // profile: the moving frame's speed (speed_profile.h); none: model.speed.
+  // Every wheelset on `table`.
   VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track = {},
+                  std::optional<SpeedProfile> profile = {});
+  // Each wheelset on its own table (one per Wheelsets() entry, living as
+  // long as this), e.g. worn and new wheels. A wheelset whose table's r0
+  // is not its centre height stands lower or higher on its rails by the
+  // difference and spins at v / its r0; its suspension takes the change.
+  VehicleDynamics(const VehicleModel& model, const std::vector<const ContactTable*>& tables, TrackInput track = {},
                   std::optional<SpeedProfile> profile = {});
   int StateSize() const { return model_.StateSize(); }
   StateLayout Layout() const { return {model_.bodies.size()}; }
@@ -126,7 +133,8 @@ class VehicleDynamics {
   const VehicleModel& model() const { return model_; }
   const TrackInput& track() const { return track_; }
   const SpeedProfile& profile() const { return profile_; }
-  const WheelRailContact& contact() const { return contact_; }
+  // wheelset k's contact (Wheelsets() order)
+  const WheelRailContact& contact(std::size_t k = 0) const { return contacts_[k]; }
 
  private:
   struct Wrench {
@@ -142,14 +150,20 @@ class VehicleDynamics {
   // f(x) with the wheelsets' contact wrenches given (indexed by body)
   // (and, when `elements` is given, the force elements' states)
   int Evaluate(double t, const double* x, const Wrench* contact, double* xdot, ElementStates* elements = nullptr) const;
+  // the contact of wheelset body w
+  const WheelRailContact& ContactOf(int w) const {
+    return contacts_[static_cast<std::size_t>(wheelset_of_[static_cast<std::size_t>(w)])];
+  }
   VehicleModel model_;
-  WheelRailContact contact_;
+  std::vector<WheelRailContact> contacts_;  // per wheelset (Wheelsets() order)
   TrackInput track_;
   SpeedProfile profile_;
   std::vector<int> wheelsets_;
-  std::vector<int> form_of_;   // per body: its entry in model.wheel_forms, or -1
-  std::vector<int> twist_of_;  // per body: the state index of its axle twist, or -1
-  std::vector<int> owner_;     // per internal state: the wheelset body it belongs to, or -1
+  std::vector<int> wheelset_of_;      // per body: its entry in wheelsets_, or -1
+  std::vector<double> centre_above_;  // per wheelset: its centre height less its table's r0 (m)
+  std::vector<int> form_of_;          // per body: its entry in model.wheel_forms, or -1
+  std::vector<int> twist_of_;         // per body: the state index of its axle twist, or -1
+  std::vector<int> owner_;            // per internal state: the wheelset body it belongs to, or -1
 };
 
 }  // namespace flange::runtime

@@ -1,4 +1,4 @@
-// A scenario prepared for stability studies: its contact table, vehicle
+// A scenario prepared for stability studies: its contact tables, vehicle
 // and ideal track read once, and the vehicle model built at any speed on
 // them. The scenario's irregularities are left out (the linear analysis is
 // about the ideal track; the nonlinear methods bring their own excitation).
@@ -29,11 +29,12 @@ class StabilityCase {
                                                      runtime::RailIrregularities irregularities = {},
                                                      std::optional<runtime::SpeedProfile> profile = {}) const;
   const runtime::Scenario& scenario() const { return s_; }
-  const runtime::ContactTable& table() const { return *table_; }
+  // the scenario's table (contact.table)
+  const runtime::ContactTable& table() const { return tables_->common(); }
 
  private:
   runtime::Scenario s_;
-  std::unique_ptr<runtime::ContactTable> table_;
+  std::unique_ptr<runtime::WheelsetTables> tables_;
   runtime::TrackInput track_;
 };
 
