@@ -68,7 +68,8 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
                                                   r.z_wheel,
                                                   cv.fatigue_index,
                                                   pz.adhesion_area,
-                                                  pz.traction_max};
+                                                  pz.traction_max,
+                                                  r.arm_x};
     for (int f = 0; f < kContactChannelCount; ++f) contact_[k][static_cast<std::size_t>(f)].push_back(cvalues[f]);
   }
   sum->max_q = std::max(sum->max_q, v.q);

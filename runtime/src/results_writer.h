@@ -78,6 +78,7 @@ class WheelRecorder {
     kFatigue,
     kAdhesionArea,
     kTractionMax,
+    kXContact,
     kContactChannelCount
   };
 

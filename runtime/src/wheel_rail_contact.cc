@@ -204,9 +204,16 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     r.normal = st.normal[k];
     const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
     const double radius = c[kRollingRadius] + m.wheel_lift[si];
-    // contact point under the wheel's station e on the axle, turned by yaw and roll
+    // contact point under the wheel's station e on the axle, turned by yaw
+    // and roll; a flange contact leads or trails the axle by its overswing
+    // (§1.3.1.1.2, Figure 1.90): the flange circle of radius r touches the
+    // rail face of normal angle beta where tan(phi) = tan(beta) sin(yaw),
+    // x_c = r phi = r tan(beta) yaw for small angles, ahead on the wheel
+    // whose flange front the yaw turns toward its rail (the left one for a
+    // yaw to the left), behind on the other
     const double e = sign * (half_running_ - c[kYWheel]);
-    const Vec3 arm(-e * ax.sin_yaw, e * ax.cos_yaw * ax.cos_roll, e * ax.sin_roll - radius);
+    const double overswing = k == 1 ? sign * c[kOverswing] * ax.sin_yaw : 0.0;
+    const Vec3 arm(-e * ax.sin_yaw + overswing, e * ax.cos_yaw * ax.cos_roll, e * ax.sin_roll - radius);
     r.arm_x = arm.x();
     r.arm_y = arm.y();
     r.arm_z = arm.z();

@@ -264,6 +264,49 @@ TEST(WheelLift, IsMeasuredFromTheFlangeContactAtTheFlangeAngleUpToTheFlangeTip) 
   }
 }
 
+TEST(FlangeOverswing, TheFlangeContactLeadsTheAxleWithTheAngleOfAttack) {
+  // §1.3.1.1.2, Figure 1.90: the flange, a circle of the contact's rolling
+  // radius r, touches the rail face (normal at the contact angle beta)
+  // where its tangent is normal to the face: tan(phi) = tan(beta) sin(yaw),
+  // so the contact lies x_c = r sin(phi) ahead of the wheel's axle station.
+  // The runtime takes the small-angle r tan(beta) yaw: at 5 mrad on S1002's
+  // 70 degree flank it differs from the exact point by 1e-4 of x_c, allowed
+  // 1e-3. The flange ahead for the wheel the yaw turns into its rail, behind
+  // for the other; a tread contact stays under its axle station.
+  ContactSettings s;
+  s.creep_model = CreepModel::kLinearKalker;
+  s.rail_lateral_stiffness = 1e13;  // a rigid rail: the wheel stays where it is put, on the flank
+  const WheelRailContact c(Table(), s);
+  for (const double yaw : {5e-3, -5e-3})
+    for (const int side : {0, 1}) {
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const WheelsetMotion m = Rolling(c, sign * 7.5e-3, yaw);  // on the flange flank on `side`
+      WheelsetContacts w;
+      c.Contacts(m, &w);
+      SCOPED_TRACE("yaw " + std::to_string(yaw) + " side " + std::to_string(side));
+      const ContactResult& flange = w[static_cast<std::size_t>(side)][1];
+      ASSERT_TRUE(flange.active);
+      ASSERT_GT(flange.angle, 60.0 * kDeg);
+      auto station = [&](const ContactResult& r, double sgn) {
+        return -sgn * (c.half_running() - r.y_wheel) * std::sin(yaw);
+      };
+      const double e = sign * (c.half_running() - flange.y_wheel);
+      const double radius = e * std::sin(m.roll) - flange.arm_z;
+      const double phi = std::atan(std::tan(flange.angle) * std::sin(yaw));
+      const double lead = sign * radius * std::sin(phi);
+      EXPECT_NEAR(flange.arm_x - station(flange, sign), lead, 1e-3 * std::abs(lead));
+      EXPECT_GT(std::abs(lead), 6e-3);
+      // ahead (x > 0) where the flange front turns toward the rail
+      EXPECT_EQ(lead > 0.0, sign * yaw > 0.0);
+      for (std::size_t k = 0; k < 2; ++k) {
+        const ContactResult& tread = w[k][0];
+        if (tread.active) {
+          EXPECT_NEAR(tread.arm_x, station(tread, k == 0 ? 1.0 : -1.0), 1e-15);
+        }
+      }
+    }
+}
+
 TEST(WheelForces, AreTheRailsShareOfTheWrench) {
   // Q down on each rail, Y toward each rail's outside: the left rail's Y is
   // along +Y and the right rail's along -Y of the track

@@ -30,7 +30,7 @@ struct Variable {
 };
 
 inline constexpr std::size_t kWheelVariables = 16;
-inline constexpr std::size_t kContactVariables = 24;
+inline constexpr std::size_t kContactVariables = 25;
 inline constexpr std::size_t kBodyCoordinates = 6;
 // /wheelset<k>/<side>/<name>, in the runtime's channel order
 extern const std::array<Variable, kWheelVariables> kWheelVariable;
