@@ -99,6 +99,13 @@ ElementRecorder::ElementRecorder(const VehicleDynamics& v) : v_(v) {
     channel(e, "force", "N", "friction force on body b" + along);
     channel(e, "deflection", "m", "displacement of b's point relative to a's" + along);
     channel(e, "sliding_velocity", "m/s", "velocity of b's point relative to a's" + along);
+    channel(e, "limit", "N", "friction limit F0 + mu |N| (N: the force of the element it follows)");
+    if (f.axis2 >= 0) {
+      const std::string second = std::string(" along ") + kAxis[f.axis2];
+      channel(e, "second_force", "N", "friction force on body b" + second);
+      channel(e, "second_deflection", "m", "displacement of b's point relative to a's" + second);
+      channel(e, "second_sliding_velocity", "m/s", "velocity of b's point relative to a's" + second);
+    }
   }
 }
 
@@ -146,6 +153,12 @@ void ElementRecorder::Record(double t, const double* x) {
     e.values[0].push_back(s.force(axis));
     e.values[1].push_back(s.deflection(axis));
     e.values[2].push_back(s.rate(axis));
+    e.values[3].push_back(s.limit);
+    if (const int second = m.frictions[i].axis2; second >= 0) {
+      e.values[4].push_back(s.force(second));
+      e.values[5].push_back(s.deflection(second));
+      e.values[6].push_back(s.rate(second));
+    }
     e.vertical.push_back(s.force.z());
   }
 }

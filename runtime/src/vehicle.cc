@@ -50,11 +50,11 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const std::vector<co
   form_of_.assign(model.bodies.size(), -1);
   for (std::size_t k = 0; k < model.wheel_forms.size(); ++k)
     form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
-  // internal states: the series dampers', then the axle twists
+  // internal states: the series dampers', the friction sliders', then the axle twists
   const int bodies = static_cast<int>(model.bodies.size());
   owner_.assign(static_cast<std::size_t>(model.InternalStates()), -1);
   twist_of_.assign(model.bodies.size(), -1);
-  int next = kBodyStates * bodies + model.SeriesDampers();
+  int next = kBodyStates * bodies + model.SeriesDampers() + model.FrictionSliders();
   for (int i = 0; i < bodies; ++i)
     if (model.bodies[static_cast<std::size_t>(i)].twisting()) {
       twist_of_[static_cast<std::size_t>(i)] = next;
@@ -108,14 +108,45 @@ int VehicleDynamics::HalfBandwidth() const {
   };
   for (const LinearElement& e : model_.elements) bodies(e.body_a, e.body_b);
   for (const BumpStop& e : model_.stops) bodies(e.body_a, e.body_b);
-  for (const FrictionElement& e : model_.frictions) bodies(e.body_a, e.body_b);
   int series_state = kBodyStates * static_cast<int>(model_.bodies.size());
+  auto own_states = [&](int count, int a, int b) {
+    for (int body : {a, b})
+      if (body >= 0)
+        couple(series_state, series_state + count - 1, kBodyStates * body, kBodyStates * body + kBodyStates - 1);
+    series_state += count;
+  };
   for (const BipolarElement& e : model_.bipolars) {
     bodies(e.body_a, e.body_b);
-    if (!e.series()) continue;
-    for (int b : {e.body_a, e.body_b})
-      if (b >= 0) couple(series_state, series_state, kBodyStates * b, kBodyStates * b + kBodyStates - 1);
-    ++series_state;
+    if (e.series()) own_states(1, e.body_a, e.body_b);
+  }
+  // a friction element's limit follows its source's bodies too
+  auto source_bodies = [&](const ForceSource& s, int* a, int* b) {
+    *a = *b = -1;
+    if (s.kind == ForceSource::kLinear) {
+      *a = model_.elements[static_cast<std::size_t>(s.index)].body_a;
+      *b = model_.elements[static_cast<std::size_t>(s.index)].body_b;
+    } else if (s.kind == ForceSource::kStop) {
+      *a = model_.stops[static_cast<std::size_t>(s.index)].body_a;
+      *b = model_.stops[static_cast<std::size_t>(s.index)].body_b;
+    } else if (s.kind == ForceSource::kBipolar) {
+      *a = model_.bipolars[static_cast<std::size_t>(s.index)].body_a;
+      *b = model_.bipolars[static_cast<std::size_t>(s.index)].body_b;
+    }
+  };
+  for (const FrictionElement& e : model_.frictions) {
+    bodies(e.body_a, e.body_b);
+    int sa = -1, sb = -1;
+    source_bodies(e.normal, &sa, &sb);
+    for (int s : {sa, sb}) {
+      bodies(e.body_a, s);
+      bodies(e.body_b, s);
+    }
+    if (e.elastic()) {
+      own_states(e.Axes(), e.body_a, e.body_b);
+      for (int s : {sa, sb})
+        if (s >= 0)
+          couple(series_state - e.Axes(), series_state - 1, kBodyStates * s, kBodyStates * s + kBodyStates - 1);
+    }
   }
   for (std::size_t i = 0; i < twist_of_.size(); ++i)
     if (const int k = twist_of_[i]; k >= 0)
@@ -393,85 +424,161 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
                 x[StateLayout::Index(i, Coordinate::kPitch)] - o.pitch,
                 x[StateLayout::Index(i, Coordinate::kYaw)] - o.yaw);
   };
+  // the relative motion of b's point p to a's, each in its frame at p
+  struct Relative {
+    FrameOffset oa, ob;
+    Vec3 d, rate;  // b's displacement and velocity less a's (m, m/s)
+  };
+  auto relative = [&](int a, int b, const Vec3& p) {
+    Relative r;
+    r.oa = offset(a, p);
+    r.ob = offset(b, p);
+    Vec3 ua, va, ub, vb;
+    PointMotion(x, body(a), a, p, r.oa, v, &ua, &va);
+    PointMotion(x, body(b), b, p, r.ob, v, &ub, &vb);
+    r.d = ub - ua;
+    r.rate = vb - va;
+    return r;
+  };
+  // a linear element's force on b in its frame
+  auto linear_force = [&](const LinearElement& e, const Relative& r) {
+    return Vec3(e.preload - e.stiffness.cwiseProduct(r.d) - e.damping.cwiseProduct(r.rate));
+  };
+  // a bipolar element's line: along the line through its points, in the
+  // frame at their midpoint
+  struct Line {
+    FrameOffset oa, ob;
+    Vec3 dir;
+    double extension, rate;
+  };
+  auto line = [&](const BipolarElement& e) {
+    Line l;
+    const Vec3 mid = 0.5 * (e.point_a + e.point_b);
+    l.oa = offset(e.body_a, mid);
+    l.ob = offset(e.body_b, mid);
+    Vec3 ua, va, ub, vb;
+    PointMotion(x, body(e.body_a), e.body_a, e.point_a, l.oa, v, &ua, &va);
+    PointMotion(x, body(e.body_b), e.body_b, e.point_b, l.ob, v, &ub, &vb);
+    const Vec3 nominal = e.point_b - e.point_a, d = nominal + ub - ua;
+    const double length = d.norm();
+    l.dir = d / length;
+    l.extension = length - nominal.norm();
+    l.rate = l.dir.dot(vb - va);
+    return l;
+  };
   for (std::size_t k = 0; k < model_.elements.size(); ++k) {
     const LinearElement& e = model_.elements[k];
-    const FrameOffset oa = offset(e.body_a, e.point), ob = offset(e.body_b, e.point);
-    Vec3 ua, va, ub, vb;
-    PointMotion(x, body(e.body_a), e.body_a, e.point, oa, v, &ua, &va);
-    PointMotion(x, body(e.body_b), e.body_b, e.point, ob, v, &ub, &vb);
-    const Vec3 f = e.preload - e.stiffness.cwiseProduct(ub - ua) - e.damping.cwiseProduct(vb - va);
-    const Vec3 m = -e.rotational.cwiseProduct(rotation(e.body_b, ob) - rotation(e.body_a, oa));
-    apply(e.body_b, e.point, ob, f, m);
-    apply(e.body_a, e.point, oa, -f, -m);
+    const Relative r = relative(e.body_a, e.body_b, e.point);
+    const Vec3 f = linear_force(e, r);
+    const Vec3 m = -e.rotational.cwiseProduct(rotation(e.body_b, r.ob) - rotation(e.body_a, r.oa));
+    apply(e.body_b, e.point, r.ob, f, m);
+    apply(e.body_a, e.point, r.oa, -f, -m);
     if (elements != nullptr) {
       ElementState& out = elements->linear[k];
       out.force = f;
       out.moment = m;
-      out.deflection = ub - ua;
-      out.rate = vb - va;
+      out.deflection = r.d;
+      out.rate = r.rate;
     }
   }
-  // an element along one axis at a point: force on b from the relative
-  // displacement and velocity of b's point along that axis
-  auto along_axis = [&](int a, int b, const Vec3& p, int axis, auto force_of, ElementState* out) {
-    const FrameOffset oa = offset(a, p), ob = offset(b, p);
-    Vec3 ua, va, ub, vb;
-    PointMotion(x, body(a), a, p, oa, v, &ua, &va);
-    PointMotion(x, body(b), b, p, ob, v, &ub, &vb);
-    Vec3 f = Vec3::Zero();
-    f(axis) = force_of(ub(axis) - ua(axis), vb(axis) - va(axis));
-    apply(b, p, ob, f, Vec3::Zero());
-    apply(a, p, oa, -f, Vec3::Zero());
+  // an element at a point with its force on b (frame at the point): applied,
+  // and recorded with its deflection and rate along `axes`
+  auto apply_at = [&](int a, int b, const Vec3& p, const Relative& r, const Vec3& f, const int* axes, int count,
+                      ElementState* out) {
+    apply(b, p, r.ob, f, Vec3::Zero());
+    apply(a, p, r.oa, -f, Vec3::Zero());
     if (out != nullptr) {
       out->force = f;
       out->deflection = out->rate = Vec3::Zero();
-      out->deflection(axis) = ub(axis) - ua(axis);
-      out->rate(axis) = vb(axis) - va(axis);
+      for (int j = 0; j < count; ++j) {
+        out->deflection(axes[j]) = r.d(axes[j]);
+        out->rate(axes[j]) = r.rate(axes[j]);
+      }
     }
   };
   for (std::size_t k = 0; k < model_.stops.size(); ++k) {
     const BumpStop& s = model_.stops[k];
     ElementState* out = elements != nullptr ? &elements->stops[k] : nullptr;
-    along_axis(
-        s.body_a, s.body_b, s.point, s.axis, [&](double d, double) { return s.At(d); }, out);
+    const Relative r = relative(s.body_a, s.body_b, s.point);
+    Vec3 f = Vec3::Zero();
+    f(s.axis) = s.At(r.d(s.axis));
+    apply_at(s.body_a, s.body_b, s.point, r, f, &s.axis, 1, out);
     if (out != nullptr) out->contact = std::abs(out->deflection(s.axis)) > s.clearance;
   }
+  // the force a friction limit follows (N)
+  auto source_force = [&](const ForceSource& s) {
+    const std::size_t i = static_cast<std::size_t>(s.index);
+    switch (s.kind) {
+      case ForceSource::kLinear: {
+        const LinearElement& e = model_.elements[i];
+        return linear_force(e, relative(e.body_a, e.body_b, e.point))(s.axis);
+      }
+      case ForceSource::kStop: {
+        const BumpStop& b = model_.stops[i];
+        return b.At(relative(b.body_a, b.body_b, b.point).d(b.axis));
+      }
+      case ForceSource::kBipolar: {
+        const BipolarElement& e = model_.bipolars[i];
+        const Line l = line(e);
+        return e.preload + e.force_of_extension.At(l.extension) + e.force_of_rate.At(l.rate);
+      }
+      case ForceSource::kNone:
+        break;
+    }
+    return 0.0;
+  };
+  // the friction sliders' states follow the series dampers'
+  int slider_state = kBodyStates * n + model_.SeriesDampers();
   for (std::size_t k = 0; k < model_.frictions.size(); ++k) {
     const FrictionElement& fr = model_.frictions[k];
-    along_axis(
-        fr.body_a, fr.body_b, fr.point, fr.axis, [&](double, double rate) { return fr.At(rate); },
-        elements != nullptr ? &elements->frictions[k] : nullptr);
+    const Relative r = relative(fr.body_a, fr.body_b, fr.point);
+    const double limit = fr.Limit(source_force(fr.normal));
+    const int axes[2] = {fr.axis, fr.axis2};
+    const int count = fr.Axes();
+    double speed = 0.0;
+    for (int j = 0; j < count; ++j) speed += r.rate(axes[j]) * r.rate(axes[j]);
+    speed = std::sqrt(speed);
+    Vec3 f = Vec3::Zero();
+    if (fr.elastic()) {
+      // Dahl: F = k (d - z), z' = |v| F / F_lim (force_elements.h)
+      const double bound = std::max(limit, FrictionElement::kMinLimit);
+      for (int j = 0; j < count; ++j) {
+        const double carried = fr.stiffness * (r.d(axes[j]) - x[slider_state + j]);
+        xdot[slider_state + j] = speed * carried / bound;
+        f(axes[j]) = -carried;
+      }
+      slider_state += count;
+    } else if (count == 1) {
+      f(fr.axis) = -limit * std::tanh(r.rate(fr.axis) / fr.velocity);
+    } else if (speed > 0.0) {
+      const double scale = -limit * std::tanh(speed / fr.velocity) / speed;
+      for (int j = 0; j < count; ++j) f(axes[j]) = scale * r.rate(axes[j]);
+    }
+    apply_at(fr.body_a, fr.body_b, fr.point, r, f, axes, count,
+             elements != nullptr ? &elements->frictions[k] : nullptr);
+    if (elements != nullptr) elements->frictions[k].limit = limit;
   }
   int series_state = kBodyStates * n;  // the series dampers' extensions follow the bodies
   for (std::size_t k = 0; k < model_.bipolars.size(); ++k) {
     const BipolarElement& e = model_.bipolars[k];
-    // along the line through its points, in the frame at their midpoint
-    const Vec3 mid = 0.5 * (e.point_a + e.point_b);
-    const FrameOffset oa = offset(e.body_a, mid), ob = offset(e.body_b, mid);
-    Vec3 ua, va, ub, vb;
-    PointMotion(x, body(e.body_a), e.body_a, e.point_a, oa, v, &ua, &va);
-    PointMotion(x, body(e.body_b), e.body_b, e.point_b, ob, v, &ub, &vb);
-    const Vec3 nominal = e.point_b - e.point_a, d = nominal + ub - ua;
-    const double length = d.norm();
-    const Vec3 dir = d / length;
-    const double extension = length - nominal.norm();
-    double tension = e.preload + e.force_of_extension.At(extension), branch = 0.0;
+    const Line l = line(e);
+    double tension = e.preload + e.force_of_extension.At(l.extension), branch = 0.0;
     if (e.series()) {
       // the spring k_s carries the damper's force: g(e_d') = k_s (e - e_d)
-      branch = e.series_stiffness * (extension - x[series_state]);
+      branch = e.series_stiffness * (l.extension - x[series_state]);
       xdot[series_state] = e.force_of_rate.Inverse(branch);
       tension += branch;
     } else {
-      tension += e.force_of_rate.At(dir.dot(vb - va));
+      tension += e.force_of_rate.At(l.rate);
     }
-    apply(e.body_b, e.point_b, ob, -tension * dir, Vec3::Zero());
-    apply(e.body_a, e.point_a, oa, tension * dir, Vec3::Zero());
+    apply(e.body_b, e.point_b, l.ob, -tension * l.dir, Vec3::Zero());
+    apply(e.body_a, e.point_a, l.oa, tension * l.dir, Vec3::Zero());
     if (elements != nullptr) {
       ElementState& out = elements->bipolars[k];
-      out.force = -tension * dir;
+      out.force = -tension * l.dir;
       out.tension = tension;
-      out.deflection = Vec3(extension, 0.0, 0.0);
-      out.rate = Vec3(dir.dot(vb - va), 0.0, 0.0);
+      out.deflection = Vec3(l.extension, 0.0, 0.0);
+      out.rate = Vec3(l.rate, 0.0, 0.0);
       out.series_force = branch;
       out.damper_force = e.series() ? e.force_of_rate.At(xdot[series_state]) : 0.0;
     }

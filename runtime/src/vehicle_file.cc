@@ -84,8 +84,8 @@ struct Context {
     for (const toml::node& v : *a) out.push_back(Number(v, where + "." + key));
     return out;
   }
-  int Axis(Table& t) {
-    const std::string axis = t.Choice("axis", "y", {"x", "y", "z"});
+  int Axis(Table& t, const char* key = "axis", const char* fallback = "y") {
+    const std::string axis = t.Choice(key, fallback, {"x", "y", "z"});
     return axis == "x" ? 0 : axis == "y" ? 1 : 2;
   }
 };
@@ -240,9 +240,42 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     f.body_b = body_of(t, "b", where, false);
     f.point = c.Vector(t, "point", where, true);
     f.axis = c.Axis(t);
-    f.force = c.Required(t, "force", where);
+    if (t.Has("second_axis")) {
+      f.axis2 = c.Axis(t, "second_axis");
+      if (f.axis2 == f.axis) t.Fail("second_axis", where + ".second_axis must differ from its axis");
+    }
+    // the limit F0 + mu |N|: a constant, a normal force's share, or both
+    const bool follows = t.Has("normal");
+    f.force = follows ? c.Optional(t, "force", where, 0.0) : c.Required(t, "force", where);
     f.velocity = c.Optional(t, "velocity", where, f.velocity);
+    f.stiffness = c.Optional(t, "stiffness", where, 0.0);
     if (!(f.force >= 0.0) || !(f.velocity > 0.0)) t.Fail("force", where + ": force must be >= 0 and velocity > 0");
+    if (!(f.stiffness >= 0.0)) t.Fail("stiffness", where + ".stiffness must be >= 0 (0: the regularised law)");
+    if (follows) {
+      f.coefficient = c.Required(t, "coefficient", where);
+      if (!(f.coefficient >= 0.0)) t.Fail("coefficient", where + ".coefficient must be >= 0");
+      const std::string source = t.String("normal");
+      auto named = [&](const auto& list) {
+        for (std::size_t i = 0; i < list.size(); ++i)
+          if (list[i].name == source) return static_cast<int>(i);
+        return -1;
+      };
+      f.normal.axis = c.Axis(t, "normal_axis", "z");
+      if (const int i = named(m.elements); i >= 0) {
+        f.normal = {ForceSource::kLinear, i, f.normal.axis};
+      } else if (const int s = named(m.stops); s >= 0) {
+        f.normal = {ForceSource::kStop, s, f.normal.axis};
+      } else if (const int b = named(m.bipolars); b >= 0) {
+        if (m.bipolars[static_cast<std::size_t>(b)].series())
+          t.Fail("normal", where + ".normal: bipolar '" + source + "' has a damper in series; name its spring instead");
+        f.normal = {ForceSource::kBipolar, b, f.normal.axis};
+      } else {
+        t.Fail("normal", where + ".normal: no element, bump stop or bipolar element named '" + source + "'");
+      }
+    } else if (t.Has("coefficient") || t.Has("normal_axis")) {
+      t.Fail(t.Has("coefficient") ? "coefficient" : "normal_axis",
+             where + ": a coefficient needs normal = \"element name\" (the force the limit follows)");
+    }
     t.Done();
     m.frictions.push_back(f);
   }

@@ -43,10 +43,22 @@ bool VehicleModel::IsValid(std::string* error) const {
     if (e.body < 0 || e.body >= n) return fail("external force '" + e.name + "' acts on an unknown body");
   for (const StaticLoad& l : loads)
     if (l.body < 0 || l.body >= n || !l.force.allFinite()) return fail("load '" + l.name + "' is malformed");
-  for (const FrictionElement& f : frictions)
+  for (const FrictionElement& f : frictions) {
     if (f.body_a < -1 || f.body_a >= n || f.body_b < 0 || f.body_b >= n || f.body_a == f.body_b || f.axis < 0 ||
-        f.axis > 2 || !(f.force >= 0.0) || !(f.velocity > 0.0))
-      return fail("friction element '" + f.name + "' is malformed (force >= 0, velocity > 0, known bodies)");
+        f.axis > 2 || f.axis2 < -1 || f.axis2 > 2 || f.axis2 == f.axis || !(f.force >= 0.0) || !(f.velocity > 0.0) ||
+        !(f.coefficient >= 0.0) || !(f.stiffness >= 0.0) || !std::isfinite(f.stiffness))
+      return fail("friction element '" + f.name +
+                  "' is malformed (force, coefficient, stiffness >= 0, velocity > 0, known bodies, distinct axes)");
+    const ForceSource& s = f.normal;
+    const std::size_t count = s.kind == ForceSource::kLinear ? elements.size()
+                              : s.kind == ForceSource::kStop ? stops.size()
+                                                             : bipolars.size();
+    if (s.kind != ForceSource::kNone &&
+        (s.index < 0 || static_cast<std::size_t>(s.index) >= count || s.axis < 0 || s.axis > 2 ||
+         (s.kind == ForceSource::kBipolar && bipolars[static_cast<std::size_t>(s.index)].series())))
+      return fail("friction element '" + f.name +
+                  "': its normal force is no linear element, bump stop or bipolar element without a series damper");
+  }
   if (Wheelsets().empty()) return fail("vehicle has no wheelset");
   return true;
 }
@@ -79,9 +91,17 @@ int VehicleModel::SeriesDampers() const {
       std::count_if(bipolars.begin(), bipolars.end(), [](const BipolarElement& e) { return e.series(); }));
 }
 
+int VehicleModel::FrictionSliders() const {
+  int n = 0;
+  for (const FrictionElement& f : frictions)
+    if (f.elastic()) n += f.Axes();
+  return n;
+}
+
 int VehicleModel::InternalStates() const {
-  return SeriesDampers() + 2 * static_cast<int>(std::count_if(bodies.begin(), bodies.end(),
-                                                              [](const BodyDef& b) { return b.twisting(); }));
+  return SeriesDampers() + FrictionSliders() +
+         2 * static_cast<int>(
+                 std::count_if(bodies.begin(), bodies.end(), [](const BodyDef& b) { return b.twisting(); }));
 }
 
 std::vector<int> VehicleModel::Wheelsets() const {

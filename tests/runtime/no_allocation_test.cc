@@ -136,7 +136,25 @@ struct Everything {
     series.force_of_rate = Curve{{-1.0, 0.0, 1.0}, {-2e4, 0.0, 2e4}, false};
     series.series_stiffness = 5e6;
     model.bipolars.push_back(series);
-    model.frictions.push_back({"friction damper", bogie, body, Eigen::Vector3d(9.5, -1.0, 0.9), 2, 2e3, 0.01, ""});
+    FrictionElement damper;
+    damper.name = "friction damper";
+    damper.body_a = bogie;
+    damper.body_b = body;
+    damper.point = Eigen::Vector3d(9.5, -1.0, 0.9);
+    damper.axis = 2;
+    damper.force = 2e3;
+    damper.velocity = 0.01;
+    model.frictions.push_back(damper);
+    // a friction wedge: elasto-plastic in a plane, its limit following the first element's vertical force
+    FrictionElement wedge = damper;
+    wedge.name = "wedge";
+    wedge.axis = 0;
+    wedge.axis2 = 2;
+    wedge.force = 0.0;
+    wedge.coefficient = 0.3;
+    wedge.normal = {ForceSource::kLinear, 0, 2};
+    wedge.stiffness = 1e7;
+    model.frictions.push_back(wedge);
     model.loads.push_back({"payload", body, Eigen::Vector3d(1.0, 0.2, 1.5), Eigen::Vector3d(0.0, 0.0, -5e3)});
     ExternalForce coupler;
     coupler.name = "front coupler";

@@ -133,6 +133,13 @@ TEST(VehicleFile, BadFilesAreRefusedWithTheLine) {
   EXPECT_NE(error(ws + "[[friction]]\na = \"track\"\nb = \"w\"\npoint = [0, 0, 0]\naxis = \"y\"\nforce = -3\n")
                 .find("force must be >= 0"),
             std::string::npos);
+  const std::string wedge = ws + "[[friction]]\na = \"track\"\nb = \"w\"\npoint = [0, 0, 0]\n";
+  EXPECT_NE(error(wedge + "normal = \"spring\"\ncoefficient = 0.3\n")
+                .find("no element, bump stop or bipolar element named 'spring'"),
+            std::string::npos);
+  EXPECT_NE(error(wedge + "force = 1\ncoefficient = 0.3\n").find("a coefficient needs normal"), std::string::npos);
+  EXPECT_NE(error(wedge + "force = 1\nsecond_axis = \"y\"\n").find("second_axis must differ"), std::string::npos);
+  EXPECT_NE(error(wedge + "force = 1\nstiffness = -1\n").find("stiffness must be >= 0"), std::string::npos);
 }
 
 TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
@@ -154,6 +161,35 @@ TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
   EXPECT_EQ(m.frictions[0].axis, 2);
   EXPECT_DOUBLE_EQ(m.frictions[0].force, 800.0);
   EXPECT_DOUBLE_EQ(m.frictions[0].velocity, 1e-3);
+  EXPECT_FALSE(m.frictions[0].elastic());
+  EXPECT_EQ(m.frictions[0].normal.kind, ForceSource::kNone);
+}
+
+TEST(VehicleFile, ReadsAFrictionWedgeFollowingItsSpring) {
+  // a friction element in the x-z plane whose limit is 0.35 times the
+  // vertical force of the element "column spring", elasto-plastic
+  const auto dir = std::filesystem::temp_directory_path() / ("flange_vehfile3_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "v.toml")
+      << "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
+         "[[friction]]\nname = \"wedge\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"x\"\n"
+         "second_axis = \"z\"\nnormal = \"column spring\"\nnormal_axis = \"y\"\ncoefficient = 0.35\n"
+         "stiffness = 2e7\n"
+         "[[element]]\nname = \"column spring\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\n"
+         "stiffness = [0, 1e6, 0]\n";
+  const VehicleModel m = ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
+  ASSERT_EQ(m.frictions.size(), 1u);
+  const FrictionElement& f = m.frictions[0];
+  EXPECT_EQ(f.axis, 0);
+  EXPECT_EQ(f.axis2, 2);
+  EXPECT_EQ(f.normal.kind, ForceSource::kLinear);
+  EXPECT_EQ(f.normal.index, 0);
+  EXPECT_EQ(f.normal.axis, 1);
+  EXPECT_DOUBLE_EQ(f.coefficient, 0.35);
+  EXPECT_DOUBLE_EQ(f.force, 0.0);
+  EXPECT_TRUE(f.elastic());
+  EXPECT_EQ(m.FrictionSliders(), 2);
+  EXPECT_DOUBLE_EQ(f.Limit(-1e4), 3500.0);
 }
 
 }  // namespace

@@ -78,18 +78,48 @@ struct BipolarElement {
 double StaticVerticalForce(const LinearElement& e);
 double StaticVerticalForce(const BipolarElement& e);
 
-// Regularised Coulomb friction (friction dampers) along one axis at a point:
-// force on b = -F0 tanh(v / v_reg), v the sliding velocity of b's point
-// relative to a's.
+// Another element whose force a friction element's limit follows: a
+// linear element's force component along `axis`, a bump stop's force, or
+// a bipolar element's tension (not one in series with a damper).
+struct ForceSource {
+  enum Kind { kNone, kLinear, kStop, kBipolar };
+  Kind kind = kNone;
+  int index = -1;  // into the model's list of that kind
+  int axis = 2;    // kLinear: 0 x, 1 y, 2 z
+};
+
+// Coulomb friction (friction dampers, friction wedges, friction-damped
+// axle guides, §1.1.7.2.1.1, §1.4.4.3) at a point, along one axis or in
+// the plane of two (the limit then bounds the resultant). Its limit is
+// F_lim = F0 + mu |N|, N the force of another element (none: F0 alone).
+// Two laws:
+// - regularised (stiffness 0): force on b = -F_lim tanh(|v| / v_reg) v / |v|,
+//   v the sliding velocity of b's point relative to a's;
+// - elasto-plastic, Dahl's model with exponent 1 (stiffness k > 0): a
+//   slider state z (m, one per axis); the element carries F = k (d - z),
+//   d the displacement of b's point relative to a's, the force on b is -F,
+//   and z' = |v| F / F_lim, so F' = k (v - |v| F / F_lim): |F| stays below
+//   F_lim, a static load P < F_lim holds (sticks) at d = -(F_lim / k)
+//   ln(1 - P / F_lim), and above the limit the element slides at F_lim.
 struct FrictionElement {
   std::string name;
   int body_a = -1, body_b = 0;
   Eigen::Vector3d point{0, 0, 0};
   int axis = 1;            // 0 x, 1 y, 2 z
+  int axis2 = -1;          // a second axis (friction in a plane), -1: none
   double force = 0;        // F0 (N)
-  double velocity = 1e-3;  // v_reg (m/s)
+  double velocity = 1e-3;  // v_reg (m/s), regularised law
+  double coefficient = 0;  // mu (1) on the source's force
+  ForceSource normal;      // the limit's normal force (kNone: F0 alone)
+  double stiffness = 0;    // k (N/m); > 0: the elasto-plastic law with its slider states
   std::string stage;
-  double At(double v) const;  // signed force on b
+  // the smallest limit the elasto-plastic law divides by (N): an unloaded
+  // element's slider follows it at once
+  static constexpr double kMinLimit = 1.0;
+  int Axes() const { return axis2 >= 0 ? 2 : 1; }
+  bool elastic() const { return stiffness > 0.0; }
+  double Limit(double normal_force) const { return force + coefficient * std::abs(normal_force); }
+  double At(double v) const;  // regularised, one axis, F0 alone: signed force on b
 };
 
 // A dead load on a body, constant in the body's axes (N): what a body not

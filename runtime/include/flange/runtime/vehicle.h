@@ -57,6 +57,7 @@ struct ElementState {
   double series_force = 0;                               // bipolar in series: its spring's force k_s (e - e_d) (N)
   double damper_force = 0;                               // and its damper's g(e_d') (N), the same in the state equation
   bool contact = false;                                  // bump stop beyond its clearance
+  double limit = 0;                                      // friction element: its limit F0 + mu |N| (N)
 };
 // Every force element's state, in the model's order of each kind.
 struct ElementStates {

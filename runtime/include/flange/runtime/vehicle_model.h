@@ -70,7 +70,8 @@ struct VehicleModel {
   // two per twisting wheelset (axle twist and its rate) in the order of bodies
   int StateSize() const { return 12 * static_cast<int>(bodies.size()) + InternalStates(); }
   int InternalStates() const;
-  int SeriesDampers() const;  // bipolar elements with a series stiffness
+  int SeriesDampers() const;    // bipolar elements with a series stiffness
+  int FrictionSliders() const;  // the elasto-plastic friction elements' slider states (one per axis)
   std::vector<int> Wheelsets() const;
 };
 
