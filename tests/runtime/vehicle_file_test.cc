@@ -142,17 +142,22 @@ TEST(VehicleFile, BadFilesAreRefusedWithTheLine) {
   EXPECT_NE(error(wedge + "force = 1\nstiffness = -1\n").find("stiffness must be >= 0"), std::string::npos);
 }
 
-TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
+// the model of a vehicle file holding `text`
+VehicleModel FromText(const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / ("flange_vehfile2_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "v.toml")
-      << "[parameters]\nk = 2e6\n"
-         "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
-         "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n"
-         "stiffness = \"k\"\nrate = [-1, 0, 1]\nrate_force = [-300, 0, 100]\npreload = 50\n"
-         "[[friction]]\nname = \"lenoir\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"z\"\nforce = "
-         "800\n";
-  const VehicleModel m = ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
+  std::ofstream(dir / "v.toml") << text;
+  return ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
+}
+
+TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
+  const VehicleModel m = FromText(
+      "[parameters]\nk = 2e6\n"
+      "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
+      "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n"
+      "stiffness = \"k\"\nrate = [-1, 0, 1]\nrate_force = [-300, 0, 100]\npreload = 50\n"
+      "[[friction]]\nname = \"lenoir\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"z\"\nforce = "
+      "800\n");
   ASSERT_EQ(m.bipolars.size(), 1u);
   EXPECT_DOUBLE_EQ(m.bipolars[0].force_of_extension.At(1e-3), 2e3);
   EXPECT_DOUBLE_EQ(m.bipolars[0].force_of_rate.At(-0.5), -150.0);
@@ -168,16 +173,13 @@ TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
 TEST(VehicleFile, ReadsAFrictionWedgeFollowingItsSpring) {
   // a friction element in the x-z plane whose limit is 0.35 times the
   // vertical force of the element "column spring", elasto-plastic
-  const auto dir = std::filesystem::temp_directory_path() / ("flange_vehfile3_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "v.toml")
-      << "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
-         "[[friction]]\nname = \"wedge\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"x\"\n"
-         "second_axis = \"z\"\nnormal = \"column spring\"\nnormal_axis = \"y\"\ncoefficient = 0.35\n"
-         "stiffness = 2e7\n"
-         "[[element]]\nname = \"column spring\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\n"
-         "stiffness = [0, 1e6, 0]\n";
-  const VehicleModel m = ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
+  const VehicleModel m = FromText(
+      "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
+      "[[friction]]\nname = \"wedge\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\naxis = \"x\"\n"
+      "second_axis = \"z\"\nnormal = \"column spring\"\nnormal_axis = \"y\"\ncoefficient = 0.35\n"
+      "stiffness = 2e7\n"
+      "[[element]]\nname = \"column spring\"\na = \"track\"\nb = \"w\"\npoint = [0, 0.5, 0.46]\n"
+      "stiffness = [0, 1e6, 0]\n");
   ASSERT_EQ(m.frictions.size(), 1u);
   const FrictionElement& f = m.frictions[0];
   EXPECT_EQ(f.axis, 0);
