@@ -73,6 +73,17 @@ double FrictionElement::At(double v) const { return -force * std::tanh(v / veloc
 
 double StaticVerticalForce(const LinearElement& e) { return e.preload.z(); }
 
+bool LinearElement::general() const {
+  if (coupled || (rotational_damping.array() != 0.0).any()) return true;
+  for (const Curve& c : characteristic)
+    if (!c.empty()) return true;
+  return false;
+}
+
+bool LinearElement::carries_vertically() const {
+  return (coupled ? stiffness_matrix(2, 2) : stiffness.z()) > 0.0 || !characteristic[2].empty();
+}
+
 // the force on b is -tension along the line from a's point to b's
 double StaticVerticalForce(const BipolarElement& e) { return -e.preload * (e.point_b - e.point_a).normalized().z(); }
 

@@ -440,9 +440,39 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     r.rate = vb - va;
     return r;
   };
-  // a linear element's force on b in its frame
-  auto linear_force = [&](const LinearElement& e, const Relative& r) {
-    return Vec3(e.preload - e.stiffness.cwiseProduct(r.d) - e.damping.cwiseProduct(r.rate));
+  // body i's rotation rates relative to the frame at o (a wheelset's pitch
+  // is its spin, which its axle boxes do not share)
+  auto rotation_rate = [&](int i, const FrameOffset& o) -> Vec3 {
+    if (i < 0) return Vec3(0.0, 0.0, 0.0);
+    const double pitch =
+        model_.bodies[static_cast<std::size_t>(i)].wheelset ? 0.0 : x[StateLayout::Index(i, Coordinate::kPitch, true)];
+    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll, true)], pitch,
+                x[StateLayout::Index(i, Coordinate::kYaw, true)]) -
+           v * Vec3(o.roll_rate, o.pitch_rate, o.yaw_rate);
+  };
+  // a linear element's force and moment on b in its frame: the diagonal
+  // law, or as a general bushing (force_elements.h)
+  auto linear_wrench = [&](const LinearElement& e, const Relative& r, Vec3* f, Vec3* m) {
+    const Vec3 theta = rotation(e.body_b, r.ob) - rotation(e.body_a, r.oa);
+    if (!e.general()) {
+      *f = e.preload - e.stiffness.cwiseProduct(r.d) - e.damping.cwiseProduct(r.rate);
+      *m = -e.rotational.cwiseProduct(theta);
+      return;
+    }
+    const Vec3 omega = rotation_rate(e.body_b, r.ob) - rotation_rate(e.body_a, r.oa);
+    Eigen::Matrix<double, 6, 1> q, rate, w;
+    q << r.d, theta;
+    rate << r.rate, omega;
+    if (e.coupled) {
+      w = -(e.stiffness_matrix * q + e.damping_matrix * rate);
+    } else {
+      w << -e.stiffness.cwiseProduct(r.d) - e.damping.cwiseProduct(r.rate),
+          -e.rotational.cwiseProduct(theta) - e.rotational_damping.cwiseProduct(omega);
+    }
+    for (Eigen::Index j = 0; j < 6; ++j)
+      if (const Curve& c = e.characteristic[static_cast<std::size_t>(j)]; !c.empty()) w(j) -= c.At(q(j));
+    *f = e.preload + w.head<3>();
+    *m = w.tail<3>();
   };
   // a bipolar element's line: along the line through its points, in the
   // frame at their midpoint
@@ -469,8 +499,8 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   for (std::size_t k = 0; k < model_.elements.size(); ++k) {
     const LinearElement& e = model_.elements[k];
     const Relative r = relative(e.body_a, e.body_b, e.point);
-    const Vec3 f = linear_force(e, r);
-    const Vec3 m = -e.rotational.cwiseProduct(rotation(e.body_b, r.ob) - rotation(e.body_a, r.oa));
+    Vec3 f, m;
+    linear_wrench(e, r, &f, &m);
     apply(e.body_b, e.point, r.ob, f, m);
     apply(e.body_a, e.point, r.oa, -f, -m);
     if (elements != nullptr) {
@@ -511,7 +541,9 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     switch (s.kind) {
       case ForceSource::kLinear: {
         const LinearElement& e = model_.elements[i];
-        return linear_force(e, relative(e.body_a, e.body_b, e.point))(s.axis);
+        Vec3 f, m;
+        linear_wrench(e, relative(e.body_a, e.body_b, e.point), &f, &m);
+        return f(s.axis);
       }
       case ForceSource::kStop: {
         const BumpStop& b = model_.stops[i];

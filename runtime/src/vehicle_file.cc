@@ -84,6 +84,25 @@ struct Context {
     for (const toml::node& v : *a) out.push_back(Number(v, where + "." + key));
     return out;
   }
+  // rows of `width` numbers or expressions (absent: none)
+  std::vector<std::vector<double>> Rows(Table& t, const char* key, const std::string& where, std::size_t width) {
+    std::vector<std::vector<double>> out;
+    const toml::node* n = t.Node(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    const std::string what = where + "." + key;
+    if (!a) throw InputError(file, t.Where(key), what + " must be an array of rows of " + std::to_string(width));
+    for (const toml::node& row : *a) {
+      const toml::array* r = row.as_array();
+      if (!r || r->size() != width)
+        throw InputError(file, AtLine(row.source().begin.line),
+                         what + ": every row must hold " + std::to_string(width) + " values");
+      std::vector<double> numbers;
+      for (const toml::node& v : *r) numbers.push_back(Number(v, what));
+      out.push_back(numbers);
+    }
+    return out;
+  }
   int Axis(Table& t, const char* key = "axis", const char* fallback = "y") {
     const std::string axis = t.Choice(key, fallback, {"x", "y", "z"});
     return axis == "x" ? 0 : axis == "y" ? 1 : 2;
@@ -176,8 +195,42 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     e.stiffness = c.Vector(t, "stiffness", where, false);
     e.damping = c.Vector(t, "damping", where, false);
     e.rotational = c.Vector(t, "rotational", where, false);
-    if ((e.stiffness.array() < 0.0).any() || (e.damping.array() < 0.0).any() || (e.rotational.array() < 0.0).any())
+    e.rotational_damping = c.Vector(t, "rotational_damping", where, false);
+    if ((e.stiffness.array() < 0.0).any() || (e.damping.array() < 0.0).any() || (e.rotational.array() < 0.0).any() ||
+        (e.rotational_damping.array() < 0.0).any())
       t.Fail("stiffness", where + ": stiffness and damping must be >= 0");
+    // a general bushing: full matrices on (dx, dy, dz, rx, ry, rz)
+    for (const auto& [key, matrix] :
+         {std::pair{"stiffness_matrix", &e.stiffness_matrix}, std::pair{"damping_matrix", &e.damping_matrix}}) {
+      const std::vector<std::vector<double>> rows = c.Rows(t, key, where, 6);
+      if (rows.empty()) continue;
+      if (rows.size() != 6) t.Fail(key, where + "." + key + " must have 6 rows of 6 values");
+      for (std::size_t i = 0; i < 6; ++i)
+        for (std::size_t j = 0; j < 6; ++j)
+          (*matrix)(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
+      e.coupled = true;
+    }
+    if (e.coupled && (t.Has("stiffness") || t.Has("damping") || t.Has("rotational") || t.Has("rotational_damping")))
+      t.Fail("stiffness_matrix", where +
+                                     ": give stiffness_matrix / damping_matrix or stiffness, damping, rotational and "
+                                     "rotational_damping, not both");
+    // nonlinear characteristics per direction, rows of [deflection, force]
+    const char* const directions[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    for (std::size_t j = 0; j < 6; ++j) {
+      const std::string key = std::string("characteristic_") + directions[j];
+      const std::vector<std::vector<double>> rows = c.Rows(t, key.c_str(), where, 2);
+      if (rows.empty() && !t.Has(key)) continue;
+      Curve& k = e.characteristic[j];
+      for (const std::vector<double>& r : rows) {
+        k.x.push_back(r[0]);
+        k.y.push_back(r[1]);
+      }
+      std::string bad;
+      if (!k.IsValid(&bad) || k.x.size() < 2)
+        t.Fail(key, where + "." + key + ": " + (bad.empty() ? "needs two rows or more" : bad));
+      if (std::abs(k.At(0.0)) > 1e-9 * std::max(std::abs(k.y.front()), std::abs(k.y.back())))
+        t.Fail(key, where + "." + key + " must pass through 0 at 0 (the preload carries the static force)");
+    }
     t.Done();
     m.elements.push_back(e);
   }

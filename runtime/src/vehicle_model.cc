@@ -21,9 +21,27 @@ bool VehicleModel::IsValid(std::string* error) const {
   for (const BodyDef& b : bodies)
     if (!(b.mass > 0.0 && b.ixx > 0.0 && b.iyy > 0.0 && b.izz > 0.0))
       return fail("body '" + b.name + "': mass and inertias must be positive");
-  for (const LinearElement& e : elements)
+  for (const LinearElement& e : elements) {
     if (e.body_a < -1 || e.body_a >= n || e.body_b < 0 || e.body_b >= n || e.body_a == e.body_b)
       return fail("element '" + e.name + "' joins unknown bodies");
+    if (e.coupled && ((e.stiffness.array() != 0.0).any() || (e.damping.array() != 0.0).any() ||
+                      (e.rotational.array() != 0.0).any() || (e.rotational_damping.array() != 0.0).any()))
+      return fail("element '" + e.name + "': give its stiffness and damping matrices or the diagonal terms, not both");
+    if (!e.stiffness_matrix.allFinite() || !e.damping_matrix.allFinite() || !e.rotational_damping.allFinite() ||
+        (e.rotational_damping.array() < 0.0).any())
+      return fail("element '" + e.name + "': its matrices must be finite and its rotational damping >= 0");
+    for (std::size_t j = 0; j < e.characteristic.size(); ++j) {
+      const Curve& c = e.characteristic[j];
+      if (c.empty()) continue;
+      std::string why;
+      if (!c.IsValid(&why)) return fail("element '" + e.name + "': characteristic " + std::to_string(j) + ": " + why);
+      double scale = 0.0;
+      for (double y : c.y) scale = std::max(scale, std::abs(y));
+      if (std::abs(c.At(0.0)) > 1e-9 * std::max(scale, 1.0))
+        return fail("element '" + e.name + "': its characteristic " + std::to_string(j) +
+                    " must pass through 0 at 0 (the preload carries the static force)");
+    }
+  }
   for (const BumpStop& s : stops)
     if (s.body_a < -1 || s.body_a >= n || s.body_b < 0 || s.body_b >= n || s.axis < 0 || s.axis > 2 ||
         s.displacement.size() != s.force.size())
@@ -115,7 +133,7 @@ void ComputePreloads(VehicleModel* m) {
   // unknowns: vertical preload (force on b) of every element with vertical stiffness
   std::vector<int> idx;
   for (int e = 0; e < static_cast<int>(m->elements.size()); ++e)
-    if (m->elements[static_cast<std::size_t>(e)].stiffness.z() > 0.0) idx.push_back(e);
+    if (m->elements[static_cast<std::size_t>(e)].carries_vertically()) idx.push_back(e);
   std::vector<int> carried;
   for (int i = 0; i < static_cast<int>(m->bodies.size()); ++i)
     if (!m->bodies[static_cast<std::size_t>(i)].wheelset) carried.push_back(i);

@@ -170,6 +170,50 @@ TEST(VehicleFile, ReadsBipolarAndFrictionElements) {
   EXPECT_EQ(m.frictions[0].normal.kind, ForceSource::kNone);
 }
 
+TEST(VehicleFile, ReadsAGeneralBushing) {
+  // a 6 x 6 stiffness (with an expression and a coupling), a lateral
+  // clearance characteristic and rotational damping; refused: the matrix
+  // with the diagonal keys, a matrix of 5 rows, a characteristic off 0 at 0
+  const std::string head =
+      "[parameters]\nk = 2e6\n"
+      "[[body]]\nname = \"w\"\nmass = 1813\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\nwheelset = true\n"
+      "[[element]]\nname = \"bush\"\na = \"track\"\nb = \"w\"\npoint = [0, 0, 0.46]\n";
+  std::string matrix = "stiffness_matrix = [";
+  for (int i = 0; i < 6; ++i) {
+    matrix += "[";
+    for (int j = 0; j < 6; ++j)
+      matrix += std::string(i == j                                     ? "\"k\""
+                            : (i == 0 && j == 4) || (i == 4 && j == 0) ? "3e4"
+                                                                       : "0") +
+                (j < 5 ? ", " : "]");
+    matrix += i < 5 ? ", " : "]\n";
+  }
+  const VehicleModel m = FromText(head + matrix);
+  ASSERT_EQ(m.elements.size(), 1u);
+  EXPECT_TRUE(m.elements[0].coupled);
+  EXPECT_DOUBLE_EQ(m.elements[0].stiffness_matrix(2, 2), 2e6);
+  EXPECT_DOUBLE_EQ(m.elements[0].stiffness_matrix(4, 0), 3e4);
+  const VehicleModel c = FromText(head +
+                                  "stiffness = [1e6, 0, 1e6]\nrotational_damping = [0, 0, 4e3]\n"
+                                  "characteristic_y = [[-0.03, -2e4], [-0.01, 0], [0.01, 0], [0.03, 2e4]]\n");
+  EXPECT_FALSE(c.elements[0].coupled);
+  EXPECT_DOUBLE_EQ(c.elements[0].rotational_damping.z(), 4e3);
+  EXPECT_DOUBLE_EQ(c.elements[0].characteristic[1].At(0.02), 1e4);
+  EXPECT_TRUE(c.elements[0].characteristic[0].empty());
+  auto error = [&](const std::string& text) -> std::string {
+    try {
+      FromText(head + text);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error(matrix + "stiffness = [1, 1, 1]\n").find("not both"), std::string::npos);
+  EXPECT_NE(error("damping_matrix = [[0, 0, 0, 0, 0, 0]]\n").find("must have 6 rows of 6 values"), std::string::npos);
+  EXPECT_NE(error("characteristic_x = [[-1, 0], [1, 2]]\n").find("must pass through 0 at 0"), std::string::npos);
+  EXPECT_NE(error("characteristic_rz = [[0, 0, 1]]\n").find("every row must hold 2 values"), std::string::npos);
+}
+
 TEST(VehicleFile, ReadsAFrictionWedgeFollowingItsSpring) {
   // a friction element in the x-z plane whose limit is 0.35 times the
   // vertical force of the element "column spring", elasto-plastic

@@ -10,33 +10,20 @@
 
 #include "flange/runtime/integrator.h"
 #include "flange/runtime/vehicle.h"
+#include "runtime/block_model.h"
 #include "runtime/runtime_table.h"
 
 namespace flange::runtime {
 namespace {
 
 constexpr double kMass = 1000.0, kMu = 0.3, kStiffness = 1e6;  // kg, 1, N/m
-constexpr int kBlock = 1;
+using testing::kBlock;
 
 // a wheelset at rest (every model has one) and the block on its spring,
 // pushed along x by `push` (N against s), with a damper c (N s/m) along x
 VehicleModel Block(const Curve& push, double damping_x) {
-  VehicleModel m;
-  m.name = "friction block";
-  m.speed = 0.0;
-  BodyDef w;
-  w.name = "wheelset";
-  w.mass = 1813.0;
-  w.ixx = w.izz = 1120.0;
-  w.iyy = 112.0;
-  w.position = Eigen::Vector3d(0.0, 0.0, 0.46);
-  w.wheelset = true;
-  BodyDef b;
-  b.name = "block";
-  b.mass = kMass;
-  b.ixx = b.iyy = b.izz = 100.0;
-  b.position = Eigen::Vector3d(5.0, 0.0, 1.0);
-  m.bodies = {w, b};
+  VehicleModel m = testing::WheelsetAndBlock(kMass);
+  const BodyDef& b = m.bodies[kBlock];
   LinearElement spring;
   spring.name = "spring";
   spring.body_b = kBlock;

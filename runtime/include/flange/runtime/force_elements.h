@@ -4,6 +4,7 @@
 // reference; points are in the vehicle frame (x ahead, y left, z above rail
 // top, m); forces act on b, and their reaction on a.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,15 +31,33 @@ struct Curve {
 // is the track-following reference. Force on b: preload - K d - C d', with
 // d the displacement of b's material point relative to a's (track axes);
 // rotational stiffness on the relative rotation.
+//
+// As a general bushing (§1.1.5) it may also have, on the generalised
+// deflection q = (dx, dy, dz, rx, ry, rz) of b relative to a (m, rad) and
+// its rate q': full 6x6 stiffness and damping matrices instead of the
+// diagonal ones (coupled: (f, m) = (preload, 0) - K q - C q'), rotational
+// damping, and nonlinear characteristics per direction added to the
+// linear terms (force in N or moment in N m against q_j, through 0 at 0:
+// a clearance is a flat part, a bilinear spring two slopes).
 struct LinearElement {
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
   std::string name;
   int body_a = -1, body_b = 0;
-  Eigen::Vector3d point{0, 0, 0};       // vehicle frame (m)
-  Eigen::Vector3d stiffness{0, 0, 0};   // N/m along x, y, z
-  Eigen::Vector3d damping{0, 0, 0};     // N s/m
-  Eigen::Vector3d rotational{0, 0, 0};  // N m/rad about x, y, z
-  Eigen::Vector3d preload{0, 0, 0};     // N on b at the nominal position (see ComputePreloads)
+  Eigen::Vector3d point{0, 0, 0};               // vehicle frame (m)
+  Eigen::Vector3d stiffness{0, 0, 0};           // N/m along x, y, z
+  Eigen::Vector3d damping{0, 0, 0};             // N s/m
+  Eigen::Vector3d rotational{0, 0, 0};          // N m/rad about x, y, z
+  Eigen::Vector3d rotational_damping{0, 0, 0};  // N m s/rad about x, y, z
+  bool coupled = false;                         // the matrices below replace the four vectors above
+  Matrix6 stiffness_matrix = Matrix6::Zero();   // N/m, N/rad, N m/m, N m/rad
+  Matrix6 damping_matrix = Matrix6::Zero();     // the same per m/s and rad/s
+  std::array<Curve, 6> characteristic;          // per direction of q (empty: none)
+  Eigen::Vector3d preload{0, 0, 0};             // N on b at the nominal position (see ComputePreloads)
   std::string stage;  // suspension stage for the dynamic factors, e.g. "primary", "secondary" (may be empty)
+  // beyond the diagonal translational law and rotational stiffness
+  bool general() const;
+  // stiff vertically: it takes a share of the preloads
+  bool carries_vertically() const;
 };
 
 // Bump stop along one axis with a clearance and a symmetric force curve
