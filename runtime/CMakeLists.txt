@@ -33,7 +33,8 @@ add_library(flange_runtime
   src/sensor.cc
   src/rail_stiffness.cc
   src/rail_friction.cc
-  src/wheelset_tables.cc)
+  src/wheelset_tables.cc
+  src/rail_tables.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)

@@ -47,7 +47,7 @@ flange_add_test(scenario_test
   SOURCES runtime/scenario_test.cc
   LIBS flange::run_app flange::runtime flange::contact)
 flange_add_test(vehicle_test
-  SOURCES runtime/vehicle_test.cc runtime/vehicle_track_test.cc runtime/vehicle_tables_test.cc runtime/vehicle_friction_test.cc runtime/vehicle_bushing_test.cc runtime/vehicle_model_test.cc runtime/vehicle_file_test.cc runtime/element_outputs_test.cc
+  SOURCES runtime/vehicle_test.cc runtime/vehicle_track_test.cc runtime/vehicle_tables_test.cc runtime/vehicle_friction_test.cc runtime/vehicle_bushing_test.cc runtime/vehicle_rails_test.cc runtime/vehicle_model_test.cc runtime/vehicle_file_test.cc runtime/element_outputs_test.cc
   LIBS flange::runtime flange::contact)
 
 flange_add_test(no_allocation_test

@@ -62,7 +62,8 @@ void ContactOptions::Add(CLI::App* app, bool wheels_positional_ok) {
       ->check(Within(0.001, 100.0));
 }
 
-contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> wheel_override) const {
+contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> wheel_override,
+                                             const std::string& rail_override) const {
   contact::WheelsetSetup s;
   auto pick = [](const std::string& specific, const std::string& both) { return specific.empty() ? both : specific; };
   if (wheel_override) {
@@ -74,7 +75,8 @@ contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> whee
     s.left.wheel = LoadProfileArg(lw, ProfileKind::kWheel);
     s.right.wheel = rw == lw ? s.left.wheel : LoadProfileArg(rw, ProfileKind::kWheel);
   }
-  const std::string lr = pick(left_rail_, rail_), rr = pick(right_rail_, rail_);
+  const std::string lr = rail_override.empty() ? pick(left_rail_, rail_) : rail_override;
+  const std::string rr = rail_override.empty() ? pick(right_rail_, rail_) : rail_override;
   s.left.rail = LoadProfileArg(lr, ProfileKind::kRail);
   s.right.rail = rr == lr ? s.left.rail : LoadProfileArg(rr, ProfileKind::kRail);
   const double inc = ParseAngle(inclination_, "--inclination");

@@ -18,8 +18,10 @@ class ContactOptions {
   // Adds the options to `app`. require_wheel: --wheel/--left-wheel/... needed.
   void Add(CLI::App* app, bool wheels_positional_ok = false);
   bool HasProfiles() const { return !wheel_.empty() || !left_wheel_.empty() || !right_wheel_.empty(); }
-  // Builds the set-up; wheel_override replaces both wheels (fleet use).
-  contact::WheelsetSetup Setup(std::shared_ptr<const Profile> wheel_override = nullptr) const;
+  // Builds the set-up; wheel_override replaces both wheels (fleet use),
+  // rail_override both rails (a profile argument: a file or standard name).
+  contact::WheelsetSetup Setup(std::shared_ptr<const Profile> wheel_override = nullptr,
+                               const std::string& rail_override = "") const;
   contact::ContactCriteria Criteria() const;
   // One line describing the set-up for summaries.
   std::string Describe(const contact::WheelsetSetup& s) const;

@@ -1,11 +1,18 @@
 #include "contact_table_command.h"
 
 #include <unistd.h>
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "cli_common.h"
+#include "flange/formats/atomic_file.h"
+#include "flange/formats/text_fields.h"
 
 namespace flange::cli {
 
@@ -29,11 +36,47 @@ ContactTableCommand::ContactTableCommand(CLI::App& parent) {
   app_->add_option("--dalpha-count", grid_.dalpha_count, "number of roll values (odd)")
       ->capture_default_str()
       ->check(Within(1.0, 1001.0));
-  app_->add_option("-o,--out", out_, "output HDF5 file")->required();
+  app_->add_option("--rail-at", rail_at_,
+                   "S:PROFILE, repeated: both rails' profile from S m along the track on (rail profiles changing "
+                   "along the track; -o is then the rail-tables file, .toml, with a table per profile beside it)");
+  app_->add_option("--left-rail-at", left_rail_at_, "S:PROFILE, repeated: the left rail's alone");
+  app_->add_option("--right-rail-at", right_rail_at_, "S:PROFILE, repeated: the right rail's alone");
+  app_->add_option("-o,--out", out_, "output HDF5 file (with --rail-at: the rail-tables file)")->required();
   app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
 }
 
+namespace {
+
+struct RailStation {
+  double s = 0;
+  std::string profile;
+};
+
+// "S:PROFILE" stations in the order given, s increasing
+std::vector<RailStation> ParseStations(const std::vector<std::string>& items, const char* option) {
+  std::vector<RailStation> out;
+  for (const std::string& item : items) {
+    const std::size_t colon = item.find(':');
+    RailStation st;
+    char* end = nullptr;
+    const std::string number = colon == std::string::npos ? "" : item.substr(0, colon);
+    st.s = std::strtod(number.c_str(), &end);
+    if (number.empty() || end != number.c_str() + number.size() || !std::isfinite(st.s) || colon + 1 >= item.size())
+      throw std::invalid_argument(std::string(option) + ": expected S:PROFILE (metres, a profile file or name), got '" +
+                                  item + "'");
+    st.profile = item.substr(colon + 1);
+    if (!out.empty() && !(st.s > out.back().s))
+      throw std::invalid_argument(std::string(option) + ": the stations must follow each other along the track (" +
+                                  item + " after " + FormatNumber(out.back().s) + " m)");
+    out.push_back(st);
+  }
+  return out;
+}
+
+}  // namespace
+
 int ContactTableCommand::Run() {
+  if (!rail_at_.empty() || !left_rail_at_.empty() || !right_rail_at_.empty()) return RunRailTables();
   const contact::WheelsetSetup setup = geometry_.Setup();
   const auto t0 = std::chrono::steady_clock::now();
   int last = -1;
@@ -62,6 +105,59 @@ int ContactTableCommand::Run() {
     else std::cout << "one-point contact over the grid (dalpha = 0)\n";
   }
   std::cout << "  -> " << out_ << "\n";
+  return kExitOk;
+}
+
+// A table per distinct rail profile (the wheels and wheelset of the other
+// options, that rail on both sides) and the rail-tables file listing each
+// rail's stations (runtime/rail_tables.h), all written beside, then renamed.
+int ContactTableCommand::RunRailTables() {
+  const std::vector<RailStation> both = ParseStations(rail_at_, "--rail-at");
+  std::array<std::vector<RailStation>, 2> side = {ParseStations(left_rail_at_, "--left-rail-at"),
+                                                  ParseStations(right_rail_at_, "--right-rail-at")};
+  for (std::vector<RailStation>& st : side)
+    if (st.empty()) st = both;
+  for (std::size_t k = 0; k < 2; ++k)
+    if (side[k].empty())
+      throw std::invalid_argument(std::string("no station for the ") + (k == 0 ? "left" : "right") +
+                                  " rail: give --rail-at or --" + (k == 0 ? "left" : "right") + "-rail-at");
+  const std::filesystem::path out(out_);
+  if (out.extension() != ".toml")
+    throw std::invalid_argument("-o " + out_ + ": with --rail-at the output is the rail-tables file, name.toml");
+  std::vector<std::string> profiles;
+  for (const std::vector<RailStation>& st : side)
+    for (const RailStation& r : st)
+      if (std::find(profiles.begin(), profiles.end(), r.profile) == profiles.end()) profiles.push_back(r.profile);
+  auto table_name = [&](const std::string& profile) {
+    const std::size_t i =
+        static_cast<std::size_t>(std::find(profiles.begin(), profiles.end(), profile) - profiles.begin());
+    return out.stem().string() + "_" + std::to_string(i + 1) + ".h5";
+  };
+  std::vector<std::filesystem::path> tables;
+  for (const std::string& profile : profiles) tables.push_back(out.parent_path() / table_name(profile));
+  std::vector<std::filesystem::path> outputs = tables;
+  outputs.push_back(out);
+  CheckOutputPaths(outputs, {});
+  std::string text = "# rail profiles along the track: flange " + std::string(FLANGE_VERSION) +
+                     " contact-table --rail-at (tables relative to this file)\n";
+  for (std::size_t k = 0; k < 2; ++k)
+    for (const RailStation& r : side[k])
+      text += std::string("[[") + (k == 0 ? "left" : "right") + "]]\ns = " + FormatNumber(r.s, 17) + "\ntable = \"" +
+              table_name(r.profile) + "\"  # " + r.profile + "\n";
+  for (std::size_t i = 0; i < profiles.size(); ++i) {
+    const contact::WheelsetSetup setup = geometry_.Setup(nullptr, profiles[i]);
+    const auto t0 = std::chrono::steady_clock::now();
+    ContactTableData table = contact::BuildContactTable(setup, geometry_.Criteria(), grid_);
+    table.created_by = std::string("flange ") + FLANGE_VERSION + " contact-table --rail-at";
+    WriteAtomically(tables[i], [&](const std::filesystem::path& tmp) { WriteContactTable(tmp, table); });
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!quiet_)
+      std::cerr << "rail table " << i + 1 << " of " << profiles.size() << ": " << profiles[i] << " in " << Fmt(secs, 2)
+                << " s\n";
+    std::cout << "  " << geometry_.Describe(setup) << " -> " << tables[i].string() << "\n";
+  }
+  WriteTextAtomically(out, text);
+  std::cout << "  " << side[0].size() << " left and " << side[1].size() << " right stations -> " << out_ << "\n";
   return kExitOk;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "contact_options.h"
 #include "flange/contact/table.h"
@@ -18,8 +19,11 @@ class ContactTableCommand {
   CLI::App* app_{};
   ContactOptions geometry_;
   contact::TableGrid grid_;
+  // rail profiles along the track: "S:PROFILE" stations, both rails or one
+  std::vector<std::string> rail_at_, left_rail_at_, right_rail_at_;
   std::string out_;
   bool quiet_{false};
+  int RunRailTables();
 };
 
 }  // namespace flange::cli

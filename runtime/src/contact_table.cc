@@ -74,6 +74,25 @@ std::size_t RowNearestZero(const ContactTableSide& s) {
 ContactTable::ContactTable(ContactTableData data, double jump_limit_m)
     : data_(std::move(data)), jump_limit_m_(jump_limit_m) {}
 
+namespace {
+ContactCandidate BlendCandidates(const ContactCandidate& a, const ContactCandidate& b, double w) {
+  if (!a.valid) return b;
+  if (!b.valid) return a;
+  ContactCandidate out;
+  out.valid = true;
+  for (std::size_t f = 0; f < out.value.size(); ++f) out.value[f] = (1.0 - w) * a.value[f] + w * b.value[f];
+  return out;
+}
+}  // namespace
+
+ContactLookup BlendLookups(const ContactLookup& a, const ContactLookup& b, double w) {
+  ContactLookup out;
+  out.tread = BlendCandidates(a.tread, b.tread, w);
+  out.flange = BlendCandidates(a.flange, b.flange, w);
+  out.clamped = a.clamped || b.clamped;
+  return out;
+}
+
 ContactLookup ContactTable::Lookup(WheelSide side, double dy_m, double dalpha_rad) const {
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
   ContactLookup out;

@@ -173,6 +173,12 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   if (!s.track_file.empty()) covers(in.geometry.start(), in.geometry.end(), "the track", s.track_file.string());
   if (s.inline_curve) covers(in.geometry.start(), in.geometry.end(), "the inline curve", s.file.string());
   if (!s.rail_stiffness_file.empty()) in.stiffness = ReadRailStiffnessFile(s.rail_stiffness_file);
+  if (!s.rail_tables.empty()) {
+    if (!s.wheelset_tables.empty())
+      throw InputError(s.file.string(), "track.rail_tables",
+                       "rail profiles along the track are for the run's one table: not with contact.wheelset_tables");
+    in.rail_tables = RailTables::Read(s.rail_tables, s.jump_limit);
+  }
   if (!s.friction_file.empty())
     in.friction =
         ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);

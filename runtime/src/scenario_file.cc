@@ -148,6 +148,7 @@ void ReadContact(Table c, const Paths& paths, Scenario* s) {
 
 void ReadTrack(Table t, const Paths& paths, Scenario* s) {
   s->track_file = paths.Input(t, "file");
+  s->rail_tables = paths.Input(t, "rail_tables");
   s->track_start = t.NumberIn("start", 0.0, -kMaxLength, kMaxLength);
   s->track_friction = t.Bool("friction", false);
   if (s->track_friction && s->track_file.empty())
@@ -333,7 +334,9 @@ const char* VehicleKindName(VehicleKind k) {
 
 std::vector<std::filesystem::path> Scenario::Inputs() const {
   std::vector<std::filesystem::path> in = {file,          table,      vehicle_file,      rail_stiffness_file,
-                                           friction_file, track_file, irregularity_file, initial_state};
+                                           friction_file, track_file, irregularity_file, initial_state,
+                                           rail_tables};
+  in.insert(in.end(), wheelset_tables.begin(), wheelset_tables.end());
   std::erase_if(in, [](const std::filesystem::path& p) { return p.empty(); });
   return in;
 }

@@ -41,6 +41,9 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const std::vector<co
   contacts_.reserve(wheelsets_.size());
   wheelset_of_.assign(model.bodies.size(), -1);
   for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+    if (!track_.rail_tables.empty())
+      if (const std::string rails = track_.rail_tables.Mismatch(*tables[k]); !rails.empty())
+        throw std::invalid_argument(rails + " (wheelset " + std::to_string(k + 1) + ")");
     contacts_.emplace_back(*tables[k], model.contact);
     wheelset_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
     centre_above_.push_back(model.bodies[static_cast<std::size_t>(wheelsets_[k])].position.z() - contacts_[k].r0());
@@ -247,6 +250,14 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
     m.friction_angle_from = track_.friction.angle_from.At(s);
     m.friction_angle_to = track_.friction.angle_to.At(s);
   }
+  if (!track_.rail_tables.empty())
+    for (int side = 0; side < 2; ++side) {
+      const RailTables::Here h = track_.rail_tables.At(side, s);
+      const std::size_t i = static_cast<std::size_t>(side);
+      m.rail_table[i] = h.table;
+      m.rail_next[i] = h.next;
+      m.rail_weight[i] = h.weight;
+    }
   if (!track_.stiffness.empty())
     for (int side = 0; side < 2; ++side) {
       const std::size_t i = static_cast<std::size_t>(side);

@@ -26,6 +26,12 @@ WheelRailContact::WheelRailContact(const ContactTable& table, const ContactSetti
 }
 
 struct WheelRailContact::RailState {
+  // the rail's tables here: the profile before and, blended in with
+  // `weight`, the one after (rail_tables.h), each at its own SCR-SCW
+  // distance (the shifts of dy from the contact's table)
+  const ContactTable* table = nullptr;
+  const ContactTable* next = nullptr;
+  double weight = 0.0, shift = 0.0, next_shift = 0.0;
   ContactLookup look;
   // where look was taken (the wheel's offset over the rail, its roll), so
   // that a trial at the same lateral deflection reuses it
@@ -55,7 +61,10 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
                                const RailSprings& springs, RailState* st) const {
   const double sign = side == 0 ? 1.0 : -1.0;
   if (!(st->look_dy == dy + u && st->look_dalpha == dalpha)) {
-    st->look = table_.Lookup(static_cast<WheelSide>(side), dy + u, dalpha);
+    const WheelSide ws = static_cast<WheelSide>(side);
+    st->look = st->table->Lookup(ws, dy + u + st->shift, dalpha);
+    if (st->next != nullptr)
+      st->look = BlendLookups(st->look, st->next->Lookup(ws, dy + u + st->next_shift, dalpha), st->weight);
     st->look_dy = dy + u;
     st->look_dalpha = dalpha;
   }
@@ -273,6 +282,13 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetCon
     // laterally undeflected rail) give the ratios with which the inner
     // iteration finds the deflection; the forces are then recomputed there
     RailState st;
+    st.table = m.rail_table[si] != nullptr ? m.rail_table[si] : &table_;
+    st.shift = st.table->data().side[si].scr_scw_m - ts.scr_scw_m;
+    if (m.rail_next[si] != nullptr && m.rail_weight[si] > 0.0) {
+      st.next = m.rail_next[si];
+      st.weight = m.rail_weight[si];
+      st.next_shift = st.next->data().side[si].scr_scw_m - ts.scr_scw_m;
+    }
     std::array<double, 2> ratio{};
     Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, springs, &st);
     Finish(m, axle, side, st, &wheel);

@@ -33,6 +33,19 @@ one_line_error "the wheel is derailed there" table-grid
 check table-kind 2 "$FLANGE" contact-table --wheel 60e1 -o "$tmp/table3.h5"
 one_line_error "'60e1' is a rail profile, expected a wheel" table-kind
 check pair-help 0 "$FLANGE" pair --help
+# rail profiles along the track: a table per profile and the rail-tables
+# file, which a run reads (the left rail changes to 54E1 over 10 m)
+check rail-tables 0 "$FLANGE" contact-table --wheel s1002 --inclination 1:40 --rail-at 0:60e1 --left-rail-at 0:60e1 \
+  --left-rail-at 10:54e1 --dalpha-count 11 --dalpha-max 0.01 -q -o "$tmp/rails.toml"
+[ -e "$tmp/rails_1.h5" ] && [ -e "$tmp/rails_2.h5" ] || { echo "FAIL rail tables missing"; fails=$((fails+1)); }
+grep -q 'table = "rails_2.h5"' "$tmp/rails.toml" || { echo "FAIL rail-tables file"; fails=$((fails+1)); }
+check rail-tables-run 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/rails_1.h5" \
+  --set track.rail_tables="$tmp/rails.toml" --set run.duration=0.5 -o "$tmp/rails_run.h5"
+check rail-tables-order 2 "$FLANGE" contact-table --wheel s1002 --rail-at 10:60e1 --rail-at 0:54e1 -o "$tmp/bad_rails.toml"
+one_line_error "the stations must follow each other along the track" rail-tables-order
+[ -e "$tmp/bad_rails.toml" ] && { echo "FAIL refused rail tables left an output"; fails=$((fails+1)); }
+check rail-tables-out 2 "$FLANGE" contact-table --wheel s1002 --rail-at 0:60e1 -o "$tmp/rails.h5"
+one_line_error "the output is the rail-tables file" rail-tables-out
 
 # track macrogeometry
 check track-s 0 "$FLANGE" track --s-curve l0=10,p11=70,s1=150,r1=300,h1=0.09,p12=60,l=10,p21=50,s2=140,r2=330,h2=0.1,p22=70 -o "$tmp/s.h5"

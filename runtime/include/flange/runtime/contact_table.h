@@ -37,6 +37,12 @@ inline constexpr double kBlendAcrossJumps = 1.0;  // m
 // critical position (rad): the tabulated flank's scatter, 0.25 degrees.
 inline constexpr double kCriticalAngleTolerance = 0.25 * 3.14159265358979323846 / 180.0;
 
+class ContactTable;
+
+// (1 - w) a + w b, field by field, for each candidate valid in both; a
+// candidate valid in one only is taken from it
+ContactLookup BlendLookups(const ContactLookup& a, const ContactLookup& b, double w);
+
 class ContactTable {
  public:
   explicit ContactTable(ContactTableData data, double jump_limit_m = kBlendAcrossJumps);

@@ -90,8 +90,9 @@ struct Scenario {
   std::filesystem::path friction_file;        // empty: the friction law's f_r, f_s
   bool friction_of_time = false;              // the friction file's first column is t (s), else s (m)
   // [track]
-  std::filesystem::path track_file;  // empty: tangent or the inline curve
-  bool track_friction = false;       // the track file's friction replaces the law's
+  std::filesystem::path track_file;   // empty: tangent or the inline curve
+  bool track_friction = false;        // the track file's friction replaces the law's
+  std::filesystem::path rail_tables;  // rail profiles along the track (rail_tables.h); empty: none
   bool inline_curve = false;
   SimpleCurve curve;
   double track_start = 0.0;  // m

@@ -25,6 +25,7 @@
 #include "flange/runtime/rail_friction.h"
 #include "flange/runtime/rail_irregularities.h"
 #include "flange/runtime/rail_stiffness.h"
+#include "flange/runtime/rail_tables.h"
 #include "flange/runtime/speed_profile.h"
 #include "flange/runtime/state_layout.h"
 #include "flange/runtime/track_geometry.h"
@@ -40,6 +41,7 @@ struct TrackInput {
   RailIrregularities irregularities;  // none unless given
   RailStiffness stiffness;            // the contact settings' constants unless given
   RailFriction friction;              // the contact settings' friction law's f_r, f_s unless given
+  RailTables rail_tables;             // rail profiles changing along the track; none: the contact tables' rails
   double start = 0;                   // m
 };
 

@@ -78,6 +78,12 @@ struct WheelsetMotion {
   // settings' friction law's
   std::array<double, 2> friction_running{-1.0, -1.0}, friction_side{-1.0, -1.0};
   double friction_angle_from = -1.0, friction_angle_to = -1.0;  // rad, the transition's; < 0: the law's
+  // each rail's profile here where it changes along the track
+  // (rail_tables.h): the tables of the profiles before and after and the
+  // weight of the one after (0..1), blended linearly; none: the contact's
+  // own table
+  std::array<const ContactTable*, 2> rail_table{}, rail_next{};
+  std::array<double, 2> rail_weight{};
 };
 
 struct ContactResult {
