@@ -215,10 +215,11 @@ namespace {
 
 // the flange angle, friction and Nadal limit each wheel's criteria use on
 // `table`, as attributes of `group`
-void WriteLimits(h5::Writer& out, const std::string& group, const ContactTable& table, const ContactSettings& contact) {
+void WriteLimits(h5::Writer& out, const std::string& group, const ContactTable& table,
+                 const std::array<DerailmentLimits, 2>& limits) {
   for (std::size_t k = 0; k < 2; ++k) {
     const WheelSide side = k == 0 ? WheelSide::kLeft : WheelSide::kRight;
-    const DerailmentLimits l = Limits(table, contact, side);
+    const DerailmentLimits& l = limits[k];
     const std::string name = k == 0 ? "left" : "right";
     out.SetAttribute(group, "flange_angle_" + name + "_rad", l.flange_angle);
     out.SetAttribute(group, "friction_" + name, l.friction);
@@ -254,11 +255,15 @@ void WriteResults(const std::filesystem::path& results, const Scenario& s, const
   out.SetAttribute("/", "wall_time_s", sum.wall);
   const VehicleDynamics& v = *setup.dynamics;
   // the scenario's table's limits at the root; each wheelset's own with it
-  WriteLimits(out, "/", setup.tables->common(), v.model().contact);
-  for (std::size_t k = 0; k < v.model().Wheelsets().size(); ++k) {
+  const ContactTable& common = setup.tables->common();
+  const ContactSettings& contact = v.model().contact;
+  WriteLimits(out, "/", common,
+              {Limits(common, contact, WheelSide::kLeft), Limits(common, contact, WheelSide::kRight)});
+  // each wheelset's, as the recorder judged it
+  for (std::size_t k = 0; k < setup.limits.size(); ++k) {
     const std::string group = h5::WheelsetGroup(static_cast<int>(k) + 1);
     out.SetAttribute(group, "contact_table", setup.tables->PathOf(k).string());
-    WriteLimits(out, group, setup.tables->Of(k), v.model().contact);
+    WriteLimits(out, group, setup.tables->Of(k), setup.limits[k]);
   }
   out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
   out.SetAttribute("/", "vehicle_name", v.model().name);
