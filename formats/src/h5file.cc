@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <system_error>
 
 #include "flange/formats/error.h"
@@ -19,6 +21,8 @@ struct QuietErrors {
   QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 };
 const QuietErrors kQuiet;
+
+constexpr unsigned kChunkIndexK = 2;  // half the chunk B-tree's node rank (HDF5's default 32)
 
 void CloseId(hid_t id) {
   if (id < 0) return;
@@ -114,7 +118,29 @@ std::string ReadStringAttr(hid_t obj, const std::string& name, const std::string
   return s;
 }
 
+// Rounds x to `bits` mantissa bits, half to even (BitRound; Klöwer, Razinger,
+// Dominguez, Düben, Palmer 2021, Nature Computational Science 1, 713-724).
+double RoundMantissa(double x, int bits) {
+  if (!std::isfinite(x) || bits >= 52 || bits < 1) return x;
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  const int shift = 52 - bits;
+  const std::uint64_t half = std::uint64_t{1} << (shift - 1), mask = ~((std::uint64_t{1} << shift) - 1);
+  u = (u + half - 1 + ((u >> shift) & 1)) & mask;
+  std::memcpy(&x, &u, sizeof x);
+  return x;
+}
+
 }  // namespace
+
+int MantissaBits(int digits) {
+  return digits <= 0 ? 52 : std::min(52, static_cast<int>(std::ceil(digits * std::log2(10.0))));
+}
+
+int MantissaBitsFor(double rtol) {
+  if (!(rtol > 0.0)) return 52;
+  return std::clamp(static_cast<int>(std::ceil(std::log2(10.0 / rtol))) - 1, 1, 52);
+}
 
 Handle::~Handle() { CloseId(id_); }
 
@@ -134,7 +160,13 @@ Writer::Writer(const fs::path& target, const std::string& format_kind, int versi
   }
   tmp_ = target;
   tmp_ += ".part-" + std::to_string(::getpid());
-  file_ = Handle(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  // the oldest file format (any HDF5 reads it, and a file whose writer was
+  // killed opens without h5clear), with small chunk-index nodes: a time
+  // series of a few chunks then costs a few hundred bytes of index, not 2 KB
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_obj_track_times(fcpl.get(), 0);  // nor on the root group: the same content gives the same bytes
+  H5Pset_istore_k(fcpl.get(), kChunkIndexK);
+  file_ = Handle(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
   if (!file_.valid()) throw InputError(target.string(), "", "cannot create HDF5 file");
   SetAttribute("/", "flange_format", format_kind);
   SetAttribute("/", "flange_format_version", static_cast<long long>(version));
@@ -142,6 +174,7 @@ Writer::Writer(const fs::path& target, const std::string& format_kind, int versi
 
 Writer::~Writer() {
   if (!committed_) {
+    open_series_.clear();
     file_ = Handle();
     std::error_code ec;
     fs::remove(tmp_, ec);
@@ -192,6 +225,74 @@ void Writer::WriteDataset(const std::string& path, const std::vector<double>& va
   WriteStringAttr(set.get(), "description", description, target_.string());
 }
 
+void Writer::Append(const std::string& path, const double* values, std::size_t n, const std::string& units,
+                    const std::string& description, bool precise) {
+  if (!series_.selection.Keeps(path)) return;
+  const std::string what = "dataset " + path;
+  auto it = open_series_.find(path);
+  if (it == open_series_.end()) {
+    if (H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0)
+      throw std::logic_error("h5::Writer: " + what + " exists and is not a series");
+    EnsureGroups(path);
+    const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = std::max<std::size_t>(series_.chunk, 1);
+    Handle space = Check(H5Screate_simple(1, &zero, &unlimited), target_.string(), what);
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+    H5Pset_obj_track_times(dcpl.get(), 0);
+    CheckStatus(H5Pset_chunk(dcpl.get(), 1, &chunk), target_.string(), what);
+    if (series_.deflate > 0) {
+      CheckStatus(H5Pset_shuffle(dcpl.get()), target_.string(), what);
+      CheckStatus(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(std::min(series_.deflate, 9))), target_.string(),
+                  what);
+    }
+    // no chunk cache: whole chunks are appended and go straight to the
+    // file, so that memory stays flat however long the series grows
+    Handle dapl(H5Pcreate(H5P_DATASET_ACCESS));
+    CheckStatus(H5Pset_chunk_cache(dapl.get(), 0, 0, 1.0), target_.string(), what);
+    Series created;
+    created.single = series_.float32 && !precise;
+    created.rounded = series_.mantissa_bits < 52 && !precise;
+    created.set = Check(H5Dcreate2(file_.get(), path.c_str(), created.single ? H5T_IEEE_F32LE : H5T_IEEE_F64LE,
+                                   space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()),
+                        target_.string(), what);
+    WriteStringAttr(created.set.get(), "units", units, target_.string());
+    WriteStringAttr(created.set.get(), "description", description, target_.string());
+    it = open_series_.emplace(path, std::move(created)).first;
+  }
+  Series& series = it->second;
+  if (n == 0) return;
+  // rounded and narrowed here rather than by HDF5's conversion, which is slower
+  const void* data = values;
+  hid_t memory_type = H5T_NATIVE_DOUBLE;
+  if (series.rounded) {
+    scratch_.assign(values, values + n);
+    for (double& v : scratch_) v = RoundMantissa(v, series_.mantissa_bits);
+    data = scratch_.data();
+  }
+  if (series.single) {
+    const double* from = series.rounded ? scratch_.data() : values;
+    scratch_single_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) scratch_single_[i] = static_cast<float>(from[i]);
+    data = scratch_single_.data();
+    memory_type = H5T_NATIVE_FLOAT;
+  }
+  const hsize_t old = series.size, size = old + n, count = n;
+  CheckStatus(H5Dset_extent(series.set.get(), &size), target_.string(), what);
+  Handle file_space = Check(H5Dget_space(series.set.get()), target_.string(), what);
+  CheckStatus(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &old, nullptr, &count, nullptr), target_.string(),
+              what);
+  Handle memory = Check(H5Screate_simple(1, &count, nullptr), target_.string(), what);
+  CheckStatus(H5Dwrite(series.set.get(), memory_type, memory.get(), file_space.get(), H5P_DEFAULT, data),
+              target_.string(), what);
+  series.size = size;
+}
+
+void Writer::SetSeriesOptions(SeriesOptions options) {
+  series_ = std::move(options);
+  if (!series_.selection.KeepsAll()) SetAttribute("/", "series_selection", series_.selection.Describe());
+}
+
+void Writer::Flush() { CheckStatus(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), target_.string(), "flush"); }
+
 void Writer::WriteStrings(const std::string& path, const std::vector<std::string>& values,
                           const std::string& description) {
   std::size_t width = 1;
@@ -217,13 +318,18 @@ void Writer::WriteStrings(const std::string& path, const std::vector<std::string
   WriteStringAttr(set.get(), "description", description, target_.string());
 }
 
+Handle Writer::OpenObject(const std::string& object) {
+  if (object != "/" && H5Lexists(file_.get(), object.c_str(), H5P_DEFAULT) <= 0) EnsureGroups(object + "/");
+  return Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
+}
+
 void Writer::SetAttribute(const std::string& object, const std::string& name, const std::string& value) {
-  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
+  Handle obj = OpenObject(object);
   WriteStringAttr(obj.get(), name, value, target_.string());
 }
 
 void Writer::SetAttribute(const std::string& object, const std::string& name, double value) {
-  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
+  Handle obj = OpenObject(object);
   Handle space = Check(H5Screate(H5S_SCALAR), target_.string(), name);
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
   Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
@@ -232,7 +338,7 @@ void Writer::SetAttribute(const std::string& object, const std::string& name, do
 }
 
 void Writer::SetAttribute(const std::string& object, const std::string& name, long long value) {
-  Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), target_.string(), object);
+  Handle obj = OpenObject(object);
   Handle space = Check(H5Screate(H5S_SCALAR), target_.string(), name);
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
   Handle attr = Check(H5Acreate2(obj.get(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
@@ -242,6 +348,7 @@ void Writer::SetAttribute(const std::string& object, const std::string& name, lo
 
 void Writer::Commit() {
   CheckStatus(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), target_.string(), "flush");
+  open_series_.clear();  // the file closes only once its datasets are closed
   file_ = Handle();
   std::error_code ec;
   fs::rename(tmp_, target_, ec);
@@ -279,6 +386,8 @@ Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_v
     throw InputError(file_name_, "/", "is a '" + kind + "' file (expected '" + expected_kind + "')");
   }
   version_ = static_cast<int>(ReadNumberAttribute("/", "flange_format_version"));
+  if (H5Aexists(file_.get(), "series_selection") > 0)
+    selection_ = ReadStringAttr(file_.get(), "series_selection", file_name_, "/");
   if (version_ > max_version) {
     throw InputError(file_name_, "/",
                      "format version " + std::to_string(version_) +
@@ -307,7 +416,10 @@ std::vector<std::string> Reader::DatasetPaths() const {
 
 Dataset Reader::ReadDataset(const std::string& path) const {
   const std::string what = "dataset " + path;
-  if (!HasObject(path)) throw InputError(file_name_, what, "missing");
+  if (!HasObject(path))
+    throw InputError(
+        file_name_, what,
+        selection_.empty() ? "missing" : "not recorded (the file keeps only its selection: " + selection_ + ")");
   Handle set = Check(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), file_name_, what);
   Handle space = Check(H5Dget_space(set.get()), file_name_, what);
   const int rank = H5Sget_simple_extent_ndims(space.get());

@@ -38,7 +38,8 @@ std::pair<std::string, int> WheelGroup(const h5::Reader& in, const std::string& 
     throw std::invalid_argument("--wheel: expected a wheelset number and L or R, e.g. 1L, got '" + wheel + "'");
   const int side = side_letter == 'L' ? 0 : 1;
   const std::string base = "/wheelset" + wheel.substr(0, digits) + (side == 0 ? "/left/" : "/right/");
-  if (!in.HasObject(base + "tread/y_rail")) throw InputError(file, base, "no such wheel in the results");
+  if (!in.HasObject(base)) throw InputError(file, base, "no such wheel in the results");
+  in.ReadDataset(base + "tread/y_rail");  // says so when the run did not record it
   return {base, side};
 }
 

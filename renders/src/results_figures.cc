@@ -36,7 +36,7 @@ std::string ResultsFigure(const FigureJob& j) {
   for (std::string v : j.vars) {
     if (v.empty()) continue;
     if (v.front() != '/') v = "/" + v;
-    if (!in.HasObject(v))
+    if (!in.HasObject(v) && in.selection().empty())
       throw InputError(j.file, v, "no such variable (see the datasets with h5ls -r " + j.file + ")");
     const h5::Dataset d = in.ReadDataset(v);
     if (d.values.size() != x.values.size())
@@ -71,8 +71,8 @@ std::string DerailmentFigure(const FigureJob& j) {
   const std::string xname = j.vs == "distance" ? "/distance" : "/time";
   const h5::Dataset x = in.ReadDataset(xname);
   const std::string base = h5::WheelsetGroup(j.wheelset);
-  if (!in.HasObject(base + "/left/L_over_V"))
-    throw InputError(j.file, base, "no such wheelset in the results (wheelsets count from 1)");
+  // the group is there for every wheelset, whatever series the run kept
+  if (!in.HasObject(base)) throw InputError(j.file, base, "no such wheelset in the results (wheelsets count from 1)");
   auto series = [&](const std::string& name, const std::string& label, int colour) {
     Series s{label, x.values, in.ReadDataset(name).values};
     s.colour = colour;
@@ -135,8 +135,9 @@ std::string GangwayFigure(const FigureJob& j) {
   const h5::Dataset x = in.ReadDataset(xname);
   const std::string base = h5::WheelsetGroup(j.wheelset);
   const std::string body = "/bodies/wheelset_" + std::to_string(j.wheelset) + "/y";
-  if (!in.HasObject(base + "/left/irregularity_lateral") || !in.HasObject(body))
-    throw InputError(j.file, base, "no such wheelset with its track data in the results (wheelsets count from 1)");
+  if (!in.HasObject(base)) throw InputError(j.file, base, "no such wheelset in the results (wheelsets count from 1)");
+  if (!in.HasObject(body)) throw InputError(j.file, body, "no such body in the results (a wheelset of a vehicle run)");
+  in.ReadDataset(base + "/left/irregularity_lateral");  // says so when the run did not record it
   for (const char* a : {"flange_clearance_left_m", "flange_clearance_right_m"})
     if (!in.HasAttribute("/", a))
       throw InputError(j.file, "/",

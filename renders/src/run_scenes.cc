@@ -66,7 +66,11 @@ struct RunScenes::Impl {
         b.series[static_cast<std::size_t>(k)] = in_.ReadDataset(group + "/" + names[k]).values;
       bodies_.push_back(std::move(b));
     }
-    if (bodies_.empty()) throw InputError(file, "/bodies", "no bodies: renders need a vehicle run");
+    if (bodies_.empty())
+      throw InputError(file, "/bodies",
+                       in_.selection().empty()
+                           ? "no bodies: renders need a vehicle run"
+                           : "no body motions recorded (the file keeps only its selection: " + in_.selection() + ")");
     // wheelsets front to rear are /wheelset1, /wheelset2, ...
     for (const Body& b : bodies_)
       if (b.state.wheelset) wheelsets_.push_back(&b);

@@ -15,18 +15,18 @@ const char* const kAxis[3] = {"x", "y", "z"};
 constexpr double kStaticMin = 1.0;  // N
 
 // §1.1.7.2.3.1: the dynamic part of a vertical force over its static value,
-// written beside the force with its largest magnitude as an attribute
-void WriteDynamicFactor(h5::Writer& out, const std::string& group, const std::vector<double>& vertical,
-                        double static_force, const std::string& description) {
+// appended beside the force with its largest magnitude so far (`largest`)
+// as an attribute
+void AppendDynamicFactor(h5::Writer& out, const std::string& group, const std::vector<double>& vertical,
+                         double static_force, const std::string& description, double* largest) {
   if (!(std::abs(static_force) > kStaticMin)) return;
   std::vector<double> factor(vertical.size());
-  double largest = 0.0;
   for (std::size_t i = 0; i < factor.size(); ++i) {
     factor[i] = (vertical[i] - static_force) / static_force;
-    largest = std::max(largest, std::abs(factor[i]));
+    *largest = std::max(*largest, std::abs(factor[i]));
   }
-  out.WriteDataset(group + "/dynamic_factor", factor, "1", description);
-  out.SetAttribute(group, "dynamic_factor_max", largest);
+  out.Append(group + "/dynamic_factor", factor, "1", description);
+  out.SetAttribute(group, "dynamic_factor_max", *largest);
 }
 
 }  // namespace
@@ -163,7 +163,7 @@ void ElementRecorder::Record(double t, const double* x) {
   }
 }
 
-void ElementRecorder::Write(h5::Writer& out) const {
+void ElementRecorder::Flush(h5::Writer& out, std::size_t records) {
   const VehicleModel& m = v_.model();
   auto body = [&](int i) { return i < 0 ? std::string("track") : m.bodies[static_cast<std::size_t>(i)].name; };
   struct Stage {
@@ -173,16 +173,18 @@ void ElementRecorder::Write(h5::Writer& out) const {
   std::map<std::string, Stage> stages;
   for (const Element& e : elements_) {
     for (std::size_t c = 0; c < e.channels.size(); ++c)
-      out.WriteDataset(e.group + "/" + e.channels[c], e.values[c], e.units[c],
-                       e.descriptions[c] + " (" + e.kind + " '" + e.name + "')");
-    out.SetAttribute(e.group, "name", e.name);
-    out.SetAttribute(e.group, "kind", e.kind);
-    out.SetAttribute(e.group, "stage", e.stage);
-    out.SetAttribute(e.group, "body_a", body(e.body_a));
-    out.SetAttribute(e.group, "body_b", body(e.body_b));
-    out.SetAttribute(e.group, "static_vertical_force_n", e.static_vertical);
-    WriteDynamicFactor(out, e.group, e.vertical, e.static_vertical,
-                       "dynamic part of the vertical force over the static force (§1.1.7.2.3.1)");
+      out.Append(e.group + "/" + e.channels[c], e.values[c], e.units[c],
+                 e.descriptions[c] + " (" + e.kind + " '" + e.name + "')");
+    if (!described_) {
+      out.SetAttribute(e.group, "name", e.name);
+      out.SetAttribute(e.group, "kind", e.kind);
+      out.SetAttribute(e.group, "stage", e.stage);
+      out.SetAttribute(e.group, "body_a", body(e.body_a));
+      out.SetAttribute(e.group, "body_b", body(e.body_b));
+      out.SetAttribute(e.group, "static_vertical_force_n", e.static_vertical);
+    }
+    AppendDynamicFactor(out, e.group, e.vertical, e.static_vertical,
+                        "dynamic part of the vertical force over the static force (§1.1.7.2.3.1)", &largest_[e.group]);
     if (e.stage.empty()) continue;
     Stage& s = stages[e.stage];
     if (s.vertical.empty()) s.vertical.assign(e.vertical.size(), 0.0);
@@ -191,23 +193,31 @@ void ElementRecorder::Write(h5::Writer& out) const {
   }
   for (const auto& [name, s] : stages) {
     const std::string g = "/stages/" + h5::Slug(name);
-    out.WriteDataset(g + "/vertical_force", s.vertical, "N",
-                     "sum of the vertical forces of the stage's elements on their bodies b ('" + name + "')");
-    out.SetAttribute(g, "name", name);
-    out.SetAttribute(g, "static_vertical_force_n", s.static_force);
-    WriteDynamicFactor(out, g, s.vertical, s.static_force,
-                       "the stage's summed vertical force: dynamic part over the static force");
+    out.Append(g + "/vertical_force", s.vertical, "N",
+               "sum of the vertical forces of the stage's elements on their bodies b ('" + name + "')");
+    if (!described_) {
+      out.SetAttribute(g, "name", name);
+      out.SetAttribute(g, "static_vertical_force_n", s.static_force);
+    }
+    AppendDynamicFactor(out, g, s.vertical, s.static_force,
+                        "the stage's summed vertical force: dynamic part over the static force", &largest_[g]);
   }
   // dead loads: constant in their body's axes
-  const std::size_t n = elements_.empty() ? 0 : elements_.front().vertical.size();
   for (std::size_t i = 0; i < m.loads.size(); ++i) {
     const StaticLoad& l = m.loads[i];
     const std::string& g = load_groups_[i];
     for (int a = 0; a < 3; ++a)
-      out.WriteDataset(g + "/force_" + kAxis[a], std::vector<double>(n, l.force(a)), "N",
-                       std::string("dead load along the body's ") + kAxis[a] + " axis ('" + l.name + "')");
-    out.SetAttribute(g, "kind", std::string("load"));
-    out.SetAttribute(g, "body_b", body(l.body));
+      out.Append(g + "/force_" + kAxis[a], std::vector<double>(records, l.force(a)), "N",
+                 std::string("dead load along the body's ") + kAxis[a] + " axis ('" + l.name + "')");
+    if (!described_) {
+      out.SetAttribute(g, "kind", std::string("load"));
+      out.SetAttribute(g, "body_b", body(l.body));
+    }
+  }
+  described_ = true;
+  for (Element& e : elements_) {
+    for (std::vector<double>& v : e.values) v.clear();
+    e.vertical.clear();
   }
 }
 

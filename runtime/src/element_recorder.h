@@ -2,9 +2,11 @@
 // element's force, moment, deflection and rate (a bump stop's contact, a
 // series damper's two forces) at every output step, its vertical force's
 // dynamic factor (the dynamic part over the static force) and the same per
-// suspension stage, written as /elements/<name>/... and /stages/<stage>/...
+// suspension stage, appended as /elements/<name>/... and /stages/<stage>/...
+// in blocks as the run goes.
 // Internal to the runtime (results_writer.cc).
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,7 +19,9 @@ class ElementRecorder {
  public:
   explicit ElementRecorder(const VehicleDynamics& v);
   void Record(double t, const double* x);
-  void Write(h5::Writer& out) const;
+  // appends the `records` output steps recorded since the last flush and
+  // forgets them (the first flush also writes the elements' attributes)
+  void Flush(h5::Writer& out, std::size_t records);
 
   struct Element {
     std::string name, group, kind, stage;  // group: /elements/<unique slug>
@@ -32,8 +36,10 @@ class ElementRecorder {
  private:
   const VehicleDynamics& v_;
   ElementStates states_;
-  std::vector<Element> elements_;         // linear, bump stops, bipolars, frictions, in the model's order
-  std::vector<std::string> load_groups_;  // the dead loads' groups
+  std::vector<Element> elements_;          // linear, bump stops, bipolars, frictions, in the model's order
+  std::vector<std::string> load_groups_;   // the dead loads' groups
+  std::map<std::string, double> largest_;  // per group, the largest |dynamic factor| so far
+  bool described_ = false;                 // attributes written
 };
 
 }  // namespace flange::runtime

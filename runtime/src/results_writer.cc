@@ -77,20 +77,22 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
   sum->max_l_over_v = std::max(sum->max_l_over_v, std::abs(v.nadal));
 }
 
-void WheelRecorder::Write(h5::Writer& out, const std::string& base) const {
+void WheelRecorder::Flush(h5::Writer& out, const std::string& base) {
   for (int k = 0; k < kChannelCount; ++k)
-    out.WriteDataset(base + h5::kWheelVariable[static_cast<std::size_t>(k)].name, channel_[static_cast<std::size_t>(k)],
-                     h5::kWheelVariable[static_cast<std::size_t>(k)].units,
-                     h5::kWheelVariable[static_cast<std::size_t>(k)].description);
+    out.Append(base + h5::kWheelVariable[static_cast<std::size_t>(k)].name, channel_[static_cast<std::size_t>(k)],
+               h5::kWheelVariable[static_cast<std::size_t>(k)].units,
+               h5::kWheelVariable[static_cast<std::size_t>(k)].description);
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string group = base + (k == 0 ? "tread/" : "flange/");
     const std::string which = k == 0 ? "running-surface contact: " : "flange contact: ";
     for (int f = 0; f < kContactChannelCount; ++f)
-      out.WriteDataset(group + h5::kContactVariable[static_cast<std::size_t>(f)].name,
-                       contact_[k][static_cast<std::size_t>(f)],
-                       h5::kContactVariable[static_cast<std::size_t>(f)].units,
-                       which + h5::kContactVariable[static_cast<std::size_t>(f)].description);
+      out.Append(group + h5::kContactVariable[static_cast<std::size_t>(f)].name,
+                 contact_[k][static_cast<std::size_t>(f)], h5::kContactVariable[static_cast<std::size_t>(f)].units,
+                 which + h5::kContactVariable[static_cast<std::size_t>(f)].description);
   }
+  for (std::vector<double>& c : channel_) c.clear();
+  for (auto& contact : contact_)
+    for (std::vector<double>& c : contact) c.clear();
 }
 
 VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::vector<std::array<DerailmentLimits, 2>>& limits)
@@ -201,7 +203,8 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
       for (const ContactResult& cr : c[side])
         if (cr.active) ny += -sign * cr.normal * std::sin(cr.angle);
       o.leading[side].push_back(ny);
-      o.offset[side].push_back(x[StateLayout::Index(w, Coordinate::kY)] - r.y[side] - sign * u);
+      o.last_offset[side] = x[StateLayout::Index(w, Coordinate::kY)] - r.y[side] - sign * u;
+      o.offset[side].push_back(o.last_offset[side]);
     }
   }
   resistance_.push_back(resistance);
@@ -237,47 +240,83 @@ void WriteLimits(h5::Writer& out, const std::string& group, const ContactTable& 
   }
 }
 
+constexpr int kFloat32Bits = 23;  // IEEE single precision's stored mantissa
+
+h5::SeriesOptions SeriesFor(const Scenario& s) {
+  h5::SeriesOptions o;
+  o.deflate = s.output_deflate;
+  o.mantissa_bits = s.output_digits < 0 ? h5::MantissaBitsFor(s.solver.rtol) : h5::MantissaBits(s.output_digits);
+  o.float32 = s.output_precision == "float32" || (s.output_precision == "auto" && o.mantissa_bits <= kFloat32Bits);
+  o.chunk = ResultsFile::kBlock;
+  // what every reader needs, whatever the patterns say
+  o.selection = h5::PathSelection(s.output_variables, s.output_exclude, {"time", "distance", "speed"});
+  return o;
+}
+
 }  // namespace
 
-void WriteResults(const std::filesystem::path& results, const Scenario& s, const RunSetup& setup,
-                  const VehicleRecorder& recorder, const RunSummary& sum) {
-  h5::Writer out(results, h5::kResultsKind, h5::kResultsVersion);
-  recorder.Write(out);
-  out.SetAttribute("/", "status", sum.status);
-  out.SetAttribute("/", "complete", static_cast<long long>(sum.interrupted ? 0 : 1));
-  out.SetAttribute("/", "scenario", s.text);
-  out.SetAttribute("/", "vehicle", std::string(VehicleKindName(s.vehicle)));
-  out.SetAttribute("/", "contact_table", s.table.string());
-  out.SetAttribute("/", "solver_steps", static_cast<long long>(sum.stats.steps));
-  out.SetAttribute("/", "solver_rhs_evaluations", static_cast<long long>(sum.stats.rhs_evaluations));
-  out.SetAttribute("/", "solver_jacobian_evaluations", static_cast<long long>(sum.stats.jacobian_evaluations));
-  out.SetAttribute("/", "solver_error_test_failures", static_cast<long long>(sum.stats.error_test_failures));
-  out.SetAttribute("/", "wall_time_s", sum.wall);
+ResultsFile::ResultsFile(const std::filesystem::path& results, const Scenario& s, const RunSetup& setup)
+    : out_(results, h5::kResultsKind, h5::kResultsVersion), recorder_(*setup.dynamics, setup.limits) {
+  out_.SetSeriesOptions(SeriesFor(s));
+  // what a killed run leaves says so: running, incomplete, no counts yet
+  out_.SetAttribute("/", "status", std::string("running"));
+  out_.SetAttribute("/", "complete", 0LL);
+  out_.SetAttribute("/", "solver_steps", 0LL);
+  out_.SetAttribute("/", "solver_rhs_evaluations", 0LL);
+  out_.SetAttribute("/", "scenario", s.text);
+  out_.SetAttribute("/", "vehicle", std::string(VehicleKindName(s.vehicle)));
+  out_.SetAttribute("/", "contact_table", s.table.string());
+  const h5::SeriesOptions& series = out_.series_options();
+  out_.SetAttribute("/", "precision", std::string(series.float32 ? "float32" : "float64"));
+  out_.SetAttribute("/", "mantissa_bits", static_cast<long long>(series.mantissa_bits));
   const VehicleDynamics& v = *setup.dynamics;
   // the scenario's table's limits at the root; each wheelset's own with it
   const ContactTable& common = setup.tables->common();
   const ContactSettings& contact = v.model().contact;
-  WriteLimits(out, "/", common,
+  WriteLimits(out_, "/", common,
               {Limits(common, contact, WheelSide::kLeft), Limits(common, contact, WheelSide::kRight)});
-  // each wheelset's, as the recorder judged it
+  // each wheelset's, as the recorder judges it
   for (std::size_t k = 0; k < setup.limits.size(); ++k) {
     const std::string group = h5::WheelsetGroup(static_cast<int>(k) + 1);
-    out.SetAttribute(group, "contact_table", setup.tables->PathOf(k).string());
-    WriteLimits(out, group, setup.tables->Of(k), setup.limits[k]);
+    out_.SetAttribute(group, "contact_table", setup.tables->PathOf(k).string());
+    WriteLimits(out_, group, setup.tables->Of(k), setup.limits[k]);
   }
-  out.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
-  out.SetAttribute("/", "vehicle_name", v.model().name);
-  out.Commit();
+  out_.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
+  out_.SetAttribute("/", "vehicle_name", v.model().name);
 }
 
-void VehicleRecorder::Write(h5::Writer& out) const {
+void ResultsFile::Record(double t, const double* x, RunSummary* sum) {
+  recorder_.Record(t, x, sum);
+  if (recorder_.Pending() < kBlock) return;
+  recorder_.Flush(out_);
+  out_.Flush();
+}
+
+void ResultsFile::Finish(const RunSummary& sum) {
+  if (recorder_.Pending() > 0) recorder_.Flush(out_);
+  out_.SetAttribute("/", "status", sum.status);
+  out_.SetAttribute("/", "complete", static_cast<long long>(sum.interrupted ? 0 : 1));
+  out_.SetAttribute("/", "solver_steps", static_cast<long long>(sum.stats.steps));
+  out_.SetAttribute("/", "solver_rhs_evaluations", static_cast<long long>(sum.stats.rhs_evaluations));
+  out_.SetAttribute("/", "solver_jacobian_evaluations", static_cast<long long>(sum.stats.jacobian_evaluations));
+  out_.SetAttribute("/", "solver_error_test_failures", static_cast<long long>(sum.stats.error_test_failures));
+  out_.SetAttribute("/", "wall_time_s", sum.wall);
+  out_.Commit();
+}
+
+void VehicleRecorder::Flush(h5::Writer& out) {
   const VehicleModel& m = v_.model();
-  out.WriteDataset("/time", time_, "s", "simulated time");
-  out.WriteDataset("/distance", distance_, "m", "distance run by the vehicle's moving frame along the track");
-  out.WriteDataset("/speed", speed_, "m/s", "speed of the controlled body (the car body) along the track");
-  out.WriteDataset("/control_force", control_, "N", "speed-controller force along the track, 0 in neutral mode");
-  out.WriteDataset("/resistance", resistance_, "N",
-                   "running resistance from the creep forces: their summed wear power over the speed");
+  const std::size_t records = time_.size();
+  // the groups' attributes, once
+  auto describe = [&](const std::string& object, const std::string& name, const auto& value) {
+    if (!described_) out.SetAttribute(object, name, value);
+  };
+  out.Append("/time", time_, "s", "simulated time", true);
+  out.Append("/distance", distance_, "m", "distance run by the vehicle's moving frame along the track", true);
+  out.Append("/speed", speed_, "m/s", "speed of the controlled body (the car body) along the track");
+  out.Append("/control_force", control_, "N", "speed-controller force along the track, 0 in neutral mode");
+  out.Append("/resistance", resistance_, "N",
+             "running resistance from the creep forces: their summed wear power over the speed");
   for (std::size_t j = 0; j < m.sensors.size(); ++j) {
     const SensorDef& sd = m.sensors[j];
     const std::string base = "/sensors/" + h5::Slug(sd.name) + "/";
@@ -285,42 +324,41 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     const char* axis[3] = {"x", "y", "z"};
     const char* dir[3] = {" (+ ahead)", " (+ left)", " (+ up)"};
     for (std::size_t k = 0; k < 3; ++k) {
-      out.WriteDataset(base + axis[k], sensor_[j][k], "m",
-                       std::string("displacement") + dir[k] + on + ", relative to the track frame");
-      out.WriteDataset(base + "acceleration_" + axis[k], sensor_[j][k + 3], "m/s^2",
-                       std::string("acceleration") + dir[k] + on + ", relative to the track frame");
-      out.WriteDataset(
+      out.Append(base + axis[k], sensor_[j][k], "m",
+                 std::string("displacement") + dir[k] + on + ", relative to the track frame");
+      out.Append(base + "acceleration_" + axis[k], sensor_[j][k + 3], "m/s^2",
+                 std::string("acceleration") + dir[k] + on + ", relative to the track frame");
+      out.Append(
           base + "accelerometer_" + axis[k], sensor_[j][k + 6], "m/s^2",
           std::string("accelerometer reading along the body's ") + axis[k] + " axis" + on +
               ": specific force with the frame's curving and gravity, less 1 g on z (a level body at rest reads 0)");
     }
-    out.SetAttribute(base.substr(0, base.size() - 1), "name", sd.name);
-    out.SetAttribute(base.substr(0, base.size() - 1), "body", m.bodies[static_cast<std::size_t>(sd.body)].name);
-    out.SetAttribute(base.substr(0, base.size() - 1), "point_x_m", sd.point.x());
-    out.SetAttribute(base.substr(0, base.size() - 1), "point_y_m", sd.point.y());
-    out.SetAttribute(base.substr(0, base.size() - 1), "point_z_m", sd.point.z());
+    describe(base.substr(0, base.size() - 1), "name", sd.name);
+    describe(base.substr(0, base.size() - 1), "body", m.bodies[static_cast<std::size_t>(sd.body)].name);
+    describe(base.substr(0, base.size() - 1), "point_x_m", sd.point.x());
+    describe(base.substr(0, base.size() - 1), "point_y_m", sd.point.y());
+    describe(base.substr(0, base.size() - 1), "point_z_m", sd.point.z());
   }
-  elements_.Write(out);
+  elements_.Flush(out, records);
   // the in-train forces and the speed controller as force elements too
-  out.WriteDataset("/elements/speed_controller/force_x", control_, "N",
-                   "speed-controller force along the track on the " +
-                       m.bodies[static_cast<std::size_t>(m.controlled_body)].name + " (0 in neutral mode)");
-  out.SetAttribute("/elements/speed_controller", "kind", std::string("speed_controller"));
+  out.Append("/elements/speed_controller/force_x", control_, "N",
+             "speed-controller force along the track on the " +
+                 m.bodies[static_cast<std::size_t>(m.controlled_body)].name + " (0 in neutral mode)");
+  describe("/elements/speed_controller", "kind", std::string("speed_controller"));
   for (std::size_t i = 0; i < m.external.size(); ++i)
     for (std::size_t k = 0; k < 3; ++k) {
       const std::string g = "/elements/" + h5::Slug(m.external[i].name);
-      out.WriteDataset(g + "/force_" + "xyz"[k], external_[i][k], "N",
-                       "in-train force along the body's axis (the same as /couplers)");
-      if (k == 0) out.SetAttribute(g, "kind", std::string("coupler"));
+      out.Append(g + "/force_" + "xyz"[k], external_[i][k], "N",
+                 "in-train force along the body's axis (the same as /couplers)");
+      if (k == 0) describe(g, "kind", std::string("coupler"));
     }
   for (std::size_t i = 0; i < m.external.size(); ++i) {
     const std::string base = "/couplers/" + h5::Slug(m.external[i].name) + "/force_";
     const char* axis[3] = {"x", "y", "z"};
     for (std::size_t k = 0; k < 3; ++k)
-      out.WriteDataset(base + axis[k], external_[i][k], "N",
-                       std::string("in-train force on the ") +
-                           m.bodies[static_cast<std::size_t>(m.external[i].body)].name + " at the " +
-                           m.external[i].name + ", along the body's " + axis[k] + " axis");
+      out.Append(base + axis[k], external_[i][k], "N",
+                 std::string("in-train force on the ") + m.bodies[static_cast<std::size_t>(m.external[i].body)].name +
+                     " at the " + m.external[i].name + ", along the body's " + axis[k] + " axis");
   }
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     const std::string base = h5::BodyGroup(m.bodies[i].name) + "/";
@@ -328,69 +366,79 @@ void VehicleRecorder::Write(h5::Writer& out) const {
     for (std::size_t k = 0; k < 6; ++k) {
       const h5::Variable& c = h5::kBodyCoordinate[k];
       const std::string u = c.units, name = c.name, desc = c.description;
-      out.WriteDataset(base + name, body_[i][k], u, desc + of);
-      out.WriteDataset(base + name + "_rate", body_[i][k + 6], u + "/s", "rate of " + desc + of);
-      out.WriteDataset(base + name + "_acceleration", body_[i][k + 12], u + "/s^2",
-                       "second derivative of " + desc + of);
+      out.Append(base + name, body_[i][k], u, desc + of);
+      out.Append(base + name + "_rate", body_[i][k + 6], u + "/s", "rate of " + desc + of);
+      out.Append(base + name + "_acceleration", body_[i][k + 12], u + "/s^2", "second derivative of " + desc + of);
     }
     // where the body sits nominally (vehicle frame), for renders
     const std::string group = base.substr(0, base.size() - 1);
     const BodyDef& b = m.bodies[i];
-    out.SetAttribute(group, "position_x_m", b.position.x());
-    out.SetAttribute(group, "position_y_m", b.position.y());
-    out.SetAttribute(group, "position_z_m", b.position.z());
-    out.SetAttribute(group, "mass_kg", b.mass);
+    describe(group, "position_x_m", b.position.x());
+    describe(group, "position_y_m", b.position.y());
+    describe(group, "position_z_m", b.position.z());
+    describe(group, "mass_kg", b.mass);
     if (b.size.minCoeff() > 0.0) {
-      out.SetAttribute(group, "size_x_m", b.size.x());
-      out.SetAttribute(group, "size_y_m", b.size.y());
-      out.SetAttribute(group, "size_z_m", b.size.z());
+      describe(group, "size_x_m", b.size.x());
+      describe(group, "size_y_m", b.size.y());
+      describe(group, "size_z_m", b.size.z());
     }
-    out.SetAttribute(group, "wheelset", static_cast<long long>(b.wheelset ? 1 : 0));
+    describe(group, "wheelset", static_cast<long long>(b.wheelset ? 1 : 0));
   }
   for (std::size_t k = 0; k < ws_.size(); ++k) {
     const std::string base = h5::WheelsetGroup(static_cast<int>(k) + 1);
-    const WheelsetOut& o = wheelsets_[k];
-    out.WriteDataset(base + "/s", o.s, "m", "arc length of the wheelset along the track");
-    out.WriteDataset(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
-    out.WriteDataset(base + "/cant_angle", o.cant, "rad",
-                     "cant angle of the track under the wheelset (+ lifts the left rail)");
-    out.WriteDataset(base + "/grade", o.grade, "1", "grade of the track under the wheelset, dz/ds (+ rising ahead)");
-    out.WriteDataset(base + "/vertical_curvature", o.vertical_curvature, "1/m",
-                     "vertical curvature of the track under the wheelset (+ in a hollow)");
-    out.WriteDataset(base + "/angle_of_attack", o.yaw, "rad",
-                     "yaw of the wheelset relative to the track (+ to the left)");
-    out.WriteDataset(base + "/weinstock", o.weinstock, "1",
-                     "Weinstock's axle sum |(L/V)_l - (L/V)_r| / (mu + q0), eq. 1.7");
-    out.WriteDataset(base + "/load_ratio", o.load_ratio, "1",
-                     "wheel load difference ratio (Q_l - Q_r) / (Q_l + Q_r) (EN 14363)");
-    out.WriteDataset(base + "/track_shift_force", o.track_shift, "N",
-                     "lateral force of the wheelset on the track, sum of both wheels (+ left)");
-    out.WriteDataset(base + "/frame_force", o.frame_force, "N",
-                     "frame force H: lateral force of the wheelset on its frame through the suspension (+ left)");
-    out.WriteDataset(
-        base + "/gauge_widening", o.gauge_widening, "m",
-        "gauge under the wheelset beyond nominal: lateral irregularities, the track's gauge widening and rail "
-        "deflections");
+    WheelsetOut& o = wheelsets_[k];
+    out.Append(base + "/s", o.s, "m", "arc length of the wheelset along the track", true);
+    out.Append(base + "/curvature", o.curvature, "1/m", "track curvature under the wheelset (+ left curves)");
+    out.Append(base + "/cant_angle", o.cant, "rad",
+               "cant angle of the track under the wheelset (+ lifts the left rail)");
+    out.Append(base + "/grade", o.grade, "1", "grade of the track under the wheelset, dz/ds (+ rising ahead)");
+    out.Append(base + "/vertical_curvature", o.vertical_curvature, "1/m",
+               "vertical curvature of the track under the wheelset (+ in a hollow)");
+    out.Append(base + "/angle_of_attack", o.yaw, "rad", "yaw of the wheelset relative to the track (+ to the left)");
+    out.Append(base + "/weinstock", o.weinstock, "1", "Weinstock's axle sum |(L/V)_l - (L/V)_r| / (mu + q0), eq. 1.7");
+    out.Append(base + "/load_ratio", o.load_ratio, "1",
+               "wheel load difference ratio (Q_l - Q_r) / (Q_l + Q_r) (EN 14363)");
+    out.Append(base + "/track_shift_force", o.track_shift, "N",
+               "lateral force of the wheelset on the track, sum of both wheels (+ left)");
+    out.Append(base + "/frame_force", o.frame_force, "N",
+               "frame force H: lateral force of the wheelset on its frame through the suspension (+ left)");
+    out.Append(base + "/gauge_widening", o.gauge_widening, "m",
+               "gauge under the wheelset beyond nominal: lateral irregularities, the track's gauge widening and rail "
+               "deflections");
     for (std::size_t side = 0; side < 2; ++side) {
       const std::string sb = h5::WheelGroup(static_cast<int>(k) + 1, static_cast<int>(side));
-      o.wheel[side].Write(out, sb);
-      out.WriteDataset(sb + "irregularity_lateral", o.lateral[side], "m",
-                       "lateral displacement of the rail under the wheel: its irregularity and half the track's gauge "
-                       "widening, outward (+ left)");
-      out.WriteDataset(sb + "irregularity_vertical", o.vertical[side], "m",
-                       "vertical irregularity of the rail under the wheel (+ up)");
-      out.WriteDataset(sb + "irregularity_lateral_slope", o.lateral_slope[side], "1",
-                       "derivative of the lateral irregularity along the track under the wheel (DerivYTrack)");
-      out.WriteDataset(sb + "irregularity_vertical_slope", o.vertical_slope[side], "1",
-                       "derivative of the vertical irregularity along the track under the wheel (DerivZTrack)");
-      out.WriteDataset(
-          sb + "leading_force", o.leading[side], "N",
-          "Ny: the wheel's normal forces projected on the axle, -N sin(beta) on the left wheel, +N sin(beta) on "
-          "the right (Table 1.6)");
-      out.WriteDataset(sb + "offset_on_rail", o.offset[side], "m",
-                       "lateral displacement of the wheelset relative to this rail, its irregularity and deflection "
-                       "included (+ left)");
+      o.wheel[side].Flush(out, sb);
+      out.Append(sb + "irregularity_lateral", o.lateral[side], "m",
+                 "lateral displacement of the rail under the wheel: its irregularity and half the track's gauge "
+                 "widening, outward (+ left)");
+      out.Append(sb + "irregularity_vertical", o.vertical[side], "m",
+                 "vertical irregularity of the rail under the wheel (+ up)");
+      out.Append(sb + "irregularity_lateral_slope", o.lateral_slope[side], "1",
+                 "derivative of the lateral irregularity along the track under the wheel (DerivYTrack)");
+      out.Append(sb + "irregularity_vertical_slope", o.vertical_slope[side], "1",
+                 "derivative of the vertical irregularity along the track under the wheel (DerivZTrack)");
+      out.Append(sb + "leading_force", o.leading[side], "N",
+                 "Ny: the wheel's normal forces projected on the axle, -N sin(beta) on the left wheel, +N sin(beta) on "
+                 "the right (Table 1.6)");
+      out.Append(sb + "offset_on_rail", o.offset[side], "m",
+                 "lateral displacement of the wheelset relative to this rail, its irregularity and deflection "
+                 "included (+ left)");
     }
+  }
+  described_ = true;
+  for (std::vector<double>* v : {&time_, &distance_, &speed_, &control_, &resistance_}) v->clear();
+  for (auto& e : external_)
+    for (std::vector<double>& c : e) c.clear();
+  for (auto& b : body_)
+    for (std::vector<double>& c : b) c.clear();
+  for (auto& sn : sensor_)
+    for (std::vector<double>& c : sn) c.clear();
+  for (WheelsetOut& o : wheelsets_) {
+    for (std::vector<double>* v : {&o.s, &o.curvature, &o.cant, &o.grade, &o.vertical_curvature, &o.yaw, &o.weinstock,
+                                   &o.load_ratio, &o.track_shift, &o.gauge_widening, &o.frame_force})
+      v->clear();
+    for (auto* a : {&o.lateral, &o.vertical, &o.offset, &o.lateral_slope, &o.vertical_slope, &o.leading})
+      for (std::vector<double>& c : *a) c.clear();
   }
 }
 

@@ -27,8 +27,8 @@ class WheelRecorder {
       : side_(side), static_load_(static_load), limits_(limits), settings_(&settings) {}
   // dt and ds: time and distance since the previous record (wear work)
   void Record(const WheelsetContacts& c, double vref, double dt, double distance, RunSummary* sum);
-  // base ends with '/'
-  void Write(h5::Writer& out, const std::string& base) const;
+  // appends what was recorded since the last flush and forgets it; base ends with '/'
+  void Flush(h5::Writer& out, const std::string& base);
   const std::vector<double>& nadal() const { return channel_[kNadal]; }
   const std::vector<double>& q() const { return channel_[kQ]; }
   const std::vector<double>& y() const { return channel_[kY]; }
@@ -98,10 +98,14 @@ class VehicleRecorder {
   // limits per wheelset (Wheelsets() order) and side [left, right]
   VehicleRecorder(const VehicleDynamics& v, const std::vector<std::array<DerailmentLimits, 2>>& limits);
   void Record(double t, const double* x, RunSummary* sum);
-  void Write(h5::Writer& out) const;
+  // output steps recorded since the last flush
+  std::size_t Pending() const { return time_.size(); }
+  // appends them to the file's series and forgets them (the first flush
+  // also writes the groups' attributes)
+  void Flush(h5::Writer& out);
   // the last recorded offset of wheelset k (Wheelsets() order) over its rail on side 0 left / 1 right (m)
   double OffsetOnRail(std::size_t k, int side) const {
-    return wheelsets_[k].offset[static_cast<std::size_t>(side)].back();
+    return wheelsets_[k].last_offset[static_cast<std::size_t>(side)];
   }
 
  private:
@@ -114,6 +118,7 @@ class VehicleRecorder {
         gauge_widening, frame_force;
     std::array<std::vector<double>, 2> lateral, vertical, offset;               // irregularities, wheel over rail
     std::array<std::vector<double>, 2> lateral_slope, vertical_slope, leading;  // their d/ds; N_y per wheel
+    std::array<double, 2> last_offset{0.0, 0.0};
   };
   const VehicleDynamics& v_;
   std::vector<int> ws_;
@@ -125,12 +130,28 @@ class VehicleRecorder {
   std::vector<WheelsetOut> wheelsets_;
   ElementRecorder elements_;
   double last_t_ = 0.0;
+  bool described_ = false;
 };
 
-// Writes the results file (atomically): the recorder's variables, the
-// scenario and its status (`complete` 0 when the run was interrupted), the
-// solver counts and the derailment limits.
-void WriteResults(const std::filesystem::path& results, const Scenario& s, const RunSetup& setup,
-                  const VehicleRecorder& recorder, const RunSummary& summary);
+// The results file as the run goes (streamed, so that memory stays flat
+// with the run's duration): created beside the target when the run starts,
+// marked incomplete (complete 0, status "running"), the recorder's output
+// steps appended in blocks of kBlock and flushed to disk, so that a run
+// killed outright leaves `<target>.part-<pid>` readable up to its last
+// block; Finish() writes the status and solver counts and renames the file
+// into place. The scenario's [output] section chooses the series and their
+// storage.
+class ResultsFile {
+ public:
+  static constexpr std::size_t kBlock = 1024;  // output steps per block (the datasets' chunk)
+  ResultsFile(const std::filesystem::path& results, const Scenario& s, const RunSetup& setup);
+  void Record(double t, const double* x, RunSummary* sum);
+  const VehicleRecorder& recorder() const { return recorder_; }
+  void Finish(const RunSummary& sum);
+
+ private:
+  h5::Writer out_;
+  VehicleRecorder recorder_;
+};
 
 }  // namespace flange::runtime

@@ -22,7 +22,8 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
   std::vector<double> x = setup.x0;
   Integrator in(
       x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup.solver, 0.0, x.data());
-  VehicleRecorder rec(v, setup.limits);
+  ResultsFile file(results, s, setup);
+  const VehicleRecorder& rec = file.recorder();
   RunSummary sum;
   const std::vector<int> ws = v.model().Wheelsets();
   double calm_since = -1.0;  // start of the current stretch below settle_energy
@@ -42,11 +43,11 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
             true};
   };
   RunLoop(
-      s.duration, s.output_step, in, x.data(), [&](double t) { rec.Record(t, x.data(), &sum); }, check, v.profile(),
+      s.duration, s.output_step, in, x.data(), [&](double t) { file.Record(t, x.data(), &sum); }, check, v.profile(),
       progress, &sum);
   if (!s.save_state.empty() && sum.ok)
     WriteStateFile(s.save_state, {v.model().name, sum.simulated, x, static_cast<int>(v.model().bodies.size())}, s.text);
-  WriteResults(results, s, setup, rec, sum);
+  file.Finish(sum);
   return sum;
 }
 

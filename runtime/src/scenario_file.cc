@@ -7,6 +7,7 @@
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/column_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/path_selection.h"
 #include "flange/formats/text_fields.h"
 #include "flange/formats/toml_input.h"
 #include "flange/runtime/friction.h"
@@ -318,6 +319,21 @@ void ReadSolver(Table t, Scenario* s) {
   t.Done();
 }
 
+void ReadOutput(Table t, Scenario* s) {
+  s->output_variables = t.Strings("variables");
+  s->output_exclude = t.Strings("exclude");
+  for (const char* key : {"variables", "exclude"}) {
+    const std::string problem = h5::PathSelection::Problem(key[0] == 'v' ? s->output_variables : s->output_exclude);
+    if (!problem.empty()) t.Fail(key, "output." + std::string(key) + ": " + problem);
+  }
+  if (t.Has("variables") && s->output_variables.empty())
+    t.Fail("variables", "output.variables is empty: list the series to keep, or leave the key out to keep all");
+  s->output_precision = t.Choice("precision", s->output_precision, {"auto", "float64", "float32"});
+  s->output_deflate = static_cast<int>(t.Integer("compression", s->output_deflate, 0, 9));
+  s->output_digits = static_cast<int>(t.Integer("digits", s->output_digits, 0, 16));
+  t.Done();
+}
+
 }  // namespace
 
 const char* VehicleKindName(VehicleKind k) {
@@ -356,6 +372,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   for (Table& w : root.Sections("wheel_form")) ReadWheelForm(w, paths, &s);
   ReadRun(root.Section("run"), paths, &s);
   ReadSolver(root.Section("solver"), &s);
+  ReadOutput(root.Section("output"), &s);
   root.Done();
   return s;
 }

@@ -37,6 +37,10 @@ void WriteTable() {
   done = true;
 }
 
+// results stored with every bit, for the tests that compare values exactly
+// (the default rounds each to what the solver's rtol resolves: results_test)
+constexpr const char* kExact = "[output]\ndigits = 0\n";
+
 std::filesystem::path ScenarioFile(const std::string& body) {
   WriteTable();
   const auto p = Dir() / "scenario.toml";
@@ -257,7 +261,8 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
   // value exactly.
   std::ofstream(Dir() / "mu_s.txt") << "# s fr_left fr_right fs_left fs_right\n-100 0.3 0.3 0.3 0.3\n"
                                        "-1 0.3 0.3 0.3 0.3\n1 0.15 0.3 0.15 0.3\n100 0.15 0.3 0.15 0.3\n";
-  const std::string vehicle = "[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.5\n";
+  const std::string vehicle =
+      "[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.5\n" + std::string(kExact);
   const Scenario along = ReadScenario(ScenarioFile("friction_file = \"mu_s.txt\"\n" + vehicle));
   ASSERT_TRUE(RunScenario(along, Dir() / "mu_s.h5").ok);
   {
@@ -314,7 +319,8 @@ TEST(Scenario, TrackFileFrictionActsWhenAsked) {
   WriteTrackFile(Dir() / "lubricated.h5", t);
   const std::string body =
       "[vehicle]\ntype = \"manchester-vehicle1\"\n[track]\nfile = \"lubricated.h5\"\nstart = 20\n"
-      "[run]\nspeed = 10\nduration = 0.1\n";
+      "[run]\nspeed = 10\nduration = 0.1\n" +
+      std::string(kExact);
   for (bool use : {true, false}) {
     const Scenario s = ReadScenario(ScenarioFile(body), {std::string("track.friction=") + (use ? "true" : "false")});
     ASSERT_TRUE(RunScenario(s, Dir() / "lubricated_run.h5").ok);
@@ -349,7 +355,8 @@ TEST(Scenario, TheStartRampFadesInAnImportedFileAtRunTime) {
   WriteIrregularityFile(Dir() / "flat2mm.h5", d);
   const std::string body =
       "[vehicle]\naxle_load = 1e5\n[irregularities]\nfile = \"flat2mm.h5\"\nstart_ramp = true\n"
-      "[run]\nspeed = 10\nduration = 0.1\n";
+      "[run]\nspeed = 10\nduration = 0.1\n" +
+      std::string(kExact);
   const std::vector<std::pair<double, double>> cases = {{5.0, 0.0}, {19.0, 1e-3}, {40.0, 2e-3}};
   for (const auto& [start, want] : cases) {
     const Scenario s = ReadScenario(ScenarioFile(body), {"track.start=" + std::to_string(start)});

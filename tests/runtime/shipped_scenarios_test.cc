@@ -54,8 +54,10 @@ using Samples = std::map<std::string, std::map<std::size_t, double>>;
 
 Samples Run(const std::string& name) {
   const fs::path in = Inputs();
+  // every bit stored: the answers are compared to 1e-6 of each variable's
+  // range, finer than the default rounding (a relative tenth of rtol)
   std::vector<std::string> sets = {"contact.table=" + (in / "s1002_60e1.h5").string(),
-                                   "run.duration=" + std::to_string(kDuration)};
+                                   "run.duration=" + std::to_string(kDuration), "output.digits=0"};
   const fs::path file = kScenarios / (name + ".toml");
   std::ifstream text(file);
   const std::string body((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());

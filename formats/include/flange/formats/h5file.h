@@ -10,10 +10,28 @@
 #include <hdf5.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "flange/formats/path_selection.h"
+
 namespace flange::h5 {
+
+// How Writer::Append stores a time series: chunked and extendible, with
+// HDF5's built-in shuffle and deflate (zlib) filters, which h5py and Matlab
+// read without plugins; optionally as IEEE single precision.
+struct SeriesOptions {
+  int deflate = 4;       // zlib level 1-9; 0 stores the chunks raw
+  bool float32 = false;  // single precision, except series appended as `precise`
+  // mantissa bits kept (52: all): each value is rounded to them, half to
+  // even (BitRound, Klöwer et al. 2021), a relative error of at most
+  // 2^-(bits+1), which leaves plain IEEE floats whose trailing zero bits
+  // deflate well; not for `precise` series
+  int mantissa_bits = 52;
+  std::size_t chunk = 1024;  // values per chunk (also the natural append size)
+  PathSelection selection;   // series outside it are not written
+};
 
 // Owns one HDF5 identifier and closes it with the matching H5*close.
 class Handle {
@@ -55,11 +73,28 @@ class Writer {
                     const std::string& description) {
     WriteDataset(path, values, {values.size()}, units, description);
   }
+  // Appends n values to the 1-D time series at `path`, creating it on the
+  // first call with `units` and `description` (later calls ignore them) as
+  // the series options say; `precise` keeps float64 under `float32` (time,
+  // distance). Series outside the selection are skipped.
+  // (a partial selection is recorded in the root attribute series_selection)
+  void SetSeriesOptions(SeriesOptions options);
+  const SeriesOptions& series_options() const { return series_; }
+  void Append(const std::string& path, const double* values, std::size_t n, const std::string& units,
+              const std::string& description, bool precise = false);
+  void Append(const std::string& path, const std::vector<double>& values, const std::string& units,
+              const std::string& description, bool precise = false) {
+    Append(path, values.data(), values.size(), units, description, precise);
+  }
+  // Writes what the file holds so far to disk (a killed process then leaves
+  // a readable file beside the target).
+  void Flush();
   // A 1-D dataset of strings (fixed length, null-terminated, UTF-8), with a
   // description (units "1"): for many names, where one attribute would pass
   // HDF5's 64 KiB limit.
   void WriteStrings(const std::string& path, const std::vector<std::string>& values, const std::string& description);
-  // String / number attribute on an object ("/" for the root).
+  // String / number attribute on an object ("/" for the root); a group that
+  // does not exist yet is created.
   void SetAttribute(const std::string& object, const std::string& name, const std::string& value);
   void SetAttribute(const std::string& object, const std::string& name, double value);
   void SetAttribute(const std::string& object, const std::string& name, long long value);
@@ -69,10 +104,20 @@ class Writer {
 
  private:
   void EnsureGroups(const std::string& path);
+  Handle OpenObject(const std::string& object);  // creating a missing group
   std::filesystem::path target_;
   std::filesystem::path tmp_;
   Handle file_;
   bool committed_{false};
+  SeriesOptions series_;
+  struct Series {
+    Handle set;
+    hsize_t size = 0;
+    bool single = false, rounded = false;
+  };
+  std::map<std::string, Series> open_series_;  // the series appended to, kept open
+  std::vector<double> scratch_;
+  std::vector<float> scratch_single_;
 };
 
 class Reader {
@@ -83,6 +128,8 @@ class Reader {
 
   int version() const { return version_; }
   bool HasObject(const std::string& path) const;
+  // the file's series selection when it recorded only some series ("": all)
+  const std::string& selection() const { return selection_; }
   // Every dataset's path ("/a/b"), in name order.
   std::vector<std::string> DatasetPaths() const;
   bool HasAttribute(const std::string& object, const std::string& name) const;
@@ -101,7 +148,15 @@ class Reader {
   std::string file_name_;
   Handle file_;
   int version_{0};
+  std::string selection_;
 };
+
+// The mantissa bits that keep `digits` significant decimal digits:
+// ceil(digits log2 10), at most 52 (0 digits: all 52).
+int MantissaBits(int digits);
+// The mantissa bits whose rounding error is at most a tenth of a relative
+// tolerance: the smallest b with 2^-(b+1) <= rtol / 10.
+int MantissaBitsFor(double rtol);
 
 // Format kind of an HDF5 file without validating it (empty if none).
 std::string PeekFormatKind(const std::filesystem::path& file);

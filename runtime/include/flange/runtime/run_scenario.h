@@ -2,7 +2,7 @@
 //   scenario_file.h   read and check the scenario        (ReadScenario)
 //   run_setup.h       model, track, initial state, solver (SetUpRun)
 //   simulation_loop.h steps, recording, stop criteria     (RunLoop)
-//   results_writer.h  the results file                    (WriteResults)
+//   results_writer.h  the results file                    (ResultsFile)
 // Progress lines and the summary printed are the applications' (runtime/app).
 #pragma once
 #include <filesystem>

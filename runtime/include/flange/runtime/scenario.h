@@ -119,6 +119,16 @@ struct Scenario {
   std::filesystem::path save_state, initial_state;  // empty: none
   std::vector<CouplerInput> couplers;
   std::vector<WheelFormInput> wheel_forms;
+  // [output]: what the results file records and how (h5file.h SeriesOptions)
+  std::vector<std::string> output_variables;  // patterns of the series kept; empty: all
+  std::vector<std::string> output_exclude;    // patterns of the series left out
+  // storage: "float64", "float32", or "auto": float32 when the digits kept
+  // fit its 23-bit mantissa (time and distances stay float64)
+  std::string output_precision = "auto";
+  int output_deflate = 4;  // zlib level with shuffle, 0: uncompressed
+  // significant decimal digits kept (0: all); -1: what the solver's rtol
+  // resolves (rounding at most rtol / 10)
+  int output_digits = -1;
   // [solver]
   IntegratorOptions solver;
   double atol_rate = 1e-9;  // absolute tolerance on velocities (default atol)
