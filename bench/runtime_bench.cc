@@ -241,6 +241,41 @@ void Vehicle1ScenarioRun(benchmark::State& state, const char* creep) {
 BENCHMARK_CAPTURE(Vehicle1ScenarioRun, fastsim, "fastsim")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(Vehicle1ScenarioRun, kalker, "kalker")->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// Peak resident memory of `flange run` against the run's duration: the
+// results are streamed in blocks, so a 10-minute run should peak where a
+// 10-second one does. Vehicle 1 on tangent track (its shipped scenario),
+// the peak (VmHWM) reset before each run (Linux: "5" > /proc/self/clear_refs).
+double PeakResidentMb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+void Vehicle1RunMemory(benchmark::State& state) {
+  const auto dir = BenchDir();
+  const std::string src = FLANGE_SOURCE_DIR;
+  double peak[2] = {0.0, 0.0};
+  const double durations[2] = {10.0, 600.0};
+  for (auto _ : state)
+    for (int k = 0; k < 2; ++k) {
+      std::ofstream("/proc/self/clear_refs") << "5";
+      const RunSummary r = RunScenario(ReadScenario(src + "/runtime/scenarios/vehicle1_tangent.toml",
+                                                    {"contact.table=" + (dir / "s1002_60e1.h5").string(),
+                                                     "run.duration=" + std::to_string(durations[k])}),
+                                       dir / "vehicle1_memory.h5");
+      peak[k] = PeakResidentMb();
+      std::printf("flange run (Vehicle 1, tangent, %.0f s): %s, peak resident memory %.1f MB, results %.1f MB\n",
+                  durations[k], r.status.c_str(), peak[k],
+                  static_cast<double>(std::filesystem::file_size(dir / "vehicle1_memory.h5")) / 1e6);
+    }
+  state.counters["peak_10s_MB"] = peak[0];
+  state.counters["peak_600s_MB"] = peak[1];
+  std::printf("peak resident memory, 600 s against 10 s: %+.1f %%\n", 100.0 * (peak[1] / peak[0] - 1.0));
+}
+BENCHMARK(Vehicle1RunMemory)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -93,4 +93,36 @@ check run-irr-short 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_erri_hig
 one_line_error "the irregularity file covers s = 0 .. 1100 m but the run needs" run-irr-short
 [ -e "$tmp/x.h5" ] && { echo "FAIL refused run left an output"; fails=$((fails+1)); }
 
+# the readers on every storage (the fixture's runs are stored by default:
+# rounded to the solver's rtol, float32, deflated): every bit in float64,
+# and a selection, whose missing series are named as not recorded
+sel='output.variables=["wheelset1/*/Q","wheelset1/*/Y","wheelset1/*/L_over_V","sensors"]'
+check run-selected 0 "$FLANGE" run -q "$SRCDIR/runtime/scenarios/vehicle1_curve_r1200.toml" --set contact.table="$tmp/table.h5" \
+  --set irregularities.file="$tmp/erri_high.h5" --set run.duration=2 --set "$sel" -o "$tmp/selected.h5"
+check run-whole 0 "$FLANGE" run -q "$SRCDIR/runtime/scenarios/vehicle1_curve_r1200.toml" --set contact.table="$tmp/table.h5" \
+  --set irregularities.file="$tmp/erri_high.h5" --set run.duration=2 --set output.digits=0 --set output.compression=0 -o "$tmp/whole.h5"
+for f in selected whole; do
+  check check-$f 0 "$FLANGE" run --check "$tmp/$f.h5"
+  grep -q "ok, " "$tmp/out" || { echo "FAIL --check $f: $(cat "$tmp/out")"; fails=$((fails+1)); }
+  check plot-$f 0 "$FLANGE" plot results "$tmp/$f.h5" --var wheelset1/left/Q,wheelset1/right/Y -o "$tmp/plot_$f.png"
+  check report-$f 0 "$FLANGE" report "$tmp/$f.h5" --table "$tmp/table.h5" -o "$tmp/report_$f"
+  [ -s "$tmp/report_$f/index.md" ] || { echo "FAIL report $f: no index"; fails=$((fails+1)); }
+  check stats-$f 0 "$FLANGE" stats "$tmp/$f.h5" --var wheelset1/left/Q
+done
+check render-whole 0 "$FLANGE" render snapshot "$tmp/whole.h5" --time 1 --table "$tmp/table.h5" --width 160 --height 90 -o "$tmp/whole.png"
+check plot-contact-whole 0 "$FLANGE" plot contact "$tmp/whole.h5" --time 1 --wheel 1R --table "$tmp/table.h5" -o "$tmp/whole_contact.png"
+grep -q "wheel_forces_1.png" "$tmp/report_selected/index.md" || { echo "FAIL report selected: no wheel forces"; fails=$((fails+1)); }
+check plot-unrecorded 2 "$FLANGE" plot results "$tmp/selected.h5" --var wheelset1/left/safety_factor -o "$tmp/x.png"
+one_line_error "not recorded (the file keeps only its selection: include wheelset1/*/Q" plot-unrecorded
+check derailment-unrecorded 2 "$FLANGE" plot derailment "$tmp/selected.h5" -o "$tmp/x.png"
+one_line_error "not recorded" derailment-unrecorded
+check render-unrecorded 2 "$FLANGE" render snapshot "$tmp/selected.h5" --time 1 --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "no body motions recorded" render-unrecorded
+check contact-unrecorded 2 "$FLANGE" plot contact "$tmp/selected.h5" --time 1 --wheel 1R --table "$tmp/table.h5" -o "$tmp/x.png"
+one_line_error "not recorded" contact-unrecorded
+[ ! -e "$tmp/x.png" ] || { echo "FAIL a refused figure of a selected file left a file"; fails=$((fails+1)); }
+check run-bad-pattern 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_curve_r1200.toml" --set contact.table="$tmp/table.h5" \
+  --set irregularities.file="$tmp/erri_high.h5" --set 'output.variables=["wheelset[1"]' -o "$tmp/x.h5"
+one_line_error "output.variables: 'wheelset[1' has an unclosed '['" run-bad-pattern
+
 finish
