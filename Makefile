@@ -7,7 +7,8 @@ JOBS ?= 2
 OUT ?= out/demo
 WERROR ?= OFF
 SANITIZE_BUILD ?= build-sanitize
-FLANGE = $(BUILD)/tools/flange
+DEMO_BUILD ?= build-demo
+FLANGE = $(DEMO_BUILD)/tools/flange
 
 .PHONY: deps configure build demo test test-sanitize bench clean
 
@@ -20,9 +21,13 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
-# the demo builds only the command it runs (not the tests and benchmarks)
-demo: configure
-	cmake --build $(BUILD) -j$(JOBS) --target flange
+# the demo builds only the command it runs (not the tests and benchmarks),
+# optimised but without debug information, which is a quarter of the
+# compile time (its own build folder: `make test` keeps RelWithDebInfo)
+demo: deps
+	cmake -S . -B $(DEMO_BUILD) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" \
+	  "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG" -DFLANGE_BUILD_TESTS=OFF -DFLANGE_BUILD_BENCH=OFF -DFLANGE_WERROR=$(WERROR)
+	cmake --build $(DEMO_BUILD) -j$(JOBS) --target flange
 	./scripts/demo.sh $(FLANGE) $(OUT)
 
 test: build
@@ -52,4 +57,4 @@ bench: deps
 	$(RELEASE)/bench/stability_bench
 
 clean:
-	rm -rf $(BUILD) $(RELEASE) $(SANITIZE_BUILD) out
+	rm -rf $(BUILD) $(RELEASE) $(SANITIZE_BUILD) $(DEMO_BUILD) out
