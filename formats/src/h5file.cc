@@ -23,6 +23,7 @@ struct QuietErrors {
 const QuietErrors kQuiet;
 
 constexpr unsigned kChunkIndexK = 2;  // half the chunk B-tree's node rank (HDF5's default 32)
+constexpr std::size_t kMetadataCacheBytes = std::size_t{1} << 20;
 
 void CloseId(hid_t id) {
   if (id < 0) return;
@@ -167,6 +168,18 @@ Writer::Writer(const fs::path& target, const std::string& format_kind, int versi
   H5Pset_obj_track_times(fcpl.get(), 0);  // nor on the root group: the same content gives the same bytes
   H5Pset_istore_k(fcpl.get(), kChunkIndexK);
   file_ = Handle(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
+  // a small metadata cache: a long run's chunk indexes would otherwise keep
+  // growing resident memory (by 17 MB over a 10-minute run at HDF5's 2 MB
+  // default, 7 MB at 1 MB, most of it in the first few minutes)
+  H5AC_cache_config_t cache;
+  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  if (file_.valid() && H5Fget_mdc_config(file_.get(), &cache) >= 0) {
+    cache.set_initial_size = true;
+    cache.initial_size = kMetadataCacheBytes;
+    cache.min_size = kMetadataCacheBytes / 2;
+    cache.max_size = kMetadataCacheBytes;
+    H5Fset_mdc_config(file_.get(), &cache);
+  }
   if (!file_.valid()) throw InputError(target.string(), "", "cannot create HDF5 file");
   SetAttribute("/", "flange_format", format_kind);
   SetAttribute("/", "flange_format_version", static_cast<long long>(version));
