@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <system_error>
 
 #include "flange/formats/error.h"
@@ -284,7 +285,14 @@ void Writer::Append(const std::string& path, const double* values, std::size_t n
   if (series.single) {
     const double* from = series.rounded ? scratch_.data() : values;
     scratch_single_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) scratch_single_[i] = static_cast<float>(from[i]);
+    // beyond float's range a value becomes an infinity (as IEEE narrowing
+    // does; the cast alone would be undefined there)
+    constexpr double kLargest = std::numeric_limits<float>::max();
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = from[i];
+      scratch_single_[i] = v > kLargest ? kInfinity : v < -kLargest ? -kInfinity : static_cast<float>(v);
+    }
     data = scratch_single_.data();
     memory_type = H5T_NATIVE_FLOAT;
   }
