@@ -241,6 +241,7 @@ void Writer::WriteDataset(const std::string& path, const std::vector<double>& va
 
 void Writer::Append(const std::string& path, const double* values, std::size_t n, const std::string& units,
                     const std::string& description, bool precise) {
+  if (!series_.selection.KeepsAll()) offered_.insert(path);
   if (!series_.selection.Keeps(path)) return;
   const std::string what = "dataset " + path;
   auto it = open_series_.find(path);
@@ -310,6 +311,10 @@ void Writer::Append(const std::string& path, const double* values, std::size_t n
 void Writer::SetSeriesOptions(SeriesOptions options) {
   series_ = std::move(options);
   if (!series_.selection.KeepsAll()) SetAttribute("/", "series_selection", series_.selection.Describe());
+}
+
+std::vector<std::string> Writer::UnmatchedPatterns() const {
+  return series_.selection.Unmatched(std::vector<std::string>(offered_.begin(), offered_.end()));
 }
 
 void Writer::Flush() { CheckStatus(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), target_.string(), "flush"); }

@@ -40,6 +40,15 @@ bool PathSelection::Keeps(const std::string& path) const {
   return std::none_of(exclude_.begin(), exclude_.end(), [&](const std::string& q) { return Matches(q, p); });
 }
 
+std::vector<std::string> PathSelection::Unmatched(const std::vector<std::string>& paths) const {
+  std::vector<std::string> out;
+  for (const std::vector<std::string>* patterns : {&include_, &exclude_})
+    for (const std::string& q : *patterns)
+      if (std::none_of(paths.begin(), paths.end(), [&](const std::string& p) { return Matches(q, Relative(p)); }))
+        out.push_back(q);
+  return out;
+}
+
 std::string PathSelection::Describe() const {
   auto list = [](const std::vector<std::string>& v) {
     std::string out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flange/formats/error.h"
 #include "flange/formats/results_schema.h"
 
 namespace flange::runtime {
@@ -283,6 +284,14 @@ ResultsFile::ResultsFile(const std::filesystem::path& results, const Scenario& s
   }
   out_.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
   out_.SetAttribute("/", "vehicle_name", v.model().name);
+  // every series created (empty) and every group described before the run,
+  // so that a pattern that selects nothing is refused before any work
+  recorder_.Flush(out_);
+  const std::vector<std::string> unmatched = out_.UnmatchedPatterns();
+  if (!unmatched.empty())
+    throw InputError(s.file.string(), "output",
+                     "output.variables / output.exclude: '" + unmatched.front() +
+                         "' matches no series of this run (paths without the leading '/', e.g. wheelset1/left/Q)");
 }
 
 void ResultsFile::Record(double t, const double* x, RunSummary* sum) {

@@ -41,6 +41,13 @@ TEST(PathSelection, ExcludeWinsOverIncludeAndAlwaysOverBoth) {
   EXPECT_FALSE(only_out.Keeps("/elements/primary/force_z"));
 }
 
+TEST(PathSelection, NamesThePatternsThatMatchNothing) {
+  const PathSelection s({"wheelset*/*/Q", "wheelst*/*/Y"}, {"sensors", "bodies"});
+  const std::vector<std::string> paths = {"/time", "/wheelset1/left/Q", "/sensors/car_body/x"};
+  EXPECT_EQ(s.Unmatched(paths), (std::vector<std::string>{"wheelst*/*/Y", "bodies"}));
+  EXPECT_TRUE(PathSelection().Unmatched(paths).empty());
+}
+
 TEST(PathSelection, NamesAnEmptyOrUnclosedPattern) {
   EXPECT_EQ(PathSelection::Problem({"sensors/*", "bodies"}), "");
   EXPECT_NE(PathSelection::Problem({"sensors", ""}).find("empty"), std::string::npos);

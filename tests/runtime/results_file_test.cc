@@ -152,6 +152,18 @@ TEST(ResultsFile, BadOutputSettingsAreRefusedByKey) {
   EXPECT_NE(error("compression = 12\n").find("output.compression"), std::string::npos);
   EXPECT_NE(error("digits = -2\n").find("output.digits"), std::string::npos);
   EXPECT_NE(error("varables = [\"time\"]\n").find("output.varables"), std::string::npos);
+  // a pattern that selects nothing is refused before the run, leaving no file
+  const fs::path results = Dir() / "misspelt.h5";
+  try {
+    RunScenario(ReadScenario(Scenario("variables = [\"wheelset1/*/Q\", \"wheelst*/*/Y\"]\n")), results);
+    ADD_FAILURE() << "a pattern matching nothing was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'wheelst*/*/Y' matches no series of this run"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(results));
+  for (const auto& f : fs::directory_iterator(Dir()))
+    EXPECT_EQ(f.path().string().find("misspelt.h5.part"), std::string::npos) << f.path();
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,9 @@ class Writer {
               const std::string& description, bool precise = false) {
     Append(path, values.data(), values.size(), units, description, precise);
   }
+  // The selection's patterns that matched none of the series offered to
+  // Append so far (PathSelection::Unmatched).
+  std::vector<std::string> UnmatchedPatterns() const;
   // Writes what the file holds so far to disk (a killed process then leaves
   // a readable file beside the target).
   void Flush();
@@ -116,6 +120,7 @@ class Writer {
     bool single = false, rounded = false;
   };
   std::map<std::string, Series> open_series_;  // the series appended to, kept open
+  std::set<std::string> offered_;              // every series path given to Append
   std::vector<double> scratch_;
   std::vector<float> scratch_single_;
 };

@@ -18,6 +18,9 @@ class PathSelection {
   // path: "/a/b/c" or "a/b/c"
   bool Keeps(const std::string& path) const;
   bool KeepsAll() const { return include_.empty() && exclude_.empty(); }
+  // the patterns (include, then exclude) that match none of `paths`: a
+  // pattern that selects nothing is most likely misspelt
+  std::vector<std::string> Unmatched(const std::vector<std::string>& paths) const;
   // the patterns in words: "include a, b; exclude c"
   std::string Describe() const;
   // the first pattern that is empty or not a valid pattern, with why ("" when all are)
