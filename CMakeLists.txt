@@ -43,6 +43,7 @@ add_subdirectory(runtime)
 add_subdirectory(tracks)
 add_subdirectory(analysis)
 add_subdirectory(stability)
+add_subdirectory(scans)
 add_subdirectory(renders)
 add_subdirectory(tools)
 

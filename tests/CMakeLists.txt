@@ -18,7 +18,7 @@ set(FLANGE_CLI_ENV FLANGE=$<TARGET_FILE:flange> REFDIR=${PROJECT_SOURCE_DIR}/../
 add_test(NAME tools_cli_inputs
   COMMAND ${CMAKE_COMMAND} -E env ${FLANGE_CLI_ENV} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_inputs.sh)
 set_tests_properties(tools_cli_inputs PROPERTIES FIXTURES_SETUP cli)
-foreach(topic profiles contact run figures creep assess stability)
+foreach(topic profiles contact run figures creep assess stability scan)
   add_test(NAME tools_cli_${topic}
     COMMAND ${CMAKE_COMMAND} -E env ${FLANGE_CLI_ENV} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_${topic}.sh)
   set_tests_properties(tools_cli_${topic} PROPERTIES FIXTURES_REQUIRED cli)

@@ -22,3 +22,14 @@ target_link_libraries(flange PRIVATE flange::renders flange::analysis flange::st
 target_compile_definitions(flange PRIVATE FLANGE_VERSION="${PROJECT_VERSION}")
 flange_warnings(flange)
 install(TARGETS flange RUNTIME DESTINATION bin)
+
+# The scan tool, a binary of its own so that MPI (OpenMPI, the Debian
+# package) is linked here and nowhere else; `flange scan` hands over to it.
+find_package(MPI REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+add_executable(flange-scan scan_main.cc scan_mpi.cc cli_common.cc)
+target_link_libraries(flange-scan PRIVATE flange::scans MPI::MPI_C Threads::Threads nlohmann_json::nlohmann_json)
+# the C API only (OpenMPI's deprecated C++ bindings are not linked)
+target_compile_definitions(flange-scan PRIVATE FLANGE_VERSION="${PROJECT_VERSION}" OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+flange_warnings(flange-scan)
+install(TARGETS flange-scan RUNTIME DESTINATION bin)

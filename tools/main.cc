@@ -1,6 +1,14 @@
 // flange — railway vehicle dynamics toolkit, preparation tools front door.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <climits>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli_common.h"
 #include "comfort_command.h"
@@ -19,7 +27,29 @@
 #include "stats_command.h"
 #include "track_command.h"
 
+namespace {
+
+// `flange scan ...` is flange-scan beside this binary (the scan tool alone
+// links MPI): the process becomes it, keeping the environment mpirun set.
+int HandOverToScan(int argc, char** argv) {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  const std::filesystem::path scan =
+      n > 0 ? std::filesystem::path(std::string(buf, static_cast<std::size_t>(n))).parent_path() / "flange-scan"
+            : std::filesystem::path("flange-scan");
+  std::vector<char*> args = {const_cast<char*>(scan.c_str())};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv(scan.c_str(), args.data());
+  std::cerr << "flange: scan: cannot start " << scan.string() << ": " << std::strerror(errno)
+            << " (flange-scan is installed beside flange)\n";
+  return flange::cli::kExitInternal;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "scan") return HandOverToScan(argc, argv);
   CLI::App app{"flange: wheel/rail profiles, contact tables, tracks and railway vehicle dynamics"};
   app.set_version_flag("--version", std::string("flange ") + FLANGE_VERSION);
   app.require_subcommand(1);
@@ -40,6 +70,8 @@ int main(int argc, char** argv) {
   flange::cli::PlotCommand plot(app);
   flange::cli::ReportCommand report(app);
   flange::cli::RenderCommand render(app);
+  // listed for --help; `flange scan` never reaches the parser (HandOverToScan)
+  app.add_subcommand("scan", "many runs from one scan file, on every core or over MPI ranks (flange scan --help)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -17,11 +17,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Silences HDF5's own stack printing; errors are reported by us.
-struct QuietErrors {
-  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-};
-const QuietErrors kQuiet;
+// Silences HDF5's own stack printing; errors are reported by us. Once per
+// thread: a thread-safe HDF5 keeps the setting per thread (a scan runs
+// cases on a thread of its own).
+void QuietErrors() {
+  thread_local const bool quiet = H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0;
+  (void)quiet;
+}
 
 constexpr unsigned kChunkIndexK = 2;  // half the chunk B-tree's node rank (HDF5's default 32)
 constexpr std::size_t kMetadataCacheBytes = std::size_t{1} << 20;
@@ -168,6 +170,7 @@ Writer::Writer(const fs::path& target, const std::string& format_kind, int versi
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
   H5Pset_obj_track_times(fcpl.get(), 0);  // nor on the root group: the same content gives the same bytes
   H5Pset_istore_k(fcpl.get(), kChunkIndexK);
+  QuietErrors();
   file_ = Handle(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
   // a small metadata cache: a long run's chunk indexes would otherwise keep
   // growing resident memory (by 17 MB over a 10-minute run at HDF5's 2 MB
@@ -386,6 +389,7 @@ void Writer::Commit() {
 }
 
 std::string PeekFormatKind(const fs::path& file) {
+  QuietErrors();
   if (H5Fis_hdf5(file.c_str()) <= 0) return {};
   Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!f.valid() || H5Aexists(f.get(), "flange_format") <= 0) return {};
@@ -399,6 +403,7 @@ std::string PeekFormatKind(const fs::path& file) {
 Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_version) : file_name_(file.string()) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file_name_, "", "no such file");
+  QuietErrors();
   if (H5Fis_hdf5(file.c_str()) <= 0) {
     throw InputError(file_name_, "", "not an HDF5 file (expected a flange " + expected_kind + " file)");
   }

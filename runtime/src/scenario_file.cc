@@ -362,6 +362,12 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   s.file = path;
   s.text = ReadTextFile(path);
   toml_input::Document doc(path, s.text);
+  // a key given on the command line replaces the file's alternative to it
+  // (--set run.speed_kmh=120 over a file's run.speed)
+  for (const std::string& o : overrides)
+    for (const auto& [given, other] : {std::pair{"run.speed_kmh=", "speed"}, std::pair{"run.speed=", "speed_kmh"}})
+      if (o.rfind(given, 0) == 0)
+        if (toml::table* run = doc.root()["run"].as_table()) run->erase(other);
   Paths paths{path.parent_path(), toml_input::ApplyOverrides(&doc, overrides)};
   Table root = doc.Root();
   ReadVehicle(root.Section("vehicle"), paths, &s);

@@ -1,0 +1,26 @@
+// `flange scan` under mpirun (OpenMPI): rank 0 prepares and checks, then
+// runs cases on a thread of its own while it hands out the others one at a
+// time as ranks ask for them (dynamic: a slow case holds up one rank only),
+// journals each record it gets back and writes the summary; the other ranks
+// run the cases they are given in their own process (mpirun -n N: N cases
+// at a time). Waits poll with short sleeps, so a rank that waits takes no core
+// from one that runs. The only translation unit that includes MPI.
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace flange::cli {
+
+// Launched by mpirun (or srun): one of OpenMPI's, PMIx's or Slurm's PMI
+// rank variables is set.
+bool LaunchedByMpi();
+
+struct ScanRequest {
+  std::filesystem::path file, folder, flange;
+  bool quiet = false, dry_run = false;
+};
+
+// Runs the scan over the MPI ranks; the exit code of this rank.
+int RunScanMpi(const ScanRequest& request);
+
+}  // namespace flange::cli
