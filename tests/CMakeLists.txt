@@ -89,3 +89,8 @@ flange_add_test(stability_test
 target_include_directories(stability_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(stability_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(stability_test flange)
+# scans: scan files, their cases, the journal (the runs: tools/cli_scan.sh)
+flange_add_test(scans_test
+  SOURCES scans/scan_file_test.cc scans/summary_test.cc
+  LIBS flange::scans)
+target_include_directories(scans_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
