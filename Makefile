@@ -46,7 +46,7 @@ test-sanitize: deps
 
 bench: deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DFLANGE_BUILD_TESTS=OFF
-	cmake --build $(RELEASE) -j$(JOBS) --target profiles_bench contact_bench tracks_bench runtime_bench render_bench creep_bench analysis_bench stability_bench
+	cmake --build $(RELEASE) -j$(JOBS) --target profiles_bench contact_bench tracks_bench runtime_bench render_bench creep_bench analysis_bench stability_bench scan_bench
 	$(RELEASE)/bench/profiles_bench
 	$(RELEASE)/bench/contact_bench
 	$(RELEASE)/bench/tracks_bench
@@ -55,6 +55,7 @@ bench: deps
 	$(RELEASE)/bench/creep_bench
 	$(RELEASE)/bench/analysis_bench
 	$(RELEASE)/bench/stability_bench
+	$(RELEASE)/bench/scan_bench
 
 clean:
 	rm -rf $(BUILD) $(RELEASE) $(SANITIZE_BUILD) $(DEMO_BUILD) out
