@@ -127,9 +127,9 @@ TEST_F(ScanFileTest, RefusedWithFileAndLine) {
                   "values = [2]\n")
                 .find("varied twice"),
             std::string::npos);
-  EXPECT_NE(Error("[[parameter]]\nkey = \"prepare.contact_table.wheel\"\nvalues = [\"s1002\"]\n")
-                .find("[prepare.*] section"),
-            std::string::npos);
+  EXPECT_NE(
+      Error("[[parameter]]\nkey = \"prepare.contact_table.wheel\"\nvalues = [\"s1002\"]\n").find("[prepare.*] section"),
+      std::string::npos);
   EXPECT_NE(Error("").find("a scan varies at least one key"), std::string::npos);
   EXPECT_NE(Error("[[parameter]]\nkey = \"run.speed\"\nvalues = [1]\n[[collect]]\nname = \"max_Y\"\n"
                   "variable = \"wheelset1/left/Y\"\n")

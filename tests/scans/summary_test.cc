@@ -32,7 +32,7 @@ CaseRecord Sample(int id) {
 TEST(CaseRecord, RoundTripsExactly) {
   const CaseRecord a = Sample(8);
   const std::string line = RecordLine(a);
-  EXPECT_EQ(line.find('\n'), std::string::npos);  // one line
+  EXPECT_EQ(line.find('\n'), std::string::npos);    // one line
   EXPECT_NE(line.find("null"), std::string::npos);  // NaN
   const std::optional<CaseRecord> b = ParseRecordLine(line);
   ASSERT_TRUE(b);
