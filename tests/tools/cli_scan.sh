@@ -57,7 +57,10 @@ check scan-jobs2 0 "$FLANGE" scan "$tmp/scan.toml" -o "$tmp/s2" --jobs 2
 cmp -s "$tmp/s1/summary.csv" "$tmp/s2/summary.csv" ||
   { echo "FAIL --jobs 2 gives another summary than --jobs 1:"; diff "$tmp/s1/summary.csv" "$tmp/s2/summary.csv"; fails=$((fails+1)); }
 if command -v mpirun >/dev/null 2>&1; then
-  check scan-mpi 0 mpirun -n 2 "$FLANGE" scan "$tmp/scan.toml" -o "$tmp/s3"
+  # under the sanitizers, OpenMPI's own allocations (kept until exit, many in
+  # plugins it unloads, so no suppression can name them) are not leak-checked;
+  # the scan's code is, by the --jobs runs above
+  check scan-mpi 0 env ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" mpirun -n 2 "$FLANGE" scan "$tmp/scan.toml" -o "$tmp/s3"
   cmp -s "$tmp/s1/summary.csv" "$tmp/s3/summary.csv" ||
     { echo "FAIL mpirun -n 2 gives another summary than --jobs 1:"; diff "$tmp/s1/summary.csv" "$tmp/s3/summary.csv"; fails=$((fails+1)); }
 else
