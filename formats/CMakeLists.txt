@@ -14,6 +14,7 @@ add_library(flange_formats
   src/creep_curves_file.cc
   src/modes_file.cc
   src/critical_speed_file.cc
+  src/scan_summary_file.cc
   src/path_selection.cc
   src/results_check.cc
   src/results_schema.cc

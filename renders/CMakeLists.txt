@@ -12,6 +12,8 @@ add_library(flange_renders
   src/contact_figures.cc
   src/creep_figures.cc
   src/stability_figures.cc
+  src/scan_figures.cc
+  src/scan_report.cc
   src/comfort_figures.cc
   src/track_figures.cc
   src/profile_figures.cc

@@ -3,6 +3,7 @@ flange_add_test(formats_test
   SOURCES formats/profile_file_test.cc formats/h5file_test.cc formats/atomic_file_test.cc
           formats/contact_table_file_test.cc formats/toml_input_test.cc formats/creep_curves_file_test.cc
           formats/modes_file_test.cc formats/path_selection_test.cc formats/h5_series_test.cc
+          formats/scan_summary_file_test.cc
   LIBS flange::formats)
 flange_add_test(profiles_test
   SOURCES profiles/smoothing_spline_test.cc profiles/piecewise_test.cc profiles/s1002_test.cc

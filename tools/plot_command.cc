@@ -5,6 +5,8 @@
 
 #include "cli_common.h"
 #include "flange/formats/error.h"
+#include "flange/formats/h5file.h"
+#include "flange/formats/scan_summary_file.h"
 #include "flange/renders/figures.h"
 #include "flange/renders/report.h"
 
@@ -98,6 +100,17 @@ PlotCommand::PlotCommand(CLI::App& parent) {
   critical_->footer(
       "Example: flange critical-speed scenario.toml --speeds 40:110:5 --linear -o cs.h5\n"
       "         flange plot critical-speed cs.h5 -o bifurcation.png");
+  scan_ = app_->add_subcommand("scan", "quantities of a flange scan against a parameter, a line per other level");
+  AddCommon(scan_, &job_.file, &job_.out, &job_.width, &job_.height, &job_.title);
+  scan_->get_option("file")->description("the scan's folder or its summary.h5");
+  scan_->add_option("--quantity", job_.vars, "quantities of the summary, one panel each (comma-separated)")
+      ->required()
+      ->delimiter(',');
+  scan_->add_option("--x", job_.x, "the parameter along x (default: the first numeric one)");
+  scan_->add_option("--where", job_.where, "KEY=VALUE: only the cases with this value (repeatable)");
+  scan_->footer(
+      "Example: flange scan speeds.toml -o speeds\n"
+      "         flange plot scan speeds --quantity Y_max,max_L_over_V --x run.speed_kmh -o y_max.png");
 }
 
 int PlotCommand::Run() {
@@ -110,6 +123,7 @@ int PlotCommand::Run() {
                       : comfort_->parsed()    ? renders::ComfortFigure
                       : modes_->parsed()      ? renders::ModesFigure
                       : critical_->parsed()   ? renders::CriticalSpeedFigure
+                      : scan_->parsed()       ? renders::ScanFigure
                       : profile_->parsed()    ? renders::ProfilesFigure
                       : pair_->parsed()       ? renders::PairFigure
                       : gangway_->parsed()    ? renders::GangwayFigure
@@ -119,15 +133,20 @@ int PlotCommand::Run() {
 }
 
 ReportCommand::ReportCommand(CLI::App& parent) {
-  app_ = parent.add_subcommand("report", "a folder of standard figures of a results file with an index page");
-  app_->add_option("file", file_, "results HDF5 file (flange run)")->required();
+  app_ =
+      parent.add_subcommand("report", "a folder of standard figures of a results file (or a scan) with an index page");
+  app_->add_option("file", file_, "results HDF5 file (flange run), or a scan's folder (flange scan)")->required();
   app_->add_option("-o,--out", out_, "report folder (created)")->required();
   app_->add_option("--table", table_, "contact table of the run (default: the one the results name)");
-  app_->footer("Example: flange report results.h5 -o report/");
+  app_->footer("Example: flange report results.h5 -o report/\n         flange report speeds/ -o speeds_report/");
 }
 
 int ReportCommand::Run() {
-  std::printf("%s\n", renders::WriteReport(file_, out_, table_).c_str());
+  const std::filesystem::path in(file_);
+  const bool scan = std::filesystem::is_directory(in) || h5::PeekFormatKind(in) == kScanSummaryKind;
+  if (scan && !table_.empty()) throw std::invalid_argument("--table is for a run's report, not a scan's");
+  std::printf("%s\n",
+              (scan ? renders::WriteScanReport(file_, out_) : renders::WriteReport(file_, out_, table_)).c_str());
   return kExitOk;
 }
 

@@ -40,6 +40,7 @@ class PlotCommand {
   CLI::App* comfort_{};
   CLI::App* modes_{};
   CLI::App* critical_{};
+  CLI::App* scan_{};
   CLI::App* profile_{};
   CLI::App* pair_{};
   CLI::App* gangway_{};

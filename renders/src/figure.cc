@@ -197,8 +197,12 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   }
   cairo_set_dash(cr, nullptr, 0, 0.0);
   cairo_restore(cr);
-  // legend, top right, when there is more than one curve
-  if (p.series.size() > 1) {
+  // legend, top right, when there is more than one curve (a curve without
+  // a label, e.g. the markers on a line, has no entry)
+  std::vector<std::size_t> entries;
+  for (std::size_t k = 0; k < p.series.size(); ++k)
+    if (!p.series[k].label.empty()) entries.push_back(k);
+  if (p.series.size() > 1 && !entries.empty()) {
     double wmax = 0.0;
     for (const Series& s : p.series) {
       cairo_text_extents_t e;
@@ -206,7 +210,7 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
       wmax = std::max(wmax, e.x_advance);
     }
     const double line = 1.4 * font, bw = wmax + 3.5 * font,
-                 bh = line * static_cast<double>(p.series.size()) + 0.6 * font;
+                 bh = line * static_cast<double>(entries.size()) + 0.6 * font;
     const double lx = right - bw - 0.5 * font, ly = top + 0.5 * font;
     cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
     cairo_rectangle(cr, lx, ly, bw, bh);
@@ -214,11 +218,12 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
-    for (std::size_t k = 0; k < p.series.size(); ++k) {
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      const std::size_t k = entries[e];
       const Series& s = p.series[k];
       const double* c = kPalette[static_cast<std::size_t>(s.colour >= 0 ? s.colour : static_cast<int>(k)) %
                                  (sizeof kPalette / sizeof kPalette[0])];
-      const double yy = ly + 0.3 * font + line * (static_cast<double>(k) + 0.5);
+      const double yy = ly + 0.3 * font + line * (static_cast<double>(e) + 0.5);
       cairo_set_source_rgb(cr, c[0], c[1], c[2]);
       cairo_set_line_width(cr, std::max(1.5, font / 8.0));
       const double dash[2] = {3.0 * font / 5.0, 2.0 * font / 5.0};

@@ -15,58 +15,17 @@
 #include "flange/formats/results_schema.h"
 #include "flange/formats/text_fields.h"
 #include "flange/renders/figures.h"
+#include "part_folder.h"
 #include "report_tables.h"
 
 namespace flange::renders {
-namespace {
-
-// A folder being written: removed unless committed, then renamed over the
-// target (a previous report there is replaced).
-class PartFolder {
- public:
-  explicit PartFolder(std::filesystem::path dir) : dir_(std::move(dir)) {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-    if (!std::filesystem::create_directory(dir_, ec))
-      throw InputError(dir_.string(), "", "cannot create the report folder: " + ec.message());
-  }
-  ~PartFolder() {
-    std::error_code ec;
-    if (!committed_) std::filesystem::remove_all(dir_, ec);
-  }
-  PartFolder(const PartFolder&) = delete;
-  PartFolder& operator=(const PartFolder&) = delete;
-  void Commit(const std::filesystem::path& target) {
-    std::error_code ec;
-    if (std::filesystem::exists(target, ec)) {
-      std::filesystem::path old = target;
-      old += ".old-" + std::to_string(::getpid());
-      std::filesystem::rename(target, old, ec);
-      if (ec) throw InputError(target.string(), "", "cannot replace the folder: " + ec.message());
-      std::filesystem::remove_all(old, ec);
-    }
-    std::filesystem::rename(dir_, target, ec);
-    if (ec) throw InputError(target.string(), "", "cannot move the report into place: " + ec.message());
-    committed_ = true;
-  }
-
- private:
-  std::filesystem::path dir_;
-  bool committed_ = false;
-};
-
-}  // namespace
 
 std::string WriteReport(const std::string& file, const std::string& folder, const std::string& table) {
   const h5::Reader in(file, h5::kResultsKind, h5::kResultsVersion);
   // built beside the folder and renamed into place at the end, so that a
   // report that fails leaves nothing behind
   const std::filesystem::path target(folder);
-  std::error_code ec;
-  if (std::filesystem::exists(target, ec) &&
-      !(std::filesystem::is_directory(target, ec) &&
-        (std::filesystem::is_empty(target, ec) || std::filesystem::exists(target / "index.md", ec))))
-    throw InputError(target.string(), "", "exists and is not a report folder (choose another -o)");
+  CheckReportTarget(target);
   std::filesystem::path dir = target;
   dir += ".part-" + std::to_string(::getpid());
   PartFolder part(dir);
@@ -75,10 +34,19 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
   plot.table = table;
   plot.vs = "distance";
   std::vector<std::pair<std::string, std::string>> figures;  // file, caption
+  // a file that keeps only a selection of series (run's [output]) may lack
+  // what a figure needs: that figure is left out with a note
+  std::string skipped;
   auto draw = [&](const std::string& name, const std::string& caption, std::string (*f)(const FigureJob&)) {
     plot.out = (dir / name).string();
     plot.title.clear();
-    (void)f(plot);
+    try {
+      (void)f(plot);
+    } catch (const InputError& e) {
+      if (in.selection().empty() || std::string(e.what()).find("not recorded") == std::string::npos) throw;
+      skipped += "\n- " + caption + ": " + e.what();
+      return;
+    }
     figures.emplace_back(name, caption);
   };
   // the largest values and where they are
@@ -173,7 +141,8 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
   for (const Row& r : rows)
     md += "| " + r.quantity + " | " + r.value + " | " + r.peak->where + " | " + fmt("%.3f", r.peak->time) + " |\n";
   const ReportTables tables = AssessmentTables(file);
-  md += "\n" + limits + "\n" + contact_note + tables.markdown + "\n## Figures\n\n";
+  if (!skipped.empty()) skipped = "\nFigures left out (the file keeps only a selection of series):\n" + skipped + "\n";
+  md += "\n" + limits + "\n" + contact_note + skipped + tables.markdown + "\n## Figures\n\n";
   for (const auto& [name, caption] : figures) md += "### " + caption + "\n\n![" + caption + "](" + name + ")\n\n";
   WriteTextAtomically(dir / "index.md", md);
   // HTML for a browser with the figures inline
@@ -190,6 +159,7 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
             fmt("%.3f", r.peak->time) + "</td></tr>\n";
   html += "</table>\n<p>" + esc(limits) + "</p>\n";
   if (!contact_note.empty()) html += "<p>" + esc(contact_note) + "</p>\n";
+  if (!skipped.empty()) html += "<pre>" + esc(skipped) + "</pre>\n";
   html += tables.html + "<h2>Figures</h2>\n";
   for (const auto& [name, caption] : figures)
     html += "<h3>" + esc(caption) + "</h3>\n<img src=\"" + name + "\" alt=\"" + esc(caption) + "\">\n";

@@ -86,6 +86,23 @@ else
     { echo "FAIL the restarted scan's summary differs:"; diff "$tmp/s1/summary.csv" "$tmp/s4/summary.csv"; fails=$((fails+1)); }
   ls "$tmp/s4/cases" | grep -q 'part-' && { echo "FAIL a half-written case was left"; fails=$((fails+1)); }
 fi
+# the figure and the report of a scan
+check plot-scan 0 "$FLANGE" plot scan "$tmp/s1" --quantity Y_max,y1_rms --x run.speed_kmh -o "$tmp/scan.png"
+[ -s "$tmp/scan.png" ] || { echo "FAIL plot scan wrote no figure"; fails=$((fails+1)); }
+check plot-scan-where 0 "$FLANGE" plot scan "$tmp/s1/summary.h5" --quantity max_Y --where prepare.contact_table.inclination=1:40 -o "$tmp/scan40.svg"
+grep -q "4 cases against run.speed_kmh" "$tmp/out" || { echo "FAIL --where should keep 4 cases:"; cat "$tmp/out"; fails=$((fails+1)); }
+check plot-scan-no-quantity 2 "$FLANGE" plot scan "$tmp/s1" --quantity Y_mx -o "$tmp/no.png"
+one_line_error "no quantity 'Y_mx'" plot-scan-no-quantity
+check plot-scan-text-axis 2 "$FLANGE" plot scan "$tmp/s1" --quantity Y_max --x prepare.contact_table.inclination -o "$tmp/no.png"
+one_line_error "is not numeric" plot-scan-text-axis
+check report-scan 0 "$FLANGE" report "$tmp/s1" -o "$tmp/scan_report"
+for f in index.md index.html scan_Y_max.png case_0008/index.md; do
+  [ -s "$tmp/scan_report/$f" ] || { echo "FAIL the scan report lacks $f"; fails=$((fails+1)); }
+done
+# the derailed case is the worst for Y and links its own run report
+grep -q '^| Y_max (N), largest | .* | 8 | .*(derailment) | \[case_0008\](case_0008/index.md) |$' "$tmp/scan_report/index.md" ||
+  { echo "FAIL the scan report should name case 8 the worst for Y_max:"; grep Y_max "$tmp/scan_report/index.md"; fails=$((fails+1)); }
+[ ! -e "$tmp/no.png" ] || { echo "FAIL a refused plot left a figure"; fails=$((fails+1)); }
 # bad scan files: refused in one line naming the file and line, before any case
 bad() {  # bad NAME EXPECTED_TEXT (the scan file is $tmp/bad.toml)
   check "scan-bad-$1" 2 "$FLANGE" scan "$tmp/bad.toml" -o "$tmp/bad_$1"

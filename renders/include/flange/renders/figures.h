@@ -24,6 +24,8 @@ struct FigureJob {
   std::string table;                  // ContactFigure: the run's contact table (empty: the one the results name)
   std::string slot;                   // PatchFigure: tread or flange (empty: the one carrying more load)
   double at = std::numeric_limits<double>::quiet_NaN();  // CreepFigure: swept value of the patch drawn (NaN: middle)
+  std::string x;                   // ScanFigure: the parameter along x (empty: the first numeric one)
+  std::vector<std::string> where;  // ScanFigure: KEY=VALUE, only the cases with these values
 };
 
 // results files
@@ -40,6 +42,10 @@ std::string ComfortFigure(const FigureJob& j);  // Cc(t) with the classes, P_DE(
 // stability
 std::string ModesFigure(const FigureJob& j);  // root locus, damping and frequency against speed (flange modes -o)
 std::string CriticalSpeedFigure(const FigureJob& j);  // bifurcation diagram (flange critical-speed -o)
+// scans (flange scan): vars are the quantities, one panel each; one line per
+// combination of the other parameters' values, the cases that did not
+// complete marked; file: summary.h5 or the scan's folder
+std::string ScanFigure(const FigureJob& j);
 // contact mechanics
 std::string CreepFigure(const FigureJob& j);  // creep curves of a sweep (flange creep -o) and one patch
 // profiles
