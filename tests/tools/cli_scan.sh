@@ -103,6 +103,31 @@ done
 grep -q '^| Y_max (N), largest | .* | 8 | .*(derailment) | \[case_0008\](case_0008/index.md) |$' "$tmp/scan_report/index.md" ||
   { echo "FAIL the scan report should name case 8 the worst for Y_max:"; grep Y_max "$tmp/scan_report/index.md"; fails=$((fails+1)); }
 [ ! -e "$tmp/no.png" ] || { echo "FAIL a refused plot left a figure"; fails=$((fails+1)); }
+# comfort indices collected per case: the same numbers as flange comfort gives for the case's results
+cat >"$tmp/comfort.toml" <<TOML
+scenario = "$scenario"
+[set]
+"run.duration" = 6.0
+"contact.table" = "$tmp/table.h5"
+"irregularities.file" = "$tmp/erri_high.h5"
+[[parameter]]
+key = "run.speed_kmh"
+values = [120, 160]
+[[collect]]
+name = "nmv"
+comfort = "nmv"
+sensor = "car_body_centre"
+[[collect]]
+name = "wz_y"
+comfort = "sperling_lateral"
+sensor = "car_body_centre"
+TOML
+check scan-comfort 0 "$FLANGE" scan "$tmp/comfort.toml" -o "$tmp/c" -q
+check comfort-of-case 0 "$FLANGE" comfort "$tmp/c/cases/case_0002.h5" --sensor car_body_centre --index nmv,sperling --json
+nmv=$(sed -n 's/.*"nmv": \([-0-9.e+]*\).*/\1/p' "$tmp/out")
+wz=$(sed -n 's/.*"wz_lateral": \([-0-9.e+]*\).*/\1/p' "$tmp/out")
+[ -n "$nmv" ] && [ -n "$wz" ] && grep -q "^2,160,completed,1,.*,$nmv,$wz,," "$tmp/c/summary.csv" ||
+  { echo "FAIL the scan's N_MV and Wz ($nmv, $wz) should be flange comfort's:"; cat "$tmp/c/summary.csv"; fails=$((fails+1)); }
 # bad scan files: refused in one line naming the file and line, before any case
 bad() {  # bad NAME EXPECTED_TEXT (the scan file is $tmp/bad.toml)
   check "scan-bad-$1" 2 "$FLANGE" scan "$tmp/bad.toml" -o "$tmp/bad_$1"
