@@ -1,6 +1,6 @@
 // Benchmarks of flange scan (issue: scans): cases per minute with one and
 // two worker processes on a short case (Vehicle 1, 1 s through the
-// R 1200 m curve's transition, eight cases over two contact tables), and
+// R 1200 m curve's transition, sixteen cases over two contact tables), and
 // what a scan's preparation costs once its inputs are in the cache.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -29,7 +29,7 @@ fs::path ScanFile() {
                      << "[set]\n\"run.duration\" = 1.0\n\"track.start\" = 150.0\n"
                      << "[prepare.contact_table]\nwheel = \"s1002\"\nrail = \"60e1\"\n"
                      << "[prepare.irregularities]\nspectrum = \"erri-high\"\nlength = 1100\nstep = 0.25\nlmin = 3\n"
-                     << "[[parameter]]\nkey = \"run.speed_kmh\"\nvalues = [100, 120, 140, 160]\n"
+                     << "[[parameter]]\nkey = \"run.speed_kmh\"\nvalues = [100, 110, 120, 130, 140, 150, 160, 170]\n"
                      << "[[parameter]]\nkey = \"prepare.contact_table.inclination\"\nvalues = [\"1:40\", \"1:30\"]\n"
                      << "[[collect]]\nname = \"Y_max\"\nvariable = \"wheelset*/*/Y\"\n";
     return f;
@@ -37,7 +37,7 @@ fs::path ScanFile() {
   return file;
 }
 
-// the eight cases, all run again each iteration (journal and results removed)
+// the sixteen cases, all run again each iteration (journal and results removed)
 void BM_ScanCases(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
   const fs::path out = Folder() / "scan";

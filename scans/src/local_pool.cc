@@ -12,6 +12,7 @@
 #include <map>
 
 #include "flange/formats/atomic_file.h"
+#include "flange/runtime/hertz.h"
 #include "flange/scans/case_run.h"
 
 namespace flange::scans {
@@ -63,6 +64,9 @@ int RunLocal(const ScanDefinition& d, const std::vector<const ScanCase*>& todo, 
   int recorded = 0;
   bool stopping = false;
   std::fflush(nullptr);  // nothing buffered is written twice by the workers
+  // the runtime's tables built once on first use (the Hertz coefficients,
+  // 40 ms) are built here, so that every worker inherits them
+  (void)runtime::Hertz(1.0, 2.0, 1e4, runtime::Material{});
   while (next < todo.size() || !running.empty()) {
     if (!stopping && stop && stop->load()) {
       stopping = true;
