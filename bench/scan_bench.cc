@@ -49,11 +49,11 @@ void BM_ScanCases(benchmark::State& state) {
     fs::remove_all(out / "cases");
     flange::scans::Scan scan(ScanFile(), out);
     scan.Prepare(FLANGE_CLI, {});
-    const auto todo = scan.Todo();
+    const auto pending = scan.Pending();
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
     cases += flange::scans::RunLocal(
-        scan.definition(), todo, scan.folder(), jobs, [&](const flange::scans::CaseRecord& r) { scan.Record(r); },
+        scan.definition(), pending, scan.folder(), jobs, [&](const flange::scans::CaseRecord& r) { scan.Record(r); },
         nullptr);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }

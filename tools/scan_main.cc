@@ -10,6 +10,7 @@
 #include <climits>
 #include <cstring>
 #include <iostream>
+#include <set>
 
 #include "cli_common.h"
 #include "flange/scans/case_run.h"
@@ -41,18 +42,19 @@ int RunLocally(const flange::cli::ScanRequest& q, int jobs) {
   const flange::scans::PreparationCounts p = scan.Prepare(q.flange, [&](const std::string& s) {
     if (!q.quiet) std::cerr << s << "\n";
   });
-  const std::vector<const flange::scans::ScanCase*> todo = scan.Todo();
+  const std::vector<const flange::scans::ScanCase*> pending = scan.Pending();
   if (q.dry_run) {
+    const std::set<const flange::scans::ScanCase*> to_run(pending.begin(), pending.end());
     for (const flange::scans::ScanCase& c : scan.cases())
       std::cout << "case " << c.id << ": " << flange::scans::DescribeCase(scan.definition(), c)
-                << (std::find(todo.begin(), todo.end(), &c) == todo.end() ? " (in the journal)" : "") << "\n";
-    std::cout << scan.cases().size() << " cases, " << todo.size() << " to run; prepared inputs: " << p.distinct << " ("
-              << p.built << " built now, " << p.cached << " cached, used " << p.uses << " times)\n";
+                << (to_run.count(&c) ? "" : " (in the journal)") << "\n";
+    std::cout << scan.cases().size() << " cases, " << pending.size() << " to run; prepared inputs: " << p.distinct
+              << " (" << p.built << " built now, " << p.cached << " cached, used " << p.uses << " times)\n";
     return flange::cli::kExitOk;
   }
-  const int workers = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
+  const int workers = std::max(1, std::min<int>(jobs, static_cast<int>(pending.size())));
   if (!q.quiet)
-    std::cerr << "scan: " << scan.cases().size() << " cases, " << todo.size() << " to run (" << scan.journaled()
+    std::cerr << "scan: " << scan.cases().size() << " cases, " << pending.size() << " to run (" << scan.journaled()
               << " in the journal) on " << workers << " worker(s); prepared inputs: " << p.distinct << " (" << p.built
               << " built, " << p.cached << " cached)\n";
   struct sigaction sa {};
@@ -61,7 +63,7 @@ int RunLocally(const flange::cli::ScanRequest& q, int jobs) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   flange::scans::RunLocal(
-      scan.definition(), todo, scan.folder(), workers,
+      scan.definition(), pending, scan.folder(), workers,
       [&](const flange::scans::CaseRecord& r) {
         const std::string line = scan.Record(r);
         if (!q.quiet) std::cerr << line << "\n";

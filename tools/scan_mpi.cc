@@ -31,11 +31,11 @@ void Wait(MPI_Request* req) {
   }
 }
 
-// Rank 0: answers every request with a case of `todo` (or 0 once none is
+// Rank 0: answers every request with a case of `pending` (or 0 once none is
 // left), recording what comes back, until every worker has been stopped.
 // Rank 0 runs cases too, on a thread of its own that makes no MPI calls
 // (MPI_THREAD_FUNNELED); the cases and the journal are shared under a lock.
-void Dispatch(scans::Scan* scan, const std::vector<const scans::ScanCase*>& todo, int workers, bool quiet) {
+void Dispatch(scans::Scan* scan, const std::vector<const scans::ScanCase*>& pending, int workers, bool quiet) {
   std::size_t next = 0;
   std::mutex lock;
   auto record = [&](const scans::CaseRecord& r) {
@@ -47,7 +47,7 @@ void Dispatch(scans::Scan* scan, const std::vector<const scans::ScanCase*>& todo
       const scans::ScanCase* c = nullptr;
       {
         const std::lock_guard<std::mutex> g(lock);
-        if (next < todo.size()) c = todo[next++];
+        if (next < pending.size()) c = pending[next++];
       }
       if (!c) return;
       const scans::CaseRecord r = scans::RunCase(scan->definition(), *c, scan->folder());
@@ -71,7 +71,7 @@ void Dispatch(scans::Scan* scan, const std::vector<const scans::ScanCase*>& todo
       const std::lock_guard<std::mutex> g(lock);
       if (len > 0)
         if (const std::optional<scans::CaseRecord> r = scans::ParseRecordLine(line)) record(*r);
-      if (next < todo.size()) id = todo[next++]->id;
+      if (next < pending.size()) id = pending[next++]->id;
     }
     MPI_Send(&id, 1, MPI_INT, st.MPI_SOURCE, kTagCase, MPI_COMM_WORLD);
     if (id == 0) --workers;
@@ -97,26 +97,26 @@ void Serve(const scans::ScanDefinition& d, const std::vector<scans::ScanCase>& c
 int Coordinate(const ScanRequest& q, int size) {
   std::unique_ptr<scans::Scan> scan;
   int code = kExitOk;
-  std::vector<const scans::ScanCase*> todo;
+  std::vector<const scans::ScanCase*> pending;
   try {
     scan = std::make_unique<scans::Scan>(q.file, q.folder);
     const scans::PreparationCounts p = scan->Prepare(q.flange, [&](const std::string& s) {
       if (!q.quiet) std::cerr << s << "\n";
     });
-    todo = scan->Todo();
+    pending = scan->Pending();
     if (!q.quiet)
-      std::cerr << "scan: " << scan->cases().size() << " cases, " << todo.size() << " to run on " << size
+      std::cerr << "scan: " << scan->cases().size() << " cases, " << pending.size() << " to run on " << size
                 << " MPI rank(s); prepared inputs: " << p.distinct << " (" << p.built << " built, " << p.cached
                 << " cached)\n";
-    if (q.dry_run) todo.clear();
+    if (q.dry_run) pending.clear();
   } catch (const std::exception& e) {
     std::cerr << "flange: " << e.what() << "\n";
     code = dynamic_cast<const InputError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e) ? kExitBadInput
                                                                                                  : kExitInternal;
     scan.reset();
-    todo.clear();
+    pending.clear();
   }
-  Dispatch(scan.get(), todo, size - 1, q.quiet);
+  Dispatch(scan.get(), pending, size - 1, q.quiet);
   if (scan && !q.dry_run) std::cout << scan->Finish() << "\n";
   return code;
 }

@@ -447,10 +447,9 @@ std::vector<std::string> Reader::DatasetPaths() const {
 
 Dataset Reader::ReadDataset(const std::string& path) const {
   const std::string what = "dataset " + path;
-  if (!HasObject(path))
-    throw InputError(
-        file_name_, what,
-        selection_.empty() ? "missing" : "not recorded (the file keeps only its selection: " + selection_ + ")");
+  if (!HasObject(path) && !selection_.empty())
+    throw NotRecordedError(file_name_, what, "not recorded (the file keeps only its selection: " + selection_ + ")");
+  if (!HasObject(path)) throw InputError(file_name_, what, "missing");
   Handle set = Check(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), file_name_, what);
   Handle space = Check(H5Dget_space(set.get()), file_name_, what);
   const int rank = H5Sget_simple_extent_ndims(space.get());

@@ -1,20 +1,16 @@
 #include "flange/formats/scan_summary_file.h"
 
-#include <charconv>
 #include <cmath>
 
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
+#include "flange/formats/text_fields.h"
 
 namespace flange {
 namespace {
 
-std::string Shortest(double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "" : (v > 0 ? "inf" : "-inf");
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+// NaN (not available) as an empty field
+std::string Shortest(double v) { return std::isnan(v) ? "" : ShortestNumber(v); }
 
 std::string CsvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

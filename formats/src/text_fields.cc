@@ -62,6 +62,12 @@ std::string ToLower(std::string_view s) {
   return out;
 }
 
+std::string ShortestNumber(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 std::string FormatNumber(double v, int significant) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*g", significant, v);

@@ -42,8 +42,7 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
     plot.title.clear();
     try {
       (void)f(plot);
-    } catch (const InputError& e) {
-      if (in.selection().empty() || std::string(e.what()).find("not recorded") == std::string::npos) throw;
+    } catch (const NotRecordedError& e) {
       skipped += "\n- " + caption + ": " + e.what();
       return;
     }

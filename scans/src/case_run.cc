@@ -19,11 +19,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The functional of one series over the quantity's window, after its filters.
 double SeriesValue(const Quantity& q, const std::string& results, const std::string& series, std::string* units) {
-  const analysis::Signal t = analysis::ReadResultsSignal(results, series, analysis::Abscissa::kTime);
   const analysis::Signal s = analysis::ReadResultsSignal(results, series, analysis::Abscissa::kDistance);
   *units = s.units;
-  std::vector<double> v = t.v;
-  if (q.lowpass > 0.0) v = analysis::LowPass(v, analysis::UniformStep(t), q.lowpass);
+  std::vector<double> v = s.v;
+  if (q.lowpass > 0.0)  // the filter's step is in time: the series against time too
+    v = analysis::LowPass(v, analysis::UniformStep(analysis::ReadResultsSignal(results, series)), q.lowpass);
   if (q.sliding > 0.0) v = analysis::SlidingMean(s.x, v, q.sliding);
   std::vector<double> kept;
   for (std::size_t i = 0; i < v.size(); ++i)

@@ -57,7 +57,7 @@ int MachineCores() {
   return n > 0 ? static_cast<int>(n) : 1;
 }
 
-int RunLocal(const ScanDefinition& d, const std::vector<const ScanCase*>& todo, const std::filesystem::path& folder,
+int RunLocal(const ScanDefinition& d, const std::vector<const ScanCase*>& pending, const std::filesystem::path& folder,
              int jobs, const std::function<void(const CaseRecord&)>& done, const std::atomic<bool>* stop) {
   std::map<pid_t, const ScanCase*> running;
   std::size_t next = 0;
@@ -67,13 +67,13 @@ int RunLocal(const ScanDefinition& d, const std::vector<const ScanCase*>& todo, 
   // the runtime's tables built once on first use (the Hertz coefficients,
   // 40 ms) are built here, so that every worker inherits them
   (void)runtime::Hertz(1.0, 2.0, 1e4, runtime::Material{});
-  while (next < todo.size() || !running.empty()) {
+  while (next < pending.size() || !running.empty()) {
     if (!stopping && stop && stop->load()) {
       stopping = true;
       for (const auto& [pid, c] : running) kill(pid, SIGTERM);
     }
-    while (!stopping && next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const ScanCase* c = todo[next++];
+    while (!stopping && next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      const ScanCase* c = pending[next++];
       const pid_t pid = fork();
       if (pid < 0) {
         done(Failed(d, *c, std::string("cannot start a worker: ") + std::strerror(errno)));

@@ -44,6 +44,7 @@ Scan::Scan(const std::filesystem::path& file, const std::filesystem::path& folde
     if (id >= 1 && id <= static_cast<int>(cases_.size()) && cases_[static_cast<std::size_t>(id - 1)].key == r.key &&
         r.values.size() == def_.quantities.size())
       records_[id] = r;
+  pending_ = static_cast<int>(cases_.size() - records_.size());
   start_ = std::chrono::steady_clock::now();
 }
 
@@ -69,12 +70,11 @@ PreparationCounts Scan::Prepare(const std::filesystem::path& flange,
   return counts;
 }
 
-std::vector<const ScanCase*> Scan::Todo() const {
-  std::vector<const ScanCase*> todo;
+std::vector<const ScanCase*> Scan::Pending() const {
+  std::vector<const ScanCase*> pending;
   for (const ScanCase& c : cases_)
-    if (!records_.count(c.id)) todo.push_back(&c);
-  const_cast<Scan*>(this)->todo_ = static_cast<int>(todo.size());
-  return todo;
+    if (!records_.count(c.id)) pending.push_back(&c);
+  return pending;
 }
 
 std::string Scan::Record(const CaseRecord& r) {
@@ -82,12 +82,12 @@ std::string Scan::Record(const CaseRecord& r) {
   records_[r.id] = r;
   ++done_now_;
   wall_now_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const int left = todo_ - done_now_;
+  const int left = pending_ - done_now_;
   const double eta = done_now_ > 0 ? wall_now_ / done_now_ * left : 0.0;
   const ScanCase& c = cases_[static_cast<std::size_t>(r.id - 1)];
   std::string line = "scan: case " + std::to_string(r.id) + "/" + std::to_string(cases_.size()) + " " + r.status +
                      " in " + Duration(r.wall) + " (" + DescribeCase(def_, c) + "); " + std::to_string(done_now_) +
-                     " of " + std::to_string(todo_) + " done, " + std::to_string(failed()) + " not ok";
+                     " of " + std::to_string(pending_) + " done, " + std::to_string(failed()) + " not ok";
   if (left > 0) line += ", about " + Duration(eta) + " left";
   return line;
 }

@@ -1,26 +1,19 @@
 #include "flange/scans/scan_file.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
 
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
 #include "flange/formats/toml_input.h"
 
 namespace flange::scans {
 namespace {
 
 namespace ti = toml_input;
-
-// The shortest text that reads back as the same double.
-std::string ShortestNumber(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 // A TOML value as a --set or command-line value; nullopt for tables.
 std::optional<Value> ValueOf(const toml::node& n) {

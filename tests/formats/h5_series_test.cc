@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <random>
 
+#include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 
 namespace flange::h5 {
@@ -122,6 +123,21 @@ TEST(Series, SeriesOutsideTheSelectionAreNotWritten) {
   EXPECT_TRUE(r.HasObject("/keep/a"));
   EXPECT_FALSE(r.HasObject("/drop/a"));
   EXPECT_EQ(r.ReadStringAttribute("/drop", "note"), "groups for attributes are made even so");
+  // a series the selection left out is "not recorded", its own error type
+  // (flange report leaves out the figures that need one); in a file that
+  // keeps everything a missing dataset is an ordinary input error
+  EXPECT_THROW(r.ReadDataset("/drop/a"), NotRecordedError);
+  const std::vector<double> v = {1.0, 2.0};
+  EXPECT_EQ(RoundTrip(File("full.h5"), SeriesOptions{}, v, 2), v);
+  const Reader full(File("full.h5"), "test-kind", 1);
+  try {
+    full.ReadDataset("/drop/a");
+    ADD_FAILURE() << "a missing dataset was read";
+  } catch (const NotRecordedError&) {
+    ADD_FAILURE() << "a file that keeps everything has no unrecorded series";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos);
+  }
 }
 
 TEST(Series, AFlushedFileIsReadableBeforeItIsCommitted) {

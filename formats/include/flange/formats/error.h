@@ -15,6 +15,14 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message);
 };
 
+// A dataset a results file does not hold because the run recorded only a
+// selection of its series ([output]): readers throw it so that callers
+// drawing what they can (flange report) can tell it from a broken file.
+class NotRecordedError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 // "line N" for InputError's where argument.
 std::string AtLine(std::size_t line);
 

@@ -28,4 +28,7 @@ std::string ToLower(std::string_view s);
 // A number for messages and headers: printf %.<significant>g.
 std::string FormatNumber(double v, int significant = 6);
 
+// The shortest text that reads back as the same double ("0.1", "0.30000000000000004").
+std::string ShortestNumber(double v);
+
 }  // namespace flange

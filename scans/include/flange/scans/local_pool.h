@@ -14,11 +14,11 @@
 
 namespace flange::scans {
 
-// Runs `todo`; done(record) in this process for each case as it finishes.
+// Runs `pending`; done(record) in this process for each case as it finishes.
 // When *stop becomes true no further case starts, the running workers get
 // SIGTERM and are waited for (their cases are not recorded). Returns the
 // number of cases recorded.
-int RunLocal(const ScanDefinition& d, const std::vector<const ScanCase*>& todo, const std::filesystem::path& folder,
+int RunLocal(const ScanDefinition& d, const std::vector<const ScanCase*>& pending, const std::filesystem::path& folder,
              int jobs, const std::function<void(const CaseRecord&)>& done, const std::atomic<bool>* stop);
 
 // The machine's cores (at least 1).

@@ -1,7 +1,7 @@
 // A scan from its file to its summary, whatever runs the cases:
 //   Scan scan(file, folder)   read the scan file, expand the cases
 //   scan.Prepare(flange)      build the prepared inputs, check every case's scenario
-//   scan.Todo()               the cases the journal does not hold yet
+//   scan.Pending()            the cases the journal does not hold yet
 //   (an executor runs them: local_pool.h here, MPI in tools/scan_mpi.cc)
 //   scan.Record(r)            journal a finished case, report progress
 //   scan.Finish()             the summary files
@@ -38,7 +38,7 @@ class Scan {
                             const std::function<void(const std::string&)>& progress);
 
   // The cases not in the journal (or journaled with another key).
-  std::vector<const ScanCase*> Todo() const;
+  std::vector<const ScanCase*> Pending() const;
   int journaled() const { return static_cast<int>(records_.size()); }
 
   // Journals a finished case; returns its progress line.
@@ -55,7 +55,8 @@ class Scan {
   std::filesystem::path folder_;
   Journal journal_;
   std::map<int, CaseRecord> records_;
-  int todo_ = 0, done_now_ = 0;
+  int pending_ = 0;  // cases not in the journal when the scan started
+  int done_now_ = 0;
   double wall_now_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
