@@ -39,8 +39,10 @@ namespace {
 // they run kLanes at a time with the elements outermost, so that the
 // blocked strips' recurrences overlap in the processor; each strip's sum
 // keeps its element order, so the forces do not depend on the blocking.
+// stick_area (optional) receives the sticking elements' area (m^2).
 template <class Visit>
-CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOptions& o, Visit&& visit) {
+CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOptions& o, Visit&& visit,
+                         double* stick_area = nullptr) {
   CheckPatch(p);
   if (o.strips < 1 || o.elements < 1) throw std::invalid_argument("FASTSIM: strips and elements must be >= 1");
   const KalkerCoefficients k = Kalker(p.a / p.b, p.material.poisson);
@@ -99,6 +101,7 @@ CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOp
       f.fx += sx[l] * dx[l] * dy;
       f.fy += sy[l] * dx[l] * dy;
       stick += held[l];
+      if (stick_area != nullptr) *stick_area += held[l] * dx[l] * dy;
     }
   }
   f.adhesion_fraction = static_cast<double>(stick) / (o.strips * o.elements);
@@ -113,13 +116,12 @@ CreepForce Fastsim(const PatchInput& p, const Creepage& c, const FastsimOptions&
 
 PatchSummary FastsimSummary(const PatchInput& p, const Creepage& c, const FastsimOptions& o) {
   PatchSummary s;
-  const double dy = 2.0 * p.b / o.strips;
-  FastsimStrips(p, c, o, [&](int, double, double y, double px, double py, bool slipped) {
-    s.traction_max = std::max(s.traction_max, std::hypot(px, py));
-    if (slipped) return;
-    const double ay = p.a * std::sqrt(std::max(0.0, 1.0 - (y / p.b) * (y / p.b)));
-    s.adhesion_area += 2.0 * ay / o.elements * dy;
-  });
+  double traction2 = 0.0;  // the largest |p|^2, one square root at the end
+  FastsimStrips(
+      p, c, o,
+      [&](int, double, double, double px, double py, bool) { traction2 = std::max(traction2, px * px + py * py); },
+      &s.adhesion_area);
+  s.traction_max = std::sqrt(traction2);
   return s;
 }
 

@@ -28,6 +28,7 @@ double FrictionLaw::At(double beta, double v) const {
   if (bb <= angle_from) f0 = running;
   else if (bb >= angle_to) f0 = side;
   else f0 = running + (side - running) * (bb - angle_from) / (angle_to - angle_from);
+  if (a == 1.0) return f0;  // no decrease with the sliding velocity
   return f0 * ((1.0 - a) * std::exp(-b * std::abs(v)) + a);
 }
 

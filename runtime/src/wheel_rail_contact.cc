@@ -249,7 +249,7 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     in.a = r.a;
     in.b = r.b;
     in.normal_force = r.normal;
-    in.friction = r.friction = law.At(beta, std::hypot(r.xi, r.eta) * vref);
+    in.friction = r.friction = law.At(beta, std::sqrt(r.xi * r.xi + r.eta * r.eta) * vref);  // (creepages: no overflow)
     in.material = s_.material;
     const Creepage cr{r.xi, r.eta, r.spin};
     const CreepForce f = ModelCreepForce(s_.creep_model, in, cr, models_, vref);
