@@ -64,7 +64,7 @@ flange_add_test(render_test
   LIBS flange::renders PkgConfig::CAIRO)
 # the shipped scenarios against their answer files (inputs made by the CLI)
 flange_add_test(shipped_scenarios_test
-  SOURCES runtime/shipped_scenarios_test.cc
+  SOURCES runtime/shipped_scenarios_test.cc runtime/benchmark_peaks_test.cc
   LIBS flange::runtime)
 target_compile_definitions(shipped_scenarios_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(shipped_scenarios_test flange)
