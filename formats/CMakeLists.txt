@@ -1,4 +1,6 @@
 # flange::formats — on-disk layouts (profile text, HDF5). No physics here.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 add_library(flange_formats
   src/error.cc
   src/text_fields.cc
@@ -6,6 +8,7 @@ add_library(flange_formats
   src/profile_file.cc
   src/profile_dataset.cc
   src/h5file.cc
+  src/chunk_compressor.cc
   src/contact_table_file.cc
   src/csv_table.cc
   src/column_file.cc
@@ -21,5 +24,5 @@ add_library(flange_formats
   src/toml_input.cc)
 add_library(flange::formats ALIAS flange_formats)
 target_include_directories(flange_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(flange_formats PUBLIC hdf5::hdf5 tomlplusplus::tomlplusplus)
+target_link_libraries(flange_formats PUBLIC hdf5::hdf5 tomlplusplus::tomlplusplus PRIVATE PkgConfig::LIBDEFLATE)
 flange_warnings(flange_formats)

@@ -7,7 +7,7 @@ packages=(
   libosmesa6-dev libcairo2-dev libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev libmuparser-dev nlohmann-json3-dev
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin libdeflate-dev
 )
 missing=()
 for p in "${packages[@]}"; do

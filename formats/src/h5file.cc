@@ -5,11 +5,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <system_error>
 
+#include "chunk_compressor.h"
 #include "flange/formats/error.h"
 
 namespace flange::h5 {
@@ -302,6 +304,13 @@ void Writer::Append(const std::string& path, const double* values, std::size_t n
   }
   const hsize_t old = series.size, size = old + n, count = n;
   CheckStatus(H5Dset_extent(series.set.get(), &size), target_.string(), what);
+  const std::size_t chunk = std::max<std::size_t>(series_.chunk, 1);
+  // (the bytes as they are in memory: the file's types are little-endian)
+  if (series_.deflate > 0 && old % chunk == 0 && n <= chunk && std::endian::native == std::endian::little) {
+    WriteWholeChunk(series, old, data, n, series.single ? sizeof(float) : sizeof(double), what);
+    series.size = size;
+    return;
+  }
   Handle file_space = Check(H5Dget_space(series.set.get()), target_.string(), what);
   CheckStatus(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &old, nullptr, &count, nullptr), target_.string(),
               what);
@@ -309,6 +318,22 @@ void Writer::Append(const std::string& path, const double* values, std::size_t n
   CheckStatus(H5Dwrite(series.set.get(), memory_type, memory.get(), file_space.get(), H5P_DEFAULT, data),
               target_.string(), what);
   series.size = size;
+}
+
+void Writer::WriteWholeChunk(Series& series, hsize_t offset, const void* data, std::size_t n, std::size_t element_size,
+                             const std::string& what) {
+  const std::size_t chunk = std::max<std::size_t>(series_.chunk, 1);
+  if (n < chunk) {
+    // a chunk is stored whole: the values past the series' end are zeros
+    padded_.assign(chunk * element_size, 0);
+    std::memcpy(padded_.data(), data, n * element_size);
+    data = padded_.data();
+  }
+  if (!compressor_) compressor_ = std::make_unique<ChunkCompressor>(std::min(series_.deflate, 9));
+  const std::vector<unsigned char>& bytes = compressor_->Compress(data, chunk, element_size);
+  // filter mask 0: every filter of the pipeline (shuffle, deflate) applied
+  CheckStatus(H5Dwrite_chunk(series.set.get(), H5P_DEFAULT, 0, &offset, bytes.size(), bytes.data()), target_.string(),
+              what);
 }
 
 void Writer::SetSeriesOptions(SeriesOptions options) {

@@ -53,6 +53,9 @@ TEST(Series, BlocksAppendToOneDatasetExactlyWithAllBits) {
   o.chunk = 64;
   const std::vector<double> v = Signal(1000, 3.0);
   // blocks of a chunk, of less and of more: the same values, bit for bit
+  // (a block starting a chunk is shuffled and deflated by flange itself,
+  // chunk_compressor.h; the others go through HDF5's filters, which with
+  // blocks of 50 also read back and rewrite the chunks flange wrote)
   for (std::size_t block : {64, 50, 130, 1000}) EXPECT_EQ(RoundTrip(File("exact.h5"), o, v, block), v) << block;
   o.deflate = 0;
   EXPECT_EQ(RoundTrip(File("raw.h5"), o, v, 64), v);

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -21,9 +22,12 @@ namespace flange::h5 {
 
 // How Writer::Append stores a time series: chunked and extendible, with
 // HDF5's built-in shuffle and deflate (zlib) filters, which h5py and Matlab
-// read without plugins; optionally as IEEE single precision.
+// read without plugins; optionally as IEEE single precision. Whole chunks
+// appended at a chunk's start are filtered by flange itself (shuffle and
+// libdeflate, chunk_compressor.h) and written as they are; any other write
+// goes through HDF5's own filters.
 struct SeriesOptions {
-  int deflate = 4;       // zlib level 1-9; 0 stores the chunks raw
+  int deflate = 4;       // DEFLATE level 1-9 (zlib's scale); 0 stores the chunks raw
   bool float32 = false;  // single precision, except series appended as `precise`
   // mantissa bits kept (52: all): each value is rounded to them, half to
   // even (BitRound, Klöwer et al. 2021), a relative error of at most
@@ -58,6 +62,8 @@ struct Dataset {
   std::string units;
   std::string description;
 };
+
+class ChunkCompressor;
 
 class Writer {
  public:
@@ -123,6 +129,12 @@ class Writer {
   std::set<std::string> offered_;              // every series path given to Append
   std::vector<double> scratch_;
   std::vector<float> scratch_single_;
+  std::vector<unsigned char> padded_;            // a last chunk filled up to its size
+  std::unique_ptr<ChunkCompressor> compressor_;  // made on the first compressed chunk
+  // n values of element_size bytes from `data` as the chunk at `offset`
+  // (a chunk boundary; n up to a chunk) of a series already extended over them
+  void WriteWholeChunk(Series& series, hsize_t offset, const void* data, std::size_t n, std::size_t element_size,
+                       const std::string& what);
 };
 
 class Reader {
