@@ -204,12 +204,16 @@ void Writer::EnsureGroups(const std::string& path) {
   std::size_t pos = 1;
   while ((pos = path.find('/', pos)) != std::string::npos) {
     const std::string group = path.substr(0, pos);
-    if (H5Lexists(file_.get(), group.c_str(), H5P_DEFAULT) <= 0) {
-      // no modification times in the file: the same content gives the same bytes
-      Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
-      H5Pset_obj_track_times(gcpl.get(), 0);
-      Check(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), target_.string(),
-            "group " + group);
+    // (a group once there stays: the writer removes none)
+    if (groups_.count(group) == 0) {
+      if (H5Lexists(file_.get(), group.c_str(), H5P_DEFAULT) <= 0) {
+        // no modification times in the file: the same content gives the same bytes
+        Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
+        H5Pset_obj_track_times(gcpl.get(), 0);
+        Check(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), target_.string(),
+              "group " + group);
+      }
+      groups_.insert(group);
     }
     ++pos;
   }
@@ -251,29 +255,32 @@ void Writer::Append(const std::string& path, const double* values, std::size_t n
   const std::string what = "dataset " + path;
   auto it = open_series_.find(path);
   if (it == open_series_.end()) {
-    if (H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0)
-      throw std::logic_error("h5::Writer: " + what + " exists and is not a series");
     EnsureGroups(path);
-    const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = std::max<std::size_t>(series_.chunk, 1);
-    Handle space = Check(H5Screate_simple(1, &zero, &unlimited), target_.string(), what);
-    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
-    H5Pset_obj_track_times(dcpl.get(), 0);
-    CheckStatus(H5Pset_chunk(dcpl.get(), 1, &chunk), target_.string(), what);
-    if (series_.deflate > 0) {
-      CheckStatus(H5Pset_shuffle(dcpl.get()), target_.string(), what);
-      CheckStatus(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(std::min(series_.deflate, 9))), target_.string(),
-                  what);
+    if (!series_space_.valid()) {
+      // one dataspace and property lists for every series of the options
+      const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = std::max<std::size_t>(series_.chunk, 1);
+      series_space_ = Check(H5Screate_simple(1, &zero, &unlimited), target_.string(), what);
+      series_dcpl_ = Handle(H5Pcreate(H5P_DATASET_CREATE));
+      H5Pset_obj_track_times(series_dcpl_.get(), 0);
+      CheckStatus(H5Pset_chunk(series_dcpl_.get(), 1, &chunk), target_.string(), what);
+      if (series_.deflate > 0) {
+        CheckStatus(H5Pset_shuffle(series_dcpl_.get()), target_.string(), what);
+        CheckStatus(H5Pset_deflate(series_dcpl_.get(), static_cast<unsigned>(std::min(series_.deflate, 9))),
+                    target_.string(), what);
+      }
+      // no chunk cache: whole chunks are appended and go straight to the
+      // file, so that memory stays flat however long the series grows
+      series_dapl_ = Handle(H5Pcreate(H5P_DATASET_ACCESS));
+      CheckStatus(H5Pset_chunk_cache(series_dapl_.get(), 0, 0, 1.0), target_.string(), what);
     }
-    // no chunk cache: whole chunks are appended and go straight to the
-    // file, so that memory stays flat however long the series grows
-    Handle dapl(H5Pcreate(H5P_DATASET_ACCESS));
-    CheckStatus(H5Pset_chunk_cache(dapl.get(), 0, 0, 1.0), target_.string(), what);
     Series created;
     created.single = series_.float32 && !precise;
     created.rounded = series_.mantissa_bits < 52 && !precise;
-    created.set = Check(H5Dcreate2(file_.get(), path.c_str(), created.single ? H5T_IEEE_F32LE : H5T_IEEE_F64LE,
-                                   space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()),
-                        target_.string(), what);
+    const hid_t set = H5Dcreate2(file_.get(), path.c_str(), created.single ? H5T_IEEE_F32LE : H5T_IEEE_F64LE,
+                                 series_space_.get(), H5P_DEFAULT, series_dcpl_.get(), series_dapl_.get());
+    if (set < 0 && H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0)
+      throw std::logic_error("h5::Writer: " + what + " exists and is not a series");
+    created.set = Check(set, target_.string(), what);
     WriteStringAttr(created.set.get(), "units", units, target_.string());
     WriteStringAttr(created.set.get(), "description", description, target_.string());
     it = open_series_.emplace(path, std::move(created)).first;
@@ -338,6 +345,9 @@ void Writer::WriteWholeChunk(Series& series, hsize_t offset, const void* data, s
 
 void Writer::SetSeriesOptions(SeriesOptions options) {
   series_ = std::move(options);
+  series_space_ = Handle();  // made again for the new options
+  series_dcpl_ = Handle();
+  series_dapl_ = Handle();
   if (!series_.selection.KeepsAll()) SetAttribute("/", "series_selection", series_.selection.Describe());
 }
 

@@ -125,8 +125,10 @@ class Writer {
     hsize_t size = 0;
     bool single = false, rounded = false;
   };
-  std::map<std::string, Series> open_series_;  // the series appended to, kept open
-  std::set<std::string> offered_;              // every series path given to Append
+  std::map<std::string, Series> open_series_;        // the series appended to, kept open
+  Handle series_space_, series_dcpl_, series_dapl_;  // what every new series is created with
+  std::set<std::string> offered_;                    // every series path given to Append
+  std::set<std::string> groups_;                     // groups known to exist
   std::vector<double> scratch_;
   std::vector<float> scratch_single_;
   std::vector<unsigned char> padded_;            // a last chunk filled up to its size
