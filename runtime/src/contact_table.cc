@@ -50,14 +50,20 @@ ContactCandidate Entry(const ContactSlot& s, std::size_t k) {
   return c;
 }
 
+// the four entries of a slot around cell (i, j) with its next row j1
+std::array<ContactCandidate, 4> Around(const ContactSlot& s, std::size_t ny, std::size_t i, std::size_t j,
+                                       std::size_t j1) {
+  const std::size_t i1 = i + 1 < ny ? i + 1 : i;
+  return {Entry(s, j * ny + i), Entry(s, j * ny + i1), Entry(s, j1 * ny + i), Entry(s, j1 * ny + i1)};
+}
+
 // along dy within the two dalpha rows first (where the contact jumps), then
 // across dalpha (where it moves smoothly, roughly R * dalpha per step)
-ContactCandidate Blend(const ContactSlot& s, std::size_t ny, std::size_t i, std::size_t j, std::size_t j1, double tb,
-                       double ta, double jump_dy, double jump_da) {
-  const std::size_t i1 = i + 1 < ny ? i + 1 : i;
-  const ContactCandidate r0 = Pair(Entry(s, j * ny + i), Entry(s, j * ny + i1), tb, jump_dy);
-  if (j1 == j) return r0;
-  const ContactCandidate r1 = Pair(Entry(s, j1 * ny + i), Entry(s, j1 * ny + i1), tb, jump_dy);
+ContactCandidate Blend(const std::array<ContactCandidate, 4>& e, bool two_rows, double tb, double ta, double jump_dy,
+                       double jump_da) {
+  const ContactCandidate r0 = Pair(e[0], e[1], tb, jump_dy);
+  if (!two_rows) return r0;
+  const ContactCandidate r1 = Pair(e[2], e[3], tb, jump_dy);
   return Pair(r0, r1, ta, jump_da);
 }
 
@@ -94,15 +100,38 @@ ContactLookup BlendLookups(const ContactLookup& a, const ContactLookup& b, doubl
 }
 
 ContactLookup ContactTable::Lookup(WheelSide side, double dy_m, double dalpha_rad) const {
+  Cache once;
+  return Lookup(side, dy_m, dalpha_rad, &once);
+}
+
+ContactLookup ContactTable::Lookup(WheelSide side, double dy_m, double dalpha_rad, Cache* cache) const {
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
   ContactLookup out;
-  double tb = 0.0, ta = 0.0;
-  const std::size_t i = Cell(s.dy_m, dy_m, &tb, &out.clamped);
-  const std::size_t j = Cell(s.dalpha_rad, dalpha_rad, &ta, &out.clamped);
-  const std::size_t ny = s.dy_m.size();
-  const std::size_t j1 = s.dalpha_rad.size() > 1 ? j + 1 : j;
-  out.tread = Blend(s.tread, ny, i, j, j1, tb, ta, jump_limit_m_, jump_limit_m_);
-  out.flange = Blend(s.flange, ny, i, j, j1, tb, ta, jump_limit_m_, jump_limit_m_);
+  double tb = 0.0;
+  Cache& c = *cache;
+  const bool same_cell =
+      c.side == static_cast<int>(side) && c.dalpha == dalpha_rad && dy_m >= c.dy_lo && dy_m < c.dy_hi;
+  if (same_cell) {
+    tb = (dy_m - c.dy_lo) / (c.dy_hi - c.dy_lo);  // as Cell computes it inside the grid
+  } else {
+    const std::size_t i = Cell(s.dy_m, dy_m, &tb, &out.clamped);
+    c.clamped_dalpha = false;
+    const std::size_t j = Cell(s.dalpha_rad, dalpha_rad, &c.ta, &c.clamped_dalpha);
+    const std::size_t ny = s.dy_m.size();
+    const std::size_t j1 = s.dalpha_rad.size() > 1 ? j + 1 : j;
+    c.two_rows = j1 != j;
+    c.entry[0] = Around(s.tread, ny, i, j, j1);
+    c.entry[1] = Around(s.flange, ny, i, j, j1);
+    c.side = static_cast<int>(side);
+    c.dalpha = dalpha_rad;
+    // kept for a dy in this cell (Cell's i and t for any dy in [g_i, g_i+1)
+    // of a grid of at least two points, clamped or not)
+    c.dy_lo = ny > 1 ? s.dy_m[i] : 0.0;
+    c.dy_hi = ny > 1 ? s.dy_m[i + 1] : -1.0;
+  }
+  out.clamped = out.clamped || c.clamped_dalpha;
+  out.tread = Blend(c.entry[0], c.two_rows, tb, c.ta, jump_limit_m_, jump_limit_m_);
+  out.flange = Blend(c.entry[1], c.two_rows, tb, c.ta, jump_limit_m_, jump_limit_m_);
   return out;
 }
 

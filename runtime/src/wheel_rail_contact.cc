@@ -33,6 +33,7 @@ struct WheelRailContact::RailState {
   const ContactTable* next = nullptr;
   double weight = 0.0, shift = 0.0, next_shift = 0.0;
   ContactLookup look;
+  ContactTable::Cache cache, next_cache;  // the lookups' cells, for the next trial
   // where look was taken (the wheel's offset over the rail, its roll), so
   // that a trial at the same lateral deflection reuses it
   double look_dy = std::numeric_limits<double>::quiet_NaN(), look_dalpha = 0.0;
@@ -62,9 +63,10 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
   const double sign = side == 0 ? 1.0 : -1.0;
   if (!(st->look_dy == dy + u && st->look_dalpha == dalpha)) {
     const WheelSide ws = static_cast<WheelSide>(side);
-    st->look = st->table->Lookup(ws, dy + u + st->shift, dalpha);
+    st->look = st->table->Lookup(ws, dy + u + st->shift, dalpha, &st->cache);
     if (st->next != nullptr)
-      st->look = BlendLookups(st->look, st->next->Lookup(ws, dy + u + st->next_shift, dalpha), st->weight);
+      st->look =
+          BlendLookups(st->look, st->next->Lookup(ws, dy + u + st->next_shift, dalpha, &st->next_cache), st->weight);
     st->look_dy = dy + u;
     st->look_dalpha = dalpha;
   }

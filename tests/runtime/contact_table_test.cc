@@ -1,7 +1,11 @@
-// Tests for runtime/contact_table: bilinear lookup, jump handling, clamping.
+// Tests for runtime/contact_table: bilinear lookup, jump handling, clamping,
+// the caller's cache of a cell.
 #include "flange/runtime/contact_table.h"
 
 #include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
 
 namespace flange::runtime {
 namespace {
@@ -58,6 +62,40 @@ TEST(ContactTableLookup, OutsideTheGridIsClampedAndFlagged) {
   EXPECT_NEAR(l.tread[kWheelHeight], 2e-3, 1e-15);
   double dy_star = 0.0;
   EXPECT_FALSE(t.CriticalOffset(WheelSide::kLeft, 0.0, &dy_star));
+}
+
+// a lookup through a cache equals one without, bit for bit: fields, validity
+// and the clamped flag
+void ExpectSame(const ContactLookup& a, const ContactLookup& b, const std::string& at) {
+  EXPECT_EQ(a.clamped, b.clamped) << at;
+  for (const auto& [x, y] : {std::pair{&a.tread, &b.tread}, std::pair{&a.flange, &b.flange}}) {
+    EXPECT_EQ(x->valid, y->valid) << at;
+    for (std::size_t f = 0; f < kContactFieldCount; ++f) EXPECT_EQ(x->value[f], y->value[f]) << at << " field " << f;
+  }
+}
+
+TEST(ContactTableLookup, ACachedCellGivesTheSameBitsAsAFreshLookup) {
+  // the rail's trials move dy by micrometres within a cell, and now and then
+  // across one, onto the grid's points, past its ends, or change side or
+  // dalpha (in a jump with the nearest entry taken and blended across)
+  ContactTableData data = LinearTable();
+  data.side[0].flange.valid = {1.0, 0.0, 1.0, 1.0, 1.0, 0.0};  // flange entries missing here and there
+  for (const double limit : {kBlendAcrossJumps, 2e-3}) {
+    const ContactTable t(data, limit);
+    ContactTable::Cache cache;
+    const double dys[] = {0.4e-3, 0.41e-3, 0.999e-3, 1e-3,   1.0001e-3, 1.5e-3,
+                          0.0,    -1e-6,   2e-3,     2.5e-3, 1.99e-3,   0.2e-3};
+    auto check = [&](WheelSide side, double dy, double dalpha) {
+      ExpectSame(t.Lookup(side, dy, dalpha, &cache), t.Lookup(side, dy, dalpha),
+                 "dy " + std::to_string(dy) + " dalpha " + std::to_string(dalpha));
+    };
+    for (const WheelSide side : {WheelSide::kLeft, WheelSide::kRight})
+      for (const double dalpha : {0.005, 0.005, -0.02, 0.0})
+        for (const double dy : dys) check(side, dy, dalpha);
+    // the two wheels one after the other at the same place
+    for (const double dy : dys)
+      for (const WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) check(side, dy, 0.005);
+  }
 }
 
 }  // namespace

@@ -53,6 +53,21 @@ class ContactTable {
   // dy in m (SCR0 offset of the wheel over the rail), dalpha in rad.
   ContactLookup Lookup(WheelSide side, double dy_m, double dalpha_rad) const;
 
+  // The table entries around the last lookup's cell, kept by the caller: a
+  // lookup at the same side and dalpha whose dy falls inside the same cell
+  // of the grid (the rail's trial deflections of one wheel) blends them
+  // again without finding and gathering them, with the same arithmetic and
+  // so the same values as Lookup without it.
+  struct Cache {
+    int side = -1;
+    double dalpha = 0.0, ta = 0.0;
+    bool clamped_dalpha = false, two_rows = false;
+    double dy_lo = 0.0, dy_hi = -1.0;  // the cell [dy_lo, dy_hi), inside the grid
+    // [candidate: 0 tread, 1 flange][(row j, i), (j, i + 1), (j + 1, i), (j + 1, i + 1)]
+    std::array<std::array<ContactCandidate, 4>, 2> entry{};
+  };
+  ContactLookup Lookup(WheelSide side, double dy_m, double dalpha_rad, Cache* cache) const;
+
   // The flange angle delta0 of a side: the steepest contact angle of any
   // valid entry in the row nearest dalpha = 0 (rad).
   double FlangeAngle(WheelSide side) const;
