@@ -1,7 +1,10 @@
 #include "flange/runtime/hertz.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -68,37 +71,58 @@ double HertzPatch::area() const { return std::numbers::pi * a * b; }
 namespace {
 
 // m, n and K(e) of the patch's eccentricity e = sqrt(1 - (n/m)^2),
-// tabulated once against u = log(curvature ratio) in [0, 14] (ratios up to
+// tabulated against u = log(curvature ratio) in [0, 14] (ratios up to
 // 1.2e6), linear interpolation: within 2e-7 relative of the exact solution
-// (checked in hertz_test).
-struct CoefficientTable {
+// (checked in hertz_test). The entries are filled a block at a time when a
+// lookup first needs them (a run's contacts touch a few of its 65 blocks),
+// each by the same arithmetic as a table filled whole; safe across threads.
+class CoefficientTable {
+ public:
   static constexpr int kN = 4096;
   static constexpr double kUMax = 14.0;
-  double m[kN + 1], n[kN + 1], k[kN + 1];
-  CoefficientTable() {
-    for (int i = 0; i <= kN; ++i) {
-      const double r = std::exp(kUMax * i / kN);
-      // cos(theta) = (r - 1) / (r + 1)
-      const double theta = std::acos((r - 1.0) / (r + 1.0));
-      if (i == 0) {
-        m[i] = n[i] = 1.0;
-      } else {
-        HertzCoefficients(theta, &m[i], &n[i]);
-      }
-      k[i] = EllipticK(std::sqrt(std::max(0.0, 1.0 - (n[i] / m[i]) * (n[i] / m[i]))));
-    }
+
+  void At(double ratio, double* m, double* n, double* k) {
+    const double u = std::clamp(std::log(ratio), 0.0, kUMax) / kUMax * kN;
+    const int i = std::min(static_cast<int>(u), kN - 1);
+    Need(i / kBlock);
+    Need((i + 1) / kBlock);
+    const double f = u - i;
+    *m = m_[i] + f * (m_[i + 1] - m_[i]);
+    *n = n_[i] + f * (n_[i + 1] - n_[i]);
+    *k = k_[i] + f * (k_[i + 1] - k_[i]);
   }
+
+ private:
+  static constexpr int kBlock = 64, kBlocks = kN / kBlock + 1;
+
+  void Need(int block) {
+    if (filled_[block].load(std::memory_order_acquire)) return;
+    const std::lock_guard<std::mutex> lock(fill_);
+    if (filled_[block].load(std::memory_order_relaxed)) return;
+    for (int i = block * kBlock; i < std::min((block + 1) * kBlock, kN + 1); ++i) Fill(i);
+    filled_[block].store(true, std::memory_order_release);
+  }
+
+  void Fill(int i) {
+    const double r = std::exp(kUMax * i / kN);
+    // cos(theta) = (r - 1) / (r + 1)
+    const double theta = std::acos((r - 1.0) / (r + 1.0));
+    if (i == 0) {
+      m_[i] = n_[i] = 1.0;
+    } else {
+      HertzCoefficients(theta, &m_[i], &n_[i]);
+    }
+    k_[i] = EllipticK(std::sqrt(std::max(0.0, 1.0 - (n_[i] / m_[i]) * (n_[i] / m_[i]))));
+  }
+
+  double m_[kN + 1], n_[kN + 1], k_[kN + 1];
+  std::array<std::atomic<bool>, kBlocks> filled_{};
+  std::mutex fill_;
 };
 
 void FastCoefficients(double ratio, double* m, double* n, double* k) {
-  static const CoefficientTable t;
-  const double u =
-      std::clamp(std::log(ratio), 0.0, CoefficientTable::kUMax) / CoefficientTable::kUMax * CoefficientTable::kN;
-  const int i = std::min(static_cast<int>(u), CoefficientTable::kN - 1);
-  const double f = u - i;
-  *m = t.m[i] + f * (t.m[i + 1] - t.m[i]);
-  *n = t.n[i] + f * (t.n[i + 1] - t.n[i]);
-  *k = t.k[i] + f * (t.k[i + 1] - t.k[i]);
+  static CoefficientTable t;
+  t.At(ratio, m, n, k);
 }
 
 }  // namespace

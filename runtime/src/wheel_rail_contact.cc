@@ -33,7 +33,8 @@ struct WheelRailContact::RailState {
   const ContactTable* next = nullptr;
   double weight = 0.0, shift = 0.0, next_shift = 0.0;
   ContactLookup look;
-  ContactTable::Cache cache, next_cache;  // the lookups' cells, for the next trial
+  std::array<double, 2> cos_angle{}, sin_angle{};  // of look's contact angles (tread, flange)
+  ContactTable::Cache cache, next_cache;           // the lookups' cells, for the next trial
   // where look was taken (the wheel's offset over the rail, its roll), so
   // that a trial at the same lateral deflection reuses it
   double look_dy = std::numeric_limits<double>::quiet_NaN(), look_dalpha = 0.0;
@@ -69,11 +70,19 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
           BlendLookups(st->look, st->next->Lookup(ws, dy + u + st->next_shift, dalpha, &st->next_cache), st->weight);
     st->look_dy = dy + u;
     st->look_dalpha = dalpha;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
+      if (!c.valid) continue;
+      st->cos_angle[k] = std::cos(c[kAngle]);
+      st->sin_angle[k] = std::sin(c[kAngle]);
+    }
   }
   st->u = u;
   st->dz = 0.0;
   st->outward = 0.0;
-  std::array<double, 2> overlap{}, share{}, sb{}, cb{};
+  std::array<double, 2> overlap{}, share{};
+  const std::array<double, 2>& cb = st->cos_angle;
+  const std::array<double, 2>& sb = st->sin_angle;
   bool any = false;
   double deepest = 0.0, k_deepest = 0.0, share_deepest = 1.0;
   for (std::size_t k = 0; k < 2; ++k) {
@@ -93,8 +102,6 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
     }
     if (!(st->hertz[k] > 0.0)) continue;
     overlap[k] = c[kWheelHeight] - height;
-    cb[k] = std::cos(c[kAngle]);
-    sb[k] = std::sin(c[kAngle]);
     share[k] = VerticalShare(cb[k], sb[k], sign, ratio[k]);
     if (!any || overlap[k] > deepest) {
       deepest = overlap[k];
@@ -208,7 +215,7 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     r.rail_vertical = st.dz;
     if (!(st.normal[k] > 0.0)) continue;
     const double beta = c[kAngle];
-    const double cb = std::cos(beta), sb = std::sin(beta);
+    const double cb = st.cos_angle[k], sb = st.sin_angle[k];
     r.active = true;
     r.penetration = st.approach[k];
     r.angle = beta;
