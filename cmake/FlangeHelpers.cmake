@@ -4,6 +4,12 @@
 function(flange_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
     -Wconversion -Wno-sign-conversion)
+  # GCC 12 at -O2 and above warns of overlapping copies inside libstdc++'s
+  # operator+ of a literal and a string temporary (GCC bug 105329, a false
+  # positive of its inlined string code): off for that compiler only
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(FLANGE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
