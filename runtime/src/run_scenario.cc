@@ -9,10 +9,17 @@
 #include "results_writer.h"
 
 namespace flange::runtime {
+
 void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results) {
   std::vector<std::filesystem::path> outputs = {results};
   if (!s.save_state.empty()) outputs.push_back(s.save_state);
   CheckOutputPaths(outputs, s.Inputs());
+}
+
+void CheckRunSetUp(const Scenario& s, const std::filesystem::path& results) {
+  CheckRunOutputs(s, results);
+  const RunSetup setup = SetUpRun(s);
+  const ResultsFile file(results, s, setup);  // not finished: its file is removed
 }
 
 RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress) {

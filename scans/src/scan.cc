@@ -6,6 +6,7 @@
 #include <set>
 
 #include "flange/formats/error.h"
+#include "flange/runtime/run_scenario.h"
 #include "flange/runtime/vehicle_file.h"
 #include "flange/scans/case_run.h"
 #include "flange/scans/summary.h"
@@ -20,6 +21,16 @@ std::string Duration(double s) {
     std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
   else std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s) / 3600, static_cast<int>(s) % 3600 / 60);
   return buf;
+}
+
+// runs check, naming the case in an input error it throws
+template <class Check>
+void InCase(const ScanDefinition& d, const ScanCase& c, Check&& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    throw InputError(d.file.string(), "case " + std::to_string(c.id) + " (" + DescribeCase(d, c) + ")", e.what());
+  }
 }
 
 }  // namespace
@@ -60,12 +71,16 @@ PreparationCounts Scan::Prepare(const std::filesystem::path& flange,
     std::string key = s.vehicle_file.string();
     for (const auto& [k, v] : s.vehicle_parameters) key += '\0' + k + '=' + v;
     if (!vehicles.insert(key).second) continue;
-    try {
-      (void)runtime::ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.contact, s.speed);
-    } catch (const InputError& e) {
-      throw InputError(def_.file.string(), "case " + std::to_string(c.id) + " (" + DescribeCase(def_, c) + ")",
-                       e.what());
-    }
+    InCase(def_, c, [&] { (void)runtime::ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.contact, s.speed); });
+  }
+  // the first case to run set up with its results file's series (about as
+  // long as a run's start): what every case shares, such as an [output]
+  // pattern that selects nothing, is refused here rather than case by case
+  const std::vector<const ScanCase*> pending = Pending();
+  if (!pending.empty()) {
+    const ScanCase& c = *pending.front();
+    const runtime::Scenario s = ReadCaseScenario(def_, c, folder_);
+    InCase(def_, c, [&] { runtime::CheckRunSetUp(s, folder_ / CaseResultsName(c)); });
   }
   return counts;
 }

@@ -3,7 +3,8 @@
 # workers and two MPI ranks; a killed scan started again runs only the
 # cases missing; a derailing case is recorded and the scan completes; the
 # prepared inputs are built once per distinct set of options; bad scan
-# files are refused in one line before any case runs.
+# files (and an [output] pattern that selects nothing) are refused in one
+# line before any case runs.
 . "$(dirname "$0")/cli_lib.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root in its container
 scenario="$SRCDIR/runtime/scenarios/vehicle1_curve_r1200.toml"
@@ -151,4 +152,10 @@ printf '%s\n[[parameter]]\nkey = "run.speed_kmh"\nrange = [100, 50, 10]\n' "$bas
 bad empty-range "expected [from, to, step]"
 printf '%s\n[[parameter]]\nkey = "run.speed_kmh"\nvalues = [100]\n[[collect]]\nname = "q"\nvariable = "wheelset1/left/Y"\nfunctional = "p101"\n' "$base" >"$tmp/bad.toml"
 bad bad-functional "functional"
+# what only the built model can judge, once for the first case: a series
+# pattern that selects nothing would fail every case alike
+printf '%s\n"output.variables" = ["wheelst*/*/Y"]\n[[parameter]]\nkey = "run.speed_kmh"\nvalues = [100, 120]\n' "$base" >"$tmp/bad.toml"
+bad output-pattern "'wheelst*/*/Y' matches no series of this run"
+[ -z "$(ls -A "$tmp/bad_output-pattern/cases" 2>/dev/null)" ] ||
+  { echo "FAIL scan-bad-output-pattern: the check left a file in cases/"; fails=$((fails+1)); }
 finish

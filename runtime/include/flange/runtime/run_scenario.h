@@ -18,6 +18,12 @@ namespace flange::runtime {
 // InputError.
 void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results);
 
+// Sets the run up and creates its results file's series at `results`
+// without running it, then removes the file: refuses before any work what
+// only the built model can judge, such as an [output] pattern that selects
+// no series of this vehicle. Throws InputError as RunScenario would.
+void CheckRunSetUp(const Scenario& s, const std::filesystem::path& results);
+
 // Runs the scenario and writes the results file (also when the run stops
 // early or is interrupted: then its `complete` attribute is 0); progress,
 // when given, sees every output step and then once more the end.

@@ -31,9 +31,10 @@ class Scan {
   const std::vector<ScanCase>& cases() const { return cases_; }
   const std::filesystem::path& folder() const { return folder_; }
 
-  // Builds the missing prepared inputs with `flange` and reads every case's
-  // scenario; throws InputError for the first that fails. progress: lines
-  // for the user (may be empty).
+  // Builds the missing prepared inputs with `flange`, reads every case's
+  // scenario and sets the first case to run up with its results file's
+  // series (not run); throws InputError for the first that fails.
+  // progress: lines for the user (may be empty).
   PreparationCounts Prepare(const std::filesystem::path& flange,
                             const std::function<void(const std::string&)>& progress);
 
