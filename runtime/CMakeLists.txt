@@ -12,6 +12,7 @@ add_library(flange_runtime
   src/vehicle_model.cc
   src/manchester_vehicle1.cc
   src/vehicle.cc
+  src/element_loads.cc
   src/vehicle_layout.cc
   src/force_elements.cc
   src/scenario_file.cc

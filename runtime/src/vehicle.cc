@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "element_loads.h"
+
 namespace flange::runtime {
 
 using Vec3 = Eigen::Vector3d;
@@ -186,33 +188,6 @@ void VehicleDynamics::Contacts(double t, const double* x, int k, WheelsetContact
   contacts_[static_cast<std::size_t>(k)].Contacts(Motion(t, x, wheelsets_[static_cast<std::size_t>(k)]), out);
 }
 
-namespace {
-
-// Displacement and velocity of body i's material point p in the track frame
-// at the point's own arc length, which is turned by o from body i's frame
-// (small angles): u = q + theta x r - offset - Delta x p, with r = p - CG,
-// the offset (0, lateral, vertical) and Delta = (o.roll, o.pitch, o.yaw); v
-// the speed that moves both frames.
-void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const FrameOffset& o, double v, Vec3* u,
-                 Vec3* vel) {
-  if (i < 0) {
-    u->setZero();
-    vel->setZero();
-    return;
-  }
-  const double* q = x + kBodyStates * i;
-  const Vec3 r = p - b.position;
-  const Vec3 nominal(0.0, p.y(), p.z());
-  // a wheelset's pitch is its spin: its axle boxes and loads do not turn with it
-  const double pitch = b.wheelset ? 0.0 : q[4], pitch_rate = b.wheelset ? 0.0 : q[10];
-  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], pitch, q[5]).cross(r) - Vec3(0.0, o.lateral, o.vertical) -
-       Vec3(o.roll, o.pitch, o.yaw).cross(nominal);
-  *vel = Vec3(q[6], q[7], q[8]) + Vec3(q[9], pitch_rate, q[11]).cross(r) -
-         v * (Vec3(0.0, o.lateral_rate, o.vertical_rate) + Vec3(o.roll_rate, o.pitch_rate, o.yaw_rate).cross(nominal));
-}
-
-}  // namespace
-
 void VehicleDynamics::ContactWrench(double t, const double* x, int w, int passes, Wrench* out,
                                     WheelsetContacts* keep) const {
   WheelsetContacts c;
@@ -294,7 +269,6 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   const SpeedProfile::Point frame = profile_.At(t);
   const double v = frame.v, g = model_.gravity;
   const TrackGeometry& track = track_.geometry;
-  const bool curved = !track.tangent();
   // force and moment (about each CG) accumulators on the stack, in each
   // body's own track frame
   Vec3 force[kMaxBodies], moment[kMaxBodies];
@@ -320,219 +294,8 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     force[model_.controlled_body] += f;
     moment[model_.controlled_body] += ControlArm().cross(f);
   }
-  static const BodyDef kReference{};
-  auto body = [&](int i) -> const BodyDef& { return i < 0 ? kReference : model_.bodies[static_cast<std::size_t>(i)]; };
-  // frame at the element point seen from body i's frame
-  auto offset = [&](int i, const Vec3& p) {
-    if (i < 0 || !curved) return FrameOffset{};
-    return track.Relative(s_body[i], track_.start + frame.s + p.x());
-  };
-  // a force f and moment m (element frame, on body i at p) into body i's frame
-  auto apply = [&](int i, const Vec3& p, const FrameOffset& o, const Vec3& f, const Vec3& m) {
-    if (i < 0) return;
-    const Vec3 delta(o.roll, o.pitch, o.yaw);
-    const Vec3 fi = f + delta.cross(f);
-    force[i] += fi;
-    moment[i] += (p - body(i).position).cross(fi) + m + delta.cross(m);
-  };
-  auto rotation = [&](int i, const FrameOffset& o) {
-    if (i < 0) return Vec3(0.0, 0.0, 0.0);
-    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll)] - o.roll,
-                x[StateLayout::Index(i, Coordinate::kPitch)] - o.pitch,
-                x[StateLayout::Index(i, Coordinate::kYaw)] - o.yaw);
-  };
-  // the relative motion of b's point p to a's, each in its frame at p
-  struct Relative {
-    FrameOffset oa, ob;
-    Vec3 d, rate;  // b's displacement and velocity less a's (m, m/s)
-  };
-  auto relative = [&](int a, int b, const Vec3& p) {
-    Relative r;
-    r.oa = offset(a, p);
-    r.ob = offset(b, p);
-    Vec3 ua, va, ub, vb;
-    PointMotion(x, body(a), a, p, r.oa, v, &ua, &va);
-    PointMotion(x, body(b), b, p, r.ob, v, &ub, &vb);
-    r.d = ub - ua;
-    r.rate = vb - va;
-    return r;
-  };
-  // body i's rotation rates relative to the frame at o (a wheelset's pitch
-  // is its spin, which its axle boxes do not share)
-  auto rotation_rate = [&](int i, const FrameOffset& o) -> Vec3 {
-    if (i < 0) return Vec3(0.0, 0.0, 0.0);
-    const double pitch =
-        model_.bodies[static_cast<std::size_t>(i)].wheelset ? 0.0 : x[StateLayout::Index(i, Coordinate::kPitch, true)];
-    return Vec3(x[StateLayout::Index(i, Coordinate::kRoll, true)], pitch,
-                x[StateLayout::Index(i, Coordinate::kYaw, true)]) -
-           v * Vec3(o.roll_rate, o.pitch_rate, o.yaw_rate);
-  };
-  // a linear element's force and moment on b in its frame: the diagonal
-  // law, or as a general bushing (force_elements.h)
-  auto linear_wrench = [&](const LinearElement& e, const Relative& r, Vec3* f, Vec3* m) {
-    const Vec3 theta = rotation(e.body_b, r.ob) - rotation(e.body_a, r.oa);
-    if (!e.general()) {
-      *f = e.preload - e.stiffness.cwiseProduct(r.d) - e.damping.cwiseProduct(r.rate);
-      *m = -e.rotational.cwiseProduct(theta);
-      return;
-    }
-    const Vec3 omega = rotation_rate(e.body_b, r.ob) - rotation_rate(e.body_a, r.oa);
-    Eigen::Matrix<double, 6, 1> q, rate, w;
-    q << r.d, theta;
-    rate << r.rate, omega;
-    if (e.coupled) {
-      w = -(e.stiffness_matrix * q + e.damping_matrix * rate);
-    } else {
-      w << -e.stiffness.cwiseProduct(r.d) - e.damping.cwiseProduct(r.rate),
-          -e.rotational.cwiseProduct(theta) - e.rotational_damping.cwiseProduct(omega);
-    }
-    for (Eigen::Index j = 0; j < 6; ++j)
-      if (const Curve& c = e.characteristic[static_cast<std::size_t>(j)]; !c.empty()) w(j) -= c.At(q(j));
-    *f = e.preload + w.head<3>();
-    *m = w.tail<3>();
-  };
-  // a bipolar element's line: along the line through its points, in the
-  // frame at their midpoint
-  struct Line {
-    FrameOffset oa, ob;
-    Vec3 dir;
-    double extension, rate;
-  };
-  auto line = [&](const BipolarElement& e) {
-    Line l;
-    const Vec3 mid = 0.5 * (e.point_a + e.point_b);
-    l.oa = offset(e.body_a, mid);
-    l.ob = offset(e.body_b, mid);
-    Vec3 ua, va, ub, vb;
-    PointMotion(x, body(e.body_a), e.body_a, e.point_a, l.oa, v, &ua, &va);
-    PointMotion(x, body(e.body_b), e.body_b, e.point_b, l.ob, v, &ub, &vb);
-    const Vec3 nominal = e.point_b - e.point_a, d = nominal + ub - ua;
-    const double length = d.norm();
-    l.dir = d / length;
-    l.extension = length - nominal.norm();
-    l.rate = l.dir.dot(vb - va);
-    return l;
-  };
-  for (std::size_t k = 0; k < model_.elements.size(); ++k) {
-    const LinearElement& e = model_.elements[k];
-    const Relative r = relative(e.body_a, e.body_b, e.point);
-    Vec3 f, m;
-    linear_wrench(e, r, &f, &m);
-    apply(e.body_b, e.point, r.ob, f, m);
-    apply(e.body_a, e.point, r.oa, -f, -m);
-    if (elements != nullptr) {
-      ElementState& out = elements->linear[k];
-      out.force = f;
-      out.moment = m;
-      out.deflection = r.d;
-      out.rate = r.rate;
-    }
-  }
-  // an element at a point with its force on b (frame at the point): applied,
-  // and recorded with its deflection and rate along `axes`
-  auto apply_at = [&](int a, int b, const Vec3& p, const Relative& r, const Vec3& f, const int* axes, int count,
-                      ElementState* out) {
-    apply(b, p, r.ob, f, Vec3::Zero());
-    apply(a, p, r.oa, -f, Vec3::Zero());
-    if (out != nullptr) {
-      out->force = f;
-      out->deflection = out->rate = Vec3::Zero();
-      for (int j = 0; j < count; ++j) {
-        out->deflection(axes[j]) = r.d(axes[j]);
-        out->rate(axes[j]) = r.rate(axes[j]);
-      }
-    }
-  };
-  for (std::size_t k = 0; k < model_.stops.size(); ++k) {
-    const BumpStop& s = model_.stops[k];
-    ElementState* out = elements != nullptr ? &elements->stops[k] : nullptr;
-    const Relative r = relative(s.body_a, s.body_b, s.point);
-    Vec3 f = Vec3::Zero();
-    f(s.axis) = s.At(r.d(s.axis));
-    apply_at(s.body_a, s.body_b, s.point, r, f, &s.axis, 1, out);
-    if (out != nullptr) out->contact = std::abs(out->deflection(s.axis)) > s.clearance;
-  }
-  // the force a friction limit follows (N)
-  auto source_force = [&](const ForceSource& s) {
-    const std::size_t i = static_cast<std::size_t>(s.index);
-    switch (s.kind) {
-      case ForceSource::kLinear: {
-        const LinearElement& e = model_.elements[i];
-        Vec3 f, m;
-        linear_wrench(e, relative(e.body_a, e.body_b, e.point), &f, &m);
-        return f(s.axis);
-      }
-      case ForceSource::kStop: {
-        const BumpStop& b = model_.stops[i];
-        return b.At(relative(b.body_a, b.body_b, b.point).d(b.axis));
-      }
-      case ForceSource::kBipolar: {
-        const BipolarElement& e = model_.bipolars[i];
-        const Line l = line(e);
-        return e.preload + e.force_of_extension.At(l.extension) + e.force_of_rate.At(l.rate);
-      }
-      case ForceSource::kNone:
-        break;
-    }
-    return 0.0;
-  };
-  // the friction sliders' states follow the series dampers'
-  int slider_state = kBodyStates * n + model_.SeriesDampers();
-  for (std::size_t k = 0; k < model_.frictions.size(); ++k) {
-    const FrictionElement& fr = model_.frictions[k];
-    const Relative r = relative(fr.body_a, fr.body_b, fr.point);
-    const double limit = fr.Limit(source_force(fr.normal));
-    const int axes[2] = {fr.axis, fr.axis2};
-    const int count = fr.Axes();
-    double speed = 0.0;
-    for (int j = 0; j < count; ++j) speed += r.rate(axes[j]) * r.rate(axes[j]);
-    speed = std::sqrt(speed);
-    Vec3 f = Vec3::Zero();
-    if (fr.elastic()) {
-      // Dahl: F = k (d - z), z' = |v| F / F_lim (force_elements.h)
-      const double bound = std::max(limit, FrictionElement::kMinLimit);
-      for (int j = 0; j < count; ++j) {
-        const double carried = fr.stiffness * (r.d(axes[j]) - x[slider_state + j]);
-        xdot[slider_state + j] = speed * carried / bound;
-        f(axes[j]) = -carried;
-      }
-      slider_state += count;
-    } else if (count == 1) {
-      f(fr.axis) = -limit * std::tanh(r.rate(fr.axis) / fr.velocity);
-    } else if (speed > 0.0) {
-      const double scale = -limit * std::tanh(speed / fr.velocity) / speed;
-      for (int j = 0; j < count; ++j) f(axes[j]) = scale * r.rate(axes[j]);
-    }
-    apply_at(fr.body_a, fr.body_b, fr.point, r, f, axes, count,
-             elements != nullptr ? &elements->frictions[k] : nullptr);
-    if (elements != nullptr) elements->frictions[k].limit = limit;
-  }
-  int series_state = kBodyStates * n;  // the series dampers' extensions follow the bodies
-  for (std::size_t k = 0; k < model_.bipolars.size(); ++k) {
-    const BipolarElement& e = model_.bipolars[k];
-    const Line l = line(e);
-    double tension = e.preload + e.force_of_extension.At(l.extension), branch = 0.0;
-    if (e.series()) {
-      // the spring k_s carries the damper's force: g(e_d') = k_s (e - e_d)
-      branch = e.series_stiffness * (l.extension - x[series_state]);
-      xdot[series_state] = e.force_of_rate.Inverse(branch);
-      tension += branch;
-    } else {
-      tension += e.force_of_rate.At(l.rate);
-    }
-    apply(e.body_b, e.point_b, l.ob, -tension * l.dir, Vec3::Zero());
-    apply(e.body_a, e.point_a, l.oa, tension * l.dir, Vec3::Zero());
-    if (elements != nullptr) {
-      ElementState& out = elements->bipolars[k];
-      out.force = -tension * l.dir;
-      out.tension = tension;
-      out.deflection = Vec3(l.extension, 0.0, 0.0);
-      out.rate = Vec3(l.rate, 0.0, 0.0);
-      out.series_force = branch;
-      out.damper_force = e.series() ? e.force_of_rate.At(xdot[series_state]) : 0.0;
-    }
-    if (e.series()) ++series_state;
-  }
+  // the force elements (element_loads.h)
+  ElementLoads(model_, track, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
   // components in the body's axes, turned into its track frame (small angles)
   auto body_force = [&](int i, const Vec3& p, const Vec3& fb) {
     const double* q = x + kBodyStates * i;
