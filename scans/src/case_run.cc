@@ -92,12 +92,18 @@ std::string DescribeCase(const ScanDefinition& d, const ScanCase& c) {
   return s;
 }
 
-runtime::Scenario ReadCaseScenario(const ScanDefinition& d, const ScanCase& c, const std::filesystem::path& folder) {
+void InCase(const ScanDefinition& d, const ScanCase& c, const std::function<void()>& check) {
   try {
-    return runtime::ReadScenario(d.scenario, CaseOverrides(c, folder));
+    check();
   } catch (const InputError& e) {
     throw InputError(d.file.string(), "case " + std::to_string(c.id) + " (" + DescribeCase(d, c) + ")", e.what());
   }
+}
+
+runtime::Scenario ReadCaseScenario(const ScanDefinition& d, const ScanCase& c, const std::filesystem::path& folder) {
+  runtime::Scenario s;
+  InCase(d, c, [&] { s = runtime::ReadScenario(d.scenario, CaseOverrides(c, folder)); });
+  return s;
 }
 
 std::string CaseResultsName(const ScanCase& c) {

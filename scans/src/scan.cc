@@ -23,16 +23,6 @@ std::string Duration(double s) {
   return buf;
 }
 
-// runs check, naming the case in an input error it throws
-template <class Check>
-void InCase(const ScanDefinition& d, const ScanCase& c, Check&& check) {
-  try {
-    check();
-  } catch (const InputError& e) {
-    throw InputError(d.file.string(), "case " + std::to_string(c.id) + " (" + DescribeCase(d, c) + ")", e.what());
-  }
-}
-
 }  // namespace
 
 Scan::Scan(const std::filesystem::path& file, const std::filesystem::path& folder)

@@ -6,6 +6,7 @@
 // is "failed: <why>".
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ runtime::Scenario ReadCaseScenario(const ScanDefinition& d, const ScanCase& c, c
 
 // "run.speed_kmh = 120, prepare.contact_table.inclination = 1:40"
 std::string DescribeCase(const ScanDefinition& d, const ScanCase& c);
+
+// Runs check; an InputError it throws comes out again naming the scan
+// file, the case and its parameter values.
+void InCase(const ScanDefinition& d, const ScanCase& c, const std::function<void()>& check);
 
 // "cases/case_0003.h5"
 std::string CaseResultsName(const ScanCase& c);
