@@ -184,13 +184,18 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
     if (it == index.end()) t.Fail(key, where + "." + key + ": unknown body '" + name + "'");
     return it->second;
   };
-  for (Table& t : root.Sections("element")) {
-    LinearElement e;
-    e.name = t.String("name", "element");
+  // what every force element has: a name, a stage and the two bodies it joins
+  auto connect = [&](Table& t, auto& e, const char* kind) {
+    e.name = t.String("name", kind);
     e.stage = t.String("stage", "");
-    const std::string where = "element '" + e.name + "'";
+    const std::string where = std::string(kind) + " '" + e.name + "'";
     e.body_a = body_of(t, "a", where, true);
     e.body_b = body_of(t, "b", where, false);
+    return where;
+  };
+  for (Table& t : root.Sections("element")) {
+    LinearElement e;
+    const std::string where = connect(t, e, "element");
     e.point = c.Vector(t, "point", where, true);
     e.stiffness = c.Vector(t, "stiffness", where, false);
     e.damping = c.Vector(t, "damping", where, false);
@@ -236,11 +241,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   }
   for (Table& t : root.Sections("bump_stop")) {
     BumpStop s;
-    s.name = t.String("name", "bump stop");
-    s.stage = t.String("stage", "");
-    const std::string where = "bump stop '" + s.name + "'";
-    s.body_a = body_of(t, "a", where, true);
-    s.body_b = body_of(t, "b", where, false);
+    const std::string where = connect(t, s, "bump stop");
     s.point = c.Vector(t, "point", where, true);
     s.axis = c.Axis(t);
     s.clearance = c.Required(t, "clearance", where);
@@ -270,11 +271,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   };
   for (Table& t : root.Sections("bipolar")) {
     BipolarElement e;
-    e.name = t.String("name", "bipolar");
-    e.stage = t.String("stage", "");
-    const std::string where = "bipolar '" + e.name + "'";
-    e.body_a = body_of(t, "a", where, true);
-    e.body_b = body_of(t, "b", where, false);
+    const std::string where = connect(t, e, "bipolar");
     e.point_a = c.Vector(t, "point_a", where, true);
     e.point_b = c.Vector(t, "point_b", where, true);
     e.force_of_extension = curve(t, "stiffness", "extension", "extension_force", where);
@@ -286,11 +283,7 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   }
   for (Table& t : root.Sections("friction")) {
     FrictionElement f;
-    f.name = t.String("name", "friction");
-    f.stage = t.String("stage", "");
-    const std::string where = "friction '" + f.name + "'";
-    f.body_a = body_of(t, "a", where, true);
-    f.body_b = body_of(t, "b", where, false);
+    const std::string where = connect(t, f, "friction");
     f.point = c.Vector(t, "point", where, true);
     f.axis = c.Axis(t);
     if (t.Has("second_axis")) {

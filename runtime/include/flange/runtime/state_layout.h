@@ -1,7 +1,8 @@
 // Where each state of a vehicle model lives (vehicle.h): per body, its six
 // displacements (dx, dy, dz, roll, pitch, yaw) then their six rates; after
-// all bodies the internal states (series dampers' extensions, then each
-// twisting axle's twist and rate). The one place that spells the layout out.
+// all bodies the internal states (series dampers' extensions, the
+// elasto-plastic friction elements' sliders, then each twisting axle's twist
+// and rate). The one place that spells the layout out.
 #pragma once
 #include <cstddef>
 

@@ -14,6 +14,7 @@
 #include "flange/runtime/contact_table.h"
 #include "flange/runtime/force_elements.h"
 #include "flange/runtime/sensor.h"
+#include "flange/runtime/state_layout.h"
 #include "flange/runtime/wheel_form.h"
 #include "flange/runtime/wheel_rail_contact.h"
 
@@ -65,10 +66,11 @@ struct VehicleModel {
   bool block_wheelsets = false;
   ContactSettings contact;
   bool IsValid(std::string* error) const;
-  // 12 per body (6 displacements, then their rates), then one per series
-  // bipolar element (its damper's extension) in the order of bipolars, then
-  // two per twisting wheelset (axle twist and its rate) in the order of bodies
-  int StateSize() const { return 12 * static_cast<int>(bodies.size()) + InternalStates(); }
+  // StateLayout::kPerBody per body (6 displacements, then their rates), then
+  // one per series bipolar element (its damper's extension) in the order of
+  // bipolars, one per elasto-plastic friction axis (its slider), then two per
+  // twisting wheelset (axle twist and its rate) in the order of bodies
+  int StateSize() const { return static_cast<int>(StateLayout{bodies.size()}.BodyStates()) + InternalStates(); }
   int InternalStates() const;
   int SeriesDampers() const;    // bipolar elements with a series stiffness
   int FrictionSliders() const;  // the elasto-plastic friction elements' slider states (one per axis)
