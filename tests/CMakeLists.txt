@@ -3,7 +3,7 @@ flange_add_test(formats_test
   SOURCES formats/profile_file_test.cc formats/h5file_test.cc formats/atomic_file_test.cc
           formats/contact_table_file_test.cc formats/toml_input_test.cc formats/creep_curves_file_test.cc
           formats/modes_file_test.cc formats/path_selection_test.cc formats/h5_series_test.cc
-          formats/scan_summary_file_test.cc
+          formats/scan_summary_file_test.cc formats/text_input_fuzz_test.cc
   LIBS flange::formats)
 flange_add_test(profiles_test
   SOURCES profiles/smoothing_spline_test.cc profiles/piecewise_test.cc profiles/s1002_test.cc
@@ -62,6 +62,12 @@ endforeach()
 flange_add_test(render_test
   SOURCES renders/figure_test.cc renders/snapshot_test.cc
   LIBS flange::renders PkgConfig::CAIRO)
+# every file kind the figures read, malformed (inputs made by the CLI)
+flange_add_test(figure_input_fuzz_test
+  SOURCES renders/figure_input_fuzz_test.cc
+  LIBS flange::renders)
+target_compile_definitions(figure_input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
+add_dependencies(figure_input_fuzz_test flange)
 # the shipped scenarios against their answer files (inputs made by the CLI)
 flange_add_test(shipped_scenarios_test
   SOURCES runtime/shipped_scenarios_test.cc runtime/benchmark_peaks_test.cc

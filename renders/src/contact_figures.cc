@@ -45,9 +45,9 @@ std::pair<std::string, int> WheelGroup(const h5::Reader& in, const std::string& 
 
 // The output step nearest `time`, refused outside the run; t gets the times
 std::size_t NearestStep(const h5::Reader& in, const std::string& file, double time, std::vector<double>* t) {
-  *t = in.ReadDataset("/time").values;
+  *t = in.ReadVector("/time", 1);
   const double step = t->size() > 1 ? (*t)[1] - (*t)[0] : 0.0;
-  if (t->empty() || time < t->front() - 0.5 * step || time > t->back() + 0.5 * step)
+  if (time < t->front() - 0.5 * step || time > t->back() + 0.5 * step)
     throw InputError(file, "/time",
                      "t = " + std::to_string(time) + " s is outside the run (" + std::to_string(t->front()) + " .. " +
                          std::to_string(t->back()) + " s)");
@@ -55,6 +55,11 @@ std::size_t NearestStep(const h5::Reader& in, const std::string& file, double ti
   for (std::size_t i = 1; i < t->size(); ++i)
     if (std::abs((*t)[i] - time) < std::abs((*t)[k] - time)) k = i;
   return k;
+}
+
+// a series' value at output step k; the series must have one value per output time
+double ValueAt(const h5::Reader& in, const std::string& name, const std::vector<double>& t, std::size_t k) {
+  return in.ReadVector(name, t.size(), t.size())[k];
 }
 
 // an arrow from (x0, y0) by (dx, dy) as line pieces broken by NaN
@@ -97,7 +102,7 @@ std::string ContactFigure(const FigureJob& j) {
     double yr, zr, yw, zw, normal, fy;
   };
   auto at = [&](const std::string& slot) {
-    auto v = [&](const char* f) { return in.ReadDataset(base + slot + "/" + f).values[k]; };
+    auto v = [&](const char* f) { return ValueAt(in, base + slot + "/" + f, t, k); };
     return Point{v("active") > 0.5,  1e3 * v("y_rail"), 1e3 * v("z_rail"), 1e3 * v("y_wheel"),
                  1e3 * v("z_wheel"), v("normal_force"), v("creep_force_y")};
   };
@@ -223,7 +228,7 @@ std::string PatchFigure(const FigureJob& j) {
   const auto [base, side] = WheelGroup(in, j.file, j.wheel);
   std::vector<double> t;
   const std::size_t k = NearestStep(in, j.file, j.time, &t);
-  auto v = [&](const std::string& slot, const char* f) { return in.ReadDataset(base + slot + "/" + f).values[k]; };
+  auto v = [&](const std::string& slot, const char* f) { return ValueAt(in, base + slot + "/" + f, t, k); };
   std::string slot = j.slot;
   if (slot.empty())
     slot = v("flange", "active") > 0.5 && v("flange", "normal_force") > v("tread", "normal_force") ? "flange" : "tread";

@@ -8,7 +8,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <typeinfo>
 
 #include "../h5_mutations.h"
 #include "flange/formats/error.h"
@@ -35,40 +34,6 @@ fs::path Dir() {
   return d;
 }
 
-struct Outcomes {
-  int read = 0, refused = 0;
-};
-
-// mutates every `stride`-th object of `name` every way and hands each
-// variant to use()
-template <class F>
-Outcomes FuzzFile(const std::string& name, F use, std::size_t stride = 1) {
-  Outcomes o;
-  const fs::path original = Dir() / name, variant = Dir() / ("variant_" + name);
-  const std::vector<testing::H5Object> objects = testing::ListObjects(original);
-  for (std::size_t i = 0; i < objects.size(); i += stride) {
-    const testing::H5Object& obj = objects[i];
-    for (auto m : {testing::H5Mutation::kDelete, testing::H5Mutation::kHalf, testing::H5Mutation::kNaN,
-                   testing::H5Mutation::kTwoD, testing::H5Mutation::kArray, testing::H5Mutation::kString}) {
-      if (!testing::Mutate(original, variant, obj, m)) continue;
-      const std::string what =
-          name + " " + obj.path + (obj.attribute.empty() ? "" : " @" + obj.attribute) + " " + testing::MutationName(m);
-      try {
-        use(variant);
-        ++o.read;
-      } catch (const InputError& e) {
-        ++o.refused;
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.find('\n'), std::string::npos) << what;
-        EXPECT_NE(msg.find(variant.string()), std::string::npos) << what << ": the message names no file: " << msg;
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << what << ": " << typeid(e).name() << " instead of InputError: " << e.what();
-      }
-    }
-  }
-  return o;
-}
-
 // a Vehicle 1 run on the made inputs, one of them replaced by the variant
 Scenario Base() {
   Scenario s;
@@ -82,7 +47,7 @@ Scenario Base() {
 }
 
 TEST(H5InputFuzz, ContactTable) {
-  const Outcomes o = FuzzFile("s1002_60e1.h5", [](const fs::path& f) {
+  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "s1002_60e1.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.table = f;
     (void)SetUpRun(s);
@@ -91,7 +56,7 @@ TEST(H5InputFuzz, ContactTable) {
 }
 
 TEST(H5InputFuzz, Track) {
-  const Outcomes o = FuzzFile("track.h5", [](const fs::path& f) {
+  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "track.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.track_file = f;
     s.track_friction = true;
@@ -101,7 +66,7 @@ TEST(H5InputFuzz, Track) {
 }
 
 TEST(H5InputFuzz, Irregularities) {
-  const Outcomes o = FuzzFile("erri_high.h5", [](const fs::path& f) {
+  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "erri_high.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.irregularity_file = f;
     (void)SetUpRun(s);
@@ -110,7 +75,7 @@ TEST(H5InputFuzz, Irregularities) {
 }
 
 TEST(H5InputFuzz, SavedState) {
-  const Outcomes o = FuzzFile("state.h5", [](const fs::path& f) {
+  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "state.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.initial_state = f;
     (void)SetUpRun(s);
@@ -122,8 +87,8 @@ TEST(H5InputFuzz, ResultsCheck) {
   // the checker reads every dataset: malformed ones are problems it lists,
   // or a refusal; never a crash. Every 25th of the file's ~800 objects (all
   // kinds of them occur in every stretch), so that the test takes seconds.
-  const Outcomes o = FuzzFile(
-      "res.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
+  const testing::H5FuzzOutcomes o = testing::FuzzH5File(
+      Dir() / "res.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
   EXPECT_GT(o.read + o.refused, 100);
 }
 

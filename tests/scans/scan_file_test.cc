@@ -1,12 +1,16 @@
 // Tests for scans/scan_file and scans/scan_cases: the factorial of the
 // parameters (first slowest), zips, ranges from their index, the prepared
-// inputs' options and keys, and refusals with the file and line.
+// inputs' options and keys, refusals with the file and line, and the shipped
+// example malformed every way tests/toml_mutations.h knows.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <typeinfo>
 
+#include "../toml_mutations.h"
+#include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/scans/scan_cases.h"
 #include "flange/scans/scan_file.h"
@@ -136,6 +140,34 @@ TEST_F(ScanFileTest, RefusedWithFileAndLine) {
                 .find("a run quantity"),
             std::string::npos);
   EXPECT_NE(Error("[[parameter]]\nkey = \"speed\"\nvalues = [1]\n").find("section.key"), std::string::npos);
+}
+
+TEST_F(ScanFileTest, ShippedExampleMalformedEveryWay) {
+  // each variant reads and expands, or is refused in one line naming the
+  // file; never a crash or another exception
+  const fs::path example = fs::path(testing::SourceDir()) / "scans" / "examples" / "vehicle1_speed_inclination.toml";
+  std::string text = ReadTextFile(example);
+  const std::string relative = "\"../../runtime/", absolute = "\"" + testing::SourceDir() + "/runtime/";
+  text.replace(text.find(relative), relative.size(), absolute);
+  const fs::path file = dir_ / "scan.toml";
+  int read = 0, refused = 0, k = 0;
+  for (const std::string& m : testing::TomlMutations(text)) {
+    const std::string what = "variant " + std::to_string(k++);
+    std::ofstream(file, std::ios::trunc) << m;
+    try {
+      (void)ExpandCases(ReadScanFile(file));
+      ++read;
+    } catch (const InputError& e) {
+      ++refused;
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << what << ": " << msg;
+      EXPECT_NE(msg.find(file.string()), std::string::npos) << what << ": the message names no file: " << msg;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << what << ": " << typeid(e).name() << " instead of InputError: " << e.what();
+    }
+  }
+  EXPECT_GT(read, 20);
+  EXPECT_GT(refused, 300);
 }
 
 }  // namespace
