@@ -5,18 +5,15 @@
 // FuzzH5File hands every variant of a file to a reader and expects a read
 // or one InputError line naming the file, nothing else.
 #pragma once
-#include <gtest/gtest.h>
 #include <hdf5.h>
 
 #include <cmath>
-#include <exception>
 #include <filesystem>
 #include <functional>
 #include <string>
-#include <typeinfo>
 #include <vector>
 
-#include "flange/formats/error.h"
+#include "input_outcomes.h"
 
 namespace flange::testing {
 
@@ -170,19 +167,15 @@ inline bool Mutate(const std::filesystem::path& from, const std::filesystem::pat
   return done;
 }
 
-struct H5FuzzOutcomes {
-  int read = 0, refused = 0;
-};
-
 // Mutates every `stride`-th object of `original` (of those whose path
 // begins with one of `under`, when given) every way into a variant beside it
 // and hands each to use(variant): a variant is read, or refused with an
 // InputError of one line that names the variant's path; any other exception
 // fails the test (a crash ends it).
 template <class F>
-H5FuzzOutcomes FuzzH5File(const std::filesystem::path& original, F use, std::size_t stride = 1,
-                          const std::vector<std::string>& under = {}) {
-  H5FuzzOutcomes o;
+InputOutcomes FuzzH5File(const std::filesystem::path& original, F use, std::size_t stride = 1,
+                         const std::vector<std::string>& under = {}) {
+  InputOutcomes o;
   const std::filesystem::path variant = original.parent_path() / ("variant_" + original.filename().string());
   std::vector<H5Object> objects = ListObjects(original);
   if (!under.empty())
@@ -198,17 +191,7 @@ H5FuzzOutcomes FuzzH5File(const std::filesystem::path& original, F use, std::siz
       if (!Mutate(original, variant, obj, m)) continue;
       const std::string what = original.filename().string() + " " + obj.path +
                                (obj.attribute.empty() ? "" : " @" + obj.attribute) + " " + MutationName(m);
-      try {
-        use(variant);
-        ++o.read;
-      } catch (const InputError& e) {
-        ++o.refused;
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.find('\n'), std::string::npos) << what;
-        EXPECT_NE(msg.find(variant.string()), std::string::npos) << what << ": the message names no file: " << msg;
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << what << ": " << typeid(e).name() << " instead of InputError: " << e.what();
-      }
+      ExpectReadOrRefused(what, variant.string(), &o, [&] { use(variant); });
     }
   }
   std::filesystem::remove(variant);

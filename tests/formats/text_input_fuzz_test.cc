@@ -15,13 +15,12 @@
 #include <functional>
 #include <random>
 #include <string>
-#include <typeinfo>
 #include <vector>
 
+#include "../input_outcomes.h"
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/column_file.h"
 #include "flange/formats/csv_table.h"
-#include "flange/formats/error.h"
 #include "flange/formats/irregularity_file.h"
 
 namespace flange {
@@ -33,25 +32,11 @@ fs::path Scratch(const std::string& name) {
   return fs::temp_directory_path() / ("flange_text_fuzz_" + std::to_string(::getpid()) + "_" + name);
 }
 
-struct Outcomes {
-  int read = 0, refused = 0;
-};
-
-// Writes `text` to `file` and reads it; a refusal must be one line naming the file.
+// Writes `text` to `file` and reads it.
 void Try(const fs::path& file, const std::string& text, const std::string& what,
-         const std::function<void(const fs::path&)>& read, Outcomes* o) {
+         const std::function<void(const fs::path&)>& read, testing::InputOutcomes* o) {
   WriteTextAtomically(file, text);
-  try {
-    read(file);
-    ++o->read;
-  } catch (const InputError& e) {
-    ++o->refused;
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << what << ": " << msg;
-    EXPECT_NE(msg.find(file.string()), std::string::npos) << what << ": the message names no file: " << msg;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << what << ": " << typeid(e).name() << " instead of InputError: " << e.what();
-  }
+  testing::ExpectReadOrRefused(what, file.string(), o, [&] { read(file); });
 }
 
 std::vector<std::string> Lines(const std::string& text) {
@@ -126,9 +111,9 @@ std::vector<std::string> Mutations(const std::string& text, unsigned seed) {
   return out;
 }
 
-Outcomes FuzzText(const std::string& name, const std::string& valid, const std::function<void(const fs::path&)>& read,
-                  unsigned seed) {
-  Outcomes o;
+testing::InputOutcomes FuzzText(const std::string& name, const std::string& valid,
+                                const std::function<void(const fs::path&)>& read, unsigned seed) {
+  testing::InputOutcomes o;
   const fs::path file = Scratch(name);
   Try(file, valid, name + " as given", read, &o);
   EXPECT_EQ(o.read, 1) << name << ": the valid file is refused";
@@ -143,7 +128,7 @@ TEST(TextInputFuzz, CsvTableOfAMeasuredRecord) {
   std::string csv = "# a measured record\ntime_s,ay_m_s2,az_m_s2\n";
   for (int i = 0; i < 12; ++i)
     csv += std::to_string(0.005 * i) + "," + std::to_string(0.1 * std::sin(i)) + "," + std::to_string(0.01 * i) + "\n";
-  const Outcomes o = FuzzText(
+  const testing::InputOutcomes o = FuzzText(
       "record.csv", csv,
       [](const fs::path& f) {
         (void)ReadCsvTable(f, {"time_s", "ay_m_s2"});
@@ -154,21 +139,21 @@ TEST(TextInputFuzz, CsvTableOfAMeasuredRecord) {
 
 TEST(TextInputFuzz, ColumnFileOfASpeedProfile) {
   const std::string text = "# time (s), speed (m/s)\n0 10\n5 12\n10 15.5\n20 15.5\n30 12\n";
-  const Outcomes o = FuzzText(
+  const testing::InputOutcomes o = FuzzText(
       "speed.txt", text, [](const fs::path& f) { (void)ReadColumnFile(f, 2); }, 2);
   EXPECT_GT(o.refused, 60);
 }
 
 TEST(TextInputFuzz, ColumnFileOfRailStiffnessAlongTheTrack) {
   const std::string text = "0;1e8;0;3e7;0\n100;2e8;1.5e8;3e7;0\n200;0;0;0;0\n";
-  const Outcomes o = FuzzText(
+  const testing::InputOutcomes o = FuzzText(
       "stiffness.txt", text, [](const fs::path& f) { (void)ReadColumnFile(f, 5); }, 3);
   EXPECT_GT(o.refused, 50);
 }
 
 TEST(TextInputFuzz, TwoColumnIrregularityText) {
   const std::string text = "0 0\n0.25 0.4\n0.5 -0.3\n0.75 1.2\n1.0 0\n";
-  const Outcomes o = FuzzText(
+  const testing::InputOutcomes o = FuzzText(
       "left.txt", text,
       [](const fs::path& f) {
         std::vector<double> s, v;
@@ -183,7 +168,7 @@ TEST(TextInputFuzz, WayFile) {
   WriteWayFile(valid, {0.0, 1e-3, -2e-3, 5e-4, 0.0, 1e-4, 2e-4, -1e-4});
   const std::string bytes = ReadTextFile(valid);
   fs::remove(valid);
-  const Outcomes o = FuzzText(
+  const testing::InputOutcomes o = FuzzText(
       "channel.way", bytes, [](const fs::path& f) { (void)ReadWayFile(f); }, 5);
   EXPECT_GT(o.refused, 10);
 }

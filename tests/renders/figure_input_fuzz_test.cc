@@ -80,37 +80,37 @@ FigureJob Job(const fs::path& file) {
 void ExpectNoLeftover() { EXPECT_FALSE(fs::exists(Dir() / "figure.svg.part")); }
 
 TEST(FigureInputFuzz, PairAnalysis) {
-  const testing::H5FuzzOutcomes o =
+  const testing::InputOutcomes o =
       testing::FuzzH5File(Dir() / "pair.h5", [](const fs::path& f) { (void)PairFigure(Job(f)); });
   EXPECT_GT(o.refused, 20);
 }
 
 TEST(FigureInputFuzz, Modes) {
-  const testing::H5FuzzOutcomes o =
+  const testing::InputOutcomes o =
       testing::FuzzH5File(Dir() / "modes.h5", [](const fs::path& f) { (void)ModesFigure(Job(f)); });
   EXPECT_GT(o.refused, 20);
 }
 
 TEST(FigureInputFuzz, CriticalSpeed) {
-  const testing::H5FuzzOutcomes o =
+  const testing::InputOutcomes o =
       testing::FuzzH5File(Dir() / "critical.h5", [](const fs::path& f) { (void)CriticalSpeedFigure(Job(f)); });
   EXPECT_GT(o.refused, 10);
 }
 
 TEST(FigureInputFuzz, CreepCurves) {
-  const testing::H5FuzzOutcomes o =
+  const testing::InputOutcomes o =
       testing::FuzzH5File(Dir() / "creep.h5", [](const fs::path& f) { (void)CreepFigure(Job(f)); });
   EXPECT_GT(o.refused, 20);
 }
 
 TEST(FigureInputFuzz, Comfort) {
-  const testing::H5FuzzOutcomes o =
+  const testing::InputOutcomes o =
       testing::FuzzH5File(Dir() / "comfort.h5", [](const fs::path& f) { (void)ComfortFigure(Job(f)); });
   EXPECT_GT(o.refused, 10);
 }
 
 TEST(FigureInputFuzz, ScanSummary) {
-  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "summary.h5", [](const fs::path& f) {
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "summary.h5", [](const fs::path& f) {
     FigureJob j = Job(f);
     j.vars = {"Y_max"};
     (void)ScanFigure(j);
@@ -119,10 +119,10 @@ TEST(FigureInputFuzz, ScanSummary) {
 }
 
 TEST(FigureInputFuzz, TrackAndIrregularities) {
-  const testing::H5FuzzOutcomes t =
+  const testing::InputOutcomes t =
       testing::FuzzH5File(Dir() / "track.h5", [](const fs::path& f) { (void)TrackFigure(Job(f)); });
   EXPECT_GT(t.refused, 20);
-  const testing::H5FuzzOutcomes i =
+  const testing::InputOutcomes i =
       testing::FuzzH5File(Dir() / "erri_high.h5", [](const fs::path& f) { (void)IrregularitiesFigure(Job(f)); });
   EXPECT_GT(i.refused, 10);
 }
@@ -130,7 +130,7 @@ TEST(FigureInputFuzz, TrackAndIrregularities) {
 TEST(FigureInputFuzz, ResultsOfARun) {
   // the time-history figures on every 7th of the results' ~800 objects
   // (each stretch holds every kind), so that the test takes seconds
-  const testing::H5FuzzOutcomes o = testing::FuzzH5File(
+  const testing::InputOutcomes o = testing::FuzzH5File(
       Dir() / "results.h5",
       [](const fs::path& f) {
         FigureJob j = Job(f);
@@ -147,16 +147,15 @@ TEST(FigureInputFuzz, ResultsOfARun) {
 TEST(FigureInputFuzz, ResultsOfOneWheel) {
   // the contact and patch figures read one wheel's contacts at one output
   // step, the last, where a series cut to half has no value left
-  const testing::H5FuzzOutcomes o =
-      testing::FuzzH5File(Dir() / "results.h5",
-                          [](const fs::path& f) {
-                            FigureJob c = Job(f);
-                            c.time = 0.05;
-                            c.table = (Dir() / "s1002_60e1.h5").string();
-                            (void)ContactFigure(c);
-                            (void)PatchFigure(c);
-                          },
-                          1, {"/time", "/wheelset1/left/tread", "/wheelset1/left/flange"});
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "results.h5",
+                                                       [](const fs::path& f) {
+                                                         FigureJob c = Job(f);
+                                                         c.time = 0.05;
+                                                         c.table = (Dir() / "s1002_60e1.h5").string();
+                                                         (void)ContactFigure(c);
+                                                         (void)PatchFigure(c);
+                                                       },
+                                                       1, {"/time", "/wheelset1/left/tread", "/wheelset1/left/flange"});
   EXPECT_GT(o.refused, 50);
   ExpectNoLeftover();
 }

@@ -47,7 +47,7 @@ Scenario Base() {
 }
 
 TEST(H5InputFuzz, ContactTable) {
-  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "s1002_60e1.h5", [](const fs::path& f) {
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "s1002_60e1.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.table = f;
     (void)SetUpRun(s);
@@ -56,7 +56,7 @@ TEST(H5InputFuzz, ContactTable) {
 }
 
 TEST(H5InputFuzz, Track) {
-  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "track.h5", [](const fs::path& f) {
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "track.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.track_file = f;
     s.track_friction = true;
@@ -66,7 +66,7 @@ TEST(H5InputFuzz, Track) {
 }
 
 TEST(H5InputFuzz, Irregularities) {
-  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "erri_high.h5", [](const fs::path& f) {
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "erri_high.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.irregularity_file = f;
     (void)SetUpRun(s);
@@ -75,7 +75,7 @@ TEST(H5InputFuzz, Irregularities) {
 }
 
 TEST(H5InputFuzz, SavedState) {
-  const testing::H5FuzzOutcomes o = testing::FuzzH5File(Dir() / "state.h5", [](const fs::path& f) {
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "state.h5", [](const fs::path& f) {
     Scenario s = Base();
     s.initial_state = f;
     (void)SetUpRun(s);
@@ -87,7 +87,7 @@ TEST(H5InputFuzz, ResultsCheck) {
   // the checker reads every dataset: malformed ones are problems it lists,
   // or a refusal; never a crash. Every 25th of the file's ~800 objects (all
   // kinds of them occur in every stretch), so that the test takes seconds.
-  const testing::H5FuzzOutcomes o = testing::FuzzH5File(
+  const testing::InputOutcomes o = testing::FuzzH5File(
       Dir() / "res.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
   EXPECT_GT(o.read + o.refused, 100);
 }

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <typeinfo>
 
+#include "../input_outcomes.h"
 #include "../toml_mutations.h"
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
@@ -31,27 +31,8 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
-// counts the outcomes so that the test shows it reached both
-struct Outcomes {
-  int read = 0, refused = 0;
-};
-
-template <class F>
-void Expect(const std::string& what, Outcomes* o, F f) {
-  try {
-    f();
-    ++o->read;
-  } catch (const InputError& e) {
-    ++o->refused;
-    const std::string m = e.what();
-    EXPECT_EQ(m.find('\n'), std::string::npos) << what << ": " << m;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << what << ": " << typeid(e).name() << " instead of InputError: " << e.what();
-  }
-}
-
 TEST(InputFuzz, EveryShippedScenarioMalformed) {
-  Outcomes o;
+  testing::InputOutcomes o;
   for (const auto& entry : fs::directory_iterator(kSource / "runtime" / "scenarios")) {
     if (entry.path().extension() != ".toml") continue;
     std::string text = ReadTextFile(entry.path());
@@ -63,8 +44,8 @@ TEST(InputFuzz, EveryShippedScenarioMalformed) {
     int k = 0;
     for (const std::string& m : testing::TomlMutations(text)) {
       std::ofstream(file, std::ios::trunc) << m;
-      Expect(entry.path().filename().string() + " variant " + std::to_string(k++), &o,
-             [&] { (void)SetUpRun(ReadScenario(file)); });
+      testing::ExpectReadOrRefused(entry.path().filename().string() + " variant " + std::to_string(k++), "", &o,
+                                   [&] { (void)SetUpRun(ReadScenario(file)); });
     }
   }
   EXPECT_GT(o.read, 100);
@@ -72,15 +53,15 @@ TEST(InputFuzz, EveryShippedScenarioMalformed) {
 }
 
 TEST(InputFuzz, EveryShippedVehicleFileMalformed) {
-  Outcomes o;
+  testing::InputOutcomes o;
   for (const auto& entry : fs::directory_iterator(kSource / "runtime" / "vehicles")) {
     const std::string text = ReadTextFile(entry.path());
     const fs::path file = Dir() / "vehicle.toml";
     int k = 0;
     for (const std::string& m : testing::TomlMutations(text, 2)) {
       std::ofstream(file, std::ios::trunc) << m;
-      Expect(entry.path().filename().string() + " variant " + std::to_string(k++), &o,
-             [&] { (void)ReadVehicleFile(file, {}, ContactSettings(), 10.0); });
+      testing::ExpectReadOrRefused(entry.path().filename().string() + " variant " + std::to_string(k++), "", &o,
+                                   [&] { (void)ReadVehicleFile(file, {}, ContactSettings(), 10.0); });
     }
   }
   EXPECT_GT(o.read, 50);

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <typeinfo>
 
+#include "../input_outcomes.h"
 #include "../toml_mutations.h"
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
@@ -150,24 +150,15 @@ TEST_F(ScanFileTest, ShippedExampleMalformedEveryWay) {
   const std::string relative = "\"../../runtime/", absolute = "\"" + testing::SourceDir() + "/runtime/";
   text.replace(text.find(relative), relative.size(), absolute);
   const fs::path file = dir_ / "scan.toml";
-  int read = 0, refused = 0, k = 0;
+  testing::InputOutcomes o;
+  int k = 0;
   for (const std::string& m : testing::TomlMutations(text)) {
-    const std::string what = "variant " + std::to_string(k++);
     std::ofstream(file, std::ios::trunc) << m;
-    try {
-      (void)ExpandCases(ReadScanFile(file));
-      ++read;
-    } catch (const InputError& e) {
-      ++refused;
-      const std::string msg = e.what();
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << what << ": " << msg;
-      EXPECT_NE(msg.find(file.string()), std::string::npos) << what << ": the message names no file: " << msg;
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << what << ": " << typeid(e).name() << " instead of InputError: " << e.what();
-    }
+    testing::ExpectReadOrRefused("variant " + std::to_string(k++), file.string(), &o,
+                                 [&] { (void)ExpandCases(ReadScanFile(file)); });
   }
-  EXPECT_GT(read, 20);
-  EXPECT_GT(refused, 300);
+  EXPECT_GT(o.read, 20);
+  EXPECT_GT(o.refused, 300);
 }
 
 }  // namespace
