@@ -2,10 +2,14 @@
 // mutations of real files, and random bytes, must either import or throw
 // InputError — never crash, hang or throw anything else. Fixed seed.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <random>
 
+#include "../input_outcomes.h"
 #include "../test_paths.h"
+#include "../toml_mutations.h"
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/profile_file.h"
@@ -70,6 +74,24 @@ TEST(ImportFuzz, ShuffledNumericRows) {
     ExpectCleanOutcome(s, "shuffled.txt");
     ExpectCleanOutcome(s, "shuffled.prf");
   }
+}
+
+TEST(ImportFuzz, LineArcSpecMalformedEveryWay) {
+  // the shipped line/arc sample, every value of the wrong kind, sections
+  // reshaped, truncated and flipped: a profile, or one line naming the file
+  const std::string text = ReadTextFile(testing::SourceDir() + "/profiles/data/samples/flange_wheel.toml");
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("flange_line_arc_fuzz_" + std::to_string(::getpid()) + ".toml");
+  testing::InputOutcomes o;
+  int k = 0;
+  for (const std::string& m : testing::TomlMutations(text, 4)) {
+    WriteTextAtomically(file, m);
+    testing::ExpectReadOrRefused("variant " + std::to_string(k++), file.string(), &o,
+                                 [&] { (void)BuildProfileFromSpec(file); });
+  }
+  std::filesystem::remove(file);
+  EXPECT_GT(o.read, 5);
+  EXPECT_GT(o.refused, 100);
 }
 
 }  // namespace

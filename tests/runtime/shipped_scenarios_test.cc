@@ -15,6 +15,7 @@
 // more.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "flange/formats/h5file.h"
 #include "flange/runtime/run_scenario.h"
@@ -118,13 +120,29 @@ void Check(const std::string& name) {
   }
 }
 
-TEST(ShippedScenarios, BogieTangent) { Check("bogie_tangent"); }
-TEST(ShippedScenarios, Vehicle1CurveR1200) { Check("vehicle1_curve_r1200"); }
-TEST(ShippedScenarios, Vehicle1ErriHigh) { Check("vehicle1_erri_high"); }
-TEST(ShippedScenarios, Vehicle1Rest) { Check("vehicle1_rest"); }
-TEST(ShippedScenarios, Vehicle1SpeedProfile) { Check("vehicle1_speed_profile"); }
-TEST(ShippedScenarios, Vehicle1Tangent) { Check("vehicle1_tangent"); }
-TEST(ShippedScenarios, WheelsetTangent) { Check("wheelset_tangent"); }
+// every scenario runtime/scenarios/ ships, so that a new one cannot go
+// without its answers
+std::vector<std::string> ShippedScenarioNames() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(kScenarios))
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class ShippedScenarios : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenarios, GiveTheNumbersOfTheirAnswerFile) { Check(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Each, ShippedScenarios, ::testing::ValuesIn(ShippedScenarioNames()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST(ShippedScenariosList, HoldsTheKnownScenarios) {
+  // the directory listing above found the scenarios at all
+  const std::vector<std::string> names = ShippedScenarioNames();
+  EXPECT_GE(names.size(), 9u);
+  EXPECT_TRUE(std::binary_search(names.begin(), names.end(), "vehicle1_erri_high"));
+}
 
 }  // namespace
 }  // namespace flange::runtime
