@@ -532,6 +532,16 @@ std::vector<double> Reader::ReadVector(const std::string& path, std::size_t min_
   return std::move(d.values);
 }
 
+std::vector<double> Reader::ReadSeries(const std::string& path, std::size_t steps) const {
+  Dataset d = ReadDataset(path);
+  if (d.shape.size() != 1 || d.values.size() != steps)
+    throw InputError(file_name_, "dataset " + path,
+                     "expected one value per output time (" + std::to_string(steps) + "), got " +
+                         (d.shape.size() != 1 ? "rank " + std::to_string(d.shape.size())
+                                              : std::to_string(d.values.size()) + " values"));
+  return std::move(d.values);
+}
+
 bool Reader::HasAttribute(const std::string& object, const std::string& name) const {
   Handle obj = Check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), file_name_, object);
   return H5Aexists(obj.get(), name.c_str()) > 0;

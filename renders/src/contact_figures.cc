@@ -59,7 +59,7 @@ std::size_t NearestStep(const h5::Reader& in, const std::string& file, double ti
 
 // a series' value at output step k; the series must have one value per output time
 double ValueAt(const h5::Reader& in, const std::string& name, const std::vector<double>& t, std::size_t k) {
-  return in.ReadVector(name, t.size(), t.size())[k];
+  return in.ReadSeries(name, t.size())[k];
 }
 
 // an arrow from (x0, y0) by (dx, dy) as line pieces broken by NaN

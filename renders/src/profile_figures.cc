@@ -29,17 +29,16 @@ namespace flange::renders {
 
 std::string PairFigure(const FigureJob& j) {
   const h5::Reader in(j.file, "pair-analysis", 1);
-  auto mm = [&](const std::string& name) {
-    std::vector<double> v = in.ReadDataset(name).values;
-    for (double& x : v) x *= 1e3;
+  // a series scaled to mm or degrees, of n values (0: any number, at least one)
+  auto scaled = [&](const std::string& name, double factor, std::size_t n) {
+    std::vector<double> v = n ? in.ReadVector(name, n, n) : in.ReadVector(name, 1);
+    for (double& x : v) x *= factor;
     return v;
   };
-  auto deg = [&](const std::string& name) {
-    std::vector<double> v = in.ReadDataset(name).values;
-    for (double& x : v) x *= 180.0 / M_PI;
-    return v;
-  };
-  const std::vector<double> y = mm("/y");
+  const std::vector<double> y = scaled("/y", 1e3, 0);
+  const std::size_t n = y.size();  // every per-shift series has one value per shift
+  auto mm = [&](const std::string& name) { return scaled(name, 1e3, n); };
+  auto deg = [&](const std::string& name) { return scaled(name, 180.0 / M_PI, n); };
   // the "all contacts" view (Figure 1.113) of the left wheel: the rail, the
   // wheel drawn centred and lifted by a gap, and for a set of shifts a line
   // from the contact point on the rail to the same contact point on the wheel
@@ -106,7 +105,9 @@ std::string PairFigure(const FigureJob& j) {
   e_panel.series = {{"E(y)", y, mm("/e")}, e_lin};
   conicity.x_label = "amplitude (mm)";
   conicity.y_label = "equivalent conicity (EN 15302)";
-  conicity.series = {{"tan gamma_e", mm("/conicity/amplitude"), in.ReadDataset("/conicity/tan_gamma_e").values}};
+  const std::vector<double> amplitude = scaled("/conicity/amplitude", 1e3, 0);
+  conicity.series = {
+      {"tan gamma_e", amplitude, in.ReadVector("/conicity/tan_gamma_e", amplitude.size(), amplitude.size())}};
   FigureOptions o;
   o.width = j.width;
   o.height = std::max(j.height, 1500);

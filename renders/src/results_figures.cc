@@ -26,10 +26,21 @@
 
 namespace flange::renders {
 
+namespace {
+
+// The abscissa, /time or /distance, with its units: 1-D, finite, one value or more
+h5::Dataset Abscissa(const h5::Reader& in, const std::string& name) {
+  h5::Dataset d = in.ReadDataset(name);
+  d.values = in.ReadVector(name, 1);
+  return d;
+}
+
+}  // namespace
+
 std::string ResultsFigure(const FigureJob& j) {
   const h5::Reader in(j.file, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = j.vs == "distance" ? "/distance" : "/time";
-  const h5::Dataset x = in.ReadDataset(xname);
+  const h5::Dataset x = Abscissa(in, xname);
   // curves grouped by units, one panel per unit
   std::vector<std::string> units;
   std::map<std::string, Panel> by_units;
@@ -69,12 +80,12 @@ std::string ResultsFigure(const FigureJob& j) {
 std::string DerailmentFigure(const FigureJob& j) {
   const h5::Reader in(j.file, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = j.vs == "distance" ? "/distance" : "/time";
-  const h5::Dataset x = in.ReadDataset(xname);
+  const h5::Dataset x = Abscissa(in, xname);
   const std::string base = h5::WheelsetGroup(j.wheelset);
   // the group is there for every wheelset, whatever series the run kept
   if (!in.HasObject(base)) throw InputError(j.file, base, "no such wheelset in the results (wheelsets count from 1)");
   auto series = [&](const std::string& name, const std::string& label, int colour) {
-    Series s{label, x.values, in.ReadDataset(name).values};
+    Series s{label, x.values, in.ReadSeries(name, x.values.size())};
     s.colour = colour;
     return s;
   };
@@ -132,7 +143,7 @@ std::string DerailmentFigure(const FigureJob& j) {
 std::string GangwayFigure(const FigureJob& j) {
   const h5::Reader in(j.file, h5::kResultsKind, h5::kResultsVersion);
   const std::string xname = j.vs == "distance" ? "/distance" : "/time";
-  const h5::Dataset x = in.ReadDataset(xname);
+  const h5::Dataset x = Abscissa(in, xname);
   const std::string base = h5::WheelsetGroup(j.wheelset);
   const std::string body = "/bodies/wheelset_" + std::to_string(j.wheelset) + "/y";
   if (!in.HasObject(base)) throw InputError(j.file, base, "no such wheelset in the results (wheelsets count from 1)");
@@ -145,7 +156,7 @@ std::string GangwayFigure(const FigureJob& j) {
   const double cl = in.ReadNumberAttribute("/", "flange_clearance_left_m"),
                cr = in.ReadNumberAttribute("/", "flange_clearance_right_m");
   auto mm = [&](const std::string& n) {
-    std::vector<double> v = in.ReadDataset(n).values;
+    std::vector<double> v = in.ReadSeries(n, x.values.size());
     for (double& e : v) e *= 1e3;
     return v;
   };

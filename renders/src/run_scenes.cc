@@ -44,8 +44,9 @@ RailOffsets Binned(std::vector<std::array<double, 3>> samples) {
 struct RunScenes::Impl {
   Impl(const std::string& file, const std::string& table_option)
       : in_(file, h5::kResultsKind, h5::kResultsVersion), file_(file) {
-    time_ = in_.ReadDataset("/time").values;
-    speed_ = in_.ReadDataset("/speed").values;
+    time_ = in_.ReadVector("/time", 1);
+    const std::size_t n = time_.size();  // every series has one value per output time
+    speed_ = in_.ReadSeries("/speed", n);
     for (const std::string& p : in_.DatasetPaths()) {
       const std::string prefix = "/bodies/";
       if (p.rfind(prefix, 0) != 0 || p.size() < 3 || p.substr(p.size() - 2) != "/x") continue;
@@ -62,8 +63,7 @@ struct RunScenes::Impl {
         b.state.size = {in_.ReadNumberAttribute(group, "size_x_m"), in_.ReadNumberAttribute(group, "size_y_m"),
                         in_.ReadNumberAttribute(group, "size_z_m")};
       const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
-      for (int k = 0; k < 6; ++k)
-        b.series[static_cast<std::size_t>(k)] = in_.ReadDataset(group + "/" + names[k]).values;
+      for (int k = 0; k < 6; ++k) b.series[static_cast<std::size_t>(k)] = in_.ReadSeries(group + "/" + names[k], n);
       bodies_.push_back(std::move(b));
     }
     if (bodies_.empty())
@@ -78,19 +78,18 @@ struct RunScenes::Impl {
               [](const Body* a, const Body* b) { return a->state.nominal[0] > b->state.nominal[0]; });
     for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
       const std::string w = h5::WheelsetGroup(static_cast<int>(k) + 1);
-      track_s_.push_back(in_.ReadDataset(w + "/s").values);
-      track_k_.push_back(in_.ReadDataset(w + "/curvature").values);
-      track_c_.push_back(in_.ReadDataset(w + "/cant_angle").values);
+      track_s_.push_back(in_.ReadSeries(w + "/s", n));
+      track_k_.push_back(in_.ReadSeries(w + "/curvature", n));
+      track_c_.push_back(in_.ReadSeries(w + "/cant_angle", n));
     }
     // the irregularities as the wheels ran over them, per rail
     for (std::size_t side = 0; side < 2; ++side) {
       std::vector<std::array<double, 3>> samples;
       for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
         const std::string w = h5::WheelGroup(static_cast<int>(k) + 1, static_cast<int>(side));
-        const std::vector<double> lat = in_.ReadDataset(w + "irregularity_lateral").values;
-        const std::vector<double> vert = in_.ReadDataset(w + "irregularity_vertical").values;
-        for (std::size_t i = 0; i < lat.size() && i < track_s_[k].size(); ++i)
-          samples.push_back({track_s_[k][i], lat[i], vert[i]});
+        const std::vector<double> lat = in_.ReadSeries(w + "irregularity_lateral", n);
+        const std::vector<double> vert = in_.ReadSeries(w + "irregularity_vertical", n);
+        for (std::size_t i = 0; i < n; ++i) samples.push_back({track_s_[k][i], lat[i], vert[i]});
       }
       base_.irregularities[side] = Binned(std::move(samples));
     }
@@ -124,7 +123,7 @@ struct RunScenes::Impl {
           c.rail = side[1] == 'l' ? 0 : 1;
           for (int j = 0; j < kChannels; ++j)
             c.series[static_cast<std::size_t>(j)] =
-                in_.ReadDataset("/wheelset" + std::to_string(k + 1) + side + slot + names[j]).values;
+                in_.ReadSeries("/wheelset" + std::to_string(k + 1) + side + slot + names[j], time_.size());
           contacts_.push_back(std::move(c));
         }
   }

@@ -157,6 +157,9 @@ class Reader {
   // exactly `size` unless that is kAnySize); InputError naming it otherwise.
   static constexpr std::size_t kAnySize = static_cast<std::size_t>(-1);
   std::vector<double> ReadVector(const std::string& path, std::size_t min_size = 0, std::size_t size = kAnySize) const;
+  // A time series of a results file: a 1-D dataset of exactly `steps`
+  // values (one per output time; NaN kept); InputError naming it otherwise.
+  std::vector<double> ReadSeries(const std::string& path, std::size_t steps) const;
   // A 1-D dataset of strings (WriteStrings) with exactly `size` entries
   // unless kAnySize; InputError naming it otherwise.
   std::vector<std::string> ReadStrings(const std::string& path, std::size_t size = kAnySize) const;
