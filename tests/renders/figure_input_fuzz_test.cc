@@ -1,4 +1,5 @@
-// Fuzz-style robustness of the figures layer's inputs: the figures read
+// Fuzz-style robustness of the figures layer's inputs: the figures (and the
+// snapshots' scenes) read
 // every kind of file flange writes (results, pair analyses, modes,
 // critical-speed curves, creep curves, comfort series, scan summaries,
 // tracks, irregularities). Real files made by the flange command, each
@@ -17,6 +18,7 @@
 #include "../runtime/run_inputs.h"
 #include "flange/formats/scan_summary_file.h"
 #include "flange/renders/figures.h"
+#include "flange/renders/run_scenes.h"
 
 namespace flange::renders {
 namespace {
@@ -158,6 +160,22 @@ TEST(FigureInputFuzz, ResultsOfOneWheel) {
                                                        1, {"/time", "/wheelset1/left/tread", "/wheelset1/left/flange"});
   EXPECT_GT(o.refused, 50);
   ExpectNoLeftover();
+}
+
+TEST(FigureInputFuzz, SceneOfASnapshot) {
+  // the snapshots' scenes read every body's motion, the track under each
+  // wheelset, the irregularities and the contacts: every 23rd object (each
+  // read takes the whole file and the contact table), and the scene at the
+  // last output time (no drawing: the scene is the input)
+  const testing::InputOutcomes o = testing::FuzzH5File(
+      Dir() / "results.h5",
+      [](const fs::path& f) {
+        RunScenes scenes(f.string(), (Dir() / "s1002_60e1.h5").string());
+        scenes.ReadContacts();
+        (void)scenes.At(scenes.last());
+      },
+      23);
+  EXPECT_GT(o.refused, 20);
 }
 
 }  // namespace
