@@ -89,6 +89,12 @@ add_dependencies(h5_input_fuzz_test flange)
 flange_add_test(analysis_test
   SOURCES analysis/weighting_test.cc analysis/functionals_test.cc analysis/comfort_test.cc
   LIBS flange::analysis)
+# a run's results malformed, read as comfort and stats read them (inputs made by the CLI)
+flange_add_test(results_input_fuzz_test
+  SOURCES analysis/results_input_fuzz_test.cc
+  LIBS flange::analysis)
+target_compile_definitions(results_input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
+add_dependencies(results_input_fuzz_test flange)
 # linear modes and critical speeds (inputs made by the CLI)
 flange_add_test(stability_test
   SOURCES stability/linear_test.cc stability/nonlinear_test.cc
