@@ -18,6 +18,7 @@
 #include "../runtime/run_inputs.h"
 #include "flange/formats/scan_summary_file.h"
 #include "flange/renders/figures.h"
+#include "flange/renders/mode_scenes.h"
 #include "flange/renders/run_scenes.h"
 
 namespace flange::renders {
@@ -88,8 +89,13 @@ TEST(FigureInputFuzz, PairAnalysis) {
 }
 
 TEST(FigureInputFuzz, Modes) {
-  const testing::InputOutcomes o =
-      testing::FuzzH5File(Dir() / "modes.h5", [](const fs::path& f) { (void)ModesFigure(Job(f)); });
+  // the root-locus figure, and the scene of a mode as flange render mode takes it
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "modes.h5", [](const fs::path& f) {
+    (void)ModesFigure(Job(f));
+    ModeScenes scenes(f.string(), (Dir() / "s1002_60e1.h5").string(), 1, 30.0, 0.01);
+    (void)scenes.Describe();
+    (void)scenes.At(1.0);
+  });
   EXPECT_GT(o.refused, 20);
 }
 
