@@ -57,9 +57,12 @@ std::size_t NearestStep(const h5::Reader& in, const std::string& file, double ti
   return k;
 }
 
-// a series' value at output step k; the series must have one value per output time
-double ValueAt(const h5::Reader& in, const std::string& name, const std::vector<double>& t, std::size_t k) {
-  return in.ReadSeries(name, t.size())[k];
+// a series' value at output step k, finite; the series must have one value per output time
+double ValueAt(const h5::Reader& in, const std::string& file, const std::string& name, const std::vector<double>& t,
+               std::size_t k) {
+  const double v = in.ReadSeries(name, t.size())[k];
+  if (!std::isfinite(v)) throw InputError(file, "dataset " + name, "is not finite at t = " + FormatNumber(t[k]) + " s");
+  return v;
 }
 
 // an arrow from (x0, y0) by (dx, dy) as line pieces broken by NaN
@@ -102,7 +105,7 @@ std::string ContactFigure(const FigureJob& j) {
     double yr, zr, yw, zw, normal, fy;
   };
   auto at = [&](const std::string& slot) {
-    auto v = [&](const char* f) { return ValueAt(in, base + slot + "/" + f, t, k); };
+    auto v = [&](const char* f) { return ValueAt(in, j.file, base + slot + "/" + f, t, k); };
     return Point{v("active") > 0.5,  1e3 * v("y_rail"), 1e3 * v("z_rail"), 1e3 * v("y_wheel"),
                  1e3 * v("z_wheel"), v("normal_force"), v("creep_force_y")};
   };
@@ -228,7 +231,7 @@ std::string PatchFigure(const FigureJob& j) {
   const auto [base, side] = WheelGroup(in, j.file, j.wheel);
   std::vector<double> t;
   const std::size_t k = NearestStep(in, j.file, j.time, &t);
-  auto v = [&](const std::string& slot, const char* f) { return ValueAt(in, base + slot + "/" + f, t, k); };
+  auto v = [&](const std::string& slot, const char* f) { return ValueAt(in, j.file, base + slot + "/" + f, t, k); };
   std::string slot = j.slot;
   if (slot.empty())
     slot = v("flange", "active") > 0.5 && v("flange", "normal_force") > v("tread", "normal_force") ? "flange" : "tread";

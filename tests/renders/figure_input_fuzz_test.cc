@@ -154,16 +154,19 @@ TEST(FigureInputFuzz, ResultsOfARun) {
 
 TEST(FigureInputFuzz, ResultsOfOneWheel) {
   // the contact and patch figures read one wheel's contacts at one output
-  // step, the last, where a series cut to half has no value left
-  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "results.h5",
-                                                       [](const fs::path& f) {
-                                                         FigureJob c = Job(f);
-                                                         c.time = 0.05;
-                                                         c.table = (Dir() / "s1002_60e1.h5").string();
-                                                         (void)ContactFigure(c);
-                                                         (void)PatchFigure(c);
-                                                       },
-                                                       1, {"/time", "/wheelset1/left/tread", "/wheelset1/left/flange"});
+  // step: the last, where a series cut to half has no value left, and the
+  // middle one (of 11 at 5 ms), where the mutations put their NaN
+  auto figures = [](const fs::path& f) {
+    for (double t : {0.05, 0.025}) {
+      FigureJob c = Job(f);
+      c.time = t;
+      c.table = (Dir() / "s1002_60e1.h5").string();
+      (void)ContactFigure(c);
+      (void)PatchFigure(c);
+    }
+  };
+  const testing::InputOutcomes o = testing::FuzzH5File(Dir() / "results.h5", figures, 1,
+                                                       {"/time", "/wheelset1/left/tread", "/wheelset1/left/flange"});
   EXPECT_GT(o.refused, 50);
   ExpectNoLeftover();
 }
