@@ -20,17 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Results() {
-  static const fs::path f = [] {
-    const fs::path dir = testing::RunInputs("assess_fuzz");
-    testing::Flange("run -q " + std::string(FLANGE_SOURCE_DIR) + "/runtime/scenarios/vehicle1_rest.toml" +
-                    " --set contact.table=" + (dir / "s1002_60e1.h5").string() +
-                    " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " +
-                    (dir / "results.h5").string());
-    return dir / "results.h5";
-  }();
-  return f;
-}
+fs::path Results() { return testing::RestRunResults(testing::RunInputs("assess_fuzz")); }
 
 TEST(ResultsInputFuzz, AsComfortAndStatsReadThem) {
   // the objects these reads reach: the abscissas, the sensors, the car

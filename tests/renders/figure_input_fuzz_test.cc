@@ -32,9 +32,7 @@ fs::path Dir() {
     const fs::path dir = testing::RunInputs("figure_fuzz");
     const std::string src = FLANGE_SOURCE_DIR, table = " --set contact.table=" + (dir / "s1002_60e1.h5").string();
     const std::string bogie = src + "/runtime/scenarios/bogie_stability.toml" + table;
-    testing::Flange("run -q " + src + "/runtime/scenarios/vehicle1_rest.toml" + table +
-                    " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " +
-                    (dir / "results.h5").string());
+    testing::RestRunResults(dir);
     testing::Flange("pair --wheel s1002 --rail 60e1 --inclination 1:40 -o " + (dir / "pair.h5").string());
     testing::Flange("modes " + bogie + " --speeds 30:40:5 -o " + (dir / "modes.h5").string());
     testing::Flange("critical-speed " + bogie + " --speeds 50,52 --duration 1 --last 0.5 -o " +

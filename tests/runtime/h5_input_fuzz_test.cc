@@ -23,12 +23,8 @@ namespace fs = std::filesystem;
 fs::path Dir() {
   static const fs::path d = [] {
     const fs::path dir = testing::RunInputs("h5_fuzz");
-    const std::string src = FLANGE_SOURCE_DIR;
     testing::Flange("track --tangent 50 --curve r=600,h=0.1,p1=20,s=40 -o " + (dir / "track.h5").string());
-    testing::Flange("run -q " + src +
-                    "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "s1002_60e1.h5").string() +
-                    " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " +
-                    (dir / "res.h5").string());
+    testing::RestRunResults(dir);
     return dir;
   }();
   return d;
@@ -88,7 +84,7 @@ TEST(H5InputFuzz, ResultsCheck) {
   // or a refusal; never a crash. Every 25th of the file's ~800 objects (all
   // kinds of them occur in every stretch), so that the test takes seconds.
   const testing::InputOutcomes o = testing::FuzzH5File(
-      Dir() / "res.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
+      Dir() / "results.h5", [](const fs::path& f) { (void)CheckResultsFile(f); }, 25);
   EXPECT_GT(o.read + o.refused, 100);
 }
 

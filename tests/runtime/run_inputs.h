@@ -30,4 +30,16 @@ inline std::filesystem::path RunInputs(const std::string& what) {
   return dir;
 }
 
+// A 0.05 s run of the shipped vehicle1_rest.toml on the table in `dir`
+// (RunInputs): dir/results.h5, its end state saved as dir/state.h5 (not
+// beside the shipped scenario); made once per folder.
+inline std::filesystem::path RestRunResults(const std::filesystem::path& dir) {
+  const std::filesystem::path results = dir / "results.h5";
+  if (!std::filesystem::exists(results))
+    Flange("run -q " + std::string(FLANGE_SOURCE_DIR) +
+           "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "s1002_60e1.h5").string() +
+           " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " + results.string());
+  return results;
+}
+
 }  // namespace flange::testing
