@@ -1,6 +1,7 @@
 # flange — quick start:
 #   make demo   install what is missing, build, run the demo on shipped data
 #   make test   install what is missing, build, run the whole test suite
+#   make install PREFIX=...   install the demo build's commands and data
 BUILD ?= build
 RELEASE ?= build-release
 JOBS ?= 2
@@ -10,7 +11,7 @@ SANITIZE_BUILD ?= build-sanitize
 DEMO_BUILD ?= build-demo
 FLANGE = $(DEMO_BUILD)/tools/flange
 
-.PHONY: deps configure build demo test test-sanitize bench clean
+.PHONY: deps configure build programs demo install test test-sanitize bench clean
 
 deps:
 	./scripts/install-deps.sh
@@ -21,14 +22,24 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
-# the demo builds only the command it runs (not the tests and benchmarks),
-# optimised but without debug information, which is a quarter of the
-# compile time (its own build folder: `make test` keeps RelWithDebInfo)
-demo: deps
+# the demo builds the programs (flange, flange-run, flange-scan; not the
+# tests and benchmarks), optimised but without debug information, which is a
+# quarter of the compile time (its own build folder: `make test` keeps
+# RelWithDebInfo); `make install` installs that build
+programs: deps
 	cmake -S . -B $(DEMO_BUILD) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" \
 	  "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG" -DFLANGE_BUILD_TESTS=OFF -DFLANGE_BUILD_BENCH=OFF -DFLANGE_WERROR=$(WERROR)
-	cmake --build $(DEMO_BUILD) -j$(JOBS) --target flange
+	cmake --build $(DEMO_BUILD) -j$(JOBS) --target flange flange-run flange-scan
+
+demo: programs
 	./scripts/demo.sh $(FLANGE) $(OUT)
+
+# make install PREFIX=$HOME/.local: the commands in PREFIX/bin, the shipped
+# profiles, vehicles, scenarios, tracks, scan examples and the docs in
+# PREFIX/share/flange
+PREFIX ?= /usr/local
+install: programs
+	cmake --install $(DEMO_BUILD) --prefix "$(PREFIX)"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

@@ -1,6 +1,6 @@
 # flange::analysis — post-processing of results and measured records:
 # weightings, comfort indices, statistics and functionals. Depends on
-# formats (and FFTW) only; the runtime never links it (../shared/DESIGN.md).
+# formats (and FFTW) only; the runtime never links it (docs/design.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_library(flange_analysis

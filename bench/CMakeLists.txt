@@ -1,7 +1,7 @@
 add_executable(profiles_bench profiles_bench.cc)
 target_link_libraries(profiles_bench PRIVATE flange::profiles benchmark::benchmark)
 target_compile_definitions(profiles_bench PRIVATE
-  FLANGE_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-data")
+  FLANGE_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/data/reference")
 flange_warnings(profiles_bench)
 
 add_executable(contact_bench contact_bench.cc)

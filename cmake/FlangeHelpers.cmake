@@ -23,7 +23,7 @@ function(flange_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     FLANGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FLANGE_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-data")
+    FLANGE_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/data/reference")
   flange_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "FLANGE_DATA_DIR=${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,9 @@ add_library(flange_formats
   src/atomic_file.cc
   src/profile_file.cc
   src/profile_dataset.cc
-  src/h5file.cc
+  src/h5_common.cc
+  src/h5_writer.cc
+  src/h5_reader.cc
   src/chunk_compressor.cc
   src/contact_table_file.cc
   src/csv_table.cc

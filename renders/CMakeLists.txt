@@ -1,7 +1,7 @@
 # flange::renders — the figures layer: the drawing library (Cairo figures,
 # OSMesa snapshots) and the code that turns results, tables, tracks,
 # irregularities and profiles into figures and the report. Used by the
-# tools only; the runtime never links it (layer rules: ../shared/DESIGN.md).
+# tools only; the runtime never links it (layer rules: docs/design.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
@@ -9,6 +9,8 @@ add_library(flange_renders
   src/figure.cc
   src/snapshot.cc
   src/results_figures.cc
+  src/variable_caption.cc
+  src/cant_ramp_ends.cc
   src/contact_figures.cc
   src/creep_figures.cc
   src/stability_figures.cc

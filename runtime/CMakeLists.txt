@@ -1,5 +1,5 @@
 # flange::runtime — the lean solver library. Links only formats (HDF5),
-# Eigen, SUNDIALS and header-only helpers (layer rules: ../shared/DESIGN.md).
+# Eigen, SUNDIALS and header-only helpers (layer rules: docs/design.md).
 add_library(flange_runtime
   src/contact_table.cc
   src/hertz.cc
@@ -50,7 +50,7 @@ endif()
 
 # the run command's front end (options, signals, progress, summary), shared
 # by flange-run and `flange run`
-add_library(flange_run_app STATIC app/run_app.cc)
+add_library(flange_run_app STATIC app/run_app.cc app/parse_error.cc app/cli_units.cc)
 add_library(flange::run_app ALIAS flange_run_app)
 target_include_directories(flange_run_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
 target_link_libraries(flange_run_app PUBLIC flange::runtime PRIVATE nlohmann_json::nlohmann_json)

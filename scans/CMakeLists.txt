@@ -16,3 +16,6 @@ target_include_directories(flange_scans PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(flange_scans PUBLIC flange::runtime flange::analysis flange::formats
   PRIVATE nlohmann_json::nlohmann_json)
 flange_warnings(flange_scans)
+# the example scan files, beside the shipped scenarios they name
+# (share/flange/scans/examples/../../runtime/scenarios)
+install(DIRECTORY examples DESTINATION share/flange/scans)

@@ -84,6 +84,11 @@ echo; echo "== stability: Vehicle 1's modes at 40 m/s, its root locus and linear
   --set contact.table="$out/contact/s1002_60e1_table.h5" --speeds 50:62:2 --jobs 2 --linear \
   -o "$out/contact/bogie_critical_speed.h5" --csv "$out/contact/bogie_critical_speed.csv"
 
+mkdir -p "$out/figures"
+echo; echo "== a small scan: one wheelset at three speeds and two friction levels, 1 s each, on the local pool"
+"$flange" scan "$here/scans/examples/wheelset_speeds.toml" -o "$out/scan" --jobs 2 -q
+"$flange" plot scan "$out/scan" --quantity y_rms,Y_max --x run.speed_kmh -o "$out/figures/scan_speeds.png"
+
 echo; echo "== figures: wheel forces through the curve, the track, the irregularities"
 mkdir -p "$out/figures"
 "$flange" plot results "$out/contact/vehicle1_curve_600.h5" --vs distance \

@@ -14,12 +14,17 @@ flange_add_test(profiles_test
 # command-line behaviour: exit codes, one-line errors, outputs
 # (one CTest entry per topic so that they run in parallel; the shared inputs
 # are the "cli" fixture, made once)
-set(FLANGE_CLI_ENV FLANGE=$<TARGET_FILE:flange> REFDIR=${PROJECT_SOURCE_DIR}/../shared/reference-data
+set(FLANGE_CLI_ENV FLANGE=$<TARGET_FILE:flange> REFDIR=${PROJECT_SOURCE_DIR}/tests/data/reference
     SRCDIR=${PROJECT_SOURCE_DIR} INPUTS=${CMAKE_CURRENT_BINARY_DIR}/cli_inputs)
 add_test(NAME tools_cli_inputs
   COMMAND ${CMAKE_COMMAND} -E env ${FLANGE_CLI_ENV} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_inputs.sh)
 set_tests_properties(tools_cli_inputs PROPERTIES FIXTURES_SETUP cli)
-foreach(topic profiles contact run figures creep assess stability scan)
+# the docs' shell blocks run as written (docs/guide.md, and the blocks of
+# docs/commands/*.md marked runnable)
+add_test(NAME docs_blocks
+  COMMAND ${CMAKE_COMMAND} -E env FLANGE=$<TARGET_FILE:flange> FLANGE_RUN=$<TARGET_FILE:flange-run>
+          SRCDIR=${PROJECT_SOURCE_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_blocks.sh)
+foreach(topic profiles contact run figures creep assess stability scan conventions)
   add_test(NAME tools_cli_${topic}
     COMMAND ${CMAKE_COMMAND} -E env ${FLANGE_CLI_ENV} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_${topic}.sh)
   set_tests_properties(tools_cli_${topic} PROPERTIES FIXTURES_REQUIRED cli)
@@ -60,8 +65,9 @@ foreach(t wheelset_dynamics_test wheel_rail_contact_test scenario_test vehicle_t
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 flange_add_test(render_test
-  SOURCES renders/figure_test.cc renders/snapshot_test.cc
+  SOURCES renders/figure_test.cc renders/snapshot_test.cc renders/variable_caption_test.cc renders/cant_ramp_ends_test.cc
   LIBS flange::renders PkgConfig::CAIRO)
+target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/renders/src)
 # every file kind the figures read, malformed (inputs made by the CLI)
 flange_add_test(figure_input_fuzz_test
   SOURCES renders/figure_input_fuzz_test.cc

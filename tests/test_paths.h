@@ -1,4 +1,5 @@
-// Where tests find shipped data and the outside reference data.
+// Where tests find shipped data and the reference data copied into the
+// project (tests/data/reference/, its README gives each file's source).
 #pragma once
 
 #include <cstdlib>

@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +28,10 @@ int Guard(const std::function<int()>& body) {
   }
 }
 
+void Warn(const std::string& option, const std::string& what) {
+  std::cerr << "flange: warning: <command line>: " << option << ": " << what << "\n";
+}
+
 void PrintJson(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
 
 std::string Fmt(double v, int decimals) {
@@ -34,19 +39,6 @@ std::string Fmt(double v, int decimals) {
   if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
-}
-
-CLI::Validator Within(double lo, double hi) {
-  const std::string range = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
-  return CLI::Validator(
-      [lo, hi, range](std::string& text) -> std::string {
-        const std::optional<double> v = ParseNumber(text);
-        if (!v) return "'" + text + "' is not a number";
-        if (!std::isfinite(*v)) return "'" + text + "' is not a finite number";
-        if (*v < lo || *v > hi) return text + " is outside " + range;
-        return "";
-      },
-      range);
 }
 
 namespace {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_units.h"
+
 namespace flange::cli {
 
 constexpr int kExitOk = 0;
@@ -23,11 +25,10 @@ void PrintJson(const nlohmann::json& j);
 
 std::string Fmt(double v, int decimals = 3);
 
-// CLI11 check of a numeric option: a finite number in [lo, hi]. NaN,
-// infinities and values beyond the bounds (which made commands run for
-// ever, e.g. a step of 1e-7 mm) are refused at parse time, naming the
-// option and the range.
-CLI::Validator Within(double lo, double hi);
+// A legal value that is most likely a mistake (a unit, a form): one line
+// "flange: warning: <command line>: <option>: <what>" on stderr; the
+// command goes on.
+void Warn(const std::string& option, const std::string& what);
 
 // Refuses, before any work, outputs that are inputs of the command, named
 // twice, or in a missing or read-only folder (formats/atomic_file.h), for

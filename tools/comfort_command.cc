@@ -51,7 +51,8 @@ ComfortCommand::ComfortCommand(CLI::App& parent) {
   app_->add_option("--curve", curve_, "P_CT: the curve with its transitions, from:to (s); default the whole record");
   app_->add_flag("--json", json_, "print the result as JSON");
   app_->add_option("--csv", csv_, "write index,value,units rows to this CSV file");
-  app_->add_option("-o,--out", out_, "write the time series (Cc(t), P_DE(t), the 1 s means, block values) to HDF5");
+  app_->add_option("-o,--output,--out", out_,
+                   "write the time series (Cc(t), P_DE(t), the 1 s means, block values) to HDF5");
 }
 
 int ComfortCommand::Run() {

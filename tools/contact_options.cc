@@ -1,5 +1,6 @@
 #include "contact_options.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli_common.h"
@@ -10,16 +11,25 @@
 
 namespace flange::cli {
 
+namespace {
+const std::string kCommandLine = "<command line>";
+constexpr double kMaxInclination = 0.2;  // rad (1:5); real rails: 0 to 1:10
+}  // namespace
+
 std::shared_ptr<const Profile> LoadProfileArg(const std::string& arg, ProfileKind kind) {
   const std::filesystem::path p(arg);
   if (std::filesystem::exists(p)) {
     ImportOptions o;
-    o.kind = kind;
+    o.expected = kind;
     ProfileData d = ImportProfile(p, o);
     if (d.kind != kind)
       throw InputError(arg, "", std::string("expected a ") + ToString(kind) + " profile, got a " + ToString(d.kind));
     return std::make_shared<Profile>(std::move(d));
   }
+  // a path (a folder or an extension in it) that is not there is a missing
+  // file, not a misspelt standard name
+  if (p.has_parent_path() || p.has_extension())
+    throw InputError(arg, "", "no such file (nor a standard profile name: see flange profile list)");
   const StandardProfileInfo& info = FindStandardProfile(arg);  // throws with the known names
   if (info.kind != kind)
     throw InputError("<command line>", "",
@@ -40,19 +50,24 @@ void ContactOptions::Add(CLI::App* app, bool wheels_positional_ok) {
   app->add_option("--inclination", inclination_, "rail inclination toward the track inside: rad or 1:N")
       ->capture_default_str();
   app->add_option("--gauge", gauge_mm_, "track gauge (mm), measured 14 mm below the crown")
+      ->transform(LengthIn("mm"))
       ->capture_default_str()
-      ->check(Within(900.0, 2000.0));
+      ->check(LengthWithin(900.0, 2000.0, "mm"));
   app->add_option("--back-to-back", back_to_back_mm_, "wheelset back-to-back distance (mm)")
+      ->transform(LengthIn("mm"))
       ->capture_default_str()
-      ->check(Within(900.0, 2000.0));
+      ->check(LengthWithin(900.0, 2000.0, "mm"));
   app->add_option("--tape-offset", tape_offset_mm_, "running circle to wheel inner face (mm)")
+      ->transform(LengthIn("mm"))
       ->capture_default_str()
       ->check(Within(0.0, 200.0));
   scr_scw_opt_ =
       app->add_option("--scr-scw", scr_scw_mm_, "SCR-SCW distance (mm, §1.2.1.1); replaces --gauge/--back-to-back")
+          ->transform(LengthIn("mm"))
           ->check(Within(0.0, 1200.0));
   app->add_option("--running-circles", running_circles_mm_,
                   "distance between running circles (mm); default back-to-back + 2 tape offsets")
+      ->transform(LengthIn("mm"))
       ->check(Within(1000.0, 2000.0));
   app->add_option("--eta-y", eta_y_mm_, "two-point criterion: jump of the rail contact point (mm)")
       ->capture_default_str()
@@ -80,6 +95,12 @@ contact::WheelsetSetup ContactOptions::Setup(std::shared_ptr<const Profile> whee
   s.left.rail = LoadProfileArg(lr, ProfileKind::kRail);
   s.right.rail = rr == lr ? s.left.rail : LoadProfileArg(rr, ProfileKind::kRail);
   const double inc = ParseAngle(inclination_, "--inclination");
+  // rails lean inward by 0 to about 1:10; a plain number above 1:5 (0.2 rad)
+  // is an inclination written as its n
+  if (std::abs(inc) > kMaxInclination)
+    throw InputError(kCommandLine, "--inclination",
+                     inclination_ + " rad is not a rail inclination (at most " + Fmt(kMaxInclination, 1) +
+                         " rad, 1:5)" + (inc >= 5.0 ? "; did you mean 1:" + inclination_ + "?" : ""));
   s.left.inclination_rad = s.right.inclination_rad = inc;
   const bool given = scr_scw_opt_ && scr_scw_opt_->count() > 0;
   for (contact::SideSetup* side : {&s.left, &s.right})

@@ -22,12 +22,15 @@ ContactTableCommand::ContactTableCommand(CLI::App& parent) {
   geometry_.Add(app_);
   app_->add_option("--dy-min", grid_.dy_min_mm,
                    "lowest offset relative to the SCR-SCW distance (mm, toward the flange)")
+      ->transform(LengthIn("mm"))
       ->capture_default_str()
       ->check(Within(-100.0, 100.0));
   app_->add_option("--dy-max", grid_.dy_max_mm, "highest offset relative to the SCR-SCW distance (mm)")
+      ->transform(LengthIn("mm"))
       ->capture_default_str()
       ->check(Within(-100.0, 100.0));
   app_->add_option("--dy-step", grid_.dy_step_mm, "offset step (mm)")
+      ->transform(LengthIn("mm"))
       ->capture_default_str()
       ->check(Within(0.001, 10.0));
   app_->add_option("--dalpha-max", grid_.dalpha_max_rad, "roll range +- (rad)")
@@ -41,8 +44,9 @@ ContactTableCommand::ContactTableCommand(CLI::App& parent) {
                    "along the track; -o is then the rail-tables file, .toml, with a table per profile beside it)");
   app_->add_option("--left-rail-at", left_rail_at_, "S:PROFILE, repeated: the left rail's alone");
   app_->add_option("--right-rail-at", right_rail_at_, "S:PROFILE, repeated: the right rail's alone");
-  app_->add_option("-o,--out", out_, "output HDF5 file (with --rail-at: the rail-tables file)")->required();
+  app_->add_option("-o,--output,--out", out_, "output HDF5 file (with --rail-at: the rail-tables file)")->required();
   app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
+  app_->add_flag("--json", json_, "print the summary as JSON");
 }
 
 namespace {
@@ -91,8 +95,29 @@ int ContactTableCommand::Run() {
   table.created_by = std::string("flange ") + FLANGE_VERSION + " contact-table";
   WriteContactTable(out_, table);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << geometry_.Describe(setup) << "\n";
   const ContactTableSide& l = table.side[0];
+  if (json_) {
+    nlohmann::json j;
+    j["setup"] = geometry_.Describe(setup);
+    j["output"] = out_;
+    j["offsets"] = l.dy_m.size();
+    j["rolls"] = l.dalpha_rad.size();
+    j["build_time_s"] = secs;
+    for (int k = 0; k < 2; ++k) {
+      const ContactTableSide& s = table.side[static_cast<std::size_t>(k)];
+      const std::size_t mid = s.dalpha_rad.size() / 2;
+      nlohmann::json side;
+      side["two_point"] = s.has_two_point[mid] > 0.5;
+      if (s.has_two_point[mid] > 0.5) {
+        side["dy_star_m"] = s.dy_star_m[mid];
+        side["flange_clearance_m"] = s.scr_scw_m - s.dy_star_m[mid];
+      }
+      j[k == 0 ? "left" : "right"] = side;
+    }
+    PrintJson(j);
+    return kExitOk;
+  }
+  std::cout << geometry_.Describe(setup) << "\n";
   std::cout << "  grid: " << l.dy_m.size() << " offsets x " << l.dalpha_rad.size() << " rolls per side, built in "
             << Fmt(secs, 2) << " s\n";
   for (int k = 0; k < 2; ++k) {
@@ -154,9 +179,20 @@ int ContactTableCommand::RunRailTables() {
     if (!quiet_)
       std::cerr << "rail table " << i + 1 << " of " << profiles.size() << ": " << profiles[i] << " in " << Fmt(secs, 2)
                 << " s\n";
-    std::cout << "  " << geometry_.Describe(setup) << " -> " << tables[i].string() << "\n";
+    if (!json_) std::cout << "  " << geometry_.Describe(setup) << " -> " << tables[i].string() << "\n";
   }
   WriteTextAtomically(out, text);
+  if (json_) {
+    nlohmann::json j;
+    j["output"] = out_;
+    j["tables"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < profiles.size(); ++i)
+      j["tables"].push_back({{"rail", profiles[i]}, {"file", tables[i].string()}});
+    j["left_stations"] = side[0].size();
+    j["right_stations"] = side[1].size();
+    PrintJson(j);
+    return kExitOk;
+  }
   std::cout << "  " << side[0].size() << " left and " << side[1].size() << " right stations -> " << out_ << "\n";
   return kExitOk;
 }

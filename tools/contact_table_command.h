@@ -23,6 +23,7 @@ class ContactTableCommand {
   std::vector<std::string> rail_at_, left_rail_at_, right_rail_at_;
   std::string out_;
   bool quiet_{false};
+  bool json_{false};
   int RunRailTables();
 };
 

@@ -17,6 +17,7 @@ namespace flange::cli {
 namespace {
 
 constexpr const char* kCommandLine = "<command line>";
+constexpr double kLikelyKilonewtons = 1000.0;  // N: a contact load under it gets a warning
 
 std::string Num(double v) { return FormatNumber(v, 4); }
 
@@ -105,6 +106,7 @@ CreepCommand::CreepCommand(CLI::App& parent) {
       ->check(Within(1e-7, 1.0));
   g->add_option("--table", table_, "a contact table (flange contact-table): curvatures at --dy, --dalpha");
   app_->add_option("--dy", dy_, "with --table: the wheel's offset over the rail (m)")
+      ->transform(LengthIn("m"))
       ->capture_default_str()
       ->check(Within(-1.0, 1.0));
   app_->add_option("--dalpha", dalpha_, "with --table: the wheel's roll relative to the rail (rad)")
@@ -151,7 +153,7 @@ CreepCommand::CreepCommand(CLI::App& parent) {
       ->capture_default_str()
       ->check(Within(0.0, 1000.0));
   app_->add_option("--sweep", sweep_, "NAME=from:to:count, NAME one of xi_x, xi_y, phi, load, friction");
-  app_->add_option("-o,--out", out_, "with --sweep: write the curves to this HDF5 file (flange plot creep)");
+  app_->add_option("-o,--output,--out", out_, "with --sweep: write the curves to this HDF5 file (flange plot creep)");
   app_->add_option("--csv", csv_, "write the result (one row per model, or per sweep point) to this CSV file");
   app_->add_flag("--json", json_, "print the result as JSON");
 }
@@ -225,6 +227,12 @@ runtime::CreepCase CreepCommand::Case(std::string* source) const {
                      "load (--wheel-load, N)");
   if (app_->count("--wheel-load") && table_.empty())
     throw InputError(kCommandLine, "--wheel-load", "the wheel load needs the contact angle of a --table entry");
+  // a wheel carries tens of kN; under 1 kN a load in kN was most likely meant
+  for (const auto& [option, value] : {std::pair{"--load", load_}, std::pair{"--wheel-load", wheel_load_}}) {
+    if (app_->count(option) && value < kLikelyKilonewtons)
+      Warn(option, Num(value) + " N is the weight of " + Num(value / 9.81) + " kg; did you mean " + Num(value) +
+                       " kN (" + option + " " + FormatNumber(value * 1e3, 10) + ")?");
+  }
   if (app_->count("--load")) {
     c.normal_force = load_;
   } else if (app_->count("--wheel-load")) {

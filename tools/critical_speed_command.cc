@@ -17,11 +17,13 @@
 #include "flange/runtime/scenario_file.h"
 #include "flange/stability/nonlinear_critical_speed.h"
 #include "flange/stability/root_locus.h"
+#include "run_app.h"
 
 namespace flange::cli {
 namespace {
 
 constexpr const char* kCommandLine = "<command line>";
+constexpr double kDecelerationRange[2] = {0.1, 0.2};  // m/s^2, §1.7.1
 
 }  // namespace
 
@@ -86,7 +88,7 @@ CriticalSpeedCommand::CriticalSpeedCommand(CLI::App& parent) {
                  "highest)");
   app_->add_flag("--json", json_, "print the result as JSON");
   app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
-  app_->add_option("-o,--out", out_, "write the curve (amplitude against speed) to this HDF5 file");
+  app_->add_option("-o,--output,--out", out_, "write the curve (amplitude against speed) to this HDF5 file");
   app_->add_option("--csv", csv_, "write the curve to this CSV file");
 }
 
@@ -112,7 +114,16 @@ int CriticalSpeedCommand::Run() {
     }
     if (!(duration_ > last_)) throw InputError(kCommandLine, "--last", "expected --last shorter than --duration");
   }
+  // §1.7.1: a deceleration of 0.1-0.2 m/s^2 keeps the hunting amplitude in step
+  // with the speed; faster, the amplitude lags and the critical speed comes
+  // out low; slower, the run is longer for nothing
+  if (slow && (deceleration_ < kDecelerationRange[0] || deceleration_ > kDecelerationRange[1]))
+    Warn("--deceleration", FormatNumber(deceleration_) + " m/s^2 is outside the manual's 0.1-0.2 m/s^2 for the slow " +
+                               (deceleration_ > kDecelerationRange[1]
+                                    ? "decrease: the amplitude lags the speed and the critical speed comes out low"
+                                    : "decrease: the run grows long for no better figure"));
   const runtime::Scenario s = runtime::ReadScenario(scenario_, overrides_);
+  runtime::PrintScenarioWarnings(s);
   const double top = slow ? from_ : speeds.back();
   const double run = slow ? from_ * dwell_ + (from_ * from_ - to_ * to_) / (2.0 * deceleration_) : top * duration_;
   const stability::StabilityCase c(s, run + 100.0);

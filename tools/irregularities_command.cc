@@ -91,7 +91,7 @@ IrregularitiesCommand::IrregularitiesCommand(CLI::App& parent) {
   app_->add_option("--ramp-length", ramp_length_, "then ramp from 0 to 1 over this length (m)")
       ->capture_default_str()
       ->check(Within(0.0, 1000000.0));
-  app_->add_option("-o,--out", out_, "output HDF5 file");
+  app_->add_option("-o,--output,--out", out_, "output HDF5 file");
   app_->add_flag("--json", json_, "print the summary as JSON");
 
   check_ = app_->add_subcommand("check", "Welch PSD of a realisation against its target spectrum, per octave band");
@@ -99,18 +99,21 @@ IrregularitiesCommand::IrregularitiesCommand(CLI::App& parent) {
   check_->add_option("--tolerance-db", tolerance_db_, "allowed band deviation (dB)")
       ->capture_default_str()
       ->check(Within(0.001, 100.0));
+  check_->add_flag("--json", json_, "print the bands as JSON");
 
   import_ = app_->add_subcommand("import", "legacy .way files or two-column text (m, mm) into an irregularity file");
   import_->add_option("--way", way_, "four .way files: vertical left, vertical right, lateral left, lateral right")
       ->expected(4);
   import_->add_option("--text", text_, "four two-column text files in the same order")->expected(4);
   import_->add_option("--step", step_, "step for text input (m)")->capture_default_str()->check(Within(0.001, 10.0));
-  import_->add_option("-o,--out", out_, "output HDF5 file")->required();
+  import_->add_option("-o,--output,--out", out_, "output HDF5 file")->required();
+  import_->add_flag("--json", json_, "print the summary as JSON");
 
   export_ = app_->add_subcommand("export", "an irregularity file to .way files (+ .tig group) or two-column text");
   export_->add_option("file", input_, "irregularity HDF5 file")->required()->check(CLI::ExistingFile);
   export_->add_option("--way", way_prefix_, "write PREFIX_Z_Left.way, _Z_Right, _Y_Left, _Y_Right and PREFIX.tig");
   export_->add_option("--text", text_prefix_, "write PREFIX_Z_Left.txt ... (m, mm)");
+  export_->add_flag("--json", json_, "print the files written as JSON");
 }
 
 int IrregularitiesCommand::Run() {
@@ -218,6 +221,31 @@ int IrregularitiesCommand::Generate() {
 int IrregularitiesCommand::Check() {
   const IrregularityFileData d = ReadIrregularityFile(input_);
   const tracks::RealisationSpectra r = tracks::EstimateSpectra(d, input_);
+  if (json_) {
+    bool ok = true;
+    nlohmann::json j;
+    j["file"] = input_;
+    j["spectrum"] = r.spectrum;
+    j["deterministic"] = r.deterministic;
+    j["tolerance_db"] = tolerance_db_;
+    j["components"] = nlohmann::json::array();
+    for (const tracks::ComponentSpectra& c : r.components) {
+      nlohmann::json comp{{"component", tracks::ComponentName(c.component)}, {"rms_m", Rms(c.signal)}};
+      comp["bands"] = nlohmann::json::array();
+      if (c.has_target)
+        for (double lo = 2.0 * r.omega_min; lo * 2.0 <= r.omega_max / 2.0 * (1 + 1e-9); lo *= 2.0) {
+          const double db = 10.0 * std::log10(tracks::BandIntegral(c.estimate, lo, 2.0 * lo) /
+                                              tracks::BandVariance(*r.target, c.component, lo, 2.0 * lo));
+          ok = ok && std::abs(db) <= tolerance_db_;
+          comp["bands"].push_back(
+              {{"wavelength_from_m", kTwoPi / (2.0 * lo)}, {"wavelength_to_m", kTwoPi / lo}, {"deviation_db", db}});
+        }
+      j["components"].push_back(comp);
+    }
+    j["within_tolerance"] = ok;
+    PrintJson(j);
+    return ok ? kExitOk : 1;
+  }
   if (r.deterministic)
     std::cout << "note: the file also holds deterministic irregularities; they add to the estimate\n";
   bool ok = true;
@@ -283,6 +311,10 @@ int IrregularitiesCommand::Import() {
   f.numbers["length_m"] = f.s.back() - f.s.front();
   f.text["created_by"] = std::string("flange ") + FLANGE_VERSION + " irregularities import";
   WriteIrregularityFile(out_, f);
+  if (json_) {
+    PrintJson({{"samples", f.s.size()}, {"length_m", f.numbers["length_m"]}, {"output", out_}});
+    return kExitOk;
+  }
   std::cout << "imported " << f.s.size() << " samples (" << Fmt(f.numbers["length_m"], 1) << " m) -> " << out_ << "\n";
   return kExitOk;
 }
@@ -293,6 +325,7 @@ int IrregularitiesCommand::Export() {
   const IrregularityFileData d = ReadIrregularityFile(input_);
   const std::vector<double>* ch[4] = {&d.vertical_left, &d.vertical_right, &d.lateral_left, &d.lateral_right};
   const char* names[4] = {"_Z_Left", "_Z_Right", "_Y_Left", "_Y_Right"};
+  nlohmann::json written = nlohmann::json::array();
   if (!way_prefix_.empty()) {
     // .way holds 0.1 m steps; resample when the file has another step
     const std::size_t n = static_cast<std::size_t>(std::floor((d.s.back() - d.s.front()) / kWayStep + 1e-9)) + 1;
@@ -301,14 +334,20 @@ int IrregularitiesCommand::Export() {
       const std::string path = way_prefix_ + names[k] + ".way";
       WriteWayFile(path, Resample(d.s, *ch[k], kWayStep, n));
       tig += std::filesystem::path(path).filename().string() + "\n";
+      written.push_back(path);
     }
     WriteTextAtomically(way_prefix_ + ".tig", tig);
-    std::cout << "4 .way files of " << n << " values and " << way_prefix_ << ".tig\n";
+    written.push_back(way_prefix_ + ".tig");
+    if (!json_) std::cout << "4 .way files of " << n << " values and " << way_prefix_ << ".tig\n";
   }
   if (!text_prefix_.empty()) {
-    for (int k = 0; k < 4; ++k) WriteTwoColumnText(text_prefix_ + names[k] + ".txt", d.s, *ch[k]);
-    std::cout << "4 text files " << text_prefix_ << "_Z_Left.txt ...\n";
+    for (int k = 0; k < 4; ++k) {
+      WriteTwoColumnText(text_prefix_ + names[k] + ".txt", d.s, *ch[k]);
+      written.push_back(text_prefix_ + names[k] + ".txt");
+    }
+    if (!json_) std::cout << "4 text files " << text_prefix_ << "_Z_Left.txt ...\n";
   }
+  if (json_) PrintJson({{"written", written}});
   return kExitOk;
 }
 

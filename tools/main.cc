@@ -19,6 +19,7 @@
 #include "irregularities_command.h"
 #include "modes_command.h"
 #include "pair_command.h"
+#include "parse_error.h"
 #include "plot_command.h"
 #include "profile_command.h"
 #include "render_command.h"
@@ -81,7 +82,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "flange: " << e.what() << " (see --help)\n";
+    std::cerr << flange::cli::ParseErrorLine("flange", app, e, std::vector<std::string>(argv + 1, argv + argc)) << "\n";
     return flange::cli::kExitBadInput;
   }
   return flange::cli::Guard([&] {

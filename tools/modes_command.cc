@@ -11,8 +11,10 @@
 #include "cli_common.h"
 #include "flange/formats/error.h"
 #include "flange/formats/modes_file.h"
+#include "flange/formats/text_fields.h"
 #include "flange/runtime/scenario_file.h"
 #include "flange/stability/root_locus.h"
+#include "run_app.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -20,6 +22,7 @@ namespace flange::cli {
 namespace {
 
 constexpr const char* kCommandLine = "<command line>";
+constexpr double kLikelyKmhSpeed = 100.0;  // m/s (360 km/h): a --speed above it gets a warning
 const char* const kCoordinateNames[] = {"dx", "dy", "dz", "roll", "pitch", "yaw"};
 
 // the largest shares of a mode: "wheelset 1 dy 31%, ..."
@@ -74,8 +77,12 @@ ModesCommand::ModesCommand(CLI::App& parent) {
       ->required()
       ->check(CLI::ExistingFile);
   app_->add_option("--set", overrides_, "override a scenario key, section.key=value (repeatable)");
-  app_->add_option("--speed", speed_, "the speed (m/s); default the scenario's run.speed")->check(Within(1e-3, 1e3));
-  app_->add_option("--speed-kmh", speed_kmh_, "the speed (km/h)")->check(Within(1e-3, 3.6e3));
+  app_->add_option("--speed", speed_, "the speed (m/s); default the scenario's run.speed")
+      ->transform(SpeedIn("m/s"))
+      ->check(Within(1e-3, 1e3));
+  app_->add_option("--speed-kmh", speed_kmh_, "the speed (km/h)")
+      ->transform(SpeedIn("km/h"))
+      ->check(Within(1e-3, 3.6e3));
   app_->add_option("--speeds", speeds_, "root locus over speeds FROM:TO:STEP or a comma list (m/s)");
   app_->add_option("--speeds-kmh", speeds_kmh_, "the same in km/h");
   app_->add_option("--hold", hold_, "coordinates held at the equilibrium: longitudinal, spin (comma list) or none")
@@ -89,7 +96,7 @@ ModesCommand::ModesCommand(CLI::App& parent) {
   app_->add_flag("--all", all_, "also list the rigid-body and the heavily damped contact modes");
   app_->add_flag("--json", json_, "print the modes as JSON");
   app_->add_flag("-q,--quiet", quiet_, "no progress on stderr");
-  app_->add_option("-o,--out", out_, "write eigenvalues and mode shapes to this HDF5 file");
+  app_->add_option("-o,--output,--out", out_, "write eigenvalues and mode shapes to this HDF5 file");
 }
 
 int ModesCommand::Run() {
@@ -104,7 +111,11 @@ int ModesCommand::Run() {
   }
   settings.tolerance = tolerance_;
   settings.settle = settle_;
+  if (speed_ > kLikelyKmhSpeed)
+    Warn("--speed", FormatNumber(speed_) + " m/s is " + FormatNumber(std::round(speed_ * 3.6)) +
+                        " km/h; did you mean --speed-kmh " + FormatNumber(speed_) + "?");
   const runtime::Scenario s = runtime::ReadScenario(scenario_, overrides_);
+  runtime::PrintScenarioWarnings(s);
   std::vector<double> speeds;
   try {
     if (app_->count("--speeds") > 0) speeds = stability::ParseSpeeds(speeds_, false);

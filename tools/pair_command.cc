@@ -45,7 +45,7 @@ PairCommand::PairCommand(CLI::App& parent) {
       ->capture_default_str()
       ->check(Within(0.0, 100.0));
   app_->add_flag("!--no-roll", options_.wheelset_roll, "keep the wheelset level instead of rolling it onto both rails");
-  app_->add_option("-o,--out", h5_out_, "write every curve to this HDF5 file");
+  app_->add_option("-o,--output,--out", h5_out_, "write every curve to this HDF5 file");
   app_->add_option("--csv", csv_out_, "write one row per lateral displacement to this CSV file");
   app_->add_flag("--json", json_, "print the summary as JSON");
 }

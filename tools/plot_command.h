@@ -20,6 +20,7 @@ class ReportCommand {
  private:
   CLI::App* app_{};
   std::string file_, out_, table_;
+  bool json_{false};
 };
 
 class PlotCommand {
@@ -45,6 +46,7 @@ class PlotCommand {
   CLI::App* pair_{};
   CLI::App* gangway_{};
   renders::FigureJob job_;
+  bool json_{false};
 };
 
 }  // namespace flange::cli

@@ -69,15 +69,23 @@ void PrintSummary(const json& j) {
   }
 }
 
-// Output path for one result: -o for a single result, --out-dir otherwise.
+// Output path for one result: -o for a single result, --output-dir
+// otherwise (the folder is made when its parent exists, just before the
+// first profile is written into it).
 fs::path OutputFor(const std::string& output, const std::string& out_dir, std::size_t count, const std::string& stem) {
   if (!output.empty()) {
-    if (count > 1) throw InputError("<command line>", "", "-o takes one output; use --out-dir for several");
+    if (count > 1) throw InputError("<command line>", "", "-o takes one output; use --output-dir for several");
     return output;
   }
   if (!out_dir.empty()) {
     if (!fs::is_directory(out_dir)) {
-      throw InputError(out_dir, "", "output folder does not exist");
+      fs::path folder = fs::absolute(out_dir);
+      if (!folder.has_filename()) folder = folder.parent_path();  // "prof/"
+      const fs::path parent = folder.parent_path();
+      std::error_code ec;
+      if (!fs::is_directory(parent) || !fs::create_directory(out_dir, ec) || ec) {
+        throw InputError(out_dir, "", "cannot make the output folder (its parent folder must exist)");
+      }
     }
     return fs::path(out_dir) / (stem + ".prf");
   }
@@ -103,8 +111,8 @@ ProfileCommand::ProfileCommand(CLI::App& parent) {
 
   standard_ = profile_->add_subcommand("standard", "write standard profiles from their analytic definitions");
   standard_->add_option("names", names_, "profile names (see 'flange profile list')")->required();
-  standard_->add_option("-o,--output", output_, "output .prf (one profile)");
-  standard_->add_option("--out-dir", out_dir_, "output folder (several profiles)");
+  standard_->add_option("-o,--output,--out", output_, "output .prf (one profile)");
+  standard_->add_option("--output-dir,--out-dir", out_dir_, "output folder (several profiles)");
   standard_->add_option("--step", step_mm_, "sampling step along the curve, mm")
       ->capture_default_str()
       ->check(Within(0.001, 10.0));
@@ -125,20 +133,20 @@ ProfileCommand::ProfileCommand(CLI::App& parent) {
   generate_->add_option("--step", step_mm_, "sampling step along the curve, mm")
       ->capture_default_str()
       ->check(Within(0.001, 10.0));
-  generate_->add_option("-o,--output", output_, "output .prf");
+  generate_->add_option("-o,--output,--out", output_, "output .prf");
   generate_->add_flag("--json", json_, "machine-readable summary");
 
   build_ = profile_->add_subcommand("build", "build a profile from line segments and arcs (§1.4.1.1.2)");
   build_->add_option("spec", inputs_, "TOML specification (see docs/commands/profile.md)")->required();
-  build_->add_option("-o,--output", output_, "output .prf");
+  build_->add_option("-o,--output,--out", output_, "output .prf");
   build_->add_flag("--json", json_, "machine-readable summary");
 
   import_ = profile_->add_subcommand("import", "import measured profiles (MiniProf, SIMPACK, text) into .prf");
   import_->add_option("files", inputs_, "input files (.whl .ban .mpt .prw .prr .prf .txt)")
       ->required()
       ->check(CLI::ExistingFile);
-  import_->add_option("-o,--output", output_, "output .prf (one input)");
-  import_->add_option("--out-dir", out_dir_, "output folder (one .prf per input profile)");
+  import_->add_option("-o,--output,--out", output_, "output .prf (one input)");
+  import_->add_option("--output-dir,--out-dir", out_dir_, "output folder (one .prf per input profile)");
   import_->add_option("--kind", kind_, "wheel or rail (overrides the format)");
   import_->add_option("--index", index_, "profile number in .mpt files, or 'all'")->capture_default_str();
   import_->add_flag("--reflect-y", reflect_y_, "reflect y -> -y (§1.4.1.1.7)");

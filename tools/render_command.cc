@@ -41,6 +41,7 @@ void RenderCommand::AddCommon(CLI::App* a) {
       ->check(CLI::NonNegativeNumber)
       ->check(Within(0.0, 10000.0));
   a->add_flag("--no-overlay", no_overlay_, "leave out the time and speed line");
+  a->add_flag("--json", json_, "print what was drawn as JSON");
 }
 
 RenderCommand::RenderCommand(CLI::App& parent) {
@@ -49,14 +50,14 @@ RenderCommand::RenderCommand(CLI::App& parent) {
   snapshot_ = app_->add_subcommand("snapshot", "one PNG at a time of the run");
   AddCommon(snapshot_);
   snapshot_->add_option("--time", time_, "time of the run (s)")->required()->check(Within(0.0, 10000000.0));
-  snapshot_->add_option("-o,--out", out_, "PNG file")->required();
+  snapshot_->add_option("-o,--output,--out", out_, "PNG file")->required();
   snapshot_->footer("Example: flange render snapshot results.h5 --time 5.0 --camera side -o shot.png");
   sequence_ = app_->add_subcommand("sequence", "numbered PNG frames over an interval (an animation to assemble)");
   AddCommon(sequence_);
   sequence_->add_option("--from", from_, "first time (s, default the run's start)")->check(Within(0.0, 10000000.0));
   sequence_->add_option("--to", to_, "last time (s, default the run's end)")->check(Within(0.0, 10000000.0));
   sequence_->add_option("--step", step_, "time between frames (s, default 0.1)")->check(Within(0.0001, 1000000.0));
-  sequence_->add_option("-o,--out", out_, "folder for frame_00000.png, frame_00001.png, ...")->required();
+  sequence_->add_option("-o,--output,--out", out_, "folder for frame_00000.png, frame_00001.png, ...")->required();
   mode_ = app_->add_subcommand("mode", "frames of one cycle of a linear mode, exaggerated (a flange modes -o file)");
   mode_->add_option("file", file_, "modes HDF5 file (flange modes -o)")->required();
   mode_->add_option("--mode", mode_number_, "the mode's number at the speed, as flange modes lists it")
@@ -74,7 +75,8 @@ RenderCommand::RenderCommand(CLI::App& parent) {
   mode_->add_option("--width", width_, "pixels, default 1920")->check(Within(16.0, 16384.0));
   mode_->add_option("--height", height_, "pixels, default 1080")->check(Within(16.0, 16384.0));
   mode_->add_option("--antialias", antialias_, "samples per pixel side, 1 .. 4 (default 1)")->check(CLI::Range(1, 4));
-  mode_->add_option("-o,--out", out_, "folder for frame_00000.png, ...")->required();
+  mode_->add_option("-o,--output,--out", out_, "folder for frame_00000.png, ...")->required();
+  mode_->add_flag("--json", json_, "print what was drawn as JSON");
   mode_->footer(
       "Example: flange modes scenario.toml --speed 40 -o modes.h5; flange render mode modes.h5 --mode 3 -o frames/");
 }
@@ -106,7 +108,8 @@ int RenderCommand::Run() {
   if (snapshot_->parsed()) {
     const renders::SnapshotScene scene = run.At(time_);
     renderer.Render(scene, o, out_);
-    std::printf("%s: t = %.3f s, %s camera -> %s\n", file_.c_str(), scene.time, camera_.c_str(), out_.c_str());
+    if (json_) PrintJson({{"file", file_}, {"time_s", scene.time}, {"camera", camera_}, {"output", out_}});
+    else std::printf("%s: t = %.3f s, %s camera -> %s\n", file_.c_str(), scene.time, camera_.c_str(), out_.c_str());
     return kExitOk;
   }
   if (!(step_ > 0.0)) throw std::invalid_argument("--step must be positive");
@@ -123,7 +126,8 @@ int RenderCommand::Run() {
     if (i % 10 == 9 || i + 1 == frames) std::fprintf(stderr, "\rframe %d / %d", i + 1, frames);
   }
   std::fprintf(stderr, "\n");
-  std::printf("%s: %d frames from %.3f s every %.3f s -> %s\n", file_.c_str(), frames, from_, step_, out_.c_str());
+  if (json_) PrintJson({{"file", file_}, {"frames", frames}, {"from_s", from_}, {"step_s", step_}, {"output", out_}});
+  else std::printf("%s: %d frames from %.3f s every %.3f s -> %s\n", file_.c_str(), frames, from_, step_, out_.c_str());
   return kExitOk;
 }
 
@@ -146,8 +150,16 @@ int RenderCommand::RunMode() {
     std::snprintf(name, sizeof name, "frame_%05d.png", i);
     renderer.Render(mode.At(2.0 * 3.14159265358979323846 * i / frames_), o, std::filesystem::path(out_) / name);
   }
-  std::printf("%s: mode %d (%s), %d frames of one cycle, amplitude %g -> %s\n", file_.c_str(), mode_number_,
-              mode.Describe().c_str(), frames_, amplitude_, out_.c_str());
+  if (json_)
+    PrintJson({{"file", file_},
+               {"mode", mode_number_},
+               {"description", mode.Describe()},
+               {"frames", frames_},
+               {"amplitude", amplitude_},
+               {"output", out_}});
+  else
+    std::printf("%s: mode %d (%s), %d frames of one cycle, amplitude %g -> %s\n", file_.c_str(), mode_number_,
+                mode.Describe().c_str(), frames_, amplitude_, out_.c_str());
   return kExitOk;
 }
 

@@ -27,7 +27,7 @@ class RenderCommand {
   double time_ = 0.0, from_ = 0.0, to_ = -1.0, step_ = 0.1;
   double force_scale_ = 0.0, exaggerate_ = 1.0;
   int width_ = 1920, height_ = 1080, antialias_ = 1;
-  bool no_overlay_ = false, forces_ = false;
+  bool no_overlay_ = false, forces_ = false, json_ = false;
 };
 
 }  // namespace flange::cli

@@ -1,6 +1,6 @@
 // flange-scan (also `flange scan`): many runs from one scan file, on this
 // machine's cores or over MPI ranks (docs/commands/scan.md). The scan tool
-// alone links MPI (../shared/DESIGN.md).
+// alone links MPI (docs/design.md).
 #include <signal.h>
 #include <unistd.h>
 
@@ -16,6 +16,7 @@
 #include "flange/scans/case_run.h"
 #include "flange/scans/local_pool.h"
 #include "flange/scans/scan.h"
+#include "parse_error.h"
 #include "scan_mpi.h"
 
 namespace {
@@ -69,7 +70,7 @@ int RunLocally(const flange::cli::ScanRequest& q, int jobs) {
         if (!q.quiet) std::cerr << line << "\n";
       },
       &g_stop);
-  std::cout << scan.Finish() << "\n";
+  std::cout << flange::cli::FinishScan(scan, q.json) << "\n";
   if (const int sig = g_signal.load()) {
     std::cerr << "scan: interrupted by " << strsignal(sig) << "; start it again to run the cases not done\n";
     return 128 + sig;
@@ -89,18 +90,21 @@ int main(int argc, char** argv) {
       "A scan started again in the same folder runs only the cases its journal does not hold.");
   std::string file, folder;
   int jobs = flange::scans::MachineCores();
-  bool quiet = false, dry_run = false;
+  bool quiet = false, dry_run = false, json = false;
   app.add_option("scan", file, "scan file (TOML)")->required()->check(CLI::ExistingFile);
-  app.add_option("-o,--out", folder, "the scan's folder: cases, prepared inputs, journal and summary")->required();
+  app.add_option("-o,--output,--out", folder, "the scan's folder: cases, prepared inputs, journal and summary")
+      ->required();
   app.add_option("-j,--jobs", jobs, "worker processes on this machine (default the cores; not under mpirun)")
       ->check(CLI::Range(1, 4096));
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   app.add_flag("--dry-run", dry_run, "prepare and check, list the cases, run none");
+  app.add_flag("--json", json, "print the closing summary (cases, not completed, the summary's files) as JSON");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "flange scan: " << e.what() << " (see --help)\n";
+    std::cerr << flange::cli::ParseErrorLine("flange scan", app, e, std::vector<std::string>(argv + 1, argv + argc))
+              << "\n";
     return flange::cli::kExitBadInput;
   }
   return flange::cli::Guard([&] {
@@ -110,6 +114,7 @@ int main(int argc, char** argv) {
     q.flange = SiblingFlange();
     q.quiet = quiet;
     q.dry_run = dry_run;
+    q.json = json;
     // relative paths in the scan's --set values are the scan file's
     if (chdir(q.file.parent_path().c_str()) != 0)
       throw std::invalid_argument("cannot enter the scan file's folder " + q.file.parent_path().string());

@@ -10,6 +10,8 @@
 #include <string>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_common.h"
 #include "flange/formats/error.h"
 #include "flange/scans/case_run.h"
@@ -117,11 +119,23 @@ int Coordinate(const ScanRequest& q, int size) {
     pending.clear();
   }
   Dispatch(scan.get(), pending, size - 1, q.quiet);
-  if (scan && !q.dry_run) std::cout << scan->Finish() << "\n";
+  if (scan && !q.dry_run) std::cout << FinishScan(*scan, q.json) << "\n";
   return code;
 }
 
 }  // namespace
+
+std::string FinishScan(scans::Scan& scan, bool json) {
+  const std::string line = scan.Finish();
+  if (!json) return line;
+  nlohmann::json j;
+  j["cases"] = scan.cases().size();
+  j["journaled"] = scan.journaled();
+  j["not_completed"] = scan.failed();
+  j["summary_h5"] = (scan.folder() / "summary.h5").string();
+  j["summary_csv"] = (scan.folder() / "summary.csv").string();
+  return j.dump(2);
+}
 
 bool LaunchedByMpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})

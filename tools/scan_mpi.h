@@ -9,6 +9,10 @@
 #include <filesystem>
 #include <string>
 
+namespace flange::scans {
+class Scan;
+}  // namespace flange::scans
+
 namespace flange::cli {
 
 // Launched by mpirun (or srun): one of OpenMPI's, PMIx's or Slurm's PMI
@@ -18,7 +22,12 @@ bool LaunchedByMpi();
 struct ScanRequest {
   std::filesystem::path file, folder, flange;
   bool quiet = false, dry_run = false;
+  bool json = false;  // the closing summary as JSON
 };
+
+// Writes the scan's summary and gives its closing line (or, with json,
+// the same counts and files as JSON).
+std::string FinishScan(scans::Scan& scan, bool json);
 
 // Runs the scan over the MPI ranks; the exit code of this rank.
 int RunScanMpi(const ScanRequest& request);

@@ -37,7 +37,8 @@ SimplifiedTableCommand::SimplifiedTableCommand(CLI::App& parent) {
   app_->add_option("--corner-radius", g_.gauge_corner_radius_m, "rail's radius at the flange point, for Hertz (m)")
       ->capture_default_str()
       ->check(Within(0.001, 10.0));
-  app_->add_option("-o,--out", out_, "output HDF5 file (contact-table format)")->required();
+  app_->add_option("-o,--output,--out", out_, "output HDF5 file (contact-table format)")->required();
+  app_->add_flag("--json", json_, "print the summary as JSON");
 }
 
 int SimplifiedTableCommand::Run() {
@@ -51,6 +52,15 @@ int SimplifiedTableCommand::Run() {
   t.created_by = std::string("flange ") + FLANGE_VERSION + " simplified-table";
   WriteContactTable(out_, t);
   const double beta0 = t.side[0].tread.field[kAngle][t.side[0].dy_m.size() / 2];
+  if (json_) {
+    PrintJson({{"lambda", g_.lambda},
+               {"epsilon", g_.epsilon},
+               {"beta0_rad", beta0},
+               {"flange_clearance_m", g_.flange_clearance_m},
+               {"flange_angle_rad", g_.flange_angle_rad},
+               {"output", out_}});
+    return kExitOk;
+  }
   std::cout << "simplified contact geometry: lambda " << Fmt(g_.lambda, 4) << ", epsilon " << Fmt(g_.epsilon, 4)
             << ", beta0 " << Fmt(beta0 / kDeg, 3) << " deg, two-point contact at y* = " << Fmt(y_star_mm_, 3)
             << " mm, flange angle " << Fmt(flange_deg_, 2) << " deg\n  -> " << out_ << "\n";

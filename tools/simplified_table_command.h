@@ -19,6 +19,7 @@ class SimplifiedTableCommand {
   contact::SimplifiedGeometry g_;
   double beta0_deg_ = -1.0, flange_deg_ = 70.0, y_star_mm_ = 6.5, y_r_mm_ = 35.0, z_r_mm_ = -12.0;
   std::string out_;
+  bool json_{false};
 };
 
 }  // namespace flange::cli

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <iostream>
+#include <variant>
 
 #include "cli_common.h"
+#include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
 #include "flange/tracks/geometry.h"
 #include "flange/tracks/layout_file.h"
@@ -35,8 +37,9 @@ TrackCommand::TrackCommand(CLI::App& parent) {
   app_->add_option("--measured", measured_,
                    "measured track geometry (§1.4.1.3.3, tab-separated N0 X Y Z Mark TW DZ Side)");
   app_->add_option("--gauge", gauge_, "standard track width for --measured (m)")
+      ->transform(LengthIn("m"))
       ->capture_default_str()
-      ->check(Within(0.5, 3.0));
+      ->check(LengthWithin(0.5, 3.0, "m"));
   app_->add_option("--step", step_, "output step along the track (m)")
       ->capture_default_str()
       ->check(Within(0.001, 100.0));
@@ -44,9 +47,32 @@ TrackCommand::TrackCommand(CLI::App& parent) {
       ->capture_default_str()
       ->check(Within(0.5, 3.0));
   app_->add_option("--name", name_, "track name");
-  app_->add_option("-o,--out", out_, "output HDF5 file")->required();
+  app_->add_option("-o,--output,--out", out_, "output HDF5 file")->required();
   app_->add_flag("--json", json_, "print the summary as JSON");
 }
+
+namespace {
+
+// A linear cant ramp without smoothing steps the cant rate at both of its
+// ends: the bodies' roll rate and the dampers' forces step there (legal,
+// as specified, but read as a fault by most and seen by P_CT and P_DE).
+void WarnUnsmoothedCant(const tracks::TrackLayout& layout, const std::string& where) {
+  int n = 0;
+  for (const tracks::HorizontalSection& h : layout.horizontal) {
+    ++n;
+    const auto* c = std::get_if<tracks::CurveSection>(&h);
+    if (!c || c->cant == 0.0 || c->smoothing > 0.0 || (c->entry <= 0.0 && c->exit <= 0.0)) continue;
+    const double ramp = c->entry > 0.0 ? c->entry : c->exit;
+    std::cerr << "flange: warning: " << where << ": section " << n << " (curve R " << Fmt(c->radius, 0) << " m, cant "
+              << Fmt(c->cant * 1e3, 0) << " mm): its cant ramps have no smoothing, so the cant rate steps at each "
+              << "ramp end (by " << FormatNumber(c->cant / layout.rail_distance / ramp) << " rad per m run, "
+              << FormatNumber(c->cant / layout.rail_distance / ramp * 100.0 / 3.6)
+              << " rad/s at 100 km/h) and the bodies' roll rate and damper forces step with it; smoothing= rounds "
+                 "the kinks (docs/commands/track.md)\n";
+  }
+}
+
+}  // namespace
 
 int TrackCommand::Run() {
   tracks::TrackLayout layout;
@@ -77,6 +103,7 @@ int TrackCommand::Run() {
   }
   if (!name_.empty()) layout.name = name_;
   const tracks::TrackGeometry g = tracks::BuildTrack(layout);
+  WarnUnsmoothedCant(layout, layout_.empty() ? "<command line>" : layout_);
   TrackFileData f;
   f.name = g.name;
   f.rail_distance_m = g.rail_distance;

@@ -1,5 +1,6 @@
 #include "flange/formats/atomic_file.h"
 
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -57,6 +58,19 @@ std::string ReadTextFile(const fs::path& file) {
 }  // namespace flange
 
 namespace flange {
+
+std::string WhyCannotCreate(const fs::path& target) {
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "its folder " + dir.string() + " does not exist";
+  struct statvfs v {};
+  if (::statvfs(dir.c_str(), &v) == 0) {
+    if (v.f_flag & ST_RDONLY) return "the file system of " + dir.string() + " is read-only";
+    if (v.f_blocks > 0 && v.f_bavail == 0) return "no space left on the device of " + dir.string();
+  }
+  if (::access(dir.c_str(), W_OK) != 0) return "no permission to write in " + dir.string();
+  return "";
+}
 
 void CheckOutputPaths(const std::vector<fs::path>& outputs, const std::vector<fs::path>& inputs) {
   auto same = [](const fs::path& a, const fs::path& b) {

@@ -1,5 +1,6 @@
 #include "flange/formats/profile_dataset.h"
 
+#include <cmath>
 #include <vector>
 
 #include "flange/formats/error.h"
@@ -25,9 +26,19 @@ ProfileData ReadProfileDataset(const h5::Reader& r, const std::string& file, con
   ProfileData p;
   p.kind = kind;
   p.name = r.ReadStringAttribute(path, "name");
+  // at least two points, finite, y increasing: the figures and the run
+  // interpolate the profile (an empty one crashed flange run)
+  if (d.shape[0] < 2)
+    throw InputError(file, "dataset " + path,
+                     "has " + std::to_string(d.shape[0]) + " points (expected at least 2, y increasing)");
   for (std::size_t i = 0; i < d.shape[0]; ++i) {
-    p.y_mm.push_back(d.values[2 * i]);
-    p.z_mm.push_back(d.values[2 * i + 1]);
+    const double y = d.values[2 * i], z = d.values[2 * i + 1];
+    if (!std::isfinite(y) || !std::isfinite(z))
+      throw InputError(file, "dataset " + path, "point " + std::to_string(i + 1) + " is not finite");
+    if (i > 0 && !(y > p.y_mm.back()))
+      throw InputError(file, "dataset " + path, "y does not increase at point " + std::to_string(i + 1));
+    p.y_mm.push_back(y);
+    p.z_mm.push_back(z);
   }
   return p;
 }

@@ -64,8 +64,24 @@ std::string Table::Where(const std::string& key) const {
   return table_ ? LineOf(*table_) : std::string();
 }
 
+namespace {
+// a key without a line in its file came from the command line (--set)
+bool FromCommandLine(const toml::table* table, const std::string& key) {
+  if (!table || key.empty()) return false;
+  const toml::node* n = table->get(key);
+  return n && LineOf(*n).empty();
+}
+}  // namespace
+
 void Table::Fail(const std::string& key, const std::string& message) const {
+  if (FromCommandLine(table_, key)) throw InputError("<command line>", "--set " + Name(key), message);
   throw InputError(file_, Where(key), message);
+}
+
+std::string Table::Place(const std::string& key) const {
+  if (FromCommandLine(table_, key)) return "<command line>: --set " + Name(key);
+  const std::string w = Where(key);
+  return w.empty() ? file_ : file_ + ": " + w;
 }
 
 std::string Table::Expected(const std::string& key, const std::string& what) const {
@@ -256,9 +272,12 @@ void Table::Done() const {
     std::string known;
     for (const std::string& u : used_) known += (known.empty() ? "" : ", ") + u;
     const bool section = name_.empty() && (v.is_table() || v.is_array_of_tables());
-    throw InputError(file_, LineOf(v),
-                     (section ? "unknown section [" + key + "]" : "unknown key " + Name(key)) +
-                         (known.empty() ? std::string() : " (known: " + known + ")"));
+    const std::string near = ClosestWord(key, std::vector<std::string>(used_.begin(), used_.end()));
+    const std::string hint = near.empty() ? std::string() : "; did you mean " + Name(near) + "?";
+    const std::string what = (section ? "unknown section [" + key + "]" : "unknown key " + Name(key)) + hint +
+                             (known.empty() ? std::string() : " (known: " + known + ")");
+    if (FromCommandLine(table_, key)) throw InputError("<command line>", "--set " + Name(key), what);
+    throw InputError(file_, LineOf(v), what);
   }
 }
 

@@ -2,6 +2,8 @@
 // the continuous comfort Cc(t) of each axis with the class limits of
 // Table 1.8, P_DE(t), and the 1 s means of P_CT.
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "figure_common.h"
@@ -10,6 +12,12 @@
 #include "flange/renders/figures.h"
 
 namespace flange::renders {
+
+namespace {
+// the class lines' colours (the figure palette's sky blue, amber and pink):
+// apart from each other and from the Cc curves' first three
+constexpr int kClassColour[3] = {4, 5, 3};
+}  // namespace
 
 std::string ComfortFigure(const FigureJob& j) {
   const h5::Reader in(j.file, "comfort", 1);
@@ -34,7 +42,7 @@ std::string ComfortFigure(const FigureJob& j) {
     for (int c = 0; c < 3; ++c) {
       Series limit{names[c], {t0, t1}, {0.2 + 0.1 * c, 0.2 + 0.1 * c}};
       limit.dashed = true;
-      limit.colour = 7;
+      limit.colour = kClassColour[c];
       cc.series.push_back(limit);
     }
     panels.push_back(cc);
@@ -61,6 +69,17 @@ std::string ComfortFigure(const FigureJob& j) {
     panels.push_back(pct);
   }
   if (panels.empty()) throw InputError(j.file, "", "no comfort time series (Cc, P_DE or P_CT) in the file");
+  // one time axis for every panel: the span of all their series
+  double from = std::numeric_limits<double>::infinity(), to = -from;
+  for (const Panel& p : panels)
+    for (const Series& s : p.series)
+      for (double t : s.x)
+        if (std::isfinite(t)) from = std::min(from, t), to = std::max(to, t);
+  for (Panel& p : panels) {
+    p.x_from = from, p.x_to = to;
+    for (Series& s : p.series)
+      if (s.dashed) s.x = {from, to};  // the class lines across the whole axis
+  }
   FigureOptions o;
   o.width = j.width;
   o.height = std::max(j.height, 350 * static_cast<int>(panels.size()));

@@ -170,6 +170,10 @@ std::string ContactFigure(const FigureJob& j) {
   return Line("%s: %s -> %s\n", j.file.c_str(), title, j.out.c_str());
 }
 
+namespace {
+constexpr double kInsideEdge = 0.85;  // the zone markers' grid: this fraction of the ellipse
+}  // namespace
+
 PatchPanels DrawPatch(const runtime::PatchInput& p, const runtime::PatchTraction& field) {
   Series ellipse{"patch edge", {}, {}}, stick{"adhesion", {}, {}}, slip{"slip", {}, {}};
   Series traction{"traction on the wheel", {}, {}};
@@ -187,10 +191,25 @@ PatchPanels DrawPatch(const runtime::PatchInput& p, const runtime::PatchTraction
   for (std::size_t i = 0; i < field.x.size(); ++i) pmax = std::max(pmax, std::hypot(field.px[i], field.py[i]));
   // arrows on every third strip and fourth element, the largest traction a third of b long
   const double arrow_scale = pmax > 0.0 ? 1e3 * p.b / 3.0 / pmax : 0.0;
+  // the zones on an even grid inside the ellipse, shrunk by 15 % so that
+  // each marker lies inside the edge (FASTSIM's own elements crowd at the
+  // edge, where a strip is short): each grid point shows the zone of the
+  // nearest element
+  const int columns = 33, rows = std::max(5, static_cast<int>(std::lround(columns * p.b / p.a)) | 1);
+  for (int r = 0; r < rows && !field.x.empty(); ++r)
+    for (int c = 0; c < columns; ++c) {
+      const double u = -1.0 + 2.0 * (c + 0.5) / columns, v = -1.0 + 2.0 * (r + 0.5) / rows;
+      if (u * u + v * v > kInsideEdge * kInsideEdge) continue;
+      const double x = u * p.a, y = v * p.b;
+      std::size_t nearest = 0;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < field.x.size(); ++i)
+        if (const double d = std::hypot(field.x[i] - x, field.y[i] - y); d < best) best = d, nearest = i;
+      Series& zone = field.slip[nearest] ? slip : stick;
+      zone.x.push_back(1e3 * x);
+      zone.y.push_back(1e3 * y);
+    }
   for (std::size_t i = 0; i < field.x.size(); ++i) {
-    Series& zone = field.slip[i] ? slip : stick;
-    zone.x.push_back(1e3 * field.x[i]);
-    zone.y.push_back(1e3 * field.y[i]);
     const std::size_t strip = i / static_cast<std::size_t>(field.elements),
                       element = i % static_cast<std::size_t>(field.elements);
     if (strip % 3 == 1 && element % 4 == 2)

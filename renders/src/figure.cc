@@ -69,13 +69,41 @@ std::string Superscript(int e) {
   return out;
 }
 
-std::string Scaled(const std::string& label, int e) {
+}  // namespace
+
+namespace {
+// The unit with an SI prefix for 10^e ("m", -3: "mm"; "N", 3: "kN"), or ""
+// where none fits (a unit whose first factor has a power, a dimensionless
+// value, an exponent without a prefix).
+std::string Prefixed(const std::string& unit, int e) {
+  static const std::pair<int, const char*> kPrefixes[] = {{-9, "n"}, {-6, "µ"}, {-3, "m"},
+                                                          {3, "k"},  {6, "M"},  {9, "G"}};
+  // the first factor, a base unit standing alone (a prefix on m^2 would square)
+  static const char* kBases[] = {"m", "N", "Pa", "W", "J", "s", "rad", "Hz"};
+  const std::size_t end = unit.find_first_of(" /^²³·");
+  const std::string first = unit.substr(0, end);
+  if (end != std::string::npos && unit[end] != ' ' && unit[end] != '/') return "";
+  if (std::find(std::begin(kBases), std::end(kBases), first) == std::end(kBases)) return "";
+  for (const auto& [exponent, prefix] : kPrefixes)
+    if (exponent == e) return prefix + unit;
+  return "";
+}
+}  // namespace
+
+std::string ScaledLabel(const std::string& label, int e) {
   if (e == 0) return label;
-  const std::string factor = "×10" + Superscript(e);
   const std::size_t open = label.rfind('(');
+  const std::size_t close = label.rfind(')');
+  if (open != std::string::npos && close != std::string::npos && close > open) {
+    const std::string unit = label.substr(open + 1, close - open - 1);
+    if (const std::string p = Prefixed(unit, e); !p.empty()) return label.substr(0, open + 1) + p + label.substr(close);
+  }
+  const std::string factor = "×10" + Superscript(e);
   if (open == std::string::npos) return label + " (" + factor + ")";
   return label.substr(0, open + 1) + factor + " " + label.substr(open + 1);
 }
+
+namespace {
 
 void Text(cairo_t* cr, double x, double y, const std::string& s, double ax, double ay, double angle = 0.0) {
   cairo_text_extents_t e;
@@ -98,6 +126,8 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
       ry.Add(p.log_y ? std::log10(s.y[i]) : s.y[i]);
     }
   if (!rx.valid() || !ry.valid()) throw std::invalid_argument("figure: a panel has no finite data");
+  const bool fixed_x = std::isfinite(p.x_from) && std::isfinite(p.x_to) && p.x_to > p.x_from && !p.log_x;
+  if (fixed_x) rx.lo = p.x_from, rx.hi = p.x_to;
   auto widen = [](Range& r) {
     if (r.hi - r.lo < 1e-12 * std::max(1.0, std::abs(r.hi))) {
       const double d = std::max(1e-12, 0.05 * std::abs(r.hi));
@@ -110,6 +140,12 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   const double pad = 0.05 * (ry.hi - ry.lo);
   ry.lo -= pad;
   ry.hi += pad;
+  // markers at the ends of the data are drawn whole, not clipped by the frame
+  if (!fixed_x && std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return s.markers > 0.0; })) {
+    const double xpad = 0.03 * (rx.hi - rx.lo);
+    rx.lo -= xpad;
+    rx.hi += xpad;
+  }
   // plot area inside the panel: room for tick labels and axis labels
   const double left = x0 + 5.5 * font, right = x0 + w - 1.5 * font, top = y0 + 1.0 * font, bottom = y0 + h - 3.5 * font;
   if (p.equal_aspect) {
@@ -129,6 +165,79 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   auto py = [&](double v) { return bottom - (v - ry.lo) / (ry.hi - ry.lo) * (bottom - top); };
   cairo_set_font_size(cr, font);
   cairo_set_line_width(cr, std::max(1.0, font / 14.0));
+  // a y label longer than the axis puts its name in a box at the plot's
+  // top left (its units stay on the axis)
+  bool name_in_box = false;
+  {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, p.y_label.c_str(), &e);
+    name_in_box = e.x_advance > 0.95 * (bottom - top) && p.y_label.rfind(" (") != std::string::npos &&
+                  !p.y_label.empty() && p.y_label.back() == ')';
+  }
+  // legend, when there is more than one curve (a curve without a label,
+  // e.g. the markers on a line, has no entry), in the corner of the plot
+  // area that covers the fewest data (top right when they tie)
+  std::vector<std::size_t> entries;
+  for (std::size_t k = 0; k < p.series.size(); ++k)
+    if (!p.series[k].label.empty()) entries.push_back(k);
+  const bool legend = p.series.size() > 1 && !entries.empty();
+  double lx = 0.0, ly = 0.0, bw = 0.0, bh = 0.0;
+  const double line = 1.4 * font;
+  if (legend) {
+    double wmax = 0.0;
+    for (const Series& s : p.series) {
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, s.label.c_str(), &e);
+      wmax = std::max(wmax, e.x_advance);
+    }
+    bw = wmax + 3.5 * font;
+    bh = line * static_cast<double>(entries.size()) + 0.6 * font;
+    // points of the curves under a box (along each segment every half font
+    // height, and with a margin round the box, so a line crossing it counts)
+    auto covered = [&](double bx, double by) {
+      const double m = 0.5 * font, x0b = bx - m, x1b = bx + bw + m, y0b = by - m, y1b = by + bh + m;
+      auto inside = [&](double qx, double qy) { return qx >= x0b && qx <= x1b && qy >= y0b && qy <= y1b; };
+      int n = 0;
+      for (const Series& c : p.series) {
+        double last_x = NAN, last_y = NAN;
+        for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
+          if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i]) || (p.log_x && !(c.x[i] > 0.0)) ||
+              (p.log_y && !(c.y[i] > 0.0))) {
+            last_x = NAN;
+            continue;
+          }
+          const double X = px(p.log_x ? std::log10(c.x[i]) : c.x[i]), Y = py(p.log_y ? std::log10(c.y[i]) : c.y[i]);
+          if (inside(X, Y)) ++n;
+          if (std::isfinite(last_x) && c.markers <= 0.0) {
+            const int steps = std::min(200, static_cast<int>(std::hypot(X - last_x, Y - last_y) / (0.5 * font)));
+            for (int k = 1; k < steps; ++k) {
+              const double f = static_cast<double>(k) / steps;
+              if (inside(last_x + f * (X - last_x), last_y + f * (Y - last_y))) ++n;
+            }
+          }
+          last_x = X, last_y = Y;
+        }
+      }
+      return n;
+    };
+    const double margin = 0.5 * font;
+    const std::pair<double, double> corners[] = {{right - bw - margin, top + margin},
+                                                 {left + margin, top + margin},
+                                                 {right - bw - margin, bottom - bh - margin},
+                                                 {left + margin, bottom - bh - margin}};
+    lx = corners[0].first, ly = corners[0].second;
+    int fewest = covered(lx, ly);
+    for (std::size_t c = 1; c < 4 && fewest > 0; ++c) {
+      if (c == 1 && name_in_box) continue;  // the top left holds the axis's name
+      if (const int n = covered(corners[c].first, corners[c].second); n < fewest)
+        fewest = n, lx = corners[c].first, ly = corners[c].second;
+    }
+    // every corner covers data: room above the data for the legend, top right
+    if (fewest > 0 && !p.log_y) {
+      ry.hi += (ry.hi - ry.lo) * (bh + 2.0 * margin) / std::max(font, bottom - top - bh - 2.0 * margin);
+      lx = corners[0].first, ly = corners[0].second;
+    }
+  }
   // grid and ticks
   // logarithmic axes tick whole decades
   auto ticks = [](const Range& r, bool log, int target) {
@@ -150,6 +259,19 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     cairo_line_to(cr, right, py(t));
   }
   cairo_stroke(cr);
+  if (!p.x_marks.empty()) {
+    const double dash[2] = {0.4 * font, 0.3 * font};
+    cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+    cairo_set_dash(cr, dash, 2, 0.0);
+    for (double m : p.x_marks) {
+      const double v = p.log_x ? (m > 0.0 ? std::log10(m) : NAN) : m;
+      if (!(v >= rx.lo && v <= rx.hi)) continue;
+      cairo_move_to(cr, px(v), top);
+      cairo_line_to(cr, px(v), bottom);
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
   cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
   const int ex = p.log_x ? 0 : Exponent(xt), ey = p.log_y ? 0 : Exponent(yt);
   const double sx = std::pow(10.0, -ex), sy = std::pow(10.0, -ey);
@@ -157,8 +279,13 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     Text(cr, px(t), bottom + 0.4 * font, p.log_x ? DecadeLabel(t) : Label(t * sx, xstep * sx), 0.5, 1.0);
   for (double t : yt)
     Text(cr, left - 0.4 * font, py(t), p.log_y ? DecadeLabel(t) : Label(t * sy, ystep * sy), 1.0, 0.5);
-  Text(cr, 0.5 * (left + right), bottom + 2.0 * font, Scaled(p.x_label, ex), 0.5, 1.0);
-  Text(cr, x0 + 1.0 * font, 0.5 * (top + bottom), Scaled(p.y_label, ey), 0.5, 1.0, -M_PI / 2.0);
+  Text(cr, 0.5 * (left + right), bottom + 2.0 * font, ScaledLabel(p.x_label, ex), 0.5, 1.0);
+  std::string y_label = ScaledLabel(p.y_label, ey), y_name;
+  if (const std::size_t open = y_label.rfind(" ("); name_in_box && open != std::string::npos) {
+    y_name = y_label.substr(0, open);
+    y_label = y_label.substr(open + 1);
+  }
+  Text(cr, x0 + 1.0 * font, 0.5 * (top + bottom), y_label, 0.5, 1.0, -M_PI / 2.0);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_stroke(cr);
   // curves, clipped to the plot area
@@ -197,21 +324,16 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   }
   cairo_set_dash(cr, nullptr, 0, 0.0);
   cairo_restore(cr);
-  // legend, top right, when there is more than one curve (a curve without
-  // a label, e.g. the markers on a line, has no entry)
-  std::vector<std::size_t> entries;
-  for (std::size_t k = 0; k < p.series.size(); ++k)
-    if (!p.series[k].label.empty()) entries.push_back(k);
-  if (p.series.size() > 1 && !entries.empty()) {
-    double wmax = 0.0;
-    for (const Series& s : p.series) {
-      cairo_text_extents_t e;
-      cairo_text_extents(cr, s.label.c_str(), &e);
-      wmax = std::max(wmax, e.x_advance);
-    }
-    const double line = 1.4 * font, bw = wmax + 3.5 * font,
-                 bh = line * static_cast<double>(entries.size()) + 0.6 * font;
-    const double lx = right - bw - 0.5 * font, ly = top + 0.5 * font;
+  if (!y_name.empty()) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, y_name.c_str(), &e);
+    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+    cairo_rectangle(cr, left + 0.5 * font, top + 0.5 * font, e.x_advance + 1.0 * font, 1.6 * font);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+    Text(cr, left + 1.0 * font, top + 1.3 * font, y_name, 0.0, 0.5);
+  }
+  if (legend) {
     cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
     cairo_rectangle(cr, lx, ly, bw, bh);
     cairo_fill_preserve(cr);
@@ -311,9 +433,13 @@ void WriteFigure(const std::filesystem::path& file, const FigureOptions& o, cons
     y += (line == 0 ? 1.6 : 1.35) * font;
   }
   if (y > 0.0) y += 0.6 * font;
-  const double h = (o.height - y) / static_cast<double>(panels.size());
+  auto share = [](const Panel& p) { return std::isfinite(p.height) && p.height > 0.0 ? p.height : 1.0; };
+  double shares = 0.0;
+  for (const Panel& p : panels) shares += share(p);
   try {
     for (const Panel& p : panels) {
+      const double h = (o.height - y) / shares * share(p);
+      shares -= share(p);
       DrawPanel(cr, p, 0.0, y, o.width, h, font);
       y += h;
     }

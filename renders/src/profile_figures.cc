@@ -46,6 +46,7 @@ std::string PairFigure(const FigureJob& j) {
   points.x_label = "y (mm, rail profile frame, left rail)";
   points.y_label = "z (mm)";
   points.equal_aspect = true;
+  points.height = 2.0;  // drawn to scale: the section is wide, so it gets the room of two panels
   const std::vector<double> yr = mm("/left/y_rail"), zr = mm("/left/z_rail"), yw = mm("/left/y_wheel"),
                             zw = mm("/left/z_wheel");
   std::size_t centre = 0;
@@ -104,7 +105,7 @@ std::string PairFigure(const FigureJob& j) {
   e_lin.dashed = true;
   e_panel.series = {{"E(y)", y, mm("/e")}, e_lin};
   conicity.x_label = "amplitude (mm)";
-  conicity.y_label = "equivalent conicity (EN 15302)";
+  conicity.y_label = "EN 15302 equivalent conicity";
   const std::vector<double> amplitude = scaled("/conicity/amplitude", 1e3, 0);
   conicity.series = {
       {"tan gamma_e", amplitude, in.ReadVector("/conicity/tan_gamma_e", amplitude.size(), amplitude.size())}};

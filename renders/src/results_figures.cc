@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "figure_common.h"
@@ -23,6 +24,7 @@
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
 #include "flange/renders/figure.h"
+#include "variable_caption.h"
 
 namespace flange::renders {
 
@@ -61,13 +63,35 @@ std::string ResultsFigure(const FigureJob& j) {
       by_units[d.units] = p;
     }
     Panel& p = by_units[d.units];
-    p.series.push_back({v.substr(1), x.values, d.values});
+    p.series.push_back({VariableCaption(v), x.values, d.values});
     // one curve: its name on the axis; several: their units (the legend names them)
-    p.y_label = p.series.size() == 1 ? Axis(v.substr(1), d.units) : "(" + d.units + ")";
+    p.y_label = p.series.size() == 1 ? Axis(VariableCaption(v), d.units) : "(" + d.units + ")";
   }
   if (units.empty()) throw std::invalid_argument("--var: no variable given");
+  // a mark where each body passes each ramp end: the steps come from there
+  // (a body's frame follows the track's cant where the body is)
+  std::vector<double> marks;
+  if (!j.ramp_track.empty()) {
+    if (j.vs != "distance") throw std::invalid_argument("--mark-ramps marks distances: give --vs distance");
+    const TrackFileData t = ReadTrackFile(j.ramp_track);
+    const std::vector<double> ends = CantRampEnds(t.s, t.cant_left, t.cant_right);
+    if (!in.HasAttribute("/", "track_start_m"))
+      throw InputError(j.file, "attribute track_start_m", "missing (results of an older flange: run again)");
+    const double start = in.ReadNumberAttribute("/", "track_start_m");
+    std::set<std::string> bodies;
+    for (const std::string& d : in.DatasetPaths())
+      if (d.rfind("/bodies/", 0) == 0) bodies.insert(d.substr(0, d.find('/', 8)));
+    for (const std::string& b : bodies) {
+      if (!in.HasAttribute(b, "position_x_m")) continue;
+      const double x_b = in.ReadNumberAttribute(b, "position_x_m");
+      for (double e : ends) marks.push_back(e - start - x_b);
+    }
+  }
   std::vector<Panel> panels;
-  for (const std::string& u : units) panels.push_back(by_units[u]);
+  for (const std::string& u : units) {
+    panels.push_back(by_units[u]);
+    panels.back().x_marks = marks;
+  }
   FigureOptions o;
   o.width = j.width;
   o.height = j.height;

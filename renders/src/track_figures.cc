@@ -33,12 +33,17 @@ std::string TrackFigure(const FigureJob& j) {
   plan.y_label = "y (m)";
   plan.series.push_back({"centre line", t.x, t.y});
   curv.x_label = "distance s (m)";
-  curv.y_label = "curvature (1/m, + left)";
-  curv.series.push_back({"curvature", t.s, t.curvature});
+  // curvature in 1/km (1000 / R), cant in mm: the numbers engineers quote
+  auto times = [](std::vector<double> v, double f) {
+    for (double& x : v) x *= f;
+    return v;
+  };
+  curv.y_label = "curvature, + left (1/km)";
+  curv.series.push_back({"curvature", t.s, times(t.curvature, 1e3)});
   cant.x_label = "distance s (m)";
-  cant.y_label = "rail height from cant (m)";
-  cant.series.push_back({"left rail", t.s, t.cant_left});
-  cant.series.push_back({"right rail", t.s, t.cant_right});
+  cant.y_label = "rail height from cant (mm)";
+  cant.series.push_back({"left rail", t.s, times(t.cant_left, 1e3)});
+  cant.series.push_back({"right rail", t.s, times(t.cant_right, 1e3)});
   FigureOptions o;
   o.width = j.width;
   o.height = std::max(j.height, 900);

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "flange/formats/error.h"
+#include "parse_error.h"
 #include "run_app.h"
 
 int main(int argc, char** argv) {
@@ -14,7 +15,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "flange-run: " << e.what() << " (see --help)\n";
+    std::cerr << flange::cli::ParseErrorLine("flange-run", app, e, std::vector<std::string>(argv + 1, argv + argc))
+              << "\n";
     return 2;
   }
   try {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flange/runtime/run_summary.h"
+#include "flange/runtime/scenario.h"
 #include "flange/runtime/simulation_loop.h"
 #include "flange/runtime/start_forces.h"
 
@@ -17,7 +18,10 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool quiet = false;
   bool forces_at_start = false;  // print the force elements at t = 0 and stop (no -o needed)
-  bool json = false;             // with forces_at_start: as JSON
+  bool json = false;             // the summary (or the start forces) as JSON
+  // shorthands of --set run.speed / run.speed_kmh / run.duration, as modes
+  // and critical-speed spell them (0: the scenario's own)
+  double speed = 0, speed_kmh = 0, duration = 0;
 };
 void AddRunOptions(CLI::App& app, RunOptions* o);
 
@@ -27,12 +31,19 @@ void AddRunOptions(CLI::App& app, RunOptions* o);
 // incomplete). Throws InputError for bad input (exit 2 for the callers).
 int RunFromCommandLine(const RunOptions& o);
 
+// Prints the scenario's warnings (likely unit mistakes), one line each,
+// "flange: warning: <place>: <what>", on stderr.
+void PrintScenarioWarnings(const Scenario& s);
+
 // The start-force check (start_forces.h) as a table, or as JSON.
 std::string FormatStartForces(const std::string& scenario, const std::string& vehicle, const StartForces& f);
 std::string StartForcesJson(const std::string& scenario, const std::string& vehicle, const StartForces& f);
 
-// Two summary lines (status, real-time factor, solver counts, peak values).
+// Two summary lines (status, real-time factor, solver counts, peak values
+// with the body or wheel where each occurred, the speed in m/s and km/h).
 std::string FormatRunSummary(const std::string& scenario, const RunSummary& r, const std::string& results);
+// The same as JSON (SI units, names ending in their unit).
+std::string RunSummaryJson(const std::string& scenario, const RunSummary& r, const std::string& results);
 // "t 5.20 / 20.00 s, s 260.0 m, v 50.00 m/s, 9.8x real time"
 std::string FormatRunProgress(const RunProgress& p);
 // That line on stderr, rewritten in place about twice a second, when stderr

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include <stdexcept>
@@ -26,6 +27,7 @@ struct Integrator::Impl {
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
   bool explicit_rk = false;  // ERKStep instead of CVODE
+  long max_steps = 0;        // between outputs (IntegratorOptions::max_steps)
   std::size_t n = 0;
   RhsFunction rhs;
   JacobianFunction jacobian;
@@ -100,6 +102,15 @@ void Check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed (flag " + std::to_string(flag) + ")");
 }
 
+// steps per solver call; the mean step of a call's steps below which the
+// step counts as collapsed (1e-9 s: a wheelset at 50 m/s moving 50 nm a step)
+constexpr long kStepChunk = 2000;
+constexpr double kCollapsedStep = 1e-9;
+
+// the solvers' messages stay off stderr: a chunk's end is no error, and a
+// real failure comes back as a flag that Advance names in one line
+void QuietSolver(int, const char*, const char*, char*, void*) {}
+
 }  // namespace
 
 void UseMechanicalLayout(IntegratorOptions* o, std::vector<int> velocity_of, double atol_rate) {
@@ -112,6 +123,7 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.n = n;
+  m.max_steps = o.max_steps;
   m.rhs = std::move(rhs);
   Check(SUNContext_Create(nullptr, &m.ctx), "context");
   m.y = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
@@ -122,9 +134,10 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
     m.mem = ERKStepCreate(CvodeRhs, t0, m.y, m.ctx);
     if (!m.mem) throw std::runtime_error("ERKStep: create failed");
     Check(ERKStepSetUserData(m.mem, &m), "user data");
+    Check(ERKStepSetErrHandlerFn(m.mem, QuietSolver, nullptr), "error handler");
     if (PerStateTolerances(o, &m)) Check(ERKStepSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
     else Check(ERKStepSStolerances(m.mem, o.rtol, o.atol), "tolerances");
-    Check(ERKStepSetMaxNumSteps(m.mem, o.max_steps), "max steps");
+    Check(ERKStepSetMaxNumSteps(m.mem, kStepChunk), "max steps");
     if (o.max_step > 0.0) Check(ERKStepSetMaxStep(m.mem, o.max_step), "max step");
     return;
   }
@@ -132,9 +145,10 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
   if (!m.mem) throw std::runtime_error("CVODE: create failed");
   Check(CVodeInit(m.mem, CvodeRhs, t0, m.y), "init");
   Check(CVodeSetUserData(m.mem, &m), "user data");
+  Check(CVodeSetErrHandlerFn(m.mem, QuietSolver, nullptr), "error handler");
   if (PerStateTolerances(o, &m)) Check(CVodeSVtolerances(m.mem, o.rtol, m.atol), "tolerances");
   else Check(CVodeSStolerances(m.mem, o.rtol, o.atol), "tolerances");
-  Check(CVodeSetMaxNumSteps(m.mem, o.max_steps), "max steps");
+  Check(CVodeSetMaxNumSteps(m.mem, kStepChunk), "max steps");
   if (o.max_order > 0) Check(CVodeSetMaxOrd(m.mem, o.max_order), "max order");
   if (o.max_step > 0.0) Check(CVodeSetMaxStep(m.mem, o.max_step), "max step");
   // the Newton matrix: dense, banded or block-diagonal
@@ -176,8 +190,32 @@ Integrator::~Integrator() = default;
 bool Integrator::Advance(double t_out, double* x) {
   double t = 0.0;
   const bool rk = impl_->explicit_rk;
-  const int flag = rk ? ERKStepEvolve(impl_->mem, t_out, impl_->y, &t, ARK_NORMAL)
-                      : CVode(impl_->mem, t_out, impl_->y, &t, CV_NORMAL);
+  // the steps in chunks of kStepChunk (the solvers' own limit per call, so
+  // that they return and the loop goes on where they stopped): a chunk whose
+  // mean step is below kCollapsedStep ends the run with one line instead of
+  // crawling on for the rest of max_steps (a body of a milligram did)
+  int flag = 0;
+  for (long taken = 0;;) {
+    double t_before = 0.0;
+    if (rk) ERKStepGetCurrentTime(impl_->mem, &t_before);
+    else CVodeGetCurrentTime(impl_->mem, &t_before);
+    flag = rk ? ERKStepEvolve(impl_->mem, t_out, impl_->y, &t, ARK_NORMAL)
+              : CVode(impl_->mem, t_out, impl_->y, &t, CV_NORMAL);
+    if (flag != (rk ? ARK_TOO_MUCH_WORK : CV_TOO_MUCH_WORK)) break;
+    taken += kStepChunk;
+    const double mean = (t - t_before) / static_cast<double>(kStepChunk);
+    if (mean < kCollapsedStep) {
+      for (std::size_t i = 0; i < impl_->n; ++i) x[i] = N_VGetArrayPointer(impl_->y)[i];
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "the solver's step collapsed at t = %.6g s: %ld steps of %.3g s on average (below %.0e s); a "
+                    "body too light or an element too stiff for the run? (check the masses, inertias and stiffnesses)",
+                    t, kStepChunk, mean, kCollapsedStep);
+      error_ = buf;
+      return false;
+    }
+    if (taken >= impl_->max_steps) break;
+  }
   for (std::size_t i = 0; i < impl_->n; ++i) x[i] = N_VGetArrayPointer(impl_->y)[i];
   if (flag < 0) {
     char* name = rk ? ERKStepGetReturnFlagName(flag) : CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS

@@ -10,7 +10,7 @@ using Vec3 = Eigen::Vector3d;
 VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
   // Iwnicki (ed.), "Manchester Benchmarks for Rail Vehicle Simulation", VSD 30
   // (1998) 295-313: masses, inertias, geometry and suspension per
-  // ../shared/reference-data/vehicles/manchester-vehicle1.md
+  // runtime/vehicles/sources/manchester-vehicle1.md
   VehicleModel m;
   m.name = "Manchester benchmark Vehicle 1";
   m.wheel_profile = "s1002";  // on UIC60, EN 13674-1's 60E1

@@ -155,6 +155,8 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
   }
   distance_.push_back(frame.s);
   speed_.push_back(frame.v + x[StateLayout::Index(m.controlled_body, Coordinate::kX, true)]);
+  if (records_++ == 0) sum->start_speed = speed_.back(), sum->first_distance = frame.s;
+  sum->last_distance = frame.s;
   const double vref = std::max(std::abs(frame.v), m.contact.creep_speed_min);
   double resistance = 0.0;
   for (std::size_t k = 0; k < ws_.size(); ++k) {
@@ -163,10 +165,21 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     WheelsetOut& o = wheelsets_[k];
     const double st = v_.Station(t, ws_[k]) + x[StateLayout::Index(w, Coordinate::kX)];
     for (std::size_t side = 0; side < 2; ++side) {
+      const double q = sum->max_q, y = sum->max_y, l_over_v = sum->max_l_over_v;
       o.wheel[side].Record(c, vref, dt, frame.s, sum);
+      // the wheel of each peak the record raised
+      if (sum->max_q > q || sum->max_y > y || sum->max_l_over_v > l_over_v) {
+        const std::string wheel = "wheelset" + std::to_string(k + 1) + (side == 0 ? " left" : " right");
+        if (sum->max_q > q) sum->max_q_at = wheel, sum->max_q_t = t;
+        if (sum->max_y > y) sum->max_y_at = wheel, sum->max_y_t = t;
+        if (sum->max_l_over_v > l_over_v) sum->max_l_over_v_at = wheel, sum->max_l_over_v_t = t;
+      }
       for (const ContactResult& r : c[side]) resistance += EvaluateContact(r, vref).wear_power / vref;
     }
-    sum->max_lateral = std::max(sum->max_lateral, std::abs(x[StateLayout::Index(w, Coordinate::kY)]));
+    if (std::abs(x[StateLayout::Index(w, Coordinate::kY)]) > sum->max_lateral) {
+      sum->max_lateral = std::abs(x[StateLayout::Index(w, Coordinate::kY)]);
+      sum->max_lateral_at = m.bodies[w].name, sum->max_lateral_t = t;
+    }
     const TrackPoint p = v_.track().geometry.At(st);
     const RailOffsets r = v_.Rails(st);
     o.s.push_back(st);
@@ -254,6 +267,14 @@ h5::SeriesOptions SeriesFor(const Scenario& s) {
   return o;
 }
 
+// an input's path as written in the results: absolute and normalised ("" stays "")
+std::string AbsolutePath(const std::filesystem::path& p) {
+  if (p.empty()) return {};
+  std::error_code ec;
+  const std::filesystem::path a = std::filesystem::absolute(p, ec);
+  return ec ? p.string() : a.lexically_normal().string();
+}
+
 }  // namespace
 
 ResultsFile::ResultsFile(const std::filesystem::path& results, const Scenario& s, const RunSetup& setup)
@@ -266,7 +287,10 @@ ResultsFile::ResultsFile(const std::filesystem::path& results, const Scenario& s
   out_.SetAttribute("/", "solver_rhs_evaluations", 0LL);
   out_.SetAttribute("/", "scenario", s.text);
   out_.SetAttribute("/", "vehicle", std::string(VehicleKindName(s.vehicle)));
-  out_.SetAttribute("/", "contact_table", s.table.string());
+  // inputs by absolute path, so that figures and reports drawn from another
+  // folder find them
+  out_.SetAttribute("/", "scenario_file", AbsolutePath(s.file));
+  out_.SetAttribute("/", "contact_table", AbsolutePath(s.table));
   const h5::SeriesOptions& series = out_.series_options();
   out_.SetAttribute("/", "precision", std::string(series.float32 ? "float32" : "float64"));
   out_.SetAttribute("/", "mantissa_bits", static_cast<long long>(series.mantissa_bits));
@@ -279,10 +303,13 @@ ResultsFile::ResultsFile(const std::filesystem::path& results, const Scenario& s
   // each wheelset's, as the recorder judges it
   for (std::size_t k = 0; k < setup.limits.size(); ++k) {
     const std::string group = h5::WheelsetGroup(static_cast<int>(k) + 1);
-    out_.SetAttribute(group, "contact_table", setup.tables->PathOf(k).string());
+    out_.SetAttribute(group, "contact_table", AbsolutePath(setup.tables->PathOf(k)));
     WriteLimits(out_, group, setup.tables->Of(k), setup.limits[k]);
   }
   out_.SetAttribute("/", "track", v.track().geometry.tangent() ? std::string("tangent") : v.track().geometry.name());
+  // the vehicle frame's arc length along the track at distance 0: a body is
+  // at track_start_m + distance + its position_x_m
+  out_.SetAttribute("/", "track_start_m", v.track().start);
   out_.SetAttribute("/", "vehicle_name", v.model().name);
   // every series created (empty) and every group described before the run,
   // so that a pattern that selects nothing is refused before any work

@@ -1,5 +1,6 @@
 #include "flange/runtime/scenario_file.h"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -11,6 +12,7 @@
 #include "flange/formats/text_fields.h"
 #include "flange/formats/toml_input.h"
 #include "flange/runtime/friction.h"
+#include "flange/runtime/vehicle_model.h"
 
 namespace flange::runtime {
 namespace {
@@ -20,12 +22,13 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Physical bounds that keep a run finite: beyond them a value is a typing
 // error (a speed of 1e9 m/s, an output step of 1e-300 s), not a study.
-constexpr double kMaxSpeed = 200.0;     // m/s (720 km/h)
-constexpr double kMaxDuration = 1e6;    // s
-constexpr double kMinStep = 1e-6;       // s, output and largest solver step
-constexpr double kMaxOutputs = 1e8;     // output steps per run
-constexpr double kMaxLength = 1e6;      // m, inline curve parts
-constexpr double kMaxStiffness = 1e12;  // N/m, N s/m
+constexpr double kMaxSpeed = 200.0;        // m/s (720 km/h)
+constexpr double kLikelyKmhSpeed = 100.0;  // m/s: a run.speed above it gets a warning
+constexpr double kMaxDuration = 1e6;       // s
+constexpr double kMinStep = 1e-6;          // s, output and largest solver step
+constexpr double kMaxOutputs = 1e8;        // output steps per run
+constexpr double kMaxLength = 1e6;         // m, inline curve parts
+constexpr double kMaxStiffness = 1e12;     // N/m, N s/m
 
 // Resolves the scenario's paths: relative to the scenario's folder, or to
 // the working directory when the key came from the command line.
@@ -81,6 +84,10 @@ void ReadVehicle(Table v, const Paths& paths, Scenario* s) {
     w.ixx = v.Positive("ixx", w.ixx);
     w.iyy = v.Positive("iyy", w.iyy);
     w.izz = v.Positive("izz", w.izz);
+    // the physical ranges of vehicle_model.h (a milligram wheelset ran for ever)
+    int which = 0;
+    if (const std::string e = MassPropertiesOutsideRange(w.mass, w.ixx, w.iyy, w.izz, &which); !e.empty())
+      v.Fail(std::array{"mass", "ixx", "iyy", "izz"}[static_cast<std::size_t>(which)], "vehicle." + e);
     w.axle_load = v.NonNegative("axle_load", w.axle_load);
   }
   v.Done();
@@ -257,6 +264,14 @@ void ReadRun(Table r, const Paths& paths, Scenario* s) {
   if (r.Has("speed") && r.Has("speed_kmh")) r.Fail("speed_kmh", "give run.speed or run.speed_kmh, not both");
   s->speed = r.Has("speed_kmh") ? r.NumberIn("speed_kmh", 0.0, 0.0, kMaxSpeed * 3.6) / 3.6
                                 : r.NumberIn("speed", s->speed, 0.0, kMaxSpeed);
+  // above 100 m/s (360 km/h, beyond any service speed) a speed in m/s is
+  // most likely one meant in km/h
+  if (r.Has("speed") && s->speed > kLikelyKmhSpeed) {
+    s->warnings.push_back(r.Place("speed") + ": run.speed = " + FormatNumber(s->speed) + " m/s is " +
+                          FormatNumber(std::round(s->speed * 3.6)) + " km/h; did you mean " + FormatNumber(s->speed) +
+                          " km/h = " + FormatNumber(std::round(s->speed / 3.6 * 10.0) / 10.0) +
+                          " m/s (run.speed_kmh = " + FormatNumber(s->speed) + ")?");
+  }
   s->duration = r.NumberIn("duration", s->duration, kMinStep, kMaxDuration);
   s->output_step = r.NumberIn("output_step", s->output_step, kMinStep, s->duration);
   if (s->duration / s->output_step > kMaxOutputs)

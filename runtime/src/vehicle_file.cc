@@ -173,6 +173,9 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
       t.Fail("size", where + ".size: length, width and height must be > 0");
     if (!(b.mass > 0.0 && b.ixx > 0.0 && b.iyy > 0.0 && b.izz > 0.0))
       t.Fail("mass", where + ": mass and inertias must be positive");
+    int which = 0;
+    if (const std::string e = MassPropertiesOutsideRange(b.mass, b.ixx, b.iyy, b.izz, &which); !e.empty())
+      t.Fail(which == 0 ? "mass" : "inertia", where + "." + e);
     if (!index.emplace(name, static_cast<int>(m.bodies.size())).second) t.Fail("name", where + " is defined twice");
     t.Done();
     m.bodies.push_back(b);

@@ -81,6 +81,22 @@ bool VehicleModel::IsValid(std::string* error) const {
   return true;
 }
 
+std::string MassPropertiesOutsideRange(double mass, double ixx, double iyy, double izz, int* which) {
+  if (mass < kMinBodyMass || mass > kMaxBodyMass) {
+    *which = 0;
+    return "mass = " + FormatNumber(mass) + " kg is outside the physical range [" + FormatNumber(kMinBodyMass) + ", " +
+           FormatNumber(kMaxBodyMass) + "] kg";
+  }
+  const double inertia[3] = {ixx, iyy, izz};
+  for (int k = 0; k < 3; ++k)
+    if (const double i = inertia[k]; i < kMinBodyInertia || i > kMaxBodyInertia) {
+      *which = k + 1;
+      return "inertia " + FormatNumber(i) + " kg m^2 is outside the physical range [" + FormatNumber(kMinBodyInertia) +
+             ", " + FormatNumber(kMaxBodyInertia) + "] kg m^2";
+    }
+  return "";
+}
+
 std::string TableMismatch(const VehicleModel& model, const ContactTable& table) {
   const ContactTableData& d = table.data();
   const char* side_name[2] = {"left", "right"};

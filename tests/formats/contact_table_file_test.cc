@@ -69,6 +69,28 @@ TEST(ContactTableFile, RejectsOtherKindsAndBadGrids) {
   }
 }
 
+// the embedded profiles are read strictly: an empty wheel profile made
+// flange run die with SIGSEGV (issue 35)
+TEST(ContactTableFile, RejectsEmptyOrDisorderedProfiles) {
+  auto message = [](const ContactTableData& t, const char* name) -> std::string {
+    const auto p = Temp(name);
+    WriteContactTable(p, t);
+    try {
+      (void)ReadContactTable(p);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  ContactTableData t = Small();
+  t.side[0].wheel.y_mm.clear();
+  t.side[0].wheel.z_mm.clear();
+  EXPECT_NE(message(t, "empty.h5").find("/left/wheel_profile: has 0 points"), std::string::npos);
+  t = Small();
+  t.side[1].rail.y_mm = {-1.0, 1.0, 0.0};
+  EXPECT_NE(message(t, "disordered.h5").find("/right/rail_profile: y does not increase at point 3"), std::string::npos);
+}
+
 TEST(CsvTable, ReadsNamedColumnsAndRejectsBadRows) {
   const auto p = Temp("t.csv");
   std::ofstream(p) << "# comment\ny_mm,dr_mm\n-1,-0.1\n0,0\n1,0.1\n";

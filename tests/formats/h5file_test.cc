@@ -63,6 +63,19 @@ TEST_F(H5FileTest, UncommittedWriterLeavesNothing) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
+// a file that cannot be created says why (here /proc, where no regular
+// file can be made, whoever runs the test)
+TEST_F(H5FileTest, CreateFailureSaysWhy) {
+  try {
+    Writer w("/proc/flange_test.h5", "test-kind", 1);
+    FAIL() << "created a file in /proc";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("/proc/flange_test.h5: cannot create HDF5 file: "), std::string::npos) << m;
+    EXPECT_GT(m.size(), std::string("/proc/flange_test.h5: cannot create HDF5 file: ").size()) << m;
+  }
+}
+
 TEST_F(H5FileTest, RefusesOtherKindsNewerVersionsAndNonHdf5) {
   {
     Writer w(dir_ / "k.h5", "track", 3);

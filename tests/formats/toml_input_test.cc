@@ -78,8 +78,41 @@ TEST(TomlInput, UnknownKeysAndSectionsAreNamed) {
   };
   // a misspelt key was read as cant 0 by a lax reader
   EXPECT_EQ(ErrorOf("[curve]\nradius = 600\ncnat = 0.1\n", curve),
-            "in.toml:line 3: unknown key curve.cnat (known: cant, radius)");
+            "in.toml:line 3: unknown key curve.cnat; did you mean curve.cant? (known: cant, radius)");
+  // nothing close enough: no guess
   EXPECT_EQ(ErrorOf("[wagon]\nx = 1\n", curve), "in.toml:line 1: unknown section [wagon] (known: curve)");
+}
+
+// a value or key a --set override gave is named as the command line's, not
+// as the line of its section in the file
+TEST(TomlInput, OverridesAreNamedAsTheCommandLine) {
+  auto read = [](const std::vector<std::string>& sets, auto body) -> std::string {
+    try {
+      Document doc("in.toml", "[run]\nspeed = 30\n");
+      (void)ApplyOverrides(&doc, sets);
+      Table root = doc.Root();
+      Table run = root.Section("run");
+      body(run);
+      run.Done();
+      root.Done();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto speed = [](Table& r) { (void)r.NumberIn("speed", 1.0, 0.0, 200.0); };
+  EXPECT_EQ(read({"run.speed=abc"}, speed), "<command line>:--set run.speed: run.speed must be a number, got a string");
+  EXPECT_EQ(read({"run.sped=3"}, speed),
+            "<command line>:--set run.sped: unknown key run.sped; did you mean run.speed? (known: speed)");
+  // the file's own value still names its line
+  EXPECT_EQ(read({}, [](Table& r) { (void)r.NumberIn("speed", 1.0, 0.0, 10.0); }).substr(0, 15), "in.toml:line 2:");
+  // a warning's place is the same
+  EXPECT_EQ(read({"run.speed=160"},
+                 [](Table& r) {
+                   (void)r.NumberIn("speed", 1.0, 0.0, 200.0);
+                   throw InputError(r.Place("speed"));
+                 }),
+            "<command line>: --set run.speed");
 }
 
 TEST(TomlInput, ArraysAndRowsAreChecked) {

@@ -1,5 +1,5 @@
 // Tests for profiles/import on the real MiniProf and SIMPACK files of the
-// CONTACT repository (../shared/reference-data/contact-repo) and on
+// CONTACT repository (tests/data/reference/contact-repo) and on
 // malformed input.
 #include "flange/profiles/import.h"
 

@@ -136,5 +136,19 @@ TEST(NiceTicks, StepsAreOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_TRUE(NiceTicks(1.0, 1.0, 5).empty());
 }
 
+// tick labels divided by 10^e: the unit gets its SI prefix where one fits
+TEST(ScaledLabel, PrefixesTheUnitOrNamesThePowerOfTen) {
+  EXPECT_EQ(ScaledLabel("lateral displacement (m)", 0), "lateral displacement (m)");
+  EXPECT_EQ(ScaledLabel("lateral displacement (m)", -3), "lateral displacement (mm)");
+  EXPECT_EQ(ScaledLabel("vertical force Q (N)", 3), "vertical force Q (kN)");
+  EXPECT_EQ(ScaledLabel("pressure (Pa)", 9), "pressure (GPa)");
+  EXPECT_EQ(ScaledLabel("acceleration (m/s^2)", -3), "acceleration (mm/s^2)");
+  EXPECT_EQ(ScaledLabel("moment (N m)", 3), "moment (kN m)");
+  // a prefix on m^2 would square: the power of ten is named instead
+  EXPECT_EQ(ScaledLabel("area (m^2)", -6), "area (×10⁻⁶ m^2)");
+  EXPECT_EQ(ScaledLabel("spin (1/m)", -3), "spin (×10⁻³ 1/m)");
+  EXPECT_EQ(ScaledLabel("Y/Q", -3), "Y/Q (×10⁻³)");
+}
+
 }  // namespace
 }  // namespace flange::renders

@@ -55,6 +55,7 @@ TEST(InputFuzz, EveryShippedScenarioMalformed) {
 TEST(InputFuzz, EveryShippedVehicleFileMalformed) {
   testing::InputOutcomes o;
   for (const auto& entry : fs::directory_iterator(kSource / "runtime" / "vehicles")) {
+    if (entry.path().extension() != ".toml") continue;  // sources/: where the numbers come from
     const std::string text = ReadTextFile(entry.path());
     const fs::path file = Dir() / "vehicle.toml";
     int k = 0;

@@ -222,5 +222,32 @@ TEST(Integrator, BadLayoutsAreRefused) {
   EXPECT_THROW(Integrator(2, rhs, blocks, 0.0, x), std::invalid_argument);
 }
 
+// a step that collapses ends the run in one line instead of crawling on:
+// an explicit method on an undamped oscillator of 1e11 rad/s is stable only
+// below about 3e-11 s a step (a body of a milligram on a steel spring is of
+// that kind), so the first chunk of 2000 steps shows a mean step far below
+// 1e-9 s and Advance stops there
+TEST(Integrator, ACollapsedStepStopsWithOneLine) {
+  IntegratorOptions o;
+  o.method = IntegratorOptions::kExplicit;
+  o.rtol = 1e-6;
+  o.atol = 1e-9;
+  constexpr double w = 1e11;
+  std::array<double, 2> x = {1e-6, 0.0};
+  Integrator in(
+      2,
+      [](double, const double* s, double* d) {
+        d[0] = s[1];
+        d[1] = -w * w * s[0];
+        return 0;
+      },
+      o, 0.0, x.data());
+  EXPECT_FALSE(in.Advance(0.01, x.data()));
+  EXPECT_NE(in.error().find("the solver's step collapsed at t = "), std::string::npos) << in.error();
+  EXPECT_EQ(in.error().find('\n'), std::string::npos);
+  // it stopped after the first chunk, not after max_steps
+  EXPECT_LE(in.Stats().steps, 2001);
+}
+
 }  // namespace
 }  // namespace flange::runtime

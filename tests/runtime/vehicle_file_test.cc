@@ -116,6 +116,13 @@ TEST(VehicleFile, BadFilesAreRefusedWithTheLine) {
   EXPECT_NE(error("[[body]]\nname = \"b\"\nmass = -5\ninertia = [1, 1, 1]\nposition = [0, 0, 1]\n" + ws)
                 .find("mass and inertias must be positive"),
             std::string::npos);
+  // a body of a milligram made the solver's step collapse: outside the physical range
+  EXPECT_NE(error("[[body]]\nname = \"b\"\nmass = 1e-6\ninertia = [1, 1, 1]\nposition = [0, 0, 1]\n" + ws)
+                .find("body 'b'.mass = 1e-06 kg is outside the physical range [1, 1e+07] kg"),
+            std::string::npos);
+  EXPECT_NE(error("[[body]]\nname = \"b\"\nmass = 100\ninertia = [1e-6, 1, 1]\nposition = [0, 0, 1]\n" + ws)
+                .find("body 'b'.inertia 1e-06 kg m^2 is outside the physical range"),
+            std::string::npos);
   EXPECT_NE(error("[parameters]\nm = \"2 * q\"\n[[body]]\nname = \"b\"\nmass = \"m\"\ninertia = [1, 1, 1]\nposition = "
                   "[0, 0, 1]\n" +
                   ws)

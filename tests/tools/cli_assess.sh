@@ -44,8 +44,15 @@ grep -q "stage primary: 8 elements, vertical 365226.3 N (static 365226.3 N); the
 grep -q "stage secondary: 6 elements, vertical 313920.0 N" "$tmp/out" || { echo "FAIL forces at start: secondary stage"; fails=$((fails+1)); }
 check forces-at-start-json 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --forces-at-start --json
 grep -q '"weight_carried_n": 313920' "$tmp/out" || { echo "FAIL forces at start json"; fails=$((fails+1)); }
-check run-json-alone 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --json -o "$tmp/x.h5"
-one_line_error "--json goes with --forces-at-start" run-json-alone
+# a run's summary as JSON, with the shorthands of --set run.speed_kmh / run.duration
+check run-json 0 "$FLANGE" run "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" --set contact.table="$tmp/table.h5" \
+  --speed 108km/h --duration 0.2 --json -o "$tmp/x.h5"
+grep -q '"ok": true' "$tmp/out" && grep -q '"simulated_s": 0.2' "$tmp/out" && grep -q '"start_speed_m_s": 30' "$tmp/out" \
+  && grep -A1 '"max_Q_n"' "$tmp/out" | grep -q '"at": "wheelset1 \(left\|right\)"' \
+  || { echo "FAIL run-json: summary"; cat "$tmp/out"; fails=$((fails+1)); }
+check run-speed-twice 2 "$FLANGE" run "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" --speed 30 --speed-kmh 108 \
+  -o "$tmp/x2.h5"
+one_line_error "--speed and --speed-kmh name the same speed" run-speed-twice
 check results-check-elements 0 "$FLANGE" run --check "$res"
 check stats-stages 0 "$FLANGE" stats "$res" --var 'stages/*/dynamic_factor' --functional max,min --json
 grep -q '"/stages/primary/dynamic_factor"' "$tmp/out" && grep -q '"/stages/secondary/dynamic_factor"' "$tmp/out" \

@@ -60,7 +60,7 @@ mkdir "$tmp/fleet"
 check fleet 0 "$FLANGE" profile import --index all "$REFDIR"/contact-repo/*.whl "$REFDIR/contact-repo/SNX00500.mpt" --out-dir "$tmp/fleet" --json
 [ "$(ls "$tmp/fleet" | wc -l)" -eq 5 ] || { echo "FAIL fleet wrote $(ls "$tmp/fleet" | wc -l) files, expected 5"; fails=$((fails+1)); }
 check fleet-o 2 "$FLANGE" profile import "$REFDIR"/contact-repo/*.whl -o "$tmp/one.prf"
-one_line_error "use --out-dir" fleet-o
+one_line_error "use --output-dir" fleet-o
 
 # generator and builder
 check generate 0 "$FLANGE" profile generate-rail --flank-angle 1:20 -o "$tmp/g.prf"

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 
 #include "flange/formats/error.h"
 #include "flange/formats/irregularity_file.h"
 #include "flange/tracks/irregularity.h"
+#include "flange/tracks/realisation_spectra.h"
 #include "flange/tracks/spectrum.h"
 #include "flange/tracks/welch.h"
 
@@ -235,6 +237,25 @@ TEST(IrregularityFiles, Hdf5RoundTripKeepsHowItWasMade) {
   d.s = {0.0, 0.1, 0.3};  // not uniform
   WriteIrregularityFile(p, d);
   EXPECT_THROW(ReadIrregularityFile(p), InputError);
+}
+
+// the check of a file whose Lmax is absurd ends in one line: with 1e300 m
+// the Welch segment was doubled until it wrapped to 0 and the check never
+// ended (issue 35)
+TEST(IrregularityCheck, AbsurdBandIsRefusedNotLooped) {
+  IrregularityFileData d;
+  for (int i = 0; i < 4000; ++i) d.s.push_back(0.25 * i);
+  d.vertical_left = d.vertical_right = d.lateral_left = d.lateral_right = std::vector<double>(d.s.size(), 0.0);
+  for (std::size_t i = 0; i < d.s.size(); ++i) d.vertical_left[i] = 1e-3 * std::sin(0.3 * d.s[i]);
+  d.text["spectrum"] = "erri-high";
+  d.numbers = {{"lmin_m", 3.0},        {"lmax_m", 1e300},    {"circular", 0.0},     {"scale_vertical", 1.0},
+               {"scale_lateral", 1.0}, {"ramp_zero_m", 0.0}, {"ramp_length_m", 0.0}};
+  // a band that fits a record this short (250 m long for Lmax 1e300 m): refused
+  EXPECT_THROW((void)EstimateSpectra(d, "irr.h5"), InputError);
+  d.numbers["lmax_m"] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW((void)EstimateSpectra(d, "irr.h5"), InputError);
+  d.numbers["lmax_m"] = 2.0;  // below Lmin
+  EXPECT_THROW((void)EstimateSpectra(d, "irr.h5"), InputError);
 }
 
 }  // namespace

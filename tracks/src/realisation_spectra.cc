@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
 
 namespace flange::tracks {
 
@@ -34,9 +35,15 @@ RealisationSpectra EstimateSpectra(const IrregularityFileData& d, const std::str
   const double sv = num("scale_vertical"), sl = num("scale_lateral");
   const std::size_t from = static_cast<std::size_t>(std::ceil((num("ramp_zero_m") + num("ramp_length_m")) / step));
   // segments long enough to resolve the longest wavelength four times over
-  out.segment = 16;
-  while (static_cast<double>(out.segment) * step < 4.0 * num("lmax_m")) out.segment <<= 1;
+  const double lmax = num("lmax_m"), lmin = num("lmin_m");
+  if (!(lmin > 0.0 && lmax > lmin && std::isfinite(lmax)))
+    throw InputError(file, "attribute lmax_m",
+                     "expected 0 < lmin_m < lmax_m, got " + FormatNumber(lmin) + " and " + FormatNumber(lmax) + " m");
   const std::size_t n = d.s.size() - std::min(from, d.s.size());
+  // (no longer than the record: an Lmax of 1e300 m doubled the segment
+  // until it wrapped to 0 and never ended)
+  out.segment = 16;
+  while (static_cast<double>(out.segment) * step < 4.0 * lmax && out.segment <= n) out.segment <<= 1;
   if (out.segment > n / 3)
     throw InputError(file, "",
                      "record too short for a Welch estimate down to Lmax (need about 12 Lmax after the ramp)");

@@ -6,6 +6,7 @@
 
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/h5file.h"
 #include "flange/formats/text_fields.h"
 #include "flange/profiles/flange_dimensions.h"
 #include "flange/profiles/smoothing_spline.h"
@@ -253,8 +254,13 @@ ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o
   if (r.y_mm.size() < 4) {
     throw InputError(file, "", "has " + std::to_string(r.y_mm.size()) + " points (expected at least 4)");
   }
-  const ProfileKind kind = o.kind ? *o.kind : (r.kind ? *r.kind : ProfileKind::kWheel);
-  if (!o.kind && !r.kind) {
+  if (o.expected && !o.kind && r.kind && *r.kind != *o.expected) {
+    throw InputError(file, "",
+                     std::string("is a ") + ToString(*r.kind) + " profile (its " + r.format +
+                         " format says so), expected a " + ToString(*o.expected));
+  }
+  const ProfileKind kind = o.kind ? *o.kind : (r.kind ? *r.kind : (o.expected ? *o.expected : ProfileKind::kWheel));
+  if (!o.kind && !r.kind && !o.expected) {
     throw InputError(file, "", "the format does not say wheel or rail (pass --kind wheel|rail)");
   }
   r.meta.Set("points_read", std::to_string(r.y_mm.size()));
@@ -316,7 +322,7 @@ ProfileData ImportProfileText(const std::string& text, const std::string& file, 
       raw = import::ReadMiniProfRail(text, file);
       break;
     case ImportFormat::kMiniProfMpt:
-      raw = import::ReadMiniProfMpt(text, file, o.index, o.kind, o.wheel_tape_offset_mm);
+      raw = import::ReadMiniProfMpt(text, file, o.index, o.kind ? o.kind : o.expected, o.wheel_tape_offset_mm);
       break;
     case ImportFormat::kSimpack:
       raw = import::ReadSimpack(text, file);
@@ -344,6 +350,12 @@ ProfileData ImportProfileText(const std::string& text, const std::string& file, 
 }
 
 ProfileData ImportProfile(const std::filesystem::path& file, const ImportOptions& o) {
+  // an HDF5 file is named for what it is (a contact table given as a wheel)
+  const std::string h5_kind = h5::PeekFormatKind(file);
+  if (!h5_kind.empty()) {
+    throw InputError(file.string(), "",
+                     "is a flange " + h5_kind + " file (HDF5), not a profile (.prf, MiniProf, SIMPACK or text)");
+  }
   return ImportProfileText(ReadTextFile(file), file.string(), o);
 }
 

@@ -25,6 +25,12 @@ void WriteTextAtomically(const std::filesystem::path& target, const std::string&
 void CheckOutputPaths(const std::vector<std::filesystem::path>& outputs,
                       const std::vector<std::filesystem::path>& inputs);
 
+// Why a file cannot be created at `target`, for the message of a failed
+// create: "its folder X does not exist", "no permission to write in X",
+// "the file system of X is read-only", "no space left on the device of X"
+// (or "" when none of these holds; the error is then the library's).
+std::string WhyCannotCreate(const std::filesystem::path& target);
+
 // Reads a whole text file; throws InputError naming the file if it cannot.
 std::string ReadTextFile(const std::filesystem::path& file);
 

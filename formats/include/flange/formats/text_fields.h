@@ -28,6 +28,12 @@ std::string ToLower(std::string_view s);
 // A number for messages and headers: printf %.<significant>g.
 std::string FormatNumber(double v, int significant = 6);
 
+// The closest of `candidates` to `word` for a "did you mean" (a misspelt
+// option, command or key): within an edit distance of a third of its
+// length (at least 1, at most 3), a swap of neighbours counting one; ""
+// if none is that close.
+std::string ClosestWord(const std::string& word, const std::vector<std::string>& candidates);
+
 // The shortest text that reads back as the same double ("0.1", "0.30000000000000004").
 std::string ShortestNumber(double v);
 

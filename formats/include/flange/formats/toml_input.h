@@ -47,7 +47,12 @@ class Table {
   // "line N" of the key (of the table when the key is absent; "" when
   // neither has a line, e.g. a --set override)
   std::string Where(const std::string& key = "") const;
+  // InputError naming the file and the key's line, or "<command line>" and
+  // "--set run.speed" for a key a --set override gave
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
+  // the same place as a message prefix, for warnings: "s.toml: line 9" or
+  // "<command line>: --set run.speed"
+  std::string Place(const std::string& key) const;
 
   // Numbers: finite, integers accepted. The bounded forms also name the range.
   std::optional<double> OptionalNumber(const std::string& key);

@@ -25,7 +25,10 @@ enum class ImportFormat { kAuto, kMiniProfWheel, kMiniProfRail, kMiniProfMpt, kS
 struct ImportOptions {
   ImportFormat format = ImportFormat::kAuto;  // kAuto: by extension, then by content
   std::optional<ProfileKind> kind;            // overrides the format's own kind
-  int index = 1;                              // profile number in multi-profile files (1-based)
+  // the kind the caller needs (a wheel for --wheel): a file whose format
+  // says the other kind is refused; a format that does not say is read as it
+  std::optional<ProfileKind> expected;
+  int index = 1;  // profile number in multi-profile files (1-based)
   // Transformations of §1.4.1.1.7, applied in this order after the format's
   // own conventions: reflect y (y -> -y), reflect z (z -> -z), rotate about
   // x by rotate_rad (counter-clockwise with y right and z up), move.

@@ -5,6 +5,7 @@
 // same file.
 #pragma once
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,11 @@ struct Panel {
   std::string x_label, y_label;  // with units, e.g. "distance (m)"
   std::vector<Series> series;
   bool log_x = false, log_y = false;
-  bool equal_aspect = false;  // one unit is as long on both axes (cross-sections)
+  bool equal_aspect = false;    // one unit is as long on both axes (cross-sections)
+  std::vector<double> x_marks;  // dashed vertical lines at these abscissae (e.g. the ends of cant ramps)
+  double height = 1.0;          // share of the figure's height, relative to the other panels' shares
+  // a fixed abscissa range (panels sharing one time axis); NaN: the data's
+  double x_from = std::numeric_limits<double>::quiet_NaN(), x_to = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct FigureOptions {
@@ -33,6 +38,12 @@ struct FigureOptions {
 // Panels stacked top to bottom. Throws std::invalid_argument for an
 // unknown extension, no panels or a panel without data.
 void WriteFigure(const std::filesystem::path& file, const FigureOptions& options, const std::vector<Panel>& panels);
+
+// The axis label for tick labels divided by 10^e (e a multiple of 3): the
+// unit with its SI prefix where one fits ("lateral (m)", -3: "lateral
+// (mm)"; "force (N)", 3: "force (kN)"), "×10ᵉ" in the parentheses
+// otherwise ("Y/Q (×10⁻³)").
+std::string ScaledLabel(const std::string& label, int e);
 
 // Tick positions between lo and hi at a 1, 2 or 5 times 10^k step, about
 // `target` of them.

@@ -26,7 +26,16 @@ struct FigureJob {
   double at = std::numeric_limits<double>::quiet_NaN();  // CreepFigure: swept value of the patch drawn (NaN: middle)
   std::string x;                   // ScanFigure: the parameter along x (empty: the first numeric one)
   std::vector<std::string> where;  // ScanFigure: KEY=VALUE, only the cases with these values
+  std::string ramp_track;          // ResultsFigure against distance: a track file whose cant ramps' ends are marked
 };
+
+// Where the cant of either rail of a track changes its slope (the ends of
+// its ramps, m along the track): the middle of each stretch over which the
+// slope changes, where the change is at least half the steepest slope (a
+// smoothed end is marked at its arc's middle, as an unsmoothed one at its
+// kink).
+std::vector<double> CantRampEnds(const std::vector<double>& s, const std::vector<double>& cant_left,
+                                 const std::vector<double>& cant_right);
 
 // results files
 std::string ResultsFigure(const FigureJob& j);     // time histories, one panel per unit

@@ -73,6 +73,10 @@ struct WheelFormInput {
 struct Scenario {
   std::filesystem::path file;
   std::string text;  // the scenario as read (stored with the results)
+  // legal values that are most likely a unit mistake, one line each with the
+  // place and the likely intent ("run.speed = 160 m/s is 576 km/h; ..."),
+  // for the command to print
+  std::vector<std::string> warnings;
   // [vehicle]
   VehicleKind vehicle = VehicleKind::kWheelset;
   std::filesystem::path vehicle_file;                     // kFile

@@ -20,6 +20,17 @@
 
 namespace flange::runtime {
 
+// The physical range of a body's mass (kg) and principal inertias (kg m²):
+// from a small rotor to a train as one body. Outside it a value is a typing
+// error (a wheelset of a milligram made the solver's step collapse), so
+// vehicle files and scenarios refuse it.
+constexpr double kMinBodyMass = 1.0, kMaxBodyMass = 1e7;
+constexpr double kMinBodyInertia = 1e-2, kMaxBodyInertia = 1e10;
+// "" when a body's mass (kg) and principal inertias (kg m²) lie in those
+// ranges; else what does not ("mass = 1e-06 kg is outside the physical
+// range [1, 1e+07] kg"), with *which 0 for the mass, 1-3 for ixx, iyy, izz
+std::string MassPropertiesOutsideRange(double mass, double ixx, double iyy, double izz, int* which);
+
 struct BodyDef {
   std::string name;
   double mass = 0;                    // kg
