@@ -13,7 +13,7 @@ option(FLANGE_BUILD_TESTS "Build the test suite" ON)
 option(FLANGE_BUILD_BENCH "Build the benchmarks" ON)
 option(FLANGE_WERROR "Treat warnings as errors" OFF)
 # Eigen asserts on any heap allocation in the runtime's measured stretches
-# (tests/runtime/no_allocation_test.cc; needs assertions, e.g. a Debug build)
+# (tests/runtime/vehicle/no_allocation_test.cc; needs assertions, e.g. a Debug build)
 option(FLANGE_EIGEN_NO_MALLOC "Build the runtime with EIGEN_RUNTIME_NO_MALLOC" OFF)
 # AddressSanitizer and UndefinedBehaviorSanitizer on every target (CI job)
 option(FLANGE_SANITIZE "Build with -fsanitize=address,undefined" OFF)

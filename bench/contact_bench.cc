@@ -10,7 +10,7 @@
 #include "flange/contact/pair.h"
 #include "flange/contact/table.h"
 #include "flange/profiles/standard.h"
-#include "flange/runtime/contact_table.h"
+#include "flange/runtime/contact/contact_table.h"
 
 namespace {
 

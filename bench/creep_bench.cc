@@ -4,7 +4,7 @@
 // --sweep xi_y=0:0.01:101` runs it (bench/README.md).
 #include <benchmark/benchmark.h>
 
-#include "flange/runtime/creep_case.h"
+#include "flange/runtime/contact/creep_case.h"
 
 namespace {
 

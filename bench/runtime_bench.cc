@@ -15,13 +15,13 @@
 #include "flange/formats/contact_table_file.h"
 #include "flange/formats/irregularity_file.h"
 #include "flange/profiles/standard.h"
-#include "flange/runtime/creep_force.h"
-#include "flange/runtime/integrator.h"
-#include "flange/runtime/run_scenario.h"
-#include "flange/runtime/scenario_file.h"
-#include "flange/runtime/state_layout.h"
-#include "flange/runtime/vehicle.h"
-#include "flange/runtime/wheelset_dynamics.h"
+#include "flange/runtime/contact/creep_force.h"
+#include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/run/run_scenario.h"
+#include "flange/runtime/run/scenario_file.h"
+#include "flange/runtime/vehicle/state_layout.h"
+#include "flange/runtime/vehicle/vehicle.h"
+#include "flange/runtime/vehicle/wheelset_dynamics.h"
 #include "flange/tracks/irregularity.h"
 #include "flange/tracks/spectrum.h"
 #include "flange/tracks/synthesis.h"
@@ -171,7 +171,7 @@ void Vehicle1Run(benchmark::State& state, CreepModel model) {
 BENCHMARK_CAPTURE(Vehicle1Run, fastsim, CreepModel::kFastsim)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(Vehicle1Run, kalker, CreepModel::kLinearKalker)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The force elements' recording per output step (results_writer's
+// The force elements' recording per output step (the recorder's
 // ElementRecorder calls this): Vehicle 1's 14 elements evaluated at a
 // state; times 4001 output steps of a 20 s run at 200 Hz, against the run.
 void Vehicle1ElementsPerOutput(benchmark::State& state) {

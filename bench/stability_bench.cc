@@ -14,7 +14,7 @@
 #include "flange/contact/table.h"
 #include "flange/formats/contact_table_file.h"
 #include "flange/profiles/standard.h"
-#include "flange/runtime/scenario_file.h"
+#include "flange/runtime/run/scenario_file.h"
 #include "flange/stability/nonlinear_critical_speed.h"
 #include "flange/stability/root_locus.h"
 

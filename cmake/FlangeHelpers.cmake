@@ -24,6 +24,7 @@ function(flange_add_test name)
   target_compile_definitions(${name} PRIVATE
     FLANGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLANGE_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/data/reference")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   flange_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "FLANGE_DATA_DIR=${PROJECT_SOURCE_DIR}")

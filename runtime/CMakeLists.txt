@@ -1,42 +1,20 @@
 # flange::runtime — the lean solver library. Links only formats (HDF5),
 # Eigen, SUNDIALS and header-only helpers (layer rules: docs/design.md).
 add_library(flange_runtime
-  src/contact_table.cc
-  src/hertz.cc
-  src/kalker_coefficients.cc
-  src/creep_force.cc
-  src/creep_case.cc
-  src/integrator.cc
-  src/wheel_rail_contact.cc
-  src/wheelset_dynamics.cc
-  src/vehicle_model.cc
-  src/manchester_vehicle1.cc
-  src/vehicle.cc
-  src/element_loads.cc
-  src/vehicle_layout.cc
-  src/force_elements.cc
-  src/scenario_file.cc
-  src/run_setup.cc
-  src/simulation_loop.cc
-  src/run_scenario.cc
-  src/friction.cc
-  src/expression.cc
-  src/vehicle_file.cc
-  src/track_geometry.cc
-  src/rail_irregularities.cc
-  src/kinematic_solver.cc
-  src/wheel_variables.cc
-  src/results_writer.cc
-  src/element_recorder.cc
-  src/start_forces.cc
-  src/state_file.cc
-  src/speed_profile.cc
-  src/wheel_form.cc
-  src/sensor.cc
-  src/rail_stiffness.cc
-  src/rail_friction.cc
-  src/wheelset_tables.cc
-  src/rail_tables.cc)
+  src/common/curve.cc
+  src/integrator/integrator.cc src/integrator/kinematic_solver.cc
+  src/contact/contact_table.cc src/contact/creep_case.cc src/contact/creep_force.cc src/contact/creep_sweep.cc src/contact/friction.cc
+  src/contact/hertz.cc src/contact/kalker_coefficients.cc src/contact/table_range.cc
+  src/contact/wheel_rail_contact.cc src/contact/wheel_variables.cc
+  src/track/rail_friction.cc src/track/rail_irregularities.cc src/track/rail_stiffness.cc
+  src/track/rail_tables.cc src/track/track_geometry.cc
+  src/vehicle/element_loads.cc src/vehicle/expression.cc src/vehicle/force_elements.cc
+  src/vehicle/manchester_vehicle1.cc src/vehicle/sensor.cc src/vehicle/speed_profile.cc
+  src/vehicle/vehicle.cc src/vehicle/vehicle_file.cc src/vehicle/vehicle_layout.cc
+  src/vehicle/vehicle_model.cc src/vehicle/wheel_form.cc src/vehicle/wheelset_dynamics.cc
+  src/run/element_recorder.cc src/run/recorder.cc src/run/results_file.cc src/run/results_layout.cc src/run/run_scenario.cc src/run/run_setup.cc
+  src/run/scenario_contact.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc
+  src/run/wheelset_tables.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)

@@ -7,7 +7,8 @@ add_library(flange_stability
   src/linearisation.cc
   src/modes.cc
   src/root_locus.cc
-  src/nonlinear_critical_speed.cc)
+  src/nonlinear_critical_speed.cc
+  src/critical_speed_study.cc)
 add_library(flange::stability ALIAS flange_stability)
 target_include_directories(flange_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)

@@ -24,6 +24,12 @@ set_tests_properties(tools_cli_inputs PROPERTIES FIXTURES_SETUP cli)
 add_test(NAME docs_blocks
   COMMAND ${CMAKE_COMMAND} -E env FLANGE=$<TARGET_FILE:flange> FLANGE_RUN=$<TARGET_FILE:flange-run>
           SRCDIR=${PROJECT_SOURCE_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_blocks.sh)
+# the runtime's rooms: layered, no include loop, no file over 400 lines
+add_test(NAME runtime_rooms
+  COMMAND ${CMAKE_COMMAND} -E env SRCDIR=${PROJECT_SOURCE_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/runtime_rooms.sh)
+# no function of runtime/ or tools/ over 150 lines
+add_test(NAME function_length
+  COMMAND ${CMAKE_COMMAND} -E env SRCDIR=${PROJECT_SOURCE_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_length.sh)
 foreach(topic profiles contact run figures creep assess stability scan conventions)
   add_test(NAME tools_cli_${topic}
     COMMAND ${CMAKE_COMMAND} -E env ${FLANGE_CLI_ENV} bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_${topic}.sh)
@@ -35,29 +41,29 @@ flange_add_test(contact_test
   LIBS flange::contact flange::runtime)
 target_include_directories(contact_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 flange_add_test(runtime_test
-  SOURCES runtime/contact_table_test.cc runtime/hertz_test.cc runtime/creep_force_test.cc runtime/creep_case_test.cc runtime/sensor_test.cc runtime/friction_test.cc runtime/expression_test.cc
-          runtime/track_geometry_test.cc runtime/rail_irregularities_test.cc runtime/integrator_test.cc
-          runtime/wheel_variables_test.cc runtime/speed_profile_test.cc
-          runtime/force_elements_test.cc runtime/wheel_form_test.cc runtime/simulation_loop_test.cc
+  SOURCES runtime/contact/contact_table_test.cc runtime/contact/hertz_test.cc runtime/contact/creep_force_test.cc runtime/contact/creep_case_test.cc runtime/contact/creep_sweep_test.cc runtime/vehicle/sensor_test.cc runtime/contact/friction_test.cc runtime/vehicle/expression_test.cc
+          runtime/track/track_geometry_test.cc runtime/track/rail_irregularities_test.cc runtime/integrator/integrator_test.cc
+          runtime/contact/wheel_variables_test.cc runtime/vehicle/speed_profile_test.cc
+          runtime/vehicle/force_elements_test.cc runtime/vehicle/wheel_form_test.cc runtime/run/simulation_loop_test.cc
   LIBS flange::runtime)
 flange_add_test(tracks_test
   SOURCES tracks/geometry_test.cc tracks/layout_file_test.cc tracks/irregularity_test.cc tracks/layout_fuzz_test.cc
   LIBS flange::tracks)
 flange_add_test(wheelset_dynamics_test
-  SOURCES runtime/wheelset_dynamics_test.cc
+  SOURCES runtime/vehicle/wheelset_dynamics_test.cc
   LIBS flange::runtime flange::contact)
 flange_add_test(wheel_rail_contact_test
-  SOURCES runtime/wheel_rail_contact_test.cc
+  SOURCES runtime/contact/wheel_rail_contact_test.cc
   LIBS flange::runtime flange::contact)
 flange_add_test(scenario_test
-  SOURCES runtime/scenario_test.cc runtime/results_file_test.cc
+  SOURCES runtime/run/scenario_test.cc runtime/run/results_file_test.cc
   LIBS flange::run_app flange::runtime flange::contact)
 flange_add_test(vehicle_test
-  SOURCES runtime/vehicle_test.cc runtime/vehicle_track_test.cc runtime/vehicle_tables_test.cc runtime/vehicle_friction_test.cc runtime/vehicle_bushing_test.cc runtime/vehicle_rails_test.cc runtime/vehicle_model_test.cc runtime/vehicle_file_test.cc runtime/element_outputs_test.cc
+  SOURCES runtime/vehicle/vehicle_test.cc runtime/vehicle/vehicle_track_test.cc runtime/vehicle/vehicle_tables_test.cc runtime/vehicle/vehicle_friction_test.cc runtime/vehicle/vehicle_bushing_test.cc runtime/vehicle/vehicle_rails_test.cc runtime/vehicle/vehicle_model_test.cc runtime/vehicle/vehicle_file_test.cc runtime/vehicle/element_outputs_test.cc
   LIBS flange::runtime flange::contact)
 
 flange_add_test(no_allocation_test
-  SOURCES runtime/no_allocation_test.cc
+  SOURCES runtime/vehicle/no_allocation_test.cc
   LIBS flange::runtime flange::contact)
 
 # runtime tests build their tables with the contact fixtures
@@ -76,19 +82,19 @@ target_compile_definitions(figure_input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_F
 add_dependencies(figure_input_fuzz_test flange)
 # the shipped scenarios against their answer files (inputs made by the CLI)
 flange_add_test(shipped_scenarios_test
-  SOURCES runtime/shipped_scenarios_test.cc runtime/benchmark_peaks_test.cc
+  SOURCES runtime/run/shipped_scenarios_test.cc runtime/run/benchmark_peaks_test.cc
   LIBS flange::runtime)
 target_compile_definitions(shipped_scenarios_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(shipped_scenarios_test flange)
 # malformed scenario and vehicle files (inputs made by the CLI)
 flange_add_test(input_fuzz_test
-  SOURCES runtime/input_fuzz_test.cc
+  SOURCES runtime/run/input_fuzz_test.cc
   LIBS flange::runtime)
 target_compile_definitions(input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(input_fuzz_test flange)
 # malformed HDF5 inputs of a run (files made by the CLI)
 flange_add_test(h5_input_fuzz_test
-  SOURCES runtime/h5_input_fuzz_test.cc
+  SOURCES runtime/run/h5_input_fuzz_test.cc
   LIBS flange::runtime)
 target_compile_definitions(h5_input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(h5_input_fuzz_test flange)
@@ -103,7 +109,7 @@ target_compile_definitions(results_input_fuzz_test PRIVATE FLANGE_CLI="$<TARGET_
 add_dependencies(results_input_fuzz_test flange)
 # linear modes and critical speeds (inputs made by the CLI)
 flange_add_test(stability_test
-  SOURCES stability/linear_test.cc stability/nonlinear_test.cc
+  SOURCES stability/linear_test.cc stability/nonlinear_test.cc stability/critical_speed_study_test.cc
   LIBS flange::stability flange::contact)
 target_include_directories(stability_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(stability_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")

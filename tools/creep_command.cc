@@ -11,7 +11,8 @@
 #include "flange/formats/csv_table.h"
 #include "flange/formats/error.h"
 #include "flange/formats/text_fields.h"
-#include "flange/runtime/contact_table.h"
+#include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/contact/creep_sweep.h"
 
 namespace flange::cli {
 namespace {
@@ -31,14 +32,6 @@ nlohmann::json ModelJson(const runtime::ModelForce& f) {
   j["mz_nm"] = f.has_moment ? nlohmann::json(f.moment) : nlohmann::json(nullptr);
   j["adhesion_fraction"] = f.has_adhesion ? nlohmann::json(f.force.adhesion_fraction) : nlohmann::json(nullptr);
   return j;
-}
-
-double* SweptField(runtime::CreepCase* c, runtime::CreepSettings* s, const std::string& name) {
-  if (name == "xi_x") return &c->creepage.xi;
-  if (name == "xi_y") return &c->creepage.eta;
-  if (name == "phi") return &c->creepage.phi;
-  if (name == "load") return &c->normal_force;
-  return &s->friction;
 }
 
 }  // namespace
@@ -252,97 +245,62 @@ int CreepCommand::Run() {
   const runtime::CreepSettings settings = Settings();
   std::string source;
   const runtime::CreepCase base = Case(&source);
-  if (sweep_.empty()) {
-    const runtime::CreepEvaluation e = runtime::EvaluateCreep(base, models, settings);
-    const double mun = settings.friction * base.normal_force;
-    if (!csv_.empty()) {
-      std::string csv = "model,fx_n,fy_n,mz_nm,adhesion_fraction\n";
-      for (const runtime::ModelForce& f : e.models)
-        csv += std::string(runtime::CreepModelName(f.model)) + "," + FormatNumber(f.force.fx, 9) + "," +
-               FormatNumber(f.force.fy, 9) + "," + (f.has_moment ? FormatNumber(f.moment, 9) : "") + "," +
-               (f.has_adhesion ? FormatNumber(f.force.adhesion_fraction, 9) : "") + "\n";
-      WriteTextAtomically(csv_, csv);
-    }
-    if (json_) {
-      nlohmann::json j;
-      j["source"] = source;
-      j["inputs"] = {{"normal_force_n", base.normal_force},
-                     {"friction", settings.friction},
-                     {"xi_x", base.creepage.xi},
-                     {"xi_y", base.creepage.eta},
-                     {"phi_per_m", base.creepage.phi},
-                     {"young_pa", settings.material.young},
-                     {"poisson", settings.material.poisson}};
-      j["patch"] = {{"a_m", e.patch.a},
-                    {"b_m", e.patch.b},
-                    {"max_pressure_pa", e.patch.max_pressure},
-                    {"approach_m", e.from_hertz ? nlohmann::json(e.patch.penetration) : nlohmann::json(nullptr)}};
-      j["kalker"] = {{"c11", e.kalker.c11}, {"c22", e.kalker.c22}, {"c23", e.kalker.c23}, {"c33", e.kalker.c33}};
-      j["models"] = nlohmann::json::array();
-      for (const runtime::ModelForce& f : e.models) j["models"].push_back(ModelJson(f));
-      PrintJson(j);
-      return kExitOk;
-    }
-    std::cout << source << "\n  load " << Fmt(1e-3 * base.normal_force, 2) << " kN, friction "
-              << Fmt(settings.friction, 3) << ", xi_x " << Num(base.creepage.xi) << ", xi_y " << Num(base.creepage.eta)
-              << ", spin " << Num(base.creepage.phi) << " 1/m\n";
-    std::cout << "Hertz patch: a " << Fmt(1e3 * e.patch.a, 3) << " mm, b " << Fmt(1e3 * e.patch.b, 3) << " mm (a/b "
-              << Fmt(e.patch.a / e.patch.b, 3) << "), peak pressure " << Fmt(1e-6 * e.patch.max_pressure, 0) << " MPa"
-              << (e.from_hertz ? ", approach " + Fmt(1e6 * e.patch.penetration, 2) + " um" : std::string()) << "\n";
-    std::cout << "Kalker (nu " << Fmt(settings.material.poisson, 3) << "): C11 " << Fmt(e.kalker.c11, 3) << ", C22 "
-              << Fmt(e.kalker.c22, 3) << ", C23 " << Fmt(e.kalker.c23, 3) << ", C33 " << Fmt(e.kalker.c33, 3) << "\n";
-    std::printf("%-9s %11s %11s %11s %9s %9s\n", "model", "Fx (kN)", "Fy (kN)", "Mz (N m)", "|F|/muN", "adhesion");
+  return sweep_.empty() ? RunPoint(base, models, settings, source) : RunSweep(base, models, settings, source);
+}
+
+// one point: every model's forces, the patch and Kalker's coefficients
+int CreepCommand::RunPoint(const runtime::CreepCase& base, const std::vector<runtime::CreepModel>& models,
+                           const runtime::CreepSettings& settings, const std::string& source) const {
+  const runtime::CreepEvaluation e = runtime::EvaluateCreep(base, models, settings);
+  const double mun = settings.friction * base.normal_force;
+  if (!csv_.empty()) {
+    std::string csv = "model,fx_n,fy_n,mz_nm,adhesion_fraction\n";
     for (const runtime::ModelForce& f : e.models)
-      std::printf("%-9s %11s %11s %11s %9s %9s\n", runtime::CreepModelName(f.model), Fmt(1e-3 * f.force.fx, 4).c_str(),
-                  Fmt(1e-3 * f.force.fy, 4).c_str(), f.has_moment ? Fmt(f.moment, 3).c_str() : "-",
-                  mun > 0.0 ? Fmt(std::hypot(f.force.fx, f.force.fy) / mun, 4).c_str() : "-",
-                  f.has_adhesion ? Fmt(f.force.adhesion_fraction, 3).c_str() : "-");
-    if (!csv_.empty()) std::cout << "  -> " << csv_ << "\n";
+      csv += std::string(runtime::CreepModelName(f.model)) + "," + FormatNumber(f.force.fx, 9) + "," +
+             FormatNumber(f.force.fy, 9) + "," + (f.has_moment ? FormatNumber(f.moment, 9) : "") + "," +
+             (f.has_adhesion ? FormatNumber(f.force.adhesion_fraction, 9) : "") + "\n";
+    WriteTextAtomically(csv_, csv);
+  }
+  if (json_) {
+    nlohmann::json j;
+    j["source"] = source;
+    j["inputs"] = {
+        {"normal_force_n", base.normal_force}, {"friction", settings.friction},  {"xi_x", base.creepage.xi},
+        {"xi_y", base.creepage.eta},           {"phi_per_m", base.creepage.phi}, {"young_pa", settings.material.young},
+        {"poisson", settings.material.poisson}};
+    j["patch"] = {{"a_m", e.patch.a},
+                  {"b_m", e.patch.b},
+                  {"max_pressure_pa", e.patch.max_pressure},
+                  {"approach_m", e.from_hertz ? nlohmann::json(e.patch.penetration) : nlohmann::json(nullptr)}};
+    j["kalker"] = {{"c11", e.kalker.c11}, {"c22", e.kalker.c22}, {"c23", e.kalker.c23}, {"c33", e.kalker.c33}};
+    j["models"] = nlohmann::json::array();
+    for (const runtime::ModelForce& f : e.models) j["models"].push_back(ModelJson(f));
+    PrintJson(j);
     return kExitOk;
   }
-  // the sweep: every point evaluated with the swept quantity set
+  std::cout << source << "\n  load " << Fmt(1e-3 * base.normal_force, 2) << " kN, friction "
+            << Fmt(settings.friction, 3) << ", xi_x " << Num(base.creepage.xi) << ", xi_y " << Num(base.creepage.eta)
+            << ", spin " << Num(base.creepage.phi) << " 1/m\n";
+  std::cout << "Hertz patch: a " << Fmt(1e3 * e.patch.a, 3) << " mm, b " << Fmt(1e3 * e.patch.b, 3) << " mm (a/b "
+            << Fmt(e.patch.a / e.patch.b, 3) << "), peak pressure " << Fmt(1e-6 * e.patch.max_pressure, 0) << " MPa"
+            << (e.from_hertz ? ", approach " + Fmt(1e6 * e.patch.penetration, 2) + " um" : std::string()) << "\n";
+  std::cout << "Kalker (nu " << Fmt(settings.material.poisson, 3) << "): C11 " << Fmt(e.kalker.c11, 3) << ", C22 "
+            << Fmt(e.kalker.c22, 3) << ", C23 " << Fmt(e.kalker.c23, 3) << ", C33 " << Fmt(e.kalker.c33, 3) << "\n";
+  std::printf("%-9s %11s %11s %11s %9s %9s\n", "model", "Fx (kN)", "Fy (kN)", "Mz (N m)", "|F|/muN", "adhesion");
+  for (const runtime::ModelForce& f : e.models)
+    std::printf("%-9s %11s %11s %11s %9s %9s\n", runtime::CreepModelName(f.model), Fmt(1e-3 * f.force.fx, 4).c_str(),
+                Fmt(1e-3 * f.force.fy, 4).c_str(), f.has_moment ? Fmt(f.moment, 3).c_str() : "-",
+                mun > 0.0 ? Fmt(std::hypot(f.force.fx, f.force.fy) / mun, 4).c_str() : "-",
+                f.has_adhesion ? Fmt(f.force.adhesion_fraction, 3).c_str() : "-");
+  if (!csv_.empty()) std::cout << "  -> " << csv_ << "\n";
+  return kExitOk;
+}
+
+// the sweep: every point evaluated with the swept quantity set
+int CreepCommand::RunSweep(const runtime::CreepCase& base, const std::vector<runtime::CreepModel>& models,
+                           const runtime::CreepSettings& settings, const std::string& source) const {
   const SweepSpec sweep = ParseSweep(sweep_);
-  CreepCurvesData d;
-  d.swept = sweep.name;
-  d.swept_values = sweep.values;
-  d.source = source;
-  for (runtime::CreepModel m : models) d.curves.push_back({runtime::CreepModelName(m), {}, {}, {}, {}});
-  for (double v : sweep.values) {
-    runtime::CreepCase c = base;
-    runtime::CreepSettings s = settings;
-    *SweptField(&c, &s, sweep.name) = v;
-    const runtime::CreepEvaluation e = runtime::EvaluateCreep(c, models, s);
-    d.xi_x.push_back(c.creepage.xi);
-    d.xi_y.push_back(c.creepage.eta);
-    d.phi.push_back(c.creepage.phi);
-    d.normal_force.push_back(c.normal_force);
-    d.friction.push_back(s.friction);
-    d.a.push_back(e.patch.a);
-    d.b.push_back(e.patch.b);
-    d.max_pressure.push_back(e.patch.max_pressure);
-    d.approach.push_back(e.from_hertz ? e.patch.penetration : 0.0);
-    d.c11.push_back(e.kalker.c11);
-    d.c22.push_back(e.kalker.c22);
-    d.c23.push_back(e.kalker.c23);
-    d.c33.push_back(e.kalker.c33);
-    for (std::size_t k = 0; k < e.models.size(); ++k) {
-      const runtime::ModelForce& f = e.models[k];
-      CreepCurve& curve = d.curves[k];
-      curve.fx.push_back(f.force.fx);
-      curve.fy.push_back(f.force.fy);
-      if (f.has_moment) curve.mz.push_back(f.moment);
-      if (f.has_adhesion) curve.adhesion.push_back(f.force.adhesion_fraction);
-    }
-  }
-  d.numbers = {{"young_pa", settings.material.young},
-               {"poisson", settings.material.poisson},
-               {"speed_m_s", settings.speed},
-               {"fastsim_strips", settings.models.fastsim.strips},
-               {"fastsim_elements", settings.models.fastsim.elements},
-               {"polach_ka", settings.models.polach.k_a},
-               {"polach_ks", settings.models.polach.k_s},
-               {"polach_spin", settings.models.polach.spin ? 1.0 : 0.0},
-               {"mueller_m", settings.models.mueller_exponent}};
+  const CreepCurvesData d = runtime::SweepCreep(base, models, settings, sweep.name, sweep.values, source);
   if (!out_.empty()) WriteCreepCurves(out_, d);
   if (!csv_.empty()) {
     CsvTable t;

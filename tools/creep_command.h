@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "flange/runtime/creep_case.h"
+#include "flange/runtime/contact/creep_case.h"
 
 namespace flange::cli {
 
@@ -27,6 +27,10 @@ class CreepCommand {
  private:
   runtime::CreepCase Case(std::string* source) const;
   runtime::CreepSettings Settings() const;
+  int RunPoint(const runtime::CreepCase& base, const std::vector<runtime::CreepModel>& models,
+               const runtime::CreepSettings& settings, const std::string& source) const;
+  int RunSweep(const runtime::CreepCase& base, const std::vector<runtime::CreepModel>& models,
+               const runtime::CreepSettings& settings, const std::string& source) const;
   CLI::App* app_{};
   std::vector<double> curvatures_, semi_axes_;
   double wheel_radius_ = 0, wheel_profile_radius_ = 0, rail_radius_ = 0;

@@ -12,10 +12,9 @@
 #include "flange/formats/critical_speed_file.h"
 #include "flange/formats/csv_table.h"
 #include "flange/formats/error.h"
-#include "flange/formats/irregularity_file.h"
 #include "flange/formats/text_fields.h"
-#include "flange/runtime/scenario_file.h"
-#include "flange/stability/nonlinear_critical_speed.h"
+#include "flange/runtime/run/scenario_file.h"
+#include "flange/stability/critical_speed_study.h"
 #include "flange/stability/root_locus.h"
 #include "run_app.h"
 
@@ -24,6 +23,54 @@ namespace {
 
 constexpr const char* kCommandLine = "<command line>";
 constexpr double kDecelerationRange[2] = {0.1, 0.2};  // m/s^2, §1.7.1
+
+// the result as --json prints it
+nlohmann::json CriticalSpeedJson(const CriticalSpeedData& d) {
+  nlohmann::json j = {{"method", d.method}, {"vehicle", d.vehicle}, {"found", d.found}, {"status", d.status}};
+  if (d.found) j["critical_speed_m_s"] = d.critical;
+  if (d.found && d.method == "multivariant") {
+    j["low_m_s"] = d.low;
+    j["high_m_s"] = d.high;
+  }
+  if (d.linear) j["linear_critical_speed_m_s"] = *d.linear;
+  if (d.method == "multivariant") {
+    j["runs"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < d.speed.size(); ++i)
+      j["runs"].push_back({{"speed_m_s", d.speed[i]},
+                           {"amplitude_m", d.amplitude[i]},
+                           {"rms_m", d.rms[i]},
+                           {"stable", d.stable[i] > 0.5},
+                           {"status", d.statuses[i]}});
+  }
+  return j;
+}
+
+// the result as the command prints it: the runs (multivariant, judged over
+// their `last` seconds), the critical speed, and the linear one if asked
+void PrintCriticalSpeed(const CriticalSpeedData& d, double last, bool linear) {
+  if (d.method == "multivariant") {
+    std::printf("multivariant runs of %s: amplitude of the leading wheelset over the last %s s\n", d.vehicle.c_str(),
+                Fmt(last, 2).c_str());
+    std::printf("  %9s  %9s  %14s  %10s  %s\n", "v (m/s)", "v (km/h)", "amplitude (mm)", "RMS (mm)", "");
+    for (std::size_t i = 0; i < d.speed.size(); ++i)
+      std::printf("  %9s  %9s  %14s  %10s  %s\n", Fmt(d.speed[i], 2).c_str(), Fmt(3.6 * d.speed[i], 1).c_str(),
+                  Fmt(1e3 * d.amplitude[i], 3).c_str(), Fmt(1e3 * d.rms[i], 3).c_str(),
+                  d.stable[i] > 0.5 ? "stable" : ("unstable: " + d.statuses[i]).c_str());
+  }
+  if (d.found) {
+    std::printf("critical speed (%s): %s m/s (%s km/h)", d.method.c_str(), Fmt(d.critical, 2).c_str(),
+                Fmt(3.6 * d.critical, 1).c_str());
+    if (d.method == "multivariant")
+      std::printf(", between %s and %s m/s", Fmt(d.low, 2).c_str(), Fmt(d.high, 2).c_str());
+    std::printf("\n");
+  } else {
+    std::printf("critical speed (%s): not found: %s\n", d.method.c_str(), d.status.c_str());
+  }
+  if (linear)
+    std::printf("linear critical speed: %s\n",
+                d.linear ? (Fmt(*d.linear, 2) + " m/s (" + Fmt(3.6 * *d.linear, 1) + " km/h)").c_str()
+                         : "none up to three times the highest speed");
+}
 
 }  // namespace
 
@@ -124,32 +171,25 @@ int CriticalSpeedCommand::Run() {
                                     : "decrease: the run grows long for no better figure"));
   const runtime::Scenario s = runtime::ReadScenario(scenario_, overrides_);
   runtime::PrintScenarioWarnings(s);
-  const double top = slow ? from_ : speeds.back();
-  const double run = slow ? from_ * dwell_ + (from_ * from_ - to_ * to_) / (2.0 * deceleration_) : top * duration_;
-  const stability::StabilityCase c(s, run + 100.0);
-  const double length = stability::LeadingStation(c) + run + 100.0;
-  runtime::RailIrregularities excitation;
-  if (irregularities_.empty()) {
-    stability::Excitation e;
-    e.kick_height = kick_mm_ * 1e-3;
-    e.kick_wavelength = kick_length_;
-    e.kick_ahead = kick_at_;
-    e.vertical_height = vertical_mm_ * 1e-3;
-    e.vertical_wavelength = vertical_length_;
-    excitation = stability::MakeExcitation(e, stability::LeadingStation(c), length);
-  } else {
-    try {
-      excitation = runtime::RailIrregularities(ReadIrregularityFile(irregularities_), 1.0);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(irregularities_, "", e.what());
-    }
-  }
-  if (!irregularities_.empty() && excitation.end() < length - 100.0)
-    throw InputError(irregularities_, "",
-                     "covers up to s = " + FormatNumber(excitation.end()) + " m but the runs need " +
-                         FormatNumber(length - 100.0) + " m");
-  stability::NonlinearSettings n;
-  n.threshold = threshold_mm_ * 1e-3;
+  stability::CriticalSpeedStudy study;
+  study.method = slow ? stability::CriticalSpeedStudy::kSlowDecrease : stability::CriticalSpeedStudy::kMultivariant;
+  study.slow.start_speed = from_;
+  study.slow.end_speed = to_;
+  study.slow.deceleration = deceleration_;
+  study.slow.window = window_;
+  study.slow.dwell = dwell_;
+  study.multivariant.speeds = speeds;
+  study.multivariant.duration = duration_;
+  study.multivariant.last = last_;
+  study.multivariant.jobs = jobs_ > 0 ? jobs_ : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  study.nonlinear.threshold = threshold_mm_ * 1e-3;
+  study.excitation.kick_height = kick_mm_ * 1e-3;
+  study.excitation.kick_wavelength = kick_length_;
+  study.excitation.kick_ahead = kick_at_;
+  study.excitation.vertical_height = vertical_mm_ * 1e-3;
+  study.excitation.vertical_wavelength = vertical_length_;
+  study.irregularities = irregularities_;
+  study.linear = linear_;
   const bool progress = !quiet_ && isatty(2);
   const auto wall0 = std::chrono::steady_clock::now();
   // each run's share done, for the whole study's share and its ETA
@@ -166,74 +206,16 @@ int CriticalSpeedCommand::Run() {
     std::fprintf(stderr, "\rcritical-speed: %s, t = %.0f of %.0f s, v = %.2f m/s; %.0f %% done, ETA %.0f s   ",
                  what.c_str(), t, duration, speed, 100.0 * share, eta);
   };
-  CriticalSpeedData d;
-  d.method = method_;
-  d.vehicle = c.Model(top, s.speed_mode).name;
-  d.scenario = s.text;
-  d.numbers["threshold_m"] = n.threshold;
-  if (slow) {
-    stability::SlowDecreaseSettings o;
-    o.start_speed = from_;
-    o.end_speed = to_;
-    o.deceleration = deceleration_;
-    o.window = window_;
-    o.dwell = dwell_;
-    const stability::SlowDecreaseResult r = stability::SlowDecrease(c, excitation, o, n, report);
-    if (progress) std::fprintf(stderr, "\n");
-    if (!r.ok && r.time.size() < 2)
-      throw InputError(s.file.string(), "", "the run fails at the start speed: " + r.status);
-    if (!r.ok && !r.found)
-      throw InputError(s.file.string(), "", "the run at the start speed " + FormatNumber(from_) + " m/s " + r.status);
-    d.time = r.time;
-    d.speed = r.speed;
-    d.lateral = r.lateral;
-    d.amplitude = r.amplitude;
-    d.status = r.status;
-    d.found = r.found;
-    d.critical = r.critical;
-    d.numbers["deceleration_m_s2"] = deceleration_;
-    d.numbers["window_s"] = window_;
-    d.numbers["dwell_s"] = dwell_;
-    d.numbers["start_speed_m_s"] = from_;
-    d.numbers["end_speed_m_s"] = to_;
-  } else {
-    stability::MultivariantSettings o;
-    o.speeds = speeds;
-    o.duration = duration_;
-    o.last = last_;
-    o.jobs = jobs_ > 0 ? jobs_ : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    const stability::MultivariantResult r = stability::Multivariant(c, excitation, o, n, report);
-    if (progress) std::fprintf(stderr, "\n");
-    for (const stability::VariantResult& v : r.variants) {
-      d.speed.push_back(v.speed);
-      d.amplitude.push_back(v.amplitude);
-      d.rms.push_back(v.rms);
-      d.stable.push_back(v.stable ? 1.0 : 0.0);
-      d.statuses.push_back(v.status);
-    }
-    d.found = r.found;
-    d.critical = r.critical;
-    d.low = r.low;
-    d.high = r.high;
-    d.status = r.found                     ? "bracketed"
-               : r.variants.front().stable ? "stable at every speed"
-                                           : "unstable from the lowest speed";
-    d.numbers["duration_s"] = duration_;
-    d.numbers["last_s"] = last_;
-  }
-  if (linear_) {
-    // from the lowest speed up to three times the highest: the linear
-    // critical speed often lies well above the nonlinear one
-    const double lo = slow ? to_ : speeds.front(), hi = 3.0 * top, step = std::max(1.0, (hi - lo) / 100.0);
-    std::vector<double> grid;
-    for (double v = lo; v < hi + 1e-9; v += step) grid.push_back(v);
+  const CriticalSpeedData d = [&] {
     try {
-      const stability::RootLocus locus = stability::ComputeRootLocus(c, grid, {});
-      if (locus.critical.found) d.linear = locus.critical.speed;
-    } catch (const std::runtime_error& e) {
-      throw InputError(s.file.string(), "", std::string("--linear: ") + e.what());
+      const CriticalSpeedData r = stability::RunCriticalSpeedStudy(s, study, report);
+      if (progress) std::fprintf(stderr, "\n");
+      return r;
+    } catch (...) {
+      if (progress) std::fprintf(stderr, "\n");
+      throw;
     }
-  }
+  }();
   if (!out_.empty()) WriteCriticalSpeedFile(out_, d);
   if (!csv_.empty()) {
     CsvTable t;
@@ -243,47 +225,8 @@ int CriticalSpeedCommand::Run() {
                      : std::vector<std::vector<double>>{d.speed, d.amplitude, d.rms, d.stable};
     WriteCsvTable(csv_, t);
   }
-  if (json_) {
-    nlohmann::json j = {{"method", method_}, {"vehicle", d.vehicle}, {"found", d.found}, {"status", d.status}};
-    if (d.found) j["critical_speed_m_s"] = d.critical;
-    if (d.found && !slow) {
-      j["low_m_s"] = d.low;
-      j["high_m_s"] = d.high;
-    }
-    if (d.linear) j["linear_critical_speed_m_s"] = *d.linear;
-    if (!slow) {
-      j["runs"] = nlohmann::json::array();
-      for (std::size_t i = 0; i < d.speed.size(); ++i)
-        j["runs"].push_back({{"speed_m_s", d.speed[i]},
-                             {"amplitude_m", d.amplitude[i]},
-                             {"rms_m", d.rms[i]},
-                             {"stable", d.stable[i] > 0.5},
-                             {"status", d.statuses[i]}});
-    }
-    PrintJson(j);
-    return kExitOk;
-  }
-  if (!slow) {
-    std::printf("multivariant runs of %s: amplitude of the leading wheelset over the last %s s\n", d.vehicle.c_str(),
-                Fmt(last_, 2).c_str());
-    std::printf("  %9s  %9s  %14s  %10s  %s\n", "v (m/s)", "v (km/h)", "amplitude (mm)", "RMS (mm)", "");
-    for (std::size_t i = 0; i < d.speed.size(); ++i)
-      std::printf("  %9s  %9s  %14s  %10s  %s\n", Fmt(d.speed[i], 2).c_str(), Fmt(3.6 * d.speed[i], 1).c_str(),
-                  Fmt(1e3 * d.amplitude[i], 3).c_str(), Fmt(1e3 * d.rms[i], 3).c_str(),
-                  d.stable[i] > 0.5 ? "stable" : ("unstable: " + d.statuses[i]).c_str());
-  }
-  if (d.found) {
-    std::printf("critical speed (%s): %s m/s (%s km/h)", method_.c_str(), Fmt(d.critical, 2).c_str(),
-                Fmt(3.6 * d.critical, 1).c_str());
-    if (!slow) std::printf(", between %s and %s m/s", Fmt(d.low, 2).c_str(), Fmt(d.high, 2).c_str());
-    std::printf("\n");
-  } else {
-    std::printf("critical speed (%s): not found: %s\n", method_.c_str(), d.status.c_str());
-  }
-  if (linear_)
-    std::printf("linear critical speed: %s\n",
-                d.linear ? (Fmt(*d.linear, 2) + " m/s (" + Fmt(3.6 * *d.linear, 1) + " km/h)").c_str()
-                         : "none up to three times the highest speed");
+  if (json_) PrintJson(CriticalSpeedJson(d));
+  else PrintCriticalSpeed(d, last_, linear_);
   return kExitOk;
 }
 

@@ -12,7 +12,7 @@
 #include "flange/formats/error.h"
 #include "flange/formats/modes_file.h"
 #include "flange/formats/text_fields.h"
-#include "flange/runtime/scenario_file.h"
+#include "flange/runtime/run/scenario_file.h"
 #include "flange/stability/root_locus.h"
 #include "run_app.h"
 

@@ -23,7 +23,7 @@
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
 #include "flange/renders/figure.h"
-#include "flange/runtime/creep_force.h"
+#include "flange/runtime/contact/creep_force.h"
 
 namespace flange::renders {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "flange/renders/figure.h"
-#include "flange/runtime/creep_force.h"
+#include "flange/runtime/contact/creep_force.h"
 
 namespace flange::renders {
 

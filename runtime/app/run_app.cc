@@ -12,11 +12,11 @@
 
 #include "flange/formats/error.h"
 #include "flange/formats/results_check.h"
-#include "flange/runtime/run_setup.h"
+#include "flange/runtime/run/run_setup.h"
 
 #include <nlohmann/json.hpp>
-#include "flange/runtime/run_scenario.h"
-#include "flange/runtime/scenario_file.h"
+#include "flange/runtime/run/run_scenario.h"
+#include "flange/runtime/run/scenario_file.h"
 
 namespace flange::runtime {
 namespace {

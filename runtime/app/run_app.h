@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "flange/runtime/run_summary.h"
-#include "flange/runtime/scenario.h"
-#include "flange/runtime/simulation_loop.h"
-#include "flange/runtime/start_forces.h"
+#include "flange/runtime/run/run_summary.h"
+#include "flange/runtime/run/scenario.h"
+#include "flange/runtime/run/simulation_loop.h"
+#include "flange/runtime/run/start_forces.h"
 
 namespace flange::runtime {
 

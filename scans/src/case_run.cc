@@ -9,8 +9,8 @@
 #include "flange/analysis/functionals.h"
 #include "flange/analysis/signal.h"
 #include "flange/formats/error.h"
-#include "flange/runtime/run_scenario.h"
-#include "flange/runtime/scenario_file.h"
+#include "flange/runtime/run/run_scenario.h"
+#include "flange/runtime/run/scenario_file.h"
 
 namespace flange::scans {
 namespace {

@@ -12,7 +12,7 @@
 #include <map>
 
 #include "flange/formats/atomic_file.h"
-#include "flange/runtime/hertz.h"
+#include "flange/runtime/contact/hertz.h"
 #include "flange/scans/case_run.h"
 
 namespace flange::scans {

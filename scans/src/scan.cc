@@ -6,8 +6,8 @@
 #include <set>
 
 #include "flange/formats/error.h"
-#include "flange/runtime/run_scenario.h"
-#include "flange/runtime/vehicle_file.h"
+#include "flange/runtime/run/run_scenario.h"
+#include "flange/runtime/vehicle/vehicle_file.h"
 #include "flange/scans/case_run.h"
 #include "flange/scans/summary.h"
 

@@ -10,9 +10,9 @@
 
 #include "flange/formats/irregularity_file.h"
 #include "flange/formats/text_fields.h"
-#include "flange/runtime/integrator.h"
-#include "flange/runtime/simulation_loop.h"
-#include "flange/runtime/table_range.h"
+#include "flange/runtime/contact/table_range.h"
+#include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/run/simulation_loop.h"
 
 namespace flange::stability {
 namespace {

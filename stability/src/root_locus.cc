@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "flange/formats/text_fields.h"
-#include "flange/runtime/integrator.h"
+#include "flange/runtime/integrator/integrator.h"
 
 namespace flange::stability {
 namespace {

@@ -4,7 +4,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "flange/runtime/vehicle_model.h"
+#include "flange/runtime/vehicle/vehicle_model.h"
 
 namespace flange::testing {
 

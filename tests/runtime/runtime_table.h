@@ -1,7 +1,7 @@
 // The S1002 / 60E1 1:40 contact table of the contact fixtures as the
 // runtime reads it, built once per test program.
 #pragma once
-#include "flange/runtime/contact_table.h"
+#include "flange/runtime/contact/contact_table.h"
 #include "profiles/contact/fixtures.h"
 
 namespace flange::testing {

@@ -14,9 +14,9 @@
 #include <numbers>
 
 #include "flange/contact/simplified_table.h"
-#include "flange/runtime/integrator.h"
-#include "flange/runtime/kalker_coefficients.h"
-#include "flange/runtime/scenario_file.h"
+#include "flange/runtime/contact/kalker_coefficients.h"
+#include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/run/scenario_file.h"
 #include "flange/stability/linearisation.h"
 #include "flange/stability/modes.h"
 #include "flange/stability/root_locus.h"

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "flange/runtime/scenario_file.h"
+#include "flange/runtime/run/scenario_file.h"
 #include "flange/stability/root_locus.h"
 #include "runtime/run_inputs.h"
 

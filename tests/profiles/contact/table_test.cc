@@ -10,7 +10,7 @@
 
 #include "fixtures.h"
 #include "flange/contact/pair.h"
-#include "flange/runtime/contact_table.h"
+#include "flange/runtime/contact/contact_table.h"
 
 namespace flange::contact {
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "flange/runtime/run_summary.h"
-#include "flange/runtime/scenario.h"
+#include "flange/runtime/run/run_summary.h"
+#include "flange/runtime/run/scenario.h"
 #include "flange/scans/case_record.h"
 #include "flange/scans/scan_cases.h"
 

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "flange/runtime/vehicle.h"
+#include "flange/runtime/vehicle/vehicle.h"
 
 namespace flange::stability {
 

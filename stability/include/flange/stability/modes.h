@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "flange/runtime/vehicle.h"
+#include "flange/runtime/vehicle/vehicle.h"
 #include "flange/stability/linearisation.h"
 
 namespace flange::stability {

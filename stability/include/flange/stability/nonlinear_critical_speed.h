@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "flange/runtime/rail_irregularities.h"
+#include "flange/runtime/track/rail_irregularities.h"
 #include "flange/stability/stability_case.h"
 
 namespace flange::stability {

@@ -8,11 +8,11 @@
 #include <memory>
 #include <optional>
 
-#include "flange/runtime/contact_table.h"
-#include "flange/runtime/rail_irregularities.h"
-#include "flange/runtime/run_setup.h"
-#include "flange/runtime/scenario.h"
-#include "flange/runtime/vehicle.h"
+#include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/run/run_setup.h"
+#include "flange/runtime/run/scenario.h"
+#include "flange/runtime/track/rail_irregularities.h"
+#include "flange/runtime/vehicle/vehicle.h"
 
 namespace flange::stability {
 

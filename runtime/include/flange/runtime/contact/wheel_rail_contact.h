@@ -1,0 +1,171 @@
+// Wheel-rail contact forces of one wheelset over massless rails, from the
+// prebuilt table (§1.3.1.2): shared by the single-wheelset model and the
+// vehicle model.
+//
+// The table gives, for each wheel's offset and roll over its rail, the
+// height at which its tread and flange candidates touch the undeflected
+// rail. Each rail is a massless element on its own vertical and lateral
+// springs (and vertical damper) under each wheel (§1.3.1.2.1): the
+// deflections are solved so that the rail springs balance the wheel's
+// contact forces (eqs. 1.2-1.4). The contacts sit in series with the rail:
+// each candidate's overlap with the deflected rail is its Hertz approach,
+// N = K delta^(3/2), so a second point touches only when its gap is within
+// the elastic approach, and both share the rail's deflection. The inner
+// iteration takes the creep forces as fixed fractions of the normal forces;
+// each outer pass recomputes them at the deflected rail. Creepages
+// follow from the velocity of the wheel's material point at the contact
+// (spin axis turned by yaw and roll, v0* regularisation), the patch from
+// Hertz with the tabulated curvatures, the tangential forces from the
+// chosen creep model and friction law. Track frame, small angles, SI.
+#pragma once
+#include <array>
+
+#include <Eigen/Core>
+
+#include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/contact/creep_force.h"
+#include "flange/runtime/contact/friction.h"
+
+namespace flange::runtime {
+
+struct ContactSettings {
+  double creep_speed_min = 0.1;  // v0* (§1.3.1.2.2), m/s
+  // massless rail per wheel (defaults of Figure 1.174)
+  double rail_vertical_stiffness = 4.4e7;  // N/m per rail
+  double rail_vertical_damping = 4.0e5;    // N s/m per rail
+  double rail_lateral_stiffness = 1.8e7;   // N/m per rail
+  // N s/m per rail; acts in two-point contact only (§1.3.1.2.1), weighted by
+  // the flange's share of the wheel's normal load so it sets in smoothly
+  double rail_lateral_damping = 1.0e5;
+  int rail_outer_passes = 4;  // creep-force updates of the rail deflection (>= 1)
+  // the same in the difference-quotient Jacobians of the vehicle model
+  // (>= 1): they need the derivatives only roughly, and the rail's lateral
+  // spring in series with the flange, which sets the flange's stiffness, is
+  // in every pass
+  int jacobian_outer_passes = 1;
+  FrictionLaw friction;
+  CreepModel creep_model = CreepModel::kLinearKalker;
+  FastsimOptions fastsim;
+  double mueller_exponent = 3.0;  // m of Mueller's model (§1.3.1.2.2.1)
+  PolachOptions polach;           // kA, kS and the spin correction
+  double shear_yield = 3.0e8;     // k of the surface fatigue index (Pa), a rail steel's
+  Material material;
+};
+
+// Wheelset centre motion relative to the track (z = 0 with the running
+// circles at rail level).
+struct WheelsetMotion {
+  double y = 0, z = 0, roll = 0, yaw = 0;  // m, rad
+  double vx = 0;                           // forward speed of the centre, m/s
+  double vy = 0, vz = 0, roll_rate = 0, yaw_rate = 0;
+  double omega = 0;  // spin about the axle, rad/s
+  // rotation rates of the track frame itself (v times curvature and cant
+  // rate), added to the wheelset's absolute angular velocity
+  double frame_roll_rate = 0, frame_yaw_rate = 0;
+  // each rail's displacement from its ideal position [0 left, 1 right]
+  // (irregularities) and its velocity under the moving wheel (v d/ds)
+  std::array<double, 2> rail_y{}, rail_z{}, rail_vy{}, rail_vz{};
+  // each wheel's lift over its rail by its out-of-roundness or radius
+  // difference (wheel_form.h, m) and its rate (m/s)
+  std::array<double, 2> wheel_lift{}, wheel_lift_rate{};
+  // each rail's stiffness here where it varies along the track (N/m); 0:
+  // the settings' constants
+  std::array<double, 2> rail_vertical_stiffness{}, rail_lateral_stiffness{};
+  // each wheel's spin beyond omega (a twisting axle or independent wheels), rad/s
+  std::array<double, 2> wheel_spin{};
+  // each rail's running-surface and side friction coefficients here where
+  // they vary along the track or in time (rail_friction.h); < 0: the
+  // settings' friction law's
+  std::array<double, 2> friction_running{-1.0, -1.0}, friction_side{-1.0, -1.0};
+  double friction_angle_from = -1.0, friction_angle_to = -1.0;  // rad, the transition's; < 0: the law's
+  // each rail's profile here where it changes along the track
+  // (rail_tables.h): the tables of the profiles before and after and the
+  // weight of the one after (0..1), blended linearly; none: the contact's
+  // own table
+  std::array<const ContactTable*, 2> rail_table{}, rail_next{};
+  std::array<double, 2> rail_weight{};
+};
+
+struct ContactResult {
+  bool active = false;
+  double normal = 0;      // N along the contact normal
+  double fx = 0, fy = 0;  // creep forces in the contact plane (N)
+  double xi = 0, eta = 0, spin = 0;
+  double angle = 0;                        // contact angle (rad)
+  double friction = 0;                     // friction coefficient at the contact (1)
+  double a = 0, b = 0;                     // patch semi-axes (m)
+  double penetration = 0;                  // Hertz approach at this contact (m)
+  double rail_vertical = 0;                // vertical deflection of the wheel's rail, down (m)
+  double rail_lateral = 0;                 // lateral deflection of the wheel's rail, toward the track outside (m)
+  double arm_x = 0, arm_y = 0, arm_z = 0;  // contact point relative to the wheelset centre (m)
+  double y_rail = 0, z_rail = 0;           // contact point in the rail profile's frame (SCR, m)
+  double y_wheel = 0, z_wheel = 0;         // and in the wheel profile's (SCW, m)
+  // the wheel's running circle over its deflected rail (the table's wheel
+  // height frame, m); set on both candidates whether they touch or not
+  double height = 0;
+};
+
+// [wheel: 0 left, 1 right][candidate: 0 tread, 1 flange]
+using WheelsetContacts = std::array<std::array<ContactResult, 2>, 2>;
+
+class WheelRailContact {
+ public:
+  WheelRailContact(const ContactTable& table, const ContactSettings& settings);
+  void Contacts(const WheelsetMotion& m, WheelsetContacts* out) const { Contacts(m, s_.rail_outer_passes, out); }
+  // The same with `passes` outer passes of the rail deflection (>= 1).
+  void Contacts(const WheelsetMotion& m, int passes, WheelsetContacts* out) const;
+  // Total force and moment about the centre on the wheelset (track frame).
+  void Wrench(const WheelsetContacts& c, Eigen::Vector3d* force, Eigen::Vector3d* moment) const;
+  // The same for one wheel's contacts (side 0 left, 1 right).
+  static void WheelWrench(const std::array<ContactResult, 2>& wheel, int side, Eigen::Vector3d* force,
+                          Eigen::Vector3d* moment);
+  // Wheel forces on the rails: Q (down) and Y (toward the track outside) per wheel.
+  static void WheelForces(const WheelsetContacts& c, std::array<double, 2>* q, std::array<double, 2>* y);
+  // The same for one wheel (side 0 left, 1 right).
+  static void WheelForce(const std::array<ContactResult, 2>& wheel, int side, double* q, double* y);
+  // At rest at lateral offset y with a vertical load per wheel (N): the
+  // centre height z compressing both rails and the roll that puts both
+  // treads on them.
+  void RestPosition(double load_per_wheel, double y, double* z, double* roll) const;
+  // The same with each wheel's own offset over its rail (the wheelset's
+  // lateral position less that rail's displacement, m; [0 left, 1 right]).
+  void RestPosition(double load_per_wheel, const std::array<double, 2>& y, double* z, double* roll) const;
+  const ContactTable& table() const { return table_; }
+  double half_running() const { return half_running_; }
+  double r0() const { return r0_; }
+  const ContactSettings& settings() const { return s_; }
+
+ private:
+  struct RailState;  // one wheel over its rail at a trial deflection (.cc)
+  struct RailSprings {
+    double vertical = 0, lateral = 0;  // this rail's stiffness under the wheel (N/m)
+  };
+  // Candidates at the rail deflected laterally by u: Hertz constants, the
+  // vertical deflection from the vertical balance, normal forces.
+  void Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
+               const std::array<double, 2>& ratio, const std::array<double, 2>* hertz, const RailSprings& k,
+               RailState* st) const;
+  // Lateral rail deflection u (m) with k_y u + share d_y rate equal to the
+  // wheel's outward load (rate: the wheel's lateral velocity toward the
+  // rail's outside, share: the flange's part of the normal load), searched
+  // from guess (the previous pass's); trial holds the trials (its last the
+  // returned u's, with its table lookup).
+  double RailDeflection(int side, double dy, double dalpha, double height, double height_rate, double lateral_rate,
+                        const std::array<double, 2>& ratio, const std::array<double, 2>& hertz, const RailSprings& k,
+                        double guess, RailState* trial) const;
+  // the wheelset's yaw and roll, once per evaluation
+  struct Axle {
+    explicit Axle(const WheelsetMotion& m);
+    double sin_yaw, cos_yaw, sin_roll, cos_roll;
+  };
+  // Creepages, patch and creep forces of the candidates of a solved state.
+  void Finish(const WheelsetMotion& m, const Axle& axle, int side, const RailState& st,
+              std::array<ContactResult, 2>* out) const;
+
+  const ContactTable& table_;
+  ContactSettings s_;
+  CreepModelOptions models_;  // s_'s creep-model settings as ModelCreepForce takes them
+  double half_running_ = 0, r0_ = 0;
+};
+
+}  // namespace flange::runtime

@@ -1,0 +1,146 @@
+// A run as a scenario file describes it (scenario_file.h reads it; the
+// keys are listed once, in docs/commands/run.md): which vehicle, on which
+// contact table, track and irregularities, in which speed mode, for how
+// long, with which solver. Typed: every choice is an enum, every path
+// resolved against the scenario's folder, every number checked on read.
+//
+// The run pipeline (run_scenario.h) takes it through run_setup.h (model,
+// track, initial state, solver), simulation_loop.h (steps and stop
+// criteria) and results_file.h (the results file).
+#pragma once
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/contact/wheel_rail_contact.h"
+#include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/track/track_geometry.h"
+#include "flange/runtime/vehicle/speed_profile.h"
+
+namespace flange::runtime {
+
+// vehicle.type
+enum class VehicleKind {
+  kWheelset,            // one free wheelset carrying an axle load (a one-body vehicle)
+  kManchesterVehicle1,  // the built-in Manchester Vehicle 1 (vehicle.h)
+  kFile,                // a vehicle file (vehicle_file.h)
+};
+const char* VehicleKindName(VehicleKind k);  // "wheelset", "manchester-vehicle1", "file"
+
+// run.speed_mode (§1.4.2)
+enum class SpeedMode {
+  kNeutral,     // the vehicle coasts
+  kController,  // a speed controller holds the reference speed
+  kProfile,     // the controller follows a speed profile over time or distance
+  kRest,        // v = 0 (§1.4.2.2.4)
+};
+
+// vehicle.type = "wheelset": the wheelset (Manchester Vehicle 1's by default)
+struct WheelsetInput {
+  double mass = 1813.0;                            // kg
+  double ixx = 1120.0, iyy = 112.0, izz = 1120.0;  // kg m^2
+  double axle_load = 0.0;                          // N, carried at the centre
+};
+
+// [[coupler]]: an in-train force history on a body point (§1.4.2.6)
+struct CouplerInput {
+  std::string name, body;
+  Eigen::Vector3d point{0, 0, 0};  // vehicle frame (m)
+  bool of_distance = false;        // abscissae are distance (m), else time (s)
+  double sign = 1.0;
+  std::array<std::array<std::vector<double>, 2>, 3> history;  // per component: abscissae, forces (N)
+};
+
+// [[wheel_form]]: out-of-roundness of a wheel (§1.4.2.7)
+enum class WheelFormKind { kRound, kFlat, kRoundedFlat, kEllipse, kHarmonic, kPoints };
+enum class WheelSideChoice { kLeft, kRight, kBoth };
+struct WheelFormInput {
+  int line = 0;      // in the scenario file, for messages
+  int wheelset = 1;  // counted from the front, from 1
+  WheelSideChoice side = WheelSideChoice::kBoth;
+  WheelFormKind type = WheelFormKind::kRound;
+  double depth = 0, length = 0, da = 0, db = 0, amplitude = 0, phase = 0, radius_difference = 0;  // m, rad
+  int humps = 1;
+  std::vector<double> phi, dr;  // points: rad, m
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string text;  // the scenario as read (stored with the results)
+  // legal values that are most likely a unit mistake, one line each with the
+  // place and the likely intent ("run.speed = 160 m/s is 576 km/h; ..."),
+  // for the command to print
+  std::vector<std::string> warnings;
+  // [vehicle]
+  VehicleKind vehicle = VehicleKind::kWheelset;
+  std::filesystem::path vehicle_file;                     // kFile
+  std::map<std::string, std::string> vehicle_parameters;  // kFile: overrides of its parameters
+  WheelsetInput wheelset;                                 // kWheelset
+  std::string wheel_profile, rail_profile;                // instead of those the vehicle names (empty: its own)
+  // [contact]
+  std::filesystem::path table;
+  // the wheelsets' own tables from the front (empty entries and wheelsets
+  // past the list: `table`)
+  std::vector<std::filesystem::path> wheelset_tables;
+  ContactSettings contact;
+  double jump_limit = kBlendAcrossJumps;      // m, table lookup (contact_table.h)
+  std::filesystem::path rail_stiffness_file;  // empty: the contact's constants
+  std::filesystem::path friction_file;        // empty: the friction law's f_r, f_s
+  bool friction_of_time = false;              // the friction file's first column is t (s), else s (m)
+  // [track]
+  std::filesystem::path track_file;   // empty: tangent or the inline curve
+  bool track_friction = false;        // the track file's friction replaces the law's
+  std::filesystem::path rail_tables;  // rail profiles along the track (rail_tables.h); empty: none
+  bool inline_curve = false;
+  SimpleCurve curve;
+  double track_start = 0.0;  // m
+  // [irregularities]
+  std::filesystem::path irregularity_file;  // empty: none
+  double irregularity_scale = 1.0;
+  // the start ramp applied at run time from the file's first sample
+  // (§1.2.1.5): zero over ramp_zero m, then linear to full over ramp_length
+  bool irregularity_ramp = false;
+  double irregularity_ramp_zero = 10.0, irregularity_ramp_length = 20.0;  // m
+  // [run]
+  double speed = 10.0;           // m/s, reference (0 at rest, the profile's first value)
+  double duration = 10.0;        // s; the last output is at exactly this time
+  double output_step = 0.005;    // s
+  double initial_lateral = 0.0;  // m, front wheelset
+  SpeedMode speed_mode = SpeedMode::kNeutral;
+  std::optional<SpeedProfile> profile;              // kProfile
+  double controller_gain = -1.0;                    // N s/m; < 0: twice the vehicle's mass per second
+  std::string controller_body;                      // the body the controller drives; empty: the first
+  std::optional<Eigen::Vector3d> controller_point;  // vehicle frame (m); none: that body's CG
+  bool block_wheelsets = false;                     // hold the wheelsets' x and spin
+  double settle_energy = 0.0;                       // J; 0: run the full duration
+  double settle_time = 0.2;                         // s below settle_energy before finishing
+  std::filesystem::path save_state, initial_state;  // empty: none
+  std::vector<CouplerInput> couplers;
+  std::vector<WheelFormInput> wheel_forms;
+  // [output]: what the results file records and how (h5file.h SeriesOptions)
+  std::vector<std::string> output_variables;  // patterns of the series kept; empty: all
+  std::vector<std::string> output_exclude;    // patterns of the series left out
+  // storage: "float64", "float32", or "auto": float32 when the digits kept
+  // fit its 23-bit mantissa (time and distances stay float64)
+  std::string output_precision = "auto";
+  int output_deflate = 4;  // zlib level with shuffle, 0: uncompressed
+  // significant decimal digits kept (0: all); -1: what the solver's rtol
+  // resolves (rounding at most rtol / 10)
+  int output_digits = -1;
+  // [solver]
+  IntegratorOptions solver;
+  double atol_rate = 1e-9;  // absolute tolerance on velocities (default atol)
+
+  bool speed_controlled() const { return speed_mode == SpeedMode::kController || speed_mode == SpeedMode::kProfile; }
+  bool rest() const { return speed_mode == SpeedMode::kRest; }
+  // every file the run reads (for the output-clobbering check)
+  std::vector<std::filesystem::path> Inputs() const;
+};
+
+}  // namespace flange::runtime

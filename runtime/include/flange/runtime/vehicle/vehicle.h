@@ -1,0 +1,136 @@
+// A rail vehicle model (vehicle_model.h) running at a reference speed
+// along a track with curvature, cant and irregularities (§1.1, §1.4.2):
+// its equations of motion. VehicleDynamics holds no state of its own.
+//
+// Coordinates (track-following, small angles, DESIGN.md): every body has
+// six, its displacement (dx, dy, dz) from its nominal position and its
+// rotations (roll, pitch, yaw), with their rates (state_layout.h), all relative to the track
+// frame at the body's own arc length s = start + v t + x_nominal + dx. A
+// wheelset's pitch is its spin beyond v / r0. The nominal position of a
+// wheelset centre is at z = r0.
+//
+// In a curve the frames turn: each body feels the centripetal and gravity
+// components of its frame, -m (v^2 k cos phi + g sin phi) laterally and
+// -m (g cos phi - v^2 k sin phi) vertically, and -Izz v^2 dk/ds in yaw.
+// A force element works in the frame at its own point; the bodies' frames
+// are related to it by their relative yaw, roll and versine (track_geometry.h).
+#pragma once
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flange/runtime/contact/wheel_rail_contact.h"
+#include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/track/track_input.h"
+#include "flange/runtime/vehicle/element_states.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
+#include "flange/runtime/vehicle/speed_profile.h"
+#include "flange/runtime/vehicle/state_layout.h"
+#include "flange/runtime/vehicle/vehicle_model.h"
+
+namespace flange::runtime {
+
+class VehicleDynamics {
+ public:
+  // profile: the moving frame's speed (speed_profile.h); none: model.speed.
+  // Every wheelset on `table`.
+  VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track = {},
+                  std::optional<SpeedProfile> profile = {});
+  // Each wheelset on its own table (one per Wheelsets() entry, living as
+  // long as this), e.g. worn and new wheels. A wheelset whose table's r0
+  // is not its centre height stands lower or higher on its rails by the
+  // difference and spins at v / its r0; its suspension takes the change.
+  VehicleDynamics(const VehicleModel& model, const std::vector<const ContactTable*>& tables, TrackInput track = {},
+                  std::optional<SpeedProfile> profile = {});
+  int StateSize() const { return model_.StateSize(); }
+  StateLayout Layout() const { return {model_.bodies.size()}; }
+  // the most bodies a model may have: the right-hand side's scratch is sized
+  // for them; the constructor refuses more
+  static constexpr int kMaxBodies = 64;
+  // xdot = f(x); never allocates. Returns 0.
+  int Rhs(double t, const double* x, double* xdot) const;
+  // The same, keeping each wheelset's contacts (Wheelsets().size() entries).
+  int Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const;
+  // The Jacobian of Rhs by difference quotients (integrator.h
+  // JacobianFunction) in which a perturbed state re-evaluates only its own
+  // wheelset's contacts: 12 contact evaluations per wheelset instead of one
+  // per state for every wheelset, each with the settings'
+  // jacobian_outer_passes (the quotients' base f(x) too, so fx is unused).
+  // Never allocates.
+  int Jacobian(double t, const double* x, const double* fx, const double* inc, double* jac, double* work) const;
+  // At rest: every wheelset compressing its rails for its static share,
+  // placed on the rails as the irregularities shift them at t = 0; the
+  // other bodies lowered by the wheelsets' mean compression.
+  std::vector<double> InitialState() const;
+  // Static vertical load on each wheel of wheelset body w: half its weight
+  // and the preloads pressing on it (N).
+  double StaticWheelLoad(int w) const;
+  // Contacts of wheelset k (index into Wheelsets()) at time t.
+  void Contacts(double t, const double* x, int k, WheelsetContacts* out) const;
+  // Arc length of body i's nominal CG at time t (without its dx).
+  double Station(double t, int body) const;
+  // Each rail's displacement from its ideal place at arc length s: its
+  // irregularities and half the gauge widening, outward (+ left rail to the
+  // left, right rail to the right), with their slopes d/ds.
+  RailOffsets Rails(double s) const;
+  // The state layout for the integrator (UseMechanicalLayout).
+  std::vector<int> VelocityOf() const;
+  // Newton-matrix layouts (integrator.h): the half bandwidth that holds
+  // every coupling of the state layout (elements between bodies, series
+  // dampers, axle twists; bodies listed next to those they are joined to
+  // keep it narrow), and each state's block for a block-diagonal Jacobian:
+  // its body's (a twist its wheelset's, a series damper's extension its own).
+  int HalfBandwidth() const;
+  std::vector<int> BlockOf() const;
+  // base with this model's mechanical layout (atol_rate on the velocities),
+  // its structured Jacobian and base.layout's bandwidth or blocks. The
+  // options refer to this object.
+  IntegratorOptions SolverOptions(IntegratorOptions base, double atol_rate) const;
+  // Kinetic energy of the motion relative to the moving frame (J): every
+  // body's translation and rotation rates, the wheelsets' spin beyond v / r0.
+  double KineticEnergy(const double* x) const;
+  // The force elements' states at (t, x); sizes `out` on the first call,
+  // then never allocates.
+  void Elements(double t, const double* x, ElementStates* out) const;
+  // Speed-controller force along x (N), 0 in neutral mode.
+  double ControlForce(const double* x) const;
+  // The controller's point from the controlled body's CG (m).
+  Eigen::Vector3d ControlArm() const;
+  const VehicleModel& model() const { return model_; }
+  const TrackInput& track() const { return track_; }
+  const SpeedProfile& profile() const { return profile_; }
+  // wheelset k's contact (Wheelsets() order)
+  const WheelRailContact& contact(std::size_t k = 0) const { return contacts_[k]; }
+
+ private:
+  struct Wrench {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    std::array<double, 2> axle_torque{};  // each wheel's contacts' moment about the axle (N m)
+  };
+  WheelsetMotion Motion(double t, const double* x, int body) const;
+  // Station with the frame already looked up (one lookup per evaluation)
+  double Station(const SpeedProfile::Point& frame, int body) const;
+  // contact force and moment on wheelset body w (about its centre, its track frame)
+  // with `passes` outer passes of the rail deflection
+  void ContactWrench(double t, const double* x, int w, int passes, Wrench* out, WheelsetContacts* keep = nullptr) const;
+  // f(x) with the wheelsets' contact wrenches given (indexed by body)
+  // (and, when `elements` is given, the force elements' states)
+  int Evaluate(double t, const double* x, const Wrench* contact, double* xdot, ElementStates* elements = nullptr) const;
+  // the contact of wheelset body w
+  const WheelRailContact& ContactOf(int w) const {
+    return contacts_[static_cast<std::size_t>(wheelset_of_[static_cast<std::size_t>(w)])];
+  }
+  VehicleModel model_;
+  std::vector<WheelRailContact> contacts_;  // per wheelset (Wheelsets() order)
+  TrackInput track_;
+  SpeedProfile profile_;
+  std::vector<int> wheelsets_;
+  std::vector<int> wheelset_of_;      // per body: its entry in wheelsets_, or -1
+  std::vector<double> centre_above_;  // per wheelset: its centre height less its table's r0 (m)
+  std::vector<int> form_of_;          // per body: its entry in model.wheel_forms, or -1
+  std::vector<int> twist_of_;         // per body: the state index of its axle twist, or -1
+  std::vector<int> owner_;            // per internal state: the wheelset body it belongs to, or -1
+};
+
+}  // namespace flange::runtime

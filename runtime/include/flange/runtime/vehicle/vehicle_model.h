@@ -1,0 +1,103 @@
+// The immutable description of a rail vehicle (§1.1): rigid bodies, the
+// force elements joining them, sensors, wheel forms, the speed mode and the
+// contact settings; its validation, its fit to a contact table and the
+// vertical preloads of static equilibrium. VehicleDynamics (vehicle.h)
+// runs it; the state layout is in state_layout.h.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/contact/wheel_rail_contact.h"
+#include "flange/runtime/vehicle/force_elements.h"
+#include "flange/runtime/vehicle/sensor.h"
+#include "flange/runtime/vehicle/state_layout.h"
+#include "flange/runtime/vehicle/wheel_form.h"
+
+namespace flange::runtime {
+
+// The physical range of a body's mass (kg) and principal inertias (kg m²):
+// from a small rotor to a train as one body. Outside it a value is a typing
+// error (a wheelset of a milligram made the solver's step collapse), so
+// vehicle files and scenarios refuse it.
+constexpr double kMinBodyMass = 1.0, kMaxBodyMass = 1e7;
+constexpr double kMinBodyInertia = 1e-2, kMaxBodyInertia = 1e10;
+// "" when a body's mass (kg) and principal inertias (kg m²) lie in those
+// ranges; else what does not ("mass = 1e-06 kg is outside the physical
+// range [1, 1e+07] kg"), with *which 0 for the mass, 1-3 for ixx, iyy, izz
+std::string MassPropertiesOutsideRange(double mass, double ixx, double iyy, double izz, int* which);
+
+struct BodyDef {
+  std::string name;
+  double mass = 0;                    // kg
+  double ixx = 0, iyy = 0, izz = 0;   // kg m^2 about the centre of gravity
+  Eigen::Vector3d position{0, 0, 0};  // nominal CG in the vehicle frame: x ahead, y left, z above rail top (m)
+  bool wheelset = false;              // carries wheel-rail contact from the vehicle's table
+  Eigen::Vector3d size{0, 0, 0};      // length, width, height of its box in renders (m); 0: a default
+  // wheelsets (§1.1.3.3, §1.1.3.7): the axle's torsional stiffness and
+  // damping between the two wheels (N m/rad, N m s/rad). < 0: a rigid
+  // axle; 0: independently rotating wheels; > 0: a torsionally flexible
+  // axle. Then the twist (right wheel's angle less the left's) and its rate
+  // are two more states, each wheel having half of iyy.
+  double axle_torsion = -1.0, axle_torsion_damping = 0.0;
+  bool twisting() const { return wheelset && axle_torsion >= 0.0; }
+};
+
+struct VehicleModel {
+  std::string name;
+  // the profiles its wheels run on (the contact table's wheel_name and
+  // rail_name must match; empty: not checked)
+  std::string wheel_profile, rail_profile;
+  std::vector<BodyDef> bodies;
+  std::vector<LinearElement> elements;
+  std::vector<BumpStop> stops;
+  std::vector<BipolarElement> bipolars;
+  std::vector<FrictionElement> frictions;
+  std::vector<ExternalForce> external;  // in-train (coupler) forces, from the scenario
+  std::vector<StaticLoad> loads;        // dead loads from the vehicle file
+  std::vector<SensorDef> sensors;       // points whose motion the results give
+  // out-of-roundness and radius differences per wheelset (in Wheelsets()
+  // order) and side [left, right]; empty: all round
+  std::vector<std::array<WheelForm, 2>> wheel_forms;
+  double speed = 0;  // reference speed (m/s)
+  double gravity = 9.81;
+  // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the
+  // speed controller F = -k (v - v0) acts along x at body controlled_body's
+  // point control_point (vehicle frame, m; none: its CG), v being that
+  // point's speed
+  double speed_control_gain = 0;  // k, N s/m
+  int controlled_body = 0;
+  std::optional<Eigen::Vector3d> control_point;
+  // v = 0 runs (§1.4.2.2.4): the wheelsets' longitudinal displacement and
+  // spin are held, so that creep at rest cannot roll them away
+  bool block_wheelsets = false;
+  ContactSettings contact;
+  bool IsValid(std::string* error) const;
+  // StateLayout::kPerBody per body (6 displacements, then their rates), then
+  // one per series bipolar element (its damper's extension) in the order of
+  // bipolars, one per elasto-plastic friction axis (its slider), then two per
+  // twisting wheelset (axle twist and its rate) in the order of bodies
+  int StateSize() const { return static_cast<int>(StateLayout{bodies.size()}.BodyStates()) + InternalStates(); }
+  int InternalStates() const;
+  int SeriesDampers() const;    // bipolar elements with a series stiffness
+  int FrictionSliders() const;  // the elasto-plastic friction elements' slider states (one per axis)
+  std::vector<int> Wheelsets() const;
+};
+
+// Why the contact table does not fit the vehicle, or empty when it does:
+// each side's wheel and rail profile names against the model's (case
+// aside), and each wheelset's centre height against the table's nominal
+// rolling radius r0 (within 1 mm).
+std::string TableMismatch(const VehicleModel& model, const ContactTable& table);
+
+// Vertical preloads of the elements so that the nominal position is in
+// static equilibrium: for every body that is not a wheelset, the vertical
+// forces carry its weight and their roll and pitch moments vanish; the
+// minimum-norm solution shares the load evenly in symmetric layouts.
+void ComputePreloads(VehicleModel* model);
+
+}  // namespace flange::runtime

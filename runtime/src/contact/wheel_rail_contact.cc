@@ -1,0 +1,400 @@
+#include "flange/runtime/contact/wheel_rail_contact.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "flange/runtime/contact/creep_case.h"
+#include "flange/runtime/contact/hertz.h"
+
+namespace flange::runtime {
+
+using Vec3 = Eigen::Vector3d;
+
+WheelRailContact::WheelRailContact(const ContactTable& table, const ContactSettings& s)
+    : table_(table), s_(s), models_{s.fastsim, s.polach, s.mueller_exponent} {
+  if (!(s.rail_vertical_stiffness > 0.0)) throw std::invalid_argument("rail vertical stiffness must be positive");
+  if (!(s.rail_lateral_stiffness > 0.0)) throw std::invalid_argument("rail lateral stiffness must be positive");
+  if (s.rail_outer_passes < 1 || s.jacobian_outer_passes < 1)
+    throw std::invalid_argument("rail outer passes must be at least 1");
+  std::string why;
+  if (!s.friction.IsValid(&why)) throw std::invalid_argument(why);
+  half_running_ = 0.5 * table.data().running_circles_m;
+  r0_ = table.data().r0_m;
+}
+
+struct WheelRailContact::RailState {
+  // the rail's tables here: the profile before and, blended in with
+  // `weight`, the one after (rail_tables.h), each at its own SCR-SCW
+  // distance (the shifts of dy from the contact's table)
+  const ContactTable* table = nullptr;
+  const ContactTable* next = nullptr;
+  double weight = 0.0, shift = 0.0, next_shift = 0.0;
+  ContactLookup look;
+  std::array<double, 2> cos_angle{}, sin_angle{};  // of look's contact angles (tread, flange)
+  ContactTable::Cache cache, next_cache;           // the lookups' cells, for the next trial
+  // where look was taken (the wheel's offset over the rail, its roll), so
+  // that a trial at the same lateral deflection reuses it
+  double look_dy = std::numeric_limits<double>::quiet_NaN(), look_dalpha = 0.0;
+  double u = 0.0, dz = 0.0;                    // lateral (outward) and vertical (down) rail deflection, m
+  std::array<double, 2> hertz{};               // K of N = K delta^(3/2), N/m^1.5 (0: no candidate)
+  std::array<double, 2> patch_a{}, patch_b{};  // semi-axes at the reference load, m
+  std::array<double, 2> normal{}, approach{};  // N, m
+  double outward = 0.0;                        // the wheel's load on the rail toward its outside, N
+};
+
+namespace {
+
+constexpr double kReferenceLoad = 1.0e4;  // N, for the Hertz constants (delta ~ N^(2/3) exactly)
+
+// The share of the normal force in the vertical balance when the lateral
+// creep force is ratio times it (eq. 1.3); near flange self-locking it
+// would vanish and is kept at half the frictionless value.
+double VerticalShare(double cb, double sb, double sign, double ratio) {
+  return std::max(cb + ratio * sign * sb, 0.5 * cb);
+}
+
+}  // namespace
+
+void WheelRailContact::Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
+                               const std::array<double, 2>& ratio, const std::array<double, 2>* hertz,
+                               const RailSprings& springs, RailState* st) const {
+  const double sign = side == 0 ? 1.0 : -1.0;
+  if (!(st->look_dy == dy + u && st->look_dalpha == dalpha)) {
+    const WheelSide ws = static_cast<WheelSide>(side);
+    st->look = st->table->Lookup(ws, dy + u + st->shift, dalpha, &st->cache);
+    if (st->next != nullptr)
+      st->look =
+          BlendLookups(st->look, st->next->Lookup(ws, dy + u + st->next_shift, dalpha, &st->next_cache), st->weight);
+    st->look_dy = dy + u;
+    st->look_dalpha = dalpha;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
+      if (!c.valid) continue;
+      st->cos_angle[k] = std::cos(c[kAngle]);
+      st->sin_angle[k] = std::sin(c[kAngle]);
+    }
+  }
+  st->u = u;
+  st->dz = 0.0;
+  st->outward = 0.0;
+  std::array<double, 2> overlap{}, share{};
+  const std::array<double, 2>& cb = st->cos_angle;
+  const std::array<double, 2>& sb = st->sin_angle;
+  bool any = false;
+  double deepest = 0.0, k_deepest = 0.0, share_deepest = 1.0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
+    st->normal[k] = st->approach[k] = 0.0;
+    st->hertz[k] = 0.0;
+    if (!c.valid) continue;
+    if (hertz != nullptr) {
+      st->hertz[k] = (*hertz)[k];
+    } else {
+      // Hertz patch from the tabulated curvatures (flat or concave sums clamped)
+      const PatchCurvatures curv = CurvaturesFromContact(c);
+      const HertzPatch p = Hertz(curv.a, curv.b, kReferenceLoad, s_.material);
+      st->hertz[k] = kReferenceLoad / (p.penetration * std::sqrt(p.penetration));
+      st->patch_a[k] = p.a;
+      st->patch_b[k] = p.b;
+    }
+    if (!(st->hertz[k] > 0.0)) continue;
+    overlap[k] = c[kWheelHeight] - height;
+    share[k] = VerticalShare(cb[k], sb[k], sign, ratio[k]);
+    if (!any || overlap[k] > deepest) {
+      deepest = overlap[k];
+      k_deepest = st->hertz[k];
+      share_deepest = share[k];
+    }
+    any = true;
+  }
+  const double cz = springs.vertical, damping = s_.rail_vertical_damping * height_rate;
+  // the rail alone could not push back: the wheel is off its rail
+  if (!any || cz * deepest - damping <= 0.0) return;
+  // vertical balance G(z) = cz z - dz rate - sum K (overlap - z)^1.5 share = 0,
+  // increasing and concave in z: Newton from the left converges monotonically.
+  // Start where the deepest contact alone would carry the rail-only load.
+  const double load_bound = cz * deepest - damping;
+  double z = deepest - std::cbrt(std::pow(load_bound / (k_deepest * share_deepest), 2.0));
+  for (int it = 0; it < 40; ++it) {
+    double g = cz * z - damping, dg = cz;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double d = overlap[k] - z;
+      if (st->hertz[k] <= 0.0 || d <= 0.0) continue;
+      const double root = std::sqrt(d);
+      g -= st->hertz[k] * d * root * share[k];
+      dg += 1.5 * st->hertz[k] * root * share[k];
+    }
+    const double step = g / dg;
+    z -= step;
+    if (std::abs(step) <= 1e-15) break;
+  }
+  st->dz = z;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double d = overlap[k] - z;
+    if (st->hertz[k] <= 0.0 || d <= 0.0) continue;
+    st->approach[k] = d;
+    st->normal[k] = st->hertz[k] * d * std::sqrt(d);
+    st->outward += st->normal[k] * (sb[k] - sign * ratio[k] * cb[k]);
+  }
+}
+
+double WheelRailContact::RailDeflection(int side, double dy, double dalpha, double height, double height_rate,
+                                        double lateral_rate, const std::array<double, 2>& ratio,
+                                        const std::array<double, 2>& hertz, const RailSprings& springs, double guess,
+                                        RailState* trial) const {
+  const double k = springs.lateral, damping = s_.rail_lateral_damping * lateral_rate;
+  RailState& st = *trial;
+  // the rail giving way outward by u moves the wheel over it by +u in dy
+  auto residual = [&](double u) {
+    Deflect(side, dy, dalpha, height, height_rate, u, ratio, &hertz, springs, &st);
+    const double total = st.normal[0] + st.normal[1];
+    const double share = total > 0.0 ? st.normal[1] / total : 0.0;
+    return st.outward - k * u - share * damping;
+  };
+  double a = guess, ga = residual(a);
+  if (ga == 0.0) return a;
+  const double tol = 1e-11 * std::abs(ga) + 1e-9;  // N
+  // the load falls as the rail gives way: the rail alone taking the
+  // residual brackets the root, or doubling steps do
+  double step = ga / k, b = a + step, gb = residual(b);
+  for (int i = 0; i < 8 && (gb > 0.0) == (ga > 0.0); ++i) {
+    a = b;
+    ga = gb;
+    step *= 2.0;
+    b = a + step;
+    gb = residual(b);
+  }
+  if ((gb > 0.0) == (ga > 0.0)) return b;
+  // Illinois regula falsi
+  for (int it = 0; it < 60; ++it) {
+    if (std::abs(gb) <= tol || std::abs(b - a) < 1e-15) break;
+    const double c = b - gb * (b - a) / (gb - ga);
+    const double gc = residual(c);
+    if ((gc > 0.0) != (gb > 0.0)) {
+      a = b;
+      ga = gb;
+    } else {
+      ga *= 0.5;
+    }
+    b = c;
+    gb = gc;
+  }
+  return b;
+}
+
+WheelRailContact::Axle::Axle(const WheelsetMotion& m)
+    : sin_yaw(std::sin(m.yaw)), cos_yaw(std::cos(m.yaw)), sin_roll(std::sin(m.roll)), cos_roll(std::cos(m.roll)) {}
+
+void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side, const RailState& st,
+                              std::array<ContactResult, 2>* out) const {
+  const double vref = std::max(std::abs(m.vx), s_.creep_speed_min);
+  const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
+  const std::size_t si = static_cast<std::size_t>(side);
+  // spin about the axle a = (-sin(yaw) cos(roll), cos(yaw) cos(roll), sin(roll)) plus roll and yaw rates
+  const Vec3 axle(-ax.sin_yaw * ax.cos_roll, ax.cos_yaw * ax.cos_roll, ax.sin_roll);
+  const Vec3 w =
+      (m.omega + m.wheel_spin[si]) * axle + Vec3(m.roll_rate, 0.0, m.yaw_rate);  // relative to the track frame
+  // the frame turns about its origin on the centre line at rail level
+  const Vec3 frame(m.frame_roll_rate, 0.0, m.frame_yaw_rate);
+  // the friction law with what varies along the track or in time here
+  FrictionLaw law = s_.friction;
+  if (m.friction_running[si] >= 0.0) law.running = m.friction_running[si];
+  if (m.friction_side[si] >= 0.0) law.side = m.friction_side[si];
+  if (m.friction_angle_from >= 0.0 && m.friction_angle_to > m.friction_angle_from) {
+    law.angle_from = m.friction_angle_from;
+    law.angle_to = m.friction_angle_to;
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ContactCandidate& c = k == 0 ? st.look.tread : st.look.flange;
+    ContactResult& r = (*out)[k];
+    r = ContactResult{};
+    r.rail_lateral = st.u;
+    r.rail_vertical = st.dz;
+    if (!(st.normal[k] > 0.0)) continue;
+    const double beta = c[kAngle];
+    const double cb = st.cos_angle[k], sb = st.sin_angle[k];
+    r.active = true;
+    r.penetration = st.approach[k];
+    r.angle = beta;
+    r.normal = st.normal[k];
+    const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
+    const double radius = c[kRollingRadius] + m.wheel_lift[si];
+    // contact point under the wheel's station e on the axle, turned by yaw
+    // and roll; a flange contact leads or trails the axle by its overswing
+    // (§1.3.1.1.2, Figure 1.90): the flange circle of radius r touches the
+    // rail face of normal angle beta where tan(phi) = tan(beta) sin(yaw),
+    // x_c = r phi = r tan(beta) yaw for small angles, ahead on the wheel
+    // whose flange front the yaw turns toward its rail (the left one for a
+    // yaw to the left), behind on the other
+    const double e = sign * (half_running_ - c[kYWheel]);
+    const double overswing = k == 1 ? sign * c[kOverswing] * ax.sin_yaw : 0.0;
+    const Vec3 arm(-e * ax.sin_yaw + overswing, e * ax.cos_yaw * ax.cos_roll, e * ax.sin_roll - radius);
+    r.arm_x = arm.x();
+    r.arm_y = arm.y();
+    r.arm_z = arm.z();
+    r.y_rail = c[kYRail];
+    r.z_rail = c[kZRail];
+    r.y_wheel = c[kYWheel];
+    r.z_wheel = c[kZWheel];
+    // slip velocity: the wheel's material point against the rail's. The
+    // frame's turning carries the point at rho from the frame origin; its
+    // vertical part (the outer rail rising along a cant ramp) is along the
+    // rail and leaves the slip unchanged
+    const Vec3 rho(arm.x(), m.y + arm.y(), r0_ + m.z + arm.z());
+    Vec3 carried = frame.cross(rho);
+    carried.z() = 0.0;
+    const Vec3 vc = Vec3(m.vx, m.vy - m.rail_vy[si], m.vz - m.rail_vz[si]) + w.cross(arm) + carried;
+    r.xi = vc.dot(t1) / vref;
+    r.eta = vc.dot(t2) / vref;
+    r.spin = (w + frame).dot(n) / vref;
+    // Hertz semi-axes grow as N^(1/3)
+    const double scale = std::cbrt(r.normal / kReferenceLoad);
+    r.a = st.patch_a[k] * scale;
+    r.b = st.patch_b[k] * scale;
+    PatchInput in;
+    in.a = r.a;
+    in.b = r.b;
+    in.normal_force = r.normal;
+    in.friction = r.friction = law.At(beta, std::sqrt(r.xi * r.xi + r.eta * r.eta) * vref);  // (creepages: no overflow)
+    in.material = s_.material;
+    const Creepage cr{r.xi, r.eta, r.spin};
+    const CreepForce f = ModelCreepForce(s_.creep_model, in, cr, models_, vref);
+    r.fx = f.fx;
+    r.fy = f.fy;
+  }
+}
+
+void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetContacts* out) const {
+  const Axle axle(m);
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
+    const ContactTableSide& ts = table_.data().side[static_cast<std::size_t>(side)];
+    // the wheel over its rail (nearest.h): the left wheel nears its rail with +y
+    // relative to the rail, which an irregularity shifts without tilting it
+    const std::size_t si = static_cast<std::size_t>(side);
+    const double dy = ts.scr_scw_m - sign * (m.y - m.rail_y[si]);
+    const double dalpha = -sign * m.roll;
+    // a wheel larger at its contact (out-of-round, radius difference) sits
+    // as if its centre were lower by the lift
+    const double height = m.z + sign * half_running_ * std::sin(m.roll) - m.rail_z[si] - m.wheel_lift[si];
+    const double height_rate =
+        m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si] - m.wheel_lift_rate[si];
+    const double lateral_rate = sign * (m.vy - m.rail_vy[si]);  // toward the rail's outside
+    const RailSprings springs{
+        m.rail_vertical_stiffness[si] > 0.0 ? m.rail_vertical_stiffness[si] : s_.rail_vertical_stiffness,
+        m.rail_lateral_stiffness[si] > 0.0 ? m.rail_lateral_stiffness[si] : s_.rail_lateral_stiffness};
+    std::array<ContactResult, 2>& wheel = (*out)[si];
+    // outer passes: the creep forces of the previous pass (first at the
+    // laterally undeflected rail) give the ratios with which the inner
+    // iteration finds the deflection; the forces are then recomputed there
+    RailState st;
+    st.table = m.rail_table[si] != nullptr ? m.rail_table[si] : &table_;
+    st.shift = st.table->data().side[si].scr_scw_m - ts.scr_scw_m;
+    if (m.rail_next[si] != nullptr && m.rail_weight[si] > 0.0) {
+      st.next = m.rail_next[si];
+      st.weight = m.rail_weight[si];
+      st.next_shift = st.next->data().side[si].scr_scw_m - ts.scr_scw_m;
+    }
+    std::array<double, 2> ratio{};
+    Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, springs, &st);
+    Finish(m, axle, side, st, &wheel);
+    // (the same number of passes everywhere: a count that changed with the
+    // contact state would make the forces jump where it changes)
+    double u = 0.0;
+    for (int pass = 0; pass < passes; ++pass) {
+      // (a creep law without saturation can give a lightly loaded contact any
+      // ratio; a tangential force beyond friction cannot load the rail)
+      for (std::size_t k = 0; k < 2; ++k) {
+        const ContactResult& r = wheel[k];
+        ratio[k] = r.active ? std::clamp(r.fy / r.normal, -r.friction, r.friction) : 0.0;
+      }
+      // (st's lookup at the guess u is reused, and the last trial's at the
+      // returned u by the Deflect that follows)
+      const std::array<double, 2> hertz = st.hertz;
+      u = RailDeflection(side, dy, dalpha, height, height_rate, lateral_rate, ratio, hertz, springs, u, &st);
+      Deflect(side, dy, dalpha, height, height_rate, u, ratio, nullptr, springs, &st);
+      Finish(m, axle, side, st, &wheel);
+    }
+    for (ContactResult& r : wheel) r.height = height + st.dz;
+  }
+}
+
+namespace {
+
+// one contact's force on the wheel: N n + fx t1 + fy t2 (sign +1 left, -1 right)
+Vec3 ContactForce(const ContactResult& r, double sign) {
+  const double cb = std::cos(r.angle), sb = std::sin(r.angle);
+  const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
+  return r.normal * n + r.fx * t1 + r.fy * t2;
+}
+
+}  // namespace
+
+void WheelRailContact::WheelWrench(const std::array<ContactResult, 2>& wheel, int side, Vec3* force, Vec3* moment) {
+  force->setZero();
+  moment->setZero();
+  for (const ContactResult& r : wheel) {
+    if (!r.active) continue;
+    const Vec3 f = ContactForce(r, side == 0 ? 1.0 : -1.0);
+    *force += f;
+    *moment += Vec3(r.arm_x, r.arm_y, r.arm_z).cross(f);
+  }
+}
+
+void WheelRailContact::Wrench(const WheelsetContacts& c, Vec3* force, Vec3* moment) const {
+  force->setZero();
+  moment->setZero();
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    for (const ContactResult& r : c[static_cast<std::size_t>(side)]) {
+      if (!r.active) continue;
+      const Vec3 f = ContactForce(r, sign);
+      *force += f;
+      *moment += Vec3(r.arm_x, r.arm_y, r.arm_z).cross(f);
+    }
+  }
+}
+
+void WheelRailContact::WheelForce(const std::array<ContactResult, 2>& wheel, int side, double* q, double* y) {
+  const double sign = side == 0 ? 1.0 : -1.0;
+  *q = *y = 0.0;
+  for (const ContactResult& r : wheel) {
+    if (!r.active) continue;
+    const double cb = std::cos(r.angle), sb = std::sin(r.angle);
+    // force of the wheel on the rail: minus the rail's force on the wheel
+    // N n + fy t2, with Y taken toward the rail's outside (+Y left, -Y right)
+    *q += r.normal * cb + r.fy * sign * sb;
+    *y += r.normal * sb - sign * r.fy * cb;
+  }
+}
+
+void WheelRailContact::WheelForces(const WheelsetContacts& c, std::array<double, 2>* q, std::array<double, 2>* y) {
+  for (std::size_t side = 0; side < 2; ++side) WheelForce(c[side], static_cast<int>(side), &(*q)[side], &(*y)[side]);
+}
+
+void WheelRailContact::RestPosition(double load_per_wheel, double y, double* z, double* roll) const {
+  RestPosition(load_per_wheel, {y, y}, z, roll);
+}
+
+void WheelRailContact::RestPosition(double load_per_wheel, const std::array<double, 2>& y, double* z,
+                                    double* roll) const {
+  const ContactTableData& d = table_.data();
+  std::array<double, 2> h{};
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const std::size_t i = static_cast<std::size_t>(side);
+    const ContactCandidate c =
+        table_.Lookup(static_cast<WheelSide>(side), d.side[i].scr_scw_m - sign * y[i], 0.0).tread;
+    // the rail spring and the Hertz approach in series under the tread
+    const PatchCurvatures curv = CurvaturesFromContact(c);
+    const double normal = load_per_wheel / std::cos(c[kAngle]);
+    h[static_cast<std::size_t>(side)] = c[kWheelHeight] - Hertz(curv.a, curv.b, normal, s_.material).penetration;
+  }
+  *z = 0.5 * (h[0] + h[1]) - load_per_wheel / s_.rail_vertical_stiffness;
+  *roll = std::asin(std::clamp((h[0] - h[1]) / (2.0 * half_running_), -0.1, 0.1));
+}
+
+}  // namespace flange::runtime

@@ -1,0 +1,135 @@
+// What a run measures at each output step (§1.4.3.1, Tables 1.4-1.7), in
+// physical terms: per contact, per wheel, per wheelset, per body, per
+// sensor and for the vehicle, with the run summary's peaks, buffered until
+// the results file takes them (Flush: results_layout.cc names and stores
+// them). Internal to the runtime (results_file.h).
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "element_recorder.h"
+#include "flange/formats/h5file.h"
+#include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/contact/wheel_variables.h"
+#include "flange/runtime/run/run_summary.h"
+#include "flange/runtime/vehicle/vehicle.h"
+
+namespace flange::runtime {
+
+// One wheel: its forces, derailment criteria, wear and its two contacts.
+class WheelRecorder {
+ public:
+  // static_load: the wheel's static vertical load (N), for the dynamic factor
+  WheelRecorder(int side, double static_load, const DerailmentLimits& limits, const ContactSettings& settings)
+      : side_(side), static_load_(static_load), limits_(limits), settings_(&settings) {}
+  // dt and ds: time and distance since the previous record (wear work)
+  void Record(const WheelsetContacts& c, double vref, double dt, double distance, RunSummary* sum);
+  // appends what was recorded since the last flush and forgets it; base ends with '/'
+  void Flush(h5::Writer& out, const std::string& base);
+  const std::vector<double>& nadal() const { return channel_[kNadal]; }
+  const std::vector<double>& q() const { return channel_[kQ]; }
+  const std::vector<double>& y() const { return channel_[kY]; }
+  const std::vector<double>& rail_lateral() const { return channel_[kRailLateral]; }
+
+  enum Channel {
+    kQ,
+    kY,
+    kFx,
+    kNadal,
+    kSafety,
+    kSafetyRefined,
+    kMuY,
+    kDynamicFactor,
+    kRailLateral,
+    kRailVertical,
+    kWearPower,
+    kWearWork,
+    kSpecificWear,
+    kLift,
+    kLiftFactor,
+    kSafetyCombined,
+    kChannelCount
+  };
+  enum ContactChannel {
+    kActive,
+    kNormal,
+    kAngle,
+    kXi,
+    kEta,
+    kSpin,
+    kCreepage,
+    kFx1,
+    kFy1,
+    kA,
+    kB,
+    kArea,
+    kPressure,
+    kTgamma,
+    kWearIndex,
+    kApproach,
+    kFriction,
+    kYRail,
+    kZRail,
+    kYWheel,
+    kZWheel,
+    kFatigue,
+    kAdhesionArea,
+    kTractionMax,
+    kXContact,
+    kContactChannelCount
+  };
+
+ private:
+  int side_;
+  double static_load_;
+  DerailmentLimits limits_;
+  const ContactSettings* settings_;
+  double work_ = 0.0, last_power_ = 0.0;
+  std::array<std::vector<double>, kChannelCount> channel_;
+  std::array<std::array<std::vector<double>, kContactChannelCount>, 2> contact_;  // [tread, flange]
+};
+
+// A vehicle run: bodies, wheelsets with their wheels, vehicle variables.
+class VehicleRecorder {
+ public:
+  // limits per wheelset (Wheelsets() order) and side [left, right]
+  VehicleRecorder(const VehicleDynamics& v, const std::vector<std::array<DerailmentLimits, 2>>& limits);
+  void Record(double t, const double* x, RunSummary* sum);
+  // output steps recorded since the last flush
+  std::size_t Pending() const { return time_.size(); }
+  // appends them to the file's series and forgets them (the first flush
+  // also writes the groups' attributes)
+  void Flush(h5::Writer& out);
+  // the last recorded offset of wheelset k (Wheelsets() order) over its rail on side 0 left / 1 right (m)
+  double OffsetOnRail(std::size_t k, int side) const {
+    return wheelsets_[k].last_offset[static_cast<std::size_t>(side)];
+  }
+
+ private:
+  struct WheelsetOut {
+    WheelsetOut(std::array<WheelRecorder, 2> w, const std::array<DerailmentLimits, 2>& l)
+        : wheel(std::move(w)), limits(l) {}
+    std::array<WheelRecorder, 2> wheel;
+    std::array<DerailmentLimits, 2> limits;  // [left, right]
+    std::vector<double> s, curvature, cant, grade, vertical_curvature, yaw, weinstock, load_ratio, track_shift,
+        gauge_widening, frame_force;
+    std::array<std::vector<double>, 2> lateral, vertical, offset;               // irregularities, wheel over rail
+    std::array<std::vector<double>, 2> lateral_slope, vertical_slope, leading;  // their d/ds; N_y per wheel
+    std::array<double, 2> last_offset{0.0, 0.0};
+  };
+  const VehicleDynamics& v_;
+  std::vector<int> ws_;
+  std::vector<double> time_, distance_, speed_, control_, resistance_, xdot_;
+  std::size_t records_ = 0;  // output times recorded so far
+  std::vector<WheelsetContacts> contacts_;
+  std::vector<std::array<std::vector<double>, 3>> external_;  // per external force, body axes
+  std::vector<std::array<std::vector<double>, 18>> body_;     // 6 displacements, 6 rates, 6 accelerations
+  std::vector<std::array<std::vector<double>, 9>> sensor_;    // displacement, acceleration, accelerometer (x y z each)
+  std::vector<WheelsetOut> wheelsets_;
+  ElementRecorder elements_;
+  double last_t_ = 0.0;
+  bool described_ = false;
+};
+
+}  // namespace flange::runtime

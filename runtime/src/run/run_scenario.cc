@@ -1,0 +1,61 @@
+#include "flange/runtime/run/run_scenario.h"
+
+#include "flange/formats/atomic_file.h"
+#include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
+#include "flange/runtime/contact/table_range.h"
+#include "flange/runtime/run/run_setup.h"
+#include "flange/runtime/run/state_file.h"
+#include "results_file.h"
+
+namespace flange::runtime {
+
+void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results) {
+  std::vector<std::filesystem::path> outputs = {results};
+  if (!s.save_state.empty()) outputs.push_back(s.save_state);
+  CheckOutputPaths(outputs, s.Inputs());
+}
+
+void CheckRunSetUp(const Scenario& s, const std::filesystem::path& results) {
+  CheckRunOutputs(s, results);
+  const RunSetup setup = SetUpRun(s);
+  const ResultsFile file(results, s, setup);  // not finished: its file is removed
+}
+
+RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress) {
+  CheckRunOutputs(s, results);
+  const RunSetup setup = SetUpRun(s);
+  const VehicleDynamics& v = *setup.dynamics;
+  std::vector<double> x = setup.x0;
+  Integrator in(
+      x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup.solver, 0.0, x.data());
+  ResultsFile file(results, s, setup);
+  const VehicleRecorder& rec = file.recorder();
+  RunSummary sum;
+  const std::vector<int> ws = v.model().Wheelsets();
+  double calm_since = -1.0;  // start of the current stretch below settle_energy
+  auto check = [&](double t) -> Stop {
+    for (std::size_t k = 0; k < ws.size(); ++k)
+      if (BeyondTable(v.contact(k).table(), rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1)))
+        return {"stopped at t = " + FormatNumber(t) + " s: lateral shift beyond the contact table (derailment)", false};
+    if (s.settle_energy <= 0.0) return {};
+    if (v.KineticEnergy(x.data()) >= s.settle_energy) {
+      calm_since = -1.0;
+      return {};
+    }
+    if (calm_since < 0.0) calm_since = t;
+    if (t - calm_since < s.settle_time - 1e-9) return {};
+    return {"settled at t = " + FormatNumber(t) + " s (kinetic energy below " + FormatNumber(s.settle_energy) +
+                " J for " + FormatNumber(s.settle_time) + " s)",
+            true};
+  };
+  RunLoop(
+      s.duration, s.output_step, in, x.data(), [&](double t) { file.Record(t, x.data(), &sum); }, check, v.profile(),
+      progress, &sum);
+  if (!s.save_state.empty() && sum.ok)
+    WriteStateFile(s.save_state, {v.model().name, sum.simulated, x, static_cast<int>(v.model().bodies.size())}, s.text);
+  file.Finish(sum);
+  return sum;
+}
+
+}  // namespace flange::runtime

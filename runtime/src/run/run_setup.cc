@@ -1,0 +1,239 @@
+#include "flange/runtime/run/run_setup.h"
+
+#include <algorithm>
+
+#include "flange/formats/error.h"
+#include "flange/formats/irregularity_file.h"
+#include "flange/formats/text_fields.h"
+#include "flange/formats/track_file.h"
+#include "flange/runtime/run/state_file.h"
+#include "flange/runtime/vehicle/vehicle_file.h"
+
+namespace flange::runtime {
+namespace {
+
+// the vehicle's body named `name`, or an InputError for the scenario key
+int BodyIndex(const VehicleModel& model, const std::string& name, const Scenario& s, const char* key) {
+  const auto it =
+      std::find_if(model.bodies.begin(), model.bodies.end(), [&](const BodyDef& b) { return b.name == name; });
+  if (it == model.bodies.end()) throw InputError(s.file.string(), key, "no body '" + name + "' in the vehicle");
+  return static_cast<int>(it - model.bodies.begin());
+}
+
+// vehicle.type = "wheelset": one body on the table's wheels
+VehicleModel WheelsetModel(const Scenario& s, const ContactTable& table) {
+  VehicleModel m;
+  m.name = "wheelset";
+  m.contact = s.contact;
+  m.speed = s.speed;
+  BodyDef b;
+  b.name = "wheelset";
+  b.mass = s.wheelset.mass;
+  b.ixx = s.wheelset.ixx;
+  b.iyy = s.wheelset.iyy;
+  b.izz = s.wheelset.izz;
+  b.position = Eigen::Vector3d(0.0, 0.0, table.data().r0_m);
+  b.wheelset = true;
+  m.bodies.push_back(b);
+  if (s.wheelset.axle_load > 0.0)
+    m.loads.push_back({"axle load", 0, b.position, Eigen::Vector3d(0.0, 0.0, -s.wheelset.axle_load)});
+  return m;
+}
+
+WheelForm MakeForm(const WheelFormInput& f, double r0) {
+  switch (f.type) {
+    case WheelFormKind::kRound:
+      return WheelForm();
+    case WheelFormKind::kFlat:
+      return WheelForm::NewFlat(r0, f.depth, f.phase);
+    case WheelFormKind::kRoundedFlat:
+      return WheelForm::RoundedFlat(r0, f.depth, f.length, f.phase);
+    case WheelFormKind::kEllipse:
+      return WheelForm::Ellipse(r0, f.da, f.db, f.phase);
+    case WheelFormKind::kHarmonic:
+      return WheelForm::Harmonic(r0, f.amplitude, f.humps, f.phase);
+    case WheelFormKind::kPoints:
+      return WheelForm::Points(r0, f.phi, f.dr, f.phase);
+  }
+  return WheelForm();
+}
+
+// r0: each wheelset's table's nominal rolling radius
+void AddWheelForms(const Scenario& s, const std::vector<double>& r0, VehicleModel* model) {
+  if (s.wheel_forms.empty()) return;
+  model->wheel_forms.assign(model->Wheelsets().size(), {WheelForm(), WheelForm()});
+  for (const WheelFormInput& f : s.wheel_forms) {
+    const std::string where = AtLine(static_cast<std::size_t>(f.line));
+    if (f.wheelset > static_cast<int>(model->wheel_forms.size()))
+      throw InputError(s.file.string(), where,
+                       "wheel_form.wheelset " + std::to_string(f.wheelset) + ": the vehicle has " +
+                           std::to_string(model->wheel_forms.size()) + " wheelsets");
+    WheelForm w;
+    try {
+      w = MakeForm(f, r0[static_cast<std::size_t>(f.wheelset - 1)]);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.file.string(), where, e.what());
+    }
+    w.WithRadiusDifference(f.radius_difference);
+    std::array<WheelForm, 2>& pair = model->wheel_forms[static_cast<std::size_t>(f.wheelset - 1)];
+    if (f.side != WheelSideChoice::kRight) pair[0] = w;
+    if (f.side != WheelSideChoice::kLeft) pair[1] = w;
+  }
+}
+
+void AddCouplers(const Scenario& s, VehicleModel* model) {
+  for (const CouplerInput& c : s.couplers) {
+    ExternalForce e;
+    e.name = c.name;
+    e.body = BodyIndex(*model, c.body, s, "coupler.body");
+    e.point = c.point;
+    e.of_distance = c.of_distance;
+    e.sign = c.sign;
+    Curve* comp[3] = {&e.x, &e.y, &e.z};
+    for (std::size_t k = 0; k < 3; ++k) {
+      comp[k]->x = c.history[k][0];
+      comp[k]->y = c.history[k][1];
+      comp[k]->hold = true;
+    }
+    model->external.push_back(e);
+  }
+}
+
+}  // namespace
+
+VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables) {
+  const ContactTable& table = tables.common();
+  VehicleModel model;
+  switch (s.vehicle) {
+    case VehicleKind::kFile:
+      model = ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.contact, s.speed);
+      break;
+    case VehicleKind::kManchesterVehicle1:
+      model = ManchesterVehicle1(s.contact, s.speed);
+      break;
+    case VehicleKind::kWheelset:
+      model = WheelsetModel(s, table);
+      break;
+  }
+  if (!s.wheel_profile.empty()) model.wheel_profile = s.wheel_profile;
+  if (!s.rail_profile.empty()) model.rail_profile = s.rail_profile;
+  if (const std::string why = TableMismatch(model, table); !why.empty())
+    throw InputError(s.table.string(), "",
+                     why +
+                         " (a table for the vehicle's profiles, or vehicle.wheel_profile / "
+                         "vehicle.rail_profile in the scenario to run it on this one)");
+  if (const std::string why = tables.Mismatch(model); !why.empty())
+    throw InputError(s.file.string(), "contact.wheelset_tables", why);
+  model.block_wheelsets = s.block_wheelsets;
+  std::vector<double> r0;
+  for (std::size_t k = 0; k < model.Wheelsets().size(); ++k) r0.push_back(tables.Of(k).data().r0_m);
+  AddWheelForms(s, r0, &model);
+  AddCouplers(s, &model);
+  if (s.speed_controlled()) {
+    double mass = 0.0;
+    for (const BodyDef& b : model.bodies) mass += b.mass;
+    model.speed_control_gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
+    if (!s.controller_body.empty())
+      model.controlled_body = BodyIndex(model, s.controller_body, s, "run.controller_body");
+    model.control_point = s.controller_point;
+  } else if (!s.controller_body.empty() || s.controller_point) {
+    throw InputError(s.file.string(), "run.controller_body",
+                     "a controller body or point needs run.speed_mode = \"controller\" or \"profile\"");
+  }
+  return model;
+}
+
+TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
+  TrackInput in;
+  in.start = s.track_start;
+  try {
+    if (!s.track_file.empty()) {
+      const TrackFileData t = ReadTrackFile(s.track_file);
+      in.geometry = TrackGeometry::FromFile(t);
+      if (s.track_friction) in.friction = FrictionOfTrack(t);
+    }
+    if (s.inline_curve) in.geometry = TrackGeometry::FromCurve(s.curve);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.track_file.string(), "", e.what());
+  }
+  double lo = 0.0, hi = 0.0;
+  for (const BodyDef& b : m.bodies) {
+    lo = std::min(lo, b.position.x());
+    hi = std::max(hi, b.position.x());
+  }
+  const double run = s.profile ? s.profile->At(s.duration).s : m.speed * s.duration;
+  const double from = s.track_start + lo, to = s.track_start + run + hi;
+  auto covers = [&](double a, double b, const std::string& what, const std::string& where) {
+    if (from < a - 1e-9 || to > b + 1e-9)
+      throw InputError(where, "",
+                       what + " covers s = " + FormatNumber(a) + " .. " + FormatNumber(b) +
+                           " m but the run needs s = " + FormatNumber(from) + " .. " + FormatNumber(to) +
+                           " m (track.start, run.speed, run.duration)");
+  };
+  if (!s.track_file.empty()) covers(in.geometry.start(), in.geometry.end(), "the track", s.track_file.string());
+  if (s.inline_curve) covers(in.geometry.start(), in.geometry.end(), "the inline curve", s.file.string());
+  if (!s.rail_stiffness_file.empty()) in.stiffness = ReadRailStiffnessFile(s.rail_stiffness_file);
+  if (!s.rail_tables.empty()) {
+    if (!s.wheelset_tables.empty())
+      throw InputError(s.file.string(), "track.rail_tables",
+                       "rail profiles along the track are for the run's one table: not with contact.wheelset_tables");
+    in.rail_tables = RailTables::Read(s.rail_tables, s.jump_limit);
+  }
+  if (!s.friction_file.empty())
+    in.friction =
+        ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
+  if (!s.irregularity_file.empty()) {
+    try {
+      in.irregularities = s.irregularity_ramp
+                              ? RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale,
+                                                   s.irregularity_ramp_zero, s.irregularity_ramp_length)
+                              : RailIrregularities(ReadIrregularityFile(s.irregularity_file), s.irregularity_scale);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.irregularity_file.string(), "", e.what());
+    }
+    covers(in.irregularities.start(), in.irregularities.end(), "the irregularity file", s.irregularity_file.string());
+  }
+  return in;
+}
+
+RunSetup SetUpRun(const Scenario& s) {
+  RunSetup setup;
+  setup.tables = std::make_unique<WheelsetTables>(s);
+  const VehicleModel model = BuildVehicleModel(s, *setup.tables);
+  try {
+    setup.dynamics = std::make_unique<VehicleDynamics>(model, setup.tables->For(model), LoadTrack(s, model), s.profile);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file.string(), "", e.what());
+  }
+  const VehicleDynamics& v = *setup.dynamics;
+  const VehicleModel& m = v.model();
+  const StateLayout layout = v.Layout();
+  std::vector<double> x = v.InitialState();
+  const std::vector<int> ws = m.Wheelsets();
+  if (s.initial_state.empty()) {
+    x[layout.Index(ws.front(), Coordinate::kY)] = s.initial_lateral;
+  } else {
+    const SavedState saved = ReadStateFile(s.initial_state);
+    if (saved.vehicle != m.name || saved.x.size() != x.size())
+      throw InputError(
+          s.initial_state.string(), "",
+          "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.bodies) + " bodies and " +
+              std::to_string(saved.x.size() - StateLayout::kPerBody * static_cast<std::size_t>(saved.bodies)) +
+              " internal states, but this run's vehicle is '" + m.name + "' with " + std::to_string(m.bodies.size()) +
+              " bodies and " + std::to_string(m.InternalStates()));
+    x = saved.x;
+  }
+  if (m.block_wheelsets)
+    for (int w : ws) x[layout.Index(w, Coordinate::kX, true)] = x[layout.Index(w, Coordinate::kPitch, true)] = 0.0;
+  setup.x0 = x;
+  setup.solver = v.SolverOptions(s.solver, s.atol_rate);
+  for (std::size_t k = 0; k < ws.size(); ++k) {
+    const ContactTable& table = setup.tables->Of(k);
+    setup.limits.push_back({Limits(table, m.contact, WheelSide::kLeft), Limits(table, m.contact, WheelSide::kRight)});
+  }
+  const ContactTable& common = setup.tables->common();
+  setup.common_limits = {Limits(common, m.contact, WheelSide::kLeft), Limits(common, m.contact, WheelSide::kRight)};
+  return setup;
+}
+
+}  // namespace flange::runtime

@@ -1,0 +1,72 @@
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "flange/runtime/contact/friction.h"
+#include "scenario_sections.h"
+
+namespace flange::runtime::scenario_file {
+
+void ReadContactSection(Table c, const ScenarioPaths& paths, Scenario* s) {
+  if (!c.Has("table")) c.Fail("", "contact.table is required (a file from flange contact-table)");
+  s->table = paths.Input(c, "table");
+  const std::vector<std::string> own = c.Strings("wheelset_tables");
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    if (own[i].empty()) {
+      s->wheelset_tables.emplace_back();
+      continue;
+    }
+    const std::filesystem::path p = paths.Resolve(c.Name("wheelset_tables"), own[i]);
+    if (!std::filesystem::exists(p))
+      c.Fail("wheelset_tables", c.Name("wheelset_tables") + "[" + std::to_string(i) + "]: no such file: " + p.string());
+    s->wheelset_tables.push_back(p);
+  }
+  ContactSettings& k = s->contact;
+  k.creep_model = c.Enum("creep_model", CreepModel::kLinearKalker,
+                         {{"kalker", CreepModel::kLinearKalker},
+                          {"fastsim", CreepModel::kFastsim},
+                          {"polach", CreepModel::kPolach},
+                          {"mueller", CreepModel::kMueller},
+                          {"minov", CreepModel::kMinov}});
+  k.mueller_exponent = c.Positive("mueller_m", k.mueller_exponent);
+  k.polach.spin = c.Bool("polach_spin", k.polach.spin);
+  k.shear_yield = c.Positive("shear_yield", k.shear_yield);
+  k.polach.k_a = c.Positive("polach_ka", k.polach.k_a);
+  k.polach.k_s = c.Positive("polach_ks", k.polach.k_s);
+  FrictionLaw& f = k.friction;
+  const std::string preset = c.String("friction_preset", "");
+  if (!preset.empty()) {
+    try {
+      const FrictionPreset& fp = FindFrictionPreset(preset);
+      f.a = fp.a;
+      f.b = fp.b;
+    } catch (const std::invalid_argument& e) {
+      c.Fail("friction_preset", std::string("contact.friction_preset: ") + e.what());
+    }
+  }
+  // the sliding-velocity decrease f0 ((1 - A) exp(-B v) + A) (§1.3.3), over a preset's
+  f.a = c.NumberIn("friction_a", f.a, 0.0, 1.0);
+  f.b = c.NumberIn("friction_b", f.b, 0.0, 1e3);
+  f.running = c.NumberIn("friction", f.running, 0.0, 2.0);
+  f.side = c.NumberIn("friction_side", f.running, 0.0, 2.0);
+  f.angle_from = c.NumberIn("friction_angle_from_deg", f.angle_from / kDeg, 0.0, 90.0) * kDeg;
+  f.angle_to = c.NumberIn("friction_angle_to_deg", f.angle_to / kDeg, 0.0, 90.0) * kDeg;
+  if (std::string why; !f.IsValid(&why)) c.Fail("", "contact: " + why);
+  k.rail_vertical_stiffness = c.NumberIn("rail_vertical_stiffness", k.rail_vertical_stiffness, 1e3, kMaxStiffness);
+  k.rail_vertical_damping = c.NumberIn("rail_vertical_damping", k.rail_vertical_damping, 0.0, kMaxStiffness);
+  k.rail_lateral_stiffness = c.NumberIn("rail_lateral_stiffness", k.rail_lateral_stiffness, 1e3, kMaxStiffness);
+  k.rail_lateral_damping = c.NumberIn("rail_lateral_damping", k.rail_lateral_damping, 0.0, kMaxStiffness);
+  s->rail_stiffness_file = paths.Input(c, "rail_stiffness_file");
+  s->friction_file = paths.Input(c, "friction_file");
+  s->friction_of_time = c.Enum("friction_axis", false, {{"distance", false}, {"time", true}});
+  k.rail_outer_passes = static_cast<int>(c.Integer("rail_outer_passes", k.rail_outer_passes, 1, 64));
+  k.jacobian_outer_passes = static_cast<int>(c.Integer("jacobian_outer_passes", k.jacobian_outer_passes, 1, 64));
+  k.fastsim.strips = static_cast<int>(c.Integer("fastsim_strips", k.fastsim.strips, 1, 1000));
+  k.fastsim.elements = static_cast<int>(c.Integer("fastsim_elements", k.fastsim.elements, 1, 1000));
+  k.creep_speed_min = c.NumberIn("creep_speed_min", k.creep_speed_min, 1e-6, 10.0);
+  s->jump_limit = c.Positive("jump_limit", s->jump_limit);
+  c.Done();
+}
+
+}  // namespace flange::runtime::scenario_file

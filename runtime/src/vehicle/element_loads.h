@@ -1,0 +1,78 @@
+// The force elements' loads on a vehicle's bodies at one state: the part of
+// the right-hand side (VehicleDynamics::Evaluate) between the frame's own
+// loads and the contacts. Linear elements (a diagonal law, or a general
+// bushing), bump stops, friction elements (Coulomb, or Dahl with a slider
+// state) and bipolar elements (with series dampers); their laws are in
+// force_elements.h. An element works in the track frame at its own point;
+// its force and moment go into each body's own track frame, about the
+// body's CG (small angles). A body index of -1 is the track.
+#pragma once
+#include <Eigen/Core>
+
+#include "flange/runtime/track/track_geometry.h"
+#include "flange/runtime/vehicle/element_states.h"
+#include "flange/runtime/vehicle/vehicle_model.h"
+
+namespace flange::runtime {
+
+class ElementLoads {
+ public:
+  using Vec3 = Eigen::Vector3d;
+
+  // x: the state (state_layout.h); s_body: each body's arc length (m);
+  // station: the frame origin's arc length (m); v: the frame's speed (m/s);
+  // force, moment: each body's accumulators (N, N m), added to
+  ElementLoads(const VehicleModel& model, const TrackGeometry& track, double station, double v, const double* x,
+               const double* s_body, Vec3* force, Vec3* moment);
+
+  // Adds every element's load; xdot receives the series dampers' and the
+  // friction sliders' rates, elements (may be null) each element's state.
+  void Add(double* xdot, ElementStates* elements);
+
+ private:
+  // the relative motion of b's point to a's, each in its frame at the point
+  struct Relative {
+    FrameOffset oa, ob;
+    Vec3 d, rate;  // b's displacement and velocity less a's (m, m/s)
+  };
+  // a bipolar element's line through its points, in the frame at their midpoint
+  struct Line {
+    FrameOffset oa, ob;
+    Vec3 dir;
+    double extension, rate;  // m, m/s
+  };
+
+  const BodyDef& Body(int i) const;
+  FrameOffset Offset(int i, const Vec3& p) const;  // the frame at p seen from body i's
+  // a force f and moment m (element frame, on body i at p) into body i's frame
+  void Apply(int i, const Vec3& p, const FrameOffset& o, const Vec3& f, const Vec3& m);
+  // an element at p with its force f on b: applied, and recorded with its
+  // deflection and rate along `axes`
+  void ApplyAt(int a, int b, const Vec3& p, const Relative& r, const Vec3& f, const int* axes, int count,
+               ElementState* out);
+  Vec3 Rotation(int i, const FrameOffset& o) const;
+  // body i's rotation rates relative to the frame at o (a wheelset's pitch
+  // is its spin, which its axle boxes do not share)
+  Vec3 RotationRate(int i, const FrameOffset& o) const;
+  Relative Between(int a, int b, const Vec3& p) const;
+  Line LineOf(const BipolarElement& e) const;
+  // a linear element's force and moment on b in its frame
+  void LinearWrench(const LinearElement& e, const Relative& r, Vec3* f, Vec3* m) const;
+  double SourceForce(const ForceSource& s) const;  // the force a friction limit follows (N)
+
+  void Linear(ElementStates* elements);
+  void Stops(ElementStates* elements);
+  void Frictions(double* xdot, ElementStates* elements);
+  void Bipolars(double* xdot, ElementStates* elements);
+
+  const VehicleModel& model_;
+  const TrackGeometry& track_;
+  double station_, v_;
+  bool curved_;
+  const double* x_;
+  const double* s_body_;
+  Vec3* force_;
+  Vec3* moment_;
+};
+
+}  // namespace flange::runtime

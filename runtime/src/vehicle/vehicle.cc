@@ -1,0 +1,397 @@
+#include "flange/runtime/vehicle/vehicle.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "element_loads.h"
+
+namespace flange::runtime {
+
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+// the state layout (state_layout.h) in the int arithmetic of the Jacobian's structure
+constexpr int kBodyStates = static_cast<int>(StateLayout::kPerBody);
+}  // namespace
+
+VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track,
+                                 std::optional<SpeedProfile> profile)
+    : VehicleDynamics(model, std::vector<const ContactTable*>(model.Wheelsets().size(), &table), std::move(track),
+                      std::move(profile)) {}
+
+VehicleDynamics::VehicleDynamics(const VehicleModel& model, const std::vector<const ContactTable*>& tables,
+                                 TrackInput track, std::optional<SpeedProfile> profile)
+    : model_(model), track_(std::move(track)), profile_(profile ? *profile : SpeedProfile(model.speed)) {
+  std::string why;
+  if (!model.IsValid(&why)) throw std::invalid_argument(why);
+  if (model.bodies.size() > static_cast<std::size_t>(kMaxBodies))
+    throw std::invalid_argument("vehicle has " + std::to_string(model.bodies.size()) +
+                                " bodies; the runtime takes at most " + std::to_string(kMaxBodies) +
+                                " (split the train, or raise VehicleDynamics::kMaxBodies)");
+  if (model.controlled_body < 0 || model.controlled_body >= static_cast<int>(model.bodies.size()))
+    throw std::invalid_argument("speed controller acts on an unknown body");
+  if (!(model.speed_control_gain >= 0.0)) throw std::invalid_argument("speed controller gain must be >= 0");
+  wheelsets_ = model.Wheelsets();
+  if (tables.size() != wheelsets_.size() ||
+      std::any_of(tables.begin(), tables.end(), [](const ContactTable* t) { return t == nullptr; }))
+    throw std::invalid_argument("contact tables: one per wheelset");
+  contacts_.reserve(wheelsets_.size());
+  wheelset_of_.assign(model.bodies.size(), -1);
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+    if (!track_.rail_tables.empty())
+      if (const std::string rails = track_.rail_tables.Mismatch(*tables[k]); !rails.empty())
+        throw std::invalid_argument(rails + " (wheelset " + std::to_string(k + 1) + ")");
+    contacts_.emplace_back(*tables[k], model.contact);
+    wheelset_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
+    centre_above_.push_back(model.bodies[static_cast<std::size_t>(wheelsets_[k])].position.z() - contacts_[k].r0());
+  }
+  if (!model.wheel_forms.empty() && model.wheel_forms.size() != wheelsets_.size())
+    throw std::invalid_argument("wheel forms: one pair per wheelset");
+  form_of_.assign(model.bodies.size(), -1);
+  for (std::size_t k = 0; k < model.wheel_forms.size(); ++k)
+    form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
+  // internal states: the series dampers', the friction sliders', then the axle twists
+  const int bodies = static_cast<int>(model.bodies.size());
+  owner_.assign(static_cast<std::size_t>(model.InternalStates()), -1);
+  twist_of_.assign(model.bodies.size(), -1);
+  int next = kBodyStates * bodies + model.SeriesDampers() + model.FrictionSliders();
+  for (int i = 0; i < bodies; ++i)
+    if (model.bodies[static_cast<std::size_t>(i)].twisting()) {
+      twist_of_[static_cast<std::size_t>(i)] = next;
+      owner_[static_cast<std::size_t>(next - kBodyStates * bodies)] =
+          owner_[static_cast<std::size_t>(next + 1 - kBodyStates * bodies)] = i;
+      next += 2;
+    }
+}
+
+double VehicleDynamics::Station(double t, int body) const { return Station(profile_.At(t), body); }
+
+namespace {
+// the rails' irregularities with half the gauge widening at p, outward
+RailOffsets Widened(RailOffsets r, const TrackPoint& p) {
+  r.y[0] += 0.5 * p.widening;
+  r.y[1] -= 0.5 * p.widening;
+  r.y_slope[0] += 0.5 * p.widening_rate;
+  r.y_slope[1] -= 0.5 * p.widening_rate;
+  return r;
+}
+}  // namespace
+
+RailOffsets VehicleDynamics::Rails(double s) const {
+  return Widened(track_.irregularities.At(s), track_.geometry.At(s));
+}
+
+double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) const {
+  return track_.start + frame.s + model_.bodies[static_cast<std::size_t>(body)].position.x();
+}
+
+double VehicleDynamics::KineticEnergy(const double* x) const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+    const BodyDef& b = model_.bodies[i];
+    const double* q = x + kBodyStates * i;
+    e += 0.5 * (b.mass * (q[6] * q[6] + q[7] * q[7] + q[8] * q[8]) + b.ixx * q[9] * q[9] + b.iyy * q[10] * q[10] +
+                b.izz * q[11] * q[11]);
+    // two wheels of iyy/2 spinning -+ half the twist rate off the mean
+    if (const int k = twist_of_[i]; k >= 0) e += b.iyy * x[k + 1] * x[k + 1] / 8.0;
+  }
+  return e;
+}
+
+Vec3 VehicleDynamics::ControlArm() const {
+  const BodyDef& b = model_.bodies[static_cast<std::size_t>(model_.controlled_body)];
+  return model_.control_point ? Vec3(*model_.control_point - b.position) : Vec3::Zero();
+}
+
+double VehicleDynamics::ControlForce(const double* x) const {
+  // the point's speed along x beyond the frame's: u + (w x r)_x
+  const double* q = x + kBodyStates * model_.controlled_body;
+  const Vec3 r = ControlArm();
+  return -model_.speed_control_gain * (q[6] + q[10] * r.z() - q[11] * r.y());
+}
+
+WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
+  const double* q = x + kBodyStates * body;
+  WheelsetMotion m;
+  const int k_ws = wheelset_of_[static_cast<std::size_t>(body)];
+  const WheelRailContact& contact = contacts_[static_cast<std::size_t>(k_ws)];
+  m.y = q[1];
+  // over its table's nominal, centre at r0 on the rails
+  m.z = q[2] + centre_above_[static_cast<std::size_t>(k_ws)];
+  m.roll = q[3];
+  m.yaw = q[5];
+  const SpeedProfile::Point f = profile_.At(t);
+  m.vx = f.v + q[6];
+  m.vy = q[7];
+  m.vz = q[8];
+  m.roll_rate = q[9];
+  m.yaw_rate = q[11];
+  m.omega = f.v / contact.r0() + q[10];
+  if (const int k = twist_of_[static_cast<std::size_t>(body)]; k >= 0) {
+    // each wheel spins half the twist rate off the mean
+    m.wheel_spin = {-0.5 * x[k + 1], 0.5 * x[k + 1]};
+  }
+  if (const int k = form_of_[static_cast<std::size_t>(body)]; k >= 0) {
+    // the wheel's rotation: v t / r0 along the frame plus the spin state
+    const double theta = f.s / contact.r0() + q[4];
+    for (std::size_t side = 0; side < 2; ++side) {
+      const WheelForm& form = model_.wheel_forms[static_cast<std::size_t>(k)][side];
+      m.wheel_lift[side] = form.Lift(theta);
+      m.wheel_lift_rate[side] = form.LiftSlope(theta) * m.omega;
+    }
+  }
+  const double s = Station(f, body) + q[0];
+  const TrackPoint p = track_.geometry.At(s);
+  m.frame_yaw_rate = m.vx * p.curvature;
+  m.frame_roll_rate = m.vx * p.roll_rate;
+  if (!track_.friction.empty())
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t i = static_cast<std::size_t>(side);
+      m.friction_running[i] = track_.friction.Running(side, s, t);
+      m.friction_side[i] = track_.friction.Side(side, s, t);
+    }
+  if (!track_.friction.angle_from.empty()) {
+    m.friction_angle_from = track_.friction.angle_from.At(s);
+    m.friction_angle_to = track_.friction.angle_to.At(s);
+  }
+  if (!track_.rail_tables.empty())
+    for (int side = 0; side < 2; ++side) {
+      const RailTables::Here h = track_.rail_tables.At(side, s);
+      const std::size_t i = static_cast<std::size_t>(side);
+      m.rail_table[i] = h.table;
+      m.rail_next[i] = h.next;
+      m.rail_weight[i] = h.weight;
+    }
+  if (!track_.stiffness.empty())
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t i = static_cast<std::size_t>(side);
+      m.rail_vertical_stiffness[i] = track_.stiffness.Vertical(side, s, 0.0);
+      m.rail_lateral_stiffness[i] = track_.stiffness.Lateral(side, s, 0.0);
+    }
+  if (!track_.irregularities.empty() || p.widening != 0.0 || p.widening_rate != 0.0) {
+    const RailOffsets r = Widened(track_.irregularities.At(s), p);  // p: the track here, looked up once
+    m.rail_y = r.y;
+    m.rail_z = r.z;
+    for (std::size_t k = 0; k < 2; ++k) {
+      m.rail_vy[k] = m.vx * r.y_slope[k];
+      m.rail_vz[k] = m.vx * r.z_slope[k];
+    }
+  }
+  return m;
+}
+
+void VehicleDynamics::Contacts(double t, const double* x, int k, WheelsetContacts* out) const {
+  contacts_[static_cast<std::size_t>(k)].Contacts(Motion(t, x, wheelsets_[static_cast<std::size_t>(k)]), out);
+}
+
+void VehicleDynamics::ContactWrench(double t, const double* x, int w, int passes, Wrench* out,
+                                    WheelsetContacts* keep) const {
+  WheelsetContacts c;
+  const WheelRailContact& contact = ContactOf(w);
+  contact.Contacts(Motion(t, x, w), passes, &c);
+  contact.Wrench(c, &out->force, &out->moment);
+  // a twisting axle needs each wheel's torque about it
+  if (twist_of_[static_cast<std::size_t>(w)] >= 0)
+    for (int side = 0; side < 2; ++side) {
+      Vec3 f, m;
+      WheelRailContact::WheelWrench(c[static_cast<std::size_t>(side)], side, &f, &m);
+      out->axle_torque[static_cast<std::size_t>(side)] = m.y();
+    }
+  if (keep != nullptr) *keep = c;
+}
+
+int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const { return Rhs(t, x, xdot, nullptr); }
+
+int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const {
+  Wrench contact[kMaxBodies];
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k)
+    ContactWrench(t, x, wheelsets_[k], model_.contact.rail_outer_passes, &contact[wheelsets_[k]],
+                  contacts != nullptr ? contacts + k : nullptr);
+  return Evaluate(t, x, contact, xdot);
+}
+
+int VehicleDynamics::Jacobian(double t, const double* x, const double*, const double* inc, double* jac,
+                              double* work) const {
+  const int n = static_cast<int>(model_.bodies.size());
+  const std::size_t size = static_cast<std::size_t>(StateSize());
+  // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
+  // them as the base of every quotient
+  const int passes = model_.contact.jacobian_outer_passes;
+  Wrench contact[kMaxBodies];
+  bool wheelset[kMaxBodies] = {};
+  for (int w : wheelsets_) {
+    ContactWrench(t, x, w, passes, &contact[w]);
+    wheelset[w] = true;
+  }
+  double* xp = work;
+  double* fp = work + size;
+  double* f0 = work + 2 * size;
+  if (const int flag = Evaluate(t, x, contact, f0); flag != 0) return flag;
+  std::copy(x, x + size, xp);
+  for (std::size_t j = 0; j < size; ++j) {
+    // a wheelset's contacts depend on its own state alone: only the
+    // perturbed body's are evaluated again (a series damper's state touches
+    // none, nor a wheelset's rotation angle unless its wheels are out of round)
+    const int b = j < kBodyStates * static_cast<std::size_t>(n) ? static_cast<int>(j / kBodyStates)
+                                                                : owner_[j - kBodyStates * static_cast<std::size_t>(n)];
+    const bool moves_contacts =
+        b >= 0 && wheelset[b] &&
+        !(j % kBodyStates == static_cast<std::size_t>(Coordinate::kPitch) &&
+          j < kBodyStates * static_cast<std::size_t>(n) && form_of_[static_cast<std::size_t>(b)] < 0);
+    const Wrench kept = b >= 0 ? contact[b] : Wrench{};
+    xp[j] = x[j] + inc[j];
+    if (moves_contacts) ContactWrench(t, xp, b, passes, &contact[b]);
+    if (const int flag = Evaluate(t, xp, contact, fp); flag != 0) return flag;
+    for (std::size_t i = 0; i < size; ++i) jac[j * size + i] = (fp[i] - f0[i]) / inc[j];
+    if (b >= 0) contact[b] = kept;
+    xp[j] = x[j];
+  }
+  return 0;
+}
+
+void VehicleDynamics::Elements(double t, const double* x, ElementStates* out) const {
+  out->linear.resize(model_.elements.size());
+  out->stops.resize(model_.stops.size());
+  out->bipolars.resize(model_.bipolars.size());
+  out->frictions.resize(model_.frictions.size());
+  out->scratch.resize(static_cast<std::size_t>(StateSize()));
+  static const Wrench kNone[kMaxBodies] = {};  // the elements do not depend on the contacts
+  Evaluate(t, x, kNone, out->scratch.data(), out);
+}
+
+int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, double* xdot,
+                              ElementStates* elements) const {
+  const int n = static_cast<int>(model_.bodies.size());
+  const SpeedProfile::Point frame = profile_.At(t);
+  const double v = frame.v, g = model_.gravity;
+  const TrackGeometry& track = track_.geometry;
+  // force and moment (about each CG) accumulators on the stack, in each
+  // body's own track frame
+  Vec3 force[kMaxBodies], moment[kMaxBodies];
+  double s_body[kMaxBodies];
+  TrackPoint under[kMaxBodies];  // the track at each body
+  for (int i = 0; i < n; ++i) {
+    const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
+    s_body[i] = Station(frame, i);
+    under[i] = track.At(s_body[i] + x[StateLayout::Index(i, Coordinate::kX)]);
+    const TrackPoint& p = under[i];
+    // gravity and the frame's acceleration (along the track, centripetal in
+    // the curve and over the vertical curve) on the frame's axes; its yaw
+    // acceleration a k + v^2 dk/ds and its pitch acceleration -(a k_v +
+    // v^2 dk_v/ds), which a wheelset's spin, kept relative to v / r0, leaves out
+    const FrameSpecificForce sf = SpecificForce(p, v, frame.a, g);
+    force[i] = -b.mass * Vec3(sf.x, sf.y, sf.z);
+    const double pitch =
+        b.wheelset ? 0.0 : b.iyy * (v * v * p.vertical_curvature_rate + frame.a * p.vertical_curvature);
+    moment[i] = Vec3(0.0, pitch, -b.izz * (v * v * p.curvature_rate + frame.a * p.curvature));
+  }
+  {
+    const Vec3 f(ControlForce(x), 0.0, 0.0);
+    force[model_.controlled_body] += f;
+    moment[model_.controlled_body] += ControlArm().cross(f);
+  }
+  // the force elements (element_loads.h)
+  ElementLoads(model_, track, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
+  // components in the body's axes, turned into its track frame (small angles)
+  auto body_force = [&](int i, const Vec3& p, const Vec3& fb) {
+    const double* q = x + kBodyStates * i;
+    const double pitch = model_.bodies[static_cast<std::size_t>(i)].wheelset ? 0.0 : q[4];  // a wheelset's: its spin
+    const Vec3 f = fb + Vec3(q[3], pitch, q[5]).cross(fb);
+    force[i] += f;
+    moment[i] += (p - model_.bodies[static_cast<std::size_t>(i)].position).cross(f);
+  };
+  for (const ExternalForce& e : model_.external) body_force(e.body, e.point, e.At(t, frame.s));
+  for (const StaticLoad& l : model_.loads) body_force(l.body, l.point, l.force);
+  for (int w : wheelsets_) {
+    force[w] += contact[w].force;
+    moment[w] += contact[w].moment;
+  }
+  for (int i = 0; i < n; ++i) {
+    const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
+    const double* q = x + kBodyStates * i;
+    double* d = xdot + kBodyStates * i;
+    for (int k = 0; k < 6; ++k) d[k] = q[6 + k];
+    // held: no acceleration, so x and the spin keep the (zero) rates they start with
+    const bool held = b.wheelset && model_.block_wheelsets;
+    d[6] = held ? 0.0 : force[i].x() / b.mass;
+    d[7] = force[i].y() / b.mass;
+    d[8] = force[i].z() / b.mass;
+    double mx = moment[i].x(), mz = moment[i].z();
+    if (b.wheelset) {
+      // gyroscopic coupling of the spin with the absolute roll and yaw rates
+      // (§1.1.3.2), the frame's own rates included
+      const TrackPoint& p = under[i];
+      const double omega = v / ContactOf(i).r0() + q[10];
+      mx += b.iyy * omega * (q[11] + v * p.curvature);
+      mz -= b.iyy * omega * (q[9] + v * p.roll_rate);
+    }
+    d[9] = mx / b.ixx;
+    // a wheelset's spin is kept relative to v / r0, which the frame's
+    // acceleration changes
+    d[10] = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / ContactOf(i).r0() : 0.0);
+    d[11] = mz / b.izz;
+    // the axle's twist theta (right wheel less left), each wheel iyy/2:
+    // theta'' = (T_r - T_l - 2 k theta - 2 c theta') / (iyy / 2)
+    if (const int k = twist_of_[static_cast<std::size_t>(i)]; k >= 0) {
+      const std::array<double, 2>& torque = contact[i].axle_torque;
+      const double theta = x[k], rate = x[k + 1];
+      xdot[k] = rate;
+      xdot[k + 1] = held
+                        ? 0.0
+                        : (torque[1] - torque[0] - 2.0 * b.axle_torsion * theta - 2.0 * b.axle_torsion_damping * rate) /
+                              (0.5 * b.iyy);
+    }
+  }
+  return 0;
+}
+
+double VehicleDynamics::StaticWheelLoad(int w) const {
+  double load = model_.bodies[static_cast<std::size_t>(w)].mass * model_.gravity;
+  for (const LinearElement& e : model_.elements)
+    if (e.body_a == w) load += e.preload.z();
+  for (const StaticLoad& l : model_.loads)
+    if (l.body == w) load -= l.force.z();
+  return 0.5 * load;
+}
+
+std::vector<double> VehicleDynamics::InitialState() const {
+  std::vector<double> x(static_cast<std::size_t>(StateSize()), 0.0);
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+    const int w = wheelsets_[k];
+    const WheelRailContact& contact = contacts_[k];
+    const double load = 2.0 * StaticWheelLoad(w);
+    // on the rails as the irregularities place them under the wheelset
+    const RailOffsets r = Rails(Station(0.0, w));
+    double* q = x.data() + kBodyStates * w;
+    q[1] = 0.5 * (r.y[0] + r.y[1]);
+    // each wheel over its own rail (a gauge widening shifts both outward),
+    // its centre at its table's r0 over them
+    contact.RestPosition(0.5 * load, {q[1] - r.y[0], q[1] - r.y[1]}, &q[2], &q[3]);
+    q[2] -= centre_above_[k];
+    // on its rails' irregularities and on its wheels' lift (out-of-roundness)
+    std::array<double, 2> lift{};
+    if (const int f = form_of_[static_cast<std::size_t>(w)]; f >= 0)
+      for (std::size_t side = 0; side < 2; ++side)
+        lift[side] = model_.wheel_forms[static_cast<std::size_t>(f)][side].Lift(profile_.At(0.0).s / contact.r0());
+    q[2] += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
+    q[3] += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact.half_running());
+  }
+  // the suspended bodies sink with the wheelsets' mean compression of the
+  // rails, so their springs start at the preloads that carry them (exact
+  // for a symmetric vehicle on level rails)
+  double sink = 0.0;
+  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+    double rest_z = 0.0, rest_roll = 0.0;
+    contacts_[k].RestPosition(StaticWheelLoad(wheelsets_[k]), 0.0, &rest_z, &rest_roll);
+    sink += (rest_z - centre_above_[k]) / static_cast<double>(wheelsets_.size());
+  }
+  for (std::size_t i = 0; i < model_.bodies.size(); ++i)
+    if (!model_.bodies[i].wheelset) x[StateLayout::Index(i, Coordinate::kZ)] = sink;
+  return x;
+}
+
+}  // namespace flange::runtime

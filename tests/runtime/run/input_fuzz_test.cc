@@ -1,0 +1,120 @@
+// Fuzz-style robustness of the runtime's input readers: every shipped
+// scenario and vehicle file, malformed in every way tests/toml_mutations.h
+// knows, must either read and set up (ReadScenario, SetUpRun; ReadVehicleFile)
+// or throw InputError: never crash, hang or throw anything else.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "../input_outcomes.h"
+#include "flange/formats/atomic_file.h"
+#include "flange/formats/error.h"
+#include "flange/runtime/run/run_setup.h"
+#include "flange/runtime/run/scenario_file.h"
+#include "flange/runtime/vehicle/vehicle_file.h"
+#include "runtime/run_inputs.h"
+#include "toml_mutations.h"
+
+namespace flange::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kSource = FLANGE_SOURCE_DIR;
+
+fs::path Dir() { return testing::RunInputs("input_fuzz"); }
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+TEST(InputFuzz, EveryShippedScenarioMalformed) {
+  testing::InputOutcomes o;
+  for (const auto& entry : fs::directory_iterator(kSource / "runtime" / "scenarios")) {
+    if (entry.path().extension() != ".toml") continue;
+    std::string text = ReadTextFile(entry.path());
+    text = Replace(text, "\"../vehicles/", "\"" + (kSource / "runtime" / "vehicles").string() + "/");
+    text = Replace(text, "\"s1002_60e1.h5\"", "\"" + (Dir() / "s1002_60e1.h5").string() + "\"");
+    text = Replace(text, "\"erri_high.h5\"", "\"" + (Dir() / "erri_high.h5").string() + "\"");
+    text = Replace(text, "\"vehicle1_", "\"" + entry.path().parent_path().string() + "/vehicle1_");
+    const fs::path file = Dir() / "scenario.toml";
+    int k = 0;
+    for (const std::string& m : testing::TomlMutations(text)) {
+      std::ofstream(file, std::ios::trunc) << m;
+      testing::ExpectReadOrRefused(entry.path().filename().string() + " variant " + std::to_string(k++), "", &o,
+                                   [&] { (void)SetUpRun(ReadScenario(file)); });
+    }
+  }
+  EXPECT_GT(o.read, 100);
+  EXPECT_GT(o.refused, 1000);
+}
+
+TEST(InputFuzz, EveryShippedVehicleFileMalformed) {
+  testing::InputOutcomes o;
+  for (const auto& entry : fs::directory_iterator(kSource / "runtime" / "vehicles")) {
+    if (entry.path().extension() != ".toml") continue;  // sources/: where the numbers come from
+    const std::string text = ReadTextFile(entry.path());
+    const fs::path file = Dir() / "vehicle.toml";
+    int k = 0;
+    for (const std::string& m : testing::TomlMutations(text, 2)) {
+      std::ofstream(file, std::ios::trunc) << m;
+      testing::ExpectReadOrRefused(entry.path().filename().string() + " variant " + std::to_string(k++), "", &o,
+                                   [&] { (void)ReadVehicleFile(file, {}, ContactSettings(), 10.0); });
+    }
+  }
+  EXPECT_GT(o.read, 50);
+  EXPECT_GT(o.refused, 1000);
+}
+
+// The cases a hostile user found: each one line, exit code 2 in the CLI.
+TEST(InputFuzz, FoundCasesAreRefused) {
+  const fs::path v = Dir() / "found.toml";
+  auto vehicle_error = [&](const std::string& text) {
+    std::ofstream(v, std::ios::trunc) << text;
+    try {
+      ReadVehicleFile(v, {}, ContactSettings(), 10.0);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string body = "[[body]]\nname = \"ws\"\nmass = 1\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\n";
+  EXPECT_NE(vehicle_error("body = [1, 2]\n").find("body must be a list of tables [[body]], but holds an integer"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error(body + "wheelset = \"true\"\n").find("body.wheelset must be true or false (unquoted)"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error("element = 5\n" + body + "wheelset = true\n").find("element must be a list of tables"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error("friction = [[1]]\n" + body + "wheelset = true\n").find("friction must be a list of tables"),
+            std::string::npos);
+  const fs::path s = Dir() / "found_scenario.toml";
+  auto scenario_error = [&](const std::string& text) {
+    std::ofstream(s, std::ios::trunc) << "[contact]\ntable = \"" << (Dir() / "s1002_60e1.h5").string() << "\"\n"
+                                      << text;
+    try {
+      ReadScenario(s);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(scenario_error("[[vehicle]]\ntype = \"manchester-vehicle1\"\n").find("vehicle must be a table [vehicle]"),
+            std::string::npos);
+  EXPECT_NE(scenario_error("[[run]]\nspeed = 3\n").find("run must be a table [run]"), std::string::npos);
+  EXPECT_NE(
+      scenario_error("[solver]\nmax_step = 1e-300\n").find("solver.max_step must be 0 (no limit) or at least 1e-06 s"),
+      std::string::npos);
+  EXPECT_NE(scenario_error("[run]\nspeed_kmh = nan\n").find("run.speed_kmh must be a finite number"),
+            std::string::npos);
+  EXPECT_NE(
+      scenario_error("[run]\nduration = 0.6\noutput_step = 0.7\n").find("run.output_step must be in [1e-06, 0.6]"),
+      std::string::npos);
+  EXPECT_NE(scenario_error("[vehicle]\ntype = \"file\"\nfile = \"none.toml\"\n").find("vehicle.file: no such file"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace flange::runtime
