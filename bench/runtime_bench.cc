@@ -19,6 +19,7 @@
 #include "flange/runtime/integrator/integrator.h"
 #include "flange/runtime/run/run_scenario.h"
 #include "flange/runtime/run/scenario_file.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "flange/runtime/vehicle/state_layout.h"
 #include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/wheelset_dynamics.h"
@@ -139,12 +140,12 @@ void Vehicle1Run(benchmark::State& state, CreepModel model) {
   const ContactTable& table = S1002Table();
   ContactSettings c;
   c.creep_model = model;
-  VehicleModel m = ManchesterVehicle1(c, 50.0);
-  m.speed_control_gain = 2.0 * 44482.0;
+  RunConditions conditions = RunConditions::AtSpeed(50.0, c);
+  conditions.controller.gain = 2.0 * 44482.0;
   TrackInput track;
   track.irregularities = ErriHigh();
   track.start = 11.0;
-  const VehicleDynamics v(m, table, track);
+  const VehicleDynamics v(ManchesterVehicle1(), conditions, table, track);
   IntegratorOptions base;
   base.rtol = 1e-4;
   base.atol = 1e-6;
@@ -175,7 +176,7 @@ BENCHMARK_CAPTURE(Vehicle1Run, kalker, CreepModel::kLinearKalker)->Unit(benchmar
 // ElementRecorder calls this): Vehicle 1's 14 elements evaluated at a
 // state; times 4001 output steps of a 20 s run at 200 Hz, against the run.
 void Vehicle1ElementsPerOutput(benchmark::State& state) {
-  const VehicleDynamics v(ManchesterVehicle1({}, 50.0), S1002Table());
+  const VehicleDynamics v(ManchesterVehicle1(), RunConditions::AtSpeed(50.0), S1002Table());
   std::vector<double> x = v.InitialState();
   x[StateLayout::Index(0, Coordinate::kY)] = 2e-3;
   ElementStates s;

@@ -138,7 +138,7 @@ int ModesCommand::Run() {
     throw InputError(s.file.string(), "", e.what());
   }
   if (progress) std::fprintf(stderr, "\n");
-  const runtime::VehicleModel model = c.Model(speeds.front(), s.speed_mode);
+  const runtime::VehicleModel& model = c.model();
   if (!out_.empty()) {
     ModesData d;
     d.vehicle = model.name;

@@ -61,7 +61,7 @@ PreparationCounts Scan::Prepare(const std::filesystem::path& flange,
     std::string key = s.vehicle_file.string();
     for (const auto& [k, v] : s.vehicle_parameters) key += '\0' + k + '=' + v;
     if (!vehicles.insert(key).second) continue;
-    InCase(def_, c, [&] { (void)runtime::ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.contact, s.speed); });
+    InCase(def_, c, [&] { (void)runtime::ReadVehicleFile(s.vehicle_file, s.vehicle_parameters); });
   }
   // the first case to run set up with its results file's series (about as
   // long as a run's start): what every case shares, such as an [output]

@@ -96,7 +96,7 @@ CriticalSpeedData RunCriticalSpeedStudy(const runtime::Scenario& s, const Critic
   const runtime::RailIrregularities excitation = Excite(study, c, LeadingStation(c) + run + kMargin);
   CriticalSpeedData d;
   d.method = Slow(study) ? "slow-decrease" : "multivariant";
-  d.vehicle = c.Model(TopSpeed(study), s.speed_mode).name;
+  d.vehicle = c.model().name;
   d.scenario = s.text;
   d.numbers["threshold_m"] = study.nonlinear.threshold;
   if (Slow(study)) SlowDecreaseInto(s, c, excitation, study, progress, &d);

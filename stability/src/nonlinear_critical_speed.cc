@@ -34,7 +34,7 @@ LateralRun Run(const runtime::VehicleDynamics& v, const runtime::Scenario& s, do
   const runtime::StateLayout layout = v.Layout();
   const std::vector<int> ws = v.model().Wheelsets();
   const std::size_t lead = layout.Index(static_cast<std::size_t>(ws.front()), Coordinate::kY);
-  const std::size_t surge = layout.Index(static_cast<std::size_t>(v.model().controlled_body), Coordinate::kX, true);
+  const std::size_t surge = layout.Index(static_cast<std::size_t>(v.conditions().controller.body), Coordinate::kX, true);
   std::vector<double> x = v.InitialState();
   runtime::Integrator in(
       x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); },
@@ -94,7 +94,7 @@ runtime::RailIrregularities MakeExcitation(const Excitation& e, double lead, dou
 }
 
 double LeadingStation(const StabilityCase& c) {
-  const runtime::VehicleModel m = c.Model(1.0, runtime::SpeedMode::kNeutral);
+  const runtime::VehicleModel& m = c.model();
   return c.scenario().track_start + m.bodies[static_cast<std::size_t>(m.Wheelsets().front())].position.x();
 }
 
@@ -118,11 +118,12 @@ SlowDecreaseResult SlowDecrease(const StabilityCase& c, const runtime::RailIrreg
   if (!(o.deceleration > 0.0)) throw std::invalid_argument("the deceleration must be > 0 m/s^2");
   if (!(o.window > 0.0) || !(o.dwell >= 0.0)) throw std::invalid_argument("the window must be > 0 s, the dwell >= 0 s");
   const double braking = (o.start_speed - o.end_speed) / o.deceleration, duration = o.dwell + braking;
-  const auto v = c.Dynamics(
-      c.Model(o.start_speed, runtime::SpeedMode::kController), excitation,
+  runtime::RunConditions braked = c.Conditions(o.start_speed, runtime::SpeedMode::kController);
+  braked.frame =
       o.dwell > 0.0
           ? runtime::SpeedProfile::OverTime({0.0, o.dwell, duration}, {o.start_speed, o.start_speed, o.end_speed})
-          : runtime::SpeedProfile::OverTime({0.0, duration}, {o.start_speed, o.end_speed}));
+          : runtime::SpeedProfile::OverTime({0.0, duration}, {o.start_speed, o.end_speed});
+  const auto v = c.Dynamics(std::move(braked), excitation);
   LateralRun run = Run(*v, c.scenario(), duration, n.output_step, "slow decrease", progress);
   SlowDecreaseResult r;
   r.ok = run.ok;
@@ -161,9 +162,9 @@ MultivariantResult Multivariant(const StabilityCase& c, const runtime::RailIrreg
       throw std::invalid_argument("the speeds must be > 0 m/s and increase");
   if (!(o.duration > o.last) || !(o.last > 0.0))
     throw std::invalid_argument("the judged last part must be > 0 s and shorter than the run");
-  // the models are built here (they read the vehicle file), the runs on the threads
-  std::vector<runtime::VehicleModel> models;
-  for (double speed : o.speeds) models.push_back(c.Model(speed, c.scenario().speed_mode));
+  // the conditions are built here, the runs on the threads
+  std::vector<runtime::RunConditions> conditions;
+  for (double speed : o.speeds) conditions.push_back(c.Conditions(speed, c.scenario().speed_mode));
   MultivariantResult r;
   r.variants.resize(o.speeds.size());
   std::atomic<std::size_t> next{0};
@@ -173,7 +174,7 @@ MultivariantResult Multivariant(const StabilityCase& c, const runtime::RailIrreg
       VariantResult& vr = r.variants[i];
       vr.speed = o.speeds[i];
       try {
-        const auto v = c.Dynamics(models[i], excitation);
+        const auto v = c.Dynamics(conditions[i], excitation);
         const std::string what = "speed " + FormatNumber(o.speeds[i]) + " m/s";
         NonlinearProgress locked;
         if (progress)

@@ -15,7 +15,7 @@ using runtime::Coordinate;
 // the state after `time` seconds at `speed` with the speed controlled
 // (the equilibrium's neighbourhood when Newton cannot start from x0)
 std::vector<double> Settled(const StabilityCase& c, double speed, double time, std::vector<double> x) {
-  const auto v = c.Dynamics(c.Model(speed, runtime::SpeedMode::kController));
+  const auto v = c.Dynamics(c.Conditions(speed, runtime::SpeedMode::kController));
   runtime::Integrator in(
       x.size(), [&](double t, const double* a, double* d) { return v->Rhs(t, a, d); },
       v->SolverOptions(c.scenario().solver, c.scenario().atol_rate), 0.0, x.data());
@@ -38,7 +38,7 @@ SpeedModes ModesAtSpeed(const StabilityCase& c, double speed, const LinearSettin
   if (!(speed > 0.0)) throw std::invalid_argument("the speed must be > 0 m/s, got " + FormatNumber(speed));
   SpeedModes out;
   out.speed = speed;
-  const auto v = c.Dynamics(c.Model(speed, c.scenario().speed_mode));
+  const auto v = c.Dynamics(c.Conditions(speed, c.scenario().speed_mode));
   std::vector<double> x0 = start != nullptr ? *start : v->InitialState();
   try {
     out.linear = Linearise(*v, x0, settings.hold, settings.equilibrium);

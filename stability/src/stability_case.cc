@@ -14,27 +14,28 @@ StabilityCase::StabilityCase(runtime::Scenario s, double length) : s_(std::move(
   s_.profile.reset();
   if (s_.speed_mode != runtime::SpeedMode::kController) s_.speed_mode = runtime::SpeedMode::kNeutral;
   tables_ = std::make_unique<runtime::WheelsetTables>(s_);
+  model_ = runtime::BuildVehicleModel(s_, *tables_);
   // the track's coverage for a run of `length` metres
   runtime::Scenario cover = s_;
   cover.speed = std::max(length, 1.0);
   cover.duration = 1.0;
-  track_ = runtime::LoadTrack(cover, runtime::BuildVehicleModel(cover, *tables_));
+  track_ = runtime::LoadTrack(cover, model_);
 }
 
-runtime::VehicleModel StabilityCase::Model(double speed, runtime::SpeedMode mode) const {
+runtime::RunConditions StabilityCase::Conditions(double speed, runtime::SpeedMode mode) const {
   runtime::Scenario s = s_;
   s.speed = speed;
   s.speed_mode = mode;
-  return runtime::BuildVehicleModel(s, *tables_);
+  return runtime::BuildRunConditions(s, model_, *tables_);
 }
 
-std::unique_ptr<runtime::VehicleDynamics> StabilityCase::Dynamics(const runtime::VehicleModel& model,
-                                                                  runtime::RailIrregularities irregularities,
-                                                                  std::optional<runtime::SpeedProfile> profile) const {
+std::unique_ptr<runtime::VehicleDynamics> StabilityCase::Dynamics(runtime::RunConditions conditions,
+                                                                  runtime::RailIrregularities irregularities) const {
   runtime::TrackInput track = track_;
   track.irregularities = std::move(irregularities);
   try {
-    return std::make_unique<runtime::VehicleDynamics>(model, tables_->For(model), std::move(track), std::move(profile));
+    return std::make_unique<runtime::VehicleDynamics>(model_, std::move(conditions), tables_->For(model_),
+                                                      std::move(track));
   } catch (const std::invalid_argument& e) {
     throw InputError(s_.file.string(), "", e.what());
   }

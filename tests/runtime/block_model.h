@@ -10,11 +10,11 @@ namespace flange::testing {
 
 inline constexpr int kBlock = 1;  // the block's body index
 
-// the block of `mass` (kg) with its CG at (5, 0, 1) m; speed 0
+// the block of `mass` (kg) with its CG at (5, 0, 1) m (run it at rest:
+// runtime::RunConditions::AtSpeed(0.0))
 inline runtime::VehicleModel WheelsetAndBlock(double mass) {
   runtime::VehicleModel m;
   m.name = "block";
-  m.speed = 0.0;
   runtime::BodyDef w;
   w.name = "wheelset";
   w.mass = 1813.0;

@@ -41,17 +41,10 @@ const runtime::ContactTable& SimplifiedTable(double lambda) {
   return *t;
 }
 
-// One wheelset with linear Kalker creep on nearly rigid rails, held to the
-// track by a lateral and a yaw spring (0: free).
-runtime::VehicleModel Wheelset(double speed, double r0, double ky, double kyaw) {
+// One wheelset held to the track by a lateral and a yaw spring (0: free).
+runtime::VehicleModel Wheelset(double r0, double ky, double kyaw) {
   runtime::VehicleModel m;
   m.name = "wheelset";
-  m.speed = speed;
-  m.contact.creep_model = runtime::CreepModel::kLinearKalker;
-  // the rails' own flexibility (in series with the creep forces) is not in
-  // the closed forms
-  m.contact.rail_lateral_stiffness = 1e12;
-  m.contact.rail_vertical_stiffness = 1e12;
   runtime::BodyDef b;
   b.name = "wheelset";
   b.mass = kMass;
@@ -75,6 +68,16 @@ runtime::VehicleModel Wheelset(double speed, double r0, double ky, double kyaw) 
   return m;
 }
 
+// at `speed` with linear Kalker creep on nearly rigid rails (the rails' own
+// flexibility, in series with the creep forces, is not in the closed forms)
+runtime::RunConditions KalkerOnRigidRails(double speed) {
+  runtime::ContactSettings c;
+  c.creep_model = runtime::CreepModel::kLinearKalker;
+  c.rail_lateral_stiffness = 1e12;
+  c.rail_vertical_stiffness = 1e12;
+  return runtime::RunConditions::AtSpeed(speed, c);
+}
+
 const Mode* Kinematic(const std::vector<Mode>& modes) {
   for (const Mode& md : modes)
     if (md.kinematic) return &md;
@@ -95,7 +98,7 @@ TEST(LinearModes, FreeWheelsetRunsAtKlingelsWavelength) {
   const double lambda = 0.02, speed = 2.0;
   const runtime::ContactTable& table = SimplifiedTable(lambda);
   const double r0 = table.data().r0_m, e0 = 0.75;
-  const runtime::VehicleDynamics v(Wheelset(speed, r0, 0.0, 0.0), table);
+  const runtime::VehicleDynamics v(Wheelset(r0, 0.0, 0.0), KalkerOnRigidRails(speed), table);
   const LinearModel lm = Linearise(v, v.InitialState(), Hold{});
   const std::vector<Mode> modes = ComputeModes(v, lm);
   const Mode* k = Kinematic(modes);
@@ -148,14 +151,14 @@ TEST(LinearModes, WheelsetOnSpringsLosesStabilityWhereItsPolynomialSays) {
   const runtime::ContactTable& table = SimplifiedTable(lambda);
   const double r0 = table.data().r0_m, e0 = 0.75;
   auto margin = [&](double speed, Creep* f) {
-    const runtime::VehicleDynamics v(Wheelset(speed, r0, ky, kyaw), table);
+    const runtime::VehicleDynamics v(Wheelset(r0, ky, kyaw), KalkerOnRigidRails(speed), table);
     const LinearModel lm = Linearise(v, v.InitialState(), Hold{});
     if (f != nullptr) {
       runtime::WheelsetContacts c;
       v.Contacts(0.0, lm.x.data(), 0, &c);
       const runtime::ContactResult& p = c[0][0];
-      const double G = v.model().contact.material.shear(), ab = p.a * p.b;
-      const runtime::KalkerCoefficients kc = runtime::Kalker(p.a / p.b, v.model().contact.material.poisson);
+      const double G = v.conditions().contact.material.shear(), ab = p.a * p.b;
+      const runtime::KalkerCoefficients kc = runtime::Kalker(p.a / p.b, v.conditions().contact.material.poisson);
       *f = {G * ab * kc.c11, G * ab * kc.c22, G * std::pow(ab, 1.5) * kc.c23};
     }
     const std::vector<Mode> modes = ComputeModes(v, lm);
@@ -274,7 +277,7 @@ TEST(LinearModes, HoldNoneKeepsTheCyclicCoordinatesAsRigidModes) {
   // turning with their spin angle, the axle load tilted with it and made a
   // false pendulum of about 1.5 Hz out of two of these.
   const runtime::ContactTable& table = SimplifiedTable(0.05);
-  const runtime::VehicleDynamics v(Wheelset(5.0, table.data().r0_m, 0.0, 0.0), table);
+  const runtime::VehicleDynamics v(Wheelset(table.data().r0_m, 0.0, 0.0), KalkerOnRigidRails(5.0), table);
   const LinearModel lm = Linearise(v, v.InitialState(), ParseHold("none"));
   EXPECT_EQ(lm.kept.size(), 12u);
   const std::vector<Mode> modes = ComputeModes(v, lm);
@@ -327,7 +330,7 @@ TEST(LinearModes, CurvingEquilibriumIsWhereATimeRunSettles) {
                              "track.start=165", "contact.creep_model=kalker"}),
       50.0 * 30.0);
   const SpeedModes p = ModesAtSpeed(c, 50.0, LinearSettings{});
-  const auto v = c.Dynamics(c.Model(50.0, runtime::SpeedMode::kController));
+  const auto v = c.Dynamics(c.Conditions(50.0, runtime::SpeedMode::kController));
   std::vector<double> x = v->InitialState();
   runtime::Integrator in(
       x.size(), [&](double t, const double* a, double* d) { return v->Rhs(t, a, d); },

@@ -33,9 +33,9 @@ void AppendDynamicFactor(h5::Writer& out, const std::string& group, const std::v
 
 ElementRecorder::ElementRecorder(const VehicleDynamics& v) : v_(v) {
   const VehicleModel& m = v.model();
-  // the groups the results writer gives the controller and the couplers
+  // the groups the results layout gives the controller and the couplers
   std::map<std::string, int> taken = {{"speed_controller", 1}};
-  for (const ExternalForce& f : m.external) ++taken[h5::Slug(f.name)];
+  for (const ExternalForce& f : v.conditions().external) ++taken[h5::Slug(f.name)];
   auto add = [&](const std::string& name, const std::string& kind, const std::string& stage, int a, int b) {
     Element e;
     e.name = name;

@@ -77,21 +77,22 @@ VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::vector<std
       ws_(v.model().Wheelsets()),
       xdot_(static_cast<std::size_t>(v.StateSize())),
       contacts_(ws_.size()),
-      external_(v.model().external.size()),
+      external_(v.conditions().external.size()),
       body_(v.model().bodies.size()),
       sensor_(v.model().sensors.size()),
       elements_(v) {
   for (std::size_t k = 0; k < ws_.size(); ++k) {
     const double q0 = v.StaticWheelLoad(ws_[k]);
     const std::array<DerailmentLimits, 2>& l = limits.at(k);
-    wheelsets_.emplace_back(std::array<WheelRecorder, 2>{WheelRecorder(0, q0, l[0], v.model().contact),
-                                                         WheelRecorder(1, q0, l[1], v.model().contact)},
+    wheelsets_.emplace_back(std::array<WheelRecorder, 2>{WheelRecorder(0, q0, l[0], v.conditions().contact),
+                                                         WheelRecorder(1, q0, l[1], v.conditions().contact)},
                             l);
   }
 }
 
 void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
   const VehicleModel& m = v_.model();
+  const RunConditions& run = v_.conditions();
   const double dt = time_.empty() ? 0.0 : t - last_t_;
   last_t_ = t;
   time_.push_back(t);
@@ -130,10 +131,10 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     }
   }
   distance_.push_back(frame.s);
-  speed_.push_back(frame.v + x[StateLayout::Index(m.controlled_body, Coordinate::kX, true)]);
+  speed_.push_back(frame.v + x[StateLayout::Index(run.controller.body, Coordinate::kX, true)]);
   if (records_++ == 0) sum->start_speed = speed_.back(), sum->first_distance = frame.s;
   sum->last_distance = frame.s;
-  const double vref = std::max(std::abs(frame.v), m.contact.creep_speed_min);
+  const double vref = std::max(std::abs(frame.v), run.contact.creep_speed_min);
   double resistance = 0.0;
   for (std::size_t k = 0; k < ws_.size(); ++k) {
     const std::size_t w = static_cast<std::size_t>(ws_[k]);
@@ -198,8 +199,8 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     }
   }
   resistance_.push_back(resistance);
-  for (std::size_t i = 0; i < m.external.size(); ++i) {
-    const Eigen::Vector3d f = m.external[i].At(t, frame.s);
+  for (std::size_t i = 0; i < run.external.size(); ++i) {
+    const Eigen::Vector3d f = run.external[i].At(t, frame.s);
     for (Eigen::Index k = 0; k < 3; ++k) external_[i][static_cast<std::size_t>(k)].push_back(f[k]);
   }
 }

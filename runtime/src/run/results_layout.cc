@@ -29,6 +29,7 @@ void WheelRecorder::Flush(h5::Writer& out, const std::string& base) {
 
 void VehicleRecorder::Flush(h5::Writer& out) {
   const VehicleModel& m = v_.model();
+  const RunConditions& run = v_.conditions();
   const std::size_t records = time_.size();
   // the groups' attributes, once
   auto describe = [&](const std::string& object, const std::string& name, const auto& value) {
@@ -66,22 +67,22 @@ void VehicleRecorder::Flush(h5::Writer& out) {
   // the in-train forces and the speed controller as force elements too
   out.Append("/elements/speed_controller/force_x", control_, "N",
              "speed-controller force along the track on the " +
-                 m.bodies[static_cast<std::size_t>(m.controlled_body)].name + " (0 in neutral mode)");
+                 m.bodies[static_cast<std::size_t>(run.controller.body)].name + " (0 in neutral mode)");
   describe("/elements/speed_controller", "kind", std::string("speed_controller"));
-  for (std::size_t i = 0; i < m.external.size(); ++i)
+  for (std::size_t i = 0; i < run.external.size(); ++i)
     for (std::size_t k = 0; k < 3; ++k) {
-      const std::string g = "/elements/" + h5::Slug(m.external[i].name);
+      const std::string g = "/elements/" + h5::Slug(run.external[i].name);
       out.Append(g + "/force_" + "xyz"[k], external_[i][k], "N",
                  "in-train force along the body's axis (the same as /couplers)");
       if (k == 0) describe(g, "kind", std::string("coupler"));
     }
-  for (std::size_t i = 0; i < m.external.size(); ++i) {
-    const std::string base = "/couplers/" + h5::Slug(m.external[i].name) + "/force_";
+  for (std::size_t i = 0; i < run.external.size(); ++i) {
+    const std::string base = "/couplers/" + h5::Slug(run.external[i].name) + "/force_";
     const char* axis[3] = {"x", "y", "z"};
     for (std::size_t k = 0; k < 3; ++k)
       out.Append(base + axis[k], external_[i][k], "N",
-                 std::string("in-train force on the ") + m.bodies[static_cast<std::size_t>(m.external[i].body)].name +
-                     " at the " + m.external[i].name + ", along the body's " + axis[k] + " axis");
+                 std::string("in-train force on the ") + m.bodies[static_cast<std::size_t>(run.external[i].body)].name +
+                     " at the " + run.external[i].name + ", along the body's " + axis[k] + " axis");
   }
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     const std::string base = h5::BodyGroup(m.bodies[i].name) + "/";

@@ -8,6 +8,7 @@
 #include "flange/formats/track_file.h"
 #include "flange/runtime/run/state_file.h"
 #include "flange/runtime/vehicle/vehicle_file.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 
 namespace flange::runtime {
 namespace {
@@ -24,8 +25,6 @@ int BodyIndex(const VehicleModel& model, const std::string& name, const Scenario
 VehicleModel WheelsetModel(const Scenario& s, const ContactTable& table) {
   VehicleModel m;
   m.name = "wheelset";
-  m.contact = s.contact;
-  m.speed = s.speed;
   BodyDef b;
   b.name = "wheelset";
   b.mass = s.wheelset.mass;
@@ -59,15 +58,15 @@ WheelForm MakeForm(const WheelFormInput& f, double r0) {
 }
 
 // r0: each wheelset's table's nominal rolling radius
-void AddWheelForms(const Scenario& s, const std::vector<double>& r0, VehicleModel* model) {
+void AddWheelForms(const Scenario& s, const std::vector<double>& r0, RunConditions* c) {
   if (s.wheel_forms.empty()) return;
-  model->wheel_forms.assign(model->Wheelsets().size(), {WheelForm(), WheelForm()});
+  c->wheel_forms.assign(r0.size(), {WheelForm(), WheelForm()});
   for (const WheelFormInput& f : s.wheel_forms) {
     const std::string where = AtLine(static_cast<std::size_t>(f.line));
-    if (f.wheelset > static_cast<int>(model->wheel_forms.size()))
+    if (f.wheelset > static_cast<int>(c->wheel_forms.size()))
       throw InputError(s.file.string(), where,
                        "wheel_form.wheelset " + std::to_string(f.wheelset) + ": the vehicle has " +
-                           std::to_string(model->wheel_forms.size()) + " wheelsets");
+                           std::to_string(c->wheel_forms.size()) + " wheelsets");
     WheelForm w;
     try {
       w = MakeForm(f, r0[static_cast<std::size_t>(f.wheelset - 1)]);
@@ -75,17 +74,17 @@ void AddWheelForms(const Scenario& s, const std::vector<double>& r0, VehicleMode
       throw InputError(s.file.string(), where, e.what());
     }
     w.WithRadiusDifference(f.radius_difference);
-    std::array<WheelForm, 2>& pair = model->wheel_forms[static_cast<std::size_t>(f.wheelset - 1)];
+    std::array<WheelForm, 2>& pair = c->wheel_forms[static_cast<std::size_t>(f.wheelset - 1)];
     if (f.side != WheelSideChoice::kRight) pair[0] = w;
     if (f.side != WheelSideChoice::kLeft) pair[1] = w;
   }
 }
 
-void AddCouplers(const Scenario& s, VehicleModel* model) {
+void AddCouplers(const Scenario& s, const VehicleModel& model, RunConditions* conditions) {
   for (const CouplerInput& c : s.couplers) {
     ExternalForce e;
     e.name = c.name;
-    e.body = BodyIndex(*model, c.body, s, "coupler.body");
+    e.body = BodyIndex(model, c.body, s, "coupler.body");
     e.point = c.point;
     e.of_distance = c.of_distance;
     e.sign = c.sign;
@@ -95,7 +94,7 @@ void AddCouplers(const Scenario& s, VehicleModel* model) {
       comp[k]->y = c.history[k][1];
       comp[k]->hold = true;
     }
-    model->external.push_back(e);
+    conditions->external.push_back(e);
   }
 }
 
@@ -106,10 +105,10 @@ VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables) 
   VehicleModel model;
   switch (s.vehicle) {
     case VehicleKind::kFile:
-      model = ReadVehicleFile(s.vehicle_file, s.vehicle_parameters, s.contact, s.speed);
+      model = ReadVehicleFile(s.vehicle_file, s.vehicle_parameters);
       break;
     case VehicleKind::kManchesterVehicle1:
-      model = ManchesterVehicle1(s.contact, s.speed);
+      model = ManchesterVehicle1();
       break;
     case VehicleKind::kWheelset:
       model = WheelsetModel(s, table);
@@ -124,23 +123,29 @@ VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables) 
                          "vehicle.rail_profile in the scenario to run it on this one)");
   if (const std::string why = tables.Mismatch(model); !why.empty())
     throw InputError(s.file.string(), "contact.wheelset_tables", why);
-  model.block_wheelsets = s.block_wheelsets;
+  return model;
+}
+
+RunConditions BuildRunConditions(const Scenario& s, const VehicleModel& model, const WheelsetTables& tables) {
+  RunConditions c;
+  c.frame = s.profile ? *s.profile : SpeedProfile(s.speed);
+  c.contact = s.contact;
+  c.block_wheelsets = s.block_wheelsets;
   std::vector<double> r0;
   for (std::size_t k = 0; k < model.Wheelsets().size(); ++k) r0.push_back(tables.Of(k).data().r0_m);
-  AddWheelForms(s, r0, &model);
-  AddCouplers(s, &model);
+  AddWheelForms(s, r0, &c);
+  AddCouplers(s, model, &c);
   if (s.speed_controlled()) {
     double mass = 0.0;
     for (const BodyDef& b : model.bodies) mass += b.mass;
-    model.speed_control_gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
-    if (!s.controller_body.empty())
-      model.controlled_body = BodyIndex(model, s.controller_body, s, "run.controller_body");
-    model.control_point = s.controller_point;
+    c.controller.gain = s.controller_gain >= 0.0 ? s.controller_gain : 2.0 * mass;
+    if (!s.controller_body.empty()) c.controller.body = BodyIndex(model, s.controller_body, s, "run.controller_body");
+    c.controller.point = s.controller_point;
   } else if (!s.controller_body.empty() || s.controller_point) {
     throw InputError(s.file.string(), "run.controller_body",
                      "a controller body or point needs run.speed_mode = \"controller\" or \"profile\"");
   }
-  return model;
+  return c;
 }
 
 TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
@@ -161,7 +166,7 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
     lo = std::min(lo, b.position.x());
     hi = std::max(hi, b.position.x());
   }
-  const double run = s.profile ? s.profile->At(s.duration).s : m.speed * s.duration;
+  const double run = s.profile ? s.profile->At(s.duration).s : s.speed * s.duration;
   const double from = s.track_start + lo, to = s.track_start + run + hi;
   auto covers = [&](double a, double b, const std::string& what, const std::string& where) {
     if (from < a - 1e-9 || to > b + 1e-9)
@@ -200,8 +205,10 @@ RunSetup SetUpRun(const Scenario& s) {
   RunSetup setup;
   setup.tables = std::make_unique<WheelsetTables>(s);
   const VehicleModel model = BuildVehicleModel(s, *setup.tables);
+  RunConditions conditions = BuildRunConditions(s, model, *setup.tables);
   try {
-    setup.dynamics = std::make_unique<VehicleDynamics>(model, setup.tables->For(model), LoadTrack(s, model), s.profile);
+    setup.dynamics =
+        std::make_unique<VehicleDynamics>(model, std::move(conditions), setup.tables->For(model), LoadTrack(s, model));
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file.string(), "", e.what());
   }
@@ -223,16 +230,17 @@ RunSetup SetUpRun(const Scenario& s) {
               " bodies and " + std::to_string(m.InternalStates()));
     x = saved.x;
   }
-  if (m.block_wheelsets)
+  const RunConditions& c = v.conditions();
+  if (c.block_wheelsets)
     for (int w : ws) x[layout.Index(w, Coordinate::kX, true)] = x[layout.Index(w, Coordinate::kPitch, true)] = 0.0;
   setup.x0 = x;
   setup.solver = v.SolverOptions(s.solver, s.atol_rate);
   for (std::size_t k = 0; k < ws.size(); ++k) {
     const ContactTable& table = setup.tables->Of(k);
-    setup.limits.push_back({Limits(table, m.contact, WheelSide::kLeft), Limits(table, m.contact, WheelSide::kRight)});
+    setup.limits.push_back({Limits(table, c.contact, WheelSide::kLeft), Limits(table, c.contact, WheelSide::kRight)});
   }
   const ContactTable& common = setup.tables->common();
-  setup.common_limits = {Limits(common, m.contact, WheelSide::kLeft), Limits(common, m.contact, WheelSide::kRight)};
+  setup.common_limits = {Limits(common, c.contact, WheelSide::kLeft), Limits(common, c.contact, WheelSide::kRight)};
   return setup;
 }
 

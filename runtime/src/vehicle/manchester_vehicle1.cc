@@ -7,7 +7,7 @@ namespace flange::runtime {
 
 using Vec3 = Eigen::Vector3d;
 
-VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
+VehicleModel ManchesterVehicle1() {
   // Iwnicki (ed.), "Manchester Benchmarks for Rail Vehicle Simulation", VSD 30
   // (1998) 295-313: masses, inertias, geometry and suspension per
   // runtime/vehicles/sources/manchester-vehicle1.md
@@ -15,8 +15,6 @@ VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed) {
   m.name = "Manchester benchmark Vehicle 1";
   m.wheel_profile = "s1002";  // on UIC60, EN 13674-1's 60E1
   m.rail_profile = "60e1";
-  m.speed = speed;
-  m.contact = contact;
   m.bodies.push_back({"car body", 32000.0, 56800.0, 1970000.0, 1970000.0, Vec3(0.0, 0.0, 1.8), false});
   const double bogie_x[2] = {9.5, -9.5};
   for (int b = 0; b < 2; ++b)

@@ -18,23 +18,21 @@ namespace {
 constexpr int kBodyStates = static_cast<int>(StateLayout::kPerBody);
 }  // namespace
 
-VehicleDynamics::VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track,
-                                 std::optional<SpeedProfile> profile)
-    : VehicleDynamics(model, std::vector<const ContactTable*>(model.Wheelsets().size(), &table), std::move(track),
-                      std::move(profile)) {}
+VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions conditions, const ContactTable& table,
+                                 TrackInput track)
+    : VehicleDynamics(model, std::move(conditions), std::vector<const ContactTable*>(model.Wheelsets().size(), &table),
+                      std::move(track)) {}
 
-VehicleDynamics::VehicleDynamics(const VehicleModel& model, const std::vector<const ContactTable*>& tables,
-                                 TrackInput track, std::optional<SpeedProfile> profile)
-    : model_(model), track_(std::move(track)), profile_(profile ? *profile : SpeedProfile(model.speed)) {
+VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions conditions,
+                                 const std::vector<const ContactTable*>& tables, TrackInput track)
+    : model_(model), conditions_(std::move(conditions)), track_(std::move(track)) {
   std::string why;
   if (!model.IsValid(&why)) throw std::invalid_argument(why);
   if (model.bodies.size() > static_cast<std::size_t>(kMaxBodies))
     throw std::invalid_argument("vehicle has " + std::to_string(model.bodies.size()) +
                                 " bodies; the runtime takes at most " + std::to_string(kMaxBodies) +
                                 " (split the train, or raise VehicleDynamics::kMaxBodies)");
-  if (model.controlled_body < 0 || model.controlled_body >= static_cast<int>(model.bodies.size()))
-    throw std::invalid_argument("speed controller acts on an unknown body");
-  if (!(model.speed_control_gain >= 0.0)) throw std::invalid_argument("speed controller gain must be >= 0");
+  if (const std::string bad = conditions_.Mismatch(model); !bad.empty()) throw std::invalid_argument(bad);
   wheelsets_ = model.Wheelsets();
   if (tables.size() != wheelsets_.size() ||
       std::any_of(tables.begin(), tables.end(), [](const ContactTable* t) { return t == nullptr; }))
@@ -45,14 +43,12 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const std::vector<co
     if (!track_.rail_tables.empty())
       if (const std::string rails = track_.rail_tables.Mismatch(*tables[k]); !rails.empty())
         throw std::invalid_argument(rails + " (wheelset " + std::to_string(k + 1) + ")");
-    contacts_.emplace_back(*tables[k], model.contact);
+    contacts_.emplace_back(*tables[k], conditions_.contact);
     wheelset_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
     centre_above_.push_back(model.bodies[static_cast<std::size_t>(wheelsets_[k])].position.z() - contacts_[k].r0());
   }
-  if (!model.wheel_forms.empty() && model.wheel_forms.size() != wheelsets_.size())
-    throw std::invalid_argument("wheel forms: one pair per wheelset");
   form_of_.assign(model.bodies.size(), -1);
-  for (std::size_t k = 0; k < model.wheel_forms.size(); ++k)
+  for (std::size_t k = 0; k < conditions_.wheel_forms.size(); ++k)
     form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
   // internal states: the series dampers', the friction sliders', then the axle twists
   const int bodies = static_cast<int>(model.bodies.size());
@@ -68,7 +64,7 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, const std::vector<co
     }
 }
 
-double VehicleDynamics::Station(double t, int body) const { return Station(profile_.At(t), body); }
+double VehicleDynamics::Station(double t, int body) const { return Station(conditions_.frame.At(t), body); }
 
 namespace {
 // the rails' irregularities with half the gauge widening at p, outward
@@ -103,15 +99,15 @@ double VehicleDynamics::KineticEnergy(const double* x) const {
 }
 
 Vec3 VehicleDynamics::ControlArm() const {
-  const BodyDef& b = model_.bodies[static_cast<std::size_t>(model_.controlled_body)];
-  return model_.control_point ? Vec3(*model_.control_point - b.position) : Vec3::Zero();
+  const BodyDef& b = model_.bodies[static_cast<std::size_t>(conditions_.controller.body)];
+  return conditions_.controller.point ? Vec3(*conditions_.controller.point - b.position) : Vec3::Zero();
 }
 
 double VehicleDynamics::ControlForce(const double* x) const {
   // the point's speed along x beyond the frame's: u + (w x r)_x
-  const double* q = x + kBodyStates * model_.controlled_body;
+  const double* q = x + kBodyStates * conditions_.controller.body;
   const Vec3 r = ControlArm();
-  return -model_.speed_control_gain * (q[6] + q[10] * r.z() - q[11] * r.y());
+  return -conditions_.controller.gain * (q[6] + q[10] * r.z() - q[11] * r.y());
 }
 
 WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
@@ -124,7 +120,7 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
   m.z = q[2] + centre_above_[static_cast<std::size_t>(k_ws)];
   m.roll = q[3];
   m.yaw = q[5];
-  const SpeedProfile::Point f = profile_.At(t);
+  const SpeedProfile::Point f = conditions_.frame.At(t);
   m.vx = f.v + q[6];
   m.vy = q[7];
   m.vz = q[8];
@@ -139,7 +135,7 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
     // the wheel's rotation: v t / r0 along the frame plus the spin state
     const double theta = f.s / contact.r0() + q[4];
     for (std::size_t side = 0; side < 2; ++side) {
-      const WheelForm& form = model_.wheel_forms[static_cast<std::size_t>(k)][side];
+      const WheelForm& form = conditions_.wheel_forms[static_cast<std::size_t>(k)][side];
       m.wheel_lift[side] = form.Lift(theta);
       m.wheel_lift_rate[side] = form.LiftSlope(theta) * m.omega;
     }
@@ -209,7 +205,7 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const { return
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const {
   Wrench contact[kMaxBodies];
   for (std::size_t k = 0; k < wheelsets_.size(); ++k)
-    ContactWrench(t, x, wheelsets_[k], model_.contact.rail_outer_passes, &contact[wheelsets_[k]],
+    ContactWrench(t, x, wheelsets_[k], conditions_.contact.rail_outer_passes, &contact[wheelsets_[k]],
                   contacts != nullptr ? contacts + k : nullptr);
   return Evaluate(t, x, contact, xdot);
 }
@@ -220,7 +216,7 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
   const std::size_t size = static_cast<std::size_t>(StateSize());
   // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
   // them as the base of every quotient
-  const int passes = model_.contact.jacobian_outer_passes;
+  const int passes = conditions_.contact.jacobian_outer_passes;
   Wrench contact[kMaxBodies];
   bool wheelset[kMaxBodies] = {};
   for (int w : wheelsets_) {
@@ -266,7 +262,7 @@ void VehicleDynamics::Elements(double t, const double* x, ElementStates* out) co
 int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, double* xdot,
                               ElementStates* elements) const {
   const int n = static_cast<int>(model_.bodies.size());
-  const SpeedProfile::Point frame = profile_.At(t);
+  const SpeedProfile::Point frame = conditions_.frame.At(t);
   const double v = frame.v, g = model_.gravity;
   const TrackGeometry& track = track_.geometry;
   // force and moment (about each CG) accumulators on the stack, in each
@@ -291,8 +287,8 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   }
   {
     const Vec3 f(ControlForce(x), 0.0, 0.0);
-    force[model_.controlled_body] += f;
-    moment[model_.controlled_body] += ControlArm().cross(f);
+    force[conditions_.controller.body] += f;
+    moment[conditions_.controller.body] += ControlArm().cross(f);
   }
   // the force elements (element_loads.h)
   ElementLoads(model_, track, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
@@ -304,7 +300,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     force[i] += f;
     moment[i] += (p - model_.bodies[static_cast<std::size_t>(i)].position).cross(f);
   };
-  for (const ExternalForce& e : model_.external) body_force(e.body, e.point, e.At(t, frame.s));
+  for (const ExternalForce& e : conditions_.external) body_force(e.body, e.point, e.At(t, frame.s));
   for (const StaticLoad& l : model_.loads) body_force(l.body, l.point, l.force);
   for (int w : wheelsets_) {
     force[w] += contact[w].force;
@@ -316,7 +312,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     double* d = xdot + kBodyStates * i;
     for (int k = 0; k < 6; ++k) d[k] = q[6 + k];
     // held: no acceleration, so x and the spin keep the (zero) rates they start with
-    const bool held = b.wheelset && model_.block_wheelsets;
+    const bool held = b.wheelset && conditions_.block_wheelsets;
     d[6] = held ? 0.0 : force[i].x() / b.mass;
     d[7] = force[i].y() / b.mass;
     d[8] = force[i].z() / b.mass;
@@ -376,7 +372,7 @@ std::vector<double> VehicleDynamics::InitialState() const {
     std::array<double, 2> lift{};
     if (const int f = form_of_[static_cast<std::size_t>(w)]; f >= 0)
       for (std::size_t side = 0; side < 2; ++side)
-        lift[side] = model_.wheel_forms[static_cast<std::size_t>(f)][side].Lift(profile_.At(0.0).s / contact.r0());
+        lift[side] = conditions_.wheel_forms[static_cast<std::size_t>(f)][side].Lift(conditions_.frame.At(0.0).s / contact.r0());
     q[2] += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
     q[3] += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact.half_running());
   }

@@ -273,8 +273,7 @@ class Reader {
 
 }  // namespace
 
-VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<std::string, std::string>& overrides,
-                             const ContactSettings& contact, double speed) {
+VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<std::string, std::string>& overrides) {
   Reader r(path.string());
   const toml_input::Document doc = toml_input::Document::Read(path);
   Table root = doc.Root();
@@ -288,8 +287,6 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   m.wheel_profile = profiles.String("wheel", "");
   m.rail_profile = profiles.String("rail", "");
   profiles.Done();
-  m.speed = speed;
-  m.contact = contact;
   r.Bodies(root.Sections("body"));
   r.LinearElements(root.Sections("element"));
   r.BumpStops(root.Sections("bump_stop"));

@@ -57,8 +57,6 @@ bool VehicleModel::IsValid(std::string* error) const {
       return fail("bipolar element '" + e.name +
                   "': a series stiffness needs a damper whose force rises with the rate");
   }
-  for (const ExternalForce& e : external)
-    if (e.body < 0 || e.body >= n) return fail("external force '" + e.name + "' acts on an unknown body");
   for (const StaticLoad& l : loads)
     if (l.body < 0 || l.body >= n || !l.force.allFinite()) return fail("load '" + l.name + "' is malformed");
   for (const FrictionElement& f : frictions) {

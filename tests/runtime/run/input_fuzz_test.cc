@@ -62,7 +62,7 @@ TEST(InputFuzz, EveryShippedVehicleFileMalformed) {
     for (const std::string& m : testing::TomlMutations(text, 2)) {
       std::ofstream(file, std::ios::trunc) << m;
       testing::ExpectReadOrRefused(entry.path().filename().string() + " variant " + std::to_string(k++), "", &o,
-                                   [&] { (void)ReadVehicleFile(file, {}, ContactSettings(), 10.0); });
+                                   [&] { (void)ReadVehicleFile(file); });
     }
   }
   EXPECT_GT(o.read, 50);
@@ -75,7 +75,7 @@ TEST(InputFuzz, FoundCasesAreRefused) {
   auto vehicle_error = [&](const std::string& text) {
     std::ofstream(v, std::ios::trunc) << text;
     try {
-      ReadVehicleFile(v, {}, ContactSettings(), 10.0);
+      ReadVehicleFile(v);
     } catch (const InputError& e) {
       return std::string(e.what());
     }

@@ -25,7 +25,7 @@ const ContactTable& Table() {
 TEST(ElementOutputs, Vehicle1StagesCarryTheirWeightsAtTheStart) {
   // Vehicle 1 (Manchester benchmark): car body 32 000 kg on the secondary
   // springs, two bogies of 2 615 kg with it on the primary springs
-  const VehicleDynamics v(ManchesterVehicle1({}, 0.0), Table());
+  const VehicleDynamics v(ManchesterVehicle1(), RunConditions::AtSpeed(0.0), Table());
   const StartForces f = ForcesAtStart(v, v.InitialState());
   const double g = v.model().gravity;
   ASSERT_EQ(f.stages.size(), 2u);
@@ -44,7 +44,7 @@ TEST(ElementOutputs, Vehicle1StagesCarryTheirWeightsAtTheStart) {
 }
 
 TEST(ElementOutputs, ALinearElementReportsTheForceTheEquationsUse) {
-  const VehicleDynamics v(ManchesterVehicle1({}, 0.0), Table());
+  const VehicleDynamics v(ManchesterVehicle1(), RunConditions::AtSpeed(0.0), Table());
   std::vector<double> x = v.InitialState();
   // the car body 5 mm lower than at the start, sinking at 0.1 m/s: each
   // secondary spring gives kz 5 mm and its damper cz 0.1 m/s more
@@ -70,7 +70,8 @@ TEST(ElementOutputs, ALinearElementReportsTheForceTheEquationsUse) {
 TEST(ElementOutputs, ASeriesDampersForceEqualsItsSpringsForce) {
   // a yaw damper on end bushes (series stiffness) between bogie and car body,
   // with a nonlinear damper: in the state equation g(e_d') = k_s (e - e_d)
-  VehicleModel m = ManchesterVehicle1({}, 0.0);
+  VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(0.0);
   BipolarElement d;
   d.name = "yaw damper";
   d.body_a = 1;
@@ -81,7 +82,7 @@ TEST(ElementOutputs, ASeriesDampersForceEqualsItsSpringsForce) {
   d.force_of_rate.y = {-8000.0, -4000.0, 4000.0, 8000.0};
   d.series_stiffness = 5e6;
   m.bipolars.push_back(d);
-  const VehicleDynamics v(m, Table());
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   x[StateLayout::Index(0, Coordinate::kYaw)] = 1e-3;  // the car body yawed: the damper stretched
   x[StateLayout::kPerBody * m.bodies.size()] = 2e-4;  // its own extension lagging

@@ -19,6 +19,7 @@
 #include "flange/runtime/integrator/integrator.h"
 #include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/wheelset_dynamics.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "profiles/contact/fixtures.h"
 
 #if !defined(__SANITIZE_ADDRESS__)
@@ -119,12 +120,14 @@ TEST(NoAllocation, TheCounterSeesMallocAndNew) {
 // and stiffness and friction along the track.
 struct Everything {
   VehicleModel model;
+  RunConditions conditions;
   TrackInput track;
   Everything(CreepModel creep) {
     ContactSettings s;
     s.creep_model = creep;
-    model = ManchesterVehicle1(s, 30.0);
-    model.speed_control_gain = 1e5;
+    model = ManchesterVehicle1();
+    conditions = RunConditions::AtSpeed(30.0, s);
+    conditions.controller.gain = 1e5;
     const int body = 0, bogie = 1;  // car body, front bogie
     BipolarElement series;
     series.name = "series yaw damper";
@@ -163,14 +166,14 @@ struct Everything {
     coupler.x = Curve{{0.0, 1.0}, {0.0, 1e4}, true};
     coupler.y = Curve{{0.0, 1.0}, {0.0, 1e3}, true};
     coupler.z = Curve{{0.0, 1.0}, {0.0, 0.0}, true};
-    model.external.push_back(coupler);
+    conditions.external.push_back(coupler);
     const std::vector<int> ws = model.Wheelsets();
     model.bodies[static_cast<std::size_t>(ws[1])].axle_torsion = 6e6;  // twisting axle
     model.bodies[static_cast<std::size_t>(ws[1])].axle_torsion_damping = 100.0;
     model.bodies[static_cast<std::size_t>(ws[2])].axle_torsion = 0.0;  // independent wheels
-    model.wheel_forms.assign(ws.size(), {WheelForm(), WheelForm()});
-    model.wheel_forms[0][0] = WheelForm::NewFlat(0.46, 1e-3, 0.5);
-    model.wheel_forms[3][1] = WheelForm::Harmonic(0.46, 2e-4, 3, 0.0);
+    conditions.wheel_forms.assign(ws.size(), {WheelForm(), WheelForm()});
+    conditions.wheel_forms[0][0] = WheelForm::NewFlat(0.46, 1e-3, 0.5);
+    conditions.wheel_forms[3][1] = WheelForm::Harmonic(0.46, 2e-4, 3, 0.0);
     ComputePreloads(&model);
     IrregularityFileData d;
     for (int i = 0; i <= 800; ++i) {
@@ -198,7 +201,7 @@ TEST(NoAllocation, RightHandSideAndJacobianOfEveryElementAndCreepModel) {
   for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach, CreepModel::kMueller,
                        CreepModel::kMinov}) {
     const Everything e(m);
-    const VehicleDynamics v(e.model, Table(), e.track);
+    const VehicleDynamics v(e.model, e.conditions, Table(), e.track);
     ASSERT_GT(e.model.InternalStates(), 2);  // the series damper and the twist are in the state
     std::vector<double> x = v.InitialState(), xdot(x.size());
     x[StateLayout::Index(3, Coordinate::kY, true)] = 0.01;
@@ -213,7 +216,7 @@ TEST(NoAllocation, RightHandSideAndJacobianOfEveryElementAndCreepModel) {
 
 TEST(NoAllocation, IntegratorStepsOfEveryNewtonLayoutAndMethod) {
   const Everything e(CreepModel::kFastsim);
-  const VehicleDynamics v(e.model, Table(), e.track);
+  const VehicleDynamics v(e.model, e.conditions, Table(), e.track);
   for (auto method : {IntegratorOptions::kBdf, IntegratorOptions::kAdams, IntegratorOptions::kExplicit})
     for (auto layout : {IntegratorOptions::kDense, IntegratorOptions::kBanded, IntegratorOptions::kBlockDiagonal}) {
       if (method == IntegratorOptions::kExplicit && layout != IntegratorOptions::kDense) continue;

@@ -62,7 +62,7 @@ TEST(Bushing, ItsForceAndMomentAreTheMatricesOnTheSixDeflections) {
   b.stiffness_matrix = CoupledStiffness();
   b.damping_matrix = 1e-2 * CoupledStiffness();
   const VehicleModel m = BlockOn(b);
-  const VehicleDynamics v(m, testing::S1002On60E1RuntimeTable());
+  const VehicleDynamics v(m, RunConditions::AtSpeed(0.0), testing::S1002On60E1RuntimeTable());
   const Vector6 q = (Vector6() << 1e-3, -2e-3, 5e-4, 2e-3, -1e-3, 3e-3).finished();
   const Vector6 rate = (Vector6() << 0.01, 0.02, -0.01, 0.05, 0.03, -0.02).finished();
   const std::vector<double> x = BlockState(v, q, rate);
@@ -93,8 +93,9 @@ TEST(Bushing, HoldsAStaticLoadAtTheInverseOfItsStiffness) {
   push.x = Curve{{0.0}, {px}, true};
   push.y = Curve{{0.0}, {py}, true};
   push.z = Curve{{0.0}, {0.0}, true};
-  m.external.push_back(push);
-  const VehicleDynamics v(m, testing::S1002On60E1RuntimeTable());
+  RunConditions pushed = RunConditions::AtSpeed(0.0);
+  pushed.external.push_back(push);
+  const VehicleDynamics v(m, pushed, testing::S1002On60E1RuntimeTable());
   const Vector6 q = b.stiffness_matrix.ldlt().solve((Vector6() << px, py, 0.0, 0.0, 0.0, 0.0).finished());
   EXPECT_GT(q.tail<3>().cwiseAbs().maxCoeff(), 1e-4);  // the couplings turn it
   const std::vector<double> x = BlockState(v, q, Vector6::Zero());
@@ -114,7 +115,7 @@ TEST(Bushing, AClearanceIsAFlatPartOfItsCharacteristic) {
   b.rotational_damping = Eigen::Vector3d(0.0, 0.0, 4e3);
   b.characteristic[1] = Curve{{-0.03, -0.01, 0.01, 0.03}, {-2e4, 0.0, 0.0, 2e4}, false};
   const VehicleModel m = BlockOn(b);
-  const VehicleDynamics v(m, testing::S1002On60E1RuntimeTable());
+  const VehicleDynamics v(m, RunConditions::AtSpeed(0.0), testing::S1002On60E1RuntimeTable());
   for (const auto& [y, force] : {std::pair{0.005, 0.0}, std::pair{-0.008, 0.0}, std::pair{0.02, -1e4},
                                  std::pair{-0.025, 1.5e4}, std::pair{0.04, -3e4}}) {
     const std::vector<double> x = BlockState(v, (Vector6() << 0.0, y, 0.0, 0.0, 0.0, 0.0).finished(),

@@ -12,6 +12,7 @@
 
 #include "flange/contact/table.h"
 #include "flange/formats/error.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "profiles/contact/fixtures.h"
 
 namespace flange::runtime {
@@ -24,7 +25,7 @@ const ContactTable& Table() {
 
 TEST(VehicleFile, ShippedManchesterFileMatchesTheBuiltInModel) {
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml";
-  const VehicleModel f = ReadVehicleFile(file, {}, {}, 50.0), b = ManchesterVehicle1({}, 50.0);
+  const VehicleModel f = ReadVehicleFile(file), b = ManchesterVehicle1();
   ASSERT_EQ(f.bodies.size(), b.bodies.size());
   ASSERT_EQ(f.elements.size(), b.elements.size());
   ASSERT_EQ(f.stops.size(), b.stops.size());
@@ -54,7 +55,7 @@ TEST(VehicleFile, ShippedManchesterFileMatchesTheBuiltInModel) {
     EXPECT_NEAR((f.sensors[i].point - b.sensors[i].point).norm(), 0.0, 1e-12) << f.sensors[i].name;
   }
   // overrides replace parameters before evaluation
-  const VehicleModel heavy = ReadVehicleFile(file, {{"m_car", "40000"}}, {}, 50.0);
+  const VehicleModel heavy = ReadVehicleFile(file, {{"m_car", "40000"}});
   EXPECT_DOUBLE_EQ(heavy.bodies[0].mass, 40000.0);
 }
 
@@ -64,11 +65,12 @@ TEST(VehicleFile, ShippedBogieCarriesItsCarBodyShareOnItsWheels) {
   // springs, so each wheel takes (m_bogie g + m_car g / 2) / 4 + m_ws g / 2
   // exactly (symmetric), and the secondary springs to the track none of it
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_bogie.toml";
-  const VehicleModel m = ReadVehicleFile(file, {}, {}, 50.0);
+  const VehicleModel m = ReadVehicleFile(file);
+  RunConditions conditions = RunConditions::AtSpeed(50.0);
   ASSERT_EQ(m.bodies.size(), 3u);
   ASSERT_EQ(m.loads.size(), 1u);
   const double g = 9.81, share = (2615.0 * g + 16000.0 * g) / 4.0 + 1813.0 * g / 2.0;
-  const VehicleDynamics v(m, Table());
+  const VehicleDynamics v(m, conditions, Table());
   for (int w : m.Wheelsets()) EXPECT_NEAR(v.StaticWheelLoad(w) / share, 1.0, 1e-12) << w;
   for (const LinearElement& e : m.elements)
     if (e.body_a == -1) {
@@ -84,9 +86,10 @@ TEST(VehicleFile, ShippedBogieCarriesItsCarBodyShareOnItsWheels) {
 TEST(VehicleFile, FreeWheelsetRestsOnItsWheels) {
   // the shipped free wheelset: each wheel carries half its weight at rest
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml";
-  const VehicleModel m = ReadVehicleFile(file, {}, {}, 0.0);
+  const VehicleModel m = ReadVehicleFile(file);
+  RunConditions conditions = RunConditions::AtSpeed(0.0);
   ASSERT_EQ(m.bodies.size(), 1u);
-  const VehicleDynamics v(m, Table());
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   Integrator in(
       x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
@@ -105,7 +108,7 @@ TEST(VehicleFile, BadFilesAreRefusedWithTheLine) {
   auto error = [&](const std::string& text) -> std::string {
     std::ofstream(dir / "v.toml") << text;
     try {
-      ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
+      ReadVehicleFile(dir / "v.toml");
     } catch (const InputError& e) {
       return e.what();
     }
@@ -131,7 +134,7 @@ TEST(VehicleFile, BadFilesAreRefusedWithTheLine) {
   EXPECT_NE(error(ws + "[[element]]\na = \"w\"\nb = \"nobody\"\npoint = [0, 0, 0]\n").find("unknown body 'nobody'"),
             std::string::npos);
   EXPECT_NE(error(ws + "colour = 3\n").find("unknown key"), std::string::npos);
-  EXPECT_THROW(ReadVehicleFile(dir / "v.toml", {{"nope", "1"}}, {}, 10.0), InputError);
+  EXPECT_THROW(ReadVehicleFile(dir / "v.toml", {{"nope", "1"}}), InputError);
   const std::string bip =
       ws + "[[bipolar]]\nname = \"rod\"\na = \"track\"\nb = \"w\"\npoint_a = [1, 0, 0.46]\npoint_b = [0, 0, 0.46]\n";
   EXPECT_NE(error(bip + "stiffness = 1e6\nextension = [0, 1]\nextension_force = [0, 5]\n").find("not both"),
@@ -154,7 +157,7 @@ VehicleModel FromText(const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / ("flange_vehfile2_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "v.toml") << text;
-  return ReadVehicleFile(dir / "v.toml", {}, {}, 10.0);
+  return ReadVehicleFile(dir / "v.toml");
 }
 
 TEST(VehicleFile, ReadsBipolarAndFrictionElements) {

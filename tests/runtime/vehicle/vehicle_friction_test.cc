@@ -20,8 +20,8 @@ constexpr double kMass = 1000.0, kMu = 0.3, kStiffness = 1e6;  // kg, 1, N/m
 using testing::kBlock;
 
 // a wheelset at rest (every model has one) and the block on its spring,
-// pushed along x by `push` (N against s), with a damper c (N s/m) along x
-VehicleModel Block(const Curve& push, double damping_x) {
+// with a damper c (N s/m) along x
+VehicleModel Block(double damping_x) {
   VehicleModel m = testing::WheelsetAndBlock(kMass);
   const BodyDef& b = m.bodies[kBlock];
   LinearElement spring;
@@ -41,14 +41,20 @@ VehicleModel Block(const Curve& push, double damping_x) {
   f.normal = {ForceSource::kLinear, 0, 2};
   f.stiffness = kStiffness;
   m.frictions.push_back(f);
+  return m;
+}
+
+// at rest, the block pushed along x by `push` (N against s)
+RunConditions Pushed(const VehicleModel& m, const Curve& push) {
+  RunConditions c = RunConditions::AtSpeed(0.0);
   ExternalForce e;
   e.name = "push";
   e.body = kBlock;
-  e.point = b.position;
+  e.point = m.bodies[kBlock].position;
   e.x = push;
   e.y = e.z = Curve{{0.0}, {0.0}, true};
-  m.external.push_back(e);
-  return m;
+  c.external.push_back(e);
+  return c;
 }
 
 struct BlockRun {
@@ -56,8 +62,8 @@ struct BlockRun {
   ElementStates elements;
 };
 
-BlockRun RunFor(const VehicleModel& m, double duration) {
-  const VehicleDynamics v(m, testing::S1002On60E1RuntimeTable());
+BlockRun RunFor(const VehicleModel& m, const RunConditions& conditions, double duration) {
+  const VehicleDynamics v(m, conditions, testing::S1002On60E1RuntimeTable());
   BlockRun r;
   r.x = v.InitialState();
   IntegratorOptions o;
@@ -80,8 +86,8 @@ TEST(FrictionElement, StickBelowItsLimitAtTheDahlDisplacement) {
   // monotonic; the damper's share during the ramp is gone by the end of
   // the 2 s hold (its rate below 1e-8 m/s), allowed 1e-4 of d
   const double limit = kMu * kMass * VehicleModel().gravity, push = 0.5 * limit;
-  const VehicleModel m = Block(Curve{{0.0, 2.0}, {0.0, push}, true}, 2.0 * std::sqrt(kStiffness * kMass));
-  const BlockRun r = RunFor(m, 4.0);
+  const VehicleModel m = Block(2.0 * std::sqrt(kStiffness * kMass));
+  const BlockRun r = RunFor(m, Pushed(m, Curve{{0.0, 2.0}, {0.0, push}, true}), 4.0);
   const StateLayout layout{m.bodies.size()};
   const double d = r.x[layout.Index(kBlock, Coordinate::kX)];
   EXPECT_NEAR(d, limit * std::log(2.0) / kStiffness, 1e-4 * d);
@@ -99,8 +105,8 @@ TEST(FrictionElement, SlipsAtMuTimesItsNormalForceAbove) {
   // settled), both to 1e-5 of F_lim: the force is k (d - z) of d and z near
   // 0.2 m, which the integrator's relative 1e-8 holds to some 1e-9 m, 1e-3 N
   const double limit = kMu * kMass * VehicleModel().gravity, push = 1.5 * limit;
-  const VehicleModel m = Block(Curve{{0.0}, {push}, true}, 0.0);
-  const BlockRun r = RunFor(m, 0.5);
+  const VehicleModel m = Block(0.0);
+  const BlockRun r = RunFor(m, Pushed(m, Curve{{0.0}, {push}, true}), 0.5);
   const StateLayout layout{m.bodies.size()};
   EXPECT_GT(r.x[layout.Index(kBlock, Coordinate::kX)], 0.15);
   const double normal = r.elements.linear[0].force.z();
@@ -115,10 +121,11 @@ TEST(FrictionElement, InAPlaneItsLimitBoundsTheResultant) {
   // components F_lim cos 30 and F_lim sin 30 to 1e-6 of F_lim)
   const double limit = kMu * kMass * VehicleModel().gravity, push = 1.5 * limit, c = std::cos(M_PI / 6),
                s = std::sin(M_PI / 6);
-  VehicleModel m = Block(Curve{{0.0}, {push * c}, true}, 0.0);
+  VehicleModel m = Block(0.0);
   m.frictions[0].axis2 = 1;
-  m.external[0].y = Curve{{0.0}, {push * s}, true};
-  const BlockRun r = RunFor(m, 0.5);
+  RunConditions pushed = Pushed(m, Curve{{0.0}, {push * c}, true});
+  pushed.external[0].y = Curve{{0.0}, {push * s}, true};
+  const BlockRun r = RunFor(m, pushed, 0.5);
   EXPECT_NEAR(-r.elements.frictions[0].force.x(), limit * c, 1e-6 * limit);
   EXPECT_NEAR(-r.elements.frictions[0].force.y(), limit * s, 1e-6 * limit);
 }

@@ -23,7 +23,7 @@ const ContactTable& Table() {
 }
 
 TEST(Vehicle, PreloadsCarryEveryBodyEvenly) {
-  const VehicleModel m = ManchesterVehicle1({}, 0.0);
+  const VehicleModel m = ManchesterVehicle1();
   const double g = m.gravity;
   // secondary springs: a quarter of the car body each; primary: an eighth
   // of the car body and a quarter of the bogie each
@@ -36,8 +36,7 @@ TEST(Vehicle, PreloadsCarryEveryBodyEvenly) {
 TEST(Vehicle, TableMustFitTheVehiclesProfilesAndRadius) {
   // Vehicle 1 says S1002 on 60E1 (names compared without case) with its
   // wheelset centres at r0 = 0.46 m, as the table has them
-  ContactSettings c;
-  VehicleModel m = ManchesterVehicle1(c, 10.0);
+  VehicleModel m = ManchesterVehicle1();
   EXPECT_EQ(TableMismatch(m, Table()), "");
   m.wheel_profile = "S1002";
   EXPECT_EQ(TableMismatch(m, Table()), "");

@@ -12,6 +12,7 @@
 #include "flange/contact/table.h"
 #include "flange/formats/error.h"
 #include "flange/runtime/vehicle/vehicle.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "profiles/contact/fixtures.h"
 #include "runtime/runtime_table.h"
 
@@ -67,18 +68,19 @@ TEST(RailTables, TheContactMovesContinuouslyAsTheRailChanges) {
   // follows it smoothly): no jump where the stations change
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  const VehicleModel m = ManchesterVehicle1(c, 30.0);
+  const VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(30.0, c);
   const double front = m.bodies[static_cast<std::size_t>(m.Wheelsets().front())].position.x();
   const ContactTable& table = testing::S1002On60E1RuntimeTable();
   const ContactTable worn = ContactTable::Load(RailsFile().parent_path() / "worn.h5");
   // one state for every place and table
-  std::vector<double> x = VehicleDynamics(m, table).InitialState();
+  std::vector<double> x = VehicleDynamics(m, conditions, table).InitialState();
   x[StateLayout::Index(static_cast<std::size_t>(m.Wheelsets().front()), Coordinate::kY)] += 0.003;
   auto contact_at = [&](double s, const ContactTable& on, bool rails) {
     TrackInput track;
     track.start = s - front;
     if (rails) track.rail_tables = RailTables::Read(RailsFile());
-    const VehicleDynamics v(m, on, track);
+    const VehicleDynamics v(m, conditions, on, track);
     WheelsetContacts w;
     v.Contacts(0.0, x.data(), 0, &w);
     return w[0][0];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flange/runtime/vehicle/vehicle.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "profiles/contact/fixtures.h"
 #include "runtime/runtime_table.h"
 
@@ -32,10 +33,11 @@ const ContactTable& Cone() {
 
 constexpr std::size_t kCone = 2;  // the third wheelset
 
-VehicleModel Vehicle1() {
+// Vehicle 1 at 30 m/s on linear Kalker
+ContactSettings Kalker() {
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  return ManchesterVehicle1(c, 30.0);
+  return c;
 }
 
 std::vector<const ContactTable*> Mixed() { return {&S1002(), &S1002(), &Cone(), &S1002()}; }
@@ -59,8 +61,9 @@ TEST(VehicleTables, EachWheelsetTakesItsContactsFromItsOwnTable) {
   // same state, to round-off. The state shifts every wheelset 4 mm left,
   // where the two profiles differ plainly (the cone's tread angle stays at
   // its 1:20 less the 1:40 inclination, S1002's has grown)
-  const VehicleModel m = Vehicle1();
-  const VehicleDynamics mixed(m, Mixed()), s1002(m, S1002()), cone(m, Cone());
+  const VehicleModel m = ManchesterVehicle1();
+  const RunConditions conditions = RunConditions::AtSpeed(30.0, Kalker());
+  const VehicleDynamics mixed(m, conditions, Mixed()), s1002(m, conditions, S1002()), cone(m, conditions, Cone());
   std::vector<double> x = mixed.InitialState();
   const StateLayout layout = mixed.Layout();
   for (int w : m.Wheelsets()) x[layout.Index(static_cast<std::size_t>(w), Coordinate::kY)] += 0.004;
@@ -87,13 +90,14 @@ TEST(VehicleTables, ASmallerWheelStandsLowerAndSpinsFaster) {
   // rolling radius off the nominal one (the cone touches where the rail's
   // slope is 1:20, a few mm off the running circle: 0.2 mm of radius, 4.9e-4;
   // S1002 2.1e-4), allowed 1e-3
-  const VehicleModel m = Vehicle1();
-  const VehicleDynamics v(m, Mixed());
+  const VehicleModel m = ManchesterVehicle1();
+  const RunConditions conditions = RunConditions::AtSpeed(30.0, Kalker());
+  const VehicleDynamics v(m, conditions, Mixed());
   const std::vector<double> x = v.InitialState();
   const StateLayout layout = v.Layout();
   const std::vector<int> ws = m.Wheelsets();
   double rest_z = 0.0, rest_roll = 0.0, s1002_z = 0.0;
-  const WheelRailContact cone(Cone(), m.contact), s1002(S1002(), m.contact);
+  const WheelRailContact cone(Cone(), conditions.contact), s1002(S1002(), conditions.contact);
   const double load = v.StaticWheelLoad(ws[kCone]);
   cone.RestPosition(load, {0.0, 0.0}, &rest_z, &rest_roll);
   EXPECT_NEAR(x[layout.Index(static_cast<std::size_t>(ws[kCone]), Coordinate::kZ)], rest_z - 0.01, 1e-15);
@@ -110,9 +114,10 @@ TEST(VehicleTables, ASmallerWheelStandsLowerAndSpinsFaster) {
 }
 
 TEST(VehicleTables, OneTablePerWheelsetIsRequired) {
-  const VehicleModel m = Vehicle1();
-  EXPECT_THROW(VehicleDynamics(m, std::vector<const ContactTable*>{&S1002(), &Cone()}), std::invalid_argument);
-  EXPECT_THROW(VehicleDynamics(m, std::vector<const ContactTable*>{&S1002(), &S1002(), nullptr, &S1002()}),
+  const VehicleModel m = ManchesterVehicle1();
+  const RunConditions conditions = RunConditions::AtSpeed(30.0, Kalker());
+  EXPECT_THROW(VehicleDynamics(m, conditions, std::vector<const ContactTable*>{&S1002(), &Cone()}), std::invalid_argument);
+  EXPECT_THROW(VehicleDynamics(m, conditions, std::vector<const ContactTable*>{&S1002(), &S1002(), nullptr, &S1002()}),
                std::invalid_argument);
 }
 

@@ -16,6 +16,7 @@
 #include "flange/formats/error.h"
 #include "flange/runtime/integrator/integrator.h"
 #include "flange/runtime/vehicle/vehicle_file.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "runtime/runtime_table.h"
 
 namespace flange::runtime {
@@ -26,14 +27,15 @@ const ContactTable& Table() { return testing::S1002On60E1RuntimeTable(); }
 TEST(Vehicle, MoreBodiesThanTheWorkspaceHoldsAreRefused) {
   // the right-hand side's scratch holds kMaxBodies bodies: a longer train
   // is refused when the model is made, not left to fail in the run
-  VehicleModel m = ManchesterVehicle1(ContactSettings(), 10.0);
+  VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(10.0);
   while (m.bodies.size() <= static_cast<std::size_t>(VehicleDynamics::kMaxBodies)) {
     BodyDef extra = m.bodies.front();
     extra.name = "wagon " + std::to_string(m.bodies.size());
     m.bodies.push_back(extra);
   }
   try {
-    const VehicleDynamics v(m, Table());
+    const VehicleDynamics v(m, conditions, Table());
     FAIL() << "accepted " << m.bodies.size() << " bodies";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("the runtime takes at most 64"), std::string::npos) << e.what();
@@ -45,8 +47,9 @@ TEST(Vehicle, StaticWheelLoadsAreTheWeightShares) {
   // vehicle's weight (the issue asks for 0.5 %)
   ContactSettings c;
   c.creep_model = CreepModel::kFastsim;
-  const VehicleModel m = ManchesterVehicle1(c, 0.0);
-  const VehicleDynamics v(m, Table());
+  const VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(0.0, c);
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   Integrator in(
       x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, {}, 0.0, x.data());
@@ -65,8 +68,9 @@ TEST(Vehicle, StaticWheelLoadsAreTheWeightShares) {
 TEST(Vehicle, RunsOnTangentTrackAt50MetresPerSecond) {
   ContactSettings c;
   c.creep_model = CreepModel::kFastsim;
-  const VehicleModel m = ManchesterVehicle1(c, 50.0);
-  const VehicleDynamics v(m, Table());
+  const VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(50.0, c);
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   x[StateLayout::Index(3, Coordinate::kY)] = 2e-3;  // front wheelset 2 mm off centre
   Integrator in(
@@ -95,10 +99,12 @@ TEST(Vehicle, SpeedProfileAcceleratesTheMassAndTheWheelsetsInertia) {
   // tangent track is below 0.1 %. Allowed 1 %.
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  VehicleModel m = ManchesterVehicle1(c, 20.0);
-  m.speed_control_gain = 20.0 * 44482.0;  // lag time constant 0.05 s
+  VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(20.0, c);
+  conditions.controller.gain = 20.0 * 44482.0;  // lag time constant 0.05 s
   const SpeedProfile profile = SpeedProfile::OverTime({0.0, 0.5, 8.5, 20.0}, {20.0, 20.0, 24.0, 24.0});
-  const VehicleDynamics v(m, Table(), {}, profile);
+  conditions.frame = profile;
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   IntegratorOptions base;
   base.rtol = 1e-6;
@@ -130,14 +136,15 @@ TEST(Vehicle, CouplerForceDrivesTheVehiclesMomentum) {
   // radius stays within 1e-4 of r0 on a centred wheelset). Allowed 0.1 %.
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  VehicleModel m = ManchesterVehicle1(c, 30.0);
+  VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(30.0, c);
   ExternalForce pull;
   pull.name = "front coupler";
   pull.body = 0;
   pull.point = Eigen::Vector3d(12.0, 0.0, 1.0);
   pull.x = Curve{{0.0, 1e-3}, {0.0, 1e4}, true};  // on within 1 ms, then held
-  m.external.push_back(pull);
-  const VehicleDynamics v(m, Table());
+  conditions.external.push_back(pull);
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   IntegratorOptions base;
   base.rtol = 1e-7;
@@ -159,11 +166,15 @@ TEST(Vehicle, CouplerForceDrivesTheVehiclesMomentum) {
 VehicleModel BlockModel() {
   VehicleModel m;
   m.name = "block";
-  m.speed = 10.0;
-  m.contact.creep_model = CreepModel::kLinearKalker;
   m.bodies.push_back({"wheelset", 1813.0, 1120.0, 112.0, 1120.0, Eigen::Vector3d(0.0, 0.0, 0.46), true});
   m.bodies.push_back({"block", 1000.0, 100.0, 100.0, 100.0, Eigen::Vector3d(5.0, 0.0, 1.0), false});
   return m;
+}
+// at 10 m/s on linear Kalker
+RunConditions BlockConditions() {
+  ContactSettings c;
+  c.creep_model = CreepModel::kLinearKalker;
+  return RunConditions::AtSpeed(10.0, c);
 }
 
 TEST(Vehicle, SpeedControllerActsAtItsPoint) {
@@ -175,10 +186,11 @@ TEST(Vehicle, SpeedControllerActsAtItsPoint) {
   // accelerations, r_z F / Iyy and -r_y F / Izz (exact: nothing else acts
   // along x or turns it on tangent track at constant speed)
   VehicleModel m = BlockModel();
-  m.speed_control_gain = 1e4;
-  m.controlled_body = 1;
-  m.control_point = Eigen::Vector3d(5.0, 0.5, 3.0);
-  const VehicleDynamics v(m, Table());
+  RunConditions conditions = BlockConditions();
+  conditions.controller.gain = 1e4;
+  conditions.controller.body = 1;
+  conditions.controller.point = Eigen::Vector3d(5.0, 0.5, 3.0);
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState(), xdot(x.size());
   x[12 + 6] = 0.1;
   x[12 + 10] = 0.02;
@@ -196,6 +208,7 @@ TEST(ForceElements, BipolarVeeCarriesTheBlockAtItsExactSag) {
   // with sag d: 2 k (l - sqrt 2) (1 + d) / l = m g, l = sqrt(1 + (1 + d)^2)
   // (solved below by Newton); the linearised sag m g / k is 1 % off.
   VehicleModel m = BlockModel();
+  RunConditions conditions = BlockConditions();
   for (double y : {1.0, -1.0}) {
     BipolarElement e;
     e.name = "vee";
@@ -207,7 +220,7 @@ TEST(ForceElements, BipolarVeeCarriesTheBlockAtItsExactSag) {
     e.force_of_rate = Curve{{0.0, 1.0}, {0.0, 2e4}};
     m.bipolars.push_back(e);
   }
-  const VehicleDynamics v(m, Table());
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   IntegratorOptions o;
   o.rtol = 1e-8;
@@ -235,6 +248,7 @@ TEST(ForceElements, SeriesSpringDamperCreepsAtTheDampersRate) {
   // transient (decay e^(-5 t) here) the spring holds m g, compressed m g / k,
   // while the damper gives way at m g / c: the block sinks at that speed
   VehicleModel m = BlockModel();
+  RunConditions conditions = BlockConditions();
   BipolarElement e;
   e.name = "maxwell";
   e.body_a = -1;
@@ -246,7 +260,7 @@ TEST(ForceElements, SeriesSpringDamperCreepsAtTheDampersRate) {
   e.series_stiffness = k;
   m.bipolars.push_back(e);
   ASSERT_EQ(m.StateSize(), 2 * 12 + 1);
-  const VehicleDynamics v(m, Table());
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   IntegratorOptions o = v.SolverOptions(IntegratorOptions{}, 1e-8);
   o.rtol = 1e-8;
@@ -274,6 +288,7 @@ TEST(ForceElements, FrictionHoldsOrSlipsAsCoulombSays) {
   // falls at g / 2 once |v| >> v_reg (tanh within 1e-6 after 0.1 s)
   for (double ratio : {2.0, 0.5}) {
     VehicleModel m = BlockModel();
+    const RunConditions conditions = BlockConditions();
     FrictionElement f;
     f.name = "damper";
     f.body_a = -1;
@@ -283,7 +298,7 @@ TEST(ForceElements, FrictionHoldsOrSlipsAsCoulombSays) {
     f.force = ratio * 1000.0 * 9.81;
     f.velocity = 1e-3;
     m.frictions.push_back(f);
-    const VehicleDynamics v(m, Table());
+    const VehicleDynamics v(m, conditions, Table());
     std::vector<double> x = v.InitialState(), xdot(x.size());
     IntegratorOptions o;
     o.rtol = 1e-8;
@@ -310,7 +325,8 @@ TEST(Vehicle, WheelsetsRideTheVerticalIrregularities) {
   // 0.15 mm and 0.15 mrad
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  const VehicleModel m = ManchesterVehicle1(c, 20.0);
+  const VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(20.0, c);
   IrregularityFileData d;
   const double pi = 3.141592653589793;
   for (double s = -20.0; s <= 100.0; s += 0.25) {
@@ -322,7 +338,7 @@ TEST(Vehicle, WheelsetsRideTheVerticalIrregularities) {
   }
   TrackInput track;
   track.irregularities = RailIrregularities(d, 1.0);
-  const VehicleDynamics v(m, Table(), track);
+  const VehicleDynamics v(m, conditions, Table(), track);
   std::vector<double> x = v.InitialState();
   const double b = 0.5 * Table().data().running_circles_m;
   // the static height, without the rails' offsets at the start
@@ -360,11 +376,12 @@ TEST(Vehicle, EccentricWheelsLiftTheWheelsetOnceARevolution) {
   // lift A sin(theta) quasi-statically; 1 % of A allowed for the tabulated
   // lift and the dynamics
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml";
-  VehicleModel m = ReadVehicleFile(file, {}, {}, 2.0);
+  VehicleModel m = ReadVehicleFile(file);
+  RunConditions conditions = RunConditions::AtSpeed(2.0);
   const double amp = 0.4e-3, r0 = Table().data().r0_m;
   const WheelForm ecc = WheelForm::Harmonic(r0, amp, 1, 0.0);
-  m.wheel_forms = {{ecc, ecc}};
-  const VehicleDynamics v(m, Table());
+  conditions.wheel_forms = {{ecc, ecc}};
+  const VehicleDynamics v(m, conditions, Table());
   std::vector<double> x = v.InitialState();
   const double z0 = x[2] - ecc.Lift(0.0);
   Integrator in(

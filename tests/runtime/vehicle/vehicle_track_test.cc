@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "runtime/runtime_table.h"
 
 namespace flange::runtime {
@@ -18,18 +19,18 @@ const ContactTable& Table() { return testing::S1002On60E1RuntimeTable(); }
 
 // Vehicle 1 with linear Kalker creep at `speed`, its car body held there
 // by a controller of gain 2 M per second.
-VehicleModel ControlledVehicle1(double speed) {
+RunConditions Controlled(double speed) {
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  VehicleModel m = ManchesterVehicle1(c, speed);
-  m.speed_control_gain = 2.0 * 44482.0;
-  return m;
+  RunConditions conditions = RunConditions::AtSpeed(speed, c);
+  conditions.controller.gain = 2.0 * 44482.0;
+  return conditions;
 }
 
 // Total lateral contact force on all wheelsets (track frame, + left).
 double LateralContactForce(const VehicleDynamics& v, double t, const double* x) {
   double sum = 0.0;
-  const WheelRailContact contact(Table(), v.model().contact);
+  const WheelRailContact contact(Table(), v.conditions().contact);
   for (int k = 0; k < 4; ++k) {
     WheelsetContacts wc;
     v.Contacts(t, x, k, &wc);
@@ -47,7 +48,8 @@ TEST(Vehicle, SteadyCurvingBalancesTheUncompensatedAcceleration) {
   // curve, once the car body's slow sway after the entry has decayed;
   // measured 48.5 kN (0.2 % low), allowed 1 % (the body frames differ by
   // up to 8 mrad of yaw, which turns a little of the suspension forces)
-  const VehicleModel m = ControlledVehicle1(50.0);
+  const VehicleModel m = ManchesterVehicle1();
+  const RunConditions conditions = Controlled(50.0);
   IntegratorOptions o;
   o.rtol = 1e-4;
   o.atol = 1e-7;
@@ -60,7 +62,7 @@ TEST(Vehicle, SteadyCurvingBalancesTheUncompensatedAcceleration) {
   TrackInput track;
   track.geometry = TrackGeometry::FromCurve(curve);
   track.start = 11.0;  // the rear wheelset on the track's first metre
-  const VehicleDynamics v(m, Table(), track);
+  const VehicleDynamics v(m, conditions, Table(), track);
   std::vector<double> x = v.InitialState();
   Integrator in(
       x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
@@ -98,10 +100,11 @@ TEST(Vehicle, GaugeWideningMovesEachRailOutwardByHalf) {
   // of the weight each, centred.
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  const VehicleModel m = ManchesterVehicle1(c, 0.0);
+  const VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(0.0, c);
   TrackInput widened;
   widened.geometry = TrackGeometry("widened", {-100.0, 100.0}, {0.0, 0.0}, {0.0, 0.0}, {0.02, 0.02});
-  const VehicleDynamics v(m, Table(), widened), nominal(m, Table());
+  const VehicleDynamics v(m, conditions, Table(), widened), nominal(m, conditions, Table());
   const RailOffsets r = v.Rails(3.0);
   EXPECT_DOUBLE_EQ(r.y[0], 0.01);
   EXPECT_DOUBLE_EQ(r.y[1], -0.01);
@@ -154,11 +157,12 @@ TEST(Vehicle, CoastingUpAGradeLosesSpeedAtGTimesTheGrade) {
   // bodies' longitudinal modes ring on the secondary suspension).
   ContactSettings c;
   c.creep_model = CreepModel::kLinearKalker;
-  const VehicleModel m = ManchesterVehicle1(c, 30.0);
+  const VehicleModel m = ManchesterVehicle1();
+  RunConditions conditions = RunConditions::AtSpeed(30.0, c);
   TrackInput graded;
   graded.geometry =
       TrackGeometry("up 40", TrackSamples{{-100.0, 500.0}, {0.0, 0.0}, {0.0, 0.0}, {}, {0.04, 0.04}, {}, {}});
-  const VehicleDynamics v(m, Table(), graded);
+  const VehicleDynamics v(m, conditions, Table(), graded);
   std::vector<double> x = v.InitialState();
   IntegratorOptions base;
   base.rtol = 1e-7;
@@ -214,7 +218,8 @@ TEST(Vehicle, WheelLoadsOverAVerticalCurveChangeByMassTimesVSquaredOverR) {
   // is the same on both and half their difference is the centripetal part
   // alone. Averaged over the 3.5 s on the full curvature; allowed 1 % (the
   // bounce and pitch modes ring a little after the 80 m ramps).
-  const VehicleModel m = ControlledVehicle1(40.0);
+  const VehicleModel m = ManchesterVehicle1();
+  const RunConditions conditions = Controlled(40.0);
   IntegratorOptions o;
   o.rtol = 1e-5;
   o.atol = 1e-8;
@@ -223,7 +228,7 @@ TEST(Vehicle, WheelLoadsOverAVerticalCurveChangeByMassTimesVSquaredOverR) {
     TrackInput track;
     track.geometry = VerticalCurve(k == 0 ? 2000.0 : -2000.0);
     track.start = 40.0;  // the vehicle's centre at s = 40, its wheelsets 29.2 to 50.8
-    const VehicleDynamics v(m, Table(), track);
+    const VehicleDynamics v(m, conditions, Table(), track);
     std::vector<double> x = v.InitialState();
     Integrator in(
         x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, o, 0.0, x.data());
@@ -255,12 +260,13 @@ TEST(Vehicle, ASwitchKinkTurnsTheRailUnderTheWheelset) {
   // rail direction is -5 mrad (within 20 %: its yaw rate from the flange and
   // creep forces during those 25 ms), then it is steered into the new
   // direction and the vehicle runs on, centred, its yaw back within 0.5 mrad
-  const VehicleModel m = ControlledVehicle1(20.0);
+  const VehicleModel m = ManchesterVehicle1();
+  const RunConditions conditions = Controlled(20.0);
   TrackInput track;
   const double delta = 0.005;
   track.geometry = TrackGeometry("kink", TrackSamples{{0.0, 200.0}, {0.0, 0.0}, {0.0, 0.0}, {}, {}, {30.0}, {delta}});
   track.start = 12.0;  // the leading wheelset at s = 22.8, 0.4 s before the kink
-  const VehicleDynamics v(m, Table(), track);
+  const VehicleDynamics v(m, conditions, Table(), track);
   std::vector<double> x = v.InitialState();
   IntegratorOptions o;
   o.rtol = 1e-5;

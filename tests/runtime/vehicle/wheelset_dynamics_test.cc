@@ -20,6 +20,7 @@
 #include "flange/contact/simplified_table.h"
 #include "flange/contact/table.h"
 #include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "profiles/contact/fixtures.h"
 
 namespace flange::runtime {
@@ -79,7 +80,7 @@ JacobianCase TransitionCase(int jacobian_passes, double shift) {
   s.creep_model = CreepModel::kFastsim;
   s.jacobian_outer_passes = jacobian_passes;
   JacobianCase k;
-  k.v = std::make_unique<VehicleDynamics>(ManchesterVehicle1(s, 30.0), Table(), track);
+  k.v = std::make_unique<VehicleDynamics>(ManchesterVehicle1(), RunConditions::AtSpeed(30.0, s), Table(), track);
   k.x = k.v->InitialState();
   for (std::size_t i = 0; i < k.x.size(); ++i) k.x[i] += 1e-4 * std::sin(1.7 * static_cast<double>(i));
   k.x[StateLayout::Index(3, Coordinate::kY)] += shift;
@@ -136,7 +137,7 @@ TEST(VehicleDynamics, HalfBandwidthHoldsEveryCouplingOfTheJacobian) {
     if (independent) {
       VehicleModel m = k.v->model();
       m.bodies[3].axle_torsion = 0.0;
-      k.v = std::make_unique<VehicleDynamics>(m, Table(), k.v->track());
+      k.v = std::make_unique<VehicleDynamics>(m, k.v->conditions(), Table(), k.v->track());
       k.x = k.v->InitialState();
     }
     std::vector<double> inc;
@@ -163,7 +164,7 @@ TEST(VehicleDynamics, HalfBandwidthHoldsEveryCouplingOfTheJacobian) {
 std::vector<double> RunLayout(IntegratorOptions::Layout layout, IntegratorStats* stats) {
   ContactSettings s;
   s.creep_model = CreepModel::kLinearKalker;
-  const VehicleDynamics v(ManchesterVehicle1(s, 50.0), Table());
+  const VehicleDynamics v(ManchesterVehicle1(), RunConditions::AtSpeed(50.0, s), Table());
   std::vector<double> x = v.InitialState();
   x[StateLayout::Index(3, Coordinate::kY)] = 2e-3;
   IntegratorOptions base;
@@ -303,10 +304,9 @@ std::vector<double> FreeWheelsetCrossings(double axle_torsion, std::vector<doubl
                                           std::optional<VehicleDynamics>* keep) {
   VehicleModel m;
   m.name = "free wheelset";
-  m.speed = 3.0;
   m.bodies.push_back({"wheelset", 1813.0, 1120.0, 112.0, 1120.0, Eigen::Vector3d(0.0, 0.0, 0.46), true});
   m.bodies[0].axle_torsion = axle_torsion;
-  VehicleDynamics* v = &keep->emplace(m, Table());
+  VehicleDynamics* v = &keep->emplace(m, RunConditions::AtSpeed(3.0), Table());
   std::vector<double> x = v->InitialState();
   x[1] = 2e-3;
   IntegratorOptions o;

@@ -19,10 +19,16 @@ namespace flange::runtime {
 
 // The vehicle a scenario runs: the built-in one, a vehicle file's, or the
 // one-body wheelset (its centre at the table's r0, its axle load a dead
-// load at the centre); with the scenario's profiles, wheel forms, couplers,
-// speed controller and contact settings, checked against the tables (the
-// wheelsets' own included). Throws InputError.
+// load at the centre); with the scenario's profiles, checked against the
+// tables (the wheelsets' own included). Throws InputError.
 VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables);
+
+// The conditions the scenario runs `model` under: the frame's speed
+// (run.speed or the speed profile), the speed controller (controller and
+// profile modes; its gain twice the vehicle's mass in N s/m unless given),
+// the contact settings, wheelsets held at rest, the couplers' forces and
+// the wheel forms (on each wheelset's table's r0). Throws InputError.
+RunConditions BuildRunConditions(const Scenario& s, const VehicleModel& model, const WheelsetTables& tables);
 
 // The track, irregularities, rail stiffness and friction of the scenario,
 // checked to cover the run of `model`. Throws InputError.

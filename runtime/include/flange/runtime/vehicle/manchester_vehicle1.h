@@ -9,6 +9,6 @@ namespace flange::runtime {
 // project's reference data): car body, two bogies, four wheelsets, primary
 // and secondary suspension, anti-roll bars, yaw stiffness and lateral bump
 // stops. Preloads computed.
-VehicleModel ManchesterVehicle1(const ContactSettings& contact, double speed);
+VehicleModel ManchesterVehicle1();
 
 }  // namespace flange::runtime

@@ -24,7 +24,7 @@
 #include "flange/runtime/integrator/integrator.h"
 #include "flange/runtime/track/track_input.h"
 #include "flange/runtime/vehicle/element_states.h"
-#include "flange/runtime/vehicle/manchester_vehicle1.h"
+#include "flange/runtime/vehicle/run_conditions.h"
 #include "flange/runtime/vehicle/speed_profile.h"
 #include "flange/runtime/vehicle/state_layout.h"
 #include "flange/runtime/vehicle/vehicle_model.h"
@@ -33,16 +33,18 @@ namespace flange::runtime {
 
 class VehicleDynamics {
  public:
-  // profile: the moving frame's speed (speed_profile.h); none: model.speed.
-  // Every wheelset on `table`.
-  VehicleDynamics(const VehicleModel& model, const ContactTable& table, TrackInput track = {},
-                  std::optional<SpeedProfile> profile = {});
+  // `model` under `conditions` (run_conditions.h: the frame's speed, the
+  // controller, the contact settings, couplers, wheel forms); every
+  // wheelset on `table`. Throws std::invalid_argument when the model is not
+  // valid or the conditions do not fit it.
+  VehicleDynamics(const VehicleModel& model, RunConditions conditions, const ContactTable& table,
+                  TrackInput track = {});
   // Each wheelset on its own table (one per Wheelsets() entry, living as
   // long as this), e.g. worn and new wheels. A wheelset whose table's r0
   // is not its centre height stands lower or higher on its rails by the
   // difference and spins at v / its r0; its suspension takes the change.
-  VehicleDynamics(const VehicleModel& model, const std::vector<const ContactTable*>& tables, TrackInput track = {},
-                  std::optional<SpeedProfile> profile = {});
+  VehicleDynamics(const VehicleModel& model, RunConditions conditions, const std::vector<const ContactTable*>& tables,
+                  TrackInput track = {});
   int StateSize() const { return model_.StateSize(); }
   StateLayout Layout() const { return {model_.bodies.size()}; }
   // the most bodies a model may have: the right-hand side's scratch is sized
@@ -99,7 +101,8 @@ class VehicleDynamics {
   Eigen::Vector3d ControlArm() const;
   const VehicleModel& model() const { return model_; }
   const TrackInput& track() const { return track_; }
-  const SpeedProfile& profile() const { return profile_; }
+  const RunConditions& conditions() const { return conditions_; }
+  const SpeedProfile& profile() const { return conditions_.frame; }
   // wheelset k's contact (Wheelsets() order)
   const WheelRailContact& contact(std::size_t k = 0) const { return contacts_[k]; }
 
@@ -123,12 +126,12 @@ class VehicleDynamics {
   }
   VehicleModel model_;
   std::vector<WheelRailContact> contacts_;  // per wheelset (Wheelsets() order)
+  RunConditions conditions_;
   TrackInput track_;
-  SpeedProfile profile_;
   std::vector<int> wheelsets_;
   std::vector<int> wheelset_of_;      // per body: its entry in wheelsets_, or -1
   std::vector<double> centre_above_;  // per wheelset: its centre height less its table's r0 (m)
-  std::vector<int> form_of_;          // per body: its entry in model.wheel_forms, or -1
+  std::vector<int> form_of_;          // per body: its entry in conditions.wheel_forms, or -1
   std::vector<int> twist_of_;         // per body: the state index of its axle twist, or -1
   std::vector<int> owner_;            // per internal state: the wheelset body it belongs to, or -1
 };

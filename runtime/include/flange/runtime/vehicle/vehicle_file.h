@@ -19,14 +19,13 @@
 #include <map>
 #include <string>
 
-#include "flange/runtime/vehicle/vehicle.h"
+#include "flange/runtime/vehicle/vehicle_model.h"
 
 namespace flange::runtime {
 
 // Throws InputError naming the file, line and key (unknown keys and
 // parameters, expressions that do not evaluate, negative masses, unknown
 // bodies). Preloads are computed.
-VehicleModel ReadVehicleFile(const std::filesystem::path& file, const std::map<std::string, std::string>& overrides,
-                             const ContactSettings& contact, double speed);
+VehicleModel ReadVehicleFile(const std::filesystem::path& file, const std::map<std::string, std::string>& overrides = {});
 
 }  // namespace flange::runtime

@@ -1,22 +1,20 @@
 // The immutable description of a rail vehicle (§1.1): rigid bodies, the
-// force elements joining them, sensors, wheel forms, the speed mode and the
-// contact settings; its validation, its fit to a contact table and the
-// vertical preloads of static equilibrium. VehicleDynamics (vehicle.h)
-// runs it; the state layout is in state_layout.h.
+// force elements joining them, dead loads and sensors; its validation, its
+// fit to a contact table and the vertical preloads of static equilibrium.
+// What a run sets around it (speed, controller, contact settings, couplers,
+// wheel forms) is in run_conditions.h; VehicleDynamics (vehicle.h) runs the
+// two; the state layout is in state_layout.h.
 #pragma once
 #include <array>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "flange/runtime/contact/contact_table.h"
-#include "flange/runtime/contact/wheel_rail_contact.h"
 #include "flange/runtime/vehicle/force_elements.h"
 #include "flange/runtime/vehicle/sensor.h"
 #include "flange/runtime/vehicle/state_layout.h"
-#include "flange/runtime/vehicle/wheel_form.h"
 
 namespace flange::runtime {
 
@@ -57,25 +55,9 @@ struct VehicleModel {
   std::vector<BumpStop> stops;
   std::vector<BipolarElement> bipolars;
   std::vector<FrictionElement> frictions;
-  std::vector<ExternalForce> external;  // in-train (coupler) forces, from the scenario
   std::vector<StaticLoad> loads;        // dead loads from the vehicle file
   std::vector<SensorDef> sensors;       // points whose motion the results give
-  // out-of-roundness and radius differences per wheelset (in Wheelsets()
-  // order) and side [left, right]; empty: all round
-  std::vector<std::array<WheelForm, 2>> wheel_forms;
-  double speed = 0;  // reference speed (m/s)
-  double gravity = 9.81;
-  // longitudinal mode (§1.4.2): 0 is neutral (the vehicle coasts), else the
-  // speed controller F = -k (v - v0) acts along x at body controlled_body's
-  // point control_point (vehicle frame, m; none: its CG), v being that
-  // point's speed
-  double speed_control_gain = 0;  // k, N s/m
-  int controlled_body = 0;
-  std::optional<Eigen::Vector3d> control_point;
-  // v = 0 runs (§1.4.2.2.4): the wheelsets' longitudinal displacement and
-  // spin are held, so that creep at rest cannot roll them away
-  bool block_wheelsets = false;
-  ContactSettings contact;
+  double gravity = 9.81;  // m/s^2
   bool IsValid(std::string* error) const;
   // StateLayout::kPerBody per body (6 displacements, then their rates), then
   // one per series bipolar element (its damper's extension) in the order of

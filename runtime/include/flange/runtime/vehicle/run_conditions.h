@@ -1,0 +1,51 @@
+// What a run sets around a vehicle, beside its model (§1.4.2): the speed of
+// the moving frame (constant or a profile), the longitudinal mode (the speed
+// controller), the contact and creep settings, wheelsets held at rest,
+// in-train forces and the wheels' forms. One VehicleModel runs under any
+// number of conditions (speeds, creep models, couplers) without being read
+// again; a train is a list of models, each under its own conditions.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flange/runtime/contact/wheel_rail_contact.h"
+#include "flange/runtime/vehicle/force_elements.h"
+#include "flange/runtime/vehicle/speed_profile.h"
+#include "flange/runtime/vehicle/vehicle_model.h"
+#include "flange/runtime/vehicle/wheel_form.h"
+
+namespace flange::runtime {
+
+// The longitudinal mode (§1.4.2): gain 0 is neutral (the vehicle coasts);
+// else F = -k (v - v0) acts along x at body `body`'s point `point`
+// (vehicle frame, m; none: its CG), v being that point's speed.
+struct SpeedController {
+  double gain = 0;  // k, N s/m
+  int body = 0;
+  std::optional<Eigen::Vector3d> point;
+};
+
+struct RunConditions {
+  SpeedProfile frame;  // the moving frame's speed (m/s)
+  ContactSettings contact;
+  SpeedController controller;
+  // v = 0 runs (§1.4.2.2.4): the wheelsets' longitudinal displacement and
+  // spin are held, so that creep at rest cannot roll them away
+  bool block_wheelsets = false;
+  std::vector<ExternalForce> external;  // in-train (coupler) forces
+  // out-of-roundness and radius differences per wheelset (in Wheelsets()
+  // order) and side [left, right]; empty: all round
+  std::vector<std::array<WheelForm, 2>> wheel_forms;
+
+  // constant speed (m/s), neutral, with `contact`
+  static RunConditions AtSpeed(double speed, const ContactSettings& contact = {});
+  // "" when they fit `model`: the controller's body, gain >= 0, one pair of
+  // wheel forms per wheelset (or none), the external forces' bodies; else why
+  std::string Mismatch(const VehicleModel& model) const;
+};
+
+}  // namespace flange::runtime

@@ -1,0 +1,23 @@
+#include "flange/runtime/vehicle/run_conditions.h"
+
+namespace flange::runtime {
+
+RunConditions RunConditions::AtSpeed(double speed, const ContactSettings& contact) {
+  RunConditions c;
+  c.frame = SpeedProfile(speed);
+  c.contact = contact;
+  return c;
+}
+
+std::string RunConditions::Mismatch(const VehicleModel& model) const {
+  const int n = static_cast<int>(model.bodies.size());
+  if (controller.body < 0 || controller.body >= n) return "speed controller acts on an unknown body";
+  if (!(controller.gain >= 0.0)) return "speed controller gain must be >= 0";
+  if (!wheel_forms.empty() && wheel_forms.size() != model.Wheelsets().size())
+    return "wheel forms: one pair per wheelset";
+  for (const ExternalForce& e : external)
+    if (e.body < 0 || e.body >= n) return "external force '" + e.name + "' acts on an unknown body";
+  return {};
+}
+
+}  // namespace flange::runtime
