@@ -16,6 +16,13 @@ add_library(flange_runtime
   src/run/scenario_contact.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc
   src/run/wheelset_tables.cc)
 add_library(flange::runtime ALIAS flange_runtime)
+# the built-in Vehicle 1 is the shipped vehicle file, compiled in (one source)
+set(FLANGE_VEHICLE1_TOML ${CMAKE_CURRENT_SOURCE_DIR}/vehicles/manchester_vehicle1.toml)
+file(READ ${FLANGE_VEHICLE1_TOML} FLANGE_VEHICLE1_TEXT)
+configure_file(src/vehicle/manchester_vehicle1_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/manchester_vehicle1_text.h
+               @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FLANGE_VEHICLE1_TOML})
+target_include_directories(flange_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)
 target_link_libraries(flange_runtime PUBLIC flange::formats Eigen3::Eigen

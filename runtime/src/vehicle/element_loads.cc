@@ -24,14 +24,16 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
     vel->setZero();
     return;
   }
-  const double* q = x + kBodyStates * i;
+  using C = Coordinate;
+  const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
   const Vec3 r = p - b.position;
   const Vec3 nominal(0.0, p.y(), p.z());
   // a wheelset's pitch is its spin: its axle boxes and loads do not turn with it
-  const double pitch = b.wheelset ? 0.0 : q[4], pitch_rate = b.wheelset ? 0.0 : q[10];
-  *u = Vec3(q[0], q[1], q[2]) + Vec3(q[3], pitch, q[5]).cross(r) - Vec3(0.0, o.lateral, o.vertical) -
-       Vec3(o.roll, o.pitch, o.yaw).cross(nominal);
-  *vel = Vec3(q[6], q[7], q[8]) + Vec3(q[9], pitch_rate, q[11]).cross(r) -
+  const double pitch = b.wheelset ? 0.0 : q.at(C::kPitch), pitch_rate = b.wheelset ? 0.0 : q.rate(C::kPitch);
+  *u = Vec3(q.at(C::kX), q.at(C::kY), q.at(C::kZ)) + Vec3(q.at(C::kRoll), pitch, q.at(C::kYaw)).cross(r) -
+       Vec3(0.0, o.lateral, o.vertical) - Vec3(o.roll, o.pitch, o.yaw).cross(nominal);
+  *vel = Vec3(q.rate(C::kX), q.rate(C::kY), q.rate(C::kZ)) +
+         Vec3(q.rate(C::kRoll), pitch_rate, q.rate(C::kYaw)).cross(r) -
          v * (Vec3(0.0, o.lateral_rate, o.vertical_rate) + Vec3(o.roll_rate, o.pitch_rate, o.yaw_rate).cross(nominal));
 }
 

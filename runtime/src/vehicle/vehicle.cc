@@ -12,6 +12,7 @@
 namespace flange::runtime {
 
 using Vec3 = Eigen::Vector3d;
+using C = Coordinate;
 
 namespace {
 // the state layout (state_layout.h) in the int arithmetic of the Jacobian's structure
@@ -28,10 +29,6 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions condit
     : model_(model), conditions_(std::move(conditions)), track_(std::move(track)) {
   std::string why;
   if (!model.IsValid(&why)) throw std::invalid_argument(why);
-  if (model.bodies.size() > static_cast<std::size_t>(kMaxBodies))
-    throw std::invalid_argument("vehicle has " + std::to_string(model.bodies.size()) +
-                                " bodies; the runtime takes at most " + std::to_string(kMaxBodies) +
-                                " (split the train, or raise VehicleDynamics::kMaxBodies)");
   if (const std::string bad = conditions_.Mismatch(model); !bad.empty()) throw std::invalid_argument(bad);
   wheelsets_ = model.Wheelsets();
   if (tables.size() != wheelsets_.size() ||
@@ -50,8 +47,16 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions condit
   form_of_.assign(model.bodies.size(), -1);
   for (std::size_t k = 0; k < conditions_.wheel_forms.size(); ++k)
     form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
+  const std::size_t n = model.bodies.size();
+  work_.contact.assign(n, Wrench{});
+  work_.jacobian_contact.assign(n, Wrench{});
+  work_.none.assign(n, Wrench{});
+  work_.force.assign(n, Vec3::Zero());
+  work_.moment.assign(n, Vec3::Zero());
+  work_.station.assign(n, 0.0);
+  work_.under.assign(n, TrackPoint{});
   // internal states: the series dampers', the friction sliders', then the axle twists
-  const int bodies = static_cast<int>(model.bodies.size());
+  const int bodies = static_cast<int>(n);
   owner_.assign(static_cast<std::size_t>(model.InternalStates()), -1);
   twist_of_.assign(model.bodies.size(), -1);
   int next = kBodyStates * bodies + model.SeriesDampers() + model.FrictionSliders();
@@ -89,9 +94,10 @@ double VehicleDynamics::KineticEnergy(const double* x) const {
   double e = 0.0;
   for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
     const BodyDef& b = model_.bodies[i];
-    const double* q = x + kBodyStates * i;
-    e += 0.5 * (b.mass * (q[6] * q[6] + q[7] * q[7] + q[8] * q[8]) + b.ixx * q[9] * q[9] + b.iyy * q[10] * q[10] +
-                b.izz * q[11] * q[11]);
+    const BodyStates<const double> q = StateLayout::Body(x, i);
+    const double u = q.rate(C::kX), v = q.rate(C::kY), w = q.rate(C::kZ);
+    const double p = q.rate(C::kRoll), r = q.rate(C::kPitch), y = q.rate(C::kYaw);
+    e += 0.5 * (b.mass * (u * u + v * v + w * w) + b.ixx * p * p + b.iyy * r * r + b.izz * y * y);
     // two wheels of iyy/2 spinning -+ half the twist rate off the mean
     if (const int k = twist_of_[i]; k >= 0) e += b.iyy * x[k + 1] * x[k + 1] / 8.0;
   }
@@ -105,42 +111,42 @@ Vec3 VehicleDynamics::ControlArm() const {
 
 double VehicleDynamics::ControlForce(const double* x) const {
   // the point's speed along x beyond the frame's: u + (w x r)_x
-  const double* q = x + kBodyStates * conditions_.controller.body;
+  const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(conditions_.controller.body));
   const Vec3 r = ControlArm();
-  return -conditions_.controller.gain * (q[6] + q[10] * r.z() - q[11] * r.y());
+  return -conditions_.controller.gain * (q.rate(C::kX) + q.rate(C::kPitch) * r.z() - q.rate(C::kYaw) * r.y());
 }
 
 WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
-  const double* q = x + kBodyStates * body;
+  const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(body));
   WheelsetMotion m;
   const int k_ws = wheelset_of_[static_cast<std::size_t>(body)];
   const WheelRailContact& contact = contacts_[static_cast<std::size_t>(k_ws)];
-  m.y = q[1];
+  m.y = q.at(C::kY);
   // over its table's nominal, centre at r0 on the rails
-  m.z = q[2] + centre_above_[static_cast<std::size_t>(k_ws)];
-  m.roll = q[3];
-  m.yaw = q[5];
+  m.z = q.at(C::kZ) + centre_above_[static_cast<std::size_t>(k_ws)];
+  m.roll = q.at(C::kRoll);
+  m.yaw = q.at(C::kYaw);
   const SpeedProfile::Point f = conditions_.frame.At(t);
-  m.vx = f.v + q[6];
-  m.vy = q[7];
-  m.vz = q[8];
-  m.roll_rate = q[9];
-  m.yaw_rate = q[11];
-  m.omega = f.v / contact.r0() + q[10];
+  m.vx = f.v + q.rate(C::kX);
+  m.vy = q.rate(C::kY);
+  m.vz = q.rate(C::kZ);
+  m.roll_rate = q.rate(C::kRoll);
+  m.yaw_rate = q.rate(C::kYaw);
+  m.omega = f.v / contact.r0() + q.rate(C::kPitch);
   if (const int k = twist_of_[static_cast<std::size_t>(body)]; k >= 0) {
     // each wheel spins half the twist rate off the mean
     m.wheel_spin = {-0.5 * x[k + 1], 0.5 * x[k + 1]};
   }
   if (const int k = form_of_[static_cast<std::size_t>(body)]; k >= 0) {
     // the wheel's rotation: v t / r0 along the frame plus the spin state
-    const double theta = f.s / contact.r0() + q[4];
+    const double theta = f.s / contact.r0() + q.at(C::kPitch);
     for (std::size_t side = 0; side < 2; ++side) {
       const WheelForm& form = conditions_.wheel_forms[static_cast<std::size_t>(k)][side];
       m.wheel_lift[side] = form.Lift(theta);
       m.wheel_lift_rate[side] = form.LiftSlope(theta) * m.omega;
     }
   }
-  const double s = Station(f, body) + q[0];
+  const double s = Station(f, body) + q.at(C::kX);
   const TrackPoint p = track_.geometry.At(s);
   m.frame_yaw_rate = m.vx * p.curvature;
   m.frame_roll_rate = m.vx * p.roll_rate;
@@ -203,7 +209,7 @@ void VehicleDynamics::ContactWrench(double t, const double* x, int w, int passes
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot) const { return Rhs(t, x, xdot, nullptr); }
 
 int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const {
-  Wrench contact[kMaxBodies];
+  Wrench* contact = work_.contact.data();
   for (std::size_t k = 0; k < wheelsets_.size(); ++k)
     ContactWrench(t, x, wheelsets_[k], conditions_.contact.rail_outer_passes, &contact[wheelsets_[k]],
                   contacts != nullptr ? contacts + k : nullptr);
@@ -217,12 +223,8 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
   // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
   // them as the base of every quotient
   const int passes = conditions_.contact.jacobian_outer_passes;
-  Wrench contact[kMaxBodies];
-  bool wheelset[kMaxBodies] = {};
-  for (int w : wheelsets_) {
-    ContactWrench(t, x, w, passes, &contact[w]);
-    wheelset[w] = true;
-  }
+  Wrench* contact = work_.jacobian_contact.data();
+  for (int w : wheelsets_) ContactWrench(t, x, w, passes, &contact[w]);
   double* xp = work;
   double* fp = work + size;
   double* f0 = work + 2 * size;
@@ -235,7 +237,7 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
     const int b = j < kBodyStates * static_cast<std::size_t>(n) ? static_cast<int>(j / kBodyStates)
                                                                 : owner_[j - kBodyStates * static_cast<std::size_t>(n)];
     const bool moves_contacts =
-        b >= 0 && wheelset[b] &&
+        b >= 0 && wheelset_of_[static_cast<std::size_t>(b)] >= 0 &&
         !(j % kBodyStates == static_cast<std::size_t>(Coordinate::kPitch) &&
           j < kBodyStates * static_cast<std::size_t>(n) && form_of_[static_cast<std::size_t>(b)] < 0);
     const Wrench kept = b >= 0 ? contact[b] : Wrench{};
@@ -255,8 +257,7 @@ void VehicleDynamics::Elements(double t, const double* x, ElementStates* out) co
   out->bipolars.resize(model_.bipolars.size());
   out->frictions.resize(model_.frictions.size());
   out->scratch.resize(static_cast<std::size_t>(StateSize()));
-  static const Wrench kNone[kMaxBodies] = {};  // the elements do not depend on the contacts
-  Evaluate(t, x, kNone, out->scratch.data(), out);
+  Evaluate(t, x, work_.none.data(), out->scratch.data(), out);  // the elements do not depend on the contacts
 }
 
 int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, double* xdot,
@@ -265,11 +266,11 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   const SpeedProfile::Point frame = conditions_.frame.At(t);
   const double v = frame.v, g = model_.gravity;
   const TrackGeometry& track = track_.geometry;
-  // force and moment (about each CG) accumulators on the stack, in each
-  // body's own track frame
-  Vec3 force[kMaxBodies], moment[kMaxBodies];
-  double s_body[kMaxBodies];
-  TrackPoint under[kMaxBodies];  // the track at each body
+  // force and moment (about each CG) accumulators in each body's own track frame
+  Vec3* force = work_.force.data();
+  Vec3* moment = work_.moment.data();
+  double* s_body = work_.station.data();
+  TrackPoint* under = work_.under.data();
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
     s_body[i] = Station(frame, i);
@@ -294,9 +295,10 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   ElementLoads(model_, track, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
   // components in the body's axes, turned into its track frame (small angles)
   auto body_force = [&](int i, const Vec3& p, const Vec3& fb) {
-    const double* q = x + kBodyStates * i;
-    const double pitch = model_.bodies[static_cast<std::size_t>(i)].wheelset ? 0.0 : q[4];  // a wheelset's: its spin
-    const Vec3 f = fb + Vec3(q[3], pitch, q[5]).cross(fb);
+    const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
+    // a wheelset's pitch is its spin
+    const double pitch = model_.bodies[static_cast<std::size_t>(i)].wheelset ? 0.0 : q.at(C::kPitch);
+    const Vec3 f = fb + Vec3(q.at(C::kRoll), pitch, q.at(C::kYaw)).cross(fb);
     force[i] += f;
     moment[i] += (p - model_.bodies[static_cast<std::size_t>(i)].position).cross(f);
   };
@@ -308,28 +310,28 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   }
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
-    const double* q = x + kBodyStates * i;
-    double* d = xdot + kBodyStates * i;
-    for (int k = 0; k < 6; ++k) d[k] = q[6 + k];
+    const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
+    const BodyStates<double> d = StateLayout::Body(xdot, static_cast<std::size_t>(i));
+    for (Coordinate c : kAllCoordinates) d.at(c) = q.rate(c);
     // held: no acceleration, so x and the spin keep the (zero) rates they start with
     const bool held = b.wheelset && conditions_.block_wheelsets;
-    d[6] = held ? 0.0 : force[i].x() / b.mass;
-    d[7] = force[i].y() / b.mass;
-    d[8] = force[i].z() / b.mass;
+    d.rate(C::kX) = held ? 0.0 : force[i].x() / b.mass;
+    d.rate(C::kY) = force[i].y() / b.mass;
+    d.rate(C::kZ) = force[i].z() / b.mass;
     double mx = moment[i].x(), mz = moment[i].z();
     if (b.wheelset) {
       // gyroscopic coupling of the spin with the absolute roll and yaw rates
       // (§1.1.3.2), the frame's own rates included
       const TrackPoint& p = under[i];
-      const double omega = v / ContactOf(i).r0() + q[10];
-      mx += b.iyy * omega * (q[11] + v * p.curvature);
-      mz -= b.iyy * omega * (q[9] + v * p.roll_rate);
+      const double omega = v / ContactOf(i).r0() + q.rate(C::kPitch);
+      mx += b.iyy * omega * (q.rate(C::kYaw) + v * p.curvature);
+      mz -= b.iyy * omega * (q.rate(C::kRoll) + v * p.roll_rate);
     }
-    d[9] = mx / b.ixx;
+    d.rate(C::kRoll) = mx / b.ixx;
     // a wheelset's spin is kept relative to v / r0, which the frame's
     // acceleration changes
-    d[10] = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / ContactOf(i).r0() : 0.0);
-    d[11] = mz / b.izz;
+    d.rate(C::kPitch) = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / ContactOf(i).r0() : 0.0);
+    d.rate(C::kYaw) = mz / b.izz;
     // the axle's twist theta (right wheel less left), each wheel iyy/2:
     // theta'' = (T_r - T_l - 2 k theta - 2 c theta') / (iyy / 2)
     if (const int k = twist_of_[static_cast<std::size_t>(i)]; k >= 0) {
@@ -362,19 +364,21 @@ std::vector<double> VehicleDynamics::InitialState() const {
     const double load = 2.0 * StaticWheelLoad(w);
     // on the rails as the irregularities place them under the wheelset
     const RailOffsets r = Rails(Station(0.0, w));
-    double* q = x.data() + kBodyStates * w;
-    q[1] = 0.5 * (r.y[0] + r.y[1]);
+    const BodyStates<double> q = StateLayout::Body(x.data(), static_cast<std::size_t>(w));
+    double &y = q.at(C::kY), &z = q.at(C::kZ), &roll = q.at(C::kRoll);
+    y = 0.5 * (r.y[0] + r.y[1]);
     // each wheel over its own rail (a gauge widening shifts both outward),
     // its centre at its table's r0 over them
-    contact.RestPosition(0.5 * load, {q[1] - r.y[0], q[1] - r.y[1]}, &q[2], &q[3]);
-    q[2] -= centre_above_[k];
+    contact.RestPosition(0.5 * load, {y - r.y[0], y - r.y[1]}, &z, &roll);
+    z -= centre_above_[k];
     // on its rails' irregularities and on its wheels' lift (out-of-roundness)
     std::array<double, 2> lift{};
     if (const int f = form_of_[static_cast<std::size_t>(w)]; f >= 0)
       for (std::size_t side = 0; side < 2; ++side)
-        lift[side] = conditions_.wheel_forms[static_cast<std::size_t>(f)][side].Lift(conditions_.frame.At(0.0).s / contact.r0());
-    q[2] += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
-    q[3] += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact.half_running());
+        lift[side] =
+            conditions_.wheel_forms[static_cast<std::size_t>(f)][side].Lift(conditions_.frame.At(0.0).s / contact.r0());
+    z += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
+    roll += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact.half_running());
   }
   // the suspended bodies sink with the wheelsets' mean compression of the
   // rails, so their springs start at the preloads that carry them (exact

@@ -271,15 +271,13 @@ class Reader {
   }
 };
 
-}  // namespace
-
-VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<std::string, std::string>& overrides) {
-  Reader r(path.string());
-  const toml_input::Document doc = toml_input::Document::Read(path);
+VehicleModel ReadVehicle(const toml_input::Document& doc, const std::string& file, const std::string& stem,
+                         const std::map<std::string, std::string>& overrides) {
+  Reader r(file);
   Table root = doc.Root();
   r.Parameters(root.Section("parameters"), overrides);
   VehicleModel& m = r.m;
-  m.name = root.String("name", path.stem().string());
+  m.name = root.String("name", stem);
   (void)root.String("source", "");
   // the wheel and rail profiles the vehicle runs on, checked against the
   // run's contact table
@@ -299,6 +297,17 @@ VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<s
   if (!m.IsValid(&why)) throw InputError(r.c.file, "", why);
   ComputePreloads(&m);
   return std::move(m);
+}
+
+}  // namespace
+
+VehicleModel ReadVehicleFile(const std::filesystem::path& path, const std::map<std::string, std::string>& overrides) {
+  return ReadVehicle(toml_input::Document::Read(path), path.string(), path.stem().string(), overrides);
+}
+
+VehicleModel ReadVehicleText(const std::string& name, const std::string& text,
+                             const std::map<std::string, std::string>& overrides) {
+  return ReadVehicle(toml_input::Document(name, text), name, std::filesystem::path(name).stem().string(), overrides);
 }
 
 }  // namespace flange::runtime

@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../input_outcomes.h"
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/runtime/run/run_setup.h"
 #include "flange/runtime/run/scenario_file.h"
 #include "flange/runtime/vehicle/vehicle_file.h"
+#include "input_outcomes.h"
 #include "runtime/run_inputs.h"
 #include "toml_mutations.h"
 

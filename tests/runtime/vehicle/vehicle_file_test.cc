@@ -23,36 +23,81 @@ const ContactTable& Table() {
   return t;
 }
 
-TEST(VehicleFile, ShippedManchesterFileMatchesTheBuiltInModel) {
+TEST(VehicleFile, ShippedManchesterFileHoldsThePublishedVehicle1) {
+  // Iwnicki (ed.), Manchester Benchmarks for Rail Vehicle Simulation, VSD 30
+  // (1998) 295-313, as runtime/vehicles/sources/manchester-vehicle1.md
+  // transcribes it: the masses and inertias (kg, kg m^2), the suspension's
+  // stiffness (N/m, N m/rad) and damping (N s/m) per element, the bump
+  // stops' clearance and characteristic. The built-in Vehicle 1 is this
+  // file compiled in, so it is the same model, bit for bit.
   const auto file = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml";
   const VehicleModel f = ReadVehicleFile(file), b = ManchesterVehicle1();
-  ASSERT_EQ(f.bodies.size(), b.bodies.size());
-  ASSERT_EQ(f.elements.size(), b.elements.size());
-  ASSERT_EQ(f.stops.size(), b.stops.size());
-  for (std::size_t i = 0; i < f.bodies.size(); ++i) {
-    EXPECT_EQ(f.bodies[i].name, b.bodies[i].name);
-    EXPECT_DOUBLE_EQ(f.bodies[i].mass, b.bodies[i].mass);
-    EXPECT_DOUBLE_EQ(f.bodies[i].izz, b.bodies[i].izz);
-    EXPECT_NEAR((f.bodies[i].position - b.bodies[i].position).norm(), 0.0, 1e-12);
-    EXPECT_EQ(f.bodies[i].wheelset, b.bodies[i].wheelset);
+  struct Body {
+    const char* name;
+    double mass, ixx, iyy, izz, x, z;
+    bool wheelset;
+  };
+  const Body published[] = {{"car body", 32000, 56800, 1970000, 1970000, 0.0, 1.8, false},
+                            {"front bogie", 2615, 1722, 1476, 3067, 9.5, 0.6, false},
+                            {"rear bogie", 2615, 1722, 1476, 3067, -9.5, 0.6, false},
+                            {"wheelset 1", 1813, 1120, 112, 1120, 10.78, 0.46, true},
+                            {"wheelset 2", 1813, 1120, 112, 1120, 8.22, 0.46, true},
+                            {"wheelset 3", 1813, 1120, 112, 1120, -8.22, 0.46, true},
+                            {"wheelset 4", 1813, 1120, 112, 1120, -10.78, 0.46, true}};
+  ASSERT_EQ(f.bodies.size(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) {
+    const BodyDef& d = f.bodies[i];
+    EXPECT_EQ(d.name, published[i].name);
+    EXPECT_EQ(d.mass, published[i].mass) << d.name;
+    EXPECT_EQ(d.ixx, published[i].ixx) << d.name;
+    EXPECT_EQ(d.iyy, published[i].iyy) << d.name;
+    EXPECT_EQ(d.izz, published[i].izz) << d.name;
+    EXPECT_NEAR(d.position.x(), published[i].x, 1e-12) << d.name;
+    EXPECT_NEAR(d.position.z(), published[i].z, 1e-12) << d.name;
+    EXPECT_EQ(d.wheelset, published[i].wheelset) << d.name;
   }
-  for (const LinearElement& fe : f.elements) {
-    const auto it =
-        std::find_if(b.elements.begin(), b.elements.end(), [&](const LinearElement& e) { return e.name == fe.name; });
-    ASSERT_NE(it, b.elements.end()) << fe.name;
-    EXPECT_EQ(fe.body_a, it->body_a) << fe.name;
-    EXPECT_EQ(fe.body_b, it->body_b) << fe.name;
-    EXPECT_NEAR((fe.point - it->point).norm(), 0.0, 1e-12) << fe.name;
-    EXPECT_NEAR((fe.stiffness - it->stiffness).norm(), 0.0, 1e-6) << fe.name;
-    EXPECT_NEAR((fe.damping - it->damping).norm(), 0.0, 1e-9) << fe.name;
-    EXPECT_NEAR((fe.rotational - it->rotational).norm(), 0.0, 1e-9) << fe.name;
-    EXPECT_NEAR(fe.preload.z(), it->preload.z(), 1e-6) << fe.name;
+  // eight primary elements per axle box, four secondary per bogie side; the
+  // anti-roll bar (940 kN m/rad) and bogie yaw stiffness (10.5 kN m/rad)
+  // shared by the two sides of each bogie
+  ASSERT_EQ(f.elements.size(), 12u);
+  int primary = 0, secondary = 0;
+  for (const LinearElement& e : f.elements) {
+    if (e.stage == "primary") {
+      ++primary;
+      EXPECT_NEAR((e.stiffness - Eigen::Vector3d(31.391e6, 3.884e6, 1.22e6)).norm(), 0.0, 1e-3) << e.name;
+      EXPECT_NEAR((e.damping - Eigen::Vector3d(15e3, 2e3, 4e3)).norm(), 0.0, 1e-9) << e.name;
+      EXPECT_NEAR(std::abs(e.point.y()), 1.0, 1e-12) << e.name;
+    } else {
+      ++secondary;
+      EXPECT_EQ(e.stage, "secondary") << e.name;
+      EXPECT_NEAR((e.stiffness - Eigen::Vector3d(160e3, 160e3, 430e3)).norm(), 0.0, 1e-6) << e.name;
+      EXPECT_NEAR((e.damping - Eigen::Vector3d(0.0, 32e3, 20e3)).norm(), 0.0, 1e-9) << e.name;
+      EXPECT_NEAR((e.rotational - Eigen::Vector3d(470e3, 0.0, 5.25e3)).norm(), 0.0, 1e-6) << e.name;
+      EXPECT_NEAR(e.point.z(), 0.8275, 1e-12) << e.name;
+    }
   }
-  ASSERT_EQ(f.sensors.size(), b.sensors.size());
-  for (std::size_t i = 0; i < f.sensors.size(); ++i) {
-    EXPECT_EQ(f.sensors[i].name, b.sensors[i].name);
-    EXPECT_EQ(f.sensors[i].body, b.sensors[i].body);
-    EXPECT_NEAR((f.sensors[i].point - b.sensors[i].point).norm(), 0.0, 1e-12) << f.sensors[i].name;
+  EXPECT_EQ(primary, 8);
+  EXPECT_EQ(secondary, 4);
+  ASSERT_EQ(f.stops.size(), 2u);
+  for (const BumpStop& s : f.stops) {
+    EXPECT_EQ(s.axis, 1) << s.name;
+    EXPECT_NEAR(s.clearance, 0.025, 1e-12) << s.name;
+    const std::vector<double> d = {0.030, 0.035, 0.040, 0.045, 0.050, 0.055, 0.060, 0.065},
+                              force = {600.0, 1760.0, 3730.0, 6870.0, 11580.0, 17170.0, 29200.0, 230000.0};
+    ASSERT_EQ(s.displacement.size(), d.size()) << s.name;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      EXPECT_NEAR(s.displacement[k], d[k], 1e-12) << s.name;
+      EXPECT_NEAR(s.force[k], force[k], 1e-9) << s.name;
+    }
+  }
+  ASSERT_EQ(f.sensors.size(), 3u);
+  // the built-in model: the same file, the same numbers
+  ASSERT_EQ(b.bodies.size(), f.bodies.size());
+  ASSERT_EQ(b.elements.size(), f.elements.size());
+  for (std::size_t i = 0; i < f.elements.size(); ++i) {
+    EXPECT_EQ(b.elements[i].name, f.elements[i].name);
+    EXPECT_EQ(b.elements[i].stiffness, f.elements[i].stiffness);
+    EXPECT_EQ(b.elements[i].preload, f.elements[i].preload);
   }
   // overrides replace parameters before evaluation
   const VehicleModel heavy = ReadVehicleFile(file, {{"m_car", "40000"}});

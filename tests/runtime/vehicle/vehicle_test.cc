@@ -15,8 +15,8 @@
 #include "flange/contact/table.h"
 #include "flange/formats/error.h"
 #include "flange/runtime/integrator/integrator.h"
-#include "flange/runtime/vehicle/vehicle_file.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
+#include "flange/runtime/vehicle/vehicle_file.h"
 #include "runtime/runtime_table.h"
 
 namespace flange::runtime {
@@ -24,22 +24,30 @@ namespace {
 
 const ContactTable& Table() { return testing::S1002On60E1RuntimeTable(); }
 
-TEST(Vehicle, MoreBodiesThanTheWorkspaceHoldsAreRefused) {
-  // the right-hand side's scratch holds kMaxBodies bodies: a longer train
-  // is refused when the model is made, not left to fail in the run
-  VehicleModel m = ManchesterVehicle1();
-  RunConditions conditions = RunConditions::AtSpeed(10.0);
-  while (m.bodies.size() <= static_cast<std::size_t>(VehicleDynamics::kMaxBodies)) {
+TEST(Vehicle, ATrainOfAHundredBodiesRuns) {
+  // the right-hand side's scratch is sized for the model (no cap on the
+  // bodies): Vehicle 1 and 93 free bodies behind it. Nothing joins them, so
+  // Vehicle 1's derivatives are those of Vehicle 1 alone, bit for bit, and
+  // each free body at rest on level tangent track falls at g exactly
+  const VehicleModel one = ManchesterVehicle1();
+  VehicleModel m = one;
+  while (m.bodies.size() < 100) {
     BodyDef extra = m.bodies.front();
     extra.name = "wagon " + std::to_string(m.bodies.size());
+    extra.position.x() = -30.0 * static_cast<double>(m.bodies.size());
     m.bodies.push_back(extra);
   }
-  try {
-    const VehicleDynamics v(m, conditions, Table());
-    FAIL() << "accepted " << m.bodies.size() << " bodies";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("the runtime takes at most 64"), std::string::npos) << e.what();
-  }
+  const RunConditions conditions = RunConditions::AtSpeed(10.0);
+  const VehicleDynamics train(m, conditions, Table()), alone(one, conditions, Table());
+  std::vector<double> x = train.InitialState(), xdot(x.size());
+  const std::vector<double> x1 = alone.InitialState();
+  std::vector<double> xdot1(x1.size());
+  for (std::size_t i = 0; i < x1.size(); ++i) x[i] = x1[i];
+  ASSERT_EQ(train.Rhs(0.0, x.data(), xdot.data()), 0);
+  ASSERT_EQ(alone.Rhs(0.0, x1.data(), xdot1.data()), 0);
+  for (std::size_t i = 0; i < x1.size(); ++i) EXPECT_EQ(xdot[i], xdot1[i]) << i;
+  for (std::size_t b = one.bodies.size(); b < m.bodies.size(); ++b)
+    EXPECT_EQ(xdot[StateLayout::Index(b, Coordinate::kZ, true)], -m.gravity) << b;
 }
 
 TEST(Vehicle, StaticWheelLoadsAreTheWeightShares) {

@@ -47,10 +47,9 @@ class VehicleDynamics {
                   TrackInput track = {});
   int StateSize() const { return model_.StateSize(); }
   StateLayout Layout() const { return {model_.bodies.size()}; }
-  // the most bodies a model may have: the right-hand side's scratch is sized
-  // for them; the constructor refuses more
-  static constexpr int kMaxBodies = 64;
-  // xdot = f(x); never allocates. Returns 0.
+  // xdot = f(x); never allocates (its scratch is sized when this is built;
+  // one evaluation at a time: runs on several threads each build their own
+  // VehicleDynamics). Returns 0.
   int Rhs(double t, const double* x, double* xdot) const;
   // The same, keeping each wheelset's contacts (Wheelsets().size() entries).
   int Rhs(double t, const double* x, double* xdot, WheelsetContacts* contacts) const;
@@ -124,7 +123,16 @@ class VehicleDynamics {
   const WheelRailContact& ContactOf(int w) const {
     return contacts_[static_cast<std::size_t>(wheelset_of_[static_cast<std::size_t>(w)])];
   }
+  // the evaluations' scratch, per body, sized for the model when this is
+  // built (as MuJoCo's mjData beside its mjModel)
+  struct Workspace {
+    std::vector<Wrench> contact, jacobian_contact, none;  // contact wrenches (none: all zero)
+    std::vector<Eigen::Vector3d> force, moment;           // on each body, about its CG, in its track frame
+    std::vector<double> station;                          // each body's nominal arc length (m)
+    std::vector<TrackPoint> under;                        // the track at each body
+  };
   VehicleModel model_;
+  mutable Workspace work_;
   std::vector<WheelRailContact> contacts_;  // per wheelset (Wheelsets() order)
   RunConditions conditions_;
   TrackInput track_;

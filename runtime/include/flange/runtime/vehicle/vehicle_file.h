@@ -26,6 +26,10 @@ namespace flange::runtime {
 // Throws InputError naming the file, line and key (unknown keys and
 // parameters, expressions that do not evaluate, negative masses, unknown
 // bodies). Preloads are computed.
-VehicleModel ReadVehicleFile(const std::filesystem::path& file, const std::map<std::string, std::string>& overrides = {});
+VehicleModel ReadVehicleFile(const std::filesystem::path& file,
+                             const std::map<std::string, std::string>& overrides = {});
+// The same from a vehicle file's text; `name` stands for the file in messages.
+VehicleModel ReadVehicleText(const std::string& name, const std::string& text,
+                             const std::map<std::string, std::string>& overrides = {});
 
 }  // namespace flange::runtime
