@@ -9,13 +9,20 @@ add_library(flange_runtime
   src/track/rail_friction.cc src/track/rail_irregularities.cc src/track/rail_stiffness.cc
   src/track/rail_tables.cc src/track/track_geometry.cc
   src/vehicle/element_loads.cc src/vehicle/expression.cc src/vehicle/force_elements.cc
-  src/vehicle/manchester_vehicle1.cc src/vehicle/sensor.cc src/vehicle/speed_profile.cc
+  src/vehicle/manchester_vehicle1.cc src/vehicle/run_conditions.cc src/vehicle/sensor.cc src/vehicle/speed_profile.cc
   src/vehicle/vehicle.cc src/vehicle/vehicle_file.cc src/vehicle/vehicle_layout.cc
   src/vehicle/vehicle_model.cc src/vehicle/wheel_form.cc src/vehicle/wheelset_dynamics.cc
   src/run/element_recorder.cc src/run/recorder.cc src/run/results_file.cc src/run/results_layout.cc src/run/run_scenario.cc src/run/run_setup.cc
   src/run/scenario_contact.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc
   src/run/wheelset_tables.cc)
 add_library(flange::runtime ALIAS flange_runtime)
+# the built-in Vehicle 1 is the shipped vehicle file, compiled in (one source)
+set(FLANGE_VEHICLE1_TOML ${CMAKE_CURRENT_SOURCE_DIR}/vehicles/manchester_vehicle1.toml)
+file(READ ${FLANGE_VEHICLE1_TOML} FLANGE_VEHICLE1_TEXT)
+configure_file(src/vehicle/manchester_vehicle1_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/manchester_vehicle1_text.h
+               @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FLANGE_VEHICLE1_TOML})
+target_include_directories(flange_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)
 target_link_libraries(flange_runtime PUBLIC flange::formats Eigen3::Eigen
