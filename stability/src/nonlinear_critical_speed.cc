@@ -34,7 +34,8 @@ LateralRun Run(const runtime::VehicleDynamics& v, const runtime::Scenario& s, do
   const runtime::StateLayout layout = v.Layout();
   const std::vector<int> ws = v.model().Wheelsets();
   const std::size_t lead = layout.Index(static_cast<std::size_t>(ws.front()), Coordinate::kY);
-  const std::size_t surge = layout.Index(static_cast<std::size_t>(v.conditions().controller.body), Coordinate::kX, true);
+  const std::size_t surge =
+      layout.Index(static_cast<std::size_t>(v.conditions().controller.body), Coordinate::kX, true);
   std::vector<double> x = v.InitialState();
   runtime::Integrator in(
       x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); },
@@ -119,10 +120,9 @@ SlowDecreaseResult SlowDecrease(const StabilityCase& c, const runtime::RailIrreg
   if (!(o.window > 0.0) || !(o.dwell >= 0.0)) throw std::invalid_argument("the window must be > 0 s, the dwell >= 0 s");
   const double braking = (o.start_speed - o.end_speed) / o.deceleration, duration = o.dwell + braking;
   runtime::RunConditions braked = c.Conditions(o.start_speed, runtime::SpeedMode::kController);
-  braked.frame =
-      o.dwell > 0.0
-          ? runtime::SpeedProfile::OverTime({0.0, o.dwell, duration}, {o.start_speed, o.start_speed, o.end_speed})
-          : runtime::SpeedProfile::OverTime({0.0, duration}, {o.start_speed, o.end_speed});
+  braked.frame = o.dwell > 0.0 ? runtime::SpeedProfile::OverTime({0.0, o.dwell, duration},
+                                                                 {o.start_speed, o.start_speed, o.end_speed})
+                               : runtime::SpeedProfile::OverTime({0.0, duration}, {o.start_speed, o.end_speed});
   const auto v = c.Dynamics(std::move(braked), excitation);
   LateralRun run = Run(*v, c.scenario(), duration, n.output_step, "slow decrease", progress);
   SlowDecreaseResult r;

@@ -7,8 +7,8 @@
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
 #include "flange/runtime/run/state_file.h"
-#include "flange/runtime/vehicle/vehicle_file.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
+#include "flange/runtime/vehicle/vehicle_file.h"
 
 namespace flange::runtime {
 namespace {

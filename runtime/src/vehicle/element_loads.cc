@@ -25,7 +25,7 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
     return;
   }
   using C = Coordinate;
-  const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
+  const BodyView<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
   const Vec3 r = p - b.position;
   const Vec3 nominal(0.0, p.y(), p.z());
   // a wheelset's pitch is its spin: its axle boxes and loads do not turn with it

@@ -94,7 +94,7 @@ double VehicleDynamics::KineticEnergy(const double* x) const {
   double e = 0.0;
   for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
     const BodyDef& b = model_.bodies[i];
-    const BodyStates<const double> q = StateLayout::Body(x, i);
+    const BodyView<const double> q = StateLayout::Body(x, i);
     const double u = q.rate(C::kX), v = q.rate(C::kY), w = q.rate(C::kZ);
     const double p = q.rate(C::kRoll), r = q.rate(C::kPitch), y = q.rate(C::kYaw);
     e += 0.5 * (b.mass * (u * u + v * v + w * w) + b.ixx * p * p + b.iyy * r * r + b.izz * y * y);
@@ -111,13 +111,13 @@ Vec3 VehicleDynamics::ControlArm() const {
 
 double VehicleDynamics::ControlForce(const double* x) const {
   // the point's speed along x beyond the frame's: u + (w x r)_x
-  const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(conditions_.controller.body));
+  const BodyView<const double> q = StateLayout::Body(x, static_cast<std::size_t>(conditions_.controller.body));
   const Vec3 r = ControlArm();
   return -conditions_.controller.gain * (q.rate(C::kX) + q.rate(C::kPitch) * r.z() - q.rate(C::kYaw) * r.y());
 }
 
 WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) const {
-  const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(body));
+  const BodyView<const double> q = StateLayout::Body(x, static_cast<std::size_t>(body));
   WheelsetMotion m;
   const int k_ws = wheelset_of_[static_cast<std::size_t>(body)];
   const WheelRailContact& contact = contacts_[static_cast<std::size_t>(k_ws)];
@@ -295,7 +295,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   ElementLoads(model_, track, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
   // components in the body's axes, turned into its track frame (small angles)
   auto body_force = [&](int i, const Vec3& p, const Vec3& fb) {
-    const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
+    const BodyView<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
     // a wheelset's pitch is its spin
     const double pitch = model_.bodies[static_cast<std::size_t>(i)].wheelset ? 0.0 : q.at(C::kPitch);
     const Vec3 f = fb + Vec3(q.at(C::kRoll), pitch, q.at(C::kYaw)).cross(fb);
@@ -310,8 +310,8 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
   }
   for (int i = 0; i < n; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
-    const BodyStates<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
-    const BodyStates<double> d = StateLayout::Body(xdot, static_cast<std::size_t>(i));
+    const BodyView<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
+    const BodyView<double> d = StateLayout::Body(xdot, static_cast<std::size_t>(i));
     for (Coordinate c : kAllCoordinates) d.at(c) = q.rate(c);
     // held: no acceleration, so x and the spin keep the (zero) rates they start with
     const bool held = b.wheelset && conditions_.block_wheelsets;
@@ -364,7 +364,7 @@ std::vector<double> VehicleDynamics::InitialState() const {
     const double load = 2.0 * StaticWheelLoad(w);
     // on the rails as the irregularities place them under the wheelset
     const RailOffsets r = Rails(Station(0.0, w));
-    const BodyStates<double> q = StateLayout::Body(x.data(), static_cast<std::size_t>(w));
+    const BodyView<double> q = StateLayout::Body(x.data(), static_cast<std::size_t>(w));
     double &y = q.at(C::kY), &z = q.at(C::kZ), &roll = q.at(C::kRoll);
     y = 0.5 * (r.y[0] + r.y[1]);
     // each wheel over its own rail (a gauge widening shifts both outward),

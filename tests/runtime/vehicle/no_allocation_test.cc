@@ -17,9 +17,9 @@
 
 #include "flange/contact/table.h"
 #include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/wheelset_dynamics.h"
-#include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "profiles/contact/fixtures.h"
 
 #if !defined(__SANITIZE_ADDRESS__)

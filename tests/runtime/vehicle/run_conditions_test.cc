@@ -19,7 +19,8 @@
 namespace flange::runtime {
 namespace {
 
-const std::filesystem::path kVehicle1 = std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml";
+const std::filesystem::path kVehicle1 =
+    std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/manchester_vehicle1.toml";
 
 RunConditions With(double speed, CreepModel creep) {
   ContactSettings c;
@@ -28,7 +29,7 @@ RunConditions With(double speed, CreepModel creep) {
 }
 
 // 0.3 s from the front wheelset 2 mm off centre: the final state
-std::vector<double> Run(const VehicleDynamics& v) {
+std::vector<double> RunOffCentre(const VehicleDynamics& v) {
   std::vector<double> x = v.InitialState();
   x[StateLayout::Index(3, Coordinate::kY)] = 2e-3;
   IntegratorOptions o;
@@ -51,12 +52,12 @@ TEST(RunConditions, OneModelRunsUnderTwoSpeedsAndTwoCreepModels) {
   EXPECT_EQ(fast.Station(2.0, 0) - fast.Station(0.0, 0), 100.0);
   EXPECT_EQ(slow.conditions().contact.creep_model, CreepModel::kLinearKalker);
   EXPECT_EQ(fast.conditions().contact.creep_model, CreepModel::kFastsim);
-  const std::vector<double> a = Run(slow), b = Run(fast);
+  const std::vector<double> a = RunOffCentre(slow), b = RunOffCentre(fast);
   // the same runs from a model read afresh for each: the same bits
   const VehicleDynamics slow_again(ReadVehicleFile(kVehicle1), With(30.0, CreepModel::kLinearKalker), table),
       fast_again(ReadVehicleFile(kVehicle1), With(50.0, CreepModel::kFastsim), table);
-  EXPECT_EQ(a, Run(slow_again));
-  EXPECT_EQ(b, Run(fast_again));
+  EXPECT_EQ(a, RunOffCentre(slow_again));
+  EXPECT_EQ(b, RunOffCentre(fast_again));
   // and the two conditions are two runs: the front wheelset's lateral
   // motion differs (another speed, another creep law)
   const std::size_t y = StateLayout::Index(3, Coordinate::kY);

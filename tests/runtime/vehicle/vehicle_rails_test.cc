@@ -11,8 +11,8 @@
 
 #include "flange/contact/table.h"
 #include "flange/formats/error.h"
-#include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
+#include "flange/runtime/vehicle/vehicle.h"
 #include "profiles/contact/fixtures.h"
 #include "runtime/runtime_table.h"
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
+#include "flange/runtime/vehicle/vehicle.h"
 #include "profiles/contact/fixtures.h"
 #include "runtime/runtime_table.h"
 
@@ -116,7 +116,8 @@ TEST(VehicleTables, ASmallerWheelStandsLowerAndSpinsFaster) {
 TEST(VehicleTables, OneTablePerWheelsetIsRequired) {
   const VehicleModel m = ManchesterVehicle1();
   const RunConditions conditions = RunConditions::AtSpeed(30.0, Kalker());
-  EXPECT_THROW(VehicleDynamics(m, conditions, std::vector<const ContactTable*>{&S1002(), &Cone()}), std::invalid_argument);
+  EXPECT_THROW(VehicleDynamics(m, conditions, std::vector<const ContactTable*>{&S1002(), &Cone()}),
+               std::invalid_argument);
   EXPECT_THROW(VehicleDynamics(m, conditions, std::vector<const ContactTable*>{&S1002(), &S1002(), nullptr, &S1002()}),
                std::invalid_argument);
 }

@@ -1,8 +1,7 @@
 // A scenario prepared for stability studies: its contact tables, vehicle
-// model and ideal track read once, and the run conditions at any speed. The scenario's irregularities are left out (the linear analysis is
-// about the ideal track; the nonlinear methods bring their own excitation).
-// Immutable once made: the dynamics of several speeds may run on it from
-// several threads.
+// model and ideal track read once, and the run conditions at any speed. The scenario's irregularities are left out (the
+// linear analysis is about the ideal track; the nonlinear methods bring their own excitation). Immutable once made: the
+// dynamics of several speeds may run on it from several threads.
 #pragma once
 #include <memory>
 

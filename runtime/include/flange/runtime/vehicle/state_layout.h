@@ -19,7 +19,7 @@ inline constexpr std::array<Coordinate, 6> kAllCoordinates = {Coordinate::kX,   
 // that displacement's rate. On a state (const double) it reads; on a
 // state derivative (double) it writes.
 template <class T>
-struct BodyStates {
+struct BodyView {
   T* q;  // the body's first state
   T& at(Coordinate c) const { return q[static_cast<std::size_t>(c)]; }
   T& rate(Coordinate c) const { return q[6 + static_cast<std::size_t>(c)]; }
@@ -38,8 +38,8 @@ struct StateLayout {
   static constexpr std::size_t Displacement(std::size_t body, std::size_t k) { return kPerBody * body + k; }
   static constexpr std::size_t Rate(std::size_t body, std::size_t k) { return Displacement(body, k) + kCoordinates; }
   // body's states in x (a state vector or its derivative)
-  static BodyStates<const double> Body(const double* x, std::size_t body) { return {x + kPerBody * body}; }
-  static BodyStates<double> Body(double* x, std::size_t body) { return {x + kPerBody * body}; }
+  static BodyView<const double> Body(const double* x, std::size_t body) { return {x + kPerBody * body}; }
+  static BodyView<double> Body(double* x, std::size_t body) { return {x + kPerBody * body}; }
   // the k-th internal state
   constexpr std::size_t Internal(std::size_t k) const { return kPerBody * bodies + k; }
   constexpr std::size_t BodyStates() const { return kPerBody * bodies; }

@@ -55,9 +55,9 @@ struct VehicleModel {
   std::vector<BumpStop> stops;
   std::vector<BipolarElement> bipolars;
   std::vector<FrictionElement> frictions;
-  std::vector<StaticLoad> loads;        // dead loads from the vehicle file
-  std::vector<SensorDef> sensors;       // points whose motion the results give
-  double gravity = 9.81;  // m/s^2
+  std::vector<StaticLoad> loads;   // dead loads from the vehicle file
+  std::vector<SensorDef> sensors;  // points whose motion the results give
+  double gravity = 9.81;           // m/s^2
   bool IsValid(std::string* error) const;
   // StateLayout::kPerBody per body (6 displacements, then their rates), then
   // one per series bipolar element (its damper's extension) in the order of
