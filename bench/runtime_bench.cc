@@ -23,6 +23,7 @@
 #include "flange/runtime/vehicle/state_layout.h"
 #include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/wheelset_dynamics.h"
+#include "flange/tracks/file_data.h"
 #include "flange/tracks/irregularity.h"
 #include "flange/tracks/spectrum.h"
 #include "flange/tracks/synthesis.h"
@@ -121,13 +122,7 @@ const flange::IrregularityFileData& ErriHighData() {
     flange::tracks::IrregularityChannels c =
         flange::tracks::Combine(flange::tracks::Synthesise(*flange::tracks::MakeSpectrum("erri-high"), o));
     flange::tracks::ApplyStartRamp(c, {});
-    flange::IrregularityFileData d;
-    d.s = c.s;
-    d.vertical_left = c.vertical_left;
-    d.vertical_right = c.vertical_right;
-    d.lateral_left = c.lateral_left;
-    d.lateral_right = c.lateral_right;
-    return d;
+    return flange::tracks::ToIrregularityFile(c);
   }();
   return data;
 }

@@ -34,12 +34,7 @@ void Warn(const std::string& option, const std::string& what) {
 
 void PrintJson(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
 
-std::string Fmt(double v, int decimals) {
-  char buf[64];
-  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string Fmt(double v, int decimals) { return FormatFixed(v, decimals); }
 
 namespace {
 

@@ -9,6 +9,7 @@
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/irregularity_file.h"
+#include "flange/tracks/file_data.h"
 #include "flange/tracks/irregularity.h"
 #include "flange/tracks/realisation_spectra.h"
 #include "flange/tracks/welch.h"
@@ -23,16 +24,6 @@ double Rms(const std::vector<double>& v, std::size_t from = 0) {
   std::size_t n = 0;
   for (std::size_t i = from; i < v.size(); ++i, ++n) s += v[i] * v[i];
   return n ? std::sqrt(s / static_cast<double>(n)) : 0.0;
-}
-
-IrregularityFileData ToFile(const tracks::IrregularityChannels& c) {
-  IrregularityFileData d;
-  d.s = c.s;
-  d.vertical_left = c.vertical_left;
-  d.vertical_right = c.vertical_right;
-  d.lateral_left = c.lateral_left;
-  d.lateral_right = c.lateral_right;
-  return d;
 }
 
 // linear resampling of (s, v) onto 0, step, ... <= s.back()
@@ -152,7 +143,7 @@ int IrregularitiesCommand::Generate() {
     tracks::AddDeterministic(c, x);
     det += (det.empty() ? "" : "; ") + x.Describe();
   }
-  IrregularityFileData f = ToFile(c);
+  IrregularityFileData f = tracks::ToIrregularityFile(c);
   f.text["created_by"] = std::string("flange ") + FLANGE_VERSION + " irregularities";
   f.numbers["step_m"] = step_;
   f.numbers["length_m"] = c.s.back();

@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
+#include "flange/tracks/file_data.h"
 #include "flange/tracks/geometry.h"
 #include "flange/tracks/layout_file.h"
 
@@ -104,40 +105,8 @@ int TrackCommand::Run() {
   if (!name_.empty()) layout.name = name_;
   const tracks::TrackGeometry g = tracks::BuildTrack(layout);
   WarnUnsmoothedCant(layout, layout_.empty() ? "<command line>" : layout_);
-  TrackFileData f;
-  f.name = g.name;
-  f.rail_distance_m = g.rail_distance;
+  TrackFileData f = tracks::ToTrackFile(g);
   f.created_by = std::string("flange ") + FLANGE_VERSION + " track";
-  for (const auto& s : g.sections)
-    f.sections += s.type + " at " + Fmt(s.start, 3) + " m, " + Fmt(s.length, 3) + " m" +
-                  (s.detail.empty() ? "" : ": " + s.detail) + "\n";
-  f.s = g.s;
-  f.x = g.x;
-  f.y = g.y;
-  f.z = g.z;
-  f.heading = g.heading;
-  f.curvature = g.curvature;
-  f.cant_left = g.cant_left;
-  f.cant_right = g.cant_right;
-  f.widening = g.widening;
-  f.grade = g.grade;
-  f.friction_left_running = g.friction_left_running;
-  f.friction_left_flange = g.friction_left_flange;
-  f.friction_right_running = g.friction_right_running;
-  f.friction_right_flange = g.friction_right_flange;
-  f.friction_angle_from = g.friction_angle_from;
-  f.friction_angle_to = g.friction_angle_to;
-  f.kink_s = g.kink_s;
-  f.kink_angle = g.kink_angle;
-  for (const auto& c : g.curves) {
-    f.curve_start.push_back(c.start);
-    f.curve_end.push_back(c.end);
-    f.curve_radius.push_back(c.radius);
-    f.curve_cant.push_back(c.cant);
-    f.curve_widening.push_back(c.widening);
-    f.curve_balance_speed.push_back(c.balance_speed);
-    f.curve_right.push_back(c.right ? 1.0 : 0.0);
-  }
   WriteTrackFile(out_, f);
   if (json_) {
     nlohmann::json j;

@@ -13,7 +13,8 @@ add_library(flange_tracks
   src/synthesis.cc
   src/irregularity.cc
   src/welch.cc
-  src/realisation_spectra.cc)
+  src/realisation_spectra.cc
+  src/file_data.cc)
 add_library(flange::tracks ALIAS flange_tracks)
 target_include_directories(flange_tracks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flange_tracks PUBLIC flange::formats

@@ -1,9 +1,10 @@
 #include "flange/formats/text_fields.h"
-#include <cstdio>
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 
 namespace flange {
 
@@ -67,6 +68,13 @@ std::string ShortestNumber(double v) {
   char buf[40];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+std::string FormatFixed(double v, int decimals) {
+  char buf[64];
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
 }
 
 std::string FormatNumber(double v, int significant) {

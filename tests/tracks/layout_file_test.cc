@@ -10,6 +10,7 @@
 
 #include "flange/formats/error.h"
 #include "flange/formats/track_file.h"
+#include "flange/tracks/file_data.h"
 #include "flange/tracks/geometry.h"
 
 namespace flange::tracks {
@@ -148,35 +149,17 @@ TEST(TrackFile, RoundTripAndChecks) {
   TrackLayout l;
   l.horizontal = ParseQuickCurve("r=500,h=0.08,p1=40,s=50");
   const TrackGeometry g = BuildTrack(l);
-  TrackFileData f;
-  f.name = "t";
-  f.s = g.s;
-  f.x = g.x;
-  f.y = g.y;
-  f.z = g.z;
-  f.heading = g.heading;
-  f.curvature = g.curvature;
-  f.cant_left = g.cant_left;
-  f.cant_right = g.cant_right;
-  f.widening = g.widening;
-  f.grade = g.grade;
-  f.friction_left_running = g.friction_left_running;
-  f.friction_left_flange = g.friction_left_flange;
-  f.friction_right_running = g.friction_right_running;
-  f.friction_right_flange = g.friction_right_flange;
-  f.friction_angle_from = g.friction_angle_from;
-  f.friction_angle_to = g.friction_angle_to;
-  f.curve_start = {g.curves[0].start};
-  f.curve_end = {g.curves[0].end};
-  f.curve_radius = {500};
-  f.curve_cant = {0.08};
-  f.curve_widening = {0};
-  f.curve_balance_speed = {g.curves[0].balance_speed};
-  f.curve_right = {1};
+  TrackFileData f = ToTrackFile(g);
   const auto p = Temp("track.h5");
   WriteTrackFile(p, f);
   const TrackFileData back = ReadTrackFile(p);
   EXPECT_EQ(back.cant_left, g.cant_left);
+  // the curves' table: the one curve, 500 m right with 80 mm of cant
+  ASSERT_EQ(back.curve_radius.size(), 1u);
+  EXPECT_NEAR(back.curve_radius[0], 500.0, 1e-9);
+  EXPECT_NEAR(back.curve_cant[0], 0.08, 1e-12);
+  EXPECT_EQ(back.curve_right[0], 1.0);
+  EXPECT_NE(back.sections.find("curve at "), std::string::npos) << back.sections;
   EXPECT_TRUE(back.kink_s.empty());
   f.y.pop_back();  // wrong length
   WriteTrackFile(p, f);

@@ -27,6 +27,8 @@ std::string ToLower(std::string_view s);
 
 // A number for messages and headers: printf %.<significant>g.
 std::string FormatNumber(double v, int significant = 6);
+// A number with `decimals` decimals (printf %.<decimals>f), never "-0.000".
+std::string FormatFixed(double v, int decimals);
 
 // The closest of `candidates` to `word` for a "did you mean" (a misspelt
 // option, command or key): within an edit distance of a third of its
