@@ -251,214 +251,200 @@ double TrackGeometry::max_cant() const {
   return h;
 }
 
-TrackGeometry BuildTrack(const TrackLayout& layout) {
-  if (!(layout.step > 0.0 && layout.step <= 10.0)) throw std::invalid_argument("track step must be in (0, 10] m");
-  if (!(layout.rail_distance > 0.5 && layout.rail_distance < 3.0))
-    throw std::invalid_argument("rail distance must be between 0.5 and 3 m");
-  if (layout.horizontal.empty()) throw std::invalid_argument("the layout has no horizontal section");
-  TrackGeometry g;
-  g.name = layout.name;
-  g.rail_distance = layout.rail_distance;
+namespace {
+
+// The horizontal alignment as pieces one after another, each section's
+// cant and widening ramps, its friction, and the sections' summary.
+struct Horizontal {
+  const TrackLayout& layout;
+  TrackGeometry& g;
   std::vector<Piece> pieces;
-  std::vector<SectionFunctions> fn;
+  std::vector<SectionFunctions> fn;  // per section
   Ramp cant_l, cant_r, widen;
-  double s = 0.0;
-  auto add = [&](Piece p, std::size_t sec) {
+  double s = 0.0;  // the end of the pieces so far (m)
+
+  void Add(Piece p, std::size_t sec) {
     p.section = sec;
     p.s0 = s;
     s += p.length;
     pieces.push_back(std::move(p));
-  };
-  for (std::size_t i = 0; i < layout.horizontal.size(); ++i) {
-    const double start = s;
-    SectionFunctions f;
-    std::visit(
-        [&](const auto& sec) {
-          using T = std::decay_t<decltype(sec)>;
-          if constexpr (std::is_same_v<T, TangentSection>) {
-            Require(sec.length > 0.0, i, "tangent length must be positive, got " + FormatNumber(sec.length) + " m");
-            Piece p;
-            p.kind = Piece::kLine;
-            p.length = sec.length;
-            add(p, i);
-            f.friction = sec.friction;
-            g.sections.push_back({"tangent", start, sec.length, ""});
-          } else if constexpr (std::is_same_v<T, CurveSection>) {
-            Require(sec.radius > 0.0, i, "radius must be positive, got " + FormatNumber(sec.radius) + " m");
-            Require(sec.entry >= 0.0 && sec.steady >= 0.0 && sec.exit >= 0.0, i, "lengths must be >= 0");
-            Require(sec.entry + sec.steady + sec.exit > 0.0, i, "the curve has no length");
-            Require(std::abs(sec.cant) < layout.rail_distance * 0.2, i,
-                    "cant " + FormatNumber(sec.cant) + " m is beyond 20% of the rail distance");
-            if (sec.transition == Transition::kCubicParabola)
-              Require(sec.entry <= 0.5 * sec.radius && sec.exit <= 0.5 * sec.radius, i,
-                      "cubic parabola transitions may be at most R/2 = " + FormatNumber(0.5 * sec.radius) +
-                          " m long (§1.4.2.4.2.3); use clothoid transitions");
-            else
-              Require(sec.entry <= 2.0 * sec.radius && sec.exit <= 2.0 * sec.radius, i,
-                      "a clothoid transition longer than 2R = " + FormatNumber(2.0 * sec.radius) +
-                          " m turns by more than 1 rad; split the curve");
-            const double sigma = sec.right ? -1.0 : 1.0;
-            const double k = sigma / sec.radius;
-            auto transition = [&](double len, bool exit) {
-              if (len <= 0.0) return;
-              Piece p;
-              if (sec.transition == Transition::kClothoid) {
-                p.kind = Piece::kClothoid;
-                p.length = len;
-                p.k0 = exit ? k : 0.0;
-                p.k1 = exit ? 0.0 : k;
-              } else {
-                p.kind = Piece::kParametric;
-                p.curve = std::make_shared<CubicParabola>(sec.radius, len, sigma, exit);
-                p.length = p.curve->length();
-              }
-              add(p, i);
-            };
-            transition(sec.entry, false);
-            const double s_entry_end = s;
-            if (sec.steady > 0.0) {
-              Piece p;
-              p.kind = Piece::kArc;
-              p.length = sec.steady;
-              p.k0 = p.k1 = k;
-              add(p, i);
-            }
-            const double s_steady_end = s;
-            transition(sec.exit, true);
-            const double w = sec.widening ? *sec.widening : AutomaticWidening(sec.radius);
-            Require(w >= 0.0 && w < 0.05, i, "gauge widening must be in [0, 0.05) m");
-            Ramp& outer = sec.right ? cant_l : cant_r;
-            Ramp& inner = sec.right ? cant_r : cant_l;
-            for (Ramp* r : {&outer, &inner, &widen}) {
-              const double top = r == &outer ? sec.cant : (r == &widen ? w : 0.0);
-              r->Add(start, 0.0);
-              r->Add(s_entry_end, top);
-              r->Add(s_steady_end, top);
-              r->Add(s, 0.0);
-            }
-            if (sec.smoothing > 0.0 && sec.cant != 0.0) {
-              Require(
-                  sec.smoothing <= std::min(sec.entry, sec.exit) && (sec.steady == 0.0 || sec.smoothing <= sec.steady),
-                  i,
-                  "cant smoothing length " + FormatNumber(sec.smoothing) +
-                      " m exceeds the shortest transition or the steady curve");
-              Require(sec.entry > 0.0 && sec.exit > 0.0, i, "cant smoothing needs both transitions");
-              const double m_in = sec.cant / (s_entry_end - start), m_out = -sec.cant / (s - s_steady_end);
-              outer.blends.push_back({start, 0.0, m_in, sec.smoothing});
-              outer.blends.push_back({s_entry_end, m_in, 0.0, sec.smoothing});
-              outer.blends.push_back({s_steady_end, 0.0, m_out, sec.smoothing});
-              outer.blends.push_back({s, m_out, 0.0, sec.smoothing});
-            }
-            f.friction = sec.friction;
-            f.right_outer = !sec.right;
-            CurveSummary c;
-            c.start = start;
-            c.end = s;
-            c.radius = sec.radius;
-            c.cant = sec.cant;
-            c.right = sec.right;
-            c.widening = w;
-            c.balance_speed = BalanceSpeed(sec.radius, sec.cant, layout.rail_distance);
-            g.curves.push_back(c);
-            g.sections.push_back({"curve", start, s - start,
-                                  std::string(sec.right ? "right" : "left") + " R " + FormatNumber(sec.radius) + " m"});
-          } else if constexpr (std::is_same_v<T, SwitchSection>) {
-            SwitchDerived d;
-            try {
-              d = DeriveSwitch(sec.parameters);
-            } catch (const std::invalid_argument& e) {
-              Require(false, i, e.what());
-            }
-            const SwitchParameters& p = sec.parameters;
-            const double sigma = sec.left ? 1.0 : -1.0;
-            std::vector<Piece> seq;
-            auto line = [](double len) {
-              Piece q;
-              q.kind = Piece::kLine;
-              q.length = len;
-              return q;
-            };
-            auto arc = [&](double len, double radius) {
-              Piece q;
-              q.kind = Piece::kArc;
-              q.length = len;
-              q.k0 = q.k1 = sigma / radius;
-              return q;
-            };
-            Piece kink;
-            kink.kind = Piece::kKink;
-            kink.kink = sigma * p.beta_n;
-            if (p.q > 0.0) seq.push_back(line(p.q));
-            if (p.beta_n > 0.0) seq.push_back(kink);
-            if (d.point_curve_length > 0.0) seq.push_back(arc(d.point_curve_length, p.r0));
-            if (d.switch_curve_length > 0.0) seq.push_back(arc(d.switch_curve_length, p.r));
-            // behind the frog: straight, or an arc of radius R1 when given
-            if (p.r1 > 0.0) {
-              if (d.k > 0.0) seq.push_back(line(d.k));
-              if (p.m > 0.0) seq.push_back(arc(p.m, p.r1));
-            } else if (d.k + p.m > 0.0) {
-              seq.push_back(line(d.k + p.m));
-            }
-            if (!sec.facing) {
-              // trailing: run from the frog back to the points, turning the other way
-              std::reverse(seq.begin(), seq.end());
-              for (Piece& q : seq) {
-                q.k0 = -q.k0;
-                q.k1 = -q.k1;
-                q.kink = -q.kink;
-              }
-            }
-            for (Piece& q : seq) add(q, i);
-            f.friction = sec.friction;
-            char detail[200];
-            std::snprintf(detail, sizeof detail,
-                          "%s %s: full length %.3f m, theoretical length %.3f m, tangent before the frog %.1f mm",
-                          sec.left ? "left" : "right", sec.facing ? "facing" : "trailing", d.full_length,
-                          d.theoretical_length, d.k * 1e3);
-            g.sections.push_back({"switch", start, s - start, detail});
-          } else if constexpr (std::is_same_v<T, PointSection>) {
-            Require(sec.x.size() == sec.y.size() && sec.x.size() >= 2, i, "a point curve needs >= 2 (x, y) points");
-            Piece p;
-            p.kind = Piece::kParametric;
-            try {
-              p.curve = std::make_shared<PointCurve>(sec.x, sec.y);
-            } catch (const std::invalid_argument& e) {
-              Require(false, i, e.what());
-            }
-            p.length = p.curve->length();
-            add(p, i);
-            auto table = [&](const std::vector<double>& at, const std::vector<double>& v, Ramp* r, const char* what) {
-              Require(at.size() == v.size(), i, std::string(what) + ": distances and values differ in number");
-              for (std::size_t k = 0; k < at.size(); ++k) {
-                Require(k == 0 || at[k] > at[k - 1], i, std::string(what) + ": distances must increase");
-                Require(at[k] >= -1e-9 && at[k] <= p.length + 1e-6, i,
-                        std::string(what) + ": distance " + FormatNumber(at[k]) + " m outside the curve (length " +
-                            FormatNumber(p.length) + " m)");
-                r->Add(start + at[k], v[k]);
-              }
-            };
-            table(sec.cant_s, sec.cant_left, &cant_l, "cant");
-            table(sec.cant_s, sec.cant_right, &cant_r, "cant");
-            table(sec.widening_s, sec.widening, &widen, "widening");
-            f.friction = sec.friction;
-            g.sections.push_back({"points", start, p.length, std::to_string(sec.x.size()) + " points"});
-          }
-        },
-        layout.horizontal[i]);
-    fn.push_back(f);
   }
-  // zero cant/widening where no section sets them
-  for (Ramp* r : {&cant_l, &cant_r, &widen})
-    if (r->s.empty()) r->Add(0.0, 0.0);
+  void Section(const TangentSection& sec, std::size_t i, double start, SectionFunctions& f) {
+    Require(sec.length > 0.0, i, "tangent length must be positive, got " + FormatNumber(sec.length) + " m");
+    Piece p;
+    p.kind = Piece::kLine;
+    p.length = sec.length;
+    Add(p, i);
+    f.friction = sec.friction;
+    g.sections.push_back({"tangent", start, sec.length, ""});
+  }
+  void Section(const CurveSection& sec, std::size_t i, double start, SectionFunctions& f) {
+    Require(sec.radius > 0.0, i, "radius must be positive, got " + FormatNumber(sec.radius) + " m");
+    Require(sec.entry >= 0.0 && sec.steady >= 0.0 && sec.exit >= 0.0, i, "lengths must be >= 0");
+    Require(sec.entry + sec.steady + sec.exit > 0.0, i, "the curve has no length");
+    Require(std::abs(sec.cant) < layout.rail_distance * 0.2, i,
+            "cant " + FormatNumber(sec.cant) + " m is beyond 20% of the rail distance");
+    if (sec.transition == Transition::kCubicParabola)
+      Require(sec.entry <= 0.5 * sec.radius && sec.exit <= 0.5 * sec.radius, i,
+              "cubic parabola transitions may be at most R/2 = " + FormatNumber(0.5 * sec.radius) +
+                  " m long (§1.4.2.4.2.3); use clothoid transitions");
+    else
+      Require(sec.entry <= 2.0 * sec.radius && sec.exit <= 2.0 * sec.radius, i,
+              "a clothoid transition longer than 2R = " + FormatNumber(2.0 * sec.radius) +
+                  " m turns by more than 1 rad; split the curve");
+    const double sigma = sec.right ? -1.0 : 1.0;
+    const double k = sigma / sec.radius;
+    auto transition = [&](double len, bool exit) {
+      if (len <= 0.0) return;
+      Piece p;
+      if (sec.transition == Transition::kClothoid) {
+        p.kind = Piece::kClothoid;
+        p.length = len;
+        p.k0 = exit ? k : 0.0;
+        p.k1 = exit ? 0.0 : k;
+      } else {
+        p.kind = Piece::kParametric;
+        p.curve = std::make_shared<CubicParabola>(sec.radius, len, sigma, exit);
+        p.length = p.curve->length();
+      }
+      Add(p, i);
+    };
+    transition(sec.entry, false);
+    const double s_entry_end = s;
+    if (sec.steady > 0.0) {
+      Piece p;
+      p.kind = Piece::kArc;
+      p.length = sec.steady;
+      p.k0 = p.k1 = k;
+      Add(p, i);
+    }
+    const double s_steady_end = s;
+    transition(sec.exit, true);
+    const double w = sec.widening ? *sec.widening : AutomaticWidening(sec.radius);
+    Require(w >= 0.0 && w < 0.05, i, "gauge widening must be in [0, 0.05) m");
+    Ramp& outer = sec.right ? cant_l : cant_r;
+    Ramp& inner = sec.right ? cant_r : cant_l;
+    for (Ramp* r : {&outer, &inner, &widen}) {
+      const double top = r == &outer ? sec.cant : (r == &widen ? w : 0.0);
+      r->Add(start, 0.0);
+      r->Add(s_entry_end, top);
+      r->Add(s_steady_end, top);
+      r->Add(s, 0.0);
+    }
+    if (sec.smoothing > 0.0 && sec.cant != 0.0) {
+      Require(sec.smoothing <= std::min(sec.entry, sec.exit) && (sec.steady == 0.0 || sec.smoothing <= sec.steady), i,
+              "cant smoothing length " + FormatNumber(sec.smoothing) +
+                  " m exceeds the shortest transition or the steady curve");
+      Require(sec.entry > 0.0 && sec.exit > 0.0, i, "cant smoothing needs both transitions");
+      const double m_in = sec.cant / (s_entry_end - start), m_out = -sec.cant / (s - s_steady_end);
+      outer.blends.push_back({start, 0.0, m_in, sec.smoothing});
+      outer.blends.push_back({s_entry_end, m_in, 0.0, sec.smoothing});
+      outer.blends.push_back({s_steady_end, 0.0, m_out, sec.smoothing});
+      outer.blends.push_back({s, m_out, 0.0, sec.smoothing});
+    }
+    f.friction = sec.friction;
+    f.right_outer = !sec.right;
+    CurveSummary c;
+    c.start = start;
+    c.end = s;
+    c.radius = sec.radius;
+    c.cant = sec.cant;
+    c.right = sec.right;
+    c.widening = w;
+    c.balance_speed = BalanceSpeed(sec.radius, sec.cant, layout.rail_distance);
+    g.curves.push_back(c);
+    g.sections.push_back({"curve", start, s - start,
+                          std::string(sec.right ? "right" : "left") + " R " + FormatNumber(sec.radius) + " m"});
+  }
+  void Section(const SwitchSection& sec, std::size_t i, double start, SectionFunctions& f) {
+    SwitchDerived d;
+    try {
+      d = DeriveSwitch(sec.parameters);
+    } catch (const std::invalid_argument& e) {
+      Require(false, i, e.what());
+    }
+    const SwitchParameters& p = sec.parameters;
+    const double sigma = sec.left ? 1.0 : -1.0;
+    std::vector<Piece> seq;
+    auto line = [](double len) {
+      Piece q;
+      q.kind = Piece::kLine;
+      q.length = len;
+      return q;
+    };
+    auto arc = [&](double len, double radius) {
+      Piece q;
+      q.kind = Piece::kArc;
+      q.length = len;
+      q.k0 = q.k1 = sigma / radius;
+      return q;
+    };
+    Piece kink;
+    kink.kind = Piece::kKink;
+    kink.kink = sigma * p.beta_n;
+    if (p.q > 0.0) seq.push_back(line(p.q));
+    if (p.beta_n > 0.0) seq.push_back(kink);
+    if (d.point_curve_length > 0.0) seq.push_back(arc(d.point_curve_length, p.r0));
+    if (d.switch_curve_length > 0.0) seq.push_back(arc(d.switch_curve_length, p.r));
+    // behind the frog: straight, or an arc of radius R1 when given
+    if (p.r1 > 0.0) {
+      if (d.k > 0.0) seq.push_back(line(d.k));
+      if (p.m > 0.0) seq.push_back(arc(p.m, p.r1));
+    } else if (d.k + p.m > 0.0) {
+      seq.push_back(line(d.k + p.m));
+    }
+    if (!sec.facing) {
+      // trailing: run from the frog back to the points, turning the other way
+      std::reverse(seq.begin(), seq.end());
+      for (Piece& q : seq) {
+        q.k0 = -q.k0;
+        q.k1 = -q.k1;
+        q.kink = -q.kink;
+      }
+    }
+    for (Piece& q : seq) Add(q, i);
+    f.friction = sec.friction;
+    char detail[200];
+    std::snprintf(detail, sizeof detail,
+                  "%s %s: full length %.3f m, theoretical length %.3f m, tangent before the frog %.1f mm",
+                  sec.left ? "left" : "right", sec.facing ? "facing" : "trailing", d.full_length, d.theoretical_length,
+                  d.k * 1e3);
+    g.sections.push_back({"switch", start, s - start, detail});
+  }
+  void Section(const PointSection& sec, std::size_t i, double start, SectionFunctions& f) {
+    Require(sec.x.size() == sec.y.size() && sec.x.size() >= 2, i, "a point curve needs >= 2 (x, y) points");
+    Piece p;
+    p.kind = Piece::kParametric;
+    try {
+      p.curve = std::make_shared<PointCurve>(sec.x, sec.y);
+    } catch (const std::invalid_argument& e) {
+      Require(false, i, e.what());
+    }
+    p.length = p.curve->length();
+    Add(p, i);
+    auto table = [&](const std::vector<double>& at, const std::vector<double>& v, Ramp* r, const char* what) {
+      Require(at.size() == v.size(), i, std::string(what) + ": distances and values differ in number");
+      for (std::size_t k = 0; k < at.size(); ++k) {
+        Require(k == 0 || at[k] > at[k - 1], i, std::string(what) + ": distances must increase");
+        Require(at[k] >= -1e-9 && at[k] <= p.length + 1e-6, i,
+                std::string(what) + ": distance " + FormatNumber(at[k]) + " m outside the curve (length " +
+                    FormatNumber(p.length) + " m)");
+        r->Add(start + at[k], v[k]);
+      }
+    };
+    table(sec.cant_s, sec.cant_left, &cant_l, "cant");
+    table(sec.cant_s, sec.cant_right, &cant_r, "cant");
+    table(sec.widening_s, sec.widening, &widen, "widening");
+    f.friction = sec.friction;
+    g.sections.push_back({"points", start, p.length, std::to_string(sec.x.size()) + " points"});
+  }
+};
 
-  // vertical profile
-  struct VPiece {
-    double s0 = 0, z0 = 0, length = 0, grade = 0;
-    std::shared_ptr<CubicSpline> spline;
-  };
-  std::vector<VPiece> vp;
-  std::vector<Blend> vblends;
-  {
+// The vertical profile: slopes joined by smoothing arcs, and point sections
+// (cubic splines), one after another from z = 0.
+class Vertical {
+ public:
+  explicit Vertical(const TrackLayout& layout) {
     double vs = 0.0, vz = 0.0, last_grade = 0.0;
     for (std::size_t i = 0; i < layout.vertical.size(); ++i) {
       const std::string name = "vertical section " + std::to_string(i + 1);
@@ -476,10 +462,10 @@ TrackGeometry BuildTrack(const TrackLayout& layout) {
               p.grade = sec.grade;
               if (i > 0 && sec.radius > 0.0 && sec.grade != last_grade) {
                 const double lb = sec.radius * std::abs(sec.grade - last_grade);
-                if (lb > std::min(sec.length, vp.back().length))
+                if (lb > std::min(sec.length, vp_.back().length))
                   throw std::invalid_argument(name + ": the smoothing arc (" + FormatNumber(lb) +
                                               " m) is longer than the sections it joins");
-                vblends.push_back({vs, last_grade, sec.grade, lb});
+                blends_.push_back({vs, last_grade, sec.grade, lb});
               }
               last_grade = sec.grade;
               vz += sec.grade * sec.length;
@@ -498,16 +484,17 @@ TrackGeometry BuildTrack(const TrackLayout& layout) {
               last_grade = p.spline->Slope(p.length);
             }
             vs += p.length;
-            vp.push_back(p);
+            vp_.push_back(p);
           },
           layout.vertical[i]);
     }
   }
-  auto vertical = [&](double q, double* grade) {
+  // the height at q (m) and the grade there
+  double At(double q, double* grade) const {
     *grade = 0.0;
-    if (vp.empty()) return 0.0;
-    const VPiece* p = &vp.back();
-    for (const VPiece& v : vp)
+    if (vp_.empty()) return 0.0;
+    const VPiece* p = &vp_.back();
+    for (const VPiece& v : vp_)
       if (q < v.s0 + v.length) {
         p = &v;
         break;
@@ -521,16 +508,26 @@ TrackGeometry BuildTrack(const TrackLayout& layout) {
       z = p->z0 + p->grade * u;
       *grade = q <= p->s0 + p->length ? p->grade : 0.0;
     }
-    for (const Blend& b : vblends) {
+    for (const Blend& b : blends_) {
       const double t = q - b.s + 0.5 * b.length;
       if (t <= 0.0 || t >= b.length) continue;
       z += (b.m2 - b.m1) * t * t / (2.0 * b.length) - (q >= b.s ? (b.m2 - b.m1) * (q - b.s) : 0.0);
       *grade = b.m1 + (b.m2 - b.m1) * t / b.length;
     }
     return z;
-  };
+  }
 
-  // place the pieces one after another
+ private:
+  struct VPiece {
+    double s0 = 0, z0 = 0, length = 0, grade = 0;
+    std::shared_ptr<CubicSpline> spline;
+  };
+  std::vector<VPiece> vp_;
+  std::vector<Blend> blends_;
+};
+
+// each piece's start point, heading and (parametric pieces) frame; the kinks
+void Place(std::vector<Piece>& pieces, TrackGeometry& g) {
   State st;
   for (Piece& p : pieces) {
     p.x0 = st.x;
@@ -549,9 +546,12 @@ TrackGeometry BuildTrack(const TrackLayout& layout) {
     }
     st = PieceState(p, p.length);
   }
+}
 
-  // sample
-  const double total = s;
+// the track sampled every layout.step (and at its end)
+void Sample(const TrackLayout& layout, const Horizontal& h, const Vertical& vertical, TrackGeometry& g) {
+  const std::vector<Piece>& pieces = h.pieces;
+  const double total = h.s;
   const std::size_t n = static_cast<std::size_t>(std::floor(total / layout.step + 1e-9)) + 1;
   std::vector<double> grid;
   for (std::size_t k = 0; k < n; ++k) grid.push_back(static_cast<double>(k) * layout.step);
@@ -576,12 +576,12 @@ TrackGeometry BuildTrack(const TrackLayout& layout) {
     g.heading.push_back(at.psi);
     g.curvature.push_back(at.kappa);
     double grade = 0.0;
-    g.z.push_back(vertical(q, &grade));
+    g.z.push_back(vertical.At(q, &grade));
     g.grade.push_back(grade);
-    g.cant_left.push_back(cant_l.At(q));
-    g.cant_right.push_back(cant_r.At(q));
-    g.widening.push_back(widen.At(q));
-    const SectionFunctions& f = fn[p.section];
+    g.cant_left.push_back(h.cant_l.At(q));
+    g.cant_right.push_back(h.cant_r.At(q));
+    g.widening.push_back(h.widen.At(q));
+    const SectionFunctions& f = h.fn[p.section];
     const bool curve = std::holds_alternative<CurveSection>(layout.horizontal[p.section]);
     const double left_run = curve && f.right_outer ? f.friction.inner : f.friction.outer;
     const double right_run = curve && !f.right_outer ? f.friction.inner : f.friction.outer;
@@ -592,6 +592,31 @@ TrackGeometry BuildTrack(const TrackLayout& layout) {
     g.friction_angle_from.push_back(f.friction.angle_from);
     g.friction_angle_to.push_back(f.friction.angle_to);
   }
+}
+
+}  // namespace
+
+TrackGeometry BuildTrack(const TrackLayout& layout) {
+  if (!(layout.step > 0.0 && layout.step <= 10.0)) throw std::invalid_argument("track step must be in (0, 10] m");
+  if (!(layout.rail_distance > 0.5 && layout.rail_distance < 3.0))
+    throw std::invalid_argument("rail distance must be between 0.5 and 3 m");
+  if (layout.horizontal.empty()) throw std::invalid_argument("the layout has no horizontal section");
+  TrackGeometry g;
+  g.name = layout.name;
+  g.rail_distance = layout.rail_distance;
+  Horizontal h{layout, g, {}, {}, {}, {}, {}, 0.0};
+  for (std::size_t i = 0; i < layout.horizontal.size(); ++i) {
+    const double start = h.s;
+    SectionFunctions f;
+    std::visit([&](const auto& sec) { h.Section(sec, i, start, f); }, layout.horizontal[i]);
+    h.fn.push_back(f);
+  }
+  // zero cant/widening where no section sets them
+  for (Ramp* r : {&h.cant_l, &h.cant_r, &h.widen})
+    if (r->s.empty()) r->Add(0.0, 0.0);
+  const Vertical vertical(layout);
+  Place(h.pieces, g);
+  Sample(layout, h, vertical, g);
   return g;
 }
 
