@@ -116,8 +116,20 @@ void Text(cairo_t* cr, double x, double y, const std::string& s, double ax, doub
   cairo_restore(cr);
 }
 
-void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, double h, double font) {
+// A panel's data ranges and plot area: where a value is drawn.
+struct PlotFrame {
   Range rx, ry;
+  double left = 0, right = 0, top = 0, bottom = 0;
+  double X(double v) const { return left + (v - rx.lo) / (rx.hi - rx.lo) * (right - left); }
+  double Y(double v) const { return bottom - (v - ry.lo) / (ry.hi - ry.lo) * (bottom - top); }
+};
+
+// the ranges of the panel's finite data, padded, and its plot area inside
+// (x0, y0, w, h): room for the tick and axis labels
+PlotFrame Frame(const Panel& p, double x0, double y0, double w, double h, double font) {
+  PlotFrame f;
+  Range& rx = f.rx;
+  Range& ry = f.ry;
   for (const Series& s : p.series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (p.log_x && !(s.x[i] > 0.0)) continue;
@@ -147,7 +159,8 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     rx.hi += xpad;
   }
   // plot area inside the panel: room for tick labels and axis labels
-  const double left = x0 + 5.5 * font, right = x0 + w - 1.5 * font, top = y0 + 1.0 * font, bottom = y0 + h - 3.5 * font;
+  f.left = x0 + 5.5 * font, f.right = x0 + w - 1.5 * font, f.top = y0 + 1.0 * font, f.bottom = y0 + h - 3.5 * font;
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
   if (p.equal_aspect) {
     // widen the range that is drawn at the finer scale
     const double sx = (rx.hi - rx.lo) / (right - left), sy = (ry.hi - ry.lo) / (bottom - top);
@@ -161,22 +174,37 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
       rx.hi = c + half;
     }
   }
-  auto px = [&](double v) { return left + (v - rx.lo) / (rx.hi - rx.lo) * (right - left); };
-  auto py = [&](double v) { return bottom - (v - ry.lo) / (ry.hi - ry.lo) * (bottom - top); };
-  cairo_set_font_size(cr, font);
-  cairo_set_line_width(cr, std::max(1.0, font / 14.0));
+  return f;
+}
+
+// a y label longer than the axis puts its name in a box at the plot's
+// top left (its units stay on the axis)
+bool NameInBox(cairo_t* cr, const Panel& p, const PlotFrame& f) {
+  const double top = f.top, bottom = f.bottom;
   // a y label longer than the axis puts its name in a box at the plot's
   // top left (its units stay on the axis)
-  bool name_in_box = false;
-  {
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, p.y_label.c_str(), &e);
-    name_in_box = e.x_advance > 0.95 * (bottom - top) && p.y_label.rfind(" (") != std::string::npos &&
-                  !p.y_label.empty() && p.y_label.back() == ')';
-  }
-  // legend, when there is more than one curve (a curve without a label,
-  // e.g. the markers on a line, has no entry), in the corner of the plot
-  // area that covers the fewest data (top right when they tie)
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, p.y_label.c_str(), &e);
+  return e.x_advance > 0.95 * (bottom - top) && p.y_label.rfind(" (") != std::string::npos && !p.y_label.empty() &&
+         p.y_label.back() == ')';
+}
+
+// The legend's entries and box.
+struct Legend {
+  bool shown = false;
+  std::vector<std::size_t> entries;  // the labelled series
+  double x = 0, y = 0, w = 0, h = 0, line = 0;
+};
+
+// legend, when there is more than one curve (a curve without a label,
+// e.g. the markers on a line, has no entry), in the corner of the plot
+// area that covers the fewest data (top right when they tie); room made
+// above the data when every corner covers some
+Legend PlaceLegend(cairo_t* cr, const Panel& p, bool name_in_box, double font, PlotFrame* frame) {
+  PlotFrame& f = *frame;
+  Range& ry = f.ry;
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
+  Legend g;
   std::vector<std::size_t> entries;
   for (std::size_t k = 0; k < p.series.size(); ++k)
     if (!p.series[k].label.empty()) entries.push_back(k);
@@ -206,13 +234,13 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
             last_x = NAN;
             continue;
           }
-          const double X = px(p.log_x ? std::log10(c.x[i]) : c.x[i]), Y = py(p.log_y ? std::log10(c.y[i]) : c.y[i]);
+          const double X = f.X(p.log_x ? std::log10(c.x[i]) : c.x[i]), Y = f.Y(p.log_y ? std::log10(c.y[i]) : c.y[i]);
           if (inside(X, Y)) ++n;
           if (std::isfinite(last_x) && c.markers <= 0.0) {
             const int steps = std::min(200, static_cast<int>(std::hypot(X - last_x, Y - last_y) / (0.5 * font)));
             for (int k = 1; k < steps; ++k) {
-              const double f = static_cast<double>(k) / steps;
-              if (inside(last_x + f * (X - last_x), last_y + f * (Y - last_y))) ++n;
+              const double u = static_cast<double>(k) / steps;
+              if (inside(last_x + u * (X - last_x), last_y + u * (Y - last_y))) ++n;
             }
           }
           last_x = X, last_y = Y;
@@ -238,7 +266,17 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
       lx = corners[0].first, ly = corners[0].second;
     }
   }
-  // grid and ticks
+  g.shown = legend;
+  g.entries = entries;
+  g.x = lx, g.y = ly, g.w = bw, g.h = bh, g.line = line;
+  return g;
+}
+
+// the grid, the ticks and their labels, the axis labels and the frame;
+// returns the y axis's name when it goes in a box
+std::string DrawAxes(cairo_t* cr, const Panel& p, const PlotFrame& f, bool name_in_box, double x0, double font) {
+  const Range &rx = f.rx, &ry = f.ry;
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
   // logarithmic axes tick whole decades
   auto ticks = [](const Range& r, bool log, int target) {
     if (!log) return NiceTicks(r.lo, r.hi, target);
@@ -251,12 +289,12 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
   for (double t : xt) {
-    cairo_move_to(cr, px(t), top);
-    cairo_line_to(cr, px(t), bottom);
+    cairo_move_to(cr, f.X(t), top);
+    cairo_line_to(cr, f.X(t), bottom);
   }
   for (double t : yt) {
-    cairo_move_to(cr, left, py(t));
-    cairo_line_to(cr, right, py(t));
+    cairo_move_to(cr, left, f.Y(t));
+    cairo_line_to(cr, right, f.Y(t));
   }
   cairo_stroke(cr);
   if (!p.x_marks.empty()) {
@@ -266,8 +304,8 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
     for (double m : p.x_marks) {
       const double v = p.log_x ? (m > 0.0 ? std::log10(m) : NAN) : m;
       if (!(v >= rx.lo && v <= rx.hi)) continue;
-      cairo_move_to(cr, px(v), top);
-      cairo_line_to(cr, px(v), bottom);
+      cairo_move_to(cr, f.X(v), top);
+      cairo_line_to(cr, f.X(v), bottom);
     }
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
@@ -276,9 +314,9 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   const int ex = p.log_x ? 0 : Exponent(xt), ey = p.log_y ? 0 : Exponent(yt);
   const double sx = std::pow(10.0, -ex), sy = std::pow(10.0, -ey);
   for (double t : xt)
-    Text(cr, px(t), bottom + 0.4 * font, p.log_x ? DecadeLabel(t) : Label(t * sx, xstep * sx), 0.5, 1.0);
+    Text(cr, f.X(t), bottom + 0.4 * font, p.log_x ? DecadeLabel(t) : Label(t * sx, xstep * sx), 0.5, 1.0);
   for (double t : yt)
-    Text(cr, left - 0.4 * font, py(t), p.log_y ? DecadeLabel(t) : Label(t * sy, ystep * sy), 1.0, 0.5);
+    Text(cr, left - 0.4 * font, f.Y(t), p.log_y ? DecadeLabel(t) : Label(t * sy, ystep * sy), 1.0, 0.5);
   Text(cr, 0.5 * (left + right), bottom + 2.0 * font, ScaledLabel(p.x_label, ex), 0.5, 1.0);
   std::string y_label = ScaledLabel(p.y_label, ey), y_name;
   if (const std::size_t open = y_label.rfind(" ("); name_in_box && open != std::string::npos) {
@@ -288,7 +326,12 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   Text(cr, x0 + 1.0 * font, 0.5 * (top + bottom), y_label, 0.5, 1.0, -M_PI / 2.0);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_stroke(cr);
-  // curves, clipped to the plot area
+  return y_name;
+}
+
+// the curves (lines or markers), clipped to the plot area
+void DrawCurves(cairo_t* cr, const Panel& p, const PlotFrame& f, double font) {
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
   cairo_save(cr);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_clip(cr);
@@ -309,7 +352,7 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
         pen = false;
         continue;
       }
-      const double X = px(p.log_x ? std::log10(s.x[i]) : s.x[i]), Y = py(p.log_y ? std::log10(s.y[i]) : s.y[i]);
+      const double X = f.X(p.log_x ? std::log10(s.x[i]) : s.x[i]), Y = f.Y(p.log_y ? std::log10(s.y[i]) : s.y[i]);
       if (s.markers > 0.0) {
         const double m = s.markers * font;
         cairo_rectangle(cr, X - 0.5 * m, Y - 0.5 * m, m, m);
@@ -324,45 +367,62 @@ void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, doub
   }
   cairo_set_dash(cr, nullptr, 0, 0.0);
   cairo_restore(cr);
-  if (!y_name.empty()) {
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, y_name.c_str(), &e);
-    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
-    cairo_rectangle(cr, left + 0.5 * font, top + 0.5 * font, e.x_advance + 1.0 * font, 1.6 * font);
-    cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-    Text(cr, left + 1.0 * font, top + 1.3 * font, y_name, 0.0, 0.5);
-  }
-  if (legend) {
-    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
-    cairo_rectangle(cr, lx, ly, bw, bh);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
-    cairo_set_line_width(cr, 1.0);
-    cairo_stroke(cr);
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      const std::size_t k = entries[e];
-      const Series& s = p.series[k];
-      const double* c = kPalette[static_cast<std::size_t>(s.colour >= 0 ? s.colour : static_cast<int>(k)) %
-                                 (sizeof kPalette / sizeof kPalette[0])];
-      const double yy = ly + 0.3 * font + line * (static_cast<double>(e) + 0.5);
-      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-      cairo_set_line_width(cr, std::max(1.5, font / 8.0));
-      const double dash[2] = {3.0 * font / 5.0, 2.0 * font / 5.0};
-      cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);
-      if (s.markers > 0.0) {
-        cairo_rectangle(cr, lx + 1.0 * font, yy - 0.4 * font, 0.8 * font, 0.8 * font);
-        cairo_fill(cr);
-      } else {
-        cairo_move_to(cr, lx + 0.5 * font, yy);
-        cairo_line_to(cr, lx + 2.3 * font, yy);
-        cairo_stroke(cr);
-      }
-      cairo_set_dash(cr, nullptr, 0, 0.0);
-      cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-      Text(cr, lx + 2.8 * font, yy, p.series[k].label, 0.0, 0.5);
+}
+
+void DrawNameBox(cairo_t* cr, const std::string& y_name, const PlotFrame& f, double font) {
+  const double left = f.left, top = f.top;
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, y_name.c_str(), &e);
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+  cairo_rectangle(cr, left + 0.5 * font, top + 0.5 * font, e.x_advance + 1.0 * font, 1.6 * font);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+  Text(cr, left + 1.0 * font, top + 1.3 * font, y_name, 0.0, 0.5);
+}
+
+void DrawLegend(cairo_t* cr, const Panel& p, const Legend& g, double font) {
+  const double lx = g.x, ly = g.y, bw = g.w, bh = g.h, line = g.line;
+  const std::vector<std::size_t>& entries = g.entries;
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+  cairo_rectangle(cr, lx, ly, bw, bh);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    const std::size_t k = entries[e];
+    const Series& s = p.series[k];
+    const double* c = kPalette[static_cast<std::size_t>(s.colour >= 0 ? s.colour : static_cast<int>(k)) %
+                               (sizeof kPalette / sizeof kPalette[0])];
+    const double yy = ly + 0.3 * font + line * (static_cast<double>(e) + 0.5);
+    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    cairo_set_line_width(cr, std::max(1.5, font / 8.0));
+    const double dash[2] = {3.0 * font / 5.0, 2.0 * font / 5.0};
+    cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);
+    if (s.markers > 0.0) {
+      cairo_rectangle(cr, lx + 1.0 * font, yy - 0.4 * font, 0.8 * font, 0.8 * font);
+      cairo_fill(cr);
+    } else {
+      cairo_move_to(cr, lx + 0.5 * font, yy);
+      cairo_line_to(cr, lx + 2.3 * font, yy);
+      cairo_stroke(cr);
     }
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+    Text(cr, lx + 2.8 * font, yy, p.series[k].label, 0.0, 0.5);
   }
+}
+
+void DrawPanel(cairo_t* cr, const Panel& p, double x0, double y0, double w, double h, double font) {
+  PlotFrame f = Frame(p, x0, y0, w, h, font);
+  cairo_set_font_size(cr, font);
+  cairo_set_line_width(cr, std::max(1.0, font / 14.0));
+  const bool name_in_box = NameInBox(cr, p, f);
+  const Legend legend = PlaceLegend(cr, p, name_in_box, font, &f);
+  const std::string y_name = DrawAxes(cr, p, f, name_in_box, x0, font);
+  DrawCurves(cr, p, f, font);
+  if (!y_name.empty()) DrawNameBox(cr, y_name, f, font);
+  if (legend.shown) DrawLegend(cr, p, legend, font);
 }
 
 // Cairo numbers its SVG surfaces per process ("surface128"); one name for
