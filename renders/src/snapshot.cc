@@ -236,13 +236,20 @@ SnapshotRenderer::~SnapshotRenderer() {
   if (impl_ && impl_->ctx) OSMesaDestroyContext(impl_->ctx);
 }
 
-void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions& o, const std::filesystem::path& png) {
-  if (o.width != impl_->width || o.height != impl_->height)
-    throw std::invalid_argument("snapshot: size differs from the renderer's");
-  if (scene.bodies.empty()) throw std::invalid_argument("snapshot: no bodies");
-  const int aa = impl_->antialias, W = o.width * aa, H = o.height * aa;
-  OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, W, H);
-  // the car body is the non-wheelset body nearest the vehicle's centre (else the first body)
+namespace {
+
+// What a snapshot frames: the car body (the non-wheelset body nearest the
+// vehicle's centre, else the first body), the body the camera looks at,
+// the vehicle's length and how much of the scene the presets show.
+struct Framing {
+  const BodyState* car = nullptr;
+  const BodyState* focus = nullptr;
+  double length = 0;  // m
+  double framed = 0;  // m: the vehicle about the car body, else the body and a margin
+};
+
+Framing FrameScene(const SnapshotScene& scene, const SnapshotOptions& o) {
+  Framing f;
   const BodyState* car = &scene.bodies.front();
   double xmin = 1e300, xmax = -1e300;
   for (const BodyState& b : scene.bodies) {
@@ -261,8 +268,15 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   }
   // how much of the scene the presets frame: the vehicle about the car body, else the body and a margin
   const double framed = focus == car ? length : std::max(focus->size[0], focus->wheelset ? 1.0 : 3.5) + 3.0;
-  const LocalTrack track(scene.track, car->s, 0.5 * length + 60.0);
+  f.car = car;
+  f.focus = focus;
+  f.length = length;
+  f.framed = framed;
+  return f;
+}
 
+// depth test, one light, two-sided lighting, the sky
+void SetUpScene(int W, int H) {
   glViewport(0, 0, W, H);
   glClearColor(0.80f, 0.87f, 0.95f, 1.0f);  // sky
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -277,24 +291,27 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   const GLfloat ambient[4] = {0.35f, 0.35f, 0.35f, 1.0f}, diffuse[4] = {0.75f, 0.75f, 0.72f, 1.0f};
   glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+}
 
-  // camera about the focus body
-  const Frame focus_track = track.At(focus->s);
-  const V3 c = BodyFrame(focus_track, *focus).o;
+// the camera's eye and target for the options' preset or explicit place
+void PlaceCamera(const SnapshotOptions& o, const LocalTrack& track, const BodyState& focus, double framed, V3* eye_out,
+                 V3* target_out) {
+  const Frame focus_track = track.At(focus.s);
+  const V3 c = BodyFrame(focus_track, focus).o;
   V3 eye, target = c;
   switch (o.camera) {
     case Camera::kSide:
       eye = c + V3{0.0, -0.9 * framed - 6.0, 1.0};
       break;
     case Camera::kFront:
-      eye = track.At(focus->s + 0.5 * framed + 14.0).At({0.0, 0.0, 2.2});
+      eye = track.At(focus.s + 0.5 * framed + 14.0).At({0.0, 0.0, 2.2});
       break;
     case Camera::kBird:
       eye = c + V3{-0.6 * framed, -0.7 * framed, 0.8 * framed};
       break;
     case Camera::kFollow:
-      eye = track.At(focus->s - 0.5 * framed - 16.0).At({0.0, 0.0, 4.5});
-      target = track.At(focus->s + 0.25 * framed).At({0.0, 0.0, 1.0});
+      eye = track.At(focus.s - 0.5 * framed - 16.0).At({0.0, 0.0, 4.5});
+      target = track.At(focus.s + 0.25 * framed).At({0.0, 0.0, 1.0});
       break;
     case Camera::kExplicit:
       eye = focus_track.At({o.eye[0], o.eye[1], o.eye[2]});
@@ -303,11 +320,11 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
         throw std::invalid_argument("snapshot: the eye and the target coincide");
       break;
   }
-  LookAt(eye, target, 35.0, static_cast<double>(o.width) / o.height);
-  // light from above, slightly from the viewer's left, fixed in the world
-  const GLfloat light[4] = {-0.3f, -0.5f, 1.0f, 0.0f};
-  glLightfv(GL_LIGHT0, GL_POSITION, light);
+  *eye_out = eye;
+  *target_out = target;
+}
 
+void DrawGround(const V3& c) {
   // the ground
   Colour(0.55, 0.60, 0.45);
   glBegin(GL_QUADS);
@@ -315,8 +332,10 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   for (const V3& p : {V3{-300, -300, -0.6}, V3{300, -300, -0.6}, V3{300, 300, -0.6}, V3{-300, 300, -0.6}})
     Vertex(c + p - V3{0, 0, c.z});
   glEnd();
-  // ballast bed and sleepers
-  const double s_from = car->s - 0.5 * length - 50.0, s_to = car->s + 0.5 * length + 50.0;
+}
+
+// ballast bed and sleepers over s_from .. s_to (m)
+void DrawTrackBed(const LocalTrack& track, double s_from, double s_to) {
   Colour(0.52, 0.49, 0.44);
   for (double s = s_from; s < s_to; s += 1.0) {
     const Frame a = track.At(s), b = track.At(s + 1.0);
@@ -330,7 +349,11 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   }
   Colour(0.66, 0.63, 0.58);
   for (double s = std::ceil(s_from / 0.6) * 0.6; s < s_to; s += 0.6) Box(track.At(s), {0, 0, -0.25}, {0.13, 1.3, 0.08});
-  // rails swept from the profile, displaced by their (exaggerated) irregularities
+}
+
+// rails swept from the profile, displaced by their (exaggerated) irregularities
+void DrawRails(const SnapshotScene& scene, const SnapshotOptions& o, const LocalTrack& track, double s_from,
+               double s_to) {
   Colour(0.58, 0.58, 0.62);
   for (int side = 0; side < 2; ++side) {
     const double mirror = side == 0 ? -1.0 : 1.0, y0 = (side == 0 ? 1.0 : -1.0) * 0.5 * scene.track.rail_distance;
@@ -354,7 +377,11 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
       glEnd();
     }
   }
-  // bodies
+}
+
+void DrawBodies(const SnapshotScene& scene, const LocalTrack& track, const Framing& f) {
+  const BodyState* car = f.car;
+  const double length = f.length;
   for (const BodyState& b : scene.bodies) {
     const Frame bf = BodyFrame(track.At(b.s), b);
     const bool sized = b.size[0] > 0 && b.size[1] > 0 && b.size[2] > 0;
@@ -381,7 +408,11 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
       Box(bf, {0, 0, 0}, sized ? half : V3{1.7, 1.1, 0.18});
     }
   }
-  // contact forces on the wheels: normal and creep, seen through everything
+}
+
+// contact forces on the wheels: normal and creep, seen through everything
+void DrawContactForces(const SnapshotScene& scene, const SnapshotOptions& o, const LocalTrack& track, const V3& eye,
+                       int aa) {
   if (o.force_scale > 0 && !scene.contacts.empty()) {
     glDisable(GL_LIGHTING);
     glDisable(GL_DEPTH_TEST);
@@ -397,8 +428,65 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
     }
     glLineWidth(1.0f);
   }
-  glFinish();
+}
 
+// the time and speed (or the scene's caption) in a band at the top
+void DrawOverlay(cairo_surface_t* surf, const SnapshotScene& scene, const SnapshotOptions& o) {
+  cairo_t* cr = cairo_create(surf);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, std::max(14.0, o.height / 36.0));
+  char text[256];
+  if (scene.caption.empty())
+    std::snprintf(text, sizeof text, "t = %.3f s    v = %.1f km/h", scene.time, 3.6 * scene.speed);
+  else std::snprintf(text, sizeof text, "%s", scene.caption.c_str());
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
+  cairo_rectangle(cr, 0, 0, o.width, o.height / 14.0);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+  cairo_move_to(cr, o.height / 40.0, o.height / 20.0);
+  cairo_show_text(cr, text);
+  cairo_destroy(cr);
+}
+
+// the PNG written beside and renamed into place
+void WritePng(cairo_surface_t* surf, const std::filesystem::path& png) {
+  const std::filesystem::path tmp = png.string() + ".part";
+  const cairo_status_t st = cairo_surface_write_to_png(surf, tmp.c_str());
+  cairo_surface_destroy(surf);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(png.string() + ": could not write the snapshot (" + cairo_status_to_string(st) + ")");
+  }
+  std::filesystem::rename(tmp, png);
+}
+
+}  // namespace
+
+void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions& o, const std::filesystem::path& png) {
+  if (o.width != impl_->width || o.height != impl_->height)
+    throw std::invalid_argument("snapshot: size differs from the renderer's");
+  if (scene.bodies.empty()) throw std::invalid_argument("snapshot: no bodies");
+  const int aa = impl_->antialias, W = o.width * aa, H = o.height * aa;
+  OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, W, H);
+  const Framing f = FrameScene(scene, o);
+  const LocalTrack track(scene.track, f.car->s, 0.5 * f.length + 60.0);
+  SetUpScene(W, H);
+  // camera about the focus body
+  const V3 c = BodyFrame(track.At(f.focus->s), *f.focus).o;
+  V3 eye, target;
+  PlaceCamera(o, track, *f.focus, f.framed, &eye, &target);
+  LookAt(eye, target, 35.0, static_cast<double>(o.width) / o.height);
+  // light from above, slightly from the viewer's left, fixed in the world
+  const GLfloat light[4] = {-0.3f, -0.5f, 1.0f, 0.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, light);
+  DrawGround(c);
+  const double s_from = f.car->s - 0.5 * f.length - 50.0, s_to = f.car->s + 0.5 * f.length + 50.0;
+  DrawTrackBed(track, s_from, s_to);
+  DrawRails(scene, o, track, s_from, s_to);
+  DrawBodies(scene, track, f);
+  DrawContactForces(scene, o, track, eye, aa);
+  glFinish();
   // to a Cairo surface (rows flipped, aa x aa samples averaged), the overlay, PNG
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
   unsigned char* dst = cairo_image_surface_get_data(surf);
@@ -419,31 +507,8 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
       d[3] = 255;
     }
   cairo_surface_mark_dirty(surf);
-  if (o.overlay) {
-    cairo_t* cr = cairo_create(surf);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-    cairo_set_font_size(cr, std::max(14.0, o.height / 36.0));
-    char text[256];
-    if (scene.caption.empty())
-      std::snprintf(text, sizeof text, "t = %.3f s    v = %.1f km/h", scene.time, 3.6 * scene.speed);
-    else std::snprintf(text, sizeof text, "%s", scene.caption.c_str());
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
-    cairo_rectangle(cr, 0, 0, o.width, o.height / 14.0);
-    cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
-    cairo_move_to(cr, o.height / 40.0, o.height / 20.0);
-    cairo_show_text(cr, text);
-    cairo_destroy(cr);
-  }
-  const std::filesystem::path tmp = png.string() + ".part";
-  const cairo_status_t st = cairo_surface_write_to_png(surf, tmp.c_str());
-  cairo_surface_destroy(surf);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(png.string() + ": could not write the snapshot (" + cairo_status_to_string(st) + ")");
-  }
-  std::filesystem::rename(tmp, png);
+  if (o.overlay) DrawOverlay(surf, scene, o);
+  WritePng(surf, png);
 }
 
 }  // namespace flange::renders
