@@ -29,11 +29,13 @@ void ReadContactSection(Table c, const ScenarioPaths& paths, Scenario* s) {
                           {"polach", CreepModel::kPolach},
                           {"mueller", CreepModel::kMueller},
                           {"minov", CreepModel::kMinov}});
-  k.mueller_exponent = c.Positive("mueller_m", k.mueller_exponent);
+  k.mueller_exponent = c.NumberIn("mueller_m", k.mueller_exponent, 0.1, 100.0);
   k.polach.spin = c.Bool("polach_spin", k.polach.spin);
-  k.shear_yield = c.Positive("shear_yield", k.shear_yield);
-  k.polach.k_a = c.Positive("polach_ka", k.polach.k_a);
-  k.polach.k_s = c.Positive("polach_ks", k.polach.k_s);
+  k.shear_yield = c.NumberIn("shear_yield", k.shear_yield, kMinShearYield, kMaxShearYield);
+  // Polach's reduction factors of the Kalker coefficient: at most 1 in his
+  // papers; up to 10 allowed for studies
+  k.polach.k_a = c.NumberIn("polach_ka", k.polach.k_a, 1e-3, 10.0);
+  k.polach.k_s = c.NumberIn("polach_ks", k.polach.k_s, 1e-3, 10.0);
   FrictionLaw& f = k.friction;
   const std::string preset = c.String("friction_preset", "");
   if (!preset.empty()) {

@@ -109,6 +109,8 @@ void ReadCoupler(Table c, const ScenarioPaths& paths, Scenario* s) {
   const auto point = c.Triple("point");
   if (!point) c.Fail("", "coupler.point must be [x, y, z] (m, vehicle frame)");
   in.point = Eigen::Vector3d((*point)[0], (*point)[1], (*point)[2]);
+  if (!(in.point.cwiseAbs().maxCoeff() <= kMaxPoint))
+    c.Fail("point", "coupler.point must lie within " + FormatNumber(kMaxPoint) + " m of the vehicle's origin");
   const char* keys[3] = {"fx", "fy", "fz"};
   for (std::size_t k = 0; k < 3; ++k) {
     const std::filesystem::path fp = paths.Input(c, keys[k]);
@@ -116,6 +118,9 @@ void ReadCoupler(Table c, const ScenarioPaths& paths, Scenario* s) {
     const std::vector<std::vector<double>> cols = ReadColumnFile(fp, 2, 1);
     in.history[k] = {cols[0], cols[1]};
   }
+  for (const CouplerInput& other : s->couplers)
+    if (other.name == in.name)
+      c.Fail("name", "two couplers named '" + in.name + "' (each names its series in the results)");
   c.Done();
   s->couplers.push_back(in);
 }
@@ -165,6 +170,13 @@ void ReadRun(Table r, const ScenarioPaths& paths, Scenario* s) {
   if (r.Has("speed") && r.Has("speed_kmh")) r.Fail("speed_kmh", "give run.speed or run.speed_kmh, not both");
   s->speed = r.Has("speed_kmh") ? r.NumberIn("speed_kmh", 0.0, 0.0, kMaxSpeed * 3.6) / 3.6
                                 : r.NumberIn("speed", s->speed, 0.0, kMaxSpeed);
+  // a speed of 1e-300 m/s is no study: it makes the distance run vanish
+  // and quantities per metre (specific wear) infinite
+  if (s->speed > 0.0 && s->speed < kMinSpeed) {
+    const char* key = r.Has("speed_kmh") ? "speed_kmh" : "speed";
+    r.Fail(key, "run." + std::string(key) + " must be 0 (at rest) or at least " +
+                    (r.Has("speed_kmh") ? FormatNumber(kMinSpeed * 3.6) + " km/h" : FormatNumber(kMinSpeed) + " m/s"));
+  }
   // above 100 m/s (360 km/h, beyond any service speed) a speed in m/s is
   // most likely one meant in km/h
   if (r.Has("speed") && s->speed > kLikelyKmhSpeed) {

@@ -5,6 +5,7 @@
 
 #include "flange/formats/column_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/text_fields.h"
 
 namespace flange::runtime {
 
@@ -26,6 +27,10 @@ RailFriction FrictionOfTrack(const TrackFileData& t) {
   return f;
 }
 
+namespace {
+constexpr double kMaxFriction = 2.0;  // the scenario's contact.friction range, far above any wheel on rail
+}  // namespace
+
 RailFriction ReadRailFrictionFile(const std::filesystem::path& file, RailFriction::Axis axis) {
   const std::vector<std::vector<double>> c = ReadColumnFile(file, 5);
   RailFriction f;
@@ -36,9 +41,10 @@ RailFriction ReadRailFrictionFile(const std::filesystem::path& file, RailFrictio
     out[k]->y = c[k + 1];
     out[k]->hold = true;
     for (std::size_t i = 0; i < c[0].size(); ++i)
-      if (!(c[k + 1][i] >= 0.0))
+      if (!(c[k + 1][i] >= 0.0 && c[k + 1][i] <= kMaxFriction))
         throw InputError(file.string(), "row " + std::to_string(i + 1),
-                         "friction coefficients must be >= 0, got " + std::to_string(c[k + 1][i]));
+                         "friction coefficients must be in [0, " + FormatNumber(kMaxFriction) + "], got " +
+                             FormatNumber(c[k + 1][i]));
   }
   return f;
 }

@@ -49,7 +49,7 @@ class Reader {
       b.ixx = in.x();
       b.iyy = in.y();
       b.izz = in.z();
-      b.position = c.Vector(t, "position", where, true);
+      b.position = c.Point(t, "position", where, true);
       b.wheelset = t.Bool("wheelset", false);
       b.size = c.Vector(t, "size", where, false);
       // independently rotating wheels, or a torsionally flexible axle
@@ -80,7 +80,7 @@ class Reader {
     for (Table& t : sections) {
       LinearElement e;
       const std::string where = Connect(t, e, "element");
-      e.point = c.Vector(t, "point", where, true);
+      e.point = c.Point(t, "point", where, true);
       e.stiffness = c.Vector(t, "stiffness", where, false);
       e.damping = c.Vector(t, "damping", where, false);
       e.rotational = c.Vector(t, "rotational", where, false);
@@ -129,13 +129,21 @@ class Reader {
     for (Table& t : sections) {
       BumpStop s;
       const std::string where = Connect(t, s, "bump stop");
-      s.point = c.Vector(t, "point", where, true);
+      s.point = c.Point(t, "point", where, true);
       s.axis = c.Axis(t);
       s.clearance = c.Required(t, "clearance", where);
       s.displacement = c.List(t, "displacement", where);
       s.force = c.List(t, "force", where);
       if (s.displacement.size() != s.force.size() || s.displacement.empty())
         t.Fail("force", where + ": displacement and force need the same number of values");
+      if (!(s.clearance >= 0.0)) t.Fail("clearance", where + ".clearance must be >= 0 (m)");
+      for (std::size_t k = 0; k < s.displacement.size(); ++k) {
+        if (!(k == 0 ? s.displacement[0] >= s.clearance : s.displacement[k] > s.displacement[k - 1]))
+          t.Fail("displacement",
+                 where + ".displacement must increase from the clearance (" + FormatNumber(s.clearance) + " m) on");
+        if (!(s.force[k] >= (k == 0 ? 0.0 : s.force[k - 1])))
+          t.Fail("force", where + ".force must be >= 0 and not decrease along the displacements");
+      }
       t.Done();
       m.stops.push_back(s);
     }
@@ -145,12 +153,18 @@ class Reader {
     for (Table& t : sections) {
       BipolarElement e;
       const std::string where = Connect(t, e, "bipolar");
-      e.point_a = c.Vector(t, "point_a", where, true);
-      e.point_b = c.Vector(t, "point_b", where, true);
+      e.point_a = c.Point(t, "point_a", where, true);
+      e.point_b = c.Point(t, "point_b", where, true);
       e.force_of_extension = CurveOf(t, "stiffness", "extension", "extension_force", where);
       e.force_of_rate = CurveOf(t, "damping", "rate", "rate_force", where);
       e.preload = c.Optional(t, "preload", where, 0.0);
       e.series_stiffness = c.Optional(t, "series_stiffness", where, 0.0);
+      // a spring or damper that pushes along its motion feeds energy in
+      if (t.Has("stiffness") && !(e.force_of_extension.y.back() >= 0.0))
+        t.Fail("stiffness", where + ".stiffness must be >= 0 (N/m)");
+      if (t.Has("damping") && !(e.force_of_rate.y.back() >= 0.0))
+        t.Fail("damping", where + ".damping must be >= 0 (N s/m)");
+      if (!(e.series_stiffness >= 0.0)) t.Fail("series_stiffness", where + ".series_stiffness must be >= 0 (N/m)");
       t.Done();
       m.bipolars.push_back(e);
     }
@@ -160,7 +174,7 @@ class Reader {
     for (Table& t : sections) {
       FrictionElement f;
       const std::string where = Connect(t, f, "friction");
-      f.point = c.Vector(t, "point", where, true);
+      f.point = c.Point(t, "point", where, true);
       f.axis = c.Axis(t);
       if (t.Has("second_axis")) {
         f.axis2 = c.Axis(t, "second_axis");
@@ -210,7 +224,7 @@ class Reader {
       l.name = t.String("name", "load");
       const std::string where = "load '" + l.name + "'";
       l.body = BodyOf(t, "body", where, false);
-      l.point = c.Vector(t, "point", where, true);
+      l.point = c.Point(t, "point", where, true);
       l.force = c.Vector(t, "force", where, true);
       t.Done();
       m.loads.push_back(l);
@@ -224,7 +238,7 @@ class Reader {
       const std::string where = "sensor '" + d.name + "'";
       if (d.name.empty()) t.Fail("name", "a sensor needs a name");
       d.body = BodyOf(t, "body", where, false);
-      d.point = c.Vector(t, "point", where, true);
+      d.point = c.Point(t, "point", where, true);
       for (const SensorDef& other : m.sensors)
         if (other.name == d.name) t.Fail("name", "two sensors named '" + d.name + "'");
       t.Done();

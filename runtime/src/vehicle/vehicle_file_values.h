@@ -20,6 +20,11 @@ namespace flange::runtime::vehicle_file {
 
 using toml_input::Table;
 
+// m: the farthest a point of a vehicle may lie from its origin (a train of
+// 400 cars); a point beyond is a typing error (1e300 made the sensors' series
+// non-finite)
+inline constexpr double kMaxPoint = 1e4;
+
 struct Values {
   std::string file;
   std::map<std::string, std::string> raw;  // parameter expressions
@@ -81,6 +86,13 @@ struct Values {
       throw InputError(file, AtLine(n->source().begin.line), where + "." + key + " must be an array of 3 values");
     return Eigen::Vector3d(Number((*a)[0], where + "." + key), Number((*a)[1], where + "." + key),
                            Number((*a)[2], where + "." + key));
+  }
+  // a point of the vehicle (m, vehicle frame): within kMaxPoint of its origin
+  Eigen::Vector3d Point(Table& t, const char* key, const std::string& where, bool required) {
+    const Eigen::Vector3d p = Vector(t, key, where, required);
+    if (!(p.cwiseAbs().maxCoeff() <= kMaxPoint))
+      t.Fail(key, where + "." + key + " must lie within " + FormatNumber(kMaxPoint) + " m of the vehicle's origin");
+    return p;
   }
   std::vector<double> List(Table& t, const char* key, const std::string& where) {
     std::vector<double> out;

@@ -12,6 +12,7 @@
 #include "flange/formats/error.h"
 #include "flange/runtime/run/run_setup.h"
 #include "flange/runtime/run/scenario_file.h"
+#include "flange/runtime/track/rail_friction.h"
 #include "flange/runtime/vehicle/vehicle_file.h"
 #include "input_outcomes.h"
 #include "runtime/run_inputs.h"
@@ -114,6 +115,84 @@ TEST(InputFuzz, FoundCasesAreRefused) {
       std::string::npos);
   EXPECT_NE(scenario_error("[vehicle]\ntype = \"file\"\nfile = \"none.toml\"\n").find("vehicle.file: no such file"),
             std::string::npos);
+}
+
+// Issue "the last crashes and hangs": numbers each reader took although they
+// made the results non-finite (1e300, 1e-300) or the model absurd (negative
+// stiffness or clearance, a characteristic that turns back, two couplers of
+// one name). Each is refused in one line naming its key and range.
+TEST(InputFuzz, AbsurdNumbersAreRefused) {
+  const fs::path v = Dir() / "absurd.toml";
+  auto vehicle_error = [&](const std::string& text) {
+    std::ofstream(v, std::ios::trunc) << text;
+    try {
+      ReadVehicleFile(v);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string vehicle =
+      "[[body]]\nname = \"ws\"\nmass = 1813\ninertia = [1120, 112, 1120]\nposition = [0, 0, 0.46]\n"
+      "wheelset = true\n[[body]]\nname = \"block\"\nmass = 1000\ninertia = [100, 100, 100]\n"
+      "position = [5, 0, 1]\n";
+  EXPECT_EQ(vehicle_error(vehicle), "");
+  EXPECT_NE(vehicle_error(vehicle + "[[sensor]]\nname = \"s\"\nbody = \"block\"\npoint = [1e300, 0, 1]\n")
+                .find("sensor 's'.point must lie within 10000 m of the vehicle's origin"),
+            std::string::npos);
+  const std::string bipolar =
+      "[[bipolar]]\nname = \"b\"\na = \"track\"\nb = \"block\"\npoint_a = [5, 0, 0]\npoint_b = [5, 0, 1]\n";
+  EXPECT_NE(vehicle_error(vehicle + bipolar + "stiffness = -1e6\n").find("bipolar 'b'.stiffness must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error(vehicle + bipolar + "damping = -10\n").find("bipolar 'b'.damping must be >= 0"),
+            std::string::npos);
+  const std::string stop = "[[bump_stop]]\nname = \"s\"\na = \"track\"\nb = \"block\"\npoint = [5, 0, 1]\n";
+  EXPECT_NE(vehicle_error(vehicle + stop + "clearance = -0.01\ndisplacement = [0.01]\nforce = [1]\n")
+                .find("bump stop 's'.clearance must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error(vehicle + stop + "clearance = 0.01\ndisplacement = [0.03, 0.02]\nforce = [1, 2]\n")
+                .find("bump stop 's'.displacement must increase from the clearance (0.01 m) on"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error(vehicle + stop + "clearance = 0.01\ndisplacement = [0.02, 0.03]\nforce = [5, 1]\n")
+                .find("bump stop 's'.force must be >= 0 and not decrease"),
+            std::string::npos);
+  // the scenario's
+  const fs::path s = Dir() / "absurd_scenario.toml";
+  auto scenario_error = [&](const std::string& text) {
+    std::ofstream(s, std::ios::trunc) << "[contact]\ntable = \"" << (Dir() / "s1002_60e1.h5").string() << "\"\n"
+                                      << text;
+    try {
+      ReadScenario(s);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(scenario_error("shear_yield = 1e300\n").find("contact.shear_yield must be in [1e+07, 1e+10]"),
+            std::string::npos);
+  EXPECT_NE(scenario_error("polach_ka = 1e300\n").find("contact.polach_ka must be in [0.001, 10]"), std::string::npos);
+  EXPECT_NE(scenario_error("[run]\nspeed = 1e-300\n").find("run.speed must be 0 (at rest) or at least 0.001 m/s"),
+            std::string::npos);
+  EXPECT_NE(
+      scenario_error("[run]\nspeed_kmh = 1e-300\n").find("run.speed_kmh must be 0 (at rest) or at least 0.0036 km/h"),
+      std::string::npos);
+  EXPECT_EQ(scenario_error("[run]\nspeed = 0\n"), "");  // at rest
+  const std::string coupler = "[[coupler]]\nname = \"front\"\npoint = [12, 0, 1]\n";
+  EXPECT_NE(scenario_error(coupler + coupler).find("two couplers named 'front'"), std::string::npos);
+  EXPECT_NE(scenario_error("[[coupler]]\nname = \"far\"\npoint = [1e300, 0, 1]\n")
+                .find("coupler.point must lie within 10000 m"),
+            std::string::npos);
+  // a friction file's coefficients
+  const fs::path friction = Dir() / "absurd_friction.txt";
+  std::ofstream(friction, std::ios::trunc) << "0 0.3 0.3 0.3 0.3\n100 0.3 1e300 0.3 0.3\n";
+  try {
+    ReadRailFrictionFile(friction, RailFriction::kDistance);
+    FAIL() << "a friction coefficient of 1e300 was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("friction coefficients must be in [0, 2], got 1e+300"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
