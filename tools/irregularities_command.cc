@@ -271,9 +271,13 @@ int IrregularitiesCommand::Import() {
   std::vector<std::vector<double>> ch(4);
   if (!way_.empty()) {
     for (int k = 0; k < 4; ++k) ch[static_cast<std::size_t>(k)] = ReadWayFile(way_[static_cast<std::size_t>(k)]);
-    std::size_t n = ch[0].size();
-    for (const auto& c : ch) n = std::min(n, c.size());
-    for (auto& c : ch) c.resize(n);
+    // the four channels of one track, sample by sample: the same length
+    const std::size_t n = ch[0].size();
+    for (std::size_t k = 1; k < 4; ++k)
+      if (ch[k].size() != n)
+        throw InputError(way_[k], "",
+                         std::to_string(ch[k].size()) + " values, but " + way_[0] + " holds " + std::to_string(n) +
+                             " (the four .way files of a track are sampled alike, every " + Fmt(kWayStep, 1) + " m)");
     for (std::size_t i = 0; i < n; ++i) f.s.push_back(static_cast<double>(i) * kWayStep);
     f.numbers["step_m"] = kWayStep;
     f.text["source"] = ".way: " + way_[0] + ", " + way_[1] + ", " + way_[2] + ", " + way_[3];

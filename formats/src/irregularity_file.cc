@@ -59,6 +59,14 @@ IrregularityFileData ReadIrregularityFile(const std::filesystem::path& path) {
     d.*c.member = r.ReadVector(c.path, 0, c.member == &IrregularityFileData::s ? h5::Reader::kAnySize : d.s.size());
   }
   if (d.s.size() < 2) throw InputError(file, "dataset /s", "expected at least 2 samples");
+  for (const Channel& c : kChannels) {
+    if (c.member == &IrregularityFileData::s) continue;
+    for (std::size_t i = 0; i < d.s.size(); ++i)
+      if (!(std::abs((d.*c.member)[i]) <= kMaxIrregularity))
+        throw InputError(file, "dataset " + std::string(c.path),
+                         "entry " + std::to_string(i + 1) + ": " + FormatNumber((d.*c.member)[i]) +
+                             " m is beyond the largest irregularity, " + FormatNumber(kMaxIrregularity) + " m");
+  }
   const double step = d.s[1] - d.s[0];
   for (std::size_t i = 1; i < d.s.size(); ++i)
     if (!(std::abs(d.s[i] - d.s[i - 1] - step) <= 1e-6 * std::max(1.0, step) && step > 0.0))
@@ -93,6 +101,10 @@ std::vector<double> ReadWayFile(const std::filesystem::path& path) {
     float f;
     std::memcpy(&f, &u, 4);
     if (!std::isfinite(f)) throw InputError(file, "value " + std::to_string(i + 1), "non-finite value");
+    if (!(std::abs(f) <= kMaxIrregularity))
+      throw InputError(
+          file, "value " + std::to_string(i + 1),
+          FormatNumber(f) + " m is beyond the largest irregularity, " + FormatNumber(kMaxIrregularity) + " m");
     v[i] = f;
   }
   return v;
@@ -124,6 +136,12 @@ void ReadTwoColumnText(const std::filesystem::path& path, std::vector<double>* s
     if (f.size() != 2) throw InputError(file, AtLine(line_no), "expected 2 columns (distance m, irregularity mm)");
     const auto a = ParseNumber(f[0]), b = ParseNumber(f[1]);
     if (!a || !b) throw InputError(file, AtLine(line_no), "expected two numbers");
+    if (!std::isfinite(*a) || !std::isfinite(*b))
+      throw InputError(file, AtLine(line_no), "expected finite numbers (distance m, irregularity mm)");
+    if (!(std::abs(*b) * 1e-3 <= kMaxIrregularity))
+      throw InputError(
+          file, AtLine(line_no),
+          FormatNumber(*b) + " mm is beyond the largest irregularity, " + FormatNumber(kMaxIrregularity * 1e3) + " mm");
     if (!s->empty() && !(*a > s->back())) throw InputError(file, AtLine(line_no), "distances must increase");
     s->push_back(*a);
     v->push_back(*b * 1e-3);

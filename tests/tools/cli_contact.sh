@@ -77,6 +77,10 @@ check irr-import-text 0 "$FLANGE" irregularities import --text "$tmp"/irrtxt_Z_L
 printf '12345' >"$tmp/bad.way"
 check irr-bad-way 2 "$FLANGE" irregularities import --way "$tmp/bad.way" "$tmp/bad.way" "$tmp/bad.way" "$tmp/bad.way" -o "$tmp/bad.h5"
 one_line_error "bad.way: size 5 bytes is not a multiple of 4" irr-bad-way
+# the four channels of a track, sampled alike: .way files of different lengths are refused
+head -c 400 "$tmp/irrway_Y_Right.way" >"$tmp/short.way"
+check irr-way-lengths 2 "$FLANGE" irregularities import --way "$tmp"/irrway_Z_Left.way "$tmp"/irrway_Z_Right.way "$tmp"/irrway_Y_Left.way "$tmp/short.way" -o "$tmp/bad.h5"
+one_line_error "short.way: 100 values, but" irr-way-lengths
 check irr-spectrum 2 "$FLANGE" irregularities --spectrum fra-9 -o "$tmp/x.h5"
 one_line_error "unknown spectrum 'fra-9'" irr-spectrum
 check irr-band 2 "$FLANGE" irregularities --spectrum erri-low --lmin 50 --lmax 20 -o "$tmp/x.h5"

@@ -221,6 +221,39 @@ TEST(IrregularityFiles, WayAndTextRoundTrips) {
   EXPECT_NEAR(v[1], 0.011, 1e-9);
   std::ofstream(t) << "0 0\n0.05 11\n0.05 21\n";
   EXPECT_THROW(ReadTwoColumnText(t, &s, &v), InputError);
+  // non-finite and absurd values (found by the fuzzing: they went into the
+  // file): refused on their line, with the largest irregularity named
+  for (const char* bad : {"nan", "inf", "-inf", "1e300"}) {
+    std::ofstream(t) << "0 0\n0.05 " << bad << "\n0.1 0\n";
+    try {
+      ReadTwoColumnText(t, &s, &v);
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+    }
+  }
+  std::ofstream(t) << "0 0\n0.05 150\n0.1 0\n";  // 150 mm
+  try {
+    ReadTwoColumnText(t, &s, &v);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("150 mm is beyond the largest irregularity, 100 mm"), std::string::npos)
+        << e.what();
+  }
+  WriteWayFile(w, {0.001, 0.5});
+  EXPECT_THROW(ReadWayFile(w), InputError);
+  IrregularityFileData d;
+  d.s = {0.0, 0.1};
+  d.vertical_left = d.vertical_right = d.lateral_right = {0.0, 0.0};
+  d.lateral_left = {0.0, 2.0};
+  const auto h = Temp("absurd.h5");
+  WriteIrregularityFile(h, d);
+  try {
+    ReadIrregularityFile(h);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dataset /lateral_left"), std::string::npos) << e.what();
+  }
 }
 
 TEST(IrregularityFiles, Hdf5RoundTripKeepsHowItWasMade) {

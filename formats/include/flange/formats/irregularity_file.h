@@ -22,6 +22,10 @@ namespace flange {
 inline constexpr const char* kIrregularityKind = "irregularities";
 inline constexpr int kIrregularityVersion = 1;
 inline constexpr double kWayStep = 0.1;  // m
+// The largest irregularity a file may hold (m): ten times the worst of a
+// track due for closure; beyond it a value is a typing or unit error
+// (1e300, metres written as millimetres)
+inline constexpr double kMaxIrregularity = 0.1;
 
 struct IrregularityFileData {
   std::vector<double> s, vertical_left, vertical_right, lateral_left, lateral_right;  // m
@@ -41,7 +45,7 @@ void WriteIrregularityFile(const std::filesystem::path& path, const Irregularity
 IrregularityFileData ReadIrregularityFile(const std::filesystem::path& path);
 
 // .way: values in m at 0.1 m. Throws InputError unless the size is a
-// multiple of 4 and every value is finite.
+// multiple of 4 and every value is finite and within kMaxIrregularity.
 std::vector<double> ReadWayFile(const std::filesystem::path& path);
 void WriteWayFile(const std::filesystem::path& path, const std::vector<double>& values_m);
 
