@@ -131,6 +131,55 @@ TEST(MeasuredTrack, NonMonotonicPointsAreRejected) {
   }
 }
 
+// Values the fuzzing found going into the track file: each refused on its
+// line with the field and the range named
+TEST(MeasuredTrack, AbsurdFieldsAreRefusedOnTheirLine) {
+  const auto p = Temp("absurd.txt");
+  auto error = [&](const std::string& z, const std::string& tw, const std::string& dz) {
+    std::ofstream f(p);
+    f << "N0\tX\tY\tZ\tMark\tTW\tDZ\tSide\n";
+    for (int i = 0; i < 4; ++i)
+      f << i << "\t" << 5.0 * i << "\t0\t" << (i == 2 ? z : "0") << "\tm\t" << (i == 2 ? tw : "1435") << "\t"
+        << (i == 2 ? dz : "0") << "\tLeft\n";
+    f.close();
+    try {
+      ReadMeasuredTrack(p, 1.435);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("0", "1435", "0"), "");
+  for (const char* bad : {"nan", "inf"})
+    EXPECT_NE(error(bad, "1435", "0").find("line 4: field 4 is not finite"), std::string::npos) << bad;
+  EXPECT_NE(error("1e300", "1435", "0").find("line 4: Z = 1e+300 m is beyond 1e+07 m"), std::string::npos);
+  EXPECT_NE(error("0", "-1435", "0").find("line 4: TW (track width) = -1435 mm is not within -20 .. +50 mm"),
+            std::string::npos);
+  EXPECT_NE(error("0", "1435", "5000").find("line 4: DZ (cant) = 5000 mm is beyond 300 mm"), std::string::npos);
+}
+
+TEST(LayoutFile, PointsBeyondAnyTrackAreRefused) {
+  TrackLayout l;
+  PointSection far;
+  far.x = {0.0, 1e300};
+  far.y = {0.0, 1e300};
+  l.horizontal = {far};
+  EXPECT_THROW(BuildTrack(l), std::invalid_argument);
+  TangentSection tangent;
+  tangent.length = 100.0;
+  l.horizontal = {tangent};
+  VerticalPointSection v;
+  v.s = {0.0, 1e300};
+  v.z = {0.0, 1e300};
+  l.vertical = {v};
+  try {
+    BuildTrack(l);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vertical section 1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(QuickForms, CurveSCurveAndSwitch) {
   const auto c = ParseQuickCurve("r=600,h=0.1,p1=80,s=200,side=left,dy=0.005");
   ASSERT_EQ(c.size(), 3u);

@@ -14,6 +14,9 @@ namespace flange::tracks {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// the extent of a layout's point sections: plan coordinates and distances
+// (m) and heights (m, beyond any mountain railway's rise)
+constexpr double kMaxPlan = 1e6, kMaxHeight = 1e4;
 
 // 8-point Gauss-Legendre nodes and weights on [-1, 1]
 constexpr double kGlX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
@@ -413,6 +416,9 @@ struct Horizontal {
   }
   void Section(const PointSection& sec, std::size_t i, double start, SectionFunctions& f) {
     Require(sec.x.size() == sec.y.size() && sec.x.size() >= 2, i, "a point curve needs >= 2 (x, y) points");
+    for (std::size_t k = 0; k < sec.x.size(); ++k)
+      Require(std::abs(sec.x[k]) <= kMaxPlan && std::abs(sec.y[k]) <= kMaxPlan, i,
+              "point " + std::to_string(k + 1) + " lies beyond " + FormatNumber(kMaxPlan) + " m");
     Piece p;
     p.kind = Piece::kParametric;
     try {
@@ -473,6 +479,11 @@ class Vertical {
               if (sec.s.size() < 2 || sec.s.size() != sec.z.size())
                 throw std::invalid_argument(name + ": a point section needs >= 2 (s, z) points");
               if (sec.s.front() != 0.0) throw std::invalid_argument(name + ": the first distance must be 0");
+              for (std::size_t k = 0; k < sec.s.size(); ++k)
+                if (!(std::abs(sec.s[k]) <= kMaxPlan && std::abs(sec.z[k]) <= kMaxHeight))
+                  throw std::invalid_argument(name + ": point " + std::to_string(k + 1) + " lies beyond " +
+                                              FormatNumber(kMaxPlan) + " m along or " + FormatNumber(kMaxHeight) +
+                                              " m in height");
               try {
                 p.spline = std::make_shared<CubicSpline>(sec.s, sec.z);
               } catch (const std::invalid_argument& e) {

@@ -19,6 +19,10 @@ using toml_input::Table;
 // Bounds that keep a layout finite: beyond them a value is a typing error.
 constexpr double kMaxLength = 1e6;  // m, any section or total
 constexpr double kMaxRadius = 1e7;  // m
+// a measured track's physical ranges: coordinates (m), cant (mm, a fifth of
+// the rail distance, beyond any track's 180 mm) and gauge against the
+// nominal (mm: narrowed by up to 20, widened by up to 50, BuildTrack's limit)
+constexpr double kMaxCoordinate = 1e7, kMaxCantMm = 300.0, kMinGaugeMm = -20.0, kMaxGaugeMm = 50.0;
 
 double Length(Table& t, const char* key, double fallback, bool required = false) {
   if (required && !t.Has(key)) t.Fail("", "missing '" + std::string(key) + "' in " + t.name());
@@ -212,8 +216,23 @@ MeasuredTrack ReadMeasuredTrack(const std::filesystem::path& path, double gauge_
         throw InputError(file, AtLine(line_no),
                          "field " + std::to_string(cols[k] + 1) + " ('" +
                              std::string(f[static_cast<std::size_t>(cols[k])]) + "') is not a number");
+      if (!std::isfinite(*x))
+        throw InputError(file, AtLine(line_no), "field " + std::to_string(cols[k] + 1) + " is not finite");
       v[k] = *x;
     }
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(v[k]) <= kMaxCoordinate))
+        throw InputError(file, AtLine(line_no),
+                         std::string("XYZ").substr(static_cast<std::size_t>(k), 1) + " = " + FormatNumber(v[k]) +
+                             " m is beyond " + FormatNumber(kMaxCoordinate) + " m");
+    if (!(std::abs(v[4]) <= kMaxCantMm))
+      throw InputError(file, AtLine(line_no),
+                       "DZ (cant) = " + FormatNumber(v[4]) + " mm is beyond " + FormatNumber(kMaxCantMm) + " mm");
+    if (!(v[3] - gauge_m * 1e3 >= kMinGaugeMm && v[3] - gauge_m * 1e3 <= kMaxGaugeMm))
+      throw InputError(file, AtLine(line_no),
+                       "TW (track width) = " + FormatNumber(v[3]) + " mm is not within " + FormatNumber(kMinGaugeMm) +
+                           " .. +" + FormatNumber(kMaxGaugeMm) + " mm of the gauge " + FormatNumber(gauge_m * 1e3) +
+                           " mm (--gauge)");
     const std::string s = ToLower(f[7]);
     if (s != "left" && s != "right")
       throw InputError(file, AtLine(line_no), "Side must be Left or Right, got '" + std::string(f[7]) + "'");
