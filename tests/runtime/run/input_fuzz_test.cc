@@ -32,6 +32,29 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
+// the InputError a vehicle file of `text` gives (written to `file`), or ""
+std::string VehicleError(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::trunc) << text;
+  try {
+    ReadVehicleFile(file);
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+
+// the same for a scenario of `text` after a [contact] section naming the table
+std::string ScenarioError(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::trunc) << "[contact]\ntable = \"" << (Dir() / "s1002_60e1.h5").string() << "\"\n"
+                                       << text;
+  try {
+    ReadScenario(file);
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+
 TEST(InputFuzz, EveryShippedScenarioMalformed) {
   testing::InputOutcomes o;
   for (const auto& entry : fs::directory_iterator(kSource / "runtime" / "scenarios")) {
@@ -72,16 +95,7 @@ TEST(InputFuzz, EveryShippedVehicleFileMalformed) {
 
 // The cases a hostile user found: each one line, exit code 2 in the CLI.
 TEST(InputFuzz, FoundCasesAreRefused) {
-  const fs::path v = Dir() / "found.toml";
-  auto vehicle_error = [&](const std::string& text) {
-    std::ofstream(v, std::ios::trunc) << text;
-    try {
-      ReadVehicleFile(v);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto vehicle_error = [](const std::string& text) { return VehicleError(Dir() / "found.toml", text); };
   const std::string body = "[[body]]\nname = \"ws\"\nmass = 1\ninertia = [1, 1, 1]\nposition = [0, 0, 0.46]\n";
   EXPECT_NE(vehicle_error("body = [1, 2]\n").find("body must be a list of tables [[body]], but holds an integer"),
             std::string::npos);
@@ -91,17 +105,7 @@ TEST(InputFuzz, FoundCasesAreRefused) {
             std::string::npos);
   EXPECT_NE(vehicle_error("friction = [[1]]\n" + body + "wheelset = true\n").find("friction must be a list of tables"),
             std::string::npos);
-  const fs::path s = Dir() / "found_scenario.toml";
-  auto scenario_error = [&](const std::string& text) {
-    std::ofstream(s, std::ios::trunc) << "[contact]\ntable = \"" << (Dir() / "s1002_60e1.h5").string() << "\"\n"
-                                      << text;
-    try {
-      ReadScenario(s);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto scenario_error = [](const std::string& text) { return ScenarioError(Dir() / "found_scenario.toml", text); };
   EXPECT_NE(scenario_error("[[vehicle]]\ntype = \"manchester-vehicle1\"\n").find("vehicle must be a table [vehicle]"),
             std::string::npos);
   EXPECT_NE(scenario_error("[[run]]\nspeed = 3\n").find("run must be a table [run]"), std::string::npos);
@@ -122,16 +126,7 @@ TEST(InputFuzz, FoundCasesAreRefused) {
 // stiffness or clearance, a characteristic that turns back, two couplers of
 // one name). Each is refused in one line naming its key and range.
 TEST(InputFuzz, AbsurdNumbersAreRefused) {
-  const fs::path v = Dir() / "absurd.toml";
-  auto vehicle_error = [&](const std::string& text) {
-    std::ofstream(v, std::ios::trunc) << text;
-    try {
-      ReadVehicleFile(v);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto vehicle_error = [](const std::string& text) { return VehicleError(Dir() / "absurd.toml", text); };
   const std::string vehicle =
       "[[body]]\nname = \"ws\"\nmass = 1813\ninertia = [1120, 112, 1120]\nposition = [0, 0, 0.46]\n"
       "wheelset = true\n[[body]]\nname = \"block\"\nmass = 1000\ninertia = [100, 100, 100]\n"
@@ -157,17 +152,7 @@ TEST(InputFuzz, AbsurdNumbersAreRefused) {
                 .find("bump stop 's'.force must be >= 0 and not decrease"),
             std::string::npos);
   // the scenario's
-  const fs::path s = Dir() / "absurd_scenario.toml";
-  auto scenario_error = [&](const std::string& text) {
-    std::ofstream(s, std::ios::trunc) << "[contact]\ntable = \"" << (Dir() / "s1002_60e1.h5").string() << "\"\n"
-                                      << text;
-    try {
-      ReadScenario(s);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto scenario_error = [](const std::string& text) { return ScenarioError(Dir() / "absurd_scenario.toml", text); };
   EXPECT_NE(scenario_error("shear_yield = 1e300\n").find("contact.shear_yield must be in [1e+07, 1e+10]"),
             std::string::npos);
   EXPECT_NE(scenario_error("polach_ka = 1e300\n").find("contact.polach_ka must be in [0.001, 10]"), std::string::npos);
