@@ -35,9 +35,19 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
   const std::vector<int> ws = v.model().Wheelsets();
   double calm_since = -1.0;  // start of the current stretch below settle_energy
   auto check = [&](double t) -> Stop {
-    for (std::size_t k = 0; k < ws.size(); ++k)
-      if (BeyondTable(v.contact(k).table(), rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1)))
-        return {"stopped at t = " + FormatNumber(t) + " s: lateral shift beyond the contact table (derailment)", false};
+    for (std::size_t k = 0; k < ws.size(); ++k) {
+      const TableExitAt e = ExitOf(v.contact(k).table(), rec.OffsetOnRail(k, 0), rec.OffsetOnRail(k, 1));
+      if (e.exit == TableExit::kInside) continue;
+      const std::string stopped = "stopped at t = " + FormatNumber(t) + " s: lateral shift beyond the contact table ";
+      if (e.exit == TableExit::kFlangeSide) return {stopped + "(derailment)", false};
+      // the other wheel in flange contact, this one past the table's field
+      // side: the table is too narrow for the track, nothing has climbed
+      return {stopped + "(not a derailment: wheelset " + std::to_string(k + 1) + "'s " +
+                  (e.side == 0 ? "left" : "right") + " wheel at dy = " + FormatNumber(e.table_dy * 1e3, 3) +
+                  " mm, past the table's " + FormatNumber(e.reach * 1e3, 3) +
+                  " mm; a table with a wider --dy-min/--dy-max reaches it)",
+              false};
+    }
     if (s.settle_energy <= 0.0) return {};
     if (v.KineticEnergy(x.data()) >= s.settle_energy) {
       calm_since = -1.0;

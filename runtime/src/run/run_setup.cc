@@ -1,11 +1,13 @@
 #include "flange/runtime/run/run_setup.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "flange/formats/error.h"
 #include "flange/formats/irregularity_file.h"
 #include "flange/formats/text_fields.h"
 #include "flange/formats/track_file.h"
+#include "flange/runtime/contact/table_range.h"
 #include "flange/runtime/run/state_file.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "flange/runtime/vehicle/vehicle_file.h"
@@ -95,6 +97,50 @@ void AddCouplers(const Scenario& s, const VehicleModel& model, RunConditions* co
       comp[k]->hold = true;
     }
     conditions->external.push_back(e);
+  }
+}
+
+// The table must reach what the track asks of it: on a gauge widened by w, a
+// wheelset in flange contact with one rail sets its other wheel w further
+// over its own rail than on a nominal gauge. Refused here, naming the
+// widening and the dy range to rebuild the table with, instead of a stop
+// "beyond the table" in the middle of the run (Vehicle 1 at 30 m/s into
+// R 1000 m with 20 mm of widening stopped at 1.7 s on the default +-16 mm).
+void CheckTableReach(const Scenario& s, const VehicleDynamics& v, const WheelsetTables& tables) {
+  const VehicleModel& m = v.model();
+  double lo = 0.0, hi = 0.0;
+  for (const BodyDef& b : m.bodies) {
+    lo = std::min(lo, b.position.x());
+    hi = std::max(hi, b.position.x());
+  }
+  const double run = s.profile ? s.profile->At(s.duration).s : s.speed * s.duration;
+  const TrackGeometry& g = v.track().geometry;
+  double widest = 0.0, at = 0.0;
+  for (double q = s.track_start + lo; q <= s.track_start + run + hi + 1e-9; q += 0.5)
+    if (const double w = g.At(q).widening; w > widest) widest = w, at = q;
+  if (!(widest > 0.0)) return;
+  for (std::size_t k = 0; k < m.Wheelsets().size(); ++k) {
+    const ContactTable& table = tables.Of(k);
+    const ContactTableData& d = table.data();
+    for (const WheelSide flanging : {WheelSide::kLeft, WheelSide::kRight}) {
+      double dy_star = 0.0;
+      if (!table.CriticalOffset(flanging, 0.0, &dy_star)) continue;
+      // the flanging wheel at its two-point contact, the other w further over its rail
+      const double c = d.side[static_cast<std::size_t>(flanging)].scr_scw_m - dy_star;
+      const TableExitAt e =
+          flanging == WheelSide::kLeft ? ExitOf(table, c, c + widest) : ExitOf(table, -c - widest, -c);
+      if (e.exit == TableExit::kInside) continue;
+      // the other wheel leaves the table's field side: the table's --dy-max
+      // (the flange side cannot reach further than the wheel's climb)
+      const double need = std::ceil(std::abs(e.table_dy) * 1e3 + 2.0);  // mm, with 2 mm to spare
+      throw InputError(tables.PathOf(k).string(), "",
+                       "the track widens the gauge by up to " + FormatNumber(widest * 1e3, 3) + " mm (at s = " +
+                           FormatNumber(at, 6) + " m): with wheelset " + std::to_string(k + 1) +
+                           " in flange contact on the " + (flanging == WheelSide::kLeft ? "left" : "right") +
+                           " rail its other wheel sits at dy = " + FormatNumber(e.table_dy * 1e3, 3) +
+                           " mm, beyond this table's " + FormatNumber(e.reach * 1e3, 3) +
+                           " mm; build the table with --dy-max " + FormatNumber(need) + " (flange contact-table)");
+    }
   }
 }
 
@@ -213,6 +259,7 @@ RunSetup SetUpRun(const Scenario& s) {
     throw InputError(s.file.string(), "", e.what());
   }
   const VehicleDynamics& v = *setup.dynamics;
+  CheckTableReach(s, v, *setup.tables);
   const VehicleModel& m = v.model();
   const StateLayout layout = v.Layout();
   std::vector<double> x = v.InitialState();
