@@ -134,8 +134,8 @@ void CheckTableReach(const Scenario& s, const VehicleDynamics& v, const Wheelset
       // (the flange side cannot reach further than the wheel's climb)
       const double need = std::ceil(std::abs(e.table_dy) * 1e3 + 2.0);  // mm, with 2 mm to spare
       throw InputError(tables.PathOf(k).string(), "",
-                       "the track widens the gauge by up to " + FormatNumber(widest * 1e3, 3) + " mm (at s = " +
-                           FormatNumber(at, 6) + " m): with wheelset " + std::to_string(k + 1) +
+                       "the track widens the gauge by up to " + FormatNumber(widest * 1e3, 3) +
+                           " mm (at s = " + FormatNumber(at, 6) + " m): with wheelset " + std::to_string(k + 1) +
                            " in flange contact on the " + (flanging == WheelSide::kLeft ? "left" : "right") +
                            " rail its other wheel sits at dy = " + FormatNumber(e.table_dy * 1e3, 3) +
                            " mm, beyond this table's " + FormatNumber(e.reach * 1e3, 3) +
