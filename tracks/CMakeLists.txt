@@ -8,6 +8,7 @@ add_library(flange_tracks
   src/switch_geometry.cc
   src/layout.cc
   src/geometry.cc
+  src/plan_pieces.cc
   src/layout_file.cc
   src/spectrum.cc
   src/synthesis.cc

@@ -1,4 +1,5 @@
 #include "flange/tracks/geometry.h"
+
 #include "flange/formats/text_fields.h"
 
 #include <algorithm>
@@ -9,199 +10,23 @@
 #include <stdexcept>
 
 #include "flange/tracks/cubic_spline.h"
+#include "plan_pieces.h"
+#include "vertical_profile.h"
 
 namespace flange::tracks {
 namespace {
 
+using plan::Blend;
+using plan::CubicParabola;
+using plan::Piece;
+using plan::PieceState;
+using plan::Place;
+using plan::PointCurve;
+using plan::State;
+using plan::Vertical;
+
 constexpr double kPi = std::numbers::pi;
-// the extent of a layout's point sections: plan coordinates and distances
-// (m) and heights (m, beyond any mountain railway's rise)
-constexpr double kMaxPlan = 1e6, kMaxHeight = 1e4;
 
-// 8-point Gauss-Legendre nodes and weights on [-1, 1]
-constexpr double kGlX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-                            0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-constexpr double kGlW[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-                            0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
-
-// A plane curve given by a parameter t in [0, t_end], with its arc length.
-class ParamCurve {
- public:
-  virtual ~ParamCurve() = default;
-  virtual void Eval(double t, double p[2], double d1[2], double d2[2]) const = 0;
-  double t_end() const { return t_end_; }
-  double length() const { return s_.back(); }
-  void Tabulate(double t_end) {
-    t_end_ = t_end;
-    const int n = std::max(200, static_cast<int>(t_end / 0.05));
-    t_.resize(static_cast<std::size_t>(n) + 1);
-    s_.resize(t_.size());
-    s_[0] = 0.0;
-    for (int i = 0; i <= n; ++i) t_[static_cast<std::size_t>(i)] = t_end * i / n;
-    for (std::size_t i = 1; i < t_.size(); ++i) {
-      const double a = t_[i - 1], b = t_[i];
-      double sum = 0.0;
-      for (int g = 0; g < 8; ++g) {
-        double p[2], d1[2], d2[2];
-        Eval(0.5 * (a + b) + 0.5 * (b - a) * kGlX[g], p, d1, d2);
-        sum += kGlW[g] * std::hypot(d1[0], d1[1]);
-      }
-      s_[i] = s_[i - 1] + 0.5 * (b - a) * sum;
-    }
-  }
-  // parameter at arc length u (Newton from the tabulated guess)
-  double ParamAt(double u) const {
-    const auto it = std::upper_bound(s_.begin(), s_.end(), u);
-    std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s_.begin(), 1)) - 1;
-    i = std::min(i, s_.size() - 2);
-    double t = t_[i] + (u - s_[i]) / (s_[i + 1] - s_[i]) * (t_[i + 1] - t_[i]);
-    for (int k = 0; k < 3; ++k) {
-      // arc length from t_i to t by 8-point Gauss-Legendre
-      double sum = 0.0;
-      for (int g = 0; g < 8; ++g) {
-        double p[2], d1[2], d2[2];
-        Eval(0.5 * (t_[i] + t) + 0.5 * (t - t_[i]) * kGlX[g], p, d1, d2);
-        sum += kGlW[g] * std::hypot(d1[0], d1[1]);
-      }
-      const double s = s_[i] + 0.5 * (t - t_[i]) * sum;
-      double p[2], d1[2], d2[2];
-      Eval(t, p, d1, d2);
-      t -= (s - u) / std::hypot(d1[0], d1[1]);
-    }
-    return std::clamp(t, 0.0, t_end_);
-  }
-
- private:
-  double t_end_ = 0;
-  std::vector<double> t_, s_;
-};
-
-// Cubic parabola y = sigma x^3 / (6 R X) (entry) or its mirror (exit).
-class CubicParabola : public ParamCurve {
- public:
-  CubicParabola(double radius, double x_len, double sigma, bool exit)
-      : c_(sigma / (6.0 * radius * x_len)), x_(x_len), exit_(exit) {
-    Tabulate(x_len);
-  }
-  void Eval(double t, double p[2], double d1[2], double d2[2]) const override {
-    p[0] = t;
-    d1[0] = 1.0;
-    d2[0] = 0.0;
-    if (!exit_) {
-      p[1] = c_ * t * t * t;
-      d1[1] = 3.0 * c_ * t * t;
-      d2[1] = 6.0 * c_ * t;
-    } else {  // e(t) = diag(1, -1) (q(X) - q(X - t))
-      const double w = x_ - t;
-      p[1] = -c_ * (x_ * x_ * x_ - w * w * w);
-      d1[1] = -3.0 * c_ * w * w;
-      d2[1] = 6.0 * c_ * w;
-    }
-  }
-
- private:
-  double c_, x_;
-  bool exit_;
-};
-
-// Spline through points, parametrised by chord length.
-class PointCurve : public ParamCurve {
- public:
-  PointCurve(const std::vector<double>& x, const std::vector<double>& y) {
-    std::vector<double> t{0.0};
-    for (std::size_t i = 1; i < x.size(); ++i) {
-      const double c = std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
-      if (!(c > 0.0))
-        throw std::invalid_argument("point curve: points " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                                    " coincide");
-      t.push_back(t.back() + c);
-    }
-    sx_ = CubicSpline(t, x);
-    sy_ = CubicSpline(t, y);
-    Tabulate(t.back());
-  }
-  void Eval(double t, double p[2], double d1[2], double d2[2]) const override {
-    p[0] = sx_.Value(t);
-    p[1] = sy_.Value(t);
-    d1[0] = sx_.Slope(t);
-    d1[1] = sy_.Slope(t);
-    d2[0] = sx_.Second(t);
-    d2[1] = sy_.Second(t);
-  }
-
- private:
-  CubicSpline sx_, sy_;
-};
-
-struct Piece {
-  enum Kind { kLine, kArc, kClothoid, kParametric, kKink } kind = kLine;
-  double length = 0;
-  double k0 = 0, k1 = 0;  // curvature at start / end (analytic pieces)
-  double kink = 0;        // heading jump (kKink)
-  std::shared_ptr<const ParamCurve> curve;
-  std::size_t section = 0;
-  // placement, filled while sampling
-  double s0 = 0, x0 = 0, y0 = 0, psi0 = 0, rot = 0, cx = 0, cy = 0;
-};
-
-struct State {
-  double x = 0, y = 0, psi = 0, kappa = 0;
-};
-
-// State at arc length u into piece p, from its start placement.
-State PieceState(const Piece& p, double u) {
-  State st;
-  switch (p.kind) {
-    case Piece::kLine:
-      st = {p.x0 + u * std::cos(p.psi0), p.y0 + u * std::sin(p.psi0), p.psi0, 0.0};
-      break;
-    case Piece::kArc: {
-      const double k = p.k0;
-      st.psi = p.psi0 + k * u;
-      st.x = p.x0 + (std::sin(st.psi) - std::sin(p.psi0)) / k;
-      st.y = p.y0 - (std::cos(st.psi) - std::cos(p.psi0)) / k;
-      st.kappa = k;
-      break;
-    }
-    case Piece::kClothoid: {
-      const double dk = (p.k1 - p.k0) / p.length;
-      auto psi = [&](double v) { return p.psi0 + p.k0 * v + 0.5 * dk * v * v; };
-      // composite Gauss-Legendre over sub-intervals of at most 1 m
-      const int n = std::max(1, static_cast<int>(std::ceil(u / 1.0)));
-      double sx = 0.0, sy = 0.0;
-      for (int i = 0; i < n; ++i) {
-        const double a = u * i / n, b = u * (i + 1) / n;
-        for (int g = 0; g < 8; ++g) {
-          const double v = 0.5 * (a + b) + 0.5 * (b - a) * kGlX[g];
-          sx += 0.5 * (b - a) * kGlW[g] * std::cos(psi(v));
-          sy += 0.5 * (b - a) * kGlW[g] * std::sin(psi(v));
-        }
-      }
-      st = {p.x0 + sx, p.y0 + sy, psi(u), p.k0 + dk * u};
-      break;
-    }
-    case Piece::kParametric: {
-      double q[2], d1[2], d2[2];
-      p.curve->Eval(p.curve->ParamAt(u), q, d1, d2);
-      const double c = std::cos(p.rot), s = std::sin(p.rot);
-      const double lx = q[0] - p.cx, ly = q[1] - p.cy;
-      st.x = p.x0 + c * lx - s * ly;
-      st.y = p.y0 + s * lx + c * ly;
-      st.psi = p.rot + std::atan2(d1[1], d1[0]);
-      st.kappa = (d1[0] * d2[1] - d1[1] * d2[0]) / std::pow(std::hypot(d1[0], d1[1]), 3);
-      break;
-    }
-    case Piece::kKink:
-      st = {p.x0, p.y0, p.psi0 + p.kink, 0.0};
-      break;
-  }
-  return st;
-}
-
-// Piecewise linear function of s with quadratic blends at chosen kinks.
-struct Blend {
-  double s = 0, m1 = 0, m2 = 0, length = 0;
-};
 struct Ramp {
   std::vector<double> s, v;
   std::vector<Blend> blends;
@@ -417,8 +242,8 @@ struct Horizontal {
   void Section(const PointSection& sec, std::size_t i, double start, SectionFunctions& f) {
     Require(sec.x.size() == sec.y.size() && sec.x.size() >= 2, i, "a point curve needs >= 2 (x, y) points");
     for (std::size_t k = 0; k < sec.x.size(); ++k)
-      Require(std::abs(sec.x[k]) <= kMaxPlan && std::abs(sec.y[k]) <= kMaxPlan, i,
-              "point " + std::to_string(k + 1) + " lies beyond " + FormatNumber(kMaxPlan) + " m");
+      Require(std::abs(sec.x[k]) <= kMaxLayoutPlan && std::abs(sec.y[k]) <= kMaxLayoutPlan, i,
+              "point " + std::to_string(k + 1) + " lies beyond " + FormatNumber(kMaxLayoutPlan) + " m");
     Piece p;
     p.kind = Piece::kParametric;
     try {
@@ -445,119 +270,6 @@ struct Horizontal {
     g.sections.push_back({"points", start, p.length, std::to_string(sec.x.size()) + " points"});
   }
 };
-
-// The vertical profile: slopes joined by smoothing arcs, and point sections
-// (cubic splines), one after another from z = 0.
-class Vertical {
- public:
-  explicit Vertical(const TrackLayout& layout) {
-    double vs = 0.0, vz = 0.0, last_grade = 0.0;
-    for (std::size_t i = 0; i < layout.vertical.size(); ++i) {
-      const std::string name = "vertical section " + std::to_string(i + 1);
-      std::visit(
-          [&](const auto& sec) {
-            using T = std::decay_t<decltype(sec)>;
-            VPiece p;
-            p.s0 = vs;
-            p.z0 = vz;
-            if constexpr (std::is_same_v<T, SlopeSection>) {
-              if (!(sec.length > 0.0)) throw std::invalid_argument(name + ": length must be positive");
-              if (!(std::abs(sec.grade) < 0.1)) throw std::invalid_argument(name + ": grade beyond 100 ppt");
-              if (sec.radius < 0.0) throw std::invalid_argument(name + ": smoothing radius must be >= 0");
-              p.length = sec.length;
-              p.grade = sec.grade;
-              if (i > 0 && sec.radius > 0.0 && sec.grade != last_grade) {
-                const double lb = sec.radius * std::abs(sec.grade - last_grade);
-                if (lb > std::min(sec.length, vp_.back().length))
-                  throw std::invalid_argument(name + ": the smoothing arc (" + FormatNumber(lb) +
-                                              " m) is longer than the sections it joins");
-                blends_.push_back({vs, last_grade, sec.grade, lb});
-              }
-              last_grade = sec.grade;
-              vz += sec.grade * sec.length;
-            } else {
-              if (sec.s.size() < 2 || sec.s.size() != sec.z.size())
-                throw std::invalid_argument(name + ": a point section needs >= 2 (s, z) points");
-              if (sec.s.front() != 0.0) throw std::invalid_argument(name + ": the first distance must be 0");
-              for (std::size_t k = 0; k < sec.s.size(); ++k)
-                if (!(std::abs(sec.s[k]) <= kMaxPlan && std::abs(sec.z[k]) <= kMaxHeight))
-                  throw std::invalid_argument(name + ": point " + std::to_string(k + 1) + " lies beyond " +
-                                              FormatNumber(kMaxPlan) + " m along or " + FormatNumber(kMaxHeight) +
-                                              " m in height");
-              try {
-                p.spline = std::make_shared<CubicSpline>(sec.s, sec.z);
-              } catch (const std::invalid_argument& e) {
-                throw std::invalid_argument(name + ": " + e.what());
-              }
-              p.length = sec.s.back();
-              p.z0 = vz - sec.z.front();
-              vz = p.z0 + sec.z.back();
-              last_grade = p.spline->Slope(p.length);
-            }
-            vs += p.length;
-            vp_.push_back(p);
-          },
-          layout.vertical[i]);
-    }
-  }
-  // the height at q (m) and the grade there
-  double At(double q, double* grade) const {
-    *grade = 0.0;
-    if (vp_.empty()) return 0.0;
-    const VPiece* p = &vp_.back();
-    for (const VPiece& v : vp_)
-      if (q < v.s0 + v.length) {
-        p = &v;
-        break;
-      }
-    double z;
-    const double u = std::min(q - p->s0, p->length);
-    if (p->spline) {
-      z = p->z0 + p->spline->Value(u);
-      *grade = q <= p->s0 + p->length ? p->spline->Slope(u) : 0.0;
-    } else {
-      z = p->z0 + p->grade * u;
-      *grade = q <= p->s0 + p->length ? p->grade : 0.0;
-    }
-    for (const Blend& b : blends_) {
-      const double t = q - b.s + 0.5 * b.length;
-      if (t <= 0.0 || t >= b.length) continue;
-      z += (b.m2 - b.m1) * t * t / (2.0 * b.length) - (q >= b.s ? (b.m2 - b.m1) * (q - b.s) : 0.0);
-      *grade = b.m1 + (b.m2 - b.m1) * t / b.length;
-    }
-    return z;
-  }
-
- private:
-  struct VPiece {
-    double s0 = 0, z0 = 0, length = 0, grade = 0;
-    std::shared_ptr<CubicSpline> spline;
-  };
-  std::vector<VPiece> vp_;
-  std::vector<Blend> blends_;
-};
-
-// each piece's start point, heading and (parametric pieces) frame; the kinks
-void Place(std::vector<Piece>& pieces, TrackGeometry& g) {
-  State st;
-  for (Piece& p : pieces) {
-    p.x0 = st.x;
-    p.y0 = st.y;
-    p.psi0 = st.psi;
-    if (p.kind == Piece::kParametric) {
-      double q[2], d1[2], d2[2];
-      p.curve->Eval(0.0, q, d1, d2);
-      p.cx = q[0];
-      p.cy = q[1];
-      p.rot = st.psi - std::atan2(d1[1], d1[0]);
-    }
-    if (p.kind == Piece::kKink) {
-      g.kink_s.push_back(p.s0);
-      g.kink_angle.push_back(p.kink);
-    }
-    st = PieceState(p, p.length);
-  }
-}
 
 // the track sampled every layout.step (and at its end)
 void Sample(const TrackLayout& layout, const Horizontal& h, const Vertical& vertical, TrackGeometry& g) {

@@ -73,6 +73,10 @@ struct VerticalPointSection {
 
 using VerticalSection = std::variant<SlopeSection, VerticalPointSection>;
 
+// the extent of a layout's point sections: plan coordinates and distances
+// (m), and heights (m, beyond any mountain railway's rise)
+inline constexpr double kMaxLayoutPlan = 1e6, kMaxLayoutHeight = 1e4;
+
 struct TrackLayout {
   std::string name = "track";
   double step = 0.25;          // output step along the track
