@@ -4,8 +4,8 @@
 // function that both the smoothing arcs and the cant ramps use. Internal
 // to tracks/.
 #pragma once
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>

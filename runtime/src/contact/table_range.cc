@@ -3,10 +3,7 @@
 namespace flange::runtime {
 
 bool BeyondTable(const ContactTable& table, double offset_left, double offset_right) {
-  const ContactTableData& d = table.data();
-  const double dyl = d.side[0].scr_scw_m - offset_left, dyr = d.side[1].scr_scw_m + offset_right;
-  return dyl < d.side[0].dy_m.front() || dyl > d.side[0].dy_m.back() || dyr < d.side[1].dy_m.front() ||
-         dyr > d.side[1].dy_m.back();
+  return ExitOf(table, offset_left, offset_right).exit != TableExit::kInside;
 }
 
 TableExitAt ExitOf(const ContactTable& table, double offset_left, double offset_right) {

@@ -100,6 +100,22 @@ void AddCouplers(const Scenario& s, const VehicleModel& model, RunConditions* co
   }
 }
 
+// The stretch of track a run of `model` covers (m): from its rearmost body's
+// start to its foremost body's end (track.start, the distance run, the bodies'
+// positions)
+struct RunSpan {
+  double from = 0, to = 0;
+};
+RunSpan SpanOf(const Scenario& s, const VehicleModel& m) {
+  double lo = 0.0, hi = 0.0;
+  for (const BodyDef& b : m.bodies) {
+    lo = std::min(lo, b.position.x());
+    hi = std::max(hi, b.position.x());
+  }
+  const double run = s.profile ? s.profile->At(s.duration).s : s.speed * s.duration;
+  return {s.track_start + lo, s.track_start + run + hi};
+}
+
 // The table must reach what the track asks of it: on a gauge widened by w, a
 // wheelset in flange contact with one rail sets its other wheel w further
 // over its own rail than on a nominal gauge. Refused here, naming the
@@ -108,15 +124,10 @@ void AddCouplers(const Scenario& s, const VehicleModel& model, RunConditions* co
 // R 1000 m with 20 mm of widening stopped at 1.7 s on the default +-16 mm).
 void CheckTableReach(const Scenario& s, const VehicleDynamics& v, const WheelsetTables& tables) {
   const VehicleModel& m = v.model();
-  double lo = 0.0, hi = 0.0;
-  for (const BodyDef& b : m.bodies) {
-    lo = std::min(lo, b.position.x());
-    hi = std::max(hi, b.position.x());
-  }
-  const double run = s.profile ? s.profile->At(s.duration).s : s.speed * s.duration;
+  const RunSpan span = SpanOf(s, m);
   const TrackGeometry& g = v.track().geometry;
   double widest = 0.0, at = 0.0;
-  for (double q = s.track_start + lo; q <= s.track_start + run + hi + 1e-9; q += 0.5)
+  for (double q = span.from; q <= span.to + 1e-9; q += 0.5)
     if (const double w = g.At(q).widening; w > widest) widest = w, at = q;
   if (!(widest > 0.0)) return;
   for (std::size_t k = 0; k < m.Wheelsets().size(); ++k) {
@@ -207,13 +218,8 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   } catch (const std::invalid_argument& e) {
     throw InputError(s.track_file.string(), "", e.what());
   }
-  double lo = 0.0, hi = 0.0;
-  for (const BodyDef& b : m.bodies) {
-    lo = std::min(lo, b.position.x());
-    hi = std::max(hi, b.position.x());
-  }
-  const double run = s.profile ? s.profile->At(s.duration).s : s.speed * s.duration;
-  const double from = s.track_start + lo, to = s.track_start + run + hi;
+  const RunSpan span = SpanOf(s, m);
+  const double from = span.from, to = span.to;
   auto covers = [&](double a, double b, const std::string& what, const std::string& where) {
     if (from < a - 1e-9 || to > b + 1e-9)
       throw InputError(where, "",

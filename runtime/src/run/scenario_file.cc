@@ -109,8 +109,8 @@ void ReadCoupler(Table c, const ScenarioPaths& paths, Scenario* s) {
   const auto point = c.Triple("point");
   if (!point) c.Fail("", "coupler.point must be [x, y, z] (m, vehicle frame)");
   in.point = Eigen::Vector3d((*point)[0], (*point)[1], (*point)[2]);
-  if (!(in.point.cwiseAbs().maxCoeff() <= kMaxPoint))
-    c.Fail("point", "coupler.point must lie within " + FormatNumber(kMaxPoint) + " m of the vehicle's origin");
+  if (!(in.point.cwiseAbs().maxCoeff() <= kMaxVehiclePoint))
+    c.Fail("point", "coupler.point must lie within " + FormatNumber(kMaxVehiclePoint) + " m of the vehicle's origin");
   const char* keys[3] = {"fx", "fy", "fz"};
   for (std::size_t k = 0; k < 3; ++k) {
     const std::filesystem::path fp = paths.Input(c, keys[k]);

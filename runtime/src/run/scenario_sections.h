@@ -25,7 +25,6 @@ inline constexpr double kMaxOutputs = 1e8;        // output steps per run
 inline constexpr double kMaxLength = 1e6;         // m, inline curve parts
 inline constexpr double kMaxStiffness = 1e12;     // N/m, N s/m
 inline constexpr double kMinSpeed = 1e-3;         // m/s: a moving run's slowest (0 is at rest)
-inline constexpr double kMaxPoint = 1e4;          // m from the vehicle's origin (a train of 400 cars)
 // the surface fatigue index's shear yield stress k (Pa): from a soft
 // steel's to beyond any rail steel's (about 3e8)
 inline constexpr double kMinShearYield = 1e7, kMaxShearYield = 1e10;

@@ -15,15 +15,11 @@
 #include "flange/formats/text_fields.h"
 #include "flange/formats/toml_input.h"
 #include "flange/runtime/vehicle/expression.h"
+#include "flange/runtime/vehicle/vehicle_model.h"
 
 namespace flange::runtime::vehicle_file {
 
 using toml_input::Table;
-
-// m: the farthest a point of a vehicle may lie from its origin (a train of
-// 400 cars); a point beyond is a typing error (1e300 made the sensors' series
-// non-finite)
-inline constexpr double kMaxPoint = 1e4;
 
 struct Values {
   std::string file;
@@ -87,11 +83,12 @@ struct Values {
     return Eigen::Vector3d(Number((*a)[0], where + "." + key), Number((*a)[1], where + "." + key),
                            Number((*a)[2], where + "." + key));
   }
-  // a point of the vehicle (m, vehicle frame): within kMaxPoint of its origin
+  // a point of the vehicle (m, vehicle frame): within kMaxVehiclePoint of its origin
   Eigen::Vector3d Point(Table& t, const char* key, const std::string& where, bool required) {
     const Eigen::Vector3d p = Vector(t, key, where, required);
-    if (!(p.cwiseAbs().maxCoeff() <= kMaxPoint))
-      t.Fail(key, where + "." + key + " must lie within " + FormatNumber(kMaxPoint) + " m of the vehicle's origin");
+    if (!(p.cwiseAbs().maxCoeff() <= kMaxVehiclePoint))
+      t.Fail(key,
+             where + "." + key + " must lie within " + FormatNumber(kMaxVehiclePoint) + " m of the vehicle's origin");
     return p;
   }
   std::vector<double> List(Table& t, const char* key, const std::string& where) {

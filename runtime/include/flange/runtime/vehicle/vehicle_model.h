@@ -24,6 +24,10 @@ namespace flange::runtime {
 // vehicle files and scenarios refuse it.
 constexpr double kMinBodyMass = 1.0, kMaxBodyMass = 1e7;
 constexpr double kMinBodyInertia = 1e-2, kMaxBodyInertia = 1e10;
+// m: the farthest a point of a vehicle (a body, an element's point, a
+// sensor, a coupler) may lie from its origin, a train of 400 cars; beyond
+// it a value is a typing error (1e300 made a sensor's series non-finite)
+constexpr double kMaxVehiclePoint = 1e4;
 // "" when a body's mass (kg) and principal inertias (kg m²) lie in those
 // ranges; else what does not ("mass = 1e-06 kg is outside the physical
 // range [1, 1e+07] kg"), with *which 0 for the mass, 1-3 for ixx, iyy, izz
