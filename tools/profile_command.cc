@@ -32,6 +32,13 @@ json Summarise(const ProfileData& data, const std::string& file) {
             {"z_range_mm", {*zmin, *zmax}}};
   if (!file.empty()) j["file"] = file;
   if (data.meta.Has("source")) j["source"] = data.meta.Get("source");
+  // what the import did to the measured rows (docs/formats.md, "Rows out of order")
+  json rows = json::object();
+  for (const char* key :
+       {"dropped_out_of_order_points", "merged_duplicate_points", "trimmed_points", "rows_beyond_xypoints"}) {
+    if (data.meta.Has(key)) rows[key] = data.meta.Get(key);
+  }
+  if (!rows.empty()) j["rows"] = rows;
   if (data.kind == ProfileKind::kWheel) {
     ProfileData annotated;
     const ProfileData* d = &data;
@@ -58,6 +65,22 @@ void PrintSummary(const json& j) {
             << Fmt(j["y_range_mm"][1]) << " mm"
             << "   z: " << Fmt(j["z_range_mm"][0]) << " .. " << Fmt(j["z_range_mm"][1]) << " mm\n";
   if (j.contains("source")) std::cout << "  source: " << j["source"].get<std::string>() << "\n";
+  if (j.contains("rows")) {
+    const json& r = j["rows"];
+    std::string said;
+    if (r.contains("dropped_out_of_order_points")) {
+      said += "rows out of order dropped: " + r["dropped_out_of_order_points"].get<std::string>();
+    }
+    if (r.contains("merged_duplicate_points")) {
+      said += std::string(said.empty() ? "" : "; ") +
+              "rows repeating y merged: " + r["merged_duplicate_points"].get<std::string>();
+    }
+    if (r.contains("rows_beyond_xypoints")) {
+      said += std::string(said.empty() ? "" : "; ") +
+              "rows beyond the header's XYPoints kept: " + r["rows_beyond_xypoints"].get<std::string>();
+    }
+    if (!said.empty()) std::cout << "  note: " << said << "\n";
+  }
   if (j.contains("flange")) {
     const json& f = j["flange"];
     if (f.contains("error")) {

@@ -43,7 +43,7 @@ check missing-file 2 "$FLANGE" profile info "$tmp/none.prf"
 awk 'NR==60{a=$0; next} NR==61{print; print a; next} {print}' "$REFDIR/contact-repo/avg_wheel.whl" >"$tmp/swap.whl"
 check swapped-rows 0 "$FLANGE" profile import "$tmp/swap.whl" -o "$tmp/swap.prf"
 grep -q "y: -69.700 .. 68.450 mm" "$tmp/out" || { echo "FAIL swapped-rows lost part of the profile"; cat "$tmp/out"; fails=$((fails+1)); }
-grep -q "^# dropped_out_of_order_points: 1 (lines 60)" "$tmp/swap.prf" || { echo "FAIL swapped-rows not recorded"; fails=$((fails+1)); }
+grep -q "^# dropped_out_of_order_points: 1 (line 60)" "$tmp/swap.prf" || { echo "FAIL swapped-rows not recorded"; fails=$((fails+1)); }
 # an output that is an input is refused before work, the input untouched
 cp "$tmp/swap.prf" "$tmp/swap_before.prf"
 check import-clobber 2 "$FLANGE" profile import "$tmp/swap.prf" -o "$tmp/swap.prf"

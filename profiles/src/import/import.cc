@@ -100,12 +100,22 @@ void Transform(RawProfile& r, const ImportOptions& o) {
 // Rows with equal y and z within kDuplicateTolMm are merged (recorded); a
 // larger z step at equal y is a vertical face and ends the kept run.
 constexpr double kDuplicateTolMm = 0.1;
+
+// "3 (lines 12, 40, 41)": a count of rows and their source lines, sorted.
+std::string CountAndLines(std::vector<std::size_t> lines) {
+  std::sort(lines.begin(), lines.end());
+  std::string out;
+  for (std::size_t l : lines) out += (out.empty() ? "" : ", ") + std::to_string(l);
+  return std::to_string(lines.size()) + " (line" + (lines.size() == 1 ? " " : "s ") + out + ")";
+}
+
 void MergeDuplicates(RawProfile& r) {
-  std::size_t merged = 0, k = 0;
+  std::size_t k = 0;
+  std::vector<std::size_t> merged;
   for (std::size_t i = 1; i < r.y_mm.size(); ++i) {
     if (r.y_mm[i] == r.y_mm[k]) {
       r.z_mm[k] = 0.5 * (r.z_mm[k] + r.z_mm[i]);
-      ++merged;
+      merged.push_back(r.line[i]);
       continue;
     }
     ++k;
@@ -116,7 +126,7 @@ void MergeDuplicates(RawProfile& r) {
   r.y_mm.resize(k + 1);
   r.z_mm.resize(k + 1);
   r.line.resize(k + 1);
-  if (merged > 0) r.meta.Set("merged_duplicate_points", std::to_string(merged));
+  if (!merged.empty()) r.meta.Set("merged_duplicate_points", CountAndLines(merged));
 }
 
 // Keeps the run of points around the anchor along which y strictly
@@ -185,10 +195,7 @@ void KeepGraph(RawProfile& r, ProfileKind kind, const std::string& file) {
   if (!dropped.empty()) {
     std::vector<std::size_t> at;
     for (std::size_t k : dropped) at.push_back(r.line.empty() ? k + 1 : r.line[k]);
-    std::sort(at.begin(), at.end());
-    std::string lines;
-    for (std::size_t l : at) lines += (lines.empty() ? "" : ", ") + std::to_string(l);
-    r.meta.Set("dropped_out_of_order_points", std::to_string(dropped.size()) + " (lines " + lines + ")");
+    r.meta.Set("dropped_out_of_order_points", CountAndLines(at));
   }
   const auto keep = [&](auto& v) {
     std::size_t out = 0;
@@ -262,6 +269,15 @@ ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o
   const ProfileKind kind = o.kind ? *o.kind : (r.kind ? *r.kind : (o.expected ? *o.expected : ProfileKind::kWheel));
   if (!o.kind && !r.kind && !o.expected) {
     throw InputError(file, "", "the format does not say wheel or rail (pass --kind wheel|rail)");
+  }
+  for (std::size_t i = 0; i < r.y_mm.size(); ++i) {
+    if (!(std::abs(r.y_mm[i]) <= import::kMaxProfileCoordinateMm) ||
+        !(std::abs(r.z_mm[i]) <= import::kMaxProfileCoordinateMm)) {
+      throw InputError(file, r.line.empty() ? "" : AtLine(r.line[i]),
+                       "point (" + FormatNumber(r.y_mm[i]) + ", " + FormatNumber(r.z_mm[i]) +
+                           ") mm is not within ±" + FormatNumber(import::kMaxProfileCoordinateMm) +
+                           " mm (a profile spans under 200 mm)");
+    }
   }
   r.meta.Set("points_read", std::to_string(r.y_mm.size()));
   if (o.align && !r.orientation_known) Orient(r, kind);

@@ -18,10 +18,18 @@
 
 namespace flange::import {
 
-bool ParseRow(std::string_view line, std::size_t need, double* out, std::string* bad) {
+bool ParseRow(std::string_view line, std::size_t need, double* out, std::string* bad, std::size_t max_fields) {
   line = Trim(line);
   while (!line.empty() && line.front() == '"') line = Trim(line.substr(1));
   const auto f = SplitFields(line);
+  // a row may end in a remark (`... -0.036   " zig-zag pattern`, `... add
+  // point`): the numbers are the fields before the first word
+  std::size_t numbers = 0;
+  while (numbers < f.size() && numbers <= max_fields && ParseNumber(f[numbers])) ++numbers;
+  if (numbers > max_fields) {
+    *bad = "more than " + std::to_string(max_fields) + " numbers in the row";
+    return false;
+  }
   for (std::size_t i = 0; i < need; ++i) {
     if (i >= f.size()) {
       *bad = "missing column " + std::to_string(i + 1);
@@ -58,37 +66,81 @@ struct KeyValues {
   }
 };
 
-// Checks that ColumnDef ("X,Y,A,C") starts with X,Y; returns the number of
-// leading numeric columns read (X and Y; angle/curvature columns and
-// trailing remarks are not needed).
+// Checks ColumnDef ("X,Y,A,C"): X,Y first, then only the angle (A) and
+// curvature (C) columns MiniProf writes. Returns the number of fields a row
+// may hold (the columns; without ColumnDef, kMaxRowFields).
 std::size_t CheckColumnDef(const Metadata& kv, const std::string& file) {
   const std::string def = kv.Get("ColumnDef");
+  if (def.empty()) return kMaxRowFields;
   const auto cols = SplitFields(def);
-  if (!def.empty() && (cols.size() < 2 || ToLower(cols[0]) != "x" || ToLower(cols[1]) != "y")) {
-    throw InputError(file, "", "ColumnDef '" + def + "' does not start with X,Y");
+  if (cols.size() < 2 || ToLower(cols[0]) != "x" || ToLower(cols[1]) != "y") {
+    throw InputError(file, "header ColumnDef", "'" + def + "' does not start with X,Y");
   }
-  return 2;
+  for (std::size_t i = 2; i < cols.size(); ++i) {
+    const std::string c = ToLower(cols[i]);
+    if (c != "a" && c != "c") {
+      throw InputError(
+          file, "header ColumnDef",
+          "'" + def + "': column '" + std::string(cols[i]) + "' is not a MiniProf column (expected X,Y then A and C)");
+    }
+  }
+  return cols.size();
+}
+
+// The numeric header fields MiniProf writes: empty or a finite number in
+// their range (offsets and positions in mm, angles in degrees).
+void CheckNumericHeader(const Metadata& kv, const std::string& file) {
+  struct Field {
+    const char* key;
+    double max_abs;
+  };
+  static constexpr Field kFields[] = {{"xoffset", kMaxProfileCoordinateMm},
+                                      {"yoffset", kMaxProfileCoordinateMm},
+                                      {"baseoffset", kMaxProfileCoordinateMm},
+                                      {"aligndx", kMaxProfileCoordinateMm},
+                                      {"aligndy", kMaxProfileCoordinateMm},
+                                      {"alignox", kMaxProfileCoordinateMm},
+                                      {"alignoy", kMaxProfileCoordinateMm},
+                                      {"tilt", 360.0},
+                                      {"basetilt", 360.0},
+                                      {"alignda", 360.0},
+                                      {"crownradius", 1e5},
+                                      {"areagain", 1e5},
+                                      {"arealoss", 1e5},
+                                      {"arearef", 1e5}};
+  for (const auto& [key, value] : kv.items()) {
+    const std::string k = ToLower(key);
+    for (const Field& f : kFields) {
+      if (k != f.key || Trim(value).empty()) continue;
+      const auto v = ParseNumber(Trim(value));
+      if (!v || !std::isfinite(*v) || std::abs(*v) > f.max_abs) {
+        throw InputError(file, "header " + key,
+                         "'" + value + "' is not a number within ±" + FormatNumber(f.max_abs) + " (a MiniProf " +
+                             (f.max_abs == 360.0 ? "angle, degrees" : "length, mm") + ")");
+      }
+    }
+  }
 }
 
 std::size_t DeclaredPoints(const Metadata& kv, const std::string& file) {
   const std::string s = kv.Get("XYPoints");
   if (s.empty()) return 0;
   const auto v = ParseNumber(s);
-  if (!v || *v < 0 || *v != std::floor(*v)) {
-    throw InputError(file, "", "XYPoints='" + s + "' is not a point count");
+  if (!v || !(*v >= 1) || *v > 1e7 || *v != std::floor(*v)) {
+    throw InputError(file, "header XYPoints", "'" + s + "' is not a point count (expected 1 .. 10000000)");
   }
   return static_cast<std::size_t>(*v);
 }
 
 void ReadRailRows(const std::vector<std::string_view>& lines, std::size_t first, std::size_t end,
-                  const std::string& file, std::size_t need, RawProfile& raw) {
+                  const std::string& file, std::size_t max_fields, RawProfile& raw) {
   for (std::size_t i = first; i < end; ++i) {
     const std::string_view l = Trim(lines[i]);
     if (l.empty()) continue;
     double v[2];
     std::string bad;
-    if (!ParseRow(l, need, v, &bad)) {
-      throw InputError(file, AtLine(i + 1), bad + " (expected X Y in mm)");
+    if (!ParseRow(l, 2, v, &bad, max_fields)) {
+      throw InputError(file, AtLine(i + 1), bad + " (expected X Y in mm, then the ColumnDef columns)");
     }
     raw.y_mm.push_back(v[0]);
     raw.z_mm.push_back(v[1]);
@@ -96,12 +148,18 @@ void ReadRailRows(const std::vector<std::string_view>& lines, std::size_t first,
   }
 }
 
-void CheckCount(const RawProfile& raw, std::size_t declared, const std::string& file) {
+void CheckCount(RawProfile& raw, std::size_t declared, const std::string& file) {
   if (declared == 0) return;
   if (raw.y_mm.size() < declared) {
     throw InputError(
         file, "",
         "truncated: XYPoints=" + std::to_string(declared) + " but only " + std::to_string(raw.y_mm.size()) + " rows");
+  }
+  // more rows than declared: points added by hand after the measurement
+  // (the CONTACT sample avg_low2.ban has one, with a remark), kept and noted
+  if (raw.y_mm.size() > declared) {
+    raw.meta.Set("rows_beyond_xypoints", std::to_string(raw.y_mm.size() - declared) + " (from line " +
+                                             std::to_string(raw.line[declared]) + ")");
   }
 }
 
@@ -165,7 +223,9 @@ RawProfile ReadMiniProfWheel(const std::string& text, const std::string& file, d
     if (l.empty()) continue;
     double v[2];
     std::string bad;
-    if (!ParseRow(l, 2, v, &bad)) throw InputError(file, AtLine(k + 1), bad + " (expected x y in mm)");
+    if (!ParseRow(l, 2, v, &bad, kMaxRowFields)) {
+      throw InputError(file, AtLine(k + 1), bad + " (expected x y in mm)");
+    }
     raw.y_mm.push_back(tape - v[0]);
     raw.z_mm.push_back(-v[1]);
     raw.line.push_back(k + 1);
@@ -197,8 +257,9 @@ RawProfile ReadMiniProfRail(const std::string& text, const std::string& file) {
     if (!v.empty()) raw.meta.Set("miniprof_" + ToLower(k), v);
   }
   raw.name = kv.values.Get("Filename");
-  const std::size_t need = CheckColumnDef(kv.values, file);
-  ReadRailRows(lines, i, lines.size(), file, need, raw);
+  CheckNumericHeader(kv.values, file);
+  const std::size_t fields = CheckColumnDef(kv.values, file);
+  ReadRailRows(lines, i, lines.size(), file, fields, raw);
   CheckCount(raw, DeclaredPoints(kv.values, file), file);
   return raw;
 }
@@ -215,7 +276,15 @@ std::vector<MptSection> MptSections(const std::vector<std::string_view>& lines, 
     if (!l.empty() && l.front() == '[') {
       if (l.back() != ']') throw InputError(file, AtLine(i + 1), "unterminated [section] header");
       if (!out.empty()) out.back().end = i;
-      out.push_back({std::string(l.substr(1, l.size() - 2)), i + 1, lines.size()});
+      const std::string name(l.substr(1, l.size() - 2));
+      for (const MptSection& s : out) {
+        if (s.name == name) {
+          throw InputError(
+              file, AtLine(i + 1),
+              "[" + name + "] again (first at line " + std::to_string(s.first) + "; each section appears once)");
+        }
+      }
+      out.push_back({name, i + 1, lines.size()});
     } else if (out.empty() && !l.empty()) {
       throw InputError(file, AtLine(i + 1), "unknown .mpt variant (expected an INI [FileInfo] section first)");
     }
@@ -268,8 +337,9 @@ RawProfile ReadMiniProfMpt(const std::string& text, const std::string& file, int
     if (s.name == points_name) pts = &s;
   }
   if (!pts) throw InputError(file, "", "no [" + points_name + "] section");
-  const std::size_t need = CheckColumnDef(kv.values, file);
-  ReadRailRows(lines, pts->first, pts->end, file, need, raw);
+  CheckNumericHeader(kv.values, file);
+  const std::size_t fields = CheckColumnDef(kv.values, file);
+  ReadRailRows(lines, pts->first, pts->end, file, fields, raw);
   CheckCount(raw, DeclaredPoints(kv.values, file), file);
   if (raw.kind == ProfileKind::kWheel) {
     for (std::size_t i = 0; i < raw.y_mm.size(); ++i) {

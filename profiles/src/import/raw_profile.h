@@ -29,8 +29,16 @@ int CountMptProfiles(const std::string& text, const std::string& file);
 RawProfile ReadSimpack(const std::string& text, const std::string& file);
 RawProfile ReadPlainText(const std::string& text, const std::string& file);
 
+// A profile point lies within this of the file's origin, mm, in every
+// format's own frame and after its unit conversion: a wheel or rail profile
+// spans under 200 mm, so a larger figure is a damaged file.
+inline constexpr double kMaxProfileCoordinateMm = 1000.0;
+// Fields a data row may hold when its format names no columns.
+inline constexpr std::size_t kMaxRowFields = 8;
+
 // Shared: parse a data row's first `need` numbers; a leading '"' is
-// ignored. Returns false on a non-numeric field among them.
-bool ParseRow(std::string_view line, std::size_t need, double* out, std::string* bad);
+// ignored. Returns false (and says why in *bad) on a non-numeric field among
+// them or on more than max_fields fields.
+bool ParseRow(std::string_view line, std::size_t need, double* out, std::string* bad, std::size_t max_fields);
 
 }  // namespace flange::import

@@ -23,14 +23,35 @@ std::string_view StripComment(std::string_view l) {
   return Trim(l);
 }
 
-double Field(const Metadata& m, const std::string& key, double fallback, const std::string& file) {
+// A numeric processing field, within [lo, hi] (the message names both).
+double Field(const Metadata& m, const std::string& key, double fallback, const std::string& file, double lo, double hi,
+             const char* what) {
   const std::string s = m.Get(key);
   if (s.empty()) return fallback;
   std::string_view v = Trim(s);
   if (!v.empty() && v.front() == '\'') return fallback;  // quoted text
   const auto x = ParseNumber(v);
-  if (!x || !std::isfinite(*x)) throw InputError(file, "", key + " = '" + s + "' is not a number");
+  if (!x || !std::isfinite(*x) || *x < lo || *x > hi) {
+    throw InputError(file, key,
+                     "'" + s + "' is not " + what + " (expected " + FormatNumber(lo) + " .. " + FormatNumber(hi) + ")");
+  }
   return *x;
+}
+
+// A lengths-unit field: the bound is kMaxProfileCoordinateMm in the file's
+// length unit (units.len.f is that unit per metre).
+double Length(const Metadata& m, const std::string& key, double fallback, const std::string& file, double len_f) {
+  const double bound = kMaxProfileCoordinateMm * len_f / 1000.0;
+  return Field(m, key, fallback, file, -bound, bound, "a length in the file's unit");
+}
+
+// A switch: 0 or 1.
+bool Flag(const Metadata& m, const std::string& key, const std::string& file) {
+  const std::string s = m.Get(key);
+  const auto v = ParseNumber(Trim(s));
+  if (s.empty()) return false;
+  if (!v || (*v != 0.0 && *v != 1.0)) throw InputError(file, key, "'" + s + "' is not a switch (expected 0 or 1)");
+  return *v != 0.0;
 }
 
 }  // namespace
@@ -72,7 +93,7 @@ RawProfile ReadSimpack(const std::string& text, const std::string& file) {
     if (block == Block::kPoints) {
       double v[2];
       std::string bad;
-      if (!ParseRow(l, 2, v, &bad)) throw InputError(file, where, bad + " (expected y z rows)");
+      if (!ParseRow(l, 2, v, &bad, 3)) throw InputError(file, where, bad + " (expected y z [weight] rows)");
       raw.y_mm.push_back(v[0]);
       raw.z_mm.push_back(v[1]);
       raw.line.push_back(i + 1);
@@ -92,7 +113,7 @@ RawProfile ReadSimpack(const std::string& text, const std::string& file) {
   if (!saw_points || !closed_points) {
     throw InputError(file, "", "truncated: no complete point.begin ... point.end block");
   }
-  const double version = Field(header, "version", 1.0, file);
+  const double version = Field(header, "version", 1.0, file, -1e9, 1e9, "a version number");
   if (version != 1.0) {
     throw InputError(file, "", "SIMPACK profile version " + header.Get("version") + " not supported (expected 1)");
   }
@@ -102,18 +123,26 @@ RawProfile ReadSimpack(const std::string& text, const std::string& file) {
   else throw InputError(file, "", "header type '" + type + "' (expected 0 = rail or 1 = wheel)");
   raw.format = std::string("SIMPACK ") + (type == "0" ? ".prr rail" : ".prw wheel");
 
-  const double dist_min = Field(spline, "point.dist.min", 0.0, file);
-  const double shift_y = Field(spline, "shift.y", 0.0, file);
-  const double shift_z = Field(spline, "shift.z", 0.0, file);
-  const double ang_f = Field(spline, "units.ang.f", 1.0, file);
-  const double rotate = Field(spline, "rotate", 0.0, file) / (ang_f != 0.0 ? ang_f : 1.0);
-  const double by0 = Field(spline, "bound.y.min", 1.0, file), by1 = Field(spline, "bound.y.max", 0.0, file);
-  const double bz0 = Field(spline, "bound.z.min", 1.0, file), bz1 = Field(spline, "bound.z.max", 0.0, file);
-  const bool mirror_y = Field(spline, "mirror.y", 0.0, file) != 0.0;
-  const bool mirror_z = Field(spline, "mirror.z", 0.0, file) != 0.0;
-  const bool invert = Field(spline, "inversion", 0.0, file) != 0.0;
-  const double len_f = Field(spline, "units.len.f", 1000.0, file);
-  if (!(len_f > 0.0)) throw InputError(file, "", "units.len.f must be > 0");
+  // units.len.f: the length unit per metre (1000 for mm, 1 for m, 39.37 for
+  // inches); units.ang.f: the angle unit per radian (1, or 57.3 for degrees)
+  const double len_f = Field(spline, "units.len.f", 1000.0, file, 1e-3, 1e6, "a length-unit factor");
+  const double ang_f = Field(spline, "units.ang.f", 1.0, file, 1e-3, 1e3, "an angle-unit factor");
+  const double dist_min = Length(spline, "point.dist.min", 0.0, file, len_f);
+  if (dist_min < 0.0) throw InputError(file, "point.dist.min", "is negative (expected a distance ≥ 0)");
+  const double shift_y = Length(spline, "shift.y", 0.0, file, len_f);
+  const double shift_z = Length(spline, "shift.z", 0.0, file, len_f);
+  const double rotate =
+      Field(spline, "rotate", 0.0, file, -2.0 * M_PI * ang_f, 2.0 * M_PI * ang_f, "an angle within a turn") / ang_f;
+  const double by0 = Length(spline, "bound.y.min", 1.0, file, len_f);
+  const double by1 = Length(spline, "bound.y.max", 0.0, file, len_f);
+  const double bz0 = Length(spline, "bound.z.min", 1.0, file, len_f);
+  const double bz1 = Length(spline, "bound.z.max", 0.0, file, len_f);
+  const bool mirror_y = Flag(spline, "mirror.y", file);
+  const bool mirror_z = Flag(spline, "mirror.z", file);
+  const bool invert = Flag(spline, "inversion", file);
+  // kept as metadata only (flange fits its own smoothing spline); SIMPACK's
+  // smoothing value is a factor between 0 (interpolating) and 1
+  Field(spline, "approx.smooth", 0.0, file, 0.0, 1.0, "a smoothing value");
 
   // 1 (minimum point distance) is applied after 2-6 below: distances are
   // invariant under shift, rotation and mirroring.
@@ -178,15 +207,12 @@ RawProfile ReadPlainText(const std::string& text, const std::string& file) {
     if (l.empty() || l.front() == '#' || l.front() == '!' || l.front() == '%') continue;
     double v[2];
     std::string bad;
-    if (!ParseRow(l, 2, v, &bad)) {
+    if (!ParseRow(l, 2, v, &bad, 2)) {
       // a single header row of column names is allowed at the top
       if (raw.y_mm.empty() && !ParseNumber(SplitFields(l).empty() ? "" : SplitFields(l)[0]) && i == 0) {
         continue;
       }
       throw InputError(file, AtLine(i + 1), bad + " (expected y z in mm)");
-    }
-    if (SplitFields(l).size() > 2) {
-      throw InputError(file, AtLine(i + 1), "expected 2 columns 'y z', got " + std::to_string(SplitFields(l).size()));
     }
     raw.y_mm.push_back(v[0]);
     raw.z_mm.push_back(v[1]);
