@@ -274,9 +274,8 @@ ProfileData Finish(RawProfile r, const std::string& file, const ImportOptions& o
     if (!(std::abs(r.y_mm[i]) <= import::kMaxProfileCoordinateMm) ||
         !(std::abs(r.z_mm[i]) <= import::kMaxProfileCoordinateMm)) {
       throw InputError(file, r.line.empty() ? "" : AtLine(r.line[i]),
-                       "point (" + FormatNumber(r.y_mm[i]) + ", " + FormatNumber(r.z_mm[i]) +
-                           ") mm is not within ±" + FormatNumber(import::kMaxProfileCoordinateMm) +
-                           " mm (a profile spans under 200 mm)");
+                       "point (" + FormatNumber(r.y_mm[i]) + ", " + FormatNumber(r.z_mm[i]) + ") mm is not within ±" +
+                           FormatNumber(import::kMaxProfileCoordinateMm) + " mm (a profile spans under 200 mm)");
     }
   }
   r.meta.Set("points_read", std::to_string(r.y_mm.size()));
