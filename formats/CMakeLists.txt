@@ -13,6 +13,7 @@ add_library(flange_formats
   src/chunk_compressor.cc
   src/contact_table_file.cc
   src/csv_table.cc
+  src/finite_values.cc
   src/column_file.cc
   src/track_file.cc
   src/irregularity_file.cc

@@ -3,7 +3,7 @@ flange_add_test(formats_test
   SOURCES formats/profile_file_test.cc formats/h5file_test.cc formats/atomic_file_test.cc
           formats/contact_table_file_test.cc formats/toml_input_test.cc formats/creep_curves_file_test.cc
           formats/modes_file_test.cc formats/path_selection_test.cc formats/h5_series_test.cc
-          formats/scan_summary_file_test.cc formats/text_input_fuzz_test.cc
+          formats/scan_summary_file_test.cc formats/text_input_fuzz_test.cc formats/finite_values_test.cc
   LIBS flange::formats)
 flange_add_test(profiles_test
   SOURCES profiles/smoothing_spline_test.cc profiles/piecewise_test.cc profiles/s1002_test.cc
@@ -56,7 +56,7 @@ flange_add_test(wheel_rail_contact_test
   SOURCES runtime/contact/wheel_rail_contact_test.cc
   LIBS flange::runtime flange::contact)
 flange_add_test(scenario_test
-  SOURCES runtime/run/scenario_test.cc runtime/run/results_file_test.cc
+  SOURCES runtime/run/scenario_test.cc runtime/run/results_file_test.cc runtime/run/state_file_test.cc
   LIBS flange::run_app flange::runtime flange::contact)
 flange_add_test(vehicle_test
   SOURCES runtime/vehicle/vehicle_test.cc runtime/vehicle/run_conditions_test.cc runtime/vehicle/vehicle_track_test.cc runtime/vehicle/vehicle_tables_test.cc runtime/vehicle/vehicle_friction_test.cc runtime/vehicle/vehicle_bushing_test.cc runtime/vehicle/vehicle_rails_test.cc runtime/vehicle/vehicle_model_test.cc runtime/vehicle/vehicle_file_test.cc runtime/vehicle/element_outputs_test.cc

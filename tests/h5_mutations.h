@@ -77,6 +77,16 @@ inline void WriteDoubles(hid_t loc, const std::string& path, const std::vector<d
   H5Sclose(space);
 }
 
+// Writes `v` over the values of an existing dataset of that size (flange's
+// writers refuse what readers must refuse: this makes such a file).
+inline void OverwriteDataset(const std::filesystem::path& file, const std::string& path, const std::vector<double>& v) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t set = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(set);
+  H5Fclose(f);
+}
+
 // The mutation kinds, each applied to a fresh copy by Mutate.
 enum class H5Mutation { kDelete, kHalf, kNaN, kTwoD, kArray, kString };
 

@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "flange/analysis/comfort_report.h"
 #include "flange/formats/atomic_file.h"
+#include "flange/formats/csv_table.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/results_schema.h"
@@ -109,7 +110,7 @@ int ComfortCommand::Run() {
   if (r.sperling_vertical) rows.push_back({"wz_vertical", r.sperling_vertical->wz, "1"});
   if (!csv_.empty()) {
     std::string csv = "index,value,units\n";
-    for (const Row& row : rows) csv += row.name + "," + FormatNumber(row.value, 9) + "," + row.units + "\n";
+    for (const Row& row : rows) csv += row.name + "," + CsvNumber(row.value, csv_, row.name) + "," + row.units + "\n";
     WriteTextAtomically(csv_, csv);
   }
   if (json_) {

@@ -177,11 +177,14 @@ int ConicityCommand::Fleet() {
     double clearance = std::numeric_limits<double>::quiet_NaN();
     for (const auto& fc : r.flange)
       if (fc.found) clearance = std::isnan(clearance) ? fc.clearance_mm : std::min(clearance, fc.clearance_mm);
-    char line[512];
-    std::snprintf(line, sizeof line, "%s,%s,%.5f,%.5f,%.5f,%.3f,%.3f,%.3f,%s,%.4f\n", wheel->name().c_str(),
-                  f.filename().string().c_str(), c2, c3, c4, fd.sd_mm, fd.sh_mm, fd.qr_mm, ContactType(r).c_str(),
-                  clearance);
-    csv += line;
+    // NaN (no conicity at that amplitude, no flange contact) is an empty field
+    const auto field = [&](double v, int decimals, const char* column) {
+      return CsvFixed(v, decimals, csv_out_, std::string("column ") + column + " row " + std::to_string(n)) + ",";
+    };
+    csv += wheel->name() + "," + f.filename().string() + "," + field(c2, 5, "tan_gamma_e_2mm") +
+           field(c3, 5, "tan_gamma_e_3mm") + field(c4, 5, "tan_gamma_e_4mm") + field(fd.sd_mm, 3, "sd_mm") +
+           field(fd.sh_mm, 3, "sh_mm") + field(fd.qr_mm, 3, "qr_mm") + ContactType(r) + "," +
+           CsvFixed(clearance, 4, csv_out_, "column clearance_mm row " + std::to_string(n)) + "\n";
     auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     rows.push_back({{"wheel", wheel->name()},
                     {"file", f.string()},

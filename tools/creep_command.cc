@@ -256,9 +256,9 @@ int CreepCommand::RunPoint(const runtime::CreepCase& base, const std::vector<run
   if (!csv_.empty()) {
     std::string csv = "model,fx_n,fy_n,mz_nm,adhesion_fraction\n";
     for (const runtime::ModelForce& f : e.models)
-      csv += std::string(runtime::CreepModelName(f.model)) + "," + FormatNumber(f.force.fx, 9) + "," +
-             FormatNumber(f.force.fy, 9) + "," + (f.has_moment ? FormatNumber(f.moment, 9) : "") + "," +
-             (f.has_adhesion ? FormatNumber(f.force.adhesion_fraction, 9) : "") + "\n";
+      csv += std::string(runtime::CreepModelName(f.model)) + "," + CsvNumber(f.force.fx, csv_, "fx_n") + "," +
+             CsvNumber(f.force.fy, csv_, "fy_n") + "," + (f.has_moment ? CsvNumber(f.moment, csv_, "mz_nm") : "") +
+             "," + (f.has_adhesion ? CsvNumber(f.force.adhesion_fraction, csv_, "adhesion_fraction") : "") + "\n";
     WriteTextAtomically(csv_, csv);
   }
   if (json_) {

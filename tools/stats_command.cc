@@ -9,6 +9,7 @@
 #include "flange/analysis/functionals.h"
 #include "flange/analysis/signal.h"
 #include "flange/formats/atomic_file.h"
+#include "flange/formats/csv_table.h"
 #include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/results_schema.h"
@@ -135,7 +136,7 @@ int StatsCommand::Run() {
       row["values"][f.name] = value;
       std::snprintf(cell, sizeof cell, " %12s", FormatNumber(value, 6).c_str());
       text += cell;
-      csv += "," + FormatNumber(value, 9);
+      csv += "," + CsvNumber(value, csv_, name + " " + f.name);
     }
     text += "\n";
     csv += "," + std::to_string(kept.size()) + "\n";

@@ -1,10 +1,12 @@
 #include "flange/formats/csv_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/finite_values.h"
 #include "flange/formats/text_fields.h"
 
 namespace flange {
@@ -66,7 +68,23 @@ CsvTable ReadCsvTable(const std::filesystem::path& path, const std::vector<std::
   return t;
 }
 
-std::string FormatCsvTable(const CsvTable& t) {
+namespace {
+void RefuseInfinity(double v, const std::string& file, const std::string& field) {
+  RequireFinite(&v, 1, file, field, /*gaps=*/true);
+}
+}  // namespace
+
+std::string CsvNumber(double v, const std::string& file, const std::string& field, int significant) {
+  RefuseInfinity(v, file, field);
+  return std::isnan(v) ? std::string() : FormatNumber(v, significant);
+}
+
+std::string CsvFixed(double v, int decimals, const std::string& file, const std::string& field) {
+  RefuseInfinity(v, file, field);
+  return std::isnan(v) ? std::string() : FormatFixed(v, decimals);
+}
+
+std::string FormatCsvTable(const CsvTable& t, const std::string& file) {
   std::string out;
   for (std::size_t i = 0; i < t.names.size(); ++i) {
     if (i) out += ',';
@@ -77,7 +95,9 @@ std::string FormatCsvTable(const CsvTable& t) {
   char buf[40];
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < t.columns.size(); ++c) {
-      std::snprintf(buf, sizeof buf, "%s%.9g", c ? "," : "", t.columns[c][r]);
+      const double v = t.columns[c][r];
+      RequireFinite(&v, 1, file, "column " + t.names[c] + " row " + std::to_string(r + 1));
+      std::snprintf(buf, sizeof buf, "%s%.9g", c ? "," : "", v);
       out += buf;
     }
     out += '\n';
@@ -86,7 +106,7 @@ std::string FormatCsvTable(const CsvTable& t) {
 }
 
 void WriteCsvTable(const std::filesystem::path& file, const CsvTable& t) {
-  WriteTextAtomically(file, FormatCsvTable(t));
+  WriteTextAtomically(file, FormatCsvTable(t, file.string()));
 }
 
 }  // namespace flange

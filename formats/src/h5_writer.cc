@@ -15,6 +15,7 @@
 #include "chunk_compressor.h"
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/finite_values.h"
 #include "flange/formats/h5file.h"
 #include "h5_common.h"
 
@@ -133,6 +134,7 @@ void Writer::WriteDataset(const std::string& path, const std::vector<double>& va
     throw std::logic_error("h5::Writer: dataset " + path + " shape does not match " + std::to_string(values.size()) +
                            " values");
   }
+  RequireFinite(values.data(), values.size(), target_.string(), "dataset " + path, gaps_next_);
   EnsureGroups(path);
   const std::string what = "dataset " + path;
   Handle space = Check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), target_.string(), what);
@@ -147,6 +149,19 @@ void Writer::WriteDataset(const std::string& path, const std::vector<double>& va
   }
   WriteStringAttr(set.get(), "units", units, target_.string());
   WriteStringAttr(set.get(), "description", description, target_.string());
+  if (gaps_next_) WriteStringAttr(set.get(), "missing", "NaN: not available", target_.string());
+}
+
+void Writer::WriteDatasetWithGaps(const std::string& path, const std::vector<double>& values, const std::string& units,
+                                  const std::string& description) {
+  gaps_next_ = true;
+  try {
+    WriteDataset(path, values, {values.size()}, units, description);
+  } catch (...) {
+    gaps_next_ = false;
+    throw;
+  }
+  gaps_next_ = false;
 }
 
 void Writer::Append(const std::string& path, const double* values, std::size_t n, const std::string& units,
@@ -188,6 +203,8 @@ void Writer::Append(const std::string& path, const double* values, std::size_t n
   }
   Series& series = it->second;
   if (n == 0) return;
+  RequireFinite(values, n, target_.string(), "dataset " + path, false,
+                series.single ? std::numeric_limits<float>::max() : std::numeric_limits<double>::max());
   // rounded and narrowed here rather than by HDF5's conversion, which is slower
   const void* data = values;
   hid_t memory_type = H5T_NATIVE_DOUBLE;
@@ -294,6 +311,7 @@ void Writer::SetAttribute(const std::string& object, const std::string& name, co
 }
 
 void Writer::SetAttribute(const std::string& object, const std::string& name, double value) {
+  RequireFinite(&value, 1, target_.string(), "attribute " + name + " of " + object);
   Handle obj = OpenObject(object);
   Handle space = Check(H5Screate(H5S_SCALAR), target_.string(), name);
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());

@@ -7,6 +7,7 @@
 
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/finite_values.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/text_fields.h"
 
@@ -36,6 +37,13 @@ double StartRampWeight(double distance, double zero, double length) {
 }
 
 void WriteIrregularityFile(const std::filesystem::path& path, const IrregularityFileData& d) {
+  // what the reader refuses the writer does not write: irregularities
+  // beyond kMaxIrregularity (a spectrum far too strong, or a unit error)
+  for (const Channel& c : kChannels) {
+    if (c.member == &IrregularityFileData::s) continue;
+    const std::vector<double>& v = d.*c.member;
+    RequireFinite(v.data(), v.size(), path.string(), "dataset " + std::string(c.path), false, kMaxIrregularity);
+  }
   h5::Writer w(path, kIrregularityKind, kIrregularityVersion);
   for (const Channel& c : kChannels) w.WriteDataset(c.path, d.*c.member, "m", c.description);
   if (!d.spectrum_omega.empty()) {
@@ -111,6 +119,7 @@ std::vector<double> ReadWayFile(const std::filesystem::path& path) {
 }
 
 void WriteWayFile(const std::filesystem::path& path, const std::vector<double>& values) {
+  RequireFinite(values.data(), values.size(), path.string(), "value", false, kMaxIrregularity);
   std::string bytes(values.size() * 4, '\0');
   for (std::size_t i = 0; i < values.size(); ++i) {
     const float f = static_cast<float>(values[i]);
@@ -150,6 +159,8 @@ void ReadTwoColumnText(const std::filesystem::path& path, std::vector<double>* s
 }
 
 void WriteTwoColumnText(const std::filesystem::path& path, const std::vector<double>& s, const std::vector<double>& v) {
+  RequireFinite(s, path.string(), "distance");
+  RequireFinite(v.data(), v.size(), path.string(), "irregularity", false, kMaxIrregularity);
   std::string out = "# distance (m)  irregularity (mm)\n";
   char buf[64];
   for (std::size_t i = 0; i < s.size(); ++i) {

@@ -5,6 +5,7 @@
 
 #include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
+#include "flange/formats/finite_values.h"
 #include "flange/formats/text_fields.h"
 
 namespace flange {
@@ -144,6 +145,8 @@ std::string FormatProfileText(const ProfileData& p) {
 }
 
 void WriteProfileFile(const std::filesystem::path& file, const ProfileData& p) {
+  RequireFinite(p.y_mm, file.string(), "y");
+  RequireFinite(p.z_mm, file.string(), "z");
   WriteTextAtomically(file, FormatProfileText(p));
 }
 

@@ -55,7 +55,7 @@ void WriteScanSummaryFile(const std::filesystem::path& path, const ScanSummaryDa
   for (const ScanSummaryQuantity& q : d.quantities) {
     names.push_back(q.name);
     const std::string path_q = "/quantities/" + q.name;
-    w.WriteDataset(path_q, q.values, q.units, "per case (NaN: not available, see /notes)");
+    w.WriteDatasetWithGaps(path_q, q.values, q.units, "per case (NaN: not available, see /notes)");
     w.SetAttribute(path_q, "worst", q.smallest_worst ? "smallest" : "largest");
   }
   w.WriteStrings("/notes", d.notes, "why quantities of the case are not available");

@@ -62,12 +62,19 @@ TEST(CreepCurvesFile, RoundTrip) {
 TEST(CreepCurvesFile, BadFilesAreRefusedNamingWhere) {
   const auto path = Temp("flange_creep_curves_bad.h5");
   auto refused = [&](const CreepCurvesData& d, const std::string& where) {
-    WriteCreepCurves(path, d);
+    // a NaN or infinity is refused by the writer (no file is left), a wrong
+    // shape or name by the reader
+    std::filesystem::remove(path);
     try {
+      WriteCreepCurves(path, d);
+      EXPECT_TRUE(std::filesystem::exists(path));
       ReadCreepCurves(path);
       ADD_FAILURE() << "accepted, expected a refusal naming " << where;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+      if (std::string(e.what()).find("non-finite") != std::string::npos) {
+        EXPECT_FALSE(std::filesystem::exists(path)) << "the writer left a file";
+      }
     }
   };
   CreepCurvesData d = Sample();

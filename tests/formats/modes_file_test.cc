@@ -82,12 +82,19 @@ TEST(ModesFile, RoundTripKeepsManyDescriptions) {
 TEST(ModesFile, BadFilesAreRefusedNamingWhere) {
   const auto path = Temp("flange_modes_bad.h5");
   auto refused = [&](const ModesData& d, const std::string& where) {
-    WriteModesFile(path, d);
+    // a NaN or infinity is refused by the writer (no file is left), a wrong
+    // shape or name by the reader
+    std::filesystem::remove(path);
     try {
+      WriteModesFile(path, d);
+      EXPECT_TRUE(std::filesystem::exists(path));
       ReadModesFile(path);
       ADD_FAILURE() << "accepted, expected a refusal naming " << where;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+      if (std::string(e.what()).find("non-finite") != std::string::npos) {
+        EXPECT_FALSE(std::filesystem::exists(path)) << "the writer left a file";
+      }
     }
   };
   ModesData d = Sample();
@@ -141,10 +148,11 @@ TEST(CriticalSpeedFile, RoundTripOfBothMethods) {
   EXPECT_EQ(r.lateral, s.lateral);
   EXPECT_FALSE(r.found);
   EXPECT_FALSE(r.linear);
-  // a NaN speed and an unknown method are refused
+  // a NaN speed is refused by the writer, which leaves the old file as it
+  // was; an unknown method by the reader
   s.speed[1] = NAN;
-  WriteCriticalSpeedFile(path, s);
-  EXPECT_THROW(ReadCriticalSpeedFile(path), InputError);
+  EXPECT_THROW(WriteCriticalSpeedFile(path, s), InputError);
+  EXPECT_EQ(ReadCriticalSpeedFile(path).lateral, s.lateral);
   s.speed[1] = 59.8;
   s.method = "guess";
   WriteCriticalSpeedFile(path, s);

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 
+#include "../h5_mutations.h"
 #include "flange/formats/error.h"
 #include "flange/formats/irregularity_file.h"
 #include "flange/tracks/irregularity.h"
@@ -240,14 +241,24 @@ TEST(IrregularityFiles, WayAndTextRoundTrips) {
     EXPECT_NE(std::string(e.what()).find("150 mm is beyond the largest irregularity, 100 mm"), std::string::npos)
         << e.what();
   }
-  WriteWayFile(w, {0.001, 0.5});
+  // the writers refuse what the readers refuse; the readers are then given
+  // such files made by hand
+  EXPECT_THROW(WriteWayFile(w, {0.001, 0.5}), InputError);
+  {
+    const float raw[2] = {0.001f, 0.5f};  // little-endian float32, as .way holds
+    std::ofstream(w, std::ios::binary).write(reinterpret_cast<const char*>(raw), sizeof raw);
+  }
   EXPECT_THROW(ReadWayFile(w), InputError);
   IrregularityFileData d;
   d.s = {0.0, 0.1};
   d.vertical_left = d.vertical_right = d.lateral_right = {0.0, 0.0};
   d.lateral_left = {0.0, 2.0};
   const auto h = Temp("absurd.h5");
+  EXPECT_THROW(WriteIrregularityFile(h, d), InputError);
+  EXPECT_FALSE(std::filesystem::exists(h));
+  d.lateral_left = {0.0, 0.0};
   WriteIrregularityFile(h, d);
+  testing::OverwriteDataset(h, "/lateral_left", {0.0, 2.0});
   try {
     ReadIrregularityFile(h);
     FAIL();

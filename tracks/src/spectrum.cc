@@ -212,9 +212,23 @@ PsdTable ReadPsdTable(const std::string& file) {
   const bool circular = std::find(t.names.begin(), t.names.end(), "omega") != t.names.end();
   const std::vector<double>& x = t.Column(circular ? "omega" : "n", file);
   const std::vector<double>& s = t.Column("psd", file);
+  // wavelengths from 1 mm to 6000 km; a PSD up to 1e3 m²/(rad/m), a
+  // thousand times FRA class 1's at a 1 km wavelength
+  constexpr double kMinOmega = 1e-6, kMaxOmega = 6.3e3, kMaxPsd = 1e3;
+  const double max_x = circular ? kMaxOmega : kMaxOmega / kTwoPi, min_x = circular ? kMinOmega : kMinOmega / kTwoPi;
+  const double max_s = circular ? kMaxPsd : kMaxPsd * kTwoPi;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!(x[i] > 0.0) || !(s[i] > 0.0))
-      throw InputError(file, "row " + std::to_string(i + 1), "frequency and psd must be positive");
+    const std::string row = "row " + std::to_string(i + 1);
+    if (!(x[i] >= min_x && x[i] <= max_x)) {
+      throw InputError(file, row,
+                       std::string(circular ? "omega " : "n ") + FormatNumber(x[i]) + " is not within " +
+                           FormatNumber(min_x) + " .. " + FormatNumber(max_x) + (circular ? " rad/m" : " 1/m"));
+    }
+    if (!(s[i] > 0.0 && s[i] <= max_s)) {
+      throw InputError(file, row,
+                       "psd " + FormatNumber(s[i]) + " is not a positive number up to " + FormatNumber(max_s) +
+                           (circular ? " m^2/(rad/m)" : " m^2/(1/m)"));
+    }
     if (i > 0 && !(x[i] > x[i - 1]))
       throw InputError(file, "row " + std::to_string(i + 1), "frequencies must increase");
     out.omega.push_back(circular ? x[i] : x[i] * kTwoPi);

@@ -19,7 +19,15 @@ struct CsvTable {
 CsvTable ReadCsvTable(const std::filesystem::path& file, const std::vector<std::string>& required = {});
 
 // Formats and writes atomically (beside, then rename). %.9g per value.
-std::string FormatCsvTable(const CsvTable& table);
+// Throws InputError (naming `file`, the column and row) at a non-finite value.
+std::string FormatCsvTable(const CsvTable& table, const std::string& file = "<csv>");
+
+// One number as a CSV field: %.<significant>g, or (CsvFixed) %.<decimals>f.
+// NaN stands for "not available" and is an empty field; an infinity is
+// refused with an InputError naming `file` and `field`, so that no CSV flange
+// writes holds "nan" or "inf".
+std::string CsvNumber(double v, const std::string& file, const std::string& field, int significant = 9);
+std::string CsvFixed(double v, int decimals, const std::string& file, const std::string& field);
 void WriteCsvTable(const std::filesystem::path& file, const CsvTable& table);
 
 }  // namespace flange

@@ -80,6 +80,12 @@ class Writer {
                     const std::string& description) {
     WriteDataset(path, values, {values.size()}, units, description);
   }
+  // Every number written is finite: a NaN or infinity is refused with an
+  // InputError naming the file and dataset (and nothing is committed).
+  // WriteDatasetWithGaps: a 1-D dataset in which NaN means "not available"
+  // (its attribute `missing` says so; infinities are still refused).
+  void WriteDatasetWithGaps(const std::string& path, const std::vector<double>& values, const std::string& units,
+                            const std::string& description);
   // Appends n values to the 1-D time series at `path`, creating it on the
   // first call with `units` and `description` (later calls ignore them) as
   // the series options say; `precise` keeps float64 under `float32` (time,
@@ -119,6 +125,7 @@ class Writer {
   std::filesystem::path tmp_;
   Handle file_;
   bool committed_{false};
+  bool gaps_next_{false};  // the dataset being written may hold NaN (WriteDatasetWithGaps)
   SeriesOptions series_;
   struct Series {
     Handle set;
