@@ -1,8 +1,11 @@
 #include "flange/formats/atomic_file.h"
 
+#include <signal.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -31,6 +34,24 @@ void WriteAtomically(const fs::path& target, const std::function<void(const fs::
     fs::remove(tmp, ignore);
     throw;
   }
+}
+
+std::vector<LeftoverPart> LeftoverParts(const fs::path& target) {
+  std::vector<LeftoverPart> out;
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = target.filename().string() + ".part-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(digits);
+    // a process that is gone: kill(pid, 0) finds no such process
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) out.push_back({e.path(), pid});
+  }
+  std::sort(out.begin(), out.end(), [](const LeftoverPart& a, const LeftoverPart& b) { return a.path < b.path; });
+  return out;
 }
 
 void WriteTextAtomically(const fs::path& target, const std::string& text) {

@@ -8,14 +8,25 @@
 #include <string>
 #include <system_error>
 
+#include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 
 namespace flange::renders {
 
 class PartFolder {
  public:
-  explicit PartFolder(std::filesystem::path dir) : dir_(std::move(dir)) {
+  // Builds in `<target>.part-<pid>`. Folders `<target>.part-<pid>` of a report
+  // killed outright (its process gone) are removed first, and note() says so.
+  explicit PartFolder(const std::filesystem::path& target) : dir_(target) {
+    dir_ += ".part-" + std::to_string(::getpid());
     std::error_code ec;
+    for (const LeftoverPart& p : LeftoverParts(target)) {
+      std::size_t files = 0;
+      for (const auto& e : std::filesystem::directory_iterator(p.path, ec)) files += e.is_regular_file() ? 1 : 0;
+      std::filesystem::remove_all(p.path, ec);
+      note_ += "\nnote: removed " + p.path.string() + ", left by a report killed outright (process " +
+               std::to_string(p.pid) + " is gone; " + std::to_string(files) + " files, unfinished)";
+    }
     std::filesystem::remove_all(dir_, ec);
     if (!std::filesystem::create_directory(dir_, ec))
       throw InputError(dir_.string(), "", "cannot create the report folder: " + ec.message());
@@ -26,6 +37,9 @@ class PartFolder {
   }
   PartFolder(const PartFolder&) = delete;
   PartFolder& operator=(const PartFolder&) = delete;
+  const std::filesystem::path& dir() const { return dir_; }
+  // "" or one "\nnote: removed ..." line per leftover removed
+  const std::string& note() const { return note_; }
   void Commit(const std::filesystem::path& target) {
     std::error_code ec;
     if (std::filesystem::exists(target, ec)) {
@@ -42,6 +56,7 @@ class PartFolder {
 
  private:
   std::filesystem::path dir_;
+  std::string note_;
   bool committed_ = false;
 };
 

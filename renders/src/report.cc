@@ -26,9 +26,8 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
   // report that fails leaves nothing behind
   const std::filesystem::path target(folder);
   CheckReportTarget(target);
-  std::filesystem::path dir = target;
-  dir += ".part-" + std::to_string(::getpid());
-  PartFolder part(dir);
+  PartFolder part(target);
+  const std::filesystem::path& dir = part.dir();
   FigureJob plot;
   plot.file = file;
   plot.table = table;
@@ -166,7 +165,8 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
   WriteTextAtomically(dir / "index.html", html);
   part.Commit(target);
   return Line("%s: report with %zu figures -> %s (and index.html)", file.c_str(), figures.size(),
-              (target / "index.md").c_str());
+              (target / "index.md").c_str()) +
+         part.note();
 }
 
 }  // namespace flange::renders

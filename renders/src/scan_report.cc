@@ -45,9 +45,8 @@ std::string WriteScanReport(const std::string& scan, const std::string& folder) 
   const ScanSummaryData d = ReadScanSummaryFile(summary);
   const std::filesystem::path target(folder);
   CheckReportTarget(target);
-  std::filesystem::path dir = target;
-  dir += ".part-" + std::to_string(::getpid());
-  PartFolder part(dir);
+  PartFolder part(target);
+  const std::filesystem::path& dir = part.dir();
   const std::size_t n = d.cases.size();
   int ok = 0;
   for (const int k : d.ok) ok += k;
@@ -182,7 +181,8 @@ std::string WriteScanReport(const std::string& scan, const std::string& folder) 
   WriteTextAtomically(dir / "index.html", html);
   part.Commit(target);
   return Line("%s: scan report of %zu cases with %zu figures and %zu case reports -> %s (and index.html)", root.c_str(),
-              n, figures.size(), reports.size(), (target / "index.md").c_str());
+              n, figures.size(), reports.size(), (target / "index.md").c_str()) +
+         part.note();
 }
 
 }  // namespace flange::renders

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "flange/formats/atomic_file.h"
 #include "flange/formats/error.h"
 #include "flange/formats/results_check.h"
 #include "flange/runtime/run/run_setup.h"
@@ -107,6 +108,7 @@ int RunFromCommandLine(const RunOptions& o) {
     throw InputError("<command line>", "", "a scenario file and -o results.h5 are required (see --help)");
   const Scenario s = ReadScenario(o.scenario, sets);
   PrintScenarioWarnings(s);
+  NoteLeftoverResults(o.out);
   const StopOnSignals signals;
   const RunSummary r = RunScenario(s, o.out, o.quiet ? ProgressFunction{} : TerminalProgress());
   if (r.interrupted) {
@@ -115,6 +117,24 @@ int RunFromCommandLine(const RunOptions& o) {
   }
   std::fputs((o.json ? RunSummaryJson(o.scenario, r, o.out) : FormatRunSummary(o.scenario, r, o.out)).c_str(), stdout);
   return r.ok ? 0 : 1;
+}
+
+void NoteLeftoverResults(const std::string& out) {
+  for (const LeftoverPart& p : LeftoverParts(out)) {
+    std::string holds;
+    try {
+      const ResultsCheck c = CheckResultsFile(p.path);
+      holds = std::to_string(c.samples) + " output times" +
+              (c.complete ? ", marked complete" : ", marked running (complete = 0)") +
+              (c.ok() ? "" : ", " + std::to_string(c.problems.size()) + " problems (flange run --check)");
+    } catch (const InputError&) {
+      holds = "not readable as results (killed before its first block)";
+    }
+    std::fprintf(stderr,
+                 "flange: note: %s was left by a run killed outright (process %ld is gone): %s; it is kept (open it "
+                 "with h5py or flange run --check, or delete it)\n",
+                 p.path.string().c_str(), p.pid, holds.c_str());
+  }
 }
 
 void PrintScenarioWarnings(const Scenario& s) {

@@ -34,6 +34,9 @@ int RunFromCommandLine(const RunOptions& o);
 // Prints the scenario's warnings (likely unit mistakes), one line each,
 // "flange: warning: <place>: <what>", on stderr.
 void PrintScenarioWarnings(const Scenario& s);
+// Names each `<out>.part-<pid>` a run killed outright left beside `out`
+// (its process gone) and what it holds, on stderr, before a new run to it.
+void NoteLeftoverResults(const std::string& out);
 
 // The start-force check (start_forces.h) as a table, or as JSON.
 std::string FormatStartForces(const std::string& scenario, const std::string& vehicle, const StartForces& f);

@@ -45,6 +45,24 @@ check report-kind-left 2 "$FLANGE" report "$tmp/erri_high.h5" -o "$tmp/report3"
 [ ! -e "$tmp/report3" ] && ! ls -d "$tmp"/report3.part-* >/dev/null 2>&1 || { echo "FAIL report-kind-left left a folder"; fails=$((fails+1)); }
 check report-again 0 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/report"
 mkdir -p "$tmp/mine" && echo keep >"$tmp/mine/notes.txt"
+# a report killed outright leaves the folder there as it was (the new one is
+# built in report.part-<pid>); the next report removes such a leftover of a
+# process that is gone and says so (the dead pid: a finished subshell's)
+cp -r "$tmp/report" "$tmp/report_before"
+"$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/report" >/dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -KILL $pid 2>/dev/null
+wait $pid 2>/dev/null
+diff -r "$tmp/report" "$tmp/report_before" >/dev/null || { echo "FAIL report-killed: the folder changed"; fails=$((fails+1)); }
+sh -c 'exit 0' & gone=$!
+wait $gone
+mkdir -p "$tmp/report.part-$gone" && touch "$tmp/report.part-$gone/a.png" "$tmp/report.part-$gone/b.png"
+check report-after-kill 0 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/report"
+grep -q "note: removed $tmp/report.part-$gone, left by a report killed outright (process $gone is gone; 2 files, unfinished)" "$tmp/out" ||
+  { echo "FAIL report-after-kill does not name the leftover"; cat "$tmp/out"; fails=$((fails+1)); }
+ls -d "$tmp"/report.part-* >/dev/null 2>&1 && { echo "FAIL report-after-kill left part folders"; ls -d "$tmp"/report.part-*; fails=$((fails+1)); }
+[ -s "$tmp/report/index.md" ] || { echo "FAIL report-after-kill: no index"; fails=$((fails+1)); }
 check report-not-a-report 2 "$FLANGE" report "$tmp/vehicle1_curve_r1200.h5" --table "$tmp/table.h5" -o "$tmp/mine"
 one_line_error "exists and is not a report folder" report-not-a-report
 [ -s "$tmp/mine/notes.txt" ] || { echo "FAIL report-not-a-report touched the folder"; fails=$((fails+1)); }

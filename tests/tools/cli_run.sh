@@ -66,6 +66,21 @@ for sig in INT TERM; do
   ls "$tmp"/*.part-* >/dev/null 2>&1 && { echo "FAIL run-sig$sig left part files"; fails=$((fails+1)); }
 done
 
+# SIGKILL leaves <results>.part-<pid> (readable, marked running); the next
+# run to that output names it and what it holds, and keeps it
+"$FLANGE" run -q "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=60 \
+  -o "$tmp/killed.h5" >"$tmp/out" 2>"$tmp/err" &
+pid=$!
+sleep 2.5
+kill -KILL $pid
+wait $pid 2>/dev/null
+[ -e "$tmp/killed.h5.part-$pid" ] || { echo "FAIL run-kill left no part file"; ls "$tmp"; fails=$((fails+1)); }
+check run-after-kill 0 "$FLANGE" run -q "$SRCDIR/runtime/scenarios/wheelset_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=0.2 -o "$tmp/killed.h5"
+grep -q "note: $tmp/killed.h5.part-$pid was left by a run killed outright (process $pid is gone): [0-9]* output times, marked running" "$tmp/err" \
+  || { echo "FAIL run-after-kill does not name the part file"; cat "$tmp/err"; fails=$((fails+1)); }
+[ -e "$tmp/killed.h5.part-$pid" ] || { echo "FAIL run-after-kill removed the part file"; fails=$((fails+1)); }
+rm -f "$tmp/killed.h5.part-$pid"
+
 # the Vehicle 1 cases: 20 s at 50 m/s with ERRI high irregularities,
 # on tangent track and through the R 1200 m curve with 150 mm cant; each
 # results file passes the schema check (units, descriptions, finite values)

@@ -31,6 +31,15 @@ void CheckOutputPaths(const std::vector<std::filesystem::path>& outputs,
 // (or "" when none of these holds; the error is then the library's).
 std::string WhyCannotCreate(const std::filesystem::path& target);
 
+// What an output killed outright leaves beside its target: the
+// `<target>.part-<pid>` files or folders whose process is gone (a running
+// process's own are not listed). Sorted by path.
+struct LeftoverPart {
+  std::filesystem::path path;
+  long pid = 0;
+};
+std::vector<LeftoverPart> LeftoverParts(const std::filesystem::path& target);
+
 // Reads a whole text file; throws InputError naming the file if it cannot.
 std::string ReadTextFile(const std::filesystem::path& file);
 
