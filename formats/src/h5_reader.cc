@@ -29,6 +29,23 @@ std::string PeekFormatKind(const fs::path& file) {
   }
 }
 
+namespace {
+
+// The first link that is not a hard link (soft, external, user-defined):
+// flange writes none, and a crafted file must not make flange read another
+// file or another object under a dataset's name.
+struct OtherLink {
+  std::string path;
+  H5L_type_t type = H5L_TYPE_HARD;
+};
+herr_t FindOtherLink(hid_t, const char* name, const H5L_info_t* info, void* out) {
+  if (info->type == H5L_TYPE_HARD) return 0;
+  *static_cast<OtherLink*>(out) = {std::string("/") + name, info->type};
+  return 1;  // stop
+}
+
+}  // namespace
+
 Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_version) : file_name_(file.string()) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file_name_, "", "no such file");
@@ -38,6 +55,15 @@ Reader::Reader(const fs::path& file, const std::string& expected_kind, int max_v
   }
   file_ = Handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!file_.valid()) throw InputError(file_name_, "", "cannot open HDF5 file");
+  OtherLink link;
+  if (H5Lvisit(file_.get(), H5_INDEX_NAME, H5_ITER_NATIVE, FindOtherLink, &link) > 0) {
+    throw InputError(file_name_, link.path,
+                     std::string("is ") +
+                         (link.type == H5L_TYPE_SOFT       ? "a soft link"
+                          : link.type == H5L_TYPE_EXTERNAL ? "an external link (to another file)"
+                                                           : "a user-defined link") +
+                         " (flange writes only datasets and groups; a file with links is not one it wrote)");
+  }
   if (H5Aexists(file_.get(), "flange_format") <= 0) {
     throw InputError(file_name_, "/", "no flange_format attribute (not a flange file; expected " + expected_kind + ")");
   }

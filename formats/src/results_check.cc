@@ -4,6 +4,7 @@
 
 #include "flange/formats/h5file.h"
 #include "flange/formats/results_schema.h"
+#include "flange/formats/text_fields.h"
 
 namespace flange {
 
@@ -20,6 +21,7 @@ ResultsCheck CheckResultsFile(const std::filesystem::path& path) {
   for (const char* attr : {"status", "scenario", "solver_steps", "solver_rhs_evaluations"})
     if (!in.HasAttribute("/", attr)) r.problems.push_back(std::string("/: attribute ") + attr + " missing");
   if (in.HasAttribute("/", "complete")) r.complete = in.ReadNumberAttribute("/", "complete") != 0.0;
+  std::size_t series = 0;
   for (const std::string& name : in.DatasetPaths()) {
     ++r.datasets;
     for (const char* attr : {"units", "description"}) {
@@ -33,6 +35,15 @@ ResultsCheck CheckResultsFile(const std::filesystem::path& path) {
     if (d.shape.size() == 1 && d.shape[0] != r.samples)
       r.problems.push_back(name + ": " + std::to_string(d.shape[0]) + " values, expected one per output time (" +
                            std::to_string(r.samples) + ")");
+    series += d.shape.size() == 1 ? 1 : 0;
+  }
+  // the run wrote this many series (a file killed outright does not say)
+  if (in.HasAttribute("/", "series_count")) {
+    const double written = in.ReadNumberAttribute("/", "series_count");
+    if (written != static_cast<double>(series)) {
+      r.problems.push_back("/: " + std::to_string(series) + " series, but the run wrote " + FormatNumber(written) +
+                           " (series were deleted or added after the run)");
+    }
   }
   return r;
 }

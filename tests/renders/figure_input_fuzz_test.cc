@@ -171,7 +171,7 @@ TEST(FigureInputFuzz, ResultsOfOneWheel) {
 
 TEST(FigureInputFuzz, SceneOfASnapshot) {
   // the snapshots' scenes read every body's motion, the track under each
-  // wheelset, the irregularities and the contacts: every 23rd object (each
+  // wheelset, the irregularities and the contacts: every 21st object (each
   // read takes the whole file and the contact table), and the scene at the
   // last output time (no drawing: the scene is the input)
   const testing::InputOutcomes o = testing::FuzzH5File(
@@ -181,7 +181,7 @@ TEST(FigureInputFuzz, SceneOfASnapshot) {
         scenes.ReadContacts();
         (void)scenes.At(scenes.last());
       },
-      23);
+      21);
   EXPECT_GT(o.refused, 20);
 }
 

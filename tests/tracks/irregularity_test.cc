@@ -74,6 +74,21 @@ TEST(Spectrum, ExpressionsTablesAndErrors) {
   EXPECT_THROW(MakeSpectrum("fra-9"), std::invalid_argument);
   EXPECT_THROW(MakeSpectrum("erri-medium"), std::invalid_argument);
   EXPECT_THROW(MakeSpectrum("expr:1/(w"), std::invalid_argument);
+  // issue "the last crashes and hangs": a table of inf, 1e300 or a zero
+  // frequency is refused naming the row (it wrote NaN irregularities)
+  for (const auto& [rows, says] :
+       {std::pair<std::string, std::string>{"omega,psd\n0.01,1e-5\n1,inf\n10,1e-8\n", "row 2: psd inf is not"},
+        {"omega,psd\n0.01,1e-5\n1,1e300\n10,1e-8\n", "row 2: psd 1e+300 is not a positive number up to 1000"},
+        {"omega,psd\n0,1e-5\n1,1e-6\n", "row 1: omega 0 is not within"},
+        {"n,psd\n0.01,1e-5\n1e300,1e-6\n", "row 2: n 1e+300 is not within"}}) {
+    std::ofstream(p, std::ios::trunc) << rows;
+    try {
+      MakeSpectrum("points:" + p.string());
+      ADD_FAILURE() << rows;
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find(p.string() + ":" + says), std::string::npos) << err.what();
+    }
+  }
 }
 
 SynthesisOptions Options(SynthesisMethod m) {

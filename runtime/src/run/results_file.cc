@@ -116,6 +116,8 @@ void ResultsFile::Finish(const RunSummary& sum) {
   out_.SetAttribute("/", "solver_jacobian_evaluations", static_cast<long long>(sum.stats.jacobian_evaluations));
   out_.SetAttribute("/", "solver_error_test_failures", static_cast<long long>(sum.stats.error_test_failures));
   out_.SetAttribute("/", "wall_time_s", sum.wall);
+  // so that a check finds a series deleted afterwards (flange run --check)
+  out_.SetAttribute("/", "series_count", static_cast<long long>(out_.SeriesCount()));
   out_.Commit();
 }
 

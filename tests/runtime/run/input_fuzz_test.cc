@@ -180,5 +180,39 @@ TEST(InputFuzz, AbsurdNumbersAreRefused) {
   }
 }
 
+// Issue "the last crashes and hangs", messages: a message names its file
+// and the key or line, also for a 200 000-character line and for numbers of
+// 1e300 in a vehicle file.
+TEST(InputFuzz, MessagesNameTheFileAndTheKey) {
+  const fs::path vehicle_file = Dir() / "messages_vehicle.toml";
+  const std::string body =
+      "[[body]]\nname = \"ws\"\nmass = 1813\ninertia = [1120, 112, 1120]\n"
+      "position = [0, 0, 0.46]\nwheelset = true\n";
+  const auto names = [](const std::string& msg, const fs::path& file, const std::string& key) {
+    EXPECT_EQ(msg.rfind(file.string() + ":", 0), 0u) << "does not start with the file: " << msg.substr(0, 300);
+    EXPECT_NE(msg.find(key), std::string::npos) << "does not name '" << key << "': " << msg.substr(0, 300);
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+    EXPECT_LT(msg.size(), 400u) << "the message repeats the long line";
+  };
+  std::string b = body;
+  b.replace(b.find("1813"), 4, "1e300");
+  names(VehicleError(vehicle_file, b), vehicle_file, "'ws'.mass = 1e+300 kg is outside the physical range");
+  b = body;
+  b.replace(b.find("1120, 112"), 9, "1e300, 112");
+  names(VehicleError(vehicle_file, b), vehicle_file, "'ws'.inertia 1e+300 kg m^2 is outside");
+  b = body;
+  b.replace(b.find("0.46"), 4, "1e300");
+  names(VehicleError(vehicle_file, b), vehicle_file, "'ws'.position must lie within 10000 m");
+  b = body;
+  b.replace(b.find("1813"), 4, std::string(200000, '1'));
+  names(VehicleError(vehicle_file, b), vehicle_file, "line 3");
+  b = body + "name2 " + std::string(200000, 'x') + "\n";
+  names(VehicleError(vehicle_file, b), vehicle_file, "line 7");
+  const fs::path scenario_file = Dir() / "messages_scenario.toml";
+  names(ScenarioError(scenario_file, "[run]\nspeed = " + std::string(200000, '9') + "\n"), scenario_file, "line 4");
+  names(ScenarioError(scenario_file, "[run]\nspeed = 1e300\n"), scenario_file, "run.speed");
+  names(ScenarioError(scenario_file, "[run]\n" + std::string(200000, 'x') + "\n"), scenario_file, "line 4");
+}
+
 }  // namespace
 }  // namespace flange::runtime

@@ -168,3 +168,48 @@ TEST(ResultsFile, BadOutputSettingsAreRefusedByKey) {
 
 }  // namespace
 }  // namespace flange::runtime
+
+namespace flange::runtime {
+namespace {
+
+// `flange run --check` finds a series deleted after the run (the run records
+// how many it wrote), and every reader refuses a series replaced by a soft
+// or an external link (a crafted file must not make flange open another).
+TEST(ResultsFile, TheCheckFindsDeletedSeriesAndReadersRefuseLinks) {
+  const fs::path whole = RunWith("", "links.h5", "duration = 0.05\noutput_step = 0.01\n");
+  ASSERT_TRUE(CheckResultsFile(whole).ok()) << FormatResultsCheck(whole, CheckResultsFile(whole));
+  const auto edit = [&](const std::string& name, const auto& change) {
+    const fs::path copy = Dir() / name;
+    fs::copy_file(whole, copy, fs::copy_options::overwrite_existing);
+    const hid_t f = H5Fopen(copy.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    change(f);
+    H5Fclose(f);
+    return copy;
+  };
+  const fs::path deleted = edit("deleted.h5", [](hid_t f) { H5Ldelete(f, "/bodies/car_body/yaw_rate", H5P_DEFAULT); });
+  const ResultsCheck c = CheckResultsFile(deleted);
+  ASSERT_EQ(c.problems.size(), 1u) << FormatResultsCheck(deleted, c);
+  EXPECT_NE(c.problems[0].find("series, but the run wrote"), std::string::npos) << c.problems[0];
+
+  const fs::path soft = edit("soft.h5", [](hid_t f) {
+    H5Ldelete(f, "/bodies/car_body/yaw", H5P_DEFAULT);
+    H5Lcreate_soft("/bodies/car_body/roll", f, "/bodies/car_body/yaw", H5P_DEFAULT, H5P_DEFAULT);
+  });
+  const fs::path external = edit("external.h5", [&](hid_t f) {
+    H5Ldelete(f, "/speed", H5P_DEFAULT);
+    H5Lcreate_external(whole.c_str(), "/speed", f, "/speed", H5P_DEFAULT, H5P_DEFAULT);
+  });
+  for (const auto& [file, says] : {std::pair{soft, "/bodies/car_body/yaw: is a soft link"},
+                                   std::pair{external, "/speed: is an external link (to another file)"}}) {
+    try {
+      CheckResultsFile(file);
+      ADD_FAILURE() << file << ": a link was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string() + ":" + says), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(h5::Reader(file, h5::kResultsKind, h5::kResultsVersion), InputError);
+  }
+}
+
+}  // namespace
+}  // namespace flange::runtime

@@ -99,6 +99,8 @@ class Writer {
               const std::string& description, bool precise = false) {
     Append(path, values.data(), values.size(), units, description, precise);
   }
+  // How many series Append has created so far (the selection's).
+  std::size_t SeriesCount() const { return open_series_.size(); }
   // The selection's patterns that matched none of the series offered to
   // Append so far (PathSelection::Unmatched).
   std::vector<std::string> UnmatchedPatterns() const;
