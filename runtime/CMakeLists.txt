@@ -5,12 +5,14 @@ add_library(flange_runtime
   src/integrator/integrator.cc src/integrator/kinematic_solver.cc
   src/contact/contact_table.cc src/contact/creep_case.cc src/contact/creep_force.cc src/contact/creep_sweep.cc src/contact/friction.cc
   src/contact/hertz.cc src/contact/kalker_coefficients.cc src/contact/table_range.cc
-  src/contact/wheel_rail_contact.cc src/contact/wheel_variables.cc
+  src/contact/wheel_rail_contact.cc src/contact/inertial_rail_contact.cc src/contact/contact_wrench.cc
+  src/contact/wheel_variables.cc
   src/track/rail_friction.cc src/track/rail_irregularities.cc src/track/rail_stiffness.cc
   src/track/rail_tables.cc src/track/track_geometry.cc
   src/vehicle/element_loads.cc src/vehicle/expression.cc src/vehicle/force_elements.cc
   src/vehicle/manchester_vehicle1.cc src/vehicle/run_conditions.cc src/vehicle/sensor.cc src/vehicle/speed_profile.cc
-  src/vehicle/vehicle.cc src/vehicle/vehicle_file.cc src/vehicle/vehicle_layout.cc
+  src/vehicle/vehicle.cc src/vehicle/vehicle_rest.cc src/vehicle/vehicle_inertial_rails.cc src/vehicle/vehicle_file.cc
+  src/vehicle/vehicle_layout.cc
   src/vehicle/vehicle_model.cc src/vehicle/wheel_form.cc src/vehicle/wheelset_dynamics.cc
   src/run/element_recorder.cc src/run/recorder.cc src/run/results_file.cc src/run/results_layout.cc src/run/run_scenario.cc src/run/run_setup.cc
   src/run/scenario_contact.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc

@@ -8,6 +8,7 @@
 
 #include "flange/runtime/contact/creep_case.h"
 #include "flange/runtime/contact/hertz.h"
+#include "rail_state.h"
 
 namespace flange::runtime {
 
@@ -25,29 +26,7 @@ WheelRailContact::WheelRailContact(const ContactTable& table, const ContactSetti
   r0_ = table.data().r0_m;
 }
 
-struct WheelRailContact::RailState {
-  // the rail's tables here: the profile before and, blended in with
-  // `weight`, the one after (rail_tables.h), each at its own SCR-SCW
-  // distance (the shifts of dy from the contact's table)
-  const ContactTable* table = nullptr;
-  const ContactTable* next = nullptr;
-  double weight = 0.0, shift = 0.0, next_shift = 0.0;
-  ContactLookup look;
-  std::array<double, 2> cos_angle{}, sin_angle{};  // of look's contact angles (tread, flange)
-  ContactTable::Cache cache, next_cache;           // the lookups' cells, for the next trial
-  // where look was taken (the wheel's offset over the rail, its roll), so
-  // that a trial at the same lateral deflection reuses it
-  double look_dy = std::numeric_limits<double>::quiet_NaN(), look_dalpha = 0.0;
-  double u = 0.0, dz = 0.0;                    // lateral (outward) and vertical (down) rail deflection, m
-  std::array<double, 2> hertz{};               // K of N = K delta^(3/2), N/m^1.5 (0: no candidate)
-  std::array<double, 2> patch_a{}, patch_b{};  // semi-axes at the reference load, m
-  std::array<double, 2> normal{}, approach{};  // N, m
-  double outward = 0.0;                        // the wheel's load on the rail toward its outside, N
-};
-
 namespace {
-
-constexpr double kReferenceLoad = 1.0e4;  // N, for the Hertz constants (delta ~ N^(2/3) exactly)
 
 // The share of the normal force in the vertical balance when the lateral
 // creep force is ratio times it (eq. 1.3); near flange self-locking it
@@ -58,25 +37,39 @@ double VerticalShare(double cb, double sb, double sign, double ratio) {
 
 }  // namespace
 
+void WheelRailContact::Look(int side, double dy, double dalpha, RailState* st) const {
+  if (st->look_dy == dy && st->look_dalpha == dalpha) return;
+  const WheelSide ws = static_cast<WheelSide>(side);
+  st->look = st->table->Lookup(ws, dy + st->shift, dalpha, &st->cache);
+  if (st->next != nullptr)
+    st->look = BlendLookups(st->look, st->next->Lookup(ws, dy + st->next_shift, dalpha, &st->next_cache), st->weight);
+  st->look_dy = dy;
+  st->look_dalpha = dalpha;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
+    if (!c.valid) continue;
+    st->cos_angle[k] = std::cos(c[kAngle]);
+    st->sin_angle[k] = std::sin(c[kAngle]);
+  }
+}
+
+void WheelRailContact::Tables(const WheelsetMotion& m, int side, RailState* st) const {
+  const std::size_t si = static_cast<std::size_t>(side);
+  const double own = table_.data().side[si].scr_scw_m;
+  st->table = m.rail_table[si] != nullptr ? m.rail_table[si] : &table_;
+  st->shift = st->table->data().side[si].scr_scw_m - own;
+  if (m.rail_next[si] != nullptr && m.rail_weight[si] > 0.0) {
+    st->next = m.rail_next[si];
+    st->weight = m.rail_weight[si];
+    st->next_shift = st->next->data().side[si].scr_scw_m - own;
+  }
+}
+
 void WheelRailContact::Deflect(int side, double dy, double dalpha, double height, double height_rate, double u,
                                const std::array<double, 2>& ratio, const std::array<double, 2>* hertz,
                                const RailSprings& springs, RailState* st) const {
   const double sign = side == 0 ? 1.0 : -1.0;
-  if (!(st->look_dy == dy + u && st->look_dalpha == dalpha)) {
-    const WheelSide ws = static_cast<WheelSide>(side);
-    st->look = st->table->Lookup(ws, dy + u + st->shift, dalpha, &st->cache);
-    if (st->next != nullptr)
-      st->look =
-          BlendLookups(st->look, st->next->Lookup(ws, dy + u + st->next_shift, dalpha, &st->next_cache), st->weight);
-    st->look_dy = dy + u;
-    st->look_dalpha = dalpha;
-    for (std::size_t k = 0; k < 2; ++k) {
-      const ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
-      if (!c.valid) continue;
-      st->cos_angle[k] = std::cos(c[kAngle]);
-      st->sin_angle[k] = std::sin(c[kAngle]);
-    }
-  }
+  Look(side, dy + u, dalpha, st);
   st->u = u;
   st->dz = 0.0;
   st->outward = 0.0;
@@ -189,7 +182,7 @@ WheelRailContact::Axle::Axle(const WheelsetMotion& m)
     : sin_yaw(std::sin(m.yaw)), cos_yaw(std::cos(m.yaw)), sin_roll(std::sin(m.roll)), cos_roll(std::cos(m.roll)) {}
 
 void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side, const RailState& st,
-                              std::array<ContactResult, 2>* out) const {
+                              std::array<ContactResult, 2>* out, double normal_damping) const {
   const double vref = std::max(std::abs(m.vx), s_.creep_speed_min);
   const double sign = side == 0 ? 1.0 : -1.0;  // left wheel at +Y
   const std::size_t si = static_cast<std::size_t>(side);
@@ -247,6 +240,22 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     Vec3 carried = frame.cross(rho);
     carried.z() = 0.0;
     const Vec3 vc = Vec3(m.vx, m.vy - m.rail_vy[si], m.vz - m.rail_vz[si]) + w.cross(arm) + carried;
+    if (normal_damping > 0.0) {
+      // §1.3.2: a contact that opens (the wheel's point leaving the rail
+      // along n) loses 2 zeta sqrt(c_c m_w) times that speed, c_c = 1.5 K
+      // sqrt(delta) its stiffness; it never pulls
+      const double opening = vc.dot(n);
+      if (opening > 0.0) {
+        const double stiffness = 1.5 * st.hertz[k] * std::sqrt(st.approach[k]);
+        r.normal = std::max(0.0, r.normal - normal_damping * std::sqrt(stiffness) * opening);
+        if (!(r.normal > 0.0)) {
+          r = ContactResult{};
+          r.rail_lateral = st.u;
+          r.rail_vertical = st.dz;
+          continue;
+        }
+      }
+    }
     r.xi = vc.dot(t1) / vref;
     r.eta = vc.dot(t2) / vref;
     r.spin = (w + frame).dot(n) / vref;
@@ -291,13 +300,7 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetCon
     // laterally undeflected rail) give the ratios with which the inner
     // iteration finds the deflection; the forces are then recomputed there
     RailState st;
-    st.table = m.rail_table[si] != nullptr ? m.rail_table[si] : &table_;
-    st.shift = st.table->data().side[si].scr_scw_m - ts.scr_scw_m;
-    if (m.rail_next[si] != nullptr && m.rail_weight[si] > 0.0) {
-      st.next = m.rail_next[si];
-      st.weight = m.rail_weight[si];
-      st.next_shift = st.next->data().side[si].scr_scw_m - ts.scr_scw_m;
-    }
+    Tables(m, side, &st);
     std::array<double, 2> ratio{};
     Deflect(side, dy, dalpha, height, height_rate, 0.0, ratio, nullptr, springs, &st);
     Finish(m, axle, side, st, &wheel);
@@ -320,59 +323,6 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetCon
     }
     for (ContactResult& r : wheel) r.height = height + st.dz;
   }
-}
-
-namespace {
-
-// one contact's force on the wheel: N n + fx t1 + fy t2 (sign +1 left, -1 right)
-Vec3 ContactForce(const ContactResult& r, double sign) {
-  const double cb = std::cos(r.angle), sb = std::sin(r.angle);
-  const Vec3 n(0.0, -sign * sb, cb), t1(1.0, 0.0, 0.0), t2(0.0, cb, sign * sb);
-  return r.normal * n + r.fx * t1 + r.fy * t2;
-}
-
-}  // namespace
-
-void WheelRailContact::WheelWrench(const std::array<ContactResult, 2>& wheel, int side, Vec3* force, Vec3* moment) {
-  force->setZero();
-  moment->setZero();
-  for (const ContactResult& r : wheel) {
-    if (!r.active) continue;
-    const Vec3 f = ContactForce(r, side == 0 ? 1.0 : -1.0);
-    *force += f;
-    *moment += Vec3(r.arm_x, r.arm_y, r.arm_z).cross(f);
-  }
-}
-
-void WheelRailContact::Wrench(const WheelsetContacts& c, Vec3* force, Vec3* moment) const {
-  force->setZero();
-  moment->setZero();
-  for (int side = 0; side < 2; ++side) {
-    const double sign = side == 0 ? 1.0 : -1.0;
-    for (const ContactResult& r : c[static_cast<std::size_t>(side)]) {
-      if (!r.active) continue;
-      const Vec3 f = ContactForce(r, sign);
-      *force += f;
-      *moment += Vec3(r.arm_x, r.arm_y, r.arm_z).cross(f);
-    }
-  }
-}
-
-void WheelRailContact::WheelForce(const std::array<ContactResult, 2>& wheel, int side, double* q, double* y) {
-  const double sign = side == 0 ? 1.0 : -1.0;
-  *q = *y = 0.0;
-  for (const ContactResult& r : wheel) {
-    if (!r.active) continue;
-    const double cb = std::cos(r.angle), sb = std::sin(r.angle);
-    // force of the wheel on the rail: minus the rail's force on the wheel
-    // N n + fy t2, with Y taken toward the rail's outside (+Y left, -Y right)
-    *q += r.normal * cb + r.fy * sign * sb;
-    *y += r.normal * sb - sign * r.fy * cb;
-  }
-}
-
-void WheelRailContact::WheelForces(const WheelsetContacts& c, std::array<double, 2>* q, std::array<double, 2>* y) {
-  for (std::size_t side = 0; side < 2; ++side) WheelForce(c[side], static_cast<int>(side), &(*q)[side], &(*y)[side]);
 }
 
 void WheelRailContact::RestPosition(double load_per_wheel, double y, double* z, double* roll) const {

@@ -272,6 +272,7 @@ RunSetup SetUpRun(const Scenario& s) {
   const std::vector<int> ws = m.Wheelsets();
   if (s.initial_state.empty()) {
     x[layout.Index(ws.front(), Coordinate::kY)] = s.initial_lateral;
+    v.PlaceRailBodies(0.0, x.data());  // the inertial rail's bodies under the offset wheels
   } else {
     const SavedState saved = ReadStateFile(s.initial_state);
     if (saved.vehicle != m.name || saved.x.size() != x.size())

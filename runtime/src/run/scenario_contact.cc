@@ -62,6 +62,12 @@ void ReadContactSection(Table c, const ScenarioPaths& paths, Scenario* s) {
   s->rail_stiffness_file = paths.Input(c, "rail_stiffness_file");
   s->friction_file = paths.Input(c, "friction_file");
   s->friction_of_time = c.Enum("friction_axis", false, {{"distance", false}, {"time", true}});
+  // the rail model (§1.4.2.4.1.1): massless (0-20 Hz) or inertial (to 100 Hz)
+  k.rail_model = c.Enum("rail", k.rail_model, {{"massless", RailModel::kMassless}, {"inertial", RailModel::kInertial}});
+  // an inertial rail body: from a rail's metre (60 kg) to a track panel's
+  // share under a wheel (a few hundred kg); 10 t bounds a study's extreme
+  k.rail_mass = c.NumberIn("rail_mass", k.rail_mass, 1.0, 1e4);
+  k.contact_damping_ratio = c.NumberIn("contact_damping_ratio", k.contact_damping_ratio, 0.0, 2.0);
   k.rail_outer_passes = static_cast<int>(c.Integer("rail_outer_passes", k.rail_outer_passes, 1, 64));
   k.jacobian_outer_passes = static_cast<int>(c.Integer("jacobian_outer_passes", k.jacobian_outer_passes, 1, 64));
   k.fastsim.strips = static_cast<int>(c.Integer("fastsim_strips", k.fastsim.strips, 1, 1000));

@@ -67,6 +67,14 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions condit
           owner_[static_cast<std::size_t>(next + 1 - kBodyStates * bodies)] = i;
       next += 2;
     }
+  // the inertial rail's bodies after the model's states, each wheelset's
+  // belonging to it (its Jacobian columns re-evaluate its contacts)
+  if (conditions_.contact.rail_model == RailModel::kInertial) {
+    if (!(conditions_.contact.rail_mass > 0.0))
+      throw std::invalid_argument("the inertial rail's mass must be positive");
+    rail_first_ = model.StateSize();
+    for (int w : wheelsets_) owner_.insert(owner_.end(), kRailStates, w);
+  }
 }
 
 double VehicleDynamics::Station(double t, int body) const { return Station(conditions_.frame.At(t), body); }
@@ -101,6 +109,13 @@ double VehicleDynamics::KineticEnergy(const double* x) const {
     // two wheels of iyy/2 spinning -+ half the twist rate off the mean
     if (const int k = twist_of_[i]; k >= 0) e += b.iyy * x[k + 1] * x[k + 1] / 8.0;
   }
+  // the inertial rail bodies' lateral and vertical rates
+  for (std::size_t k = 0; rail_first_ >= 0 && k < wheelsets_.size(); ++k)
+    for (int side = 0; side < 2; ++side)
+      for (int vertical = 0; vertical < 2; ++vertical) {
+        const double rate = x[RailState(k, side, vertical) + 4];
+        e += 0.5 * conditions_.contact.rail_mass * rate * rate;
+      }
   return e;
 }
 
@@ -187,15 +202,26 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
 }
 
 void VehicleDynamics::Contacts(double t, const double* x, int k, WheelsetContacts* out) const {
-  contacts_[static_cast<std::size_t>(k)].Contacts(Motion(t, x, wheelsets_[static_cast<std::size_t>(k)]), out);
+  WheelsetContactsAt(t, x, wheelsets_[static_cast<std::size_t>(k)], conditions_.contact.rail_outer_passes, out);
 }
 
 void VehicleDynamics::ContactWrench(double t, const double* x, int w, int passes, Wrench* out,
                                     WheelsetContacts* keep) const {
   WheelsetContacts c;
   const WheelRailContact& contact = ContactOf(w);
-  contact.Contacts(Motion(t, x, w), passes, &c);
+  WheelsetMotion motion;
+  WheelsetContactsAt(t, x, w, passes, &c, &motion);
   contact.Wrench(c, &out->force, &out->moment);
+  if (rail_first_ >= 0) {
+    // the wheels' loads on their rail bodies and the supports' stiffness here
+    WheelRailContact::WheelForces(c, &out->rail_q, &out->rail_y);
+    for (std::size_t side = 0; side < 2; ++side) {
+      out->rail_cz[side] = motion.rail_vertical_stiffness[side] > 0.0 ? motion.rail_vertical_stiffness[side]
+                                                                      : conditions_.contact.rail_vertical_stiffness;
+      out->rail_cy[side] = motion.rail_lateral_stiffness[side] > 0.0 ? motion.rail_lateral_stiffness[side]
+                                                                     : conditions_.contact.rail_lateral_stiffness;
+    }
+  }
   // a twisting axle needs each wheel's torque about it
   if (twist_of_[static_cast<std::size_t>(w)] >= 0)
     for (int side = 0; side < 2; ++side) {
@@ -332,6 +358,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     // acceleration changes
     d.rate(C::kPitch) = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / ContactOf(i).r0() : 0.0);
     d.rate(C::kYaw) = mz / b.izz;
+    if (rail_first_ >= 0 && b.wheelset) RailBodiesRhs(i, x, contact[i], xdot);
     // the axle's twist theta (right wheel less left), each wheel iyy/2:
     // theta'' = (T_r - T_l - 2 k theta - 2 c theta') / (iyy / 2)
     if (const int k = twist_of_[static_cast<std::size_t>(i)]; k >= 0) {
@@ -345,53 +372,6 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     }
   }
   return 0;
-}
-
-double VehicleDynamics::StaticWheelLoad(int w) const {
-  double load = model_.bodies[static_cast<std::size_t>(w)].mass * model_.gravity;
-  for (const LinearElement& e : model_.elements)
-    if (e.body_a == w) load += e.preload.z();
-  for (const StaticLoad& l : model_.loads)
-    if (l.body == w) load -= l.force.z();
-  return 0.5 * load;
-}
-
-std::vector<double> VehicleDynamics::InitialState() const {
-  std::vector<double> x(static_cast<std::size_t>(StateSize()), 0.0);
-  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
-    const int w = wheelsets_[k];
-    const WheelRailContact& contact = contacts_[k];
-    const double load = 2.0 * StaticWheelLoad(w);
-    // on the rails as the irregularities place them under the wheelset
-    const RailOffsets r = Rails(Station(0.0, w));
-    const BodyView<double> q = StateLayout::Body(x.data(), static_cast<std::size_t>(w));
-    double &y = q.at(C::kY), &z = q.at(C::kZ), &roll = q.at(C::kRoll);
-    y = 0.5 * (r.y[0] + r.y[1]);
-    // each wheel over its own rail (a gauge widening shifts both outward),
-    // its centre at its table's r0 over them
-    contact.RestPosition(0.5 * load, {y - r.y[0], y - r.y[1]}, &z, &roll);
-    z -= centre_above_[k];
-    // on its rails' irregularities and on its wheels' lift (out-of-roundness)
-    std::array<double, 2> lift{};
-    if (const int f = form_of_[static_cast<std::size_t>(w)]; f >= 0)
-      for (std::size_t side = 0; side < 2; ++side)
-        lift[side] =
-            conditions_.wheel_forms[static_cast<std::size_t>(f)][side].Lift(conditions_.frame.At(0.0).s / contact.r0());
-    z += 0.5 * (r.z[0] + r.z[1] + lift[0] + lift[1]);
-    roll += (r.z[0] + lift[0] - r.z[1] - lift[1]) / (2.0 * contact.half_running());
-  }
-  // the suspended bodies sink with the wheelsets' mean compression of the
-  // rails, so their springs start at the preloads that carry them (exact
-  // for a symmetric vehicle on level rails)
-  double sink = 0.0;
-  for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
-    double rest_z = 0.0, rest_roll = 0.0;
-    contacts_[k].RestPosition(StaticWheelLoad(wheelsets_[k]), 0.0, &rest_z, &rest_roll);
-    sink += (rest_z - centre_above_[k]) / static_cast<double>(wheelsets_.size());
-  }
-  for (std::size_t i = 0; i < model_.bodies.size(); ++i)
-    if (!model_.bodies[i].wheelset) x[StateLayout::Index(i, Coordinate::kZ)] = sink;
-  return x;
 }
 
 }  // namespace flange::runtime

@@ -22,6 +22,13 @@ std::vector<int> VehicleDynamics::VelocityOf() const {
     if (i % kBodyStates < kCoords) v[static_cast<std::size_t>(i)] = i + kCoords;
   for (int k : twist_of_)
     if (k >= 0) v[static_cast<std::size_t>(k)] = k + 1;
+  // the inertial rail bodies' deflections, their rates four states on
+  for (std::size_t k = 0; rail_first_ >= 0 && k < wheelsets_.size(); ++k)
+    for (int side = 0; side < 2; ++side)
+      for (int vertical = 0; vertical < 2; ++vertical) {
+        const int p = RailState(k, side, vertical);
+        v[static_cast<std::size_t>(p)] = p + 4;
+      }
   return v;
 }
 
@@ -80,6 +87,12 @@ int VehicleDynamics::HalfBandwidth() const {
   for (std::size_t i = 0; i < twist_of_.size(); ++i)
     if (const int k = twist_of_[i]; k >= 0)
       couple(k, k + 1, kBodyStates * static_cast<int>(i), kBodyStates * static_cast<int>(i) + kBodyStates - 1);
+  // a wheelset's rail bodies with the wheelset (they sit after every body:
+  // the banded layout spans them; the block layout puts them in its block)
+  for (std::size_t k = 0; rail_first_ >= 0 && k < wheelsets_.size(); ++k) {
+    const int first = RailState(k, 0, 0), w = wheelsets_[k];
+    couple(first, first + kRailStates - 1, kBodyStates * w, kBodyStates * w + kBodyStates - 1);
+  }
   return width;
 }
 

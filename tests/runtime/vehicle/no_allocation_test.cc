@@ -122,9 +122,10 @@ struct Everything {
   VehicleModel model;
   RunConditions conditions;
   TrackInput track;
-  Everything(CreepModel creep) {
+  explicit Everything(CreepModel creep, RailModel rail = RailModel::kMassless) {
     ContactSettings s;
     s.creep_model = creep;
+    s.rail_model = rail;
     model = ManchesterVehicle1();
     conditions = RunConditions::AtSpeed(30.0, s);
     conditions.controller.gain = 1e5;
@@ -203,6 +204,22 @@ TEST(NoAllocation, RightHandSideAndJacobianOfEveryElementAndCreepModel) {
     const Everything e(m);
     const VehicleDynamics v(e.model, e.conditions, Table(), e.track);
     ASSERT_GT(e.model.InternalStates(), 2);  // the series damper and the twist are in the state
+    std::vector<double> x = v.InitialState(), xdot(x.size());
+    x[StateLayout::Index(3, Coordinate::kY, true)] = 0.01;
+    const std::size_t n = x.size();
+    std::vector<double> inc(n, 1e-7), jac(n * n), work(3 * n);
+    const NoHeap guard;
+    for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
+    v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
+    EXPECT_EQ(guard.allocations(), 0) << "creep model " << static_cast<int>(m);
+  }
+}
+
+TEST(NoAllocation, RightHandSideAndJacobianOnTheInertialRail) {
+  for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim}) {
+    const Everything e(m, RailModel::kInertial);
+    const VehicleDynamics v(e.model, e.conditions, Table(), e.track);
+    ASSERT_EQ(v.StateSize(), e.model.StateSize() + 4 * VehicleDynamics::kRailStates);
     std::vector<double> x = v.InitialState(), xdot(x.size());
     x[StateLayout::Index(3, Coordinate::kY, true)] = 0.01;
     const std::size_t n = x.size();

@@ -28,14 +28,30 @@
 
 namespace flange::runtime {
 
+// The rails under the wheels (§1.4.2.4.1.1): massless elements solved for
+// their deflection in every evaluation (§1.3.1.2.1), or rigid bodies with
+// their own states, lateral and vertical, on a bushing to the track bed
+// (§1.1.3.2 Table 1.1, §1.3.2).
+enum class RailModel { kMassless, kInertial };
+
 struct ContactSettings {
   double creep_speed_min = 0.1;  // v0* (§1.3.1.2.2), m/s
-  // massless rail per wheel (defaults of Figure 1.174)
+  RailModel rail_model = RailModel::kMassless;
+  // the inertial rail's body under each wheel (mleftrail, mrightrail of
+  // Table 1.1), kg: the rail and sleeper mass that moves with a wheel's
+  // load, about 2 m of 60E1 rail (60 kg/m) and a third of a sleeper's mass
+  double rail_mass = 150.0;
+  // damping ratio zeta of the normal contact's damping N_d (§1.3.2), inertial rail
+  double contact_damping_ratio = 0.1;
+  // the rail's support under each wheel (defaults of Figure 1.174): the
+  // massless rail's springs, the inertial rail body's bushing (cz, dissz,
+  // cy, dissy of Table 1.1)
   double rail_vertical_stiffness = 4.4e7;  // N/m per rail
   double rail_vertical_damping = 4.0e5;    // N s/m per rail
   double rail_lateral_stiffness = 1.8e7;   // N/m per rail
-  // N s/m per rail; acts in two-point contact only (§1.3.1.2.1), weighted by
-  // the flange's share of the wheel's normal load so it sets in smoothly
+  // N s/m per rail; on the massless rail it acts in two-point contact only
+  // (§1.3.1.2.1), weighted by the flange's share of the wheel's normal load
+  // so it sets in smoothly; on the inertial rail always
   double rail_lateral_damping = 1.0e5;
   int rail_outer_passes = 4;  // creep-force updates of the rail deflection (>= 1)
   // the same in the difference-quotient Jacobians of the vehicle model
@@ -108,12 +124,29 @@ struct ContactResult {
 // [wheel: 0 left, 1 right][candidate: 0 tread, 1 flange]
 using WheelsetContacts = std::array<std::array<ContactResult, 2>, 2>;
 
+// The inertial rail bodies under a wheelset's wheels [0 left, 1 right]:
+// each one's lateral deflection toward the track outside and vertical
+// deflection down (m) from its unloaded place, and their rates (m/s).
+struct RailBodies {
+  std::array<double, 2> lateral{}, vertical{}, lateral_rate{}, vertical_rate{};
+};
+
+namespace contact_detail {
+struct RailState;  // one wheel over its rail at a trial deflection (rail_state.h, internal)
+}  // namespace contact_detail
+
 class WheelRailContact {
  public:
   WheelRailContact(const ContactTable& table, const ContactSettings& settings);
   void Contacts(const WheelsetMotion& m, WheelsetContacts* out) const { Contacts(m, s_.rail_outer_passes, out); }
   // The same with `passes` outer passes of the rail deflection (>= 1).
   void Contacts(const WheelsetMotion& m, int passes, WheelsetContacts* out) const;
+  // On inertial rails (§1.3.2): every candidate's normal force from its
+  // approach to the rail body, N = K delta^(3/2) + N_d with the damping
+  // N_d = 2 zeta sqrt(c_c m_w) |d delta/dt| (sign(d delta/dt) - 1) / 2 of the
+  // separating contact (c_c = dN/d delta, m_w = wheel_mass), then its creep
+  // forces at the rails' motion: one table lookup per wheel, no iteration.
+  void Contacts(const WheelsetMotion& m, const RailBodies& rails, double wheel_mass, WheelsetContacts* out) const;
   // Total force and moment about the centre on the wheelset (track frame).
   void Wrench(const WheelsetContacts& c, Eigen::Vector3d* force, Eigen::Vector3d* moment) const;
   // The same for one wheel's contacts (side 0 left, 1 right).
@@ -136,7 +169,7 @@ class WheelRailContact {
   const ContactSettings& settings() const { return s_; }
 
  private:
-  struct RailState;  // one wheel over its rail at a trial deflection (.cc)
+  using RailState = contact_detail::RailState;
   struct RailSprings {
     double vertical = 0, lateral = 0;  // this rail's stiffness under the wheel (N/m)
   };
@@ -158,9 +191,16 @@ class WheelRailContact {
     explicit Axle(const WheelsetMotion& m);
     double sin_yaw, cos_yaw, sin_roll, cos_roll;
   };
-  // Creepages, patch and creep forces of the candidates of a solved state.
+  // Creepages, patch and creep forces of the candidates of a solved state;
+  // normal_damping > 0 (2 zeta sqrt(m_w), inertial rail): the separating
+  // contact's damping force of §1.3.2 taken off its normal force first.
   void Finish(const WheelsetMotion& m, const Axle& axle, int side, const RailState& st,
-              std::array<ContactResult, 2>* out) const;
+              std::array<ContactResult, 2>* out, double normal_damping = 0.0) const;
+  // st's table lookup for the wheel at offset dy over its rail and roll
+  // dalpha (reused when they are those of the last lookup).
+  void Look(int side, double dy, double dalpha, RailState* st) const;
+  // The wheel's tables and their shifts over its rail here (rail_tables.h).
+  void Tables(const WheelsetMotion& m, int side, RailState* st) const;
 
   const ContactTable& table_;
   ContactSettings s_;

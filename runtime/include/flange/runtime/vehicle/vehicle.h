@@ -45,7 +45,19 @@ class VehicleDynamics {
   // difference and spins at v / its r0; its suspension takes the change.
   VehicleDynamics(const VehicleModel& model, RunConditions conditions, const std::vector<const ContactTable*>& tables,
                   TrackInput track = {});
-  int StateSize() const { return model_.StateSize(); }
+  // the model's states, then on the inertial rail each wheelset's rail
+  // bodies' (RailState)
+  int StateSize() const {
+    return model_.StateSize() + kRailStates * static_cast<int>(rail_first_ >= 0 ? wheelsets_.size() : 0);
+  }
+  // On the inertial rail (ContactSettings::rail_model), wheelset k's rail
+  // bodies have kRailStates states from RailState(k, 0, 0): per side
+  // (0 left, 1 right) the lateral deflection outward and the vertical one
+  // down, [u_l, w_l, u_r, w_r], then their rates; -1 on the massless rail.
+  static constexpr int kRailStates = 8;
+  int RailState(std::size_t k, int side, int vertical) const {
+    return rail_first_ < 0 ? -1 : rail_first_ + kRailStates * static_cast<int>(k) + 2 * side + vertical;
+  }
   StateLayout Layout() const { return {model_.bodies.size()}; }
   // xdot = f(x); never allocates (its scratch is sized when this is built;
   // one evaluation at a time: runs on several threads each build their own
@@ -64,6 +76,11 @@ class VehicleDynamics {
   // placed on the rails as the irregularities shift them at t = 0; the
   // other bodies lowered by the wheelsets' mean compression.
   std::vector<double> InitialState() const;
+  // On the inertial rail: each rail body where the massless rail's
+  // equilibrium puts it under its wheel at (t, x), so that a start placed
+  // by hand (an initial lateral offset) begins without a contact jump;
+  // nothing on the massless rail.
+  void PlaceRailBodies(double t, double* x) const;
   // Static vertical load on each wheel of wheelset body w: half its weight
   // and the preloads pressing on it (N).
   double StaticWheelLoad(int w) const;
@@ -109,7 +126,16 @@ class VehicleDynamics {
   struct Wrench {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
     std::array<double, 2> axle_torque{};  // each wheel's contacts' moment about the axle (N m)
+    // inertial rail: each wheel's force on its rail body, down and outward
+    // (N), and the support's stiffness there (N/m)
+    std::array<double, 2> rail_q{}, rail_y{}, rail_cz{}, rail_cy{};
   };
+  // the inertial rail bodies' equations of wheelset body i (their rows of xdot)
+  void RailBodiesRhs(int i, const double* x, const Wrench& contact, double* xdot) const;
+  // wheelset body w's contacts at (t, x) with `passes` outer passes of the
+  // massless rail, or on its inertial rail bodies
+  void WheelsetContactsAt(double t, const double* x, int w, int passes, WheelsetContacts* c,
+                          WheelsetMotion* motion = nullptr) const;
   WheelsetMotion Motion(double t, const double* x, int body) const;
   // Station with the frame already looked up (one lookup per evaluation)
   double Station(const SpeedProfile::Point& frame, int body) const;
@@ -142,6 +168,7 @@ class VehicleDynamics {
   std::vector<int> form_of_;          // per body: its entry in conditions.wheel_forms, or -1
   std::vector<int> twist_of_;         // per body: the state index of its axle twist, or -1
   std::vector<int> owner_;            // per internal state: the wheelset body it belongs to, or -1
+  int rail_first_ = -1;               // the first rail-body state (inertial rail), or -1
 };
 
 }  // namespace flange::runtime
