@@ -281,7 +281,11 @@ RunSetup SetUpRun(const Scenario& s) {
           "saved for vehicle '" + saved.vehicle + "' with " + std::to_string(saved.bodies) + " bodies and " +
               std::to_string(saved.x.size() - StateLayout::kPerBody * static_cast<std::size_t>(saved.bodies)) +
               " internal states, but this run's vehicle is '" + m.name + "' with " + std::to_string(m.bodies.size()) +
-              " bodies and " + std::to_string(m.InternalStates()));
+              " bodies and " + std::to_string(v.StateSize() - static_cast<int>(layout.BodyStates())) +
+              " internal states" +
+              (v.StateSize() > m.StateSize() ? " (its inertial rail's bodies among them: a state saved on the "
+                                               "massless rail does not fit)"
+                                             : ""));
     x = saved.x;
   }
   const RunConditions& c = v.conditions();

@@ -219,6 +219,47 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
   }
 }
 
+TEST(Scenario, TheInertialRailRunsSavesItsBodiesAndIsChosenByKey) {
+  // contact.rail = "inertial": Vehicle 1 settles at rest with each rail body
+  // at Q / c_z (the results' rail_vertical_deflection), saves its state with
+  // the bodies', and a run at speed starts from it; a state saved on the
+  // massless rail does not fit, and a rail model the runtime lacks is refused
+  EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.rail=flexible"})
+                .find("contact.rail: expected one of massless, inertial, got 'flexible'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.rail_mass=0"}).find("contact.rail_mass"), std::string::npos);
+  const auto state = Dir() / "inertial_state.h5";
+  std::filesystem::remove(state);
+  const std::string vehicle = "[vehicle]\ntype = \"manchester-vehicle1\"\n";
+  const Scenario rest = ReadScenario(
+      ScenarioFile(vehicle + "[run]\nspeed_mode = \"rest\"\nduration = 3\nsave_state = \"inertial_state.h5\"\n"),
+      {"contact.rail=inertial"});
+  EXPECT_EQ(rest.contact.rail_model, RailModel::kInertial);
+  const auto out = Dir() / "inertial_rest.h5";
+  const RunSummary r = RunScenario(rest, out);
+  ASSERT_TRUE(r.ok) << r.status;
+  h5::Reader f(out, h5::kResultsKind, h5::kResultsVersion);
+  for (int k = 1; k <= 4; ++k)
+    for (const char* side : {"left", "right"}) {
+      const std::string g = "/wheelset" + std::to_string(k) + "/" + side + "/";
+      const double q = f.ReadDataset(g + "Q").values.back(),
+                   w = f.ReadDataset(g + "rail_vertical_deflection").values.back();
+      EXPECT_NEAR(w / (q / rest.contact.rail_vertical_stiffness), 1.0, 0.005) << g;
+    }
+  const Scenario go = ReadScenario(
+      ScenarioFile(vehicle + "[run]\nspeed = 20\nduration = 0.05\ninitial_state = \"inertial_state.h5\"\n"),
+      {"contact.rail=inertial"});
+  EXPECT_TRUE(RunScenario(go, Dir() / "inertial_go.h5").ok);
+  const Scenario massless = ReadScenario(
+      ScenarioFile(vehicle + "[run]\nspeed = 20\nduration = 0.05\ninitial_state = \"inertial_state.h5\"\n"));
+  try {
+    RunScenario(massless, Dir() / "inertial_wrong.h5");
+    ADD_FAILURE() << "a state with rail bodies was taken on the massless rail";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("internal states"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenario, RailStiffnessAlongTheTrackSetsEachRailsDeflection) {
   // the left rail half as stiff (2.2e7 N/m) over the whole run, the right
   // one's column 0 (the constant 4.4e7): each wheel's vertical rail
