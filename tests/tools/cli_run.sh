@@ -71,7 +71,12 @@ done
 "$FLANGE" run -q "$SRCDIR/runtime/scenarios/vehicle1_tangent.toml" --set contact.table="$tmp/table.h5" --set run.duration=60 \
   -o "$tmp/killed.h5" >"$tmp/out" 2>"$tmp/err" &
 pid=$!
-sleep 2.5
+# killed once its first block is on disk (however slow the build: a
+# sanitizer build takes seconds to get there), at most 120 s on
+for _ in $(seq 240); do
+  "$FLANGE" run --check "$tmp/killed.h5.part-$pid" 2>/dev/null | grep -q "output times" && break
+  sleep 0.5
+done
 kill -KILL $pid
 wait $pid 2>/dev/null
 [ -e "$tmp/killed.h5.part-$pid" ] || { echo "FAIL run-kill left no part file"; ls "$tmp"; fails=$((fails+1)); }
