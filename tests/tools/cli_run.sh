@@ -72,10 +72,11 @@ done
   -o "$tmp/killed.h5" >"$tmp/out" 2>"$tmp/err" &
 pid=$!
 # killed once its first block is on disk (however slow the build: a
-# sanitizer build takes seconds to get there), at most 120 s on
-for _ in $(seq 240); do
-  "$FLANGE" run --check "$tmp/killed.h5.part-$pid" 2>/dev/null | grep -q "output times" && break
-  sleep 0.5
+# sanitizer build takes seconds to get there), at most 120 s on; the check
+# reads the file the run holds open, hence without HDF5's file locking
+for _ in $(seq 600); do
+  HDF5_USE_FILE_LOCKING=FALSE "$FLANGE" run --check "$tmp/killed.h5.part-$pid" 2>/dev/null | grep -q "output times" && break
+  sleep 0.2
 done
 kill -KILL $pid
 wait $pid 2>/dev/null
