@@ -68,19 +68,13 @@ CsvTable ReadCsvTable(const std::filesystem::path& path, const std::vector<std::
   return t;
 }
 
-namespace {
-void RefuseInfinity(double v, const std::string& file, const std::string& field) {
-  RequireFinite(&v, 1, file, field, /*gaps=*/true);
-}
-}  // namespace
-
 std::string CsvNumber(double v, const std::string& file, const std::string& field, int significant) {
-  RefuseInfinity(v, file, field);
+  RequireFinite(&v, 1, file, field, /*gaps=*/true);  // NaN: an empty field
   return std::isnan(v) ? std::string() : FormatNumber(v, significant);
 }
 
 std::string CsvFixed(double v, int decimals, const std::string& file, const std::string& field) {
-  RefuseInfinity(v, file, field);
+  RequireFinite(&v, 1, file, field, /*gaps=*/true);  // NaN: an empty field
   return std::isnan(v) ? std::string() : FormatFixed(v, decimals);
 }
 

@@ -4,8 +4,6 @@
 // creep forces.
 #include <cmath>
 
-#include "flange/runtime/contact/creep_case.h"
-#include "flange/runtime/contact/hertz.h"
 #include "flange/runtime/contact/wheel_rail_contact.h"
 #include "rail_state.h"
 
@@ -39,11 +37,7 @@ void WheelRailContact::Contacts(const WheelsetMotion& motion, const RailBodies& 
       const ContactCandidate& c = k == 0 ? st.look.tread : st.look.flange;
       st.normal[k] = st.approach[k] = st.hertz[k] = 0.0;
       if (!c.valid) continue;
-      const PatchCurvatures curv = CurvaturesFromContact(c);
-      const HertzPatch p = Hertz(curv.a, curv.b, kReferenceLoad, s_.material);
-      st.hertz[k] = kReferenceLoad / (p.penetration * std::sqrt(p.penetration));
-      st.patch_a[k] = p.a;
-      st.patch_b[k] = p.b;
+      HertzConstants(c, k, &st);
       const double d = c[kWheelHeight] - height - w;
       if (!(st.hertz[k] > 0.0) || d <= 0.0) continue;
       st.approach[k] = d;

@@ -37,6 +37,14 @@ double VerticalShare(double cb, double sb, double sign, double ratio) {
 
 }  // namespace
 
+void WheelRailContact::HertzConstants(const ContactCandidate& c, std::size_t k, RailState* st) const {
+  const PatchCurvatures curv = CurvaturesFromContact(c);
+  const HertzPatch p = Hertz(curv.a, curv.b, kReferenceLoad, s_.material);
+  st->hertz[k] = kReferenceLoad / (p.penetration * std::sqrt(p.penetration));
+  st->patch_a[k] = p.a;
+  st->patch_b[k] = p.b;
+}
+
 void WheelRailContact::Look(int side, double dy, double dalpha, RailState* st) const {
   if (st->look_dy == dy && st->look_dalpha == dalpha) return;
   const WheelSide ws = static_cast<WheelSide>(side);
@@ -86,12 +94,7 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
     if (hertz != nullptr) {
       st->hertz[k] = (*hertz)[k];
     } else {
-      // Hertz patch from the tabulated curvatures (flat or concave sums clamped)
-      const PatchCurvatures curv = CurvaturesFromContact(c);
-      const HertzPatch p = Hertz(curv.a, curv.b, kReferenceLoad, s_.material);
-      st->hertz[k] = kReferenceLoad / (p.penetration * std::sqrt(p.penetration));
-      st->patch_a[k] = p.a;
-      st->patch_b[k] = p.b;
+      HertzConstants(c, k, st);
     }
     if (!(st->hertz[k] > 0.0)) continue;
     overlap[k] = c[kWheelHeight] - height;

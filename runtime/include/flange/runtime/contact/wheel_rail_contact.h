@@ -196,6 +196,9 @@ class WheelRailContact {
   // contact's damping force of §1.3.2 taken off its normal force first.
   void Finish(const WheelsetMotion& m, const Axle& axle, int side, const RailState& st,
               std::array<ContactResult, 2>* out, double normal_damping = 0.0) const;
+  // candidate k's Hertz constant and reference patch in st from the
+  // tabulated curvatures (flat or concave sums clamped)
+  void HertzConstants(const ContactCandidate& c, std::size_t k, RailState* st) const;
   // st's table lookup for the wheel at offset dy over its rail and roll
   // dalpha (reused when they are those of the last lookup).
   void Look(int side, double dy, double dalpha, RailState* st) const;
