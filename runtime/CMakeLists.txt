@@ -1,5 +1,6 @@
 # flange::runtime — the lean solver library. Links only formats (HDF5),
-# Eigen, SUNDIALS and header-only helpers (layer rules: docs/design.md).
+# Eigen, SUNDIALS, muparser (the rails' motion) and header-only helpers
+# (layer rules: docs/design.md).
 add_library(flange_runtime
   src/common/curve.cc
   src/integrator/integrator.cc src/integrator/kinematic_solver.cc
@@ -7,7 +8,7 @@ add_library(flange_runtime
   src/contact/hertz.cc src/contact/kalker_coefficients.cc src/contact/table_range.cc
   src/contact/wheel_rail_contact.cc src/contact/inertial_rail_contact.cc src/contact/contact_wrench.cc
   src/contact/wheel_variables.cc
-  src/track/rail_friction.cc src/track/rail_irregularities.cc src/track/rail_stiffness.cc
+  src/track/rail_friction.cc src/track/rail_irregularities.cc src/track/rail_motion.cc src/track/rail_stiffness.cc
   src/track/rail_tables.cc src/track/track_geometry.cc
   src/vehicle/element_loads.cc src/vehicle/expression.cc src/vehicle/force_elements.cc
   src/vehicle/manchester_vehicle1.cc src/vehicle/run_conditions.cc src/vehicle/sensor.cc src/vehicle/speed_profile.cc
@@ -15,7 +16,7 @@ add_library(flange_runtime
   src/vehicle/vehicle_layout.cc
   src/vehicle/vehicle_model.cc src/vehicle/wheel_form.cc src/vehicle/wheelset_dynamics.cc
   src/run/element_recorder.cc src/run/recorder.cc src/run/results_file.cc src/run/results_layout.cc src/run/run_scenario.cc src/run/run_setup.cc
-  src/run/scenario_contact.cc src/run/scenario_brakes.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc
+  src/run/scenario_contact.cc src/run/scenario_brakes.cc src/run/scenario_rail_motion.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc
   src/run/wheelset_tables.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 # the built-in Vehicle 1 is the shipped vehicle file, compiled in (one source)
@@ -27,9 +28,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FLANGE_VEHICLE1
 target_include_directories(flange_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(flange_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SUNDIALS REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 target_link_libraries(flange_runtime PUBLIC flange::formats Eigen3::Eigen
   PRIVATE tomlplusplus::tomlplusplus SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunmatrixdense_shared)
+          SUNDIALS::sunmatrixdense_shared PkgConfig::MUPARSER)
 flange_warnings(flange_runtime)
 if(FLANGE_EIGEN_NO_MALLOC)
   target_compile_definitions(flange_runtime PUBLIC EIGEN_RUNTIME_NO_MALLOC)

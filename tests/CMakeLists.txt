@@ -42,7 +42,7 @@ flange_add_test(contact_test
 target_include_directories(contact_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 flange_add_test(runtime_test
   SOURCES runtime/contact/contact_table_test.cc runtime/contact/hertz_test.cc runtime/contact/creep_force_test.cc runtime/contact/creep_case_test.cc runtime/contact/creep_sweep_test.cc runtime/vehicle/sensor_test.cc runtime/contact/friction_test.cc runtime/vehicle/expression_test.cc
-          runtime/track/track_geometry_test.cc runtime/track/rail_irregularities_test.cc runtime/integrator/integrator_test.cc
+          runtime/track/track_geometry_test.cc runtime/track/rail_irregularities_test.cc runtime/track/rail_motion_test.cc runtime/integrator/integrator_test.cc
           runtime/contact/wheel_variables_test.cc runtime/vehicle/speed_profile_test.cc
           runtime/vehicle/force_elements_test.cc runtime/vehicle/wheel_form_test.cc runtime/run/simulation_loop_test.cc
   LIBS flange::runtime)
@@ -56,7 +56,7 @@ flange_add_test(wheel_rail_contact_test
   SOURCES runtime/contact/wheel_rail_contact_test.cc runtime/contact/inertial_rail_contact_test.cc
   LIBS flange::runtime flange::contact)
 flange_add_test(scenario_test
-  SOURCES runtime/run/scenario_test.cc runtime/run/scenario_rails_test.cc runtime/run/results_file_test.cc runtime/run/state_file_test.cc
+  SOURCES runtime/run/scenario_test.cc runtime/run/scenario_rails_test.cc runtime/run/scenario_rail_motion_test.cc runtime/run/results_file_test.cc runtime/run/state_file_test.cc
   LIBS flange::run_app flange::runtime flange::contact)
 flange_add_test(vehicle_test
   SOURCES runtime/vehicle/vehicle_test.cc runtime/vehicle/run_conditions_test.cc runtime/vehicle/vehicle_track_test.cc runtime/vehicle/vehicle_tables_test.cc runtime/vehicle/vehicle_friction_test.cc runtime/vehicle/vehicle_bushing_test.cc runtime/vehicle/vehicle_rails_test.cc runtime/vehicle/vehicle_inertial_rail_test.cc runtime/vehicle/brakes_test.cc runtime/vehicle/traction_test.cc runtime/vehicle/vehicle_model_test.cc runtime/vehicle/vehicle_file_test.cc runtime/vehicle/element_outputs_test.cc

@@ -48,7 +48,8 @@ LateralRun Run(const runtime::VehicleDynamics& v, const runtime::Scenario& s, do
   auto check = [&](double t) -> runtime::Stop {
     for (std::size_t k = 0; k < ws.size(); ++k) {
       const std::size_t b = static_cast<std::size_t>(ws[k]);
-      const runtime::RailOffsets rail = v.Rails(v.Station(t, ws[k]) + x[layout.Index(b, Coordinate::kX)]);
+      const runtime::RailOffsets rail =
+          v.Rails(t, v.Station(t, ws[k]) + x[layout.Index(b, Coordinate::kX)], static_cast<int>(k));
       const double y = x[layout.Index(b, Coordinate::kY)];
       if (runtime::BeyondTable(v.contact(k).table(), y - rail.y[0], y - rail.y[1]))
         return {"derailed at t = " + FormatNumber(t) + " s, " + FormatNumber(r.speed.back()) +

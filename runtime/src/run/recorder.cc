@@ -159,7 +159,7 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
       sum->max_lateral_at = m.bodies[w].name, sum->max_lateral_t = t;
     }
     const TrackPoint p = v_.track().geometry.At(st);
-    const RailOffsets r = v_.Rails(st);
+    const RailOffsets r = v_.Rails(t, st, static_cast<int>(k));
     o.s.push_back(st);
     o.curvature.push_back(p.curvature);
     o.cant.push_back(p.roll);

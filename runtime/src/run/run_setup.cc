@@ -303,6 +303,7 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
   if (!s.friction_file.empty())
     in.friction =
         ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
+  in.motion = s.rail_motion;
   if (!s.irregularity_file.empty()) {
     try {
       in.irregularities = s.irregularity_ramp

@@ -216,7 +216,8 @@ void ReadRun(Table r, const ScenarioPaths& paths, Scenario* s) {
     s->speed = 0.0;
   }
   s->block_wheelsets = r.Bool("block_wheelsets", s->rest());
-  s->settle_energy = r.NonNegative("settle_energy", s->rest() ? 1e-3 : 0.0);
+  // a run at rest ends when it settles, unless rails moving in time drive it
+  s->settle_energy = r.NonNegative("settle_energy", s->rest() && !s->rail_motion.over_time() ? 1e-3 : 0.0);
   s->settle_time = r.NumberIn("settle_time", s->settle_time, kMinStep, kMaxDuration);
   s->save_state = paths.Output(r, "save_state");
   s->initial_state = paths.Input(r, "initial_state");
@@ -302,6 +303,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   ReadContactSection(root.Section("contact"), paths, &s);
   ReadTrack(root.Section("track"), paths, &s);
   ReadIrregularities(root.Section("irregularities"), paths, &s);
+  ReadRailMotionSection(root.Section("rail_motion"), paths, &s);
   for (Table& c : root.Sections("coupler")) ReadCoupler(c, paths, &s);
   ReadBrakesSection(root.Section("brakes"), paths, &s);
   ReadTractionSection(root.Section("traction"), paths, &s);

@@ -95,8 +95,10 @@ RailOffsets Widened(RailOffsets r, const TrackPoint& p) {
 }
 }  // namespace
 
-RailOffsets VehicleDynamics::Rails(double s) const {
-  return Widened(track_.irregularities.At(s), track_.geometry.At(s));
+RailOffsets VehicleDynamics::Rails(double t, double s, int k) const {
+  RailOffsets r = track_.irregularities.At(s);
+  track_.motion.AddTo(t, s, k + 1, &r);
+  return Widened(r, track_.geometry.At(s));
 }
 
 double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) const {
@@ -195,13 +197,16 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
       m.rail_vertical_stiffness[i] = track_.stiffness.Vertical(side, s, 0.0);
       m.rail_lateral_stiffness[i] = track_.stiffness.Lateral(side, s, 0.0);
     }
-  if (!track_.irregularities.empty() || p.widening != 0.0 || p.widening_rate != 0.0) {
-    const RailOffsets r = Widened(track_.irregularities.At(s), p);  // p: the track here, looked up once
+  if (!track_.irregularities.empty() || !track_.motion.empty() || p.widening != 0.0 || p.widening_rate != 0.0) {
+    RailOffsets r = track_.irregularities.At(s);
+    track_.motion.AddTo(t, s, k_ws + 1, &r);
+    r = Widened(r, p);  // p: the track here, looked up once
     m.rail_y = r.y;
     m.rail_z = r.z;
+    // under the moving wheel: v d/ds, and the rails' own motion d/dt
     for (std::size_t k = 0; k < 2; ++k) {
-      m.rail_vy[k] = m.vx * r.y_slope[k];
-      m.rail_vz[k] = m.vx * r.z_slope[k];
+      m.rail_vy[k] = m.vx * r.y_slope[k] + r.y_rate[k];
+      m.rail_vz[k] = m.vx * r.z_slope[k] + r.z_rate[k];
     }
   }
   return m;

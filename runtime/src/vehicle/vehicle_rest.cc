@@ -24,7 +24,7 @@ std::vector<double> VehicleDynamics::InitialState() const {
     const WheelRailContact& contact = contacts_[k];
     const double load = 2.0 * StaticWheelLoad(w);
     // on the rails as the irregularities place them under the wheelset
-    const RailOffsets r = Rails(Station(0.0, w));
+    const RailOffsets r = Rails(0.0, Station(0.0, w), static_cast<int>(k));
     const BodyView<double> q = StateLayout::Body(x.data(), static_cast<std::size_t>(w));
     double &y = q.at(C::kY), &z = q.at(C::kZ), &roll = q.at(C::kRoll);
     y = 0.5 * (r.y[0] + r.y[1]);

@@ -116,8 +116,8 @@ TEST(NoAllocation, TheCounterSeesMallocAndNew) {
 }
 
 // Every element type, wheel form, series damper, coupler, twisting axle and
-// independent wheels on Vehicle 1, in a canted curve with irregularities
-// and stiffness and friction along the track.
+// independent wheels on Vehicle 1, in a canted curve with irregularities,
+// rails moved by expressions and stiffness and friction along the track.
 struct Everything {
   VehicleModel model;
   RunConditions conditions;
@@ -189,6 +189,9 @@ struct Everything {
     c.cant = 0.1;
     track.geometry = TrackGeometry::FromCurve(c);
     track.irregularities = RailIrregularities(d, 1.0);
+    // rails moved by expressions (muparser's bytecode) and by a point list
+    track.motion = RailMotion::FromExpressions(
+        {"1e-4 * sin(2 * pi * 3 * t) * wheelset", "", "", "(s > 50 && s < 60) ? 1e-3 * sin(pi * (s - 50) / 10) : 0"});
     for (std::size_t side = 0; side < 2; ++side) {
       track.stiffness.vertical[side] = Curve{{0.0, 200.0}, {4e7, 5e7}, true};
       track.friction.running[side] = Curve{{0.0, 200.0}, {0.3, 0.2}, true};

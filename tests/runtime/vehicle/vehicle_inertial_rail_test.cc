@@ -230,7 +230,8 @@ TEST(InertialRail, TheBodiesCarryTheIrregularitiesToTheContact) {
     v.Contacts(t, x.data(), 0, &wc);
     std::array<double, 2> q{}, y{};
     WheelRailContact::WheelForces(wc, &q, &y);
-    const RailOffsets r = v.Rails(v.Station(t, w) + x[StateLayout::Index(static_cast<std::size_t>(w), Coordinate::kX)]);
+    const RailOffsets r =
+        v.Rails(t, v.Station(t, w) + x[StateLayout::Index(static_cast<std::size_t>(w), Coordinate::kX)], 0);
     for (std::size_t side = 0; side < 2; ++side) {
       const double body = x[static_cast<std::size_t>(v.RailState(0, static_cast<int>(side), kRailVertical))];
       worst = std::max(worst, std::abs(body - (-r.z[side] + q[side] / c.rail_vertical_stiffness)));

@@ -105,7 +105,7 @@ TEST(Vehicle, GaugeWideningMovesEachRailOutwardByHalf) {
   TrackInput widened;
   widened.geometry = TrackGeometry("widened", {-100.0, 100.0}, {0.0, 0.0}, {0.0, 0.0}, {0.02, 0.02});
   const VehicleDynamics v(m, conditions, Table(), widened), nominal(m, conditions, Table());
-  const RailOffsets r = v.Rails(3.0);
+  const RailOffsets r = v.Rails(0.0, 3.0, 0);
   EXPECT_DOUBLE_EQ(r.y[0], 0.01);
   EXPECT_DOUBLE_EQ(r.y[1], -0.01);
   std::vector<double> x = v.InitialState();

@@ -20,6 +20,7 @@
 #include "flange/runtime/contact/contact_table.h"
 #include "flange/runtime/contact/wheel_rail_contact.h"
 #include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/track/rail_motion.h"
 #include "flange/runtime/track/track_geometry.h"
 #include "flange/runtime/vehicle/speed_profile.h"
 
@@ -131,6 +132,9 @@ struct Scenario {
   // (§1.2.1.5): zero over ramp_zero m, then linear to full over ramp_length
   bool irregularity_ramp = false;
   double irregularity_ramp_zero = 10.0, irregularity_ramp_length = 20.0;  // m
+  // [rail_motion]: rails moved by expressions or a point file, added to the
+  // irregularities (programmed irregularities, a shaker rig)
+  RailMotion rail_motion;
   // [run]
   double speed = 10.0;           // m/s, reference (0 at rest, the profile's first value)
   double duration = 10.0;        // s; the last output is at exactly this time

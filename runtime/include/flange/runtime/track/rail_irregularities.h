@@ -14,8 +14,10 @@
 namespace flange::runtime {
 
 struct RailOffsets {
-  // [0 left, 1 right]; y + to the left, z + up (m) and their slopes d/ds (1)
-  std::array<double, 2> y{}, z{}, y_slope{}, z_slope{};
+  // [0 left, 1 right]; y + to the left, z + up (m), their slopes d/ds (1)
+  // and their rates d/dt at a fixed place (m/s: rails moved in time, a
+  // shaker rig; 0 for irregularities)
+  std::array<double, 2> y{}, z{}, y_slope{}, z_slope{}, y_rate{}, z_rate{};
 };
 
 class RailIrregularities {

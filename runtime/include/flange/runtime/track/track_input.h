@@ -4,6 +4,7 @@
 #pragma once
 #include "flange/runtime/track/rail_friction.h"
 #include "flange/runtime/track/rail_irregularities.h"
+#include "flange/runtime/track/rail_motion.h"
 #include "flange/runtime/track/rail_stiffness.h"
 #include "flange/runtime/track/rail_tables.h"
 #include "flange/runtime/track/track_geometry.h"
@@ -15,6 +16,7 @@ namespace flange::runtime {
 struct TrackInput {
   TrackGeometry geometry;             // tangent unless given
   RailIrregularities irregularities;  // none unless given
+  RailMotion motion;                  // rails moved by expressions or point lists, added to the irregularities
   RailStiffness stiffness;            // the contact settings' constants unless given
   RailFriction friction;              // the contact settings' friction law's f_r, f_s unless given
   RailTables rail_tables;             // rail profiles changing along the track; none: the contact tables' rails

@@ -107,10 +107,11 @@ class VehicleDynamics {
   void Contacts(double t, const double* x, int k, WheelsetContacts* out) const;
   // Arc length of body i's nominal CG at time t (without its dx).
   double Station(double t, int body) const;
-  // Each rail's displacement from its ideal place at arc length s: its
-  // irregularities and half the gauge widening, outward (+ left rail to the
-  // left, right rail to the right), with their slopes d/ds.
-  RailOffsets Rails(double s) const;
+  // Each rail's displacement from its ideal place at time t and arc length s
+  // under wheelset k (index into Wheelsets()): its irregularities, the
+  // track's rail motion and half the gauge widening, outward (+ left rail to
+  // the left, right rail to the right), with their slopes d/ds and rates d/dt.
+  RailOffsets Rails(double t, double s, int k) const;
   // The state layout for the integrator (UseMechanicalLayout).
   std::vector<int> VelocityOf() const;
   // Newton-matrix layouts (integrator.h): the half bandwidth that holds
