@@ -78,6 +78,18 @@ const ContactTable& S1002Table() {
   return table;
 }
 
+// the same for the locomotive's 1250 mm wheels (r0 0.625 m)
+const ContactTable& S1002TableLocomotive() {
+  static const ContactTable table = [] {
+    flange::contact::WheelsetSetup setup = flange::contact::SymmetricSetup(
+        std::make_shared<flange::Profile>(flange::MakeStandardProfile("s1002")),
+        std::make_shared<flange::Profile>(flange::MakeStandardProfile("60e1")), std::atan(1.0 / 40.0));
+    setup.r0_m = 0.625;
+    return ContactTable(flange::contact::BuildContactTable(setup, {}, {}));
+  }();
+  return table;
+}
+
 // One wheelset (Manchester Vehicle 1 mass and inertias, 100 kN axle load)
 // released 1 mm off centre at 20 m/s on the S1002/60E1 1:40 table, 2 s.
 void WheelsetRun(benchmark::State& state, CreepModel model) {
@@ -207,6 +219,7 @@ std::filesystem::path BenchDir() {
     const auto dir = std::filesystem::temp_directory_path() / ("flange_bench_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     flange::WriteContactTable(dir / "s1002_60e1.h5", S1002Table().data());
+    flange::WriteContactTable(dir / "s1002_60e1_r625.h5", S1002TableLocomotive().data());
     flange::WriteIrregularityFile(dir / "erri_high.h5", ErriHighData());
     return dir;
   }();
@@ -255,6 +268,22 @@ BENCHMARK_CAPTURE(Vehicle1ScenarioRun, kalker, "kalker", "massless")->Unit(bench
 BENCHMARK_CAPTURE(Vehicle1ScenarioRun, kalker_inertial, "kalker", "inertial")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// The representative Bo-Bo locomotive's shipped scenario beside Vehicle 1's:
+// 20 s pulling away from 20 to 40 m/s at half throttle on ERRI high track
+// (runtime/scenarios/locomotive_traction.toml), FASTSIM.
+void LocomotiveScenarioRun(benchmark::State& state) {
+  const auto dir = BenchDir();
+  const std::string src = FLANGE_SOURCE_DIR;
+  RunSummary r;
+  for (auto _ : state)
+    r = RunScenario(ReadScenario(src + "/runtime/scenarios/locomotive_traction.toml",
+                                 {"contact.table=" + (dir / "s1002_60e1_r625.h5").string(),
+                                  "irregularities.file=" + (dir / "erri_high.h5").string()}),
+                    dir / "locomotive.h5");
+  ReportScenario(state, "Bo-Bo locomotive, traction 20 to 40 m/s, ERRI high, 20 s, fastsim", r, 4);
+}
+BENCHMARK(LocomotiveScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Peak resident memory of `flange run` against the run's duration: the
 // results are streamed in blocks, so a 10-minute run should peak where a

@@ -82,8 +82,8 @@ struct RailMotion::Points {
     for (std::size_t c = 0; c < 4; ++c) {
       if (v[c].empty()) continue;
       if (v[c].size() != n)
-        throw std::invalid_argument(std::string(kNames[c]) + " has " + std::to_string(v[c].size()) +
-                                    " values for " + std::to_string(n) + " points");
+        throw std::invalid_argument(std::string(kNames[c]) + " has " + std::to_string(v[c].size()) + " values for " +
+                                    std::to_string(n) + " points");
       m[c].assign(n, 0.0);  // zero at the ends: held beyond them
       for (std::size_t i = 1; i + 1 < n; ++i) {
         // the slope of the parabola through points i-1, i, i+1

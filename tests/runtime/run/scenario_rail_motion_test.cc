@@ -62,8 +62,7 @@ std::array<Complex, 3> BounceResponse(double w, const ContactSettings& rail, dou
       1.0 / (1.0 / rail.rail_vertical_stiffness + 1.0 / k_hertz) + Complex(0.0, w * rail.rail_vertical_damping);
   const Complex dw = -w * w * mw + 2.0 * track + 0.5 * k1;
   const Complex car_per_bogie = 2.0 * k2 / (-w * w * mc + 2.0 * k2);
-  const Complex zb =
-      k1 * 2.0 * track / dw / (-w * w * mb + k1 + k2 - k2 * car_per_bogie - 0.5 * k1 * k1 / dw);
+  const Complex zb = k1 * 2.0 * track / dw / (-w * w * mb + k1 + k2 - k2 * car_per_bogie - 0.5 * k1 * k1 / dw);
   return {car_per_bogie * zb, zb, (2.0 * track + 0.5 * k1 * zb) / dw};
 }
 
@@ -102,9 +101,10 @@ TEST(ScenarioRailMotion, VehicleOneOnAShakerRigBouncesAsItsTransferFunctionSays)
   for (double f : {1.0, 5.0}) {
     const double w = 2.0 * kPi * f;
     const std::string sine = "0.001 * sin(2 * pi * " + std::to_string(f) + " * t)";
-    const Scenario s = ReadScenario(ScenarioFile(kVehicle + "[run]\nspeed_mode = \"rest\"\nduration = 12\n" +
-                                                 "[rail_motion]\nleft_z = \"" + sine + "\"\nright_z = \"" + sine +
-                                                 "\"\n"), {"contact.friction=0"});
+    const Scenario s =
+        ReadScenario(ScenarioFile(kVehicle + "[run]\nspeed_mode = \"rest\"\nduration = 12\n" +
+                                  "[rail_motion]\nleft_z = \"" + sine + "\"\nright_z = \"" + sine + "\"\n"),
+                     {"contact.friction=0"});
     EXPECT_EQ(s.settle_energy, 0.0);  // moving rails: no settling stop
     const auto out = Dir() / "shaker.h5";
     const RunSummary r = RunScenario(s, out);
@@ -153,10 +153,10 @@ TEST(ScenarioRailMotion, AHumpAsAnExpressionRunsAsTheSameHumpFromAFile) {
   const std::string run = "[run]\nspeed = 30\nduration = 2.4\n";
   const Scenario from_file = ReadScenario(ScenarioFile(kVehicle + run + "[irregularities]\nfile = \"dip.h5\"\n"));
   ASSERT_TRUE(RunScenario(from_file, Dir() / "dip_file.h5").ok);
-  const Scenario programmed = ReadScenario(ScenarioFile(
-      kVehicle + run +
-      "[rail_motion]\nleft_z = \"(s > 40 && s < 50) ? -0.004 * (1 - cos(2 * pi * (s - 40) / 10)) : 0\"\n"
-      "right_z = \"(s > 42 && s < 52) ? -0.004 * (1 - cos(2 * pi * (s - 42) / 10)) : 0\"\n"));
+  const Scenario programmed = ReadScenario(
+      ScenarioFile(kVehicle + run +
+                   "[rail_motion]\nleft_z = \"(s > 40 && s < 50) ? -0.004 * (1 - cos(2 * pi * (s - 40) / 10)) : 0\"\n"
+                   "right_z = \"(s > 42 && s < 52) ? -0.004 * (1 - cos(2 * pi * (s - 42) / 10)) : 0\"\n"));
   ASSERT_TRUE(RunScenario(programmed, Dir() / "dip_expression.h5").ok);
   h5::Reader a(Dir() / "dip_file.h5", h5::kResultsKind, h5::kResultsVersion);
   h5::Reader b(Dir() / "dip_expression.h5", h5::kResultsKind, h5::kResultsVersion);
@@ -183,8 +183,7 @@ TEST(ScenarioRailMotion, TheSectionsKeysAreCheckedByName) {
   EXPECT_NE(error("left_z = \"sin(\"\n").find("rail_motion.left_z = 'sin('"), std::string::npos);
   EXPECT_NE(error("right_y = \"v * t\"\n").find("rail_motion.right_y"), std::string::npos);
   EXPECT_NE(error("left_z = \"\"\n").find("empty rail_motion.left_z"), std::string::npos);
-  EXPECT_NE(error("left_z = \"t\"\naxis = \"time\"\n").find("rail_motion.axis is for a point file"),
-            std::string::npos);
+  EXPECT_NE(error("left_z = \"t\"\naxis = \"time\"\n").find("rail_motion.axis is for a point file"), std::string::npos);
   std::ofstream(Dir() / "shaker.txt") << "# t, left z, right z, left y, right y\n0 0 0 0 0\n1 0.001 0.001 0 0\n";
   EXPECT_NE(error("left_z = \"t\"\nfile = \"shaker.txt\"\n").find("not both"), std::string::npos);
   EXPECT_EQ(error("file = \"shaker.txt\"\n"), "");
@@ -193,8 +192,7 @@ TEST(ScenarioRailMotion, TheSectionsKeysAreCheckedByName) {
   EXPECT_NE(error("file = \"shaker.txt\"\naxis = \"speed\"\n").find("rail_motion.axis"), std::string::npos);
   EXPECT_NE(error("left_z = \"t\"\nleft_zz = \"t\"\n").find("left_zz"), std::string::npos);
   // a point file over time moves the rails of a run at rest: no settling stop
-  const Scenario s =
-      ReadScenario(ScenarioFile("[rail_motion]\nfile = \"shaker.txt\"\n[run]\nspeed_mode = \"rest\"\n"));
+  const Scenario s = ReadScenario(ScenarioFile("[rail_motion]\nfile = \"shaker.txt\"\n[run]\nspeed_mode = \"rest\"\n"));
   EXPECT_EQ(s.settle_energy, 0.0);
   EXPECT_TRUE(s.rail_motion.over_time());
 }

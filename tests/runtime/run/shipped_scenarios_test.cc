@@ -1,6 +1,7 @@
 // Regression test of the shipped scenarios (runtime/scenarios/*.toml): each
 // runs 0.5 s on the inputs its header names (made with the flange command
-// exactly as written there) and its body motions and wheel forces are
+// exactly as written there: the contact table its header's contact-table
+// line makes, the ERRI-high file when it has irregularities) and its body motions and wheel forces are
 // compared with an answer file in tests/runtime/answers/.
 //
 // The answers are kept on purpose: a change of the run's numbers must be a
@@ -58,11 +59,19 @@ Samples Run(const std::string& name) {
   const fs::path in = Inputs();
   // every bit stored: the answers are compared to 1e-6 of each variable's
   // range, finer than the default rounding (a relative tenth of rtol)
-  std::vector<std::string> sets = {"contact.table=" + (in / "s1002_60e1.h5").string(),
-                                   "run.duration=" + std::to_string(kDuration), "output.digits=0"};
   const fs::path file = kScenarios / (name + ".toml");
   std::ifstream text(file);
   const std::string body((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
+  // the table the header's `flange contact-table ... -o NAME` makes (other
+  // wheels than Vehicle 1's), made here exactly so, once
+  std::string table = "s1002_60e1.h5";
+  std::smatch made;
+  if (std::regex_search(body, made, std::regex("#\\s+flange (contact-table [^\\n]*) -o (\\S+)"))) {
+    table = made[2].str();
+    if (!fs::exists(in / table)) testing::Flange(made[1].str() + " -o " + (in / table).string());
+  }
+  std::vector<std::string> sets = {"contact.table=" + (in / table).string(),
+                                   "run.duration=" + std::to_string(kDuration), "output.digits=0"};
   if (body.find("[irregularities]") != std::string::npos)
     sets.push_back("irregularities.file=" + (in / "erri_high.h5").string());
   if (body.find("save_state") != std::string::npos)

@@ -53,9 +53,8 @@ TEST(RailMotion, AShakersSineHasItsRateAndAddsToTheIrregularities) {
   // A 2 pi f cos(2 pi f t) by a five-point difference of step 1e-5 s
   // (truncation A w^5 h^4 / 30 ~ 1e-14 m/s at 7 Hz; 1e-9 m/s asked)
   const double A = 0.002, f = 7.0, w = 2.0 * kPi * f;
-  const RailMotion m =
-      RailMotion::FromExpressions({"0.002 * sin(2 * pi * 7 * t)", "0.002 * sin(2 * pi * 7 * t)", "",
-                                   "0.001 * cos(2 * pi * 7 * t) * wheelset"});
+  const RailMotion m = RailMotion::FromExpressions(
+      {"0.002 * sin(2 * pi * 7 * t)", "0.002 * sin(2 * pi * 7 * t)", "", "0.001 * cos(2 * pi * 7 * t) * wheelset"});
   EXPECT_TRUE(m.over_time());
   for (double t : {0.0, 0.013, 0.25, 1.7}) {
     RailOffsets r;

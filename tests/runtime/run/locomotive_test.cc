@@ -1,0 +1,115 @@
+// Tests of the shipped locomotive (runtime/vehicles/bobo_locomotive.toml,
+// representative) in its shipped scenarios: it pulls away along its
+// tractive effort curve, its wheels slip when the effort exceeds adhesion,
+// and it brakes to a stop within v0^2 M_eff / (2 F).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "flange/formats/h5file.h"
+#include "flange/formats/results_schema.h"
+#include "flange/runtime/run/run_scenario.h"
+#include "flange/runtime/run/run_setup.h"
+#include "flange/runtime/run/scenario_file.h"
+#include "runtime/run_inputs.h"
+#include "runtime/vehicle/longitudinal.h"
+
+namespace flange::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(FLANGE_SOURCE_DIR) / "runtime" / "scenarios";
+
+// the shipped scenario on the locomotive's table (its header's command)
+Scenario Locomotive(const std::string& name, std::vector<std::string> sets) {
+  const fs::path in = testing::RunInputs("locomotive");
+  if (!fs::exists(in / "s1002_60e1_r625.h5"))
+    testing::Flange("contact-table --wheel s1002 --rail 60e1 --inclination 1:40 --r0 0.625 -o " +
+                    (in / "s1002_60e1_r625.h5").string());
+  sets.push_back("contact.table=" + (in / "s1002_60e1_r625.h5").string());
+  if (name == "locomotive_traction") sets.push_back("irregularities.file=" + (in / "erri_high.h5").string());
+  return ReadScenario(kScenarios / (name + ".toml"), sets);
+}
+
+std::vector<double> Series(const fs::path& file, const std::string& path) {
+  return h5::Reader(file, h5::kResultsKind, h5::kResultsVersion).ReadDataset(path).values;
+}
+
+double HalfThrottleEffort(double v) {
+  // bobo_traction.txt's position 2 of 4: min(150 kN, 2.7 MW / v)
+  return std::min(150e3, 2.7e6 / v);
+}
+
+TEST(Locomotive, PullsAwayAlongItsTractiveEffortCurve) {
+  // locomotive_traction.toml for 8 s (20 to about 30 m/s) on its ERRI-high
+  // track. The effort recorded is the characteristic at each wheel's
+  // circumferential speed: within 1 % of the curve at the car body's speed
+  // (the creepage, ~0.3 %, and the table's linear steps between its rows,
+  // 0.15 %). The speed gained matches the integral of (F - R) / M_eff, R
+  // the running resistance from the creep forces, within 1 % (the car
+  // body's surge on its traction rods and the start's settling; measured
+  // 0.45 % and 0.04 %).
+  const Scenario s = Locomotive("locomotive_traction", {"run.duration=8"});
+  const fs::path out = testing::RunInputs("locomotive") / "traction.h5";
+  ASSERT_TRUE(RunScenario(s, out).ok);
+  const std::vector<double> v = Series(out, "/speed"), f = Series(out, "/traction/tractive_effort"),
+                            r = Series(out, "/resistance");
+  double worst = 0.0, impulse = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    worst = std::max(worst, std::abs(f[i] / HalfThrottleEffort(v[i]) - 1.0));
+    if (i > 0) impulse += 0.5 * s.output_step * (f[i] - r[i] + f[i - 1] - r[i - 1]);
+  }
+  EXPECT_LT(worst, 0.01);
+  const double m_eff = flange::testing::EffectiveMass(*SetUpRun(s).dynamics);
+  EXPECT_GT(v.back() - v.front(), 8.0);  // it does pull away
+  EXPECT_NEAR((v.back() - v.front()) / (impulse / m_eff), 1.0, 0.01);
+}
+
+TEST(Locomotive, ItsWheelsSlipWhenTheEffortExceedsAdhesion) {
+  // full throttle, 270 kN at 20 m/s, on a wet rail (friction 0.2: mu N =
+  // 165 kN): every wheelset spins up past 0.5 m/s of slip, each wheel's
+  // creep force at the friction limit (adhesion_use 1 within 3 %), and the
+  // effort, read at the spinning wheels' speed, falls below the curve at
+  // the car body's
+  const Scenario s =
+      Locomotive("locomotive_traction", {"run.duration=3", "traction.throttle=4", "contact.friction=0.2"});
+  const fs::path out = testing::RunInputs("locomotive") / "slip.h5";
+  ASSERT_TRUE(RunScenario(s, out).ok);
+  const double r0 = 0.625, v_end = Series(out, "/speed").back();
+  for (int k = 1; k <= 4; ++k) {
+    const std::string b = "/bodies/wheelset_" + std::to_string(k) + "/";
+    const double slip = Series(out, b + "pitch_rate").back() * r0 - Series(out, b + "x_rate").back();
+    EXPECT_GT(slip, 0.5) << b;
+    for (const char* side : {"left", "right"})
+      EXPECT_NEAR(Series(out, "/wheelset" + std::to_string(k) + "/" + side + "/adhesion_use").back(), 1.0, 0.03)
+          << k << side;
+  }
+  EXPECT_LT(Series(out, "/traction/tractive_effort").back(), 2.0 * HalfThrottleEffort(v_end));
+}
+
+TEST(Locomotive, BrakesToAStopWithinTheDistanceItsEffectiveMassGives) {
+  // locomotive_braking.toml: 160 kN on its discs from 30 m/s. The car body
+  // stops within v0^2 M_eff / (2 F) (253 m), less the running resistance's
+  // share: 1 % asked (measured 0.01 %).
+  const Scenario s = Locomotive("locomotive_braking", {});
+  const fs::path out = testing::RunInputs("locomotive") / "braking.h5";
+  ASSERT_TRUE(RunScenario(s, out).ok);
+  const std::vector<double> v = Series(out, "/speed");
+  double run = 0.0;
+  for (std::size_t i = 1; i < v.size(); ++i) run += 0.5 * s.output_step * (v[i] + v[i - 1]);
+  const double m_eff = flange::testing::EffectiveMass(*SetUpRun(s).dynamics);
+  const double v0 = 30.0, force = 160e3;
+  EXPECT_NEAR(run / (v0 * v0 * m_eff / (2.0 * force)), 1.0, 0.01);
+  // stopped by 17 s: the car body then rocks on its traction rods (their
+  // 93 kN let go, about 0.1 m/s at 2 Hz) about a standstill, neither
+  // creeping on nor rolling back
+  const std::size_t from = static_cast<std::size_t>(17.0 / s.output_step);
+  double mean = 0.0;
+  for (std::size_t i = from; i < v.size(); ++i) mean += v[i] / static_cast<double>(v.size() - from);
+  EXPECT_LT(std::abs(mean), 0.005);
+}
+
+}  // namespace
+}  // namespace flange::runtime
