@@ -92,6 +92,27 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
     plot.vars = {"bodies/car_body/y_acceleration", "bodies/car_body/z_acceleration"};
     draw("car_body_accelerations.png", "car body accelerations at its centre of gravity (track frame)", ResultsFigure);
   }
+  // a driven or braked run (a locomotive's): its speed with the tractive
+  // effort and braking force, and each wheel's adhesion use
+  const bool traction = in.HasObject("/traction/tractive_effort"), brakes = in.HasObject("/brakes/braking_force");
+  if (traction || brakes) {
+    // against time: the frame's distance says little when the vehicle's
+    // own speed departs from it
+    plot.vs = "time";
+    plot.vars = {"speed"};
+    if (traction) plot.vars.push_back("traction/tractive_effort");
+    if (brakes) plot.vars.push_back("brakes/braking_force");
+    draw("traction_and_brakes.png",
+         std::string("speed") + (traction ? ", tractive effort" : "") + (brakes ? ", braking force" : ""),
+         ResultsFigure);
+    plot.vars.clear();
+    for (int k = 1; k <= wheelsets; ++k)
+      for (const char* side : {"left", "right"})
+        if (const std::string a = h5::WheelsetGroup(k) + "/" + side + "/adhesion_use"; in.HasObject(a))
+          plot.vars.push_back(a.substr(1));
+    if (!plot.vars.empty()) draw("adhesion_use.png", "each wheel's adhesion use, |(Fx, Fy)| / (mu N)", ResultsFigure);
+    plot.vs = "distance";
+  }
   // the contact window where Y/Q is largest (needs the run's contact table)
   std::string contact_note;
   if (lv.value > 0.0) {

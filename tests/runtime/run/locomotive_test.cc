@@ -1,7 +1,7 @@
 // Tests of the shipped locomotive (runtime/vehicles/bobo_locomotive.toml,
 // representative) in its shipped scenarios: it pulls away along its
 // tractive effort curve, its wheels slip when the effort exceeds adhesion,
-// and it brakes to a stop within v0^2 M_eff / (2 F).
+// and it brakes to a stop within v0^2 M_eff / (2 F), which the report draws.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -109,6 +109,13 @@ TEST(Locomotive, BrakesToAStopWithinTheDistanceItsEffectiveMassGives) {
   double mean = 0.0;
   for (std::size_t i = from; i < v.size(); ++i) mean += v[i] / static_cast<double>(v.size() - from);
   EXPECT_LT(std::abs(mean), 0.005);
+  // and the report draws it: its speed and braking force, each wheel's
+  // adhesion use
+  const fs::path report = testing::RunInputs("locomotive") / "braking_report";
+  fs::remove_all(report);
+  testing::Flange("report " + out.string() + " -o " + report.string());
+  for (const char* figure : {"traction_and_brakes.png", "adhesion_use.png", "wheel_forces_4.png"})
+    EXPECT_GT(fs::file_size(report / figure), 1000u) << figure;
 }
 
 }  // namespace
