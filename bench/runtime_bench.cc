@@ -78,16 +78,14 @@ const ContactTable& S1002Table() {
   return table;
 }
 
-// the same for the locomotive's 1250 mm wheels (r0 0.625 m)
-const ContactTable& S1002TableLocomotive() {
-  static const ContactTable table = [] {
-    flange::contact::WheelsetSetup setup = flange::contact::SymmetricSetup(
-        std::make_shared<flange::Profile>(flange::MakeStandardProfile("s1002")),
-        std::make_shared<flange::Profile>(flange::MakeStandardProfile("60e1")), std::atan(1.0 / 40.0));
-    setup.r0_m = 0.625;
-    return ContactTable(flange::contact::BuildContactTable(setup, {}, {}));
-  }();
-  return table;
+// the same for other wheels: r0 0.625 m (the locomotive's 1250 mm), 0.42 m
+// (the freight wagon's 840 mm)
+flange::ContactTableData S1002TableData(double r0) {
+  flange::contact::WheelsetSetup setup = flange::contact::SymmetricSetup(
+      std::make_shared<flange::Profile>(flange::MakeStandardProfile("s1002")),
+      std::make_shared<flange::Profile>(flange::MakeStandardProfile("60e1")), std::atan(1.0 / 40.0));
+  setup.r0_m = r0;
+  return flange::contact::BuildContactTable(setup, {}, {});
 }
 
 // One wheelset (Manchester Vehicle 1 mass and inertias, 100 kN axle load)
@@ -219,7 +217,8 @@ std::filesystem::path BenchDir() {
     const auto dir = std::filesystem::temp_directory_path() / ("flange_bench_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     flange::WriteContactTable(dir / "s1002_60e1.h5", S1002Table().data());
-    flange::WriteContactTable(dir / "s1002_60e1_r625.h5", S1002TableLocomotive().data());
+    flange::WriteContactTable(dir / "s1002_60e1_r625.h5", S1002TableData(0.625));
+    flange::WriteContactTable(dir / "s1002_60e1_r420.h5", S1002TableData(0.42));
     flange::WriteIrregularityFile(dir / "erri_high.h5", ErriHighData());
     return dir;
   }();
@@ -269,21 +268,43 @@ BENCHMARK_CAPTURE(Vehicle1ScenarioRun, kalker_inertial, "kalker", "inertial")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
+// A shipped scenario (runtime/scenarios/NAME.toml) through the flange run
+// path on the bench folder's inputs (`sets`, paths relative to it).
+void ShippedScenarioRun(benchmark::State& state, const std::string& name, const std::vector<std::string>& sets,
+                        const char* what) {
+  const auto dir = BenchDir();
+  std::vector<std::string> inputs;
+  for (const std::string& set : sets) {
+    const std::size_t eq = set.find('=');
+    inputs.push_back(set.substr(0, eq + 1) + (dir / set.substr(eq + 1)).string());
+  }
+  RunSummary r;
+  for (auto _ : state)
+    r = RunScenario(ReadScenario(std::string(FLANGE_SOURCE_DIR) + "/runtime/scenarios/" + name + ".toml", inputs),
+                    dir / (name + ".h5"));
+  ReportScenario(state, what, r, 4);
+}
+
 // The representative Bo-Bo locomotive's shipped scenario beside Vehicle 1's:
 // 20 s pulling away from 20 to 40 m/s at half throttle on ERRI high track
 // (runtime/scenarios/locomotive_traction.toml), FASTSIM.
 void LocomotiveScenarioRun(benchmark::State& state) {
-  const auto dir = BenchDir();
-  const std::string src = FLANGE_SOURCE_DIR;
-  RunSummary r;
-  for (auto _ : state)
-    r = RunScenario(ReadScenario(src + "/runtime/scenarios/locomotive_traction.toml",
-                                 {"contact.table=" + (dir / "s1002_60e1_r625.h5").string(),
-                                  "irregularities.file=" + (dir / "erri_high.h5").string()}),
-                    dir / "locomotive.h5");
-  ReportScenario(state, "Bo-Bo locomotive, traction 20 to 40 m/s, ERRI high, 20 s, fastsim", r, 4);
+  ShippedScenarioRun(state, "locomotive_traction",
+                     {"contact.table=s1002_60e1_r625.h5", "irregularities.file=erri_high.h5"},
+                     "Bo-Bo locomotive, traction 20 to 40 m/s, ERRI high, 20 s, fastsim");
 }
 BENCHMARK(LocomotiveScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The representative freight wagon on three-piece bogies, loaded, in the
+// R 600 m curve at 20 m/s for 15 s (runtime/scenarios/
+// freight_wagon_curve_r600.toml): the manual's Table 1.8 case, whose
+// 114-degree-of-freedom hopper took 8.4 s on one thread (target: 30x real
+// time, 0.5 s, on one core).
+void FreightWagonScenarioRun(benchmark::State& state) {
+  ShippedScenarioRun(state, "freight_wagon_curve_r600", {"contact.table=s1002_60e1_r420.h5"},
+                     "freight wagon, three-piece bogies, loaded, R 600 m at 20 m/s, 15 s, fastsim");
+}
+BENCHMARK(FreightWagonScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Peak resident memory of `flange run` against the run's duration: the
 // results are streamed in blocks, so a 10-minute run should peak where a
