@@ -1,7 +1,7 @@
 // Tests of the shipped freight wagon (runtime/vehicles/freight_wagon.toml,
 // representative): its static wheel loads, empty and loaded, and its car
 // body's bounce and pitch on the spring nests against closed forms from its
-// parameters; the manual's dangerous combination of irregularities run from
+// parameters; its wedges' stick, slip and dissipation; the manual's dangerous combination of irregularities run from
 // its shipped scenario.
 #include <gtest/gtest.h>
 
@@ -164,6 +164,76 @@ TEST(FreightWagon, ItsCarBodyBouncesAndPitchesAtTheClosedFormsFrequencies) {
     ASSERT_TRUE(RunScenario(s, out).ok) << c.name;
     const double got = PeakFrequency(Series(out, c.series), s.output_step, 1.0, 9.0, 1.0, 8.0);
     EXPECT_NEAR(got / c.want, 1.0, 0.03) << c.name << ": " << got << " Hz against " << c.want << " Hz";
+  }
+}
+
+// the loop integral of force against deflection over samples [from, to):
+// the trapezoids of F dx
+double LoopArea(const std::vector<double>& f, const std::vector<double>& x, std::size_t from, std::size_t to) {
+  double a = 0.0;
+  for (std::size_t i = from + 1; i < to; ++i) a += 0.5 * (f[i] + f[i - 1]) * (x[i] - x[i - 1]);
+  return a;
+}
+
+TEST(FreightWagon, ItsWedgesStickBelowTheirLimitAndSlipAboveItDissipatingTheirLoopsArea) {
+  // The loaded wagon at rest on a shaker: every rail moves as z = A sin(w t)
+  // at 3 Hz, faded in over the first second so that the undamped modes are
+  // not struck. Everything else conservative (no viscous damping in the
+  // pads, bowls and rails, frictionless wheels and side bearers), so over
+  // whole periods in the steady state the work the rails do on the wheels,
+  // sum of Q dz_r, is what the eight wedges dissipate, the areas of their
+  // force-deflection loops (both axes): 2 % asked (the fade's remainder in
+  // the undamped modes, the trapezoids). At A = 0.05 mm the wedges stick:
+  // their force stays below half their limit (measured 3 %) and their loops
+  // enclose almost nothing (0.08 J); at A = 3 mm they slip, their force at
+  // the limit, and dissipate 28.8 kJ over the six periods against the rails'
+  // work within 0.5 % (sampled every 2 ms).
+  const std::vector<std::string> conservative = {"vehicle.c1=0",         "vehicle.c_bowl=0",
+                                                 "vehicle.c_bowl_rot=0", "vehicle.c1_roll=0",
+                                                 "vehicle.f_bearer=0",   "contact.rail_vertical_damping=0",
+                                                 "contact.friction=0"};
+  const double f = 3.0, w = 2.0 * kPi * f;
+  for (const double amplitude : {5e-5, 3e-3}) {
+    const std::string z = std::to_string(amplitude) + " * sin(2 * pi * 3 * t) * (t < 1 ? t : 1)";
+    const Scenario s = Wagon("wedges",
+                             "[run]\nspeed_mode = \"rest\"\nduration = 5\noutput_step = 0.002\n"
+                             "[rail_motion]\nleft_z = \"" +
+                                 z + "\"\nright_z = \"" + z + "\"\n",
+                             false, conservative);
+    const fs::path out = testing::RunInputs("wagon") / "wedges.h5";
+    ASSERT_TRUE(RunScenario(s, out).ok);
+    // six whole periods from 3 s
+    const std::size_t from = 1500, to = from + static_cast<std::size_t>(std::lround(6.0 / f / s.output_step));
+    double work = 0.0;
+    for (int k = 1; k <= 4; ++k)
+      for (const char* side : {"left", "right"}) {
+        const std::vector<double> q = Series(out, "/wheelset" + std::to_string(k) + "/" + side + "/Q");
+        for (std::size_t i = from + 1; i < to; ++i) {
+          auto rate = [&](std::size_t j) {
+            return amplitude * w * std::cos(w * s.output_step * static_cast<double>(j));
+          };
+          work += 0.5 * (q[i] * rate(i) + q[i - 1] * rate(i - 1)) * s.output_step;
+        }
+      }
+    double loops = 0.0, peak_ratio = 0.0;
+    for (const char* b : {"front", "rear"})
+      for (const char* side : {"left", "right"})
+        for (const char* at : {"fore", "aft"}) {
+          const std::string g = "/elements/" + h5::Slug(std::string("wedge ") + b + " " + side + " " + at) + "/";
+          const std::vector<double> force = Series(out, g + "force"), limit = Series(out, g + "limit");
+          loops += LoopArea(force, Series(out, g + "deflection"), from, to) +
+                   LoopArea(Series(out, g + "second_force"), Series(out, g + "second_deflection"), from, to);
+          for (std::size_t i = from; i < to; ++i) peak_ratio = std::max(peak_ratio, std::abs(force[i]) / limit[i]);
+        }
+    // the wedges' force on the bolster opposes its motion: the loops'
+    // integral of F dx is the energy taken from the motion, -loops
+    if (amplitude < 1e-3) {
+      EXPECT_LT(peak_ratio, 0.5);
+      EXPECT_LT(std::abs(loops), 1.0);  // J, against 29 kJ slipping
+    } else {
+      EXPECT_GT(peak_ratio, 0.98);
+      EXPECT_NEAR(-loops / work, 1.0, 0.02);
+    }
   }
 }
 
