@@ -1,8 +1,8 @@
 // Tests of the shipped freight wagon (runtime/vehicles/freight_wagon.toml,
-// representative): its static wheel loads, empty and loaded, and its car
-// body's bounce and pitch on the spring nests against closed forms from its
-// parameters; its wedges' stick, slip and dissipation; the manual's dangerous combination of irregularities run from
-// its shipped scenario.
+// representative): its static wheel loads, empty and loaded; its car body's
+// bounce and pitch on the spring nests against closed forms from its
+// parameters; its wedges' stick, slip and dissipation; the manual's
+// dangerous combination of irregularities run from its shipped scenario.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
