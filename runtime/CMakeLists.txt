@@ -16,7 +16,7 @@ add_library(flange_runtime
   src/vehicle/vehicle_layout.cc
   src/vehicle/vehicle_model.cc src/vehicle/wheel_form.cc src/vehicle/wheelset_dynamics.cc
   src/run/element_recorder.cc src/run/recorder.cc src/run/results_file.cc src/run/results_layout.cc src/run/run_scenario.cc src/run/run_setup.cc
-  src/run/scenario_contact.cc src/run/scenario_brakes.cc src/run/scenario_rail_motion.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc
+  src/run/scenario_contact.cc src/run/scenario_brakes.cc src/run/scenario_rail_motion.cc src/run/scenario_initial.cc src/run/scenario_file.cc src/run/simulation_loop.cc src/run/start_forces.cc src/run/state_file.cc
   src/run/wheelset_tables.cc)
 add_library(flange::runtime ALIAS flange_runtime)
 # the built-in Vehicle 1 is the shipped vehicle file, compiled in (one source)

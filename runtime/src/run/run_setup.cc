@@ -250,6 +250,7 @@ RunConditions BuildRunConditions(const Scenario& s, const VehicleModel& model, c
   c.frame = s.profile ? *s.profile : SpeedProfile(s.speed);
   c.contact = s.contact;
   c.block_wheelsets = s.block_wheelsets;
+  for (const InitialValue& f : s.fixed) c.fixed.push_back({BodyIndex(model, f.body, s, "initial.fixed"), f.coordinate});
   std::vector<double> r0;
   for (std::size_t k = 0; k < model.Wheelsets().size(); ++k) r0.push_back(tables.Of(k).data().r0_m);
   AddWheelForms(s, r0, &c);
@@ -353,9 +354,17 @@ RunSetup SetUpRun(const Scenario& s) {
                                              : ""));
     x = saved.x;
   }
+  // the given initial values (over a saved state's too), then no rate in a
+  // held coordinate
+  for (const InitialValue& iv : s.initial_values)
+    x[layout.Index(static_cast<std::size_t>(BodyIndex(model, iv.body, s, "initial")), iv.coordinate, iv.rate)] =
+        iv.value;
+  if (!s.initial_values.empty()) v.PlaceRailBodies(0.0, x.data());
+  const std::vector<std::array<bool, 6>> held = v.conditions().Held(m);
+  for (std::size_t i = 0; i < held.size(); ++i)
+    for (Coordinate c : kAllCoordinates)
+      if (held[i][static_cast<std::size_t>(c)]) x[layout.Index(i, c, true)] = 0.0;
   const RunConditions& c = v.conditions();
-  if (c.block_wheelsets)
-    for (int w : ws) x[layout.Index(w, Coordinate::kX, true)] = x[layout.Index(w, Coordinate::kPitch, true)] = 0.0;
   setup.x0 = x;
   setup.solver = v.SolverOptions(s.solver, s.atol_rate);
   for (std::size_t k = 0; k < ws.size(); ++k) {

@@ -309,6 +309,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   ReadTractionSection(root.Section("traction"), paths, &s);
   for (Table& w : root.Sections("wheel_form")) ReadWheelForm(w, paths, &s);
   ReadRun(root.Section("run"), paths, &s);
+  ReadInitialSection(root.Section("initial"), &s);
   ReadSolver(root.Section("solver"), &s);
   ReadOutput(root.Section("output"), &s);
   root.Done();

@@ -62,6 +62,9 @@ void ReadBrakesSection(Table t, const ScenarioPaths& paths, Scenario* s);
 // [traction]: the drives' characteristics and the throttle (scenario_brakes.cc)
 void ReadTractionSection(Table t, const ScenarioPaths& paths, Scenario* s);
 
+// [initial]: the fixation list and initial values (scenario_initial.cc)
+void ReadInitialSection(Table t, Scenario* s);
+
 // [rail_motion]: rails moved by expressions or a point file (scenario_rail_motion.cc)
 void ReadRailMotionSection(Table t, const ScenarioPaths& paths, Scenario* s);
 

@@ -20,6 +20,8 @@ std::string RunConditions::Mismatch(const VehicleModel& model) const {
     return "wheel forms: one pair per wheelset";
   for (const ExternalForce& e : external)
     if (e.body < 0 || e.body >= n) return "external force '" + e.name + "' acts on an unknown body";
+  for (const Fixed& f : fixed)
+    if (f.body < 0 || f.body >= n) return "a fixed coordinate of an unknown body";
   // each braked or driven wheelset a wheelset, reacting on another body
   auto linked = [&](const std::vector<WheelsetFrame>& list, const std::string& what) -> std::string {
     for (const WheelsetFrame& b : list) {
@@ -36,6 +38,15 @@ std::string RunConditions::Mismatch(const VehicleModel& model) const {
   if (!(brakes.block_friction > 0.0) || !(brakes.rest_rate > 0.0))
     return "brakes: the block friction and the rest rate must be > 0";
   return {};
+}
+
+std::vector<std::array<bool, 6>> RunConditions::Held(const VehicleModel& model) const {
+  std::vector<std::array<bool, 6>> held(model.bodies.size(), std::array<bool, 6>{});
+  for (std::size_t i = 0; i < model.bodies.size(); ++i)
+    if (model.bodies[i].wheelset && block_wheelsets)
+      held[i][static_cast<std::size_t>(Coordinate::kX)] = held[i][static_cast<std::size_t>(Coordinate::kPitch)] = true;
+  for (const Fixed& f : fixed) held[static_cast<std::size_t>(f.body)][static_cast<std::size_t>(f.coordinate)] = true;
+  return held;
 }
 
 }  // namespace flange::runtime

@@ -44,6 +44,7 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions condit
     wheelset_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
     centre_above_.push_back(model.bodies[static_cast<std::size_t>(wheelsets_[k])].position.z() - contacts_[k].r0());
   }
+  held_ = conditions_.Held(model);
   form_of_.assign(model.bodies.size(), -1);
   for (std::size_t k = 0; k < conditions_.wheel_forms.size(); ++k)
     form_of_[static_cast<std::size_t>(wheelsets_[k])] = static_cast<int>(k);
@@ -346,11 +347,11 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     const BodyView<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
     const BodyView<double> d = StateLayout::Body(xdot, static_cast<std::size_t>(i));
     for (Coordinate c : kAllCoordinates) d.at(c) = q.rate(c);
-    // held: no acceleration, so x and the spin keep the (zero) rates they start with
-    const bool held = b.wheelset && conditions_.block_wheelsets;
-    d.rate(C::kX) = held ? 0.0 : force[i].x() / b.mass;
-    d.rate(C::kY) = force[i].y() / b.mass;
-    d.rate(C::kZ) = force[i].z() / b.mass;
+    // held: no acceleration, so the coordinate keeps the (zero) rate it starts with
+    const std::array<bool, 6>& held = held_[static_cast<std::size_t>(i)];
+    d.rate(C::kX) = held[0] ? 0.0 : force[i].x() / b.mass;
+    d.rate(C::kY) = held[1] ? 0.0 : force[i].y() / b.mass;
+    d.rate(C::kZ) = held[2] ? 0.0 : force[i].z() / b.mass;
     double mx = moment[i].x(), mz = moment[i].z();
     if (b.wheelset) {
       // gyroscopic coupling of the spin with the absolute roll and yaw rates
@@ -360,11 +361,11 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
       mx += b.iyy * omega * (q.rate(C::kYaw) + v * p.curvature);
       mz -= b.iyy * omega * (q.rate(C::kRoll) + v * p.roll_rate);
     }
-    d.rate(C::kRoll) = mx / b.ixx;
+    d.rate(C::kRoll) = held[3] ? 0.0 : mx / b.ixx;
     // a wheelset's spin is kept relative to v / r0, which the frame's
     // acceleration changes
-    d.rate(C::kPitch) = held ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / ContactOf(i).r0() : 0.0);
-    d.rate(C::kYaw) = mz / b.izz;
+    d.rate(C::kPitch) = held[4] ? 0.0 : moment[i].y() / b.iyy - (b.wheelset ? frame.a / ContactOf(i).r0() : 0.0);
+    d.rate(C::kYaw) = held[5] ? 0.0 : mz / b.izz;
     if (rail_first_ >= 0 && b.wheelset) RailBodiesRhs(i, x, contact[i], xdot);
     // the axle's twist theta (right wheel less left), each wheel iyy/2:
     // theta'' = (T_r - T_l - 2 k theta - 2 c theta') / (iyy / 2)
@@ -372,7 +373,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
       const std::array<double, 2>& torque = contact[i].axle_torque;
       const double theta = x[k], rate = x[k + 1];
       xdot[k] = rate;
-      xdot[k + 1] = held
+      xdot[k + 1] = held[4]
                         ? 0.0
                         : (torque[1] - torque[0] - 2.0 * b.axle_torsion * theta - 2.0 * b.axle_torsion_damping * rate) /
                               (0.5 * b.iyy);

@@ -23,6 +23,7 @@
 #include "flange/runtime/track/rail_motion.h"
 #include "flange/runtime/track/track_geometry.h"
 #include "flange/runtime/vehicle/speed_profile.h"
+#include "flange/runtime/vehicle/state_layout.h"
 
 namespace flange::runtime {
 
@@ -95,6 +96,15 @@ struct WheelFormInput {
   std::vector<double> phi, dr;  // points: rad, m
 };
 
+// A coordinate of a body named in [initial]: held (initial.fixed) or set
+// at the start, its displacement (m, rad) or its rate (m/s, rad/s)
+struct InitialValue {
+  std::string body;
+  Coordinate coordinate = Coordinate::kX;
+  bool rate = false;
+  double value = 0;
+};
+
 struct Scenario {
   std::filesystem::path file;
   std::string text;  // the scenario as read (stored with the results)
@@ -132,6 +142,10 @@ struct Scenario {
   // (§1.2.1.5): zero over ramp_zero m, then linear to full over ramp_length
   bool irregularity_ramp = false;
   double irregularity_ramp_zero = 10.0, irregularity_ramp_length = 20.0;  // m
+  // [initial]: held coordinates and initial values, by body name (resolved
+  // against the vehicle when the run is set up)
+  std::vector<InitialValue> fixed;           // value unused
+  std::vector<InitialValue> initial_values;  // replace the rest state's
   // [rail_motion]: rails moved by expressions or a point file, added to the
   // irregularities (programmed irregularities, a shaker rig)
   RailMotion rail_motion;

@@ -16,6 +16,7 @@
 #include "flange/runtime/vehicle/brakes.h"
 #include "flange/runtime/vehicle/force_elements.h"
 #include "flange/runtime/vehicle/speed_profile.h"
+#include "flange/runtime/vehicle/state_layout.h"
 #include "flange/runtime/vehicle/traction.h"
 #include "flange/runtime/vehicle/vehicle_model.h"
 #include "flange/runtime/vehicle/wheel_form.h"
@@ -38,6 +39,14 @@ struct RunConditions {
   // v = 0 runs (§1.4.2.2.4): the wheelsets' longitudinal displacement and
   // spin are held, so that creep at rest cannot roll them away
   bool block_wheelsets = false;
+  // the fixation list (§1.1.7.1.4): coordinates held at their initial
+  // values, no acceleration and no rate (a body's c relative to the track
+  // frame; a wheelset's pitch is its spin beyond v / r0)
+  struct Fixed {
+    int body = 0;
+    Coordinate coordinate = Coordinate::kX;
+  };
+  std::vector<Fixed> fixed;
   std::vector<ExternalForce> external;  // in-train (coupler) forces
   // out-of-roundness and radius differences per wheelset (in Wheelsets()
   // order) and side [left, right]; empty: all round
@@ -51,6 +60,9 @@ struct RunConditions {
   // wheel forms per wheelset (or none), the external forces' bodies, the
   // brakes' wheelsets and frames, a block friction > 0; else why
   std::string Mismatch(const VehicleModel& model) const;
+  // per body of `model`, per Coordinate: held (block_wheelsets' x and
+  // pitch of every wheelset, and the fixation list)
+  std::vector<std::array<bool, 6>> Held(const VehicleModel& model) const;
 };
 
 }  // namespace flange::runtime

@@ -208,6 +208,7 @@ class VehicleDynamics {
   std::vector<double> centre_above_;                  // per wheelset: its centre height less its table's r0 (m)
   std::vector<int> form_of_;                          // per body: its entry in conditions.wheel_forms, or -1
   std::vector<int> twist_of_;                         // per body: the state index of its axle twist, or -1
+  std::vector<std::array<bool, 6>> held_;             // per body, per Coordinate: held (RunConditions::Held)
   std::vector<int> owner_;                            // per internal state: the wheelset body it belongs to, or -1
   int rail_first_ = -1;                               // the first rail-body state (inertial rail), or -1
   int rail_dofs_ = 0;                                 // the rail bodies' switched-on degrees of freedom
