@@ -7,6 +7,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
 #include <string>
 
 namespace flange::testing {
@@ -40,6 +43,21 @@ inline std::filesystem::path RestRunResults(const std::filesystem::path& dir) {
            "/runtime/scenarios/vehicle1_rest.toml --set contact.table=" + (dir / "s1002_60e1.h5").string() +
            " --set run.duration=0.05 --set run.save_state=" + (dir / "state.h5").string() + " -o " + results.string());
   return results;
+}
+
+// The contact table a shipped scenario's header makes with its
+// `flange contact-table ... -o NAME` line (vehicles on other wheels than
+// Vehicle 1's), made in `dir` exactly so, once; dir / s1002_60e1.h5 (of
+// RunInputs) when the header has no such line.
+inline std::filesystem::path HeaderTable(const std::filesystem::path& dir, const std::filesystem::path& scenario) {
+  std::ifstream text(scenario);
+  const std::string body((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
+  std::smatch made;
+  if (!std::regex_search(body, made, std::regex("#\\s+flange (contact-table [^\\n]*) -o (\\S+)")))
+    return dir / "s1002_60e1.h5";
+  const std::filesystem::path table = dir / made[2].str();
+  if (!std::filesystem::exists(table)) Flange(made[1].str() + " -o " + table.string());
+  return table;
 }
 
 }  // namespace flange::testing

@@ -1,7 +1,9 @@
 // [initial]: the fixation list and the initial values of coordinates
 // (§1.1.7.1.4-5), by body name and coordinate
+#include <cmath>
 #include <stdexcept>
 
+#include "flange/formats/text_fields.h"
 #include "flange/runtime/vehicle/expression.h"
 #include "scenario_sections.h"
 
@@ -55,8 +57,8 @@ void ReadInitialSection(Table t, Scenario* s) {
       t.Fail(key, t.Name(key) + " must be a number or an expression in quotes");
     }
     if (!std::isfinite(v.value) || std::abs(v.value) > (v.rate ? kMaxSpeed : 1.0))
-      t.Fail(key,
-             t.Name(key) + " must be finite and within " + (v.rate ? "200 m/s" : "1 m or rad") + " of the rest state");
+      t.Fail(key, t.Name(key) + " must be finite and within " +
+                      (v.rate ? FormatNumber(kMaxSpeed) + " m/s" : std::string("1 m or rad")) + " of the rest state");
     s->initial_values.push_back(v);
   }
   t.Done();

@@ -97,36 +97,29 @@ struct RailMotion::Points {
   void AddTo(double at_t, double at_s, RailOffsets* r) const {
     const double q = over_time ? at_t : at_s;
     const std::size_t n = x.size();
-    const bool before = q <= x.front(), after = q >= x.back();
-    std::size_t i = 0;
-    if (!before && !after) {
-      // the interval holding q (bisection)
-      std::size_t hi = n - 1;
-      while (hi - i > 1) {
-        const std::size_t mid = (i + hi) / 2;
-        (x[mid] <= q ? i : hi) = mid;
-      }
+    if (q <= x.front() || q >= x.back()) {
+      // held at the end values, no slope
+      for (std::size_t c = 0; c < 4; ++c)
+        if (!v[c].empty()) (c < 2 ? r->z : r->y)[c % 2] += q <= x.front() ? v[c].front() : v[c].back();
+      return;
     }
-    const double h = before || after ? 1.0 : x[i + 1] - x[i];
-    const double u = before || after ? 0.0 : (q - x[i]) / h;
+    // the interval holding q (bisection)
+    std::size_t i = 0, hi = n - 1;
+    while (hi - i > 1) {
+      const std::size_t mid = (i + hi) / 2;
+      (x[mid] <= q ? i : hi) = mid;
+    }
+    const double h = x[i + 1] - x[i], u = (q - x[i]) / h;
     const double h00 = (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u), h10 = u * (1.0 - u) * (1.0 - u);
     const double h01 = u * u * (3.0 - 2.0 * u), h11 = u * u * (u - 1.0);
     const double d00 = 6.0 * u * (u - 1.0), d10 = (1.0 - u) * (1.0 - 3.0 * u);
     const double d01 = -d00, d11 = u * (3.0 * u - 2.0);
     for (std::size_t c = 0; c < 4; ++c) {
       if (v[c].empty()) continue;
-      double value = 0.0, slope = 0.0;
-      if (before || after) {
-        value = before ? v[c].front() : v[c].back();
-      } else {
-        value = h00 * v[c][i] + h10 * h * m[c][i] + h01 * v[c][i + 1] + h11 * h * m[c][i + 1];
-        slope = d00 * v[c][i] / h + d10 * m[c][i] + d01 * v[c][i + 1] / h + d11 * m[c][i + 1];
-      }
       const std::size_t side = c % 2;
-      std::array<double, 2>& at = c < 2 ? r->z : r->y;
+      (c < 2 ? r->z : r->y)[side] += h00 * v[c][i] + h10 * h * m[c][i] + h01 * v[c][i + 1] + h11 * h * m[c][i + 1];
       std::array<double, 2>& d = over_time ? (c < 2 ? r->z_rate : r->y_rate) : (c < 2 ? r->z_slope : r->y_slope);
-      at[side] += value;
-      d[side] += slope;
+      d[side] += d00 * v[c][i] / h + d10 * m[c][i] + d01 * v[c][i + 1] / h + d11 * m[c][i + 1];
     }
   }
 };

@@ -96,10 +96,12 @@ RailOffsets Widened(RailOffsets r, const TrackPoint& p) {
 }
 }  // namespace
 
-RailOffsets VehicleDynamics::Rails(double t, double s, int k) const {
+RailOffsets VehicleDynamics::Rails(double t, double s, int k) const { return RailsAt(t, s, k, track_.geometry.At(s)); }
+
+RailOffsets VehicleDynamics::RailsAt(double t, double s, int k, const TrackPoint& p) const {
   RailOffsets r = track_.irregularities.At(s);
   track_.motion.AddTo(t, s, k + 1, &r);
-  return Widened(r, track_.geometry.At(s));
+  return Widened(r, p);
 }
 
 double VehicleDynamics::Station(const SpeedProfile::Point& frame, int body) const {
@@ -199,9 +201,7 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
       m.rail_lateral_stiffness[i] = track_.stiffness.Lateral(side, s, 0.0);
     }
   if (!track_.irregularities.empty() || !track_.motion.empty() || p.widening != 0.0 || p.widening_rate != 0.0) {
-    RailOffsets r = track_.irregularities.At(s);
-    track_.motion.AddTo(t, s, k_ws + 1, &r);
-    r = Widened(r, p);  // p: the track here, looked up once
+    const RailOffsets r = RailsAt(t, s, k_ws, p);  // p: the track here, looked up once
     m.rail_y = r.y;
     m.rail_z = r.z;
     // under the moving wheel: v d/ds, and the rails' own motion d/dt

@@ -25,21 +25,20 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
+const fs::path kScenarios = fs::path(FLANGE_SOURCE_DIR) / "runtime" / "scenarios";
 
 // A scenario for the shipped wagon on its table (its scenarios' header
 // command), in a folder of this process; `empty` takes Set A's empty car
 // body (as freight_wagon_tangent_empty.toml does).
 Scenario Wagon(const std::string& name, const std::string& body, bool empty, std::vector<std::string> sets = {}) {
   const fs::path in = testing::RunInputs("wagon");
-  if (!fs::exists(in / "s1002_60e1_r420.h5"))
-    testing::Flange("contact-table --wheel s1002 --rail 60e1 --inclination 1:40 --r0 0.42 -o " +
-                    (in / "s1002_60e1_r420.h5").string());
+  const fs::path table = testing::HeaderTable(in, kScenarios / "freight_wagon_curve_r600.toml");
   const fs::path p = in / (name + ".toml");
   std::ofstream(p) << "[vehicle]\ntype = \"file\"\nfile = \"" << FLANGE_SOURCE_DIR
                    << "/runtime/vehicles/freight_wagon.toml\"\n"
                    << (empty ? "m_car = 14600.0\nixx_car = 2.66e4\niyy_car = 2.66e5\nizz_car = 2.84e5\nh_car = 1.1\n"
                              : "")
-                   << "[contact]\ntable = \"s1002_60e1_r420.h5\"\ncreep_model = \"fastsim\"\n"
+                   << "[contact]\ntable = \"" << table.filename().string() << "\"\ncreep_model = \"fastsim\"\n"
                    << body;
   return ReadScenario(p, sets);
 }
@@ -248,12 +247,8 @@ TEST(FreightWagon, TheManualsDangerousCombinationRunsAndIsDrawn) {
   // asked), and the report draws the derailment criteria (the manual's
   // Figures 1.237-1.238).
   const fs::path in = testing::RunInputs("wagon");
-  if (!fs::exists(in / "s1002_60e1_r420.h5"))
-    testing::Flange("contact-table --wheel s1002 --rail 60e1 --inclination 1:40 --r0 0.42 -o " +
-                    (in / "s1002_60e1_r420.h5").string());
-  const Scenario s =
-      ReadScenario(fs::path(FLANGE_SOURCE_DIR) / "runtime/scenarios/freight_wagon_dangerous_irregularities.toml",
-                   {"contact.table=" + (in / "s1002_60e1_r420.h5").string()});
+  const fs::path file = kScenarios / "freight_wagon_dangerous_irregularities.toml";
+  const Scenario s = ReadScenario(file, {"contact.table=" + testing::HeaderTable(in, file).string()});
   const fs::path out = in / "danger.h5";
   ASSERT_TRUE(RunScenario(s, out).ok);
   const h5::Reader r(out, h5::kResultsKind, h5::kResultsVersion);

@@ -25,12 +25,10 @@ const fs::path kScenarios = fs::path(FLANGE_SOURCE_DIR) / "runtime" / "scenarios
 // the shipped scenario on the locomotive's table (its header's command)
 Scenario Locomotive(const std::string& name, std::vector<std::string> sets) {
   const fs::path in = testing::RunInputs("locomotive");
-  if (!fs::exists(in / "s1002_60e1_r625.h5"))
-    testing::Flange("contact-table --wheel s1002 --rail 60e1 --inclination 1:40 --r0 0.625 -o " +
-                    (in / "s1002_60e1_r625.h5").string());
-  sets.push_back("contact.table=" + (in / "s1002_60e1_r625.h5").string());
+  const fs::path file = kScenarios / (name + ".toml");
+  sets.push_back("contact.table=" + testing::HeaderTable(in, file).string());
   if (name == "locomotive_traction") sets.push_back("irregularities.file=" + (in / "erri_high.h5").string());
-  return ReadScenario(kScenarios / (name + ".toml"), sets);
+  return ReadScenario(file, sets);
 }
 
 std::vector<double> Series(const fs::path& file, const std::string& path) {

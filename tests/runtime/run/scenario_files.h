@@ -11,6 +11,7 @@
 #include "flange/contact/table.h"
 #include "flange/formats/contact_table_file.h"
 #include "flange/formats/error.h"
+#include "flange/runtime/run/run_scenario.h"
 #include "flange/runtime/run/scenario_file.h"
 #include "profiles/contact/fixtures.h"
 
@@ -43,6 +44,18 @@ inline std::filesystem::path ScenarioFile(const std::string& body) {
 inline std::string ErrorOf(const std::filesystem::path& p, const std::vector<std::string>& sets = {}) {
   try {
     ReadScenario(p, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The one-line error a scenario gives when it is set up and run (refusals
+// found only against the vehicle, the tables or the inputs' contents), or
+// "" when it runs
+inline std::string RunErrorOf(const Scenario& s) {
+  try {
+    RunScenario(s, Dir() / "refused.h5");
   } catch (const InputError& e) {
     return e.what();
   }

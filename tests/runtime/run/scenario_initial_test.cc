@@ -65,14 +65,11 @@ TEST(ScenarioInitial, AnInitialValueStartsTheRunWhereItSays) {
 }
 
 TEST(ScenarioInitial, TheKeysAreCheckedByName) {
+  // read-time refusals, then those found against the vehicle
   auto error = [](const std::string& section) {
     const auto p = ScenarioFile(kVehicle1 + "[initial]\n" + section);
-    try {
-      RunScenario(ReadScenario(p), Dir() / "refused.h5");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    const std::string read = ErrorOf(p);
+    return read.empty() ? RunErrorOf(ReadScenario(p)) : read;
   };
   EXPECT_NE(error("\"car body.q\" = 1\n").find("is not BODY.C"), std::string::npos);
   EXPECT_NE(error("fixed = [\"car body\"]\n").find("initial.fixed: 'car body' is not BODY.C"), std::string::npos);

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "flange/formats/error.h"
 #include "flange/formats/h5file.h"
 #include "flange/formats/results_schema.h"
 #include "flange/runtime/contact/friction.h"
@@ -53,12 +52,8 @@ TEST(Scenario, TheInertialRailRunsSavesItsBodiesAndIsChosenByKey) {
   EXPECT_TRUE(RunScenario(go, Dir() / "inertial_go.h5").ok);
   const Scenario massless = ReadScenario(
       ScenarioFile(vehicle + "[run]\nspeed = 20\nduration = 0.05\ninitial_state = \"inertial_state.h5\"\n"));
-  try {
-    RunScenario(massless, Dir() / "inertial_wrong.h5");
-    ADD_FAILURE() << "a state with rail bodies was taken on the massless rail";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("internal states"), std::string::npos) << e.what();
-  }
+  // a state with rail bodies is not taken on the massless rail
+  EXPECT_NE(RunErrorOf(massless).find("internal states"), std::string::npos);
 }
 
 TEST(Scenario, TheInertialRailTakesTable11sKeysPerSideAndRecordsItsBodies) {
@@ -118,12 +113,7 @@ TEST(Scenario, RailStiffnessAlongTheTrackSetsEachRailsDeflection) {
   const Scenario bad =
       ReadScenario(ScenarioFile("rail_stiffness_file = \"bad_stiff.txt\"\n[vehicle]\ntype = "
                                 "\"manchester-vehicle1\"\n[run]\nspeed = 10\nduration = 0.1\n"));
-  try {
-    RunScenario(bad, Dir() / "bad.h5");
-    ADD_FAILURE() << "accepted a negative stiffness";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("row 1"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(RunErrorOf(bad).find("row 1"), std::string::npos);
 }
 
 TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
@@ -165,12 +155,8 @@ TEST(Scenario, FrictionAlongTheTrackAndInTimeSetsEachRailsCoefficient) {
   }
   // a negative coefficient is refused with its row, an unknown axis by its key
   std::ofstream(Dir() / "bad_mu.txt") << "0 0.3 0.3 0.3 0.3\n10 0.3 -0.1 0.3 0.3\n";
-  try {
-    RunScenario(ReadScenario(ScenarioFile("friction_file = \"bad_mu.txt\"\n" + vehicle)), Dir() / "bad_mu.h5");
-    ADD_FAILURE() << "accepted a negative friction coefficient";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("row 2"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(RunErrorOf(ReadScenario(ScenarioFile("friction_file = \"bad_mu.txt\"\n" + vehicle))).find("row 2"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("friction_axis = \"speed\"\n")).find("contact.friction_axis"), std::string::npos);
 }
 

@@ -180,13 +180,7 @@ TEST(Scenario, RestRunSettlesOnTheWeightSharesAndSavesItsState) {
       ScenarioFile("[vehicle]\ntype = \"file\"\nfile = \"" +
                    (std::filesystem::path(FLANGE_SOURCE_DIR) / "runtime/vehicles/free_wheelset.toml").string() +
                    "\"\n[run]\nspeed = 20\nduration = 0.05\ninitial_state = \"rest_state.h5\"\n"));
-  try {
-    RunScenario(wrong, Dir() / "wrong.h5");
-    ADD_FAILURE() << "accepted a state of another vehicle";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("saved for vehicle 'Manchester benchmark Vehicle 1'"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_NE(RunErrorOf(wrong).find("saved for vehicle 'Manchester benchmark Vehicle 1'"), std::string::npos);
 }
 
 TEST(Scenario, TrackFileFrictionActsWhenAsked) {
@@ -394,12 +388,7 @@ TEST(Scenario, ControllerPointIsReadAndChecked) {
   ASSERT_TRUE(set.controller_point.has_value());
   EXPECT_EQ(*set.controller_point, Eigen::Vector3d(1.0, 0.5, 3.0));
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"run.controller_point=[1, 2"}).find("is not a TOML array"), std::string::npos);
-  try {
-    RunScenario(s, Dir() / "controller.h5");
-    ADD_FAILURE() << "accepted an unknown controller body";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run.controller_body"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(RunErrorOf(s).find("run.controller_body"), std::string::npos);  // an unknown controller body
 }
 
 TEST(Scenario, FrameForcesCarryTheSprungMassInASteadyCurve) {

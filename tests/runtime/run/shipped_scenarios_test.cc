@@ -62,15 +62,7 @@ Samples Run(const std::string& name) {
   const fs::path file = kScenarios / (name + ".toml");
   std::ifstream text(file);
   const std::string body((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
-  // the table the header's `flange contact-table ... -o NAME` makes (other
-  // wheels than Vehicle 1's), made here exactly so, once
-  std::string table = "s1002_60e1.h5";
-  std::smatch made;
-  if (std::regex_search(body, made, std::regex("#\\s+flange (contact-table [^\\n]*) -o (\\S+)"))) {
-    table = made[2].str();
-    if (!fs::exists(in / table)) testing::Flange(made[1].str() + " -o " + (in / table).string());
-  }
-  std::vector<std::string> sets = {"contact.table=" + (in / table).string(),
+  std::vector<std::string> sets = {"contact.table=" + testing::HeaderTable(in, file).string(),
                                    "run.duration=" + std::to_string(kDuration), "output.digits=0"};
   if (body.find("[irregularities]") != std::string::npos)
     sets.push_back("irregularities.file=" + (in / "erri_high.h5").string());

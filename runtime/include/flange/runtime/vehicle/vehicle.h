@@ -143,6 +143,8 @@ class VehicleDynamics {
   const WheelRailContact& contact(std::size_t k = 0) const { return contacts_[k]; }
 
  private:
+  // Rails(t, s, k) with the track at s, p, already looked up
+  RailOffsets RailsAt(double t, double s, int k, const TrackPoint& p) const;
   struct Wrench {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
     std::array<double, 2> axle_torque{};  // each wheel's contacts' moment about the axle (N m)
