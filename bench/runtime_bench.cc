@@ -306,6 +306,49 @@ void FreightWagonScenarioRun(benchmark::State& state) {
 }
 BENCHMARK(FreightWagonScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// A train's cost against one vehicle's: N Manchester Vehicle 1 coaches
+// coupled by tightened screw couplings (runtime/scenarios/
+// train_curve_r1200.toml's), coasting at 50 m/s on ERRI high track for 5 s,
+// FASTSIM; one coach alone (a train of one) beside 3 and 10 (target: 10
+// coaches at most 12x one per simulated second).
+std::string TrainScenario(int coaches, const std::filesystem::path& dir) {
+  const std::string vehicle = std::string(FLANGE_SOURCE_DIR) + "/runtime/vehicles/manchester_vehicle1.toml";
+  std::string t;
+  for (int k = 1; k <= coaches; ++k)
+    t += "[[train]]\nname = \"car" + std::to_string(k) + "\"\nfile = \"" + vehicle + "\"\n" +
+         (k > 1 ? "spacing = 26.0\n" : "");
+  for (int k = 1; k < coaches; ++k)
+    t += "[[coupling]]\nfront = \"car" + std::to_string(k) + "\"\nrear = \"car" + std::to_string(k + 1) +
+         "\"\nfront_point = [-12.0, 0.0, 1.06]\nrear_point = [12.0, 0.0, 1.06]\n"
+         "buffer = [[0.0, 0.0], [0.02, 1.2e5], [0.105, 7.0e5], [0.115, 4.0e6]]\n"
+         "draw = [[0.0, 0.0], [0.03, 1.5e5], [0.06, 4.5e5], [0.065, 4.0e6]]\npreload = 30e3\nfriction = 0.2\n";
+  t += "[contact]\ntable = \"" + (dir / "s1002_60e1.h5").string() + "\"\ncreep_model = \"fastsim\"\nfriction = 0.3\n";
+  t += "[track]\nstart = " + std::to_string(11.0 + 26.0 * (coaches - 1)) + "\n[irregularities]\nfile = \"" +
+       (dir / "erri_high.h5").string() + "\"\n";
+  t += "[run]\nspeed = 50.0\nduration = 5.0\n[solver]\nrtol = 1e-4\natol = 1e-6\natol_rate = 1e-3\n";
+  const std::filesystem::path file = dir / ("train_" + std::to_string(coaches) + ".toml");
+  std::ofstream(file) << t;
+  return file.string();
+}
+
+void TrainScenarioRun(benchmark::State& state) {
+  const auto dir = BenchDir();
+  double one = 0.0;
+  for (auto _ : state)
+    for (int coaches : {1, 3, 10}) {
+      const auto start = std::chrono::steady_clock::now();
+      const RunSummary r = RunScenario(ReadScenario(TrainScenario(coaches, dir), {}), dir / "train.h5");
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (coaches == 1) one = wall;
+      std::printf(
+          "train of %2d coaches, ERRI high, 50 m/s, 5 s: %s, %.2f s wall (%.1fx real time), %.2fx one coach"
+          " (%.2fx per coach)\n",
+          coaches, r.status.c_str(), wall, r.simulated / wall, wall / one, wall / one / coaches);
+      state.counters["wall_" + std::to_string(coaches) + "_s"] = wall;
+    }
+}
+BENCHMARK(TrainScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // Peak resident memory of `flange run` against the run's duration: the
 // results are streamed in blocks, so a 10-minute run should peak where a
 // 10-second one does. Vehicle 1 on tangent track (its shipped scenario),

@@ -107,6 +107,21 @@ ElementRecorder::ElementRecorder(const VehicleDynamics& v) : v_(v) {
       channel(e, "second_sliding_velocity", "m/s", "velocity of b's point relative to a's" + second);
     }
   }
+  for (const Coupling& c : m.couplings) {
+    Element* e = add(c.name, "coupling", "", c.body_a, c.body_b);
+    channel(e, "tension", "N", "force along the pivots' line, > 0 pulling the vehicles together (draw gear)");
+    channel(e, "buffer_force", "N", "the buffers' force (pushing apart)");
+    channel(e, "draw_force", "N", "the draw gear's force (pulling together)");
+    channel(e, "friction_force", "N", "the gear's friction, part of the tension");
+    channel(e, "stroke", "m", "change of the pivots' distance (> 0 apart)");
+    channel(e, "stroke_rate", "m/s", "rate of the stroke");
+    for (const char* a : kAxis)
+      channel(e, std::string("front_force_") + a, "N",
+              std::string("force on body a (the front vehicle's) along its own ") + a + " axis, at its pivot");
+    for (const char* a : kAxis)
+      channel(e, std::string("rear_force_") + a, "N",
+              std::string("force on body b (the rear vehicle's) along its own ") + a + " axis, at its pivot");
+  }
 }
 
 void ElementRecorder::Record(double t, const double* x) {
@@ -158,6 +173,16 @@ void ElementRecorder::Record(double t, const double* x) {
       e.values[4].push_back(s.force(second));
       e.values[5].push_back(s.deflection(second));
       e.values[6].push_back(s.rate(second));
+    }
+    e.vertical.push_back(s.force.z());
+  }
+  for (const ElementState& s : states_.couplings) {
+    Element& e = elements_[k++];
+    const double scalars[6] = {s.tension, s.buffer, s.draw, s.friction, s.deflection.x(), s.rate.x()};
+    for (std::size_t c = 0; c < 6; ++c) e.values[c].push_back(scalars[c]);
+    for (int a = 0; a < 3; ++a) {
+      e.values[static_cast<std::size_t>(6 + a)].push_back(s.on_a_body(a));
+      e.values[static_cast<std::size_t>(9 + a)].push_back(s.on_b_body(a));
     }
     e.vertical.push_back(s.force.z());
   }

@@ -6,6 +6,7 @@
 #include "flange/runtime/contact/table_range.h"
 #include "flange/runtime/run/run_setup.h"
 #include "flange/runtime/run/state_file.h"
+#include "in_train_forces.h"
 #include "results_file.h"
 
 namespace flange::runtime {
@@ -13,6 +14,10 @@ namespace flange::runtime {
 void CheckRunOutputs(const Scenario& s, const std::filesystem::path& results) {
   std::vector<std::filesystem::path> outputs = {results};
   if (!s.save_state.empty()) outputs.push_back(s.save_state);
+  // the in-train forces' folder: made when missing, so its parent must be writable
+  if (!s.in_train_forces.empty())
+    outputs.push_back(std::filesystem::is_directory(s.in_train_forces) ? s.in_train_forces / "couplers.toml"
+                                                                       : s.in_train_forces);
   CheckOutputPaths(outputs, s.Inputs());
 }
 
@@ -30,6 +35,8 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
   Integrator in(
       x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup.solver, 0.0, x.data());
   ResultsFile file(results, s, setup);
+  InTrainForces in_train(v);
+  const bool keep_in_train = !s.in_train_forces.empty();
   const VehicleRecorder& rec = file.recorder();
   RunSummary sum;
   const std::vector<int> ws = v.model().Wheelsets();
@@ -60,10 +67,15 @@ RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, 
             true};
   };
   RunLoop(
-      s.duration, s.output_step, in, x.data(), [&](double t) { file.Record(t, x.data(), &sum); }, check, v.profile(),
-      progress, &sum);
+      s.duration, s.output_step, in, x.data(),
+      [&](double t) {
+        file.Record(t, x.data(), &sum);
+        if (keep_in_train) in_train.Record(t, x.data());
+      },
+      check, v.profile(), progress, &sum);
   if (!s.save_state.empty() && sum.ok)
     WriteStateFile(s.save_state, {v.model().name, sum.simulated, x, static_cast<int>(v.model().bodies.size())}, s.text);
+  if (keep_in_train) in_train.Write(s.in_train_forces);
   file.Finish(sum);
   return sum;
 }

@@ -9,6 +9,7 @@
 #include "flange/formats/track_file.h"
 #include "flange/runtime/contact/table_range.h"
 #include "flange/runtime/run/state_file.h"
+#include "flange/runtime/run/train_setup.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "flange/runtime/vehicle/vehicle_file.h"
 
@@ -223,6 +224,8 @@ VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables) 
   const ContactTable& table = tables.common();
   VehicleModel model;
   switch (s.vehicle) {
+    case VehicleKind::kTrain:
+      return BuildTrainModel(s, tables);
     case VehicleKind::kFile:
       model = ReadVehicleFile(s.vehicle_file, s.vehicle_parameters);
       break;
@@ -360,13 +363,14 @@ RunSetup SetUpRun(const Scenario& s) {
     x[layout.Index(static_cast<std::size_t>(BodyIndex(model, iv.body, s, "initial")), iv.coordinate, iv.rate)] =
         iv.value;
   if (!s.initial_values.empty()) v.PlaceRailBodies(0.0, x.data());
+  SetTrainSpeeds(s, v, &x);
   const std::vector<std::array<bool, 6>> held = v.conditions().Held(m);
   for (std::size_t i = 0; i < held.size(); ++i)
     for (Coordinate c : kAllCoordinates)
       if (held[i][static_cast<std::size_t>(c)]) x[layout.Index(i, c, true)] = 0.0;
   const RunConditions& c = v.conditions();
   setup.x0 = x;
-  setup.solver = v.SolverOptions(s.solver, s.atol_rate);
+  setup.solver = v.SolverOptions(s.solver, s.atol_rate, s.vehicle_blocks);
   for (std::size_t k = 0; k < ws.size(); ++k) {
     const ContactTable& table = setup.tables->Of(k);
     setup.limits.push_back({Limits(table, c.contact, WheelSide::kLeft), Limits(table, c.contact, WheelSide::kRight)});

@@ -236,7 +236,13 @@ void ReadSolver(Table t, Scenario* s) {
   o.layout = t.Enum("jacobian", IntegratorOptions::kDense,
                     {{"dense", IntegratorOptions::kDense},
                      {"banded", IntegratorOptions::kBanded},
-                     {"block-diagonal", IntegratorOptions::kBlockDiagonal}});
+                     {"block-diagonal", IntegratorOptions::kBlockDiagonal},
+                     {"per-vehicle", IntegratorOptions::kBlockDiagonal}});
+  // a train's Newton matrix per vehicle unless another is asked for
+  s->vehicle_blocks = t.Has("jacobian") ? t.String("jacobian") == "per-vehicle" : s->vehicle == VehicleKind::kTrain;
+  if (s->vehicle_blocks && s->vehicle != VehicleKind::kTrain)
+    t.Fail("jacobian", "solver.jacobian = \"per-vehicle\" is for a train ([[train]])");
+  if (s->vehicle_blocks) o.layout = IntegratorOptions::kBlockDiagonal;
   o.jacobian_every = static_cast<long>(t.Integer("jacobian_every", o.jacobian_every, 1, 1000000));
   o.max_order = static_cast<int>(t.Integer("max_order", 0, 0, o.method == IntegratorOptions::kAdams ? 12 : 5));
   o.rtol = t.NumberIn("rtol", o.rtol, 1e-14, 1.0);
@@ -248,7 +254,7 @@ void ReadSolver(Table t, Scenario* s) {
   t.Done();
 }
 
-void ReadOutput(Table t, Scenario* s) {
+void ReadOutput(Table t, const ScenarioPaths& paths, Scenario* s) {
   s->output_variables = t.Strings("variables");
   s->output_exclude = t.Strings("exclude");
   for (const char* key : {"variables", "exclude"}) {
@@ -260,6 +266,9 @@ void ReadOutput(Table t, Scenario* s) {
   s->output_precision = t.Choice("precision", s->output_precision, {"auto", "float64", "float32"});
   s->output_deflate = static_cast<int>(t.Integer("compression", s->output_deflate, 0, 9));
   s->output_digits = static_cast<int>(t.Integer("digits", s->output_digits, 0, 16));
+  s->in_train_forces = paths.Output(t, "in_train_forces");
+  if (!s->in_train_forces.empty() && s->vehicle != VehicleKind::kTrain)
+    t.Fail("in_train_forces", "output.in_train_forces writes a train's coupling forces ([[train]])");
   t.Done();
 }
 
@@ -273,6 +282,8 @@ const char* VehicleKindName(VehicleKind k) {
       return "manchester-vehicle1";
     case VehicleKind::kFile:
       return "file";
+    case VehicleKind::kTrain:
+      return "train";
   }
   return "?";
 }
@@ -282,6 +293,7 @@ std::vector<std::filesystem::path> Scenario::Inputs() const {
                                            friction_file, track_file, irregularity_file, initial_state,
                                            rail_tables};
   in.insert(in.end(), wheelset_tables.begin(), wheelset_tables.end());
+  for (const TrainVehicleInput& v : train) in.insert(in.end(), {v.file, v.table});
   std::erase_if(in, [](const std::filesystem::path& p) { return p.empty(); });
   return in;
 }
@@ -299,7 +311,13 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
         if (toml::table* run = doc.root()["run"].as_table()) run->erase(other);
   ScenarioPaths paths{path.parent_path(), toml_input::ApplyOverrides(&doc, overrides)};
   Table root = doc.Root();
-  ReadVehicle(root.Section("vehicle"), paths, &s);
+  ReadTrainSections(root.Sections("train"), root.Sections("coupling"), paths, &s);
+  if (s.vehicle == VehicleKind::kTrain) {
+    if (Table v = root.Section("vehicle"); v.present())
+      v.Fail("", "a train's vehicles are its [[train]] tables: leave [vehicle] out");
+  } else {
+    ReadVehicle(root.Section("vehicle"), paths, &s);
+  }
   ReadContactSection(root.Section("contact"), paths, &s);
   ReadTrack(root.Section("track"), paths, &s);
   ReadIrregularities(root.Section("irregularities"), paths, &s);
@@ -311,7 +329,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   ReadRun(root.Section("run"), paths, &s);
   ReadInitialSection(root.Section("initial"), &s);
   ReadSolver(root.Section("solver"), &s);
-  ReadOutput(root.Section("output"), &s);
+  ReadOutput(root.Section("output"), paths, &s);
   root.Done();
   return s;
 }

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "flange/formats/toml_input.h"
 #include "flange/runtime/run/scenario.h"
@@ -67,6 +68,11 @@ void ReadInitialSection(Table t, Scenario* s);
 
 // [rail_motion]: rails moved by expressions or a point file (scenario_rail_motion.cc)
 void ReadRailMotionSection(Table t, const ScenarioPaths& paths, Scenario* s);
+
+// [[train]] and [[coupling]]: a train's vehicles from the front and their
+// couplings; sets s->vehicle to kTrain when there are vehicles (scenario_train.cc)
+void ReadTrainSections(std::vector<Table> vehicles, std::vector<Table> couplings, const ScenarioPaths& paths,
+                       Scenario* s);
 
 // [contact]: the table(s), the creep model, friction and the rails' constants
 void ReadContactSection(Table c, const ScenarioPaths& paths, Scenario* s);

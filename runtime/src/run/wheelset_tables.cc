@@ -4,13 +4,17 @@
 #include <cmath>
 
 #include "flange/formats/text_fields.h"
+#include "flange/runtime/run/train_model.h"
 
 namespace flange::runtime {
 
 WheelsetTables::WheelsetTables(const Scenario& s) {
   tables_.push_back(std::make_unique<ContactTable>(ContactTable::Load(s.table, s.jump_limit)));
   paths_.push_back(s.table);
-  for (const std::filesystem::path& p : s.wheelset_tables) {
+  // a train's wheelsets: each its vehicle's table
+  const std::vector<std::filesystem::path> own =
+      s.vehicle == VehicleKind::kTrain ? TrainWheelsetTables(s) : s.wheelset_tables;
+  for (const std::filesystem::path& p : own) {
     if (p.empty()) {
       index_.push_back(0);
       continue;

@@ -56,6 +56,7 @@ void ElementLoads::Add(double* xdot, ElementStates* elements) {
   Stops(elements);
   Frictions(xdot, elements);
   Bipolars(xdot, elements);
+  Couplings(elements);
 }
 
 const BodyDef& ElementLoads::Body(int i) const {
@@ -116,15 +117,15 @@ ElementLoads::Relative ElementLoads::Between(int a, int b, const Vec3& p) const 
   return r;
 }
 
-ElementLoads::Line ElementLoads::LineOf(const BipolarElement& e) const {
+ElementLoads::Line ElementLoads::LineOf(int a, const Vec3& pa, int b, const Vec3& pb) const {
   Line l;
-  const Vec3 mid = 0.5 * (e.point_a + e.point_b);
-  l.oa = Offset(e.body_a, mid);
-  l.ob = Offset(e.body_b, mid);
+  const Vec3 mid = 0.5 * (pa + pb);
+  l.oa = Offset(a, mid);
+  l.ob = Offset(b, mid);
   Vec3 ua, va, ub, vb;
-  PointMotion(x_, Body(e.body_a), e.body_a, e.point_a, l.oa, v_, &ua, &va);
-  PointMotion(x_, Body(e.body_b), e.body_b, e.point_b, l.ob, v_, &ub, &vb);
-  const Vec3 nominal = e.point_b - e.point_a, d = nominal + ub - ua;
+  PointMotion(x_, Body(a), a, pa, l.oa, v_, &ua, &va);
+  PointMotion(x_, Body(b), b, pb, l.ob, v_, &ub, &vb);
+  const Vec3 nominal = pb - pa, d = nominal + ub - ua;
   const double length = d.norm();
   l.dir = d / length;
   l.extension = length - nominal.norm();
@@ -170,7 +171,7 @@ double ElementLoads::SourceForce(const ForceSource& s) const {
     }
     case ForceSource::kBipolar: {
       const BipolarElement& e = model_.bipolars[i];
-      const Line l = LineOf(e);
+      const Line l = LineOf(e.body_a, e.point_a, e.body_b, e.point_b);
       return e.preload + e.force_of_extension.At(l.extension) + e.force_of_rate.At(l.rate);
     }
     case ForceSource::kNone:
@@ -247,7 +248,7 @@ void ElementLoads::Bipolars(double* xdot, ElementStates* elements) {
   int series_state = kBodyStates * static_cast<int>(model_.bodies.size());
   for (std::size_t k = 0; k < model_.bipolars.size(); ++k) {
     const BipolarElement& e = model_.bipolars[k];
-    const Line l = LineOf(e);
+    const Line l = LineOf(e.body_a, e.point_a, e.body_b, e.point_b);
     double tension = e.preload + e.force_of_extension.At(l.extension), branch = 0.0;
     if (e.series()) {
       // the spring k_s carries the damper's force: g(e_d') = k_s (e - e_d)
@@ -269,6 +270,39 @@ void ElementLoads::Bipolars(double* xdot, ElementStates* elements) {
       out.damper_force = e.series() ? e.force_of_rate.At(xdot[series_state]) : 0.0;
     }
     if (e.series()) ++series_state;
+  }
+}
+
+ElementLoads::Vec3 ElementLoads::InBodyAxes(int i, const Vec3& fi) const {
+  const BodyView<const double> q = StateLayout::Body(x_, static_cast<std::size_t>(i));
+  const Vec3 theta(q.at(Coordinate::kRoll), Body(i).wheelset ? 0.0 : q.at(Coordinate::kPitch), q.at(Coordinate::kYaw));
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();  // fi = fb + theta x fb
+  turn(0, 1) = -theta.z(), turn(0, 2) = theta.y();
+  turn(1, 0) = theta.z(), turn(1, 2) = -theta.x();
+  turn(2, 0) = -theta.y(), turn(2, 1) = theta.x();
+  return turn.partialPivLu().solve(fi);
+}
+
+void ElementLoads::Couplings(ElementStates* elements) {
+  for (std::size_t k = 0; k < model_.couplings.size(); ++k) {
+    const Coupling& c = model_.couplings[k];
+    const Line l = LineOf(c.body_a, c.point_a, c.body_b, c.point_b);
+    const Coupling::Forces f = c.At(l.extension, l.rate);
+    Apply(c.body_b, c.point_b, l.ob, -f.tension * l.dir, Vec3::Zero());
+    Apply(c.body_a, c.point_a, l.oa, f.tension * l.dir, Vec3::Zero());
+    if (elements == nullptr) continue;
+    ElementState& out = elements->couplings[k];
+    out.force = -f.tension * l.dir;
+    out.tension = f.tension;
+    out.buffer = f.buffer;
+    out.draw = f.draw;
+    out.friction = f.friction;
+    out.deflection = Vec3(l.extension, 0.0, 0.0);
+    out.rate = Vec3(l.rate, 0.0, 0.0);
+    // as Apply turns them into each body's frame
+    const Vec3 fb = -f.tension * l.dir, fa = -fb;
+    out.on_b_body = InBodyAxes(c.body_b, fb + Vec3(l.ob.roll, l.ob.pitch, l.ob.yaw).cross(fb));
+    out.on_a_body = InBodyAxes(c.body_a, fa + Vec3(l.oa.roll, l.oa.pitch, l.oa.yaw).cross(fa));
   }
 }
 

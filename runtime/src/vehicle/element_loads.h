@@ -55,7 +55,12 @@ class ElementLoads {
   // is its spin, which its axle boxes do not share)
   Vec3 RotationRate(int i, const FrameOffset& o) const;
   Relative Between(int a, int b, const Vec3& p) const;
-  Line LineOf(const BipolarElement& e) const;
+  // the line from body a's point pa to body b's pb
+  Line LineOf(int a, const Vec3& pa, int b, const Vec3& pb) const;
+  // a force fi in body i's own track frame, in the body's axes (the inverse
+  // of VehicleDynamics::AddBodyForce's turn: an in-train force replayed on
+  // one vehicle acts as here)
+  Vec3 InBodyAxes(int i, const Vec3& fi) const;
   // a linear element's force and moment on b in its frame
   void LinearWrench(const LinearElement& e, const Relative& r, Vec3* f, Vec3* m) const;
   double SourceForce(const ForceSource& s) const;  // the force a friction limit follows (N)
@@ -64,6 +69,7 @@ class ElementLoads {
   void Stops(ElementStates* elements);
   void Frictions(double* xdot, ElementStates* elements);
   void Bipolars(double* xdot, ElementStates* elements);
+  void Couplings(ElementStates* elements);
 
   const VehicleModel& model_;
   const TrackGeometry& track_;

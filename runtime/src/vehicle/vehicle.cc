@@ -297,6 +297,7 @@ void VehicleDynamics::Elements(double t, const double* x, ElementStates* out) co
   out->stops.resize(model_.stops.size());
   out->bipolars.resize(model_.bipolars.size());
   out->frictions.resize(model_.frictions.size());
+  out->couplings.resize(model_.couplings.size());
   out->scratch.resize(static_cast<std::size_t>(StateSize()));
   Evaluate(t, x, work_.none.data(), out->scratch.data(), out);  // the elements do not depend on the contacts
 }

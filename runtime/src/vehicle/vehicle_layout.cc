@@ -42,6 +42,7 @@ int VehicleDynamics::HalfBandwidth() const {
   };
   for (const LinearElement& e : model_.elements) bodies(e.body_a, e.body_b);
   for (const BumpStop& e : model_.stops) bodies(e.body_a, e.body_b);
+  for (const Coupling& c : model_.couplings) bodies(c.body_a, c.body_b);
   int series_state = kBodyStates * static_cast<int>(model_.bodies.size());
   auto own_states = [&](int count, int a, int b) {
     for (int body : {a, b})
@@ -94,21 +95,34 @@ int VehicleDynamics::HalfBandwidth() const {
   return width;
 }
 
-std::vector<int> VehicleDynamics::BlockOf() const {
+std::vector<int> VehicleDynamics::BlockOf(bool per_vehicle) const {
   const int n = static_cast<int>(model_.bodies.size());
+  // a train's vehicle of each body
+  std::vector<int> member(static_cast<std::size_t>(n), 0);
+  for (std::size_t k = 0; k < model_.members.size(); ++k)
+    for (int i = model_.members[k].first_body; i < model_.members[k].first_body + model_.members[k].bodies; ++i)
+      member[static_cast<std::size_t>(i)] = static_cast<int>(k);
+  // the series dampers' and friction sliders' states (vehicle_model.h StateSize order): their element's body b
+  std::vector<int> element_body;
+  for (const BipolarElement& e : model_.bipolars)
+    if (e.series()) element_body.push_back(e.body_b);
+  for (const FrictionElement& f : model_.frictions)
+    if (f.elastic()) element_body.insert(element_body.end(), static_cast<std::size_t>(f.Axes()), f.body_b);
   std::vector<int> block(static_cast<std::size_t>(StateSize()));
   for (std::size_t i = 0; i < block.size(); ++i) {
     const int s = static_cast<int>(i);
-    const int owner = s < kBodyStates * n ? s / kBodyStates : owner_[static_cast<std::size_t>(s - kBodyStates * n)];
-    block[i] = owner >= 0 ? owner : s;  // a series damper's own block (ids >= kBodyStates n)
+    int owner = s < kBodyStates * n ? s / kBodyStates : owner_[static_cast<std::size_t>(s - kBodyStates * n)];
+    if (owner < 0 && per_vehicle) owner = element_body[static_cast<std::size_t>(s - kBodyStates * n)];
+    if (per_vehicle) block[i] = member[static_cast<std::size_t>(owner)];
+    else block[i] = owner >= 0 ? owner : s;  // a series damper's own block (ids >= kBodyStates n)
   }
   return block;
 }
 
-IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double atol_rate) const {
+IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double atol_rate, bool vehicle_blocks) const {
   UseMechanicalLayout(&base, VelocityOf(), atol_rate);
   if (base.layout == IntegratorOptions::kBanded) base.half_bandwidth = HalfBandwidth();
-  if (base.layout == IntegratorOptions::kBlockDiagonal) base.block_of = BlockOf();
+  if (base.layout == IntegratorOptions::kBlockDiagonal) base.block_of = BlockOf(vehicle_blocks);
   // a series damper's extension is a displacement: the displacements' tolerance
   for (std::size_t i = kBodyStates * model_.bodies.size(); i < base.atol_per_state.size(); ++i)
     if (owner_[i - kBodyStates * model_.bodies.size()] < 0) base.atol_per_state[i] = base.atol;

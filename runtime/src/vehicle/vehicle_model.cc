@@ -75,6 +75,10 @@ bool VehicleModel::IsValid(std::string* error) const {
       return fail("friction element '" + f.name +
                   "': its normal force is no linear element, bump stop or bipolar element without a series damper");
   }
+  for (const Coupling& c : couplings) {
+    if (c.body_a >= n || c.body_b >= n) return fail("coupling '" + c.name + "' joins unknown bodies");
+    if (const std::string p = c.Problem(); !p.empty()) return fail("coupling '" + c.name + "': " + p);
+  }
   if (Wheelsets().empty()) return fail("vehicle has no wheelset");
   return true;
 }

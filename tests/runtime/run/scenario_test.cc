@@ -31,7 +31,7 @@ TEST(Scenario, BadInputIsRefusedBeforeTheRun) {
   EXPECT_NE(ErrorOf(ScenarioFile("[run]\nsped = 3\n")).find("unknown key run.sped"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[solver]\nmax_order = 7\n")).find("solver.max_order"), std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile("[solver]\njacobian = \"sparse\"\n"))
-                .find("solver.jacobian: expected one of dense, banded, block-diagonal, got 'sparse'"),
+                .find("solver.jacobian: expected one of dense, banded, block-diagonal, per-vehicle, got 'sparse'"),
             std::string::npos);
   EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.jacobian_outer_passes=0"}).find("contact.jacobian_outer_passes"),
             std::string::npos);

@@ -32,8 +32,9 @@ enum class VehicleKind {
   kWheelset,            // one free wheelset carrying an axle load (a one-body vehicle)
   kManchesterVehicle1,  // the built-in Manchester Vehicle 1 (vehicle.h)
   kFile,                // a vehicle file (vehicle_file.h)
+  kTrain,               // several vehicles coupled ([[train]], [[coupling]]; train_model.h)
 };
-const char* VehicleKindName(VehicleKind k);  // "wheelset", "manchester-vehicle1", "file"
+const char* VehicleKindName(VehicleKind k);  // "wheelset", "manchester-vehicle1", "file", "train"
 
 // run.speed_mode (§1.4.2)
 enum class SpeedMode {
@@ -57,6 +58,28 @@ struct CouplerInput {
   bool of_distance = false;        // abscissae are distance (m), else time (s)
   double sign = 1.0;
   std::array<std::array<std::vector<double>, 2>, 3> history;  // per component: abscissae, forces (N)
+};
+
+// [[train]]: a vehicle of a train, in order from the front (§1.4.2.2.5)
+struct TrainVehicleInput {
+  std::string name;                               // its bodies are "<name>.<body>"
+  VehicleKind kind = VehicleKind::kFile;          // kFile or kManchesterVehicle1
+  std::filesystem::path file;                     // kFile
+  std::map<std::string, std::string> parameters;  // overrides of its file's parameters
+  double spacing = 0;                             // m, its origin behind the previous vehicle's (the first: 0)
+  std::filesystem::path table;                    // its wheelsets' contact table (empty: contact.table)
+  std::optional<double> speed;                    // m/s at the start (none: run.speed)
+};
+
+// [[coupling]]: buffers and draw gear between two neighbouring vehicles
+// of the train (coupling.h)
+struct CouplingInput {
+  std::string name, front, rear;  // the vehicles by name
+  std::string front_body = "car body", rear_body = "car body";
+  Eigen::Vector3d front_point{0, 0, 0}, rear_point{0, 0, 0};  // pivots, each in its vehicle's frame (m)
+  std::vector<std::vector<double>> buffer, draw;              // rows of (stroke m, force N) from (0, 0)
+  double slack = 0, preload = 0;                              // m; N (a tightened screw coupling)
+  double friction = 0, friction_velocity = 0.01;              // 1; m/s
 };
 
 // [brakes] (§1.1.7.3): the total braking force, constant or against time,
@@ -118,6 +141,8 @@ struct Scenario {
   std::map<std::string, std::string> vehicle_parameters;  // kFile: overrides of its parameters
   WheelsetInput wheelset;                                 // kWheelset
   std::string wheel_profile, rail_profile;                // instead of those the vehicle names (empty: its own)
+  std::vector<TrainVehicleInput> train;                   // kTrain, from the front
+  std::vector<CouplingInput> couplings;                   // kTrain
   // [contact]
   std::filesystem::path table;
   // the wheelsets' own tables from the front (empty entries and wheelsets
@@ -177,8 +202,15 @@ struct Scenario {
   // significant decimal digits kept (0: all); -1: what the solver's rtol
   // resolves (rounding at most rtol / 10)
   int output_digits = -1;
+  // a folder for the in-train forces as the [[coupler]] files a run of
+  // one of the train's vehicles reads (§1.4.2.6); empty: none
+  std::filesystem::path in_train_forces;
   // [solver]
   IntegratorOptions solver;
+  // the Newton matrix in one block per vehicle of a train (solver.jacobian
+  // = "per-vehicle", a train's default): the couplings are left to the
+  // Newton iteration, so the cost grows with the number of vehicles
+  bool vehicle_blocks = false;
   double atol_rate = 1e-9;  // absolute tolerance on velocities (default atol)
 
   bool speed_controlled() const { return speed_mode == SpeedMode::kController || speed_mode == SpeedMode::kProfile; }

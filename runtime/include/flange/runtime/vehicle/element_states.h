@@ -22,10 +22,14 @@ struct ElementState {
   double damper_force = 0;                               // and its damper's g(e_d') (N), the same in the state equation
   bool contact = false;                                  // bump stop beyond its clearance
   double limit = 0;                                      // friction element: its limit F0 + mu |N| (N)
+  // coupling: its buffers', draw gear's and friction's forces (N) and its
+  // force on body a and on body b, each in that body's axes (N)
+  double buffer = 0, draw = 0, friction = 0;
+  Eigen::Vector3d on_a_body = Eigen::Vector3d::Zero(), on_b_body = Eigen::Vector3d::Zero();
 };
 // Every force element's state, in the model's order of each kind.
 struct ElementStates {
-  std::vector<ElementState> linear, stops, bipolars, frictions;
+  std::vector<ElementState> linear, stops, bipolars, frictions, couplings;
   std::vector<double> scratch;  // the right-hand side the evaluation also fills
 };
 

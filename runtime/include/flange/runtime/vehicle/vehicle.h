@@ -119,12 +119,14 @@ class VehicleDynamics {
   // dampers, axle twists; bodies listed next to those they are joined to
   // keep it narrow), and each state's block for a block-diagonal Jacobian:
   // its body's (a twist its wheelset's, a series damper's extension its own).
+  // per_vehicle: a train's blocks, one per vehicle (TrainMember) with its
+  // internal states
   int HalfBandwidth() const;
-  std::vector<int> BlockOf() const;
+  std::vector<int> BlockOf(bool per_vehicle = false) const;
   // base with this model's mechanical layout (atol_rate on the velocities),
-  // its structured Jacobian and base.layout's bandwidth or blocks. The
-  // options refer to this object.
-  IntegratorOptions SolverOptions(IntegratorOptions base, double atol_rate) const;
+  // its structured Jacobian and base.layout's bandwidth or blocks (with
+  // vehicle_blocks, a train's per vehicle). The options refer to this object.
+  IntegratorOptions SolverOptions(IntegratorOptions base, double atol_rate, bool vehicle_blocks = false) const;
   // Kinetic energy of the motion relative to the moving frame (J): every
   // body's translation and rotation rates, the wheelsets' spin beyond v / r0.
   double KineticEnergy(const double* x) const;

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/vehicle/coupling.h"
 #include "flange/runtime/vehicle/force_elements.h"
 #include "flange/runtime/vehicle/sensor.h"
 #include "flange/runtime/vehicle/state_layout.h"
@@ -49,6 +50,15 @@ struct BodyDef {
   bool twisting() const { return wheelset && axle_torsion >= 0.0; }
 };
 
+// A vehicle of a train: its bodies are bodies [first_body, first_body +
+// bodies) of the train's model, named "<name>.<body>", its origin at x =
+// offset in the train's frame (m, <= 0 behind the first vehicle's).
+struct TrainMember {
+  std::string name;
+  int first_body = 0, bodies = 0;
+  double offset = 0;
+};
+
 struct VehicleModel {
   std::string name;
   // the profiles its wheels run on (the contact table's wheel_name and
@@ -59,9 +69,11 @@ struct VehicleModel {
   std::vector<BumpStop> stops;
   std::vector<BipolarElement> bipolars;
   std::vector<FrictionElement> frictions;
-  std::vector<StaticLoad> loads;   // dead loads from the vehicle file
-  std::vector<SensorDef> sensors;  // points whose motion the results give
-  double gravity = 9.81;           // m/s^2
+  std::vector<StaticLoad> loads;     // dead loads from the vehicle file
+  std::vector<SensorDef> sensors;    // points whose motion the results give
+  std::vector<Coupling> couplings;   // between the vehicles of a train
+  std::vector<TrainMember> members;  // a train's vehicles from the front; empty: one vehicle
+  double gravity = 9.81;             // m/s^2
   bool IsValid(std::string* error) const;
   // StateLayout::kPerBody per body (6 displacements, then their rates), then
   // one per series bipolar element (its damper's extension) in the order of

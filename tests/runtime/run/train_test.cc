@@ -1,0 +1,300 @@
+// Tests of trains (train_model.h, coupling.h): coaches coupled by buffers
+// and draw gear balance each coupling's forces, keep a tightened coupling's
+// buffers at their preload at rest, close a gap between different speeds
+// along the buffers' characteristic with the pair's momentum kept, and
+// write in-train forces that reproduce a coach's motion when replayed on
+// it alone (§1.4.2.2.5, §1.4.2.6).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "flange/formats/error.h"
+#include "flange/formats/h5file.h"
+#include "flange/formats/results_schema.h"
+#include "flange/runtime/run/run_scenario.h"
+#include "flange/runtime/run/run_setup.h"
+#include "flange/runtime/run/scenario_file.h"
+#include "runtime/run_inputs.h"
+#include "runtime/vehicle/longitudinal.h"
+
+namespace flange::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kVehicle1 = std::string(FLANGE_SOURCE_DIR) + "/runtime/vehicles/manchester_vehicle1.toml";
+
+// a linear buffer pair (2 MN/m to its 105 mm stroke, then solid) and draw gear (3 MN/m)
+const char* const kCurves =
+    "buffer = [[0.0, 0.0], [0.105, 2.1e5], [0.115, 4.0e6]]\n"
+    "draw = [[0.0, 0.0], [0.06, 1.8e5], [0.065, 4.0e6]]\n";
+
+struct Train {
+  int coaches = 3;
+  std::vector<double> speeds;  // m/s per coach (empty: the run's)
+  std::string coupling;        // extra [[coupling]] keys
+  std::string track = "[track]\nstart = 64.0\n";
+  std::string run = "[run]\nspeed = 40.0\nduration = 1.0\noutput_step = 0.001\n";
+  std::string solver = "[solver]\nrtol = 1e-7\natol = 1e-9\natol_rate = 1e-7\n";
+  std::string extra;
+};
+
+fs::path Folder() {
+  const fs::path d = testing::RunInputs("train");
+  return d;
+}
+
+// the train's scenario in the test's folder
+fs::path Write(const Train& t, const std::string& name) {
+  const fs::path table = Folder() / "s1002_60e1.h5";
+  std::string text;
+  for (int k = 1; k <= t.coaches; ++k) {
+    text += "[[train]]\nname = \"car" + std::to_string(k) + "\"\nfile = \"" + kVehicle1 + "\"\n";
+    if (k > 1) text += "spacing = 26.0\n";
+    if (!t.speeds.empty()) text += "speed = " + std::to_string(t.speeds[static_cast<std::size_t>(k - 1)]) + "\n";
+  }
+  for (int k = 1; k < t.coaches; ++k)
+    text += "[[coupling]]\nfront = \"car" + std::to_string(k) + "\"\nrear = \"car" + std::to_string(k + 1) +
+            "\"\nfront_point = [-12.0, 0.0, 1.06]\nrear_point = [12.0, 0.0, 1.06]\n" + kCurves + t.coupling;
+  text += "[contact]\ntable = \"" + table.string() + "\"\ncreep_model = \"fastsim\"\nfriction = 0.3\n";
+  text += t.track + t.run + t.solver + t.extra;
+  const fs::path file = Folder() / (name + ".toml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::vector<double> Series(const fs::path& file, const std::string& path) {
+  return h5::Reader(file, h5::kResultsKind, h5::kResultsVersion).ReadDataset(path).values;
+}
+
+// the relative buffer curve of kCurves at compression c (m)
+double BufferCurve(double c) {
+  if (c <= 0.0) return 0.0;
+  return c <= 0.105 ? 2e6 * c : 2.1e5 + (4.0e6 - 2.1e5) / 0.01 * (c - 0.105);
+}
+
+TEST(Train, EachCouplingsForcesOnItsTwoCoachesBalance) {
+  // Newton's third law: with a buffer impact under way (car3 0.5 m/s
+  // faster), the couplings' share of every body's force, m (a - a without
+  // couplings), sums to zero over the train along x, y and z to round-off
+  // (1e-9 of the largest tension) on tangent track, where the bodies'
+  // frames coincide. In a curve the force on each coach is recorded in its
+  // own body's axes, turned from the coupling's frame by the small angle
+  // between them (about 26 m / 1200 m): the two magnitudes agree to its
+  // square, 2e-4.
+  Train t;
+  t.speeds = {40.0, 40.0, 40.5};
+  const RunSetup setup = SetUpRun(ReadScenario(Write(t, "balance"), {}));
+  const VehicleDynamics& v = *setup.dynamics;
+  std::vector<double> x = setup.x0;
+  Integrator in(
+      x.size(), [&](double tt, const double* a, double* d) { return v.Rhs(tt, a, d); }, setup.solver, 0.0, x.data());
+  ASSERT_TRUE(in.Advance(0.05, x.data()));
+  VehicleModel loose = v.model();
+  loose.couplings.clear();
+  const VehicleDynamics apart(loose, v.conditions(), setup.tables->For(loose), v.track());
+  std::vector<double> with(x.size()), without(x.size());
+  v.Rhs(0.05, x.data(), with.data());
+  apart.Rhs(0.05, x.data(), without.data());
+  ElementStates e;
+  v.Elements(0.05, x.data(), &e);
+  double largest = 0.0;
+  for (const ElementState& c : e.couplings) largest = std::max(largest, std::abs(c.tension));
+  EXPECT_GT(largest, 1e4);  // the impact is under way
+  for (Coordinate c : {Coordinate::kX, Coordinate::kY, Coordinate::kZ}) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < loose.bodies.size(); ++i) {
+      const std::size_t r = StateLayout::Index(i, c, true);
+      sum += loose.bodies[i].mass * (with[r] - without[r]);
+    }
+    EXPECT_LT(std::abs(sum), 1e-9 * largest) << static_cast<int>(c);
+  }
+  // in the curve
+  Train curved;
+  curved.track = "[track]\nlead_in = 70.0\ntransition = 30.0\nradius = 1200.0\ncurve_length = 400.0\nstart = 64.0\n";
+  curved.run = "[run]\nspeed = 40.0\nduration = 2.5\noutput_step = 0.01\n";
+  curved.speeds = {40.0, 40.0, 40.5};
+  const fs::path out = Folder() / "balance_curve.h5";
+  ASSERT_TRUE(RunScenario(ReadScenario(Write(curved, "balance_curve"), {}), out).ok);
+  for (const char* c : {"car1_car2", "car2_car3"}) {
+    const std::string g = std::string("/elements/") + c + "/";
+    const std::vector<double> ax = Series(out, g + "front_force_x"), ay = Series(out, g + "front_force_y"),
+                              bx = Series(out, g + "rear_force_x"), by = Series(out, g + "rear_force_y");
+    for (std::size_t i = 0; i < ax.size(); ++i) {
+      const double a = std::hypot(ax[i], ay[i]), b = std::hypot(bx[i], by[i]);
+      EXPECT_NEAR(a, b, 2e-4 * std::max(a, 1.0)) << c << " at record " << i;
+    }
+  }
+}
+
+TEST(Train, AtRestKeepsItsBuffersAtTheirPreload) {
+  // three coaches at rest, their screw couplings tightened to 30 kN (with
+  // friction in the gear): over 1 s the buffers stay at 30 kN and the draw
+  // gear balances them (the net tension below 1 N), so nothing moves
+  Train t;
+  t.coupling = "preload = 30e3\nfriction = 0.2\n";
+  t.run = "[run]\nspeed_mode = \"rest\"\nduration = 1.0\noutput_step = 0.01\nsettle_energy = 0\n";
+  t.solver = "[solver]\nrtol = 1e-6\natol = 1e-9\n";
+  const fs::path out = Folder() / "rest.h5";
+  ASSERT_TRUE(RunScenario(ReadScenario(Write(t, "rest"), {}), out).ok);
+  for (const char* c : {"car1_car2", "car2_car3"}) {
+    const std::string g = std::string("/elements/") + c + "/";
+    for (double f : Series(out, g + "buffer_force")) EXPECT_NEAR(f, 30e3, 1.0) << c;
+    for (double f : Series(out, g + "tension")) EXPECT_LT(std::abs(f), 1.0) << c;
+  }
+}
+
+TEST(Train, CoachesAtDifferentSpeedsCloseAlongTheBuffersCharacteristic) {
+  // car2 starts 1 m/s faster than car1, their buffers touching: the stroke
+  // starts closing at 1 m/s, the buffers' force is their characteristic at
+  // the compression, and the pair's momentum (sum of m x' and the wheels'
+  // I_y / r0 spin) is kept through the impact to 1e-4 of mu dv, the
+  // impulse's scale (only the rolling resistance acts from outside). The
+  // buffers store at most the relative motion's energy, mu dv^2 / 2 with mu
+  // of the coaches' effective masses, and more than the car bodies' alone
+  // would give them: the impact lasts about the buffers' half period,
+  // pi sqrt(mu / k) = 0.3 s, long against the secondary suspension's
+  // longitudinal period, so the bogies take part (measured 70 %).
+  Train t;
+  t.coaches = 2;
+  t.speeds = {40.0, 41.0};
+  t.run = "[run]\nspeed = 40.0\nduration = 0.5\noutput_step = 0.001\n";
+  const Scenario s = ReadScenario(Write(t, "closing"), {});
+  const RunSetup setup = SetUpRun(s);
+  const VehicleDynamics& v = *setup.dynamics;
+  const VehicleModel& m = v.model();
+  auto momentum = [&](const std::vector<double>& x) {
+    double p = 0.0;
+    for (std::size_t i = 0; i < m.bodies.size(); ++i)
+      p += m.bodies[i].mass * x[StateLayout::Index(i, Coordinate::kX, true)];
+    const std::vector<int> ws = m.Wheelsets();
+    for (std::size_t k = 0; k < ws.size(); ++k) {
+      const std::size_t w = static_cast<std::size_t>(ws[k]);
+      p += m.bodies[w].iyy / v.contact(k).r0() * x[StateLayout::Index(w, Coordinate::kPitch, true)];
+    }
+    return p;
+  };
+  std::vector<double> x = setup.x0;
+  const double p0 = momentum(x);
+  Integrator in(
+      x.size(), [&](double tt, const double* a, double* d) { return v.Rhs(tt, a, d); }, setup.solver, 0.0, x.data());
+  double stored = 0.0, previous_c = 0.0;
+  ElementStates e;
+  for (int i = 1; i <= 500; ++i) {
+    ASSERT_TRUE(in.Advance(0.001 * i, x.data()));
+    v.Elements(0.001 * i, x.data(), &e);
+    const ElementState& c = e.couplings[0];
+    if (i == 1) {
+      EXPECT_NEAR(c.rate.x(), -1.0, 0.01);  // closing
+    }
+    EXPECT_NEAR(c.buffer, BufferCurve(-c.deflection.x()), 1e-6 * std::max(c.buffer, 1.0));
+    const double comp = -c.deflection.x();
+    if (comp > previous_c) stored = std::max(stored, 0.5 * 2e6 * comp * comp);
+    previous_c = comp;
+  }
+  // each coach's effective mass: M + sum of I_y / r0^2
+  double m1 = 0.0, m2 = 0.0;
+  for (const TrainMember& t2 : m.members) {
+    double eff = 0.0;
+    for (int i = t2.first_body; i < t2.first_body + t2.bodies; ++i) {
+      const BodyDef& b = m.bodies[static_cast<std::size_t>(i)];
+      eff += b.mass + (b.wheelset ? b.iyy / (b.position.z() * b.position.z()) : 0.0);
+    }
+    (t2.first_body == 0 ? m1 : m2) = eff;
+  }
+  const double mu = m1 * m2 / (m1 + m2), energy = 0.5 * mu * 1.0;
+  EXPECT_LT(std::abs(momentum(x) - p0), 1e-4 * mu * 1.0);
+  EXPECT_LT(stored, energy);
+  const double body = m.bodies[0].mass, bodies_mu = body * body / (2.0 * body);
+  EXPECT_GT(stored, 0.5 * bodies_mu * 1.0);
+}
+
+TEST(Train, ReplayedInTrainForcesReproduceTheCoach) {
+  // a train run writes each coach's coupling forces as [[coupler]] files;
+  // car2 run alone with them follows its motion in the train within the
+  // integrator's tolerance over 1.5 s (rtol 1e-7; the forces linear
+  // between 1 ms records): x within 0.1 mm, y within 2 um
+  Train t;
+  t.speeds = {40.0, 40.0, 40.5};
+  t.coupling = "preload = 30e3\n";
+  t.track = "[track]\nlead_in = 70.0\ntransition = 30.0\nradius = 1200.0\ncurve_length = 400.0\nstart = 64.0\n";
+  t.run = "[run]\nspeed = 40.0\nduration = 1.5\noutput_step = 0.001\n";
+  t.extra = "[output]\nin_train_forces = \"replay\"\n";
+  const fs::path out = Folder() / "replayed.h5";
+  ASSERT_TRUE(RunScenario(ReadScenario(Write(t, "replayed"), {}), out).ok);
+  // car2 alone: its origin 26 m behind the train's
+  std::ifstream couplers(Folder() / "replay" / "car2_couplers.toml");
+  const std::string tables((std::istreambuf_iterator<char>(couplers)), std::istreambuf_iterator<char>());
+  ASSERT_NE(tables.find("car2-car3"), std::string::npos);
+  const std::string alone = "[vehicle]\ntype = \"file\"\nfile = \"" + kVehicle1 + "\"\n[contact]\ntable = \"" +
+                            (Folder() / "s1002_60e1.h5").string() +
+                            "\"\ncreep_model = \"fastsim\"\nfriction = 0.3\n"
+                            "[track]\nlead_in = 70.0\ntransition = 30.0\nradius = 1200.0\ncurve_length = 400.0\n"
+                            "start = 38.0\n" +
+                            t.run + t.solver + tables;
+  std::ofstream(Folder() / "replay" / "alone.toml") << alone;
+  const fs::path single = Folder() / "alone.h5";
+  ASSERT_TRUE(RunScenario(ReadScenario(Folder() / "replay" / "alone.toml", {}), single).ok);
+  const std::vector<std::pair<std::string, double>> compared = {
+      {"car_body/x", 1e-4}, {"car_body/y", 2e-6}, {"wheelset_1/y", 2e-6}, {"rear_bogie/y", 2e-6}};
+  for (const auto& [series, tolerance] : compared) {
+    const std::vector<double> a = Series(out, "/bodies/car2_" + series), b = Series(single, "/bodies/" + series);
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+    EXPECT_LT(worst, tolerance) << series;
+  }
+}
+
+std::string Refusal(const std::string& text) {
+  const fs::path file = Folder() / "refused.toml";
+  std::ofstream(file) << text;
+  try {
+    (void)ReadScenario(file, {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Train, ScenarioRefusesWhatDoesNotMakeATrain) {
+  const std::string a = "[[train]]\nname = \"a\"\ntype = \"manchester-vehicle1\"\n";
+  const std::string b = "[[train]]\nname = \"b\"\ntype = \"manchester-vehicle1\"\nspacing = 26\n";
+  const std::string c = "[[train]]\nname = \"c\"\ntype = \"manchester-vehicle1\"\nspacing = 26\n";
+  const std::string coupling = std::string("front_point = [-12, 0, 1]\nrear_point = [12, 0, 1]\n") + kCurves;
+  EXPECT_NE(Refusal(a + c + "[[coupling]]\nfront = \"a\"\nrear = \"x\"\n" + coupling).find("no vehicle 'x'"),
+            std::string::npos);
+  EXPECT_NE(Refusal(a + b + c + "[[coupling]]\nfront = \"a\"\nrear = \"c\"\n" + coupling).find("right behind it"),
+            std::string::npos);
+  EXPECT_NE(Refusal(a + "[vehicle]\ntype = \"file\"\n").find("leave [vehicle] out"), std::string::npos);
+  EXPECT_NE(Refusal(a + b.substr(0, b.find("spacing"))).find("needs spacing"), std::string::npos);
+  const std::string table = "[contact]\ntable = \"" + (Folder() / "s1002_60e1.h5").string() + "\"\n";
+  EXPECT_NE(Refusal(table + "[solver]\njacobian = \"per-vehicle\"\n").find("is for a train"), std::string::npos);
+  EXPECT_NE(Refusal(a + b + "[[coupling]]\nfront = \"a\"\nrear = \"b\"\nslack = 0.01\npreload = 1e3\n" + coupling)
+                .find("no slack"),
+            std::string::npos);
+}
+
+TEST(Train, NewtonMatrixHasOneBlockPerCoach) {
+  // solver.jacobian = "per-vehicle", a train's default: every state of a
+  // coach in its coach's block
+  Train t;
+  const Scenario s = ReadScenario(Write(t, "blocks"), {});
+  EXPECT_TRUE(s.vehicle_blocks);
+  const RunSetup setup = SetUpRun(s);
+  const VehicleModel& m = setup.dynamics->model();
+  ASSERT_EQ(m.members.size(), 3u);
+  const std::vector<int> block = setup.solver.block_of;
+  for (std::size_t k = 0; k < m.members.size(); ++k)
+    for (int i = m.members[k].first_body; i < m.members[k].first_body + m.members[k].bodies; ++i)
+      for (Coordinate c : kAllCoordinates) {
+        EXPECT_EQ(block[StateLayout::Index(static_cast<std::size_t>(i), c)], static_cast<int>(k));
+        EXPECT_EQ(block[StateLayout::Index(static_cast<std::size_t>(i), c, true)], static_cast<int>(k));
+      }
+  EXPECT_EQ(m.bodies[7].name, "car2.car body");
+}
+
+}  // namespace
+}  // namespace flange::runtime
