@@ -113,6 +113,26 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
     if (!plot.vars.empty()) draw("adhesion_use.png", "each wheel's adhesion use, |(Fx, Fy)| / (mu N)", ResultsFigure);
     plot.vs = "distance";
   }
+  // a train's couplings: each one's tension and stroke against time
+  std::vector<std::string> tensions, strokes;
+  for (const std::string& p : in.DatasetPaths()) {
+    const std::string tail = "/tension";
+    if (p.rfind("/elements/", 0) != 0 || !p.ends_with(tail)) continue;
+    const std::string g = p.substr(0, p.size() - tail.size());
+    if (in.HasAttribute(g, "kind") && in.ReadStringAttribute(g, "kind") == "coupling") {
+      tensions.push_back(p.substr(1));
+      strokes.push_back(g.substr(1) + "/stroke");
+    }
+  }
+  if (!tensions.empty()) {
+    plot.vs = "time";
+    plot.vars = tensions;
+    draw("couplings_tension.png", "the train's couplings: tension (> 0 the draw gear pulls, < 0 the buffers push)",
+         ResultsFigure);
+    plot.vars = strokes;
+    draw("couplings_stroke.png", "the train's couplings: stroke (> 0 apart)", ResultsFigure);
+    plot.vs = "distance";
+  }
   // the contact window where Y/Q is largest (needs the run's contact table)
   std::string contact_note;
   if (lv.value > 0.0) {

@@ -62,6 +62,7 @@ struct RunScenes::Impl {
       if (in_.HasAttribute(group, "size_x_m"))
         b.state.size = {in_.ReadNumberAttribute(group, "size_x_m"), in_.ReadNumberAttribute(group, "size_y_m"),
                         in_.ReadNumberAttribute(group, "size_z_m")};
+      if (in_.HasAttribute(group, "vehicle")) b.state.vehicle = in_.ReadStringAttribute(group, "vehicle");
       const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
       for (int k = 0; k < 6; ++k) b.series[static_cast<std::size_t>(k)] = in_.ReadSeries(group + "/" + names[k], n);
       bodies_.push_back(std::move(b));

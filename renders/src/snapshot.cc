@@ -243,9 +243,12 @@ namespace {
 // the vehicle's length and how much of the scene the presets show.
 struct Framing {
   const BodyState* car = nullptr;
+  // each vehicle's car body and its length (m): the run's one vehicle, or a train's each
+  std::vector<std::pair<const BodyState*, double>> cars;
   const BodyState* focus = nullptr;
   double length = 0;  // m
   double framed = 0;  // m: the vehicle about the car body, else the body and a margin
+  double centre = 0;  // m along the track from the focus to what the camera looks at (a train's middle)
 };
 
 Framing FrameScene(const SnapshotScene& scene, const SnapshotOptions& o) {
@@ -272,6 +275,27 @@ Framing FrameScene(const SnapshotScene& scene, const SnapshotOptions& o) {
   f.focus = focus;
   f.length = length;
   f.framed = framed;
+  // framing the vehicle: its middle, a train's too (0 for a symmetric vehicle)
+  if (focus == car) f.centre = 0.5 * (xmin + xmax) - car->nominal[0];
+  f.cars = {{car, length}};
+  if (!car->vehicle.empty()) {
+    // a train: each vehicle's car body (its non-wheelset body nearest its middle) and length
+    f.cars.clear();
+    std::vector<std::string> vehicles;
+    for (const BodyState& b : scene.bodies)
+      if (std::find(vehicles.begin(), vehicles.end(), b.vehicle) == vehicles.end()) vehicles.push_back(b.vehicle);
+    for (const std::string& v : vehicles) {
+      double lo = 1e300, hi = -1e300;
+      for (const BodyState& b : scene.bodies)
+        if (b.vehicle == v) lo = std::min(lo, b.nominal[0]), hi = std::max(hi, b.nominal[0]);
+      const BodyState* own = nullptr;
+      for (const BodyState& b : scene.bodies)
+        if (b.vehicle == v && !b.wheelset &&
+            (!own || std::abs(b.nominal[0] - 0.5 * (lo + hi)) < std::abs(own->nominal[0] - 0.5 * (lo + hi)) - 1e-9))
+          own = &b;
+      if (own) f.cars.push_back({own, std::max(4.0, hi - lo + 5.0)});
+    }
+  }
   return f;
 }
 
@@ -380,9 +404,8 @@ void DrawRails(const SnapshotScene& scene, const SnapshotOptions& o, const Local
 }
 
 void DrawBodies(const SnapshotScene& scene, const LocalTrack& track, const Framing& f) {
-  const BodyState* car = f.car;
-  const double length = f.length;
   for (const BodyState& b : scene.bodies) {
+    const auto car = std::find_if(f.cars.begin(), f.cars.end(), [&](const auto& c) { return c.first == &b; });
     const Frame bf = BodyFrame(track.At(b.s), b);
     const bool sized = b.size[0] > 0 && b.size[1] > 0 && b.size[2] > 0;
     const V3 half{0.5 * b.size[0], 0.5 * b.size[1], 0.5 * b.size[2]};
@@ -399,10 +422,10 @@ void DrawBodies(const SnapshotScene& scene, const LocalTrack& track, const Frami
       }
       Colour(0.30, 0.30, 0.33);
       Box(bf, {0, 0, 0}, {0.08, 0.5 * scene.running_circles - 0.05, 0.08});
-    } else if (&b == car) {
+    } else if (car != f.cars.end()) {
       Colour(0.78, 0.22, 0.16);
       if (sized) Box(bf, {0, 0, 0}, half);
-      else Box(bf, {0, 0, 0.65}, {0.5 * (length - 3.0), 1.4, 1.3});
+      else Box(bf, {0, 0, 0.65}, {0.5 * (car->second - 3.0), 1.4, 1.3});
     } else {
       Colour(0.22, 0.26, 0.30);
       Box(bf, {0, 0, 0}, sized ? half : V3{1.7, 1.1, 0.18});
@@ -472,10 +495,12 @@ void SnapshotRenderer::Render(const SnapshotScene& scene, const SnapshotOptions&
   const Framing f = FrameScene(scene, o);
   const LocalTrack track(scene.track, f.car->s, 0.5 * f.length + 60.0);
   SetUpScene(W, H);
-  // camera about the focus body
-  const V3 c = BodyFrame(track.At(f.focus->s), *f.focus).o;
+  // camera about the focus body (moved to the vehicle's middle)
+  BodyState framed_focus = *f.focus;
+  framed_focus.s += f.centre;
+  const V3 c = BodyFrame(track.At(framed_focus.s), framed_focus).o;
   V3 eye, target;
-  PlaceCamera(o, track, *f.focus, f.framed, &eye, &target);
+  PlaceCamera(o, track, framed_focus, f.framed, &eye, &target);
   LookAt(eye, target, 35.0, static_cast<double>(o.width) / o.height);
   // light from above, slightly from the viewer's left, fixed in the world
   const GLfloat light[4] = {-0.3f, -0.5f, 1.0f, 0.0f};

@@ -11,13 +11,6 @@
 namespace flange::runtime {
 namespace {
 
-// the train member holding body i
-const TrainMember& MemberOf(const VehicleModel& m, int i) {
-  for (const TrainMember& t : m.members)
-    if (i >= t.first_body && i < t.first_body + t.bodies) return t;
-  return m.members.front();
-}
-
 // "%.17g": the forces replay at full precision
 std::string Full(double v) {
   char buf[32];
@@ -49,7 +42,7 @@ void InTrainForces::Write(const std::filesystem::path& folder) const {
     const Coupling& c = m.couplings[k];
     for (int side = 0; side < 2; ++side) {
       const int body = side == 0 ? c.body_a : c.body_b;
-      const TrainMember& member = MemberOf(m, body);
+      const TrainMember& member = *MemberOf(m, body);
       const std::string stem = h5::Slug(member.name) + "_" + h5::Slug(c.name);
       const std::vector<Eigen::Vector3d>& f = side == 0 ? on_a_[k] : on_b_[k];
       std::string& toml = tables[member.name];

@@ -141,6 +141,7 @@ void VehicleRecorder::Flush(h5::Writer& out) {
       describe(group, "size_z_m", b.size.z());
     }
     describe(group, "wheelset", static_cast<long long>(b.wheelset ? 1 : 0));
+    if (const TrainMember* t = MemberOf(m, static_cast<int>(i))) describe(group, "vehicle", t->name);
   }
   for (std::size_t k = 0; k < ws_.size(); ++k) {
     const std::string base = h5::WheelsetGroup(static_cast<int>(k) + 1);

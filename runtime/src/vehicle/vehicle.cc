@@ -52,6 +52,7 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions condit
   work_.contact.assign(n, Wrench{});
   work_.jacobian_contact.assign(n, Wrench{});
   work_.none.assign(n, Wrench{});
+  work_.kept.assign(n, Wrench{});
   work_.force.assign(n, Vec3::Zero());
   work_.moment.assign(n, Vec3::Zero());
   work_.station.assign(n, 0.0);
@@ -259,7 +260,6 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContac
 
 int VehicleDynamics::Jacobian(double t, const double* x, const double*, const double* inc, double* jac,
                               double* work) const {
-  const int n = static_cast<int>(model_.bodies.size());
   const std::size_t size = static_cast<std::size_t>(StateSize());
   // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
   // them as the base of every quotient
@@ -272,15 +272,8 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
   if (const int flag = Evaluate(t, x, contact, f0); flag != 0) return flag;
   std::copy(x, x + size, xp);
   for (std::size_t j = 0; j < size; ++j) {
-    // a wheelset's contacts depend on its own state alone: only the
-    // perturbed body's are evaluated again (a series damper's state touches
-    // none, nor a wheelset's rotation angle unless its wheels are out of round)
-    const int b = j < kBodyStates * static_cast<std::size_t>(n) ? static_cast<int>(j / kBodyStates)
-                                                                : owner_[j - kBodyStates * static_cast<std::size_t>(n)];
-    const bool moves_contacts =
-        b >= 0 && wheelset_of_[static_cast<std::size_t>(b)] >= 0 &&
-        !(j % kBodyStates == static_cast<std::size_t>(Coordinate::kPitch) &&
-          j < kBodyStates * static_cast<std::size_t>(n) && form_of_[static_cast<std::size_t>(b)] < 0);
+    bool moves_contacts = false;
+    const int b = ColumnBody(j, &moves_contacts);
     const Wrench kept = b >= 0 ? contact[b] : Wrench{};
     xp[j] = x[j] + inc[j];
     if (moves_contacts) ContactWrench(t, xp, b, passes, &contact[b]);

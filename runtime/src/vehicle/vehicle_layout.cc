@@ -126,9 +126,16 @@ IntegratorOptions VehicleDynamics::SolverOptions(IntegratorOptions base, double 
   // a series damper's extension is a displacement: the displacements' tolerance
   for (std::size_t i = kBodyStates * model_.bodies.size(); i < base.atol_per_state.size(); ++i)
     if (owner_[i - kBodyStates * model_.bodies.size()] < 0) base.atol_per_state[i] = base.atol;
-  base.jacobian = [this](double t, const double* x, const double* fx, const double* inc, double* jac, double* work) {
-    return Jacobian(t, x, fx, inc, jac, work);
-  };
+  if (vehicle_blocks && base.layout == IntegratorOptions::kBlockDiagonal) {
+    base.jacobian = [this, groups = VehicleColumnGroups()](double t, const double* x, const double*, const double* inc,
+                                                           double* jac, double* work) {
+      return VehicleBlockJacobian(groups, t, x, inc, jac, work);
+    };
+  } else {
+    base.jacobian = [this](double t, const double* x, const double* fx, const double* inc, double* jac, double* work) {
+      return Jacobian(t, x, fx, inc, jac, work);
+    };
+  }
   return base;
 }
 

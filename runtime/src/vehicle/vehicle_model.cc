@@ -147,6 +147,12 @@ std::vector<int> VehicleModel::Wheelsets() const {
   return w;
 }
 
+const TrainMember* MemberOf(const VehicleModel& m, int i) {
+  for (const TrainMember& t : m.members)
+    if (i >= t.first_body && i < t.first_body + t.bodies) return &t;
+  return nullptr;
+}
+
 void ComputePreloads(VehicleModel* m) {
   // unknowns: vertical preload (force on b) of every element with vertical stiffness
   std::vector<int> idx;

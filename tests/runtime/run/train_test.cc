@@ -69,6 +69,15 @@ std::vector<double> Series(const fs::path& file, const std::string& path) {
   return h5::Reader(file, h5::kResultsKind, h5::kResultsVersion).ReadDataset(path).values;
 }
 
+// the run's state at time t (empty when the solver stops)
+std::vector<double> StateAt(const RunSetup& setup, double t) {
+  const VehicleDynamics& v = *setup.dynamics;
+  std::vector<double> x = setup.x0;
+  Integrator in(
+      x.size(), [&](double tt, const double* a, double* d) { return v.Rhs(tt, a, d); }, setup.solver, 0.0, x.data());
+  return in.Advance(t, x.data()) ? x : std::vector<double>{};
+}
+
 // the relative buffer curve of kCurves at compression c (m)
 double BufferCurve(double c) {
   if (c <= 0.0) return 0.0;
@@ -88,10 +97,8 @@ TEST(Train, EachCouplingsForcesOnItsTwoCoachesBalance) {
   t.speeds = {40.0, 40.0, 40.5};
   const RunSetup setup = SetUpRun(ReadScenario(Write(t, "balance"), {}));
   const VehicleDynamics& v = *setup.dynamics;
-  std::vector<double> x = setup.x0;
-  Integrator in(
-      x.size(), [&](double tt, const double* a, double* d) { return v.Rhs(tt, a, d); }, setup.solver, 0.0, x.data());
-  ASSERT_TRUE(in.Advance(0.05, x.data()));
+  std::vector<double> x = StateAt(setup, 0.05);
+  ASSERT_FALSE(x.empty());
   VehicleModel loose = v.model();
   loose.couplings.clear();
   const VehicleDynamics apart(loose, v.conditions(), setup.tables->For(loose), v.track());
@@ -127,6 +134,15 @@ TEST(Train, EachCouplingsForcesOnItsTwoCoachesBalance) {
       EXPECT_NEAR(a, b, 2e-4 * std::max(a, 1.0)) << c << " at record " << i;
     }
   }
+  // the report draws the couplings' forces and strokes; a render, every coach
+  const fs::path report = Folder() / "balance_report";
+  fs::remove_all(report);
+  testing::Flange("report " + out.string() + " -o " + report.string());
+  for (const char* figure : {"couplings_tension.png", "couplings_stroke.png", "wheel_forces_12.png"})
+    EXPECT_GT(fs::file_size(report / figure), 1000u) << figure;
+  const fs::path shot = Folder() / "balance_bird.png";
+  testing::Flange("render snapshot " + out.string() + " --time 2 --camera bird -o " + shot.string());
+  EXPECT_GT(fs::file_size(shot), 1000u);
 }
 
 TEST(Train, AtRestKeepsItsBuffersAtTheirPreload) {
@@ -294,6 +310,39 @@ TEST(Train, NewtonMatrixHasOneBlockPerCoach) {
         EXPECT_EQ(block[StateLayout::Index(static_cast<std::size_t>(i), c, true)], static_cast<int>(k));
       }
   EXPECT_EQ(m.bodies[7].name, "car2.car body");
+}
+
+TEST(Train, PerVehicleJacobianIsThePlainOnesBlocksToTheBit) {
+  // four coaches in a buffer impact: the per-vehicle Jacobian perturbs the
+  // columns of coaches two apart together, and each coach's rows do not
+  // depend on the other coach's states, so its block entries are the plain
+  // column-by-column Jacobian's exactly; outside the blocks it holds zeros
+  Train t;
+  t.coaches = 4;
+  t.speeds = {40.0, 40.0, 40.5, 40.0};
+  t.track = "[track]\nstart = 90.0\n";
+  const RunSetup setup = SetUpRun(ReadScenario(Write(t, "jacobian"), {}));
+  const VehicleDynamics& v = *setup.dynamics;
+  std::vector<double> x = StateAt(setup, 0.05);
+  ASSERT_FALSE(x.empty());
+  const std::size_t n = x.size();
+  std::vector<double> inc(n), work(3 * n), plain(n * n), grouped(n * n, 1.0);
+  for (std::size_t i = 0; i < n; ++i) inc[i] = 1e-7 * std::max(1e-3, std::abs(x[i]));
+  ASSERT_EQ(v.Jacobian(0.05, x.data(), nullptr, inc.data(), plain.data(), work.data()), 0);
+  const VehicleDynamics::ColumnGroups g = v.VehicleColumnGroups();
+  EXPECT_EQ(g.columns.size(), 2 * g.rows[0].size());  // two evaluations per column of one coach
+  ASSERT_EQ(v.VehicleBlockJacobian(g, 0.05, x.data(), inc.data(), grouped.data(), work.data()), 0);
+  std::size_t coupled = 0;
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (g.member[i] == g.member[j]) {
+        ASSERT_EQ(grouped[j * n + i], plain[j * n + i]) << "row " << i << " column " << j;
+      } else {
+        ASSERT_EQ(grouped[j * n + i], 0.0);
+        if (plain[j * n + i] != 0.0) ++coupled;
+      }
+    }
+  EXPECT_GT(coupled, 0u);  // the couplings do reach the neighbours' rows
 }
 
 }  // namespace

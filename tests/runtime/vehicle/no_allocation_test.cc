@@ -17,6 +17,7 @@
 
 #include "flange/contact/table.h"
 #include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/run/train_model.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/wheelset_dynamics.h"
@@ -216,6 +217,38 @@ TEST(NoAllocation, RightHandSideAndJacobianOfEveryElementAndCreepModel) {
     v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
     EXPECT_EQ(guard.allocations(), 0) << "creep model " << static_cast<int>(m);
   }
+}
+
+TEST(NoAllocation, RightHandSideAndJacobiansOfATrain) {
+  // two Vehicle 1 coaches joined by buffers and a tightened draw gear with
+  // friction: the couplings in the right-hand side, the plain Jacobian and
+  // the per-vehicle one (its column groups made before)
+  Scenario s;
+  s.train = {{"a", VehicleKind::kManchesterVehicle1, {}, {}, 0.0, {}, {}},
+             {"b", VehicleKind::kManchesterVehicle1, {}, {}, 26.0, {}, {}}};
+  CouplingInput c;
+  c.front = "a";
+  c.rear = "b";
+  c.name = "a-b";
+  c.front_point = Eigen::Vector3d(-12.0, 0.0, 1.0);
+  c.rear_point = Eigen::Vector3d(12.0, 0.0, 1.0);
+  c.buffer = {{0.0, 0.0}, {0.1, 2e5}};
+  c.draw = {{0.0, 0.0}, {0.06, 1.8e5}};
+  c.preload = 3e4;
+  c.friction = 0.2;
+  s.couplings = {c};
+  const VehicleModel train = ComposeTrain(s, TrainVehicles(s));
+  const VehicleDynamics v(train, RunConditions::AtSpeed(30.0, ContactSettings{}), Table());
+  std::vector<double> x = v.InitialState(), xdot(x.size());
+  x[StateLayout::Index(7, Coordinate::kX, true)] = 0.3;  // the rear coach closing
+  const std::size_t n = x.size();
+  std::vector<double> inc(n, 1e-7), jac(n * n), work(3 * n);
+  const VehicleDynamics::ColumnGroups groups = v.VehicleColumnGroups();
+  const NoHeap guard;
+  for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
+  v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
+  v.VehicleBlockJacobian(groups, 0.5, x.data(), inc.data(), jac.data(), work.data());
+  EXPECT_EQ(guard.allocations(), 0);
 }
 
 TEST(NoAllocation, RightHandSideAndJacobianOnTheInertialRail) {

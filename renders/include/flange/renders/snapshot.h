@@ -23,6 +23,7 @@ struct BodyState {
   std::array<double, 3> nominal{}, displacement{}, rotation{};  // x y z; roll pitch yaw
   double s = 0;                                                 // arc length of its frame (m)
   std::array<double, 3> size{};  // box length, width, height (m); 0: a default by its role
+  std::string vehicle;           // a train's vehicle it belongs to ("": the run's one vehicle)
 };
 
 // A force of the rail on a wheel at its contact point: where (track frame at

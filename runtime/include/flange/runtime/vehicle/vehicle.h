@@ -91,6 +91,20 @@ class VehicleDynamics {
   // jacobian_outer_passes (the quotients' base f(x) too, so fx is unused).
   // Never allocates.
   int Jacobian(double t, const double* x, const double* fx, const double* inc, double* jac, double* work) const;
+  // A train's Newton matrix per vehicle (BlockOf(true)) needs each
+  // vehicle's own rows alone: the columns of vehicles two apart are
+  // perturbed together (a vehicle's states reach its neighbours' rows
+  // through the couplings, no further), so a Jacobian takes two
+  // evaluations per column of one vehicle whatever the train's length.
+  // Its block entries are those of Jacobian to the bit; the rest are 0.
+  struct ColumnGroups {
+    std::vector<std::vector<int>> columns;  // states perturbed together
+    std::vector<int> member;                // per state: its vehicle
+    std::vector<std::vector<int>> rows;     // per vehicle: its states
+  };
+  ColumnGroups VehicleColumnGroups() const;
+  int VehicleBlockJacobian(const ColumnGroups& g, double t, const double* x, const double* inc, double* jac,
+                           double* work) const;
   // At rest: every wheelset compressing its rails for its static share,
   // placed on the rails as the irregularities shift them at t = 0; the
   // other bodies lowered by the wheelsets' mean compression.
@@ -171,6 +185,10 @@ class VehicleDynamics {
   double Spin(double v, const double* x, int w) const;
   // a powered wheelset's share of the tractive effort (N) at frame speed v
   double TractionShare(double t, double v, const double* x, const WheelsetFrame& wf) const;
+  // the body whose state j is (-1: a series damper's extension or a
+  // friction slider), and whether perturbing it moves that body's contacts
+  // (a wheelset's, unless j is the spin of a round wheelset)
+  int ColumnBody(std::size_t j, bool* moves_contacts) const;
   // the rail bodies of wheelset body w at x (zero where switched off)
   RailBodies RailBodiesOf(const double* x, int w) const;
   // rail `side`'s support stiffness along dof (lateral, vertical) at motion m (N/m)
@@ -198,6 +216,7 @@ class VehicleDynamics {
   // built (as MuJoCo's mjData beside its mjModel)
   struct Workspace {
     std::vector<Wrench> contact, jacobian_contact, none;  // contact wrenches (none: all zero)
+    std::vector<Wrench> kept;                             // the Jacobian's base contact wrenches
     std::vector<Eigen::Vector3d> force, moment;           // on each body, about its CG, in its track frame
     std::vector<double> station;                          // each body's nominal arc length (m)
     std::vector<TrackPoint> under;                        // the track at each body

@@ -59,6 +59,10 @@ struct TrainMember {
   double offset = 0;
 };
 
+struct VehicleModel;
+// the train vehicle body i belongs to (nullptr: one vehicle, no train)
+const TrainMember* MemberOf(const VehicleModel& m, int i);
+
 struct VehicleModel {
   std::string name;
   // the profiles its wheels run on (the contact table's wheel_name and
