@@ -338,13 +338,16 @@ void TrainScenarioRun(benchmark::State& state) {
     for (int coaches : {1, 3, 10}) {
       const auto start = std::chrono::steady_clock::now();
       const RunSummary r = RunScenario(ReadScenario(TrainScenario(coaches, dir), {}), dir / "train.h5");
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (coaches == 1) one = wall;
+      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // the run's own wall time (RunSummary::wall: the steps and the
+      // recording), without reading the tables and setting up
+      if (coaches == 1) one = r.wall;
       std::printf(
-          "train of %2d coaches, ERRI high, 50 m/s, 5 s: %s, %.2f s wall (%.1fx real time), %.2fx one coach"
-          " (%.2fx per coach)\n",
-          coaches, r.status.c_str(), wall, r.simulated / wall, wall / one, wall / one / coaches);
-      state.counters["wall_" + std::to_string(coaches) + "_s"] = wall;
+          "train of %2d coaches, ERRI high, 50 m/s, 5 s: %s, %.2f s run (%.1fx real time; %.2f s with the "
+          "set-up), %.2fx one coach (%.2fx per coach), %ld steps\n",
+          coaches, r.status.c_str(), r.wall, r.simulated / r.wall, total, r.wall / one, r.wall / one / coaches,
+          r.stats.steps);
+      state.counters["run_" + std::to_string(coaches) + "_s"] = r.wall;
     }
 }
 BENCHMARK(TrainScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);

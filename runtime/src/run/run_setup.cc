@@ -133,6 +133,10 @@ void AddBrakes(const Scenario& s, const VehicleModel& model, RunConditions* cond
 void AddTraction(const Scenario& s, const VehicleModel& model, RunConditions* conditions) {
   const TractionInput& in = s.traction;
   if (!in.present) return;
+  // a train's drives are its locomotives' (every wheelset would power the coaches too)
+  if (!model.members.empty() && in.wheelsets.empty())
+    throw InputError(s.file.string(), "traction.wheelsets",
+                     "a train's traction needs its powered wheelsets by name (\"loco.wheelset 1\", ...)");
   Traction& tr = conditions->traction;
   for (std::size_t k = 1; k < in.columns.size(); ++k)
     tr.characteristics.push_back({in.columns[0], in.columns[k], true});

@@ -264,6 +264,80 @@ TEST(Train, ReplayedInTrainForcesReproduceTheCoach) {
   }
 }
 
+TEST(Train, ALocomotiveHaulsItsCoachesWithTheTensionsNewtonGives) {
+  // the representative Bo-Bo locomotive (its own 1250 mm wheels' table) at
+  // half throttle pulling two Vehicle 1 coaches away from 20 m/s on tangent
+  // track: every vehicle shares one acceleration a, so the draw gear behind
+  // the locomotive pulls both coaches, T1 = (M1 + M2) a + R1 + R2, and the
+  // one behind the first coach the second, T2 = M2 a + R2 (M the coaches'
+  // effective masses with their wheels' I_y / r0^2, R their running
+  // resistance, small here). Over the last 2 s of 4 (the start's surge in
+  // the couplings settled) the mean tensions match within 3 % (the
+  // couplings' remaining longitudinal oscillation and the resistances).
+  const fs::path scenarios = fs::path(FLANGE_SOURCE_DIR) / "runtime" / "scenarios";
+  const fs::path loco_table = testing::HeaderTable(Folder(), scenarios / "locomotive_traction.toml");
+  Train t;
+  t.coaches = 2;
+  t.coupling = "preload = 30e3\nfriction = 0.1\n";
+  t.track = "[track]\nstart = 60.0\n";
+  t.run = "[run]\nspeed = 20.0\nduration = 4.0\noutput_step = 0.005\n";
+  t.solver = "[solver]\nrtol = 1e-5\natol = 1e-7\natol_rate = 1e-5\n";
+  t.extra = "[traction]\ncharacteristics_file = \"" + (scenarios / "bobo_traction.txt").string() +
+            "\"\nn_throttle_positions = 4\nspeed_units = \"km/h\"\nthrottle = 2\n"
+            "wheelsets = [\"loco.wheelset 1\", \"loco.wheelset 2\", \"loco.wheelset 3\", \"loco.wheelset 4\"]\n";
+  std::string text;
+  {
+    std::ifstream f(Write(t, "hauling"));
+    text.assign((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  }
+  // the locomotive ahead of the coaches: 8.5 m to its buffers' pivots, 21 m to the first coach's centre
+  const std::string loco = "[[train]]\nname = \"loco\"\nfile = \"" +
+                           (fs::path(FLANGE_SOURCE_DIR) / "runtime" / "vehicles" / "bobo_locomotive.toml").string() +
+                           "\"\ntable = \"" + loco_table.string() +
+                           "\"\n[[coupling]]\nfront = \"loco\"\nrear = \"car1\"\n"
+                           "front_point = [-7.5, 0.0, 1.06]\nrear_point = [12.0, 0.0, 1.06]\n" +
+                           kCurves + t.coupling;
+  // car1 now follows the locomotive
+  const std::size_t first = text.find("file = \"" + kVehicle1 + "\"\n") + kVehicle1.size() + 10;
+  text.insert(first, "spacing = 21.5\n");
+  const fs::path file = Folder() / "hauling.toml";
+  std::ofstream(file) << loco + text;
+  const Scenario s = ReadScenario(file, {});
+  const fs::path out = Folder() / "hauling.h5";
+  ASSERT_TRUE(RunScenario(s, out).ok);
+  const RunSetup setup = SetUpRun(s);
+  const VehicleModel& m = setup.dynamics->model();
+  double coach[2] = {0.0, 0.0};
+  for (std::size_t k = 1; k < 3; ++k)
+    for (int i = m.members[k].first_body; i < m.members[k].first_body + m.members[k].bodies; ++i) {
+      const BodyDef& b = m.bodies[static_cast<std::size_t>(i)];
+      coach[k - 1] += b.mass + (b.wheelset ? b.iyy / (b.position.z() * b.position.z()) : 0.0);
+    }
+  const std::vector<double> v = Series(out, "/speed"), t1 = Series(out, "/elements/loco_car1/tension"),
+                            t2 = Series(out, "/elements/car1_car2/tension");
+  const std::size_t from = v.size() / 2, to = v.size() - 1;
+  const double a = (v[to] - v[from]) / (s.output_step * static_cast<double>(to - from));
+  double m1 = 0.0, m2 = 0.0;
+  for (std::size_t i = from; i <= to; ++i) {
+    m1 += t1[i] / static_cast<double>(to - from + 1);
+    m2 += t2[i] / static_cast<double>(to - from + 1);
+  }
+  EXPECT_GT(a, 0.1);  // it does pull away
+  EXPECT_NEAR(m1 / ((coach[0] + coach[1]) * a), 1.0, 0.03);
+  EXPECT_NEAR(m2 / (coach[1] * a), 1.0, 0.03);
+  // a train's traction names its powered wheelsets
+  std::string unnamed = loco + text;
+  unnamed.erase(unnamed.find("wheelsets = ["),
+                unnamed.find("]", unnamed.find("wheelsets = [")) + 2 - unnamed.find("wheelsets = ["));
+  std::ofstream(Folder() / "unnamed.toml") << unnamed;
+  try {
+    (void)SetUpRun(ReadScenario(Folder() / "unnamed.toml", {}));
+    ADD_FAILURE() << "a train's traction without its wheelsets ran";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("powered wheelsets by name"), std::string::npos) << e.what();
+  }
+}
+
 std::string Refusal(const std::string& text) {
   const fs::path file = Folder() / "refused.toml";
   std::ofstream(file) << text;
