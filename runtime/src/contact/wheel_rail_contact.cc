@@ -106,7 +106,7 @@ void WheelRailContact::Deflect(int side, double dy, double dalpha, double height
     }
     any = true;
   }
-  const double cz = springs.vertical, damping = s_.rail_vertical_damping * height_rate;
+  const double cz = springs.vertical, damping = springs.vertical_damping * height_rate;
   // the rail alone could not push back: the wheel is off its rail
   if (!any || cz * deepest - damping <= 0.0) return;
   // vertical balance G(z) = cz z - dz rate - sum K (overlap - z)^1.5 share = 0,
@@ -141,7 +141,7 @@ double WheelRailContact::RailDeflection(int side, double dy, double dalpha, doub
                                         double lateral_rate, const std::array<double, 2>& ratio,
                                         const std::array<double, 2>& hertz, const RailSprings& springs, double guess,
                                         RailState* trial) const {
-  const double k = springs.lateral, damping = s_.rail_lateral_damping * lateral_rate;
+  const double k = springs.lateral, damping = springs.lateral_damping * lateral_rate;
   RailState& st = *trial;
   // the rail giving way outward by u moves the wheel over it by +u in dy
   auto residual = [&](double u) {
@@ -295,9 +295,11 @@ void WheelRailContact::Contacts(const WheelsetMotion& m, int passes, WheelsetCon
     const double height_rate =
         m.vz + sign * half_running_ * std::cos(m.roll) * m.roll_rate - m.rail_vz[si] - m.wheel_lift_rate[si];
     const double lateral_rate = sign * (m.vy - m.rail_vy[si]);  // toward the rail's outside
-    const RailSprings springs{
-        m.rail_vertical_stiffness[si] > 0.0 ? m.rail_vertical_stiffness[si] : s_.rail_vertical_stiffness,
-        m.rail_lateral_stiffness[si] > 0.0 ? m.rail_lateral_stiffness[si] : s_.rail_lateral_stiffness};
+    const auto here = [](double given, double constant) { return given > 0.0 ? given : constant; };
+    const RailSprings springs{here(m.rail_vertical_stiffness[si], s_.rail_vertical_stiffness),
+                              here(m.rail_lateral_stiffness[si], s_.rail_lateral_stiffness),
+                              here(m.rail_vertical_damping[si], s_.rail_vertical_damping),
+                              here(m.rail_lateral_damping[si], s_.rail_lateral_damping)};
     std::array<ContactResult, 2>& wheel = (*out)[si];
     // outer passes: the creep forces of the previous pass (first at the
     // laterally undeflected rail) give the ratios with which the inner

@@ -312,6 +312,7 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
     in.friction =
         ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
   in.motion = s.rail_motion;
+  in.programmed = s.track_stiffness;
   if (!s.irregularity_file.empty()) {
     try {
       in.irregularities = s.irregularity_ramp

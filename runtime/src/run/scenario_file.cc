@@ -322,6 +322,7 @@ Scenario ReadScenario(const std::filesystem::path& path, const std::vector<std::
   ReadTrack(root.Section("track"), paths, &s);
   ReadIrregularities(root.Section("irregularities"), paths, &s);
   ReadRailMotionSection(root.Section("rail_motion"), paths, &s);
+  ReadTrackStiffnessSection(root.Section("track_stiffness"), &s);
   for (Table& c : root.Sections("coupler")) ReadCoupler(c, paths, &s);
   ReadBrakesSection(root.Section("brakes"), paths, &s);
   ReadTractionSection(root.Section("traction"), paths, &s);

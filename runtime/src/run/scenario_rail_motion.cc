@@ -1,4 +1,6 @@
-// [rail_motion]: rails moved by expressions or a point list (rail_motion.h)
+// [rail_motion]: rails moved by expressions or a point list (rail_motion.h);
+// [track_stiffness]: the rails' stiffness and damping as expressions of s
+// (track_stiffness.h)
 #include <array>
 #include <stdexcept>
 
@@ -40,6 +42,29 @@ void ReadRailMotionSection(Table t, const ScenarioPaths& paths, Scenario* s) {
     } catch (const std::invalid_argument& e) {
       t.Fail("file", points.string() + ": " + e.what());
     }
+  }
+  t.Done();
+}
+
+void ReadTrackStiffnessSection(Table t, Scenario* s) {
+  if (!t.present()) return;
+  std::array<std::string, ProgrammedTrackStiffness::kChannels> expressions;
+  bool any = false;
+  for (std::size_t c = 0; c < expressions.size(); ++c) {
+    const char* key = ProgrammedTrackStiffness::kNames[c];
+    expressions[c] = t.String(key, "");
+    if (t.Has(key) && expressions[c].empty()) t.Fail(key, "empty " + t.Name(key));
+    any = any || !expressions[c].empty();
+  }
+  if (!any)
+    t.Fail("",
+           "track_stiffness needs left_z, right_z, left_y, right_y (N/m) or damping_left_z ... (N s/m), "
+           "expressions of s");
+  try {
+    s->track_stiffness = ProgrammedTrackStiffness::FromExpressions(expressions);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    t.Fail(what.substr(0, what.find(' ')), std::string("track_stiffness.") + what);
   }
   t.Done();
 }

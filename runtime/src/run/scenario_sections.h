@@ -74,6 +74,9 @@ void ReadRailMotionSection(Table t, const ScenarioPaths& paths, Scenario* s);
 void ReadTrainSections(std::vector<Table> vehicles, std::vector<Table> couplings, const ScenarioPaths& paths,
                        Scenario* s);
 
+// [track_stiffness]: stiffness and damping as expressions of s (scenario_rail_motion.cc)
+void ReadTrackStiffnessSection(Table t, Scenario* s);
+
 // [contact]: the table(s), the creep model, friction and the rails' constants
 void ReadContactSection(Table c, const ScenarioPaths& paths, Scenario* s);
 

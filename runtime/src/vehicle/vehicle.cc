@@ -201,6 +201,17 @@ WheelsetMotion VehicleDynamics::Motion(double t, const double* x, int body) cons
       m.rail_vertical_stiffness[i] = track_.stiffness.Vertical(side, s, 0.0);
       m.rail_lateral_stiffness[i] = track_.stiffness.Lateral(side, s, 0.0);
     }
+  if (!track_.programmed.empty()) {
+    // programmed over the file's where they give a value (TrackStiffness, Remark 2)
+    std::array<double, ProgrammedTrackStiffness::kChannels> c;
+    track_.programmed.At(s, &c);
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (c[i] > 0.0) m.rail_vertical_stiffness[i] = c[i];
+      if (c[2 + i] > 0.0) m.rail_lateral_stiffness[i] = c[2 + i];
+      m.rail_vertical_damping[i] = c[4 + i];
+      m.rail_lateral_damping[i] = c[6 + i];
+    }
+  }
   if (!track_.irregularities.empty() || !track_.motion.empty() || p.widening != 0.0 || p.widening_rate != 0.0) {
     const RailOffsets r = RailsAt(t, s, k_ws, p);  // p: the track here, looked up once
     m.rail_y = r.y;

@@ -1,7 +1,8 @@
-// Tests for a scenario's [rail_motion] (scenario_rail_motion.cc): Vehicle 1
-// on a shaker rig against its bounce transfer function, a hump given as an
-// expression against the same hump from an irregularity file, and the
-// section's refusals.
+// Tests for a scenario's [rail_motion] and [track_stiffness]
+// (scenario_rail_motion.cc): Vehicle 1 on a shaker rig against its bounce
+// transfer function, a hump given as an expression against the same hump
+// from an irregularity file, a programmed soft stretch against the static
+// deflection, and the sections' refusals.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -195,6 +196,44 @@ TEST(ScenarioRailMotion, TheSectionsKeysAreCheckedByName) {
   const Scenario s = ReadScenario(ScenarioFile("[rail_motion]\nfile = \"shaker.txt\"\n[run]\nspeed_mode = \"rest\"\n"));
   EXPECT_EQ(s.settle_energy, 0.0);
   EXPECT_TRUE(s.rail_motion.over_time());
+}
+
+TEST(ScenarioTrackStiffness, ASoftStretchLowersTheWheelsetByTheStaticDeflection) {
+  // a wheelset carrying 100 kN at rest on its massless rails, inside and
+  // outside a stretch programmed at half the rails' vertical stiffness
+  // (TrackStiffness): inside it settles lower by Q (1/c' - 1/c), Q its
+  // wheel load, c = 4.4e7 and c' = 2.2e7 N/m (the Hertz springs carry the
+  // same load either way), within 0.5 % (the settling stop's 1e-3 J);
+  // outside, where the expressions give 0 (the constants), it runs to the
+  // bit as without them. A damping given equal to the constant changes
+  // nothing either.
+  const std::string base =
+      "[vehicle]\naxle_load = 1e5\n[run]\nspeed_mode = \"rest\"\nduration = 2\n" + std::string(kExact);
+  const std::string soft =
+      "[track_stiffness]\nleft_z = \"(s > 20 && s < 30) ? 2.2e7 : 0\"\nright_z = \"(s > 20 && s < 30) ? 2.2e7 : 0\"\n";
+  auto z = [&](const std::string& body, double start, const std::string& name) {
+    const Scenario s = ReadScenario(ScenarioFile(base + body + "[track]\nstart = " + std::to_string(start) + "\n"));
+    EXPECT_TRUE(RunScenario(s, Dir() / (name + ".h5")).ok) << name;
+    return h5::Reader(Dir() / (name + ".h5"), h5::kResultsKind, h5::kResultsVersion)
+        .ReadDataset("/bodies/wheelset/z")
+        .values.back();
+  };
+  const double q = 0.5 * (1e5 + 1813.0 * 9.81);
+  const double plain = z("", 25.0, "stiff_plain"), inside = z(soft, 25.0, "stiff_inside");
+  EXPECT_NEAR((plain - inside) / (q * (1.0 / 2.2e7 - 1.0 / 4.4e7)), 1.0, 0.005);
+  EXPECT_EQ(z(soft, 5.0, "stiff_outside"), z("", 5.0, "stiff_plain_5"));
+  const std::string damping = "[track_stiffness]\ndamping_left_z = \"4e5\"\ndamping_right_z = \"4e5\"\n";
+  EXPECT_EQ(z(damping, 25.0, "damping_same"), plain);
+}
+
+TEST(ScenarioTrackStiffness, TheSectionsKeysAreCheckedByName) {
+  auto error = [](const std::string& section) { return ErrorOf(ScenarioFile("[track_stiffness]\n" + section)); };
+  EXPECT_NE(error("").find("track_stiffness needs left_z"), std::string::npos);
+  EXPECT_NE(error("left_z = \"2e7 *\"\n").find("track_stiffness.left_z = '2e7 *'"), std::string::npos);
+  EXPECT_NE(error("left_y = \"t\"\n").find("track_stiffness.left_y"), std::string::npos);  // s only
+  EXPECT_NE(error("damping_left_z = \"\"\n").find("empty track_stiffness.damping_left_z"), std::string::npos);
+  EXPECT_NE(error("left_z = \"1e7\"\nleft_zz = \"1\"\n").find("left_zz"), std::string::npos);
+  EXPECT_EQ(error("right_y = \"1.8e7 * (1 + 0.1 * sin(s))\"\n"), "");
 }
 
 }  // namespace

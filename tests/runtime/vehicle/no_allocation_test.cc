@@ -193,6 +193,9 @@ struct Everything {
     // rails moved by expressions (muparser's bytecode) and by a point list
     track.motion = RailMotion::FromExpressions(
         {"1e-4 * sin(2 * pi * 3 * t) * wheelset", "", "", "(s > 50 && s < 60) ? 1e-3 * sin(pi * (s - 50) / 10) : 0"});
+    // and programmed over the file's (TrackStiffness), stiffness and damping
+    track.programmed = ProgrammedTrackStiffness::FromExpressions(
+        {"4.4e7 * (1 + 0.1 * sin(s))", "", "", "1.8e7", "4e5 + 1e3 * s", "", "1e5", ""});
     for (std::size_t side = 0; side < 2; ++side) {
       track.stiffness.vertical[side] = Curve{{0.0, 200.0}, {4e7, 5e7}, true};
       track.friction.running[side] = Curve{{0.0, 200.0}, {0.3, 0.2}, true};

@@ -112,9 +112,10 @@ struct WheelsetMotion {
   // each wheel's lift over its rail by its out-of-roundness or radius
   // difference (wheel_form.h, m) and its rate (m/s)
   std::array<double, 2> wheel_lift{}, wheel_lift_rate{};
-  // each rail's stiffness here where it varies along the track (N/m); 0:
-  // the settings' constants
+  // each rail's stiffness (N/m) and damping (N s/m) here where they vary
+  // along the track; 0: the settings' constants
   std::array<double, 2> rail_vertical_stiffness{}, rail_lateral_stiffness{};
+  std::array<double, 2> rail_vertical_damping{}, rail_lateral_damping{};
   // each wheel's spin beyond omega (a twisting axle or independent wheels), rad/s
   std::array<double, 2> wheel_spin{};
   // each rail's running-surface and side friction coefficients here where
@@ -205,7 +206,8 @@ class WheelRailContact {
  private:
   using RailState = contact_detail::RailState;
   struct RailSprings {
-    double vertical = 0, lateral = 0;  // this rail's stiffness under the wheel (N/m)
+    double vertical = 0, lateral = 0;                  // this rail's stiffness under the wheel (N/m)
+    double vertical_damping = 0, lateral_damping = 0;  // and its damping (N s/m)
   };
   // Candidates at the rail deflected laterally by u: Hertz constants, the
   // vertical deflection from the vertical balance, normal forces.

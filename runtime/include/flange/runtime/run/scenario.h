@@ -22,6 +22,7 @@
 #include "flange/runtime/integrator/integrator.h"
 #include "flange/runtime/track/rail_motion.h"
 #include "flange/runtime/track/track_geometry.h"
+#include "flange/runtime/track/track_stiffness.h"
 #include "flange/runtime/vehicle/speed_profile.h"
 #include "flange/runtime/vehicle/state_layout.h"
 
@@ -174,6 +175,9 @@ struct Scenario {
   // [rail_motion]: rails moved by expressions or a point file, added to the
   // irregularities (programmed irregularities, a shaker rig)
   RailMotion rail_motion;
+  // [track_stiffness]: the rails' stiffness and damping as expressions of s
+  // (the TrackStiffness function), over the constants and the stiffness file
+  ProgrammedTrackStiffness track_stiffness;
   // [run]
   double speed = 10.0;           // m/s, reference (0 at rest, the profile's first value)
   double duration = 10.0;        // s; the last output is at exactly this time

@@ -8,19 +8,21 @@
 #include "flange/runtime/track/rail_stiffness.h"
 #include "flange/runtime/track/rail_tables.h"
 #include "flange/runtime/track/track_geometry.h"
+#include "flange/runtime/track/track_stiffness.h"
 
 namespace flange::runtime {
 
 // Where the vehicle runs: the ideal track, the irregularities and the arc
 // length of the vehicle frame's origin at t = 0.
 struct TrackInput {
-  TrackGeometry geometry;             // tangent unless given
-  RailIrregularities irregularities;  // none unless given
-  RailMotion motion;                  // rails moved by expressions or point lists, added to the irregularities
-  RailStiffness stiffness;            // the contact settings' constants unless given
-  RailFriction friction;              // the contact settings' friction law's f_r, f_s unless given
-  RailTables rail_tables;             // rail profiles changing along the track; none: the contact tables' rails
-  double start = 0;                   // m
+  TrackGeometry geometry;               // tangent unless given
+  RailIrregularities irregularities;    // none unless given
+  RailMotion motion;                    // rails moved by expressions or point lists, added to the irregularities
+  RailStiffness stiffness;              // the contact settings' constants unless given
+  ProgrammedTrackStiffness programmed;  // stiffness and damping as expressions of s, over the file's
+  RailFriction friction;                // the contact settings' friction law's f_r, f_s unless given
+  RailTables rail_tables;               // rail profiles changing along the track; none: the contact tables' rails
+  double start = 0;                     // m
 };
 
 }  // namespace flange::runtime
