@@ -25,39 +25,33 @@ void Append(const VehicleModel& v, const std::string& prefix, double dx, Vehicle
   const int linear = static_cast<int>(t->elements.size()), stops = static_cast<int>(t->stops.size()),
             bipolars = static_cast<int>(t->bipolars.size());
   const auto named = [&](std::string name) { return prefix + "." + name; };
-  // a stage is each vehicle's own ("car2.primary"): its sums stay per vehicle
-  const auto staged = [&](const std::string& stage) { return stage.empty() ? stage : named(stage); };
-  for (LinearElement e : v.elements) {
+  // an element's name, stage (each vehicle's own, "car2.primary", so that
+  // its sums stay per vehicle) and bodies in the train
+  const auto place = [&](auto e) {
     e.name = named(e.name);
-    e.stage = staged(e.stage);
+    if (!e.stage.empty()) e.stage = named(e.stage);
     e.body_a = Renumber(e.body_a, first), e.body_b = Renumber(e.body_b, first);
+    return e;
+  };
+  for (LinearElement e : v.elements) {
     e.point += shift;
-    t->elements.push_back(e);
+    t->elements.push_back(place(e));
   }
   for (BumpStop e : v.stops) {
-    e.name = named(e.name);
-    e.stage = staged(e.stage);
-    e.body_a = Renumber(e.body_a, first), e.body_b = Renumber(e.body_b, first);
     e.point += shift;
-    t->stops.push_back(e);
+    t->stops.push_back(place(e));
   }
   for (BipolarElement e : v.bipolars) {
-    e.name = named(e.name);
-    e.stage = staged(e.stage);
-    e.body_a = Renumber(e.body_a, first), e.body_b = Renumber(e.body_b, first);
     e.point_a += shift, e.point_b += shift;
-    t->bipolars.push_back(e);
+    t->bipolars.push_back(place(e));
   }
   for (FrictionElement e : v.frictions) {
-    e.name = named(e.name);
-    e.stage = staged(e.stage);
-    e.body_a = Renumber(e.body_a, first), e.body_b = Renumber(e.body_b, first);
     e.point += shift;
     const int offset = e.normal.kind == ForceSource::kLinear ? linear
                        : e.normal.kind == ForceSource::kStop ? stops
                                                              : bipolars;
     if (e.normal.kind != ForceSource::kNone) e.normal.index += offset;
-    t->frictions.push_back(e);
+    t->frictions.push_back(place(e));
   }
   for (StaticLoad l : v.loads) {
     l.name = named(l.name);
