@@ -123,7 +123,7 @@ ElementRecorder::ElementRecorder(const VehicleDynamics& v) : v_(v) {
               std::string("force on body b (the rear vehicle's) along its own ") + a + " axis, at its pivot");
   }
   for (const Gear& g : m.gears) {
-    Element* e = add(g.name, "gear", g.stage, g.body_a, g.body_b);
+    Element* e = add(g.name, g.rack ? "rack" : "gear", g.stage, g.body_a, g.body_b);
     channel(e, "mesh_force", "N", "force along the line of action, > 0 pressing the pinion's (a's) teeth back");
     channel(e, "approach", "m", "the pinion's teeth along the line of action less the wheel's, at the pitch point");
     channel(e, "approach_rate", "m/s", "rate of the approach");

@@ -151,6 +151,9 @@ void AddTraction(const Scenario& s, const VehicleModel& model, RunConditions* co
   tr.force_scale = in.force_scale;
   tr.direction = in.direction;
   tr.of_wheel_speed = in.of_wheel_speed;
+  tr.control = {in.pi_control, in.gain, in.integral_gain, in.start_torque};
+  if (in.pi_control && s.speed_controlled())
+    throw InputError(s.file.string(), "traction.control", "the PI speed control needs run.speed_mode = \"neutral\"");
   tr.wheelsets = WheelsetFrames(s, model, in.wheelsets, in.frames, "traction");
 }
 
@@ -292,6 +295,7 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
       if (s.track_friction) in.friction = FrictionOfTrack(t);
     }
     if (s.inline_curve) in.geometry = TrackGeometry::FromCurve(s.curve);
+    if (s.inline_grade) in.geometry = TrackGeometry::FromGrade(s.grade);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.track_file.string(), "", e.what());
   }
@@ -305,7 +309,8 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
                            " m (track.start, run.speed, run.duration)");
   };
   if (!s.track_file.empty()) covers(in.geometry.start(), in.geometry.end(), "the track", s.track_file.string());
-  if (s.inline_curve) covers(in.geometry.start(), in.geometry.end(), "the inline curve", s.file.string());
+  if (s.inline_curve || s.inline_grade)
+    covers(in.geometry.start(), in.geometry.end(), "the inline track", s.file.string());
   if (!s.rail_stiffness_file.empty()) in.stiffness = ReadRailStiffnessFile(s.rail_stiffness_file);
   if (!s.rail_tables.empty()) {
     if (!s.wheelset_tables.empty())

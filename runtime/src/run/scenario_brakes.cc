@@ -49,10 +49,11 @@ void ReadBrakesSection(Table t, const ScenarioPaths& paths, Scenario* s) {
   t.Done();
 }
 
-void ReadTractionSection(Table t, const ScenarioPaths& paths, Scenario* s) {
-  if (!t.present()) return;
-  TractionInput& in = s->traction;
-  in.present = true;
+namespace {
+
+// a drive's characteristics, throttle and scale factors (§1.1.7.1)
+void ReadCharacteristics(Table& t, const ScenarioPaths& paths, TractionInput* out) {
+  TractionInput& in = *out;
   const int n = static_cast<int>(t.Integer("n_throttle_positions", 1, 1, 64));
   if (!t.Has("characteristics_file"))
     t.Fail("",
@@ -86,6 +87,29 @@ void ReadTractionSection(Table t, const ScenarioPaths& paths, Scenario* s) {
   }
   in.speed_scale = t.NumberIn("speed_scale", 1.0, 1e-3, 1e3);
   in.force_scale = t.NumberIn("force_scale", 1.0, 0.0, 1e3);
+}
+
+}  // namespace
+
+void ReadTractionSection(Table t, const ScenarioPaths& paths, Scenario* s) {
+  if (!t.present()) return;
+  TractionInput& in = s->traction;
+  in.present = true;
+  in.pi_control = t.Choice("control", "characteristics", {"characteristics", "pi"}) == "pi";
+  if (in.pi_control) {
+    // §1.5.2's speed control: torques up to a large locomotive's per axle
+    in.throttle_times.clear();  // no throttle: position 0 in the results
+    in.gain = t.NumberIn("gain", 0.0, 0.0, 1e9);
+    in.integral_gain = t.NumberIn("integral_gain", 0.0, 0.0, 1e9);
+    if (t.Has("start_torque")) in.start_torque = t.NumberIn("start_torque", 0.0, -1e7, 1e7);
+    for (const char* key : {"characteristics_file", "throttle", "throttle_file", "direction", "speed_of"})
+      if (t.Has(key))
+        t.Fail(key, std::string("traction.control = \"pi\" sets the torques from the speed error itself: no ") + key);
+  } else {
+    for (const char* key : {"gain", "integral_gain", "start_torque"})
+      if (t.Has(key)) t.Fail(key, std::string("traction.") + key + " belongs to traction.control = \"pi\"");
+    ReadCharacteristics(t, paths, &in);
+  }
   in.direction = t.Choice("direction", "forward", {"forward", "backward"}) == "forward" ? 1.0 : -1.0;
   in.of_wheel_speed = t.Choice("speed_of", "wheel", {"wheel", "vehicle"}) == "wheel";
   in.wheelsets = t.Strings("wheelsets");

@@ -82,6 +82,16 @@ void ReadTrack(Table t, const ScenarioPaths& paths, Scenario* s) {
       t.Fail("radius", std::string("track: ") + e.what());
     }
   }
+  if (t.Has("grade_ppt")) {
+    if (!s->track_file.empty() || s->inline_curve)
+      t.Fail("grade_ppt", "give track.file, an inline curve or an inline grade (a curve on a grade: flange track)");
+    SimpleGrade& g = s->grade;
+    s->inline_grade = true;
+    g.grade = t.NumberIn("grade_ppt", 0.0, -500.0, 500.0) * 1e-3;
+    g.lead_in = t.NumberIn("grade_lead_in", g.lead_in, 0.0, kMaxLength);
+    g.transition = t.NumberIn("grade_transition", g.transition, 0.0, kMaxLength);
+    g.length = t.NumberIn("grade_length", g.length, 1.0, kMaxLength);
+  }
   t.Done();
 }
 

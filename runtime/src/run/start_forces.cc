@@ -36,7 +36,7 @@ StartForces ForcesAtStart(const VehicleDynamics& v, const std::vector<double>& x
   }
   for (std::size_t k = 0; k < m.gears.size(); ++k) {
     const Gear& e = m.gears[k];
-    add(e.name, "gear", e.stage, e.body_a, e.body_b, s.gears[k], 0.0);
+    add(e.name, e.rack ? "rack" : "gear", e.stage, e.body_a, e.body_b, s.gears[k], 0.0);
   }
   // a joint's reaction on its child: no stage, and no edge of the weights'
   // graph (a nose-suspended casing hangs partly on its axle, partly on its nose)

@@ -114,6 +114,25 @@ TrackGeometry TrackGeometry::FromCurve(const SimpleCurve& c) {
   return TrackGeometry(name, s, kk, rr);
 }
 
+TrackGeometry TrackGeometry::FromGrade(const SimpleGrade& g) {
+  if (g.lead_in < 0.0 || g.transition < 0.0 || !(g.length > 0.0) || !(std::abs(g.grade) < 1.0))
+    throw std::invalid_argument("grade: lengths must be >= 0 (the grade's > 0) and |grade| < 1");
+  TrackSamples t;
+  const auto node = [&t](double s, double grade) {
+    t.s.push_back(t.s.empty() ? 0.0 : std::max(s, t.s.back() + 1e-6));  // a jump: just past the previous node
+    t.grade.push_back(grade);
+  };
+  node(0.0, 0.0);
+  if (g.lead_in > 0.0) node(g.lead_in, 0.0);
+  node(g.lead_in + g.transition, g.grade);
+  node(g.lead_in + g.transition + g.length, g.grade);
+  t.curvature = t.roll = t.widening = std::vector<double>(t.s.size(), 0.0);
+  char name[120];
+  std::snprintf(name, sizeof name, "grade %.1f per mille after %.0f m (arc over %.0f m)", g.grade * 1e3, g.lead_in,
+                g.transition);
+  return TrackGeometry(name, t);
+}
+
 std::size_t TrackGeometry::Segment(double s) const {
   const auto it = std::upper_bound(s_.begin(), s_.end(), s);
   const std::size_t i = it == s_.begin() ? 0 : static_cast<std::size_t>(it - s_.begin()) - 1;

@@ -16,6 +16,19 @@ Eigen::Vector3d Centres(const Gear& g) {
 }
 }  // namespace
 
+Gear Gear::Rack(int pinion, const Eigen::Vector3d& centre, double radius) {
+  Gear g;
+  g.body_a = pinion;
+  g.body_b = -1;
+  g.rack = true;
+  g.centre_a = centre;
+  g.radius_a = radius;
+  // the pitch line under the axis: the line of action along -x, a rolling
+  // pinion's pitch point still on the rack at the spin v / radius
+  g.centre_b = centre - radius * Eigen::Vector3d::UnitZ();
+  return g;
+}
+
 Eigen::Vector3d Gear::Point() const {
   const Eigen::Vector3d n = Centres(*this).normalized();
   // an internal wheel touches the pinion on the side away from its centre
@@ -34,11 +47,17 @@ double Gear::Force(double delta, double rate) const {
 }
 
 std::string Gear::Problem() const {
-  if (body_a == body_b) return "its pinion and its wheel are the same body";
-  if (!(radius_a > 0.0 && radius_b > 0.0)) return "its pitch radii must be > 0";
+  if (rack) {
+    if (body_a < 0 || body_b != -1) return "a rack meshes a pinion with the track";
+    if (!(radius_a > 0.0)) return "its pinion's pitch radius must be > 0";
+  } else if (body_a == body_b) {
+    return "its pinion and its wheel are the same body";
+  }
+  if (!rack && !(radius_a > 0.0 && radius_b > 0.0)) return "its pitch radii must be > 0";
   if (internal && !(radius_b > radius_a)) return "an internal wheel must be larger than its pinion";
   if (!(stiffness > 0.0) || !(damping >= 0.0) || !(backlash >= 0.0) || !std::isfinite(stiffness))
     return "its stiffness must be > 0 and its damping and backlash >= 0";
+  if (rack) return "";
   const double distance = Centres(*this).norm(), expected = internal ? radius_b - radius_a : radius_a + radius_b;
   if (!(std::abs(distance - expected) <= 1e-3))
     return "its centres are " + FormatNumber(distance) + " m apart in the x-z plane but its pitch radii need " +

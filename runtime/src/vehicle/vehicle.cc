@@ -104,6 +104,8 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions condit
   }
   work_.spin_bias.assign(n, 0.0);
   work_.expanded.assign(static_cast<std::size_t>(StateSize()), 0.0);
+  SpeedControl& control = conditions_.traction.control;
+  if (control.active && std::isnan(control.start_torque)) control.start_torque = GradeBalanceTorque();
 }
 
 double VehicleDynamics::Station(double t, int body) const { return Station(conditions_.frame.At(t), body); }

@@ -48,8 +48,28 @@ void VehicleDynamics::AddBrakeLoads(double t, double v, const double* x) const {
   }
 }
 
+double VehicleDynamics::ControlTorque(const double* x) const {
+  // v* - v and its integral from the start: minus the controlled body's x rate and x
+  const SpeedControl& c = conditions_.traction.control;
+  const std::size_t body = static_cast<std::size_t>(conditions_.controller.body);
+  return c.start_torque - c.gain * x[StateLayout::Index(body, C::kX, true)] -
+         c.integral_gain * x[StateLayout::Index(body, C::kX)];
+}
+
+double VehicleDynamics::GradeBalanceTorque() const {
+  // the grade's pull on every body where it starts, shared as equal torques
+  double pull = 0.0, per_torque = 0.0;
+  for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+    const double g = track_.geometry.At(Station(0.0, static_cast<int>(i))).grade;
+    pull += model_.bodies[i].mass * model_.gravity * g / std::sqrt(1.0 + g * g);
+  }
+  for (const WheelsetFrame& wf : conditions_.traction.wheelsets) per_torque += 1.0 / DriveRadius(wf.wheelset);
+  return per_torque > 0.0 ? pull / per_torque : 0.0;
+}
+
 double VehicleDynamics::TractionShare(double t, double v, const double* x, const WheelsetFrame& wf) const {
   const Traction& tr = conditions_.traction;
+  if (tr.control.active) return ControlTorque(x) / DriveRadius(wf.wheelset);
   // the wheel's circumferential speed, or the controlled body's (the car body by default)
   const double speed =
       tr.of_wheel_speed ? Spin(v, x, wf.wheelset) * DriveRadius(wf.wheelset)
@@ -63,7 +83,8 @@ void VehicleDynamics::AddTractionLoads(double t, double v, const double* x) cons
   for (const WheelsetFrame& wf : tr.wheelsets) {
     // about the axle: + drives forward (rolling forward is + about y); on a
     // motor's rotor the torque its gears turn into that effort at the wheels
-    const double torque = tr.direction * TractionShare(t, v, x, wf) * DriveRadius(wf.wheelset);
+    const double torque =
+        tr.control.active ? ControlTorque(x) : tr.direction * TractionShare(t, v, x, wf) * DriveRadius(wf.wheelset);
     work_.moment[static_cast<std::size_t>(wf.wheelset)].y() += torque;
     // a rotor hung on an axle reacts on its axle frame, which does not
     // pitch (the spin is the wheels'): its bearings carry the torque

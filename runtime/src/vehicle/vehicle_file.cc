@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "vehicle_file_drives.h"
 #include "vehicle_file_values.h"
 
 namespace flange::runtime {
@@ -72,7 +73,8 @@ class Reader {
       int which = 0;
       if (const std::string e = MassPropertiesOutsideRange(b.mass, b.ixx, b.iyy, b.izz, &which); !e.empty())
         t.Fail(which == 0 ? "mass" : "inertia", where + "." + e);
-      if (!index.emplace(name, static_cast<int>(m.bodies.size())).second) t.Fail("name", where + " is defined twice");
+      if (!c.bodies.emplace(name, static_cast<int>(m.bodies.size())).second)
+        t.Fail("name", where + " is defined twice");
       t.Done();
       m.bodies.push_back(b);
     }
@@ -233,65 +235,6 @@ class Reader {
     }
   }
 
-  void Joints(std::vector<Table> sections) {
-    for (Table& t : sections) {
-      Joint j;
-      j.name = t.String("name", "");
-      const std::string where = "joint '" + j.name + "'";
-      if (j.name.empty()) t.Fail("name", "a joint needs a name");
-      const std::string type = t.String("type", "");
-      if (type == "revolute") j.type = JointType::kRevolute;
-      else if (type == "prismatic") j.type = JointType::kPrismatic;
-      else if (type == "fixed") j.type = JointType::kFixed;
-      else t.Fail("type", where + ".type: expected \"revolute\", \"prismatic\" or \"fixed\", got \"" + type + "\"");
-      j.parent = BodyOf(t, "parent", where, false);
-      j.child = BodyOf(t, "child", where, false);
-      j.point = c.Point(t, "point", where, true);
-      if (j.type != JointType::kFixed) {
-        const Eigen::Vector3d axis = c.Vector(t, "axis", where, true);
-        if (!(axis.norm() > 1e-12)) t.Fail("axis", where + ".axis must not be zero");
-        j.axis = axis.normalized();
-      }
-      for (const Joint& other : m.joints)
-        if (other.name == j.name) t.Fail("name", "two joints named '" + j.name + "'");
-      if (j.parent == j.child) t.Fail("child", where + ": a body cannot hang on itself");
-      if (m.bodies[static_cast<std::size_t>(j.child)].wheelset)
-        t.Fail("child", where + ".child: a wheelset moves freely on its rails; hang the other body on it");
-      for (const Joint& other : m.joints)
-        if (other.child == j.child)
-          t.Fail("child", where + ".child: body '" + m.bodies[static_cast<std::size_t>(j.child)].name +
-                              "' already hangs on joint '" + other.name + "'");
-      t.Done();
-      m.joints.push_back(j);
-    }
-  }
-
-  void Gears(std::vector<Table> sections) {
-    for (Table& t : sections) {
-      Gear g;
-      const std::string where = Connect(t, g, "gear");
-      g.centre_a = c.Point(t, "centre_a", where, true);
-      g.centre_b = c.Point(t, "centre_b", where, true);
-      g.radius_a = c.Required(t, "radius_a", where);
-      g.radius_b = c.Required(t, "radius_b", where);
-      const std::string mesh = t.String("mesh", "external");
-      if (mesh != "external" && mesh != "internal")
-        t.Fail("mesh", where + ".mesh: expected \"external\" or \"internal\", got \"" + mesh + "\"");
-      g.internal = mesh == "internal";
-      g.stiffness = c.Required(t, "stiffness", where);
-      g.damping = c.Optional(t, "damping", where, 0.0);
-      g.backlash = c.Optional(t, "backlash", where, 0.0);
-      if (g.body_a < 0 || g.body_b < 0) t.Fail("a", where + ": a gear meshes two bodies, not the track");
-      for (int i : {g.body_a, g.body_b})
-        if (!m.bodies[static_cast<std::size_t>(i)].spins())
-          t.Fail(i == g.body_a ? "a" : "b", where + ": body '" + m.bodies[static_cast<std::size_t>(i)].name +
-                                                "' neither spins as a wheelset nor is a rotor (rotor = true)");
-      if (const std::string p = g.Problem(); !p.empty()) t.Fail("radius_a", where + ": " + p);
-      t.Done();
-      m.gears.push_back(g);
-    }
-  }
-
   void Sensors(std::vector<Table> sections) {
     for (Table& t : sections) {
       SensorDef d;
@@ -308,14 +251,8 @@ class Reader {
   }
 
  private:
-  std::map<std::string, int> index;  // body names
-
   int BodyOf(Table& t, const char* key, const std::string& where, bool track_ok) {
-    const std::string name = t.String(key, "");
-    if (track_ok && name == "track") return -1;
-    const auto it = index.find(name);
-    if (it == index.end()) t.Fail(key, where + "." + key + ": unknown body '" + name + "'");
-    return it->second;
+    return c.Body(t, key, where, track_ok);
   }
   // what every force element has: a name, a stage and the two bodies it joins
   template <class Element>
@@ -367,8 +304,9 @@ VehicleModel ReadVehicle(const toml_input::Document& doc, const std::string& fil
   r.Frictions(root.Sections("friction"));
   r.Loads(root.Sections("load"));
   r.Sensors(root.Sections("sensor"));
-  r.Joints(root.Sections("joint"));
-  r.Gears(root.Sections("gear"));
+  vehicle_file::ReadJoints(root.Sections("joint"), r.c, &m);
+  vehicle_file::ReadGears(root.Sections("gear"), r.c, &m);
+  vehicle_file::ReadRacks(root.Sections("rack"), r.c, &m);
   root.Done();
   std::string why;
   if (!m.IsValid(&why)) throw InputError(r.c.file, "", why);

@@ -26,6 +26,16 @@ struct Values {
   std::map<std::string, std::string> raw;  // parameter expressions
   std::map<std::string, double> values;    // evaluated parameters
   std::set<std::string> evaluating;
+  std::map<std::string, int> bodies;  // body names, in the model's order
+
+  // the body a section's `key` names; -1 for "track" where track_ok
+  int Body(Table& t, const char* key, const std::string& where, bool track_ok) {
+    const std::string name = t.String(key, "");
+    if (track_ok && name == "track") return -1;
+    const auto it = bodies.find(name);
+    if (it == bodies.end()) t.Fail(key, where + "." + key + ": unknown body '" + name + "'");
+    return it->second;
+  }
 
   double Parameter(const std::string& name, std::size_t line) {
     if (const auto it = values.find(name); it != values.end()) return it->second;

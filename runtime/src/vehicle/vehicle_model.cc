@@ -117,10 +117,11 @@ bool VehicleModel::IsValid(std::string* error) const {
   }
   if (const std::string j = JointProblem(*this); !j.empty()) return fail(j);
   for (const Gear& g : gears) {
-    if (g.body_a < 0 || g.body_a >= n || g.body_b < 0 || g.body_b >= n)
+    if (g.body_a < 0 || g.body_a >= n || g.body_b < (g.rack ? -1 : 0) || g.body_b >= n)
       return fail("gear '" + g.name + "' joins unknown bodies");
-    if (!bodies[static_cast<std::size_t>(g.body_a)].spins() || !bodies[static_cast<std::size_t>(g.body_b)].spins())
-      return fail("gear '" + g.name + "': its pinion and its wheel must each be a rotor or a wheelset");
+    for (int i : {g.body_a, g.body_b})
+      if (i >= 0 && !bodies[static_cast<std::size_t>(i)].spins())
+        return fail("gear '" + g.name + "': its pinion and its wheel must each be a rotor or a wheelset");
     if (const std::string p = g.Problem(); !p.empty()) return fail("gear '" + g.name + "': " + p);
   }
   if (Wheelsets().empty()) return fail("vehicle has no wheelset");
@@ -296,9 +297,21 @@ std::vector<double> NominalSpins(const VehicleModel& m, std::vector<double> spin
   for (bool grew = true; grew;) {
     grew = false;
     for (const Gear& g : m.gears) {
-      const std::size_t a = static_cast<std::size_t>(g.body_a), b = static_cast<std::size_t>(g.body_b);
+      const std::size_t a = static_cast<std::size_t>(g.body_a);
       const Eigen::Vector3d p = g.Point(), line = g.Line();
       const double la = Eigen::Vector3d::UnitY().cross(p - m.bodies[a].position).dot(line);
+      if (g.rack) {
+        // the rack passes the frame at -v along x: a's spin per metre s_a
+        // with l_a s_a = -x . line leaves the mesh still
+        const double track = -Eigen::Vector3d::UnitX().dot(line);
+        if (known[a] && !(std::abs(la * spin[a] - track) <= 1e-9 * std::abs(track)))
+          throw std::invalid_argument("rack '" + g.name +
+                                      "': its pinion's nominal speed (from the wheelsets' rolling radii "
+                                      "through its gears) does not roll on the rack");
+        if (!known[a]) spin[a] = track / la, known[a] = grew = true;
+        continue;
+      }
+      const std::size_t b = static_cast<std::size_t>(g.body_b);
       const double lb = Eigen::Vector3d::UnitY().cross(p - m.bodies[b].position).dot(line);
       if (known[a] && known[b]) {
         if (!(std::abs(la * spin[a] - lb * spin[b]) <= 1e-9 * (std::abs(la * spin[a]) + std::abs(lb * spin[b]))))

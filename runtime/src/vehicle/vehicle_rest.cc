@@ -98,7 +98,7 @@ void VehicleDynamics::SettleJoints(double t, double* x) const {
   std::vector<int> spun;
   for (const Gear& g : model_.gears)
     for (int i : {g.body_a, g.body_b})
-      if (model_.bodies[static_cast<std::size_t>(i)].wheelset) spun.push_back(i);
+      if (i >= 0 && model_.bodies[static_cast<std::size_t>(i)].wheelset) spun.push_back(i);
   for (const WheelsetFrame& wf : conditions_.traction.wheelsets)
     if (model_.bodies[static_cast<std::size_t>(wf.wheelset)].wheelset) spun.push_back(wf.wheelset);
   std::sort(spun.begin(), spun.end());
@@ -108,6 +108,7 @@ void VehicleDynamics::SettleJoints(double t, double* x) const {
         {static_cast<int>(StateLayout::Index(static_cast<std::size_t>(w), Coordinate::kPitch, true)), -w - 1, nullptr});
   const auto lever = [&](const Gear& g, int side) {
     const int i = side == 0 ? g.body_a : g.body_b;
+    if (i < 0) return 0.0;  // a rack, still in the track
     return Eigen::Vector3d::UnitY()
                .cross(g.Point() - model_.bodies[static_cast<std::size_t>(i)].position)
                .dot(g.Line()) *
@@ -121,9 +122,11 @@ void VehicleDynamics::SettleJoints(double t, double* x) const {
       if (one.gear == nullptr) continue;
       const int self = one.gear->body_a == one.child ? 0 : 1;
       const int other = self == 0 ? one.gear->body_b : one.gear->body_a;
-      state[one.state + 1] = -lever(*one.gear, 1 - self) *
-                             state[StateLayout::Index(static_cast<std::size_t>(other), Coordinate::kPitch, true)] /
-                             lever(*one.gear, self);
+      state[one.state + 1] =
+          other < 0 ? 0.0
+                    : -lever(*one.gear, 1 - self) *
+                          state[StateLayout::Index(static_cast<std::size_t>(other), Coordinate::kPitch, true)] /
+                          lever(*one.gear, self);
     }
     Rhs(t, state, xdot.data());
     Eigen::VectorXd r(n);
@@ -139,9 +142,9 @@ void VehicleDynamics::SettleJoints(double t, double* x) const {
       } else {
         r(k) = 0.0;
         for (int side = 0; side < 2; ++side)
-          r(k) += lever(*one.gear, side) *
-                  xdot[StateLayout::Index(static_cast<std::size_t>(side == 0 ? one.gear->body_a : one.gear->body_b),
-                                          Coordinate::kPitch, true)];
+          if (const int i = side == 0 ? one.gear->body_a : one.gear->body_b; i >= 0)
+            r(k) += lever(*one.gear, side) *
+                    xdot[StateLayout::Index(static_cast<std::size_t>(i), Coordinate::kPitch, true)];
       }
     }
     return r;

@@ -105,6 +105,10 @@ struct TractionInput {
   double direction = 1.0;
   bool of_wheel_speed = true;
   std::vector<std::string> wheelsets, frames;  // by name; empty: every wheelset, each its own frame
+  // control = "pi" (§1.5.2): gains K (N m per m/s), K_I (N m per m) and M0
+  // (N m; NaN: the grade's balance at the start) instead of characteristics
+  bool pi_control = false;
+  double gain = 0, integral_gain = 0, start_torque = NAN;
 };
 
 // [[wheel_form]]: out-of-roundness of a wheel (§1.4.2.7)
@@ -160,6 +164,8 @@ struct Scenario {
   std::filesystem::path rail_tables;  // rail profiles along the track (rail_tables.h); empty: none
   bool inline_curve = false;
   SimpleCurve curve;
+  bool inline_grade = false;  // grade_ppt, grade_lead_in, grade_transition, grade_length
+  SimpleGrade grade;
   double track_start = 0.0;  // m
   // [irregularities]
   std::filesystem::path irregularity_file;  // empty: none

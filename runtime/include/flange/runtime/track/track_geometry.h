@@ -78,6 +78,15 @@ struct SimpleCurve {
   double rail_distance = 1.5;  // m between the rails' contact points (cant base)
 };
 
+// A gradient given inline in a scenario: level track, a vertical arc over
+// which the grade rises linearly, then the grade (a rack line's climb).
+struct SimpleGrade {
+  double lead_in = 0;      // m of level track
+  double transition = 50;  // m over which the grade rises (an arc of radius transition / grade)
+  double grade = 0;        // dz/ds, + rising along s
+  double length = 1000;    // m at the full grade
+};
+
 class TrackGeometry {
  public:
   TrackGeometry();  // tangent and level, unbounded
@@ -88,6 +97,8 @@ class TrackGeometry {
                 std::vector<double> widening = {});
   static TrackGeometry FromFile(const TrackFileData& t);
   static TrackGeometry FromCurve(const SimpleCurve& c);
+  // Throws std::invalid_argument on negative lengths or |grade| >= 1.
+  static TrackGeometry FromGrade(const SimpleGrade& g);
 
   TrackPoint At(double s) const;
   FrameOffset Relative(double s_a, double s_b) const;

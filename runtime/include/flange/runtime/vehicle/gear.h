@@ -4,6 +4,11 @@
 // spin); the mesh is a spring and damper along the line of action at the
 // pitch point, with backlash, acting on both bodies there, so that it
 // carries the torque and the reaction on the bearings.
+//
+// A rack (§1.5.3, the manual's rack-and-pinion element of a cog railway)
+// is the same mesh with the track as its wheel: a pinion on a rotor meets
+// the rack below its axis, whose pitch line runs along the track tangent;
+// the force acts at the pinion's pitch point along the tangent.
 #pragma once
 #include <string>
 
@@ -13,7 +18,7 @@ namespace flange::runtime {
 
 struct Gear {
   std::string name, stage;
-  int body_a = 0, body_b = 0;  // the pinion and the wheel (a rotor or a wheelset each)
+  int body_a = 0, body_b = 0;  // the pinion and the wheel (a rotor or a wheelset each; -1: the track's rack)
   // their axes' points in the vehicle frame (m): the line of centres in the
   // x-z plane, the mesh in a's y plane
   Eigen::Vector3d centre_a{0, 0, 0}, centre_b{0, 0, 0};
@@ -22,6 +27,11 @@ struct Gear {
   double stiffness = 0;               // mesh stiffness along the line of action (N/m)
   double damping = 0;                 // mesh damping, while the teeth touch (N s/m)
   double backlash = 0;                // total play at the pitch circle (m)
+  bool rack = false;                  // b is the track's rack, centre_b its pitch line under a's axis
+
+  // a rack under the pinion on body `pinion` with its axis at `centre`
+  // (vehicle frame, m) and pitch radius `radius` (m)
+  static Gear Rack(int pinion, const Eigen::Vector3d& centre, double radius);
 
   // the pitch point and the line of action's direction there (y x the line
   // of centres), at the nominal position

@@ -7,13 +7,29 @@
 // (as a motor's characteristic against its rotor speed: a slipping wheel
 // runs up its curve and loses effort) or the controlled body's (run
 // conditions' controller body, the car body by default).
+//
+// Or the PI speed control of §1.5.2 (a cog railway's pinions, or any
+// drive): each driven body's torque M = M0 + K (v* - v) + K_I int (v* - v)
+// dt, v the controlled body's speed and v* the frame's (the run's speed
+// profile), so that v* - v is minus the body's x rate and its integral
+// minus its x (from 0 at the start).
 #pragma once
+#include <cmath>
 #include <vector>
 
 #include "flange/runtime/common/curve.h"
 #include "flange/runtime/vehicle/brakes.h"
 
 namespace flange::runtime {
+
+struct SpeedControl {
+  bool active = false;
+  double gain = 0;           // K, N m per m/s
+  double integral_gain = 0;  // K_I, N m per m
+  // M0, N m per driven body: NaN balances the grade's pull on the whole
+  // vehicle at the start (the run's set-up resolves it)
+  double start_torque = NAN;
+};
 
 struct Traction {
   // per throttle position 1..n: the vehicle's tractive effort (N) against speed (m/s)
@@ -26,7 +42,8 @@ struct Traction {
   double direction = 1.0;                       // +1 drives forward, -1 backward
   bool of_wheel_speed = true;                   // the wheel's speed, else the car body's
   std::vector<WheelsetFrame> wheelsets;
-  bool empty() const { return characteristics.empty() || wheelsets.empty(); }
+  SpeedControl control;  // instead of the characteristics when active
+  bool empty() const { return (characteristics.empty() && !control.active) || wheelsets.empty(); }
   int Position(double t) const;  // the throttle position at t
 };
 

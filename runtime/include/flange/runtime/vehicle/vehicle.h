@@ -204,6 +204,10 @@ class VehicleDynamics {
   double Spin(double v, const double* x, int w) const;
   // a powered wheelset's share of the tractive effort (N) at frame speed v
   double TractionShare(double t, double v, const double* x, const WheelsetFrame& wf) const;
+  // the PI speed control's torque per driven body (N m, §1.5.2), and the
+  // M0 that balances the grade's pull on the vehicle at the start
+  double ControlTorque(const double* x) const;
+  double GradeBalanceTorque() const;
   // the body whose state j is (-1: a series damper's extension or a
   // friction slider), and whether perturbing it moves that body's contacts
   // (a wheelset's, unless j is the spin of a round wheelset)
