@@ -180,6 +180,8 @@ Integrator::Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& 
   else Check(CVodeSStolerances(m.mem, o.rtol, o.atol), "tolerances");
   Check(CVodeSetMaxNumSteps(m.mem, kStepChunk), "max steps");
   if (o.max_order > 0) Check(CVodeSetMaxOrd(m.mem, o.max_order), "max order");
+  if (o.method == IntegratorOptions::kBdf && o.stability_limit_detection)
+    Check(CVodeSetStabLimDet(m.mem, SUNTRUE), "stability limit detection");
   if (o.max_step > 0.0) Check(CVodeSetMaxStep(m.mem, o.max_step), "max step");
   // the Newton matrix: dense, banded or block-diagonal
   const sunindextype ns = static_cast<sunindextype>(n);

@@ -255,6 +255,7 @@ void ReadSolver(Table t, Scenario* s) {
   if (s->vehicle_blocks) o.layout = IntegratorOptions::kBlockDiagonal;
   o.jacobian_every = static_cast<long>(t.Integer("jacobian_every", o.jacobian_every, 1, 1000000));
   o.max_order = static_cast<int>(t.Integer("max_order", 0, 0, o.method == IntegratorOptions::kAdams ? 12 : 5));
+  o.stability_limit_detection = t.Bool("stability_limit_detection", o.stability_limit_detection);
   o.rtol = t.NumberIn("rtol", o.rtol, 1e-14, 1.0);
   o.atol = t.NumberIn("atol", o.atol, 1e-16, 1.0);
   s->atol_rate = t.NumberIn("atol_rate", o.atol, 1e-16, 1.0);

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -56,26 +55,32 @@ TEST(CogRailway, HoldsItsSetSpeedOnTheGradient) {
   // e^(-0.7 * 2 * 8) = 1e-5 of it), the racks carry the grade's pull on
   // the railcar within 0.1 % (what the free-rolling wheels' creep
   // resistance adds: 0.01 % here), and each pinion rolls on its rack: its
-  // mean spin beyond v / r_p below 1e-5 v / r_p. (The front bogie's pinions
-  // keep a vibration on their rack springs near 200 Hz, +-15 % of their
-  // force, that the mean leaves out; see docs/commands/run.md.)
+  // spin beyond v / r_p below 1e-5 v / r_p, its rack force steady (its
+  // standard deviation below 1e-3 of its mean: without the solver's
+  // stability limit detection BDF 3-5 rang the meshes at 200 Hz, +-15 %).
   const fs::path out = testing::RunInputs("cog") / "gradient.h5";
   const Scenario s = RackRailcar({});
   ASSERT_TRUE(RunScenario(s, out).ok);
   const std::vector<double> t = Series(out, "/time"), v = Series(out, "/speed");
   const double pull = GradePull(*SetUpRun(s).dynamics), r_p = 24 * 0.1 / (2 * std::numbers::pi);
-  double worst_speed = 0.0;
-  std::array<double, 4> spin{};
-  std::size_t n = 0;
+  double worst_speed = 0.0, worst_spin = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < 22.0) continue;
     worst_speed = std::max(worst_speed, std::abs(v[i] / 5.0 - 1.0));
-    ++n;
-    for (std::size_t k = 0; k < 4; ++k)
-      spin[k] += Series(out, "/bodies/pinion_" + std::to_string(k + 1) + "/pitch_rate")[i];
+    for (int k = 1; k <= 4; ++k)
+      worst_spin = std::max(
+          worst_spin, std::abs(Series(out, "/bodies/pinion_" + std::to_string(k) + "/pitch_rate")[i]) * r_p / 5.0);
   }
   EXPECT_LT(worst_speed, 1e-4);
-  for (double sum : spin) EXPECT_LT(std::abs(sum / static_cast<double>(n)) * r_p / 5.0, 1e-5);
+  EXPECT_LT(worst_spin, 1e-5);
+  for (int k = 1; k <= 4; ++k) {
+    const std::vector<double> f = Series(out, "/elements/rack_" + std::to_string(k) + "/mesh_force");
+    double sum = 0.0, sum2 = 0.0, n = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= 22.0) sum += f[i], sum2 += f[i] * f[i], n += 1.0;
+    const double mean = sum / n;
+    EXPECT_LT(std::sqrt(std::max(0.0, sum2 / n - mean * mean)), 1e-3 * mean) << "rack " << k;
+  }
   EXPECT_NEAR(RackForces(out, t.size() - 1) / pull, 1.0, 1e-3);
   // the drives' effort as the results give it: the racks' forces
   EXPECT_NEAR(Series(out, "/traction/tractive_effort").back() / RackForces(out, t.size() - 1), 1.0, 1e-3);

@@ -52,6 +52,13 @@ struct IntegratorOptions {
   // BDF 1 and 2 are A-stable; 3-5 are not, and can amplify lightly damped
   // stiff modes (flange contact on a laterally elastic rail).
   int max_order = 0;
+  // BDF: CVODE's stability limit detection (Hindmarsh et al., SUNDIALS,
+  // ACM TOMS 31 (2005) 363; CVodeSetStabLimDet), which lowers the order
+  // where a step is limited by BDF 3-5's stability rather than by
+  // accuracy: a lightly damped stiff mode (a gear or rack mesh at 10 % of
+  // critical, 200-350 Hz) otherwise rings at orders 3-5 and holds the steps
+  // small (a rack railcar: 26 291 steps in 30 s, 1 329 with it)
+  bool stability_limit_detection = true;
   // BDF/Adams: at most this many steps between Jacobian evaluations
   // (CVODE's own default is 51). Flange contact switches the wheelsets'
   // stiffness within a few steps; with a Jacobian 51 steps old the modified
