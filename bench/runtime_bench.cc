@@ -305,6 +305,16 @@ void AxleHungLocomotiveScenarioRun(benchmark::State& state) {
 }
 BENCHMARK(AxleHungLocomotiveScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The representative rack railcar (runtime/vehicles/rack_railcar.toml)
+// climbing onto its 125 per mille rack gradient at 5 m/s for 30 s under the
+// PI speed control (runtime/scenarios/rack_railcar_gradient.toml): four
+// pinions on revolute joints, four racks of 2e8 N/m.
+void RackRailcarScenarioRun(benchmark::State& state) {
+  ShippedScenarioRun(state, "rack_railcar_gradient", {"contact.table=s1002_60e1.h5"},
+                     "rack railcar, PI speed control, onto 125 per mille at 5 m/s, 30 s, fastsim");
+}
+BENCHMARK(RackRailcarScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // The representative freight wagon on three-piece bogies, loaded, in the
 // R 600 m curve at 20 m/s for 15 s (runtime/scenarios/
 // freight_wagon_curve_r600.toml): the manual's Table 1.8 case, whose
