@@ -306,12 +306,12 @@ void AxleHungLocomotiveScenarioRun(benchmark::State& state) {
 BENCHMARK(AxleHungLocomotiveScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The representative rack railcar (runtime/vehicles/rack_railcar.toml)
-// climbing onto its 125 per mille rack gradient at 5 m/s for 30 s under the
+// climbing onto its 125 per mille rack gradient at 5 m/s for 36 s under the
 // PI speed control (runtime/scenarios/rack_railcar_gradient.toml): four
 // pinions on revolute joints, four racks of 2e8 N/m.
 void RackRailcarScenarioRun(benchmark::State& state) {
   ShippedScenarioRun(state, "rack_railcar_gradient", {"contact.table=s1002_60e1.h5"},
-                     "rack railcar, PI speed control, onto 125 per mille at 5 m/s, 30 s, fastsim");
+                     "rack railcar, PI speed control, onto 125 per mille at 5 m/s, 36 s, fastsim");
 }
 BENCHMARK(RackRailcarScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1);
 

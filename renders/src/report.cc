@@ -113,16 +113,25 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
     if (!plot.vars.empty()) draw("adhesion_use.png", "each wheel's adhesion use, |(Fx, Fy)| / (mu N)", ResultsFigure);
     plot.vs = "distance";
   }
-  // a train's couplings: each one's tension and stroke against time
-  std::vector<std::string> tensions, strokes;
+  // a train's couplings: each one's tension and stroke against time; a
+  // drive's gear and rack meshes: each one's force
+  std::vector<std::string> tensions, strokes, meshes;
   for (const std::string& p : in.DatasetPaths()) {
-    const std::string tail = "/tension";
-    if (p.rfind("/elements/", 0) != 0 || !p.ends_with(tail)) continue;
-    const std::string g = p.substr(0, p.size() - tail.size());
-    if (in.HasAttribute(g, "kind") && in.ReadStringAttribute(g, "kind") == "coupling") {
+    if (p.rfind("/elements/", 0) != 0) continue;
+    const std::string g = p.substr(0, p.rfind('/'));
+    const std::string kind = in.HasAttribute(g, "kind") ? in.ReadStringAttribute(g, "kind") : "";
+    if (kind == "coupling" && p.ends_with("/tension")) {
       tensions.push_back(p.substr(1));
       strokes.push_back(g.substr(1) + "/stroke");
     }
+    if ((kind == "gear" || kind == "rack") && p.ends_with("/mesh_force")) meshes.push_back(p.substr(1));
+  }
+  if (!meshes.empty()) {
+    plot.vs = "time";
+    plot.vars = meshes;
+    draw("meshes.png", "gear and rack meshes: force along the line of action (> 0 pressing the pinion's teeth back)",
+         ResultsFigure);
+    plot.vs = "distance";
   }
   if (!tensions.empty()) {
     plot.vs = "time";

@@ -38,6 +38,8 @@ Eigen::Vector3d Gear::Point() const {
 Eigen::Vector3d Gear::Line() const { return Eigen::Vector3d::UnitY().cross(Centres(*this).normalized()); }
 
 double Gear::Force(double delta, double rate) const {
+  // without play both flanks touch: a spring and damper both ways
+  if (backlash == 0.0) return stiffness * delta + damping * rate;
   const double half = 0.5 * backlash;
   if (std::abs(delta) <= half) return 0.0;
   const double into = delta > 0.0 ? delta - half : delta + half;

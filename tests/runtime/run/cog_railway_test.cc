@@ -50,9 +50,9 @@ double RackForces(const fs::path& out, std::size_t i) {
 TEST(CogRailway, HoldsItsSetSpeedOnTheGradient) {
   // The PI control's integral holds the speed error at zero once the whole
   // railcar is on the grade (its rear axle past the vertical arc's end at
-  // s = 70 m from t = 11.8 s): over the last 8 s the speed stays within
-  // 1e-4 of v* (the loop's w = 2 rad/s settles the arc's 1.5 s transient to
-  // e^(-0.7 * 2 * 8) = 1e-5 of it), the racks carry the grade's pull on
+  // s = 90 m from t = 17.8 s): over the last 8 s the speed stays within
+  // 1e-4 of v* (the loop's w = 2 rad/s settles the arc's transient to
+  // e^(-0.7 * 2 * 10) = 1e-6 of it), the racks carry the grade's pull on
   // the railcar within 0.1 % (what the free-rolling wheels' creep
   // resistance adds: 0.01 % here), and each pinion rolls on its rack: its
   // spin beyond v / r_p below 1e-5 v / r_p, its rack force steady (its
@@ -65,7 +65,7 @@ TEST(CogRailway, HoldsItsSetSpeedOnTheGradient) {
   const double pull = GradePull(*SetUpRun(s).dynamics), r_p = 24 * 0.1 / (2 * std::numbers::pi);
   double worst_speed = 0.0, worst_spin = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < 22.0) continue;
+    if (t[i] < 28.0) continue;
     worst_speed = std::max(worst_speed, std::abs(v[i] / 5.0 - 1.0));
     for (int k = 1; k <= 4; ++k)
       worst_spin = std::max(
@@ -77,13 +77,19 @@ TEST(CogRailway, HoldsItsSetSpeedOnTheGradient) {
     const std::vector<double> f = Series(out, "/elements/rack_" + std::to_string(k) + "/mesh_force");
     double sum = 0.0, sum2 = 0.0, n = 0.0;
     for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= 22.0) sum += f[i], sum2 += f[i] * f[i], n += 1.0;
+      if (t[i] >= 28.0) sum += f[i], sum2 += f[i] * f[i], n += 1.0;
     const double mean = sum / n;
     EXPECT_LT(std::sqrt(std::max(0.0, sum2 / n - mean * mean)), 1e-3 * mean) << "rack " << k;
   }
   EXPECT_NEAR(RackForces(out, t.size() - 1) / pull, 1.0, 1e-3);
   // the drives' effort as the results give it: the racks' forces
   EXPECT_NEAR(Series(out, "/traction/tractive_effort").back() / RackForces(out, t.size() - 1), 1.0, 1e-3);
+  // and the report draws it: speed and effort, the racks' forces
+  const fs::path report = testing::RunInputs("cog") / "report";
+  fs::remove_all(report);
+  testing::Flange("report " + out.string() + " -o " + report.string());
+  for (const char* figure : {"traction_and_brakes.png", "meshes.png", "wheel_forces_4.png"})
+    EXPECT_GT(fs::file_size(report / figure), 1000u) << figure;
 }
 
 TEST(CogRailway, StartsOnTheGradientWithoutAJump) {

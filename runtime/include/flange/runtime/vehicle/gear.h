@@ -40,6 +40,7 @@ struct Gear {
   // the mesh force (N, > 0 pressing a's teeth back against +Line()) at the
   // teeth's approach delta (m, a's tooth along Line() less b's) and its
   // rate: zero inside the backlash, never pulling the teeth together
+  // (without backlash both flanks touch: k delta + c rate either way)
   double Force(double delta, double rate) const;
   // "" when the gear is well formed, else what is wrong
   std::string Problem() const;
