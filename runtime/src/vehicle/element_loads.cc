@@ -318,7 +318,7 @@ void ElementLoads::Gears(ElementStates* elements) {
     for (int side = 0; side < 2; ++side) {
       const int i = side == 0 ? g.body_a : g.body_b;
       if (i < 0) continue;  // a rack: fixed in the track
-      const double lever = Vec3::UnitY().cross(p - Body(i).position).dot(line) * (side == 0 ? 1.0 : -1.0);
+      const double lever = g.Lever(Body(i).position) * (side == 0 ? 1.0 : -1.0);
       delta += lever * x_[StateLayout::Index(static_cast<std::size_t>(i), Coordinate::kPitch)];
       rate += lever * x_[StateLayout::Index(static_cast<std::size_t>(i), Coordinate::kPitch, true)];
     }

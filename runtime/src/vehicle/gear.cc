@@ -37,6 +37,8 @@ Eigen::Vector3d Gear::Point() const {
 
 Eigen::Vector3d Gear::Line() const { return Eigen::Vector3d::UnitY().cross(Centres(*this).normalized()); }
 
+double Gear::Lever(const Eigen::Vector3d& cg) const { return Eigen::Vector3d::UnitY().cross(Point() - cg).dot(Line()); }
+
 double Gear::Force(double delta, double rate) const {
   // without play both flanks touch: a spring and damper both ways
   if (backlash == 0.0) return stiffness * delta + damping * rate;

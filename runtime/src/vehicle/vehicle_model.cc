@@ -298,12 +298,11 @@ std::vector<double> NominalSpins(const VehicleModel& m, std::vector<double> spin
     grew = false;
     for (const Gear& g : m.gears) {
       const std::size_t a = static_cast<std::size_t>(g.body_a);
-      const Eigen::Vector3d p = g.Point(), line = g.Line();
-      const double la = Eigen::Vector3d::UnitY().cross(p - m.bodies[a].position).dot(line);
+      const double la = g.Lever(m.bodies[a].position);
       if (g.rack) {
         // the rack passes the frame at -v along x: a's spin per metre s_a
         // with l_a s_a = -x . line leaves the mesh still
-        const double track = -Eigen::Vector3d::UnitX().dot(line);
+        const double track = -Eigen::Vector3d::UnitX().dot(g.Line());
         if (known[a] && !(std::abs(la * spin[a] - track) <= 1e-9 * std::abs(track)))
           throw std::invalid_argument("rack '" + g.name +
                                       "': its pinion's nominal speed (from the wheelsets' rolling radii "
@@ -312,7 +311,7 @@ std::vector<double> NominalSpins(const VehicleModel& m, std::vector<double> spin
         continue;
       }
       const std::size_t b = static_cast<std::size_t>(g.body_b);
-      const double lb = Eigen::Vector3d::UnitY().cross(p - m.bodies[b].position).dot(line);
+      const double lb = g.Lever(m.bodies[b].position);
       if (known[a] && known[b]) {
         if (!(std::abs(la * spin[a] - lb * spin[b]) <= 1e-9 * (std::abs(la * spin[a]) + std::abs(lb * spin[b]))))
           throw std::invalid_argument("gear '" + g.name +

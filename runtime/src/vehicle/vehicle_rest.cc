@@ -109,10 +109,7 @@ void VehicleDynamics::SettleJoints(double t, double* x) const {
   const auto lever = [&](const Gear& g, int side) {
     const int i = side == 0 ? g.body_a : g.body_b;
     if (i < 0) return 0.0;  // a rack, still in the track
-    return Eigen::Vector3d::UnitY()
-               .cross(g.Point() - model_.bodies[static_cast<std::size_t>(i)].position)
-               .dot(g.Line()) *
-           (side == 0 ? 1.0 : -1.0);
+    return g.Lever(model_.bodies[static_cast<std::size_t>(i)].position) * (side == 0 ? 1.0 : -1.0);
   };
   const Eigen::Index n = static_cast<Eigen::Index>(u.size());
   std::vector<double> xdot(static_cast<std::size_t>(StateSize()));

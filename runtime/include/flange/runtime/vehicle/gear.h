@@ -37,6 +37,9 @@ struct Gear {
   // of centres), at the nominal position
   Eigen::Vector3d Point() const;
   Eigen::Vector3d Line() const;
+  // the pitch point's speed along Line() per unit spin about y of a body
+  // whose centre of gravity is at `cg` (vehicle frame, m): (y x (P - cg)) . line
+  double Lever(const Eigen::Vector3d& cg) const;
   // the mesh force (N, > 0 pressing a's teeth back against +Line()) at the
   // teeth's approach delta (m, a's tooth along Line() less b's) and its
   // rate: zero inside the backlash, never pulling the teeth together
