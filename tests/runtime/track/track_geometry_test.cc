@@ -71,6 +71,26 @@ TEST(TrackGeometry, InlineCurveHasItsSections) {
   EXPECT_THROW(TrackGeometry::FromCurve(c), std::invalid_argument);
 }
 
+TEST(TrackGeometry, InlineGradeRisesOverItsArc) {
+  // level for a = 40 m, the grade rising linearly to g = 0.125 over the
+  // arc of T = 50 m (radius T / g = 400 m), then constant for 500 m
+  SimpleGrade in;
+  in.lead_in = 40.0;
+  in.transition = 50.0;
+  in.grade = 0.125;
+  in.length = 500.0;
+  const TrackGeometry t = TrackGeometry::FromGrade(in);
+  EXPECT_FALSE(t.tangent());
+  EXPECT_EQ(t.At(20.0).grade, 0.0);
+  EXPECT_NEAR(t.At(65.0).grade, 0.125 * 25.0 / 50.0, 1e-15);
+  EXPECT_NEAR(t.At(300.0).grade, 0.125, 1e-15);
+  EXPECT_NEAR(t.end(), 590.0, 1e-5);
+  // the vertical curvature in the middle of the arc: g / T
+  EXPECT_NEAR(t.At(65.0).vertical_curvature, 0.125 / 50.0, 1e-12);
+  in.grade = 1.5;
+  EXPECT_THROW((void)TrackGeometry::FromGrade(in), std::invalid_argument);
+}
+
 TEST(TrackGeometry, FileCantIsTheRailElevationDifference) {
   TrackFileData f;
   f.rail_distance_m = 1.5;
