@@ -74,11 +74,7 @@ TEST(TrackGeometry, InlineCurveHasItsSections) {
 TEST(TrackGeometry, InlineGradeRisesOverItsArc) {
   // level for a = 40 m, the grade rising linearly to g = 0.125 over the
   // arc of T = 50 m (radius T / g = 400 m), then constant for 500 m
-  SimpleGrade in;
-  in.lead_in = 40.0;
-  in.transition = 50.0;
-  in.grade = 0.125;
-  in.length = 500.0;
+  SimpleGrade in{.lead_in = 40.0, .transition = 50.0, .grade = 0.125, .length = 500.0};
   const TrackGeometry t = TrackGeometry::FromGrade(in);
   EXPECT_FALSE(t.tangent());
   EXPECT_EQ(t.At(20.0).grade, 0.0);
