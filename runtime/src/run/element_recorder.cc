@@ -129,6 +129,8 @@ ElementRecorder::ElementRecorder(const VehicleDynamics& v) : v_(v) {
     channel(e, "approach_rate", "m/s", "rate of the approach");
     channel(e, "contact", "1", "1 where the teeth touch (beyond the backlash)");
     for (const char* a : kAxis) channel(e, std::string("force_") + a, "N", std::string("force along ") + a + on_b);
+    if (g.rack)
+      channel(e, "engagement", "1", "the pinion's depth of mesh: 0 off the rack, 1 in it, between in an entry");
   }
   const std::string on_child = " on the child and what hangs on it, track axes";
   for (const Joint& j : m.joints) {
@@ -217,6 +219,7 @@ void ElementRecorder::Record(double t, const double* x) {
     e.values[2].push_back(s.rate.x());
     e.values[3].push_back(s.contact ? 1.0 : 0.0);
     for (int a = 0; a < 3; ++a) e.values[static_cast<std::size_t>(4 + a)].push_back(s.force(a));
+    if (e.values.size() > 7) e.values[7].push_back(s.engagement);
     e.vertical.push_back(s.force.z());
   }
   for (const ElementState& s : states_.joints) {

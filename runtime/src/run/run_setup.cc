@@ -25,6 +25,15 @@ int ScenarioBody(const VehicleModel& model, const std::string& name, const Scena
 
 namespace {
 
+// the state of the coordinate of the joint named in [initial]
+int JointState(const VehicleModel& m, const JointSystem& joints, const std::string& name, const Scenario& s) {
+  const auto it = std::find_if(m.joints.begin(), m.joints.end(), [&](const Joint& j) { return j.name == name; });
+  if (it == m.joints.end()) throw InputError(s.file.string(), "initial", "no joint '" + name + "' in the vehicle");
+  const int q = joints.StateOf(static_cast<std::size_t>(it - m.joints.begin()));
+  if (q < 0) throw InputError(s.file.string(), "initial", "joint '" + name + "' is fixed: it has no coordinate");
+  return q;
+}
+
 // vehicle.type = "wheelset": one body on the table's wheels
 VehicleModel WheelsetModel(const Scenario& s, const ContactTable& table) {
   VehicleModel m;
@@ -167,6 +176,12 @@ TrackInput LoadTrack(const Scenario& s, const VehicleModel& m) {
         ReadRailFrictionFile(s.friction_file, s.friction_of_time ? RailFriction::kTime : RailFriction::kDistance);
   in.motion = s.rail_motion;
   in.programmed = s.track_stiffness;
+  if (!s.rack.everywhere()) {
+    if (std::none_of(m.gears.begin(), m.gears.end(), [](const Gear& g) { return g.rack; }))
+      throw InputError(s.file.string(), "track.rack",
+                       "the track's rack sections need a vehicle with a rack pinion ([[rack]] in its file)");
+    in.rack = s.rack;
+  }
   if (!s.irregularity_file.empty()) {
     try {
       in.irregularities = s.irregularity_ramp
@@ -218,16 +233,28 @@ RunSetup SetUpRun(const Scenario& s) {
   }
   // the given initial values (over a saved state's too), then no rate in a
   // held coordinate
-  for (const InitialValue& iv : s.initial_values)
-    x[layout.Index(static_cast<std::size_t>(ScenarioBody(model, iv.body, s, "initial")), iv.coordinate, iv.rate)] =
-        iv.value;
+  std::vector<int> given_joints;  // their coordinates' states, kept by the settling below
+  for (const InitialValue& iv : s.initial_values) {
+    if (iv.joint) {
+      const int q = JointState(m, v.joints(), iv.body, s);
+      given_joints.push_back(q);
+      x[static_cast<std::size_t>(q + (iv.rate ? 1 : 0))] = iv.value;
+      continue;
+    }
+    const int i = ScenarioBody(model, iv.body, s, "initial");
+    if (v.joints().Jointed(i))
+      throw InputError(s.file.string(), "initial",
+                       "body '" + iv.body + "' hangs on a joint: set its joint's JOINT.coordinate instead");
+    x[layout.Index(static_cast<std::size_t>(i), iv.coordinate, iv.rate)] = iv.value;
+  }
   if (!s.initial_values.empty()) v.PlaceRailBodies(0.0, x.data());
   SetTrainSpeeds(s, v, &x);
   const std::vector<std::array<bool, 6>> held = v.conditions().Held(m);
   for (std::size_t i = 0; i < held.size(); ++i)
     for (Coordinate c : kAllCoordinates)
       if (held[i][static_cast<std::size_t>(c)]) x[layout.Index(i, c, true)] = 0.0;
-  if (s.initial_state.empty()) v.SettleJoints(0.0, x.data());  // drives and gears start at their steady forces
+  // drives and gears start at their steady forces, the joints given at their values
+  if (s.initial_state.empty()) v.SettleJoints(0.0, x.data(), given_joints);
   const RunConditions& c = v.conditions();
   setup.x0 = x;
   setup.solver = v.SolverOptions(s.solver, s.atol_rate, s.vehicle_blocks);

@@ -98,6 +98,21 @@ void ReadTrack(Table t, const ScenarioPaths& paths, Scenario* s) {
   if (t.Has("roller_inertia") && !s->roller_rig)
     t.Fail("roller_inertia", "track.roller_inertia is a roller rig's (track.rig = \"rollers\")");
   s->roller_inertia = t.NumberIn("roller_inertia", 0.0, 0.0, 1e7);
+  if (t.Has("rack")) {
+    if (s->roller_rig) t.Fail("rack", "a roller rig has no rack");
+    std::vector<RackSections::Section> sections;
+    for (const std::vector<double>& r : t.Rows("rack", 2)) sections.push_back({r[0], r[1]});
+    try {
+      // a sprung entry piece of a few metres (representative; docs/commands/run.md)
+      const double entry = t.NumberIn("rack_entry", 3.0, 1e-3, 1e3);
+      s->rack = RackSections(std::move(sections), entry, t.NumberIn("rack_entry_stiffness", 1e6, 1e3, 1e12));
+    } catch (const std::invalid_argument& e) {
+      t.Fail("rack", std::string("track.rack: ") + e.what());
+    }
+  } else if (t.Has("rack_entry") || t.Has("rack_entry_stiffness")) {
+    t.Fail(t.Has("rack_entry") ? "rack_entry" : "rack_entry_stiffness",
+           "the rack's entry is a rack section's: give track.rack = [[from, to], ...] (m)");
+  }
   t.Done();
 }
 

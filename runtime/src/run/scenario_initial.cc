@@ -1,6 +1,7 @@
 // [initial]: the fixation list and the initial values of coordinates
 // (§1.1.7.1.4-5), by body name and coordinate
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "flange/formats/text_fields.h"
@@ -26,7 +27,9 @@ bool SplitKey(const std::string& key, bool rates, InitialValue* out) {
       out->coordinate = static_cast<Coordinate>(k);
       return true;
     }
-  return false;
+  // a joint's own coordinate (joint.h), its body's name a joint's
+  out->joint = c == "coordinate";
+  return out->joint;
 }
 }  // namespace
 
@@ -35,14 +38,14 @@ void ReadInitialSection(Table t, Scenario* s) {
   const std::string form = "BODY.C with C one of x, y, z, roll, pitch, yaw (m, rad)";
   for (const std::string& f : t.Strings("fixed")) {
     InitialValue v;
-    if (!SplitKey(f, false, &v)) t.Fail("fixed", "initial.fixed: '" + f + "' is not " + form);
+    if (!SplitKey(f, false, &v) || v.joint) t.Fail("fixed", "initial.fixed: '" + f + "' is not " + form);
     s->fixed.push_back(v);
   }
   for (const std::string& key : t.Keys()) {
     if (key == "fixed") continue;
     InitialValue v;
     if (!SplitKey(key, true, &v))
-      t.Fail(key, "initial: '" + key + "' is not " + form + " or its rate C_rate (m/s, rad/s)");
+      t.Fail(key, "initial: '" + key + "' is not " + form + ", JOINT.coordinate (rad or m) or their rate C_rate");
     const toml::node* n = t.Node(key);
     if (n->is_number()) {
       v.value = n->value<double>().value_or(0.0);
@@ -56,9 +59,14 @@ void ReadInitialSection(Table t, Scenario* s) {
     } else {
       t.Fail(key, t.Name(key) + " must be a number or an expression in quotes");
     }
-    if (!std::isfinite(v.value) || std::abs(v.value) > (v.rate ? kMaxSpeed : 1.0))
+    // a joint may start turned by up to a half turn (a pendulum held out)
+    const double limit = v.rate ? kMaxSpeed : v.joint ? std::numbers::pi : 1.0;
+    if (!std::isfinite(v.value) || std::abs(v.value) > limit)
       t.Fail(key, t.Name(key) + " must be finite and within " +
-                      (v.rate ? FormatNumber(kMaxSpeed) + " m/s" : std::string("1 m or rad")) + " of the rest state");
+                      (v.rate    ? FormatNumber(kMaxSpeed) + " m/s"
+                       : v.joint ? std::string("pi rad (or m)")
+                                 : std::string("1 m or rad")) +
+                      " of the rest state");
     s->initial_values.push_back(v);
   }
   t.Done();

@@ -39,10 +39,11 @@ void PointMotion(const double* x, const BodyDef& b, int i, const Vec3& p, const 
 
 }  // namespace
 
-ElementLoads::ElementLoads(const VehicleModel& model, const TrackGeometry& track, double station, double v,
-                           const double* x, const double* s_body, Vec3* force, Vec3* moment)
+ElementLoads::ElementLoads(const VehicleModel& model, const TrackGeometry& track, const RackSections& rack,
+                           double station, double v, const double* x, const double* s_body, Vec3* force, Vec3* moment)
     : model_(model),
       track_(track),
+      rack_(rack),
       station_(station),
       v_(v),
       curved_(!track.tangent()),
@@ -322,7 +323,18 @@ void ElementLoads::Gears(ElementStates* elements) {
       delta += lever * x_[StateLayout::Index(static_cast<std::size_t>(i), Coordinate::kPitch)];
       rate += lever * x_[StateLayout::Index(static_cast<std::size_t>(i), Coordinate::kPitch, true)];
     }
-    const double f = g.Force(delta, rate);
+    // a rack's pinion meshes as deep as it is into the rack where it is, in
+    // an entry through the entry piece's springs (rack_sections.h), from
+    // the nearest tooth gap
+    const std::size_t pinion = static_cast<std::size_t>(g.body_a);
+    const double depth = g.rack && !rack_.everywhere()
+                             ? rack_.Engagement(station_ + p.x() + x_[StateLayout::Index(pinion, Coordinate::kX)])
+                             : 1.0;
+    delta = g.Meshed(delta);
+    // the share of its stiffness, and of its damping the root of it (the
+    // teeth's damping ratio kept)
+    const double share = depth > 0.0 ? rack_.Share(depth, g.stiffness) : 0.0;
+    const double f = share > 0.0 ? share * g.Force(delta, share < 1.0 ? rate / std::sqrt(share) : rate) : 0.0;
     Apply(g.body_b, p, r.ob, f * line, Vec3::Zero());
     Apply(g.body_a, p, r.oa, -f * line, Vec3::Zero());
     if (elements == nullptr) continue;
@@ -331,7 +343,8 @@ void ElementLoads::Gears(ElementStates* elements) {
     out.tension = f;
     out.deflection = Vec3(delta, 0.0, 0.0);
     out.rate = Vec3(rate, 0.0, 0.0);
-    out.contact = std::abs(delta) > 0.5 * g.backlash;
+    out.contact = depth > 0.0 && std::abs(delta) > 0.5 * g.backlash;
+    out.engagement = depth;
   }
 }
 

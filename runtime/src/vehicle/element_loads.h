@@ -9,6 +9,7 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "flange/runtime/track/rack_sections.h"
 #include "flange/runtime/track/track_geometry.h"
 #include "flange/runtime/vehicle/element_states.h"
 #include "flange/runtime/vehicle/vehicle_model.h"
@@ -21,9 +22,10 @@ class ElementLoads {
 
   // x: the state (state_layout.h); s_body: each body's arc length (m);
   // station: the frame origin's arc length (m); v: the frame's speed (m/s);
-  // force, moment: each body's accumulators (N, N m), added to
-  ElementLoads(const VehicleModel& model, const TrackGeometry& track, double station, double v, const double* x,
-               const double* s_body, Vec3* force, Vec3* moment);
+  // force, moment: each body's accumulators (N, N m), added to; rack: where
+  // a cog railway's rack lies (its racks' pinions mesh there)
+  ElementLoads(const VehicleModel& model, const TrackGeometry& track, const RackSections& rack, double station,
+               double v, const double* x, const double* s_body, Vec3* force, Vec3* moment);
 
   // Adds every element's load; xdot receives the series dampers' and the
   // friction sliders' rates, elements (may be null) each element's state.
@@ -74,6 +76,7 @@ class ElementLoads {
 
   const VehicleModel& model_;
   const TrackGeometry& track_;
+  const RackSections& rack_;
   double station_, v_;
   bool curved_;
   const double* x_;

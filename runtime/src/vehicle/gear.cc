@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "flange/formats/text_fields.h"
 
@@ -21,6 +22,7 @@ Gear Gear::Rack(int pinion, const Eigen::Vector3d& centre, double radius) {
   g.body_a = pinion;
   g.body_b = -1;
   g.rack = true;
+  g.tooth_pitch = 0.1;
   g.centre_a = centre;
   g.radius_a = radius;
   // the pitch line under the axis: the line of action along -x, a rolling
@@ -50,10 +52,17 @@ double Gear::Force(double delta, double rate) const {
   return delta > 0.0 ? std::max(f, 0.0) : std::min(f, 0.0);
 }
 
+double Gear::Meshed(double delta) const {
+  if (!rack || !(tooth_pitch > 0.0)) return delta;
+  return delta - tooth_pitch * std::round(delta / tooth_pitch);
+}
+
 std::string Gear::Problem() const {
   if (rack) {
     if (body_a < 0 || body_b != -1) return "a rack meshes a pinion with the track";
     if (!(radius_a > 0.0)) return "its pinion's pitch radius must be > 0";
+    if (!(tooth_pitch > backlash) || !(tooth_pitch <= 2.0 * std::numbers::pi * radius_a))
+      return "its tooth pitch must exceed its backlash and be at most its pinion's pitch circle";
   } else if (body_a == body_b) {
     return "its pinion and its wheel are the same body";
   }

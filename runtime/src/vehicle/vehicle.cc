@@ -234,7 +234,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     moment[conditions_.controller.body] += ControlArm().cross(f);
   }
   // the force elements (element_loads.h)
-  ElementLoads(model_, track, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
+  ElementLoads(model_, track, track_.rack, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
   for (const ExternalForce& e : conditions_.external) AddBodyForce(x, e.body, e.point, e.At(t, frame.s));
   for (const StaticLoad& l : model_.loads) AddBodyForce(x, l.body, l.point, l.force);
   AddBrakeLoads(t, v, x);

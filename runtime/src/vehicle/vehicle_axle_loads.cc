@@ -56,6 +56,17 @@ double VehicleDynamics::ControlTorque(const double* x) const {
          c.integral_gain * x[StateLayout::Index(body, C::kX)];
 }
 
+double VehicleDynamics::RackDepth(double t, const double* x, int body) const {
+  // a pinion's drive works as deep as its pinion meshes (rack_sections.h):
+  // off the rack it would only spin the pinion
+  if (track_.rack.everywhere()) return 1.0;
+  for (const Gear& g : model_.gears)
+    if (g.rack && g.body_a == body)
+      return track_.rack.Engagement(track_.start + conditions_.frame.At(t).s + g.Point().x() +
+                                    (x ? x[StateLayout::Index(static_cast<std::size_t>(body), C::kX)] : 0.0));
+  return 1.0;
+}
+
 double VehicleDynamics::GradeBalanceTorque() const {
   // the grade's pull on every body where it starts, shared as equal torques
   double pull = 0.0, per_torque = 0.0;
@@ -63,13 +74,14 @@ double VehicleDynamics::GradeBalanceTorque() const {
     const double g = track_.geometry.At(Station(0.0, static_cast<int>(i))).grade;
     pull += model_.bodies[i].mass * model_.gravity * g / std::sqrt(1.0 + g * g);
   }
-  for (const WheelsetFrame& wf : conditions_.traction.wheelsets) per_torque += 1.0 / DriveRadius(wf.wheelset);
+  for (const WheelsetFrame& wf : conditions_.traction.wheelsets)
+    per_torque += RackDepth(0.0, nullptr, wf.wheelset) / DriveRadius(wf.wheelset);
   return per_torque > 0.0 ? pull / per_torque : 0.0;
 }
 
 double VehicleDynamics::TractionShare(double t, double v, const double* x, const WheelsetFrame& wf) const {
   const Traction& tr = conditions_.traction;
-  if (tr.control.active) return ControlTorque(x) / DriveRadius(wf.wheelset);
+  if (tr.control.active) return ControlTorque(x) * RackDepth(t, x, wf.wheelset) / DriveRadius(wf.wheelset);
   // the wheel's circumferential speed, or the controlled body's (the car body by default)
   const double speed =
       tr.of_wheel_speed ? Spin(v, x, wf.wheelset) * DriveRadius(wf.wheelset)
@@ -83,8 +95,8 @@ void VehicleDynamics::AddTractionLoads(double t, double v, const double* x) cons
   for (const WheelsetFrame& wf : tr.wheelsets) {
     // about the axle: + drives forward (rolling forward is + about y); on a
     // motor's rotor the torque its gears turn into that effort at the wheels
-    const double torque =
-        tr.control.active ? ControlTorque(x) : tr.direction * TractionShare(t, v, x, wf) * DriveRadius(wf.wheelset);
+    const double torque = tr.control.active ? ControlTorque(x) * RackDepth(t, x, wf.wheelset)
+                                            : tr.direction * TractionShare(t, v, x, wf) * DriveRadius(wf.wheelset);
     work_.moment[static_cast<std::size_t>(wf.wheelset)].y() += torque;
     // a rotor hung on an axle reacts on its axle frame, which does not
     // pitch (the spin is the wheels'): its bearings carry the torque

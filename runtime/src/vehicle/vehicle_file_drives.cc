@@ -82,6 +82,8 @@ void ReadRacks(std::vector<Table> sections, Values& c, VehicleModel* model) {
     const int pinion = c.Body(t, "pinion", where, false);
     Gear g = Gear::Rack(pinion, c.Point(t, "centre", where, true), c.Required(t, "radius", where));
     g.name = name, g.stage = t.String("stage", "");
+    // the 100 mm of the Riggenbach, Strub and Von Roll racks by default
+    g.tooth_pitch = c.Optional(t, "tooth_pitch", where, 0.1);
     Mesh(t, where, "radius", c, &g, model);  // (the model's check: the pinion spins)
   }
 }

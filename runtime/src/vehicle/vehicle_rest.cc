@@ -72,7 +72,7 @@ std::vector<double> VehicleDynamics::InitialState() const {
   return x;
 }
 
-void VehicleDynamics::SettleJoints(double t, double* x) const {
+void VehicleDynamics::SettleJoints(double t, double* x, const std::vector<int>& given) const {
   // the unknowns: each joint coordinate; its condition: no acceleration, a
   // driven rotor's instead no acceleration of its first mesh's approach
   // (the rotor turning with the wheel it drives)
@@ -83,7 +83,7 @@ void VehicleDynamics::SettleJoints(double t, double* x) const {
   std::vector<Unknown> u;
   for (std::size_t k = 0; k < model_.joints.size(); ++k) {
     const int q = joints_.StateOf(k);
-    if (q < 0) continue;
+    if (q < 0 || std::find(given.begin(), given.end(), q) != given.end()) continue;
     const int child = model_.joints[k].child;
     Unknown one{q, child, nullptr};
     if (model_.bodies[static_cast<std::size_t>(child)].rotor)

@@ -20,6 +20,7 @@
 #include "flange/runtime/contact/contact_table.h"
 #include "flange/runtime/contact/wheel_rail_contact.h"
 #include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/track/rack_sections.h"
 #include "flange/runtime/track/rail_motion.h"
 #include "flange/runtime/track/track_geometry.h"
 #include "flange/runtime/track/track_stiffness.h"
@@ -126,9 +127,11 @@ struct WheelFormInput {
 
 // A coordinate of a body named in [initial]: held (initial.fixed) or set
 // at the start, its displacement (m, rad) or its rate (m/s, rad/s)
+// (or, as "JOINT.coordinate", a joint's coordinate: rad or m, rad/s or m/s)
 struct InitialValue {
-  std::string body;
+  std::string body;  // or the joint's name
   Coordinate coordinate = Coordinate::kX;
+  bool joint = false;
   bool rate = false;
   double value = 0;
 };
@@ -171,6 +174,9 @@ struct Scenario {
   // contact table (flange contact-table --roller-radius)
   bool roller_rig = false;
   double roller_inertia = 0.0;  // track.roller_inertia, kg m^2 per roller; 0: held at speed
+  // track.rack = [[from, to], ...] (m) and track.rack_entry (m): where a cog
+  // railway's rack lies; none: the whole length
+  RackSections rack;
   // [irregularities]
   std::filesystem::path irregularity_file;  // empty: none
   double irregularity_scale = 1.0;

@@ -2,6 +2,7 @@
 // rails' stiffness, friction and profiles along it, and where the vehicle
 // starts on it.
 #pragma once
+#include "flange/runtime/track/rack_sections.h"
 #include "flange/runtime/track/rail_friction.h"
 #include "flange/runtime/track/rail_irregularities.h"
 #include "flange/runtime/track/rail_motion.h"
@@ -22,6 +23,7 @@ struct TrackInput {
   ProgrammedTrackStiffness programmed;  // stiffness and damping as expressions of s, over the file's
   RailFriction friction;                // the contact settings' friction law's f_r, f_s unless given
   RailTables rail_tables;               // rail profiles changing along the track; none: the contact tables' rails
+  RackSections rack;                    // a cog railway's rack (the vehicle's [[rack]] pinions); none: everywhere
   double start = 0;                     // m
 };
 

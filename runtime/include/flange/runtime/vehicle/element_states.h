@@ -22,6 +22,7 @@ struct ElementState {
   double damper_force = 0;                               // and its damper's g(e_d') (N), the same in the state equation
   bool contact = false;                                  // bump stop beyond its clearance
   double limit = 0;                                      // friction element: its limit F0 + mu |N| (N)
+  double engagement = 1;                                 // a rack's pinion: its depth of mesh (0..1)
   // coupling: its buffers', draw gear's and friction's forces (N) and its
   // force on body a and on body b, each in that body's axes (N)
   double buffer = 0, draw = 0, friction = 0;

@@ -28,6 +28,7 @@ struct Gear {
   double damping = 0;                 // mesh damping, while the teeth touch (N s/m)
   double backlash = 0;                // total play at the pitch circle (m)
   bool rack = false;                  // b is the track's rack, centre_b its pitch line under a's axis
+  double tooth_pitch = 0;             // a rack's tooth pitch (m): its teeth mesh in the nearest gap
 
   // a rack under the pinion on body `pinion` with its axis at `centre`
   // (vehicle frame, m) and pitch radius `radius` (m)
@@ -45,6 +46,9 @@ struct Gear {
   // rate: zero inside the backlash, never pulling the teeth together
   // (without backlash both flanks touch: k delta + c rate either way)
   double Force(double delta, double rate) const;
+  // a rack's approach measured from the nearest tooth gap, within half a
+  // tooth pitch (a pinion enters a rack section with any phase); a gear's as it is
+  double Meshed(double delta) const;
   // "" when the gear is well formed, else what is wrong
   std::string Problem() const;
 };

@@ -137,8 +137,9 @@ class VehicleDynamics {
   // flank its torque presses, deflected by the steady mesh force, its
   // rate turning with the wheel it drives), and each driven wheelset's
   // spin rate so that it rolls at its traction's creepage, by Newton's
-  // method; the other states as they are.
-  void SettleJoints(double t, double* x) const;
+  // method; the other states as they are, and so the joints whose
+  // coordinate states (JointSystem::StateOf) `given` lists.
+  void SettleJoints(double t, double* x, const std::vector<int>& given = {}) const;
   // Static vertical load on each wheel of wheelset body w: half its weight
   // and the preloads pressing on it (N).
   double StaticWheelLoad(int w) const;
@@ -221,6 +222,9 @@ class VehicleDynamics {
   // M0 that balances the grade's pull on the vehicle at the start
   double ControlTorque(const double* x) const;
   double GradeBalanceTorque() const;
+  // a rack pinion's depth of mesh at t (rack_sections.h; x null: at its
+  // nominal place), which its drive's torque follows; 1 for any other body
+  double RackDepth(double t, const double* x, int body) const;
   // the body whose state j is (-1: a series damper's extension or a
   // friction slider), and whether perturbing it moves that body's contacts
   // (a wheelset's, unless j is the spin of a round wheelset)
