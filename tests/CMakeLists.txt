@@ -58,6 +58,9 @@ flange_add_test(wheel_rail_contact_test
 flange_add_test(scenario_test
   SOURCES runtime/run/scenario_test.cc runtime/run/scenario_rails_test.cc runtime/run/scenario_rail_motion_test.cc runtime/run/scenario_initial_test.cc runtime/run/results_file_test.cc runtime/run/state_file_test.cc
   LIBS flange::run_app flange::runtime flange::contact)
+# the shipped shaker rig's test draws its report and builds its table with the CLI
+target_compile_definitions(scenario_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
+add_dependencies(scenario_test flange)
 flange_add_test(vehicle_test
   SOURCES runtime/vehicle/vehicle_test.cc runtime/vehicle/run_conditions_test.cc runtime/vehicle/vehicle_track_test.cc runtime/vehicle/vehicle_tables_test.cc runtime/vehicle/vehicle_friction_test.cc runtime/vehicle/vehicle_bushing_test.cc runtime/vehicle/vehicle_rails_test.cc runtime/vehicle/vehicle_inertial_rail_test.cc runtime/vehicle/brakes_test.cc runtime/vehicle/traction_test.cc runtime/vehicle/vehicle_model_test.cc runtime/vehicle/vehicle_file_test.cc runtime/vehicle/element_outputs_test.cc runtime/vehicle/joint_system_test.cc
   LIBS flange::runtime flange::contact)

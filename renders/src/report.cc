@@ -113,6 +113,17 @@ std::string WriteReport(const std::string& file, const std::string& folder, cons
     if (!plot.vars.empty()) draw("adhesion_use.png", "each wheel's adhesion use, |(Fx, Fy)| / (mu N)", ResultsFigure);
     plot.vs = "distance";
   }
+  // a shaker rig's run: the rails' motion under the first wheelset and the
+  // bodies' bounce it drives, against time
+  if (in.HasAttribute("/", "rails_moved_in_time") && in.ReadNumberAttribute("/", "rails_moved_in_time") == 1.0) {
+    plot.vars = {"wheelset1/left/irregularity_vertical", "wheelset1/right/irregularity_vertical"};
+    for (const char* b : {"bodies/car_body/z", "bodies/front_bogie/z", "bodies/wheelset_1/z"})
+      if (in.HasObject(std::string("/") + b)) plot.vars.push_back(b);
+    plot.vs = "time";
+    draw("shaker_rig.png", "shaker rig: the rails moved under wheelset 1 and the bodies' vertical motion",
+         ResultsFigure);
+    plot.vs = "distance";
+  }
   // a roller rig's run: each roller's drive torque against time
   plot.vars.clear();
   for (int k = 1; k <= wheelsets; ++k)

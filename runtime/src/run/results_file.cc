@@ -89,6 +89,8 @@ ResultsFile::ResultsFile(const std::filesystem::path& results, const Scenario& s
   // the vehicle frame's arc length along the track at distance 0: a body is
   // at track_start_m + distance + its position_x_m
   out_.SetAttribute("/", "track_start_m", v.track().start);
+  // a shaker rig's run: the rails moved in time ([rail_motion] against t)
+  out_.SetAttribute("/", "rails_moved_in_time", v.track().motion.over_time() ? 1LL : 0LL);
   out_.SetAttribute("/", "vehicle_name", v.model().name);
   // every series created (empty) and every group described before the run,
   // so that a pattern that selects nothing is refused before any work

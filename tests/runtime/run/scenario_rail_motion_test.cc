@@ -19,12 +19,14 @@
 #include "flange/runtime/run/scenario_file.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "runtime/run/scenario_files.h"
+#include "runtime/run_inputs.h"
 
 namespace flange::runtime {
 namespace {
 
 using namespace scenario_testing;
 using Complex = std::complex<double>;
+namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
 const std::string kVehicle = "[vehicle]\ntype = \"manchester-vehicle1\"\n";
 
@@ -124,6 +126,39 @@ TEST(ScenarioRailMotion, VehicleOneOnAShakerRigBouncesAsItsTransferFunctionSays)
     const std::vector<double> z = h.ReadDataset("/wheelset3/right/irregularity_vertical").values;
     EXPECT_NEAR(z[400], 0.001 * std::sin(w * 400 * s.output_step), 1e-12);
   }
+}
+
+TEST(ScenarioRailMotion, TheShippedShakerRigDrivesTheBounceItsTransferFunctionSays) {
+  // runtime/scenarios/vehicle1_shaker_rig.toml: every rail moved 1 mm at
+  // 1.25 Hz, near the car body's bounce on its secondary, brought up over
+  // 2 s from the saved rest state. Frictionless, as above: over five whole
+  // periods from 8 s (the start's transient e^-8 decayed) the car body
+  // and the front bogie bounce as BounceResponse says, in amplitude within
+  // 0.3 % and phase within 0.002 rad (the car body moves 2.36 times the
+  // rails there, its resonance). The report draws the rig's figure: the rails and the bodies.
+  const fs::path scenario = fs::path(FLANGE_SOURCE_DIR) / "runtime" / "scenarios" / "vehicle1_shaker_rig.toml";
+  const fs::path in = testing::RunInputs("shaker");
+  const Scenario s =
+      ReadScenario(scenario, {"contact.table=" + testing::HeaderTable(in, scenario).string(), "contact.friction=0"});
+  const fs::path out = in / "shaker.h5";
+  const RunSummary r = RunScenario(s, out);
+  ASSERT_TRUE(r.ok) << r.status;
+  h5::Reader h(out, h5::kResultsKind, h5::kResultsVersion);
+  EXPECT_EQ(h.ReadNumberAttribute("/", "rails_moved_in_time"), 1.0);
+  const double k_hertz = 1.5 * h.ReadDataset("/wheelset1/left/tread/normal_force").values.front() /
+                         h.ReadDataset("/wheelset1/left/tread/approach").values.front();
+  const double w = 2.0 * kPi * 1.25;
+  const std::array<Complex, 3> want = BounceResponse(w, s.contact, k_hertz);
+  const char* bodies[2] = {"/bodies/car_body/z", "/bodies/front_bogie/z"};
+  for (std::size_t b = 0; b < 2; ++b) {
+    const Complex got = Phasor(h.ReadDataset(bodies[b]).values, s.output_step, w, 8.0, 12.0) / 0.001;
+    EXPECT_NEAR(std::abs(got) / std::abs(want[b]), 1.0, 0.003) << bodies[b];
+    EXPECT_NEAR(std::arg(got / want[b]), 0.0, 0.002) << bodies[b];
+  }
+  const fs::path report = in / "report";
+  fs::remove_all(report);
+  testing::Flange("report " + out.string() + " -o " + report.string());
+  EXPECT_GT(fs::file_size(report / "shaker_rig.png"), 1000u);
 }
 
 double Dip(double s, double from) {
