@@ -76,8 +76,10 @@ void VehicleDynamics::SettleJoints(double t, double* x, const std::vector<int>& 
   // the unknowns: each joint coordinate; its condition: no acceleration, a
   // driven rotor's instead no acceleration of its first mesh's approach
   // (the rotor turning with the wheel it drives)
+  enum class Kind { kJoint, kSpin, kAlong };
   struct Unknown {
-    int state = 0, child = 0;
+    int state = 0, body = 0;  // the joint's child, the wheelset or the body moved along x
+    Kind kind = Kind::kJoint;
     const Gear* gear = nullptr;
   };
   std::vector<Unknown> u;
@@ -85,7 +87,7 @@ void VehicleDynamics::SettleJoints(double t, double* x, const std::vector<int>& 
     const int q = joints_.StateOf(k);
     if (q < 0 || std::find(given.begin(), given.end(), q) != given.end()) continue;
     const int child = model_.joints[k].child;
-    Unknown one{q, child, nullptr};
+    Unknown one{q, child, Kind::kJoint, nullptr};
     if (model_.bodies[static_cast<std::size_t>(child)].rotor)
       for (const Gear& g : model_.gears)
         if (one.gear == nullptr && (g.body_a == child || g.body_b == child)) one.gear = &g;
@@ -104,20 +106,39 @@ void VehicleDynamics::SettleJoints(double t, double* x, const std::vector<int>& 
   std::sort(spun.begin(), spun.end());
   spun.erase(std::unique(spun.begin(), spun.end()), spun.end());
   for (int w : spun)
-    u.push_back(
-        {static_cast<int>(StateLayout::Index(static_cast<std::size_t>(w), Coordinate::kPitch, true)), -w - 1, nullptr});
+    u.push_back({static_cast<int>(StateLayout::Index(static_cast<std::size_t>(w), Coordinate::kPitch, true)), w,
+                 Kind::kSpin, nullptr});
+  // and, for one vehicle, each free body's x but the controlled body's:
+  // the suspension along the track preloaded so that every body starts
+  // accelerating as that one (a grade's pull on each body, the drives'
+  // efforts passed on from the wheels and pinions), not ringing along x
+  // (and then every wheelset's spin rate as above, rolling at the
+  // creepage its load along x needs: the table's r0 is not quite its
+  // rolling radius where it stands)
+  const int ref = conditions_.controller.body;
+  const std::size_t own = u.size();
+  if (model_.couplings.empty() && !held_[static_cast<std::size_t>(ref)][0]) {
+    for (int i = 0; i < static_cast<int>(model_.bodies.size()); ++i)
+      if (i != ref && !joints_.Jointed(i) && !held_[static_cast<std::size_t>(i)][0])
+        u.push_back(
+            {static_cast<int>(StateLayout::Index(static_cast<std::size_t>(i), Coordinate::kX)), i, Kind::kAlong});
+    for (int w : wheelsets_)
+      if (!std::binary_search(spun.begin(), spun.end(), w) && !held_[static_cast<std::size_t>(w)][4])
+        u.push_back({static_cast<int>(StateLayout::Index(static_cast<std::size_t>(w), Coordinate::kPitch, true)), w,
+                     Kind::kSpin});
+  }
   const auto lever = [&](const Gear& g, int side) {
     const int i = side == 0 ? g.body_a : g.body_b;
     if (i < 0) return 0.0;  // a rack, still in the track
     return g.Lever(model_.bodies[static_cast<std::size_t>(i)].position) * (side == 0 ? 1.0 : -1.0);
   };
-  const Eigen::Index n = static_cast<Eigen::Index>(u.size());
   std::vector<double> xdot(static_cast<std::size_t>(StateSize()));
-  const auto residual = [&](double* state) {
+  const auto rate = [&](int i, Coordinate c) { return xdot[StateLayout::Index(static_cast<std::size_t>(i), c, true)]; };
+  const auto residual = [&](const std::vector<Unknown>& us, double* state) {
     // a driven rotor's rate meshing with the body it drives (no approach rate)
-    for (const Unknown& one : u) {
+    for (const Unknown& one : us) {
       if (one.gear == nullptr) continue;
-      const int self = one.gear->body_a == one.child ? 0 : 1;
+      const int self = one.gear->body_a == one.body ? 0 : 1;
       const int other = self == 0 ? one.gear->body_b : one.gear->body_a;
       state[one.state + 1] =
           other < 0 ? 0.0
@@ -126,48 +147,63 @@ void VehicleDynamics::SettleJoints(double t, double* x, const std::vector<int>& 
                           lever(*one.gear, self);
     }
     Rhs(t, state, xdot.data());
-    Eigen::VectorXd r(n);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const Unknown& one = u[static_cast<std::size_t>(k)];
-      if (one.child < 0) {
+    Eigen::VectorXd r(static_cast<Eigen::Index>(us.size()));
+    for (Eigen::Index k = 0; k < r.size(); ++k) {
+      const Unknown& one = us[static_cast<std::size_t>(k)];
+      if (one.kind == Kind::kSpin) {
         // a wheelset's spin rate: its spin accelerating as its speed along the track
-        const std::size_t w = static_cast<std::size_t>(-one.child - 1);
-        r(k) = xdot[static_cast<std::size_t>(one.state)] -
-               xdot[StateLayout::Index(w, Coordinate::kX, true)] / ContactOf(static_cast<int>(w)).r0();
+        r(k) = xdot[static_cast<std::size_t>(one.state)] - rate(one.body, Coordinate::kX) / ContactOf(one.body).r0();
+      } else if (one.kind == Kind::kAlong) {
+        r(k) = rate(one.body, Coordinate::kX) - rate(ref, Coordinate::kX);
       } else if (one.gear == nullptr) {
         r(k) = xdot[static_cast<std::size_t>(one.state + 1)];
       } else {
         r(k) = 0.0;
         for (int side = 0; side < 2; ++side)
           if (const int i = side == 0 ? one.gear->body_a : one.gear->body_b; i >= 0)
-            r(k) += lever(*one.gear, side) *
-                    xdot[StateLayout::Index(static_cast<std::size_t>(i), Coordinate::kPitch, true)];
+            r(k) += lever(*one.gear, side) * rate(i, Coordinate::kPitch);
       }
     }
     return r;
   };
-  // a driven rotor's teeth first put against the flank its torque presses them to
-  const Eigen::VectorXd r0 = residual(x);
-  for (Eigen::Index k = 0; k < n; ++k)
-    if (const Gear* g = u[static_cast<std::size_t>(k)].gear; g != nullptr && r0(k) != 0.0) {
-      const double l = lever(*g, g->body_a == u[static_cast<std::size_t>(k)].child ? 0 : 1);
-      x[u[static_cast<std::size_t>(k)].state] += (r0(k) > 0.0 ? 1.0 : -1.0) * 0.5 * g->backlash * (1.0 + 1e-6) / l;
+  // Newton on the unknowns (difference-quotient Jacobian); false when it
+  // does not converge
+  const auto solve = [&](const std::vector<Unknown>& us) {
+    // a driven rotor's teeth first put against the flank its torque presses them to
+    const Eigen::VectorXd r0 = residual(us, x);
+    for (std::size_t k = 0; k < us.size(); ++k)
+      if (const Gear* g = us[k].gear; g != nullptr && r0(static_cast<Eigen::Index>(k)) != 0.0) {
+        const double l = lever(*g, g->body_a == us[k].body ? 0 : 1);
+        x[us[k].state] += (r0(static_cast<Eigen::Index>(k)) > 0.0 ? 1.0 : -1.0) * 0.5 * g->backlash * (1.0 + 1e-6) / l;
+      }
+    const Eigen::Index n = static_cast<Eigen::Index>(us.size());
+    for (int iteration = 0; iteration < 30; ++iteration) {
+      const Eigen::VectorXd r = residual(us, x);
+      Eigen::MatrixXd jac(n, n);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        double& q = x[us[static_cast<std::size_t>(j)].state];
+        const double keep = q, h = 1e-8;
+        q = keep + h;
+        jac.col(j) = (residual(us, x) - r) / h;
+        q = keep;
+      }
+      const Eigen::VectorXd step = jac.colPivHouseholderQr().solve(-r);
+      if (!step.allFinite()) return false;
+      for (Eigen::Index k = 0; k < n; ++k) x[us[static_cast<std::size_t>(k)].state] += step(k);
+      if (step.cwiseAbs().maxCoeff() < 1e-12) return true;
     }
-  // Newton on the joint coordinates (difference-quotient Jacobian)
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    const Eigen::VectorXd r = residual(x);
-    Eigen::MatrixXd jac(n, n);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      double& q = x[u[static_cast<std::size_t>(j)].state];
-      const double keep = q, h = 1e-8;
-      q = keep + h;
-      jac.col(j) = (residual(x) - r) / h;
-      q = keep;
-    }
-    const Eigen::VectorXd step = jac.colPivHouseholderQr().solve(-r);
-    if (!step.allFinite()) return;
-    for (Eigen::Index k = 0; k < n; ++k) x[u[static_cast<std::size_t>(k)].state] += step(k);
-    if (step.cwiseAbs().maxCoeff() < 1e-12) return;
+    return false;
+  };
+  const std::vector<double> before(x, x + StateSize());
+  bool kept = solve(u);
+  // the suspension's preload along x within a few centimetres, else the
+  // start without it (a body nothing holds along x)
+  for (std::size_t k = own; k < u.size() && kept; ++k)
+    kept = std::abs(x[u[k].state] - before[static_cast<std::size_t>(u[k].state)]) <= 0.05;
+  if (!kept && u.size() > own) {
+    std::copy(before.begin(), before.end(), x);
+    u.resize(own);
+    solve(u);
   }
 }
 

@@ -116,13 +116,15 @@ TEST(CogRailway, HoldsItsSetSpeedOnTheGradient) {
 TEST(CogRailway, StartsOnTheGradientWithoutAJump) {
   // Started with the whole railcar on the grade, M0 balances the grade's
   // pull (GradeBalanceTorque) and the consistent start sets each pinion
-  // against its rack at its share: the racks' forces at t = 0 are the
-  // pull within 0.5 % (the wheels' rolling resistance and the suspension's
-  // first milliseconds aside), and the speed stays within 1 % of v* over
-  // the first 2 s (unbalanced, the railcar would lose 2.4 m/s): the start
-  // does not preload the traction rods along x with the car body's share
-  // of the pull (39 kN on 2 x 10 MN/m, 2 mm), so the car body swings by
-  // that at 4 Hz, +-0.05 m/s.
+  // against its rack at its share, and preloads the suspension along x so
+  // that every body starts accelerating as the car body (the traction
+  // rods with the car body's share of the pull, 39 kN on 2 x 10 MN/m, the
+  // primary with each wheelset's), each wheelset rolling at the creepage
+  // its load needs: the racks' forces at t = 0 are the pull
+  // within 0.5 % (the wheels' rolling resistance aside), and the speed
+  // stays within 0.2 % of v* over the first 2 s (measured 0.074 %; 0.41 %
+  // without the preload, the car body swinging 2 mm at 4 Hz; unbalanced,
+  // the railcar would lose 2.4 m/s).
   const fs::path out = testing::RunInputs("cog") / "on_grade.h5";
   const Scenario s = RackRailcar({"track.start=100", "run.duration=2"});
   ASSERT_TRUE(RunScenario(s, out).ok);
@@ -130,7 +132,20 @@ TEST(CogRailway, StartsOnTheGradientWithoutAJump) {
   EXPECT_NEAR(RackForces(out, 0) / pull, 1.0, 5e-3);
   double worst = 0.0;
   for (double v : Series(out, "/speed")) worst = std::max(worst, std::abs(v / 5.0 - 1.0));
-  EXPECT_LT(worst, 1e-2);
+  EXPECT_LT(worst, 2e-3);
+  // Started on the vertical arc, where the grade differs under each body,
+  // the racks' forces follow the growing pull without ringing: none moves
+  // by more than 500 N between outputs 5 ms apart (measured 214 N;
+  // without the preload the front bogie's wheelsets and pinions rang along
+  // x at 23 Hz, +-6 kN, up to 7.3 kN between outputs)
+  const fs::path arc = testing::RunInputs("cog") / "on_arc.h5";
+  ASSERT_TRUE(RunScenario(RackRailcar({"track.start=50", "run.duration=2"}), arc).ok);
+  double jump = 0.0;
+  for (int k = 1; k <= 4; ++k) {
+    const std::vector<double> f = Series(arc, "/elements/rack_" + std::to_string(k) + "/mesh_force");
+    for (std::size_t i = 1; i < f.size(); ++i) jump = std::max(jump, std::abs(f[i] - f[i - 1]));
+  }
+  EXPECT_LT(jump, 500.0);
 }
 
 TEST(CogRailway, ClimbsFromTheLevelOntoItsRackSection) {

@@ -82,20 +82,23 @@ TEST(Locomotive, AxleHungMotorsPullAwayAlongTheCurve) {
   // integral of (F - R) / M_eff within 1 %, M_eff now holding the rotors'
   // J (i / r0)^2 as the geared bodies they are (measured 0.52 % and
   // 0.06 %). The start is consistent (VehicleDynamics::SettleJoints): the
-  // gear meshes start at their steady force, not at 0 (measured 3.4 % off
-  // the mean of the next half second, which the irregularities move; 0.74 %
-  // of the curve instead of 0.52 % and a mesh starting at 0 without it).
+  // gear meshes start at their steady force: within 1 % of the straight
+  // line fitted to the next second (the effort falls with the speed; the
+  // irregularities move it), measured 0.23 %. Without the suspension's
+  // preload along x the start was 8.3 % short of it (the wheelsets pulled
+  // ahead of their bogies); without the consistent start at all the mesh
+  // starts at 0, and the effort is 0.74 % off the curve instead of 0.52 %.
   const Scenario s = Locomotive("locomotive_axle_hung_traction", {"run.duration=8"});
   const fs::path out = testing::RunInputs("locomotive") / "axle_hung.h5";
   ExpectPullAway(s, out);
   const std::vector<double> t = Series(out, "/time"), mesh = Series(out, "/elements/motor_1_gear/mesh_force");
-  double later = 0.0;
-  int n = 0;
+  // the least-squares line through (t, mesh) over 0.2 .. 1.2 s, at t = 0
+  double n = 0.0, st = 0.0, sf = 0.0, stt = 0.0, stf = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= 0.5 && t[i] <= 1.0) later += mesh[i], ++n;
-  later /= n;
-  EXPECT_GT(std::abs(later), 30e3);  // N: the mesh carries the drive
-  EXPECT_NEAR(mesh.front() / later, 1.0, 0.05);
+    if (t[i] >= 0.2 && t[i] <= 1.2) n += 1.0, st += t[i], sf += mesh[i], stt += t[i] * t[i], stf += t[i] * mesh[i];
+  const double slope = (n * stf - st * sf) / (n * stt - st * st), steady = (sf - slope * st) / n;
+  EXPECT_GT(std::abs(steady), 30e3);  // N: the mesh carries the drive
+  EXPECT_NEAR(mesh.front() / steady, 1.0, 0.01);
 }
 
 TEST(Locomotive, AxleHungMotorsHangTheirTorqueOnTheirNoses) {
