@@ -199,7 +199,7 @@ void VehicleDynamics::SettleJoints(double t, double* x, const std::vector<int>& 
   // the suspension's preload along x within a few centimetres, else the
   // start without it (a body nothing holds along x)
   for (std::size_t k = own; k < u.size() && kept; ++k)
-    kept = std::abs(x[u[k].state] - before[static_cast<std::size_t>(u[k].state)]) <= 0.05;
+    kept = u[k].kind != Kind::kAlong || std::abs(x[u[k].state] - before[static_cast<std::size_t>(u[k].state)]) <= 0.05;
   if (!kept && u.size() > own) {
     std::copy(before.begin(), before.end(), x);
     u.resize(own);
