@@ -190,11 +190,11 @@ TEST(CogRailway, APinionEntersOutOfPhaseAndFindsTheNextGap) {
   // coordinate is within 1 mm (at the pitch circle) of 0.1 / r_p, and the
   // force of the capture stays with the springs: below 10 kN (4.0 kN
   // here), a fifth or less of what an entry as stiff as the teeth gives
-  // (track.rack_entry_stiffness = k_rack, the share then the depth: 40 kN,
-  // the pinion's 23.6 mm against a stiff mesh at a shallow depth; k_rack
-  // 23.6 mm is 4.7 MN). Off the rack, before
-  // and after, every mesh force and the drives' effort are nil, and pinion
-  // 1 turns on freely at its spin as it left the rack (within 1e-3 rad/s).
+  // (track.rack_entry_stiffness = k_rack, the share then the depth itself:
+  // 40 kN, the teeth's 2e8 N/m acting on the 23.6 mm mismatch already at a
+  // shallow depth). Off the rack, before and after, every mesh force and
+  // the drives' effort are nil, and pinion 1 turns on freely at the spin
+  // it left the rack with (within 1e-3 rad/s).
   const auto run = [](const std::string& name, std::vector<std::string> more) {
     std::vector<std::string> sets = {"track.grade_lead_in=200", "track.rack=[[30, 80]]", "run.duration=25",
                                      "initial.pinion 1 bearings.coordinate=0.2"};
