@@ -83,6 +83,10 @@ VehicleDynamics::VehicleDynamics(const VehicleModel& model, RunConditions condit
     rotor_spin_ = NominalSpins(model, spin);
     for (int w : wheelsets_) rotor_spin_[static_cast<std::size_t>(w)] = 0.0;
   }
+  // each rack's pinion, whose drive follows its depth of mesh (RackDepth)
+  rack_of_.assign(model.bodies.size(), -1);
+  for (std::size_t k = 0; k < model.gears.size(); ++k)
+    if (model.gears[k].rack) rack_of_[static_cast<std::size_t>(model.gears[k].body_a)] = static_cast<int>(k);
   // the joints' coordinates, each its tree's root's
   joints_ = JointSystem(model, next);
   for (std::size_t k = 0; k < model.joints.size(); ++k)

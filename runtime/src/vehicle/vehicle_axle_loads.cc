@@ -59,12 +59,11 @@ double VehicleDynamics::ControlTorque(const double* x) const {
 double VehicleDynamics::RackDepth(double t, const double* x, int body) const {
   // a pinion's drive works as deep as its pinion meshes (rack_sections.h):
   // off the rack it would only spin the pinion
-  if (track_.rack.everywhere()) return 1.0;
-  for (const Gear& g : model_.gears)
-    if (g.rack && g.body_a == body)
-      return track_.rack.Engagement(track_.start + conditions_.frame.At(t).s + g.Point().x() +
-                                    (x ? x[StateLayout::Index(static_cast<std::size_t>(body), C::kX)] : 0.0));
-  return 1.0;
+  const int k = rack_of_[static_cast<std::size_t>(body)];
+  if (k < 0 || track_.rack.everywhere()) return 1.0;
+  return track_.rack.Engagement(track_.start + conditions_.frame.At(t).s +
+                                model_.gears[static_cast<std::size_t>(k)].Point().x() +
+                                (x ? x[StateLayout::Index(static_cast<std::size_t>(body), C::kX)] : 0.0));
 }
 
 double VehicleDynamics::GradeBalanceTorque() const {

@@ -281,6 +281,7 @@ class VehicleDynamics {
   std::array<int, kRailDofs> rail_slot_{-1, -1, -1};  // each RailDof's place among them, or -1
   JointSystem joints_;                                // the bodies hung on joints
   std::vector<double> rotor_spin_;                    // per body: a rotor's nominal spin per metre (rad/m), else 0
+  std::vector<int> rack_of_;                          // per body: the rack (gear index) its pinion meshes with, else -1
 };
 
 }  // namespace flange::runtime
