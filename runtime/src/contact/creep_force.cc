@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fastsim_strips.h"
 #include "flange/runtime/contact/kalker_coefficients.h"
 
 namespace flange::runtime {
@@ -34,12 +35,9 @@ double LinearKalkerMoment(const PatchInput& p, const Creepage& c) {
 
 namespace {
 
-// FASTSIM's strip loop; visit(index, x, y, px, py, slipped) sees every
-// element, index = strip * elements + element. The strips are independent:
-// they run kLanes at a time with the elements outermost, so that the
-// blocked strips' recurrences overlap in the processor; each strip's sum
-// keeps its element order, so the forces do not depend on the blocking.
-// stick_area (optional) receives the sticking elements' area (m^2).
+// FASTSIM over the ellipse's strips (fastsim_strips.h): the strips evenly
+// across [-b, b], each of half length a sqrt(1 - y^2/b^2), the bound mu
+// times the parabolic pressure 2N/(pi a b) (1 - x^2/a^2 - y^2/b^2).
 template <class Visit>
 CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOptions& o, Visit&& visit,
                          double* stick_area = nullptr) {
@@ -47,65 +45,19 @@ CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOp
   if (o.strips < 1 || o.elements < 1) throw std::invalid_argument("FASTSIM: strips and elements must be >= 1");
   const KalkerCoefficients k = Kalker(p.a / p.b, p.material.poisson);
   const double G = p.material.shear(), a = p.a, b = p.b;
-  const double l1 = 8.0 * a / (3.0 * k.c11 * G);
-  const double l2 = 8.0 * a / (3.0 * k.c22 * G);
-  const double l3 = std::numbers::pi * a * std::sqrt(a / b) / (4.0 * G * k.c23);
-  const double pz0 = 2.0 * p.normal_force / (std::numbers::pi * a * b);
-  const double dy = 2.0 * b / o.strips;
-  const double mu_p = p.friction * pz0;
-  const double inv_a2 = 1.0 / (a * a);
-  constexpr int kLanes = 5;
-  CreepForce f;
-  int stick = 0;
-  for (int j0 = 0; j0 < o.strips; j0 += kLanes) {
-    // per lane (strip j0 + l): y, 1 - y^2/b^2, the half length a_y, the
-    // element length and the per-element steps
-    // px -= (xi/L1 - phi y/L3) dx, py -= (eta/L2 + phi x_mid/L3) dx;
-    // lanes past the last strip have zero length and add nothing
-    const int lanes = std::min(kLanes, o.strips - j0);
-    double y[kLanes], ey[kLanes], ay[kLanes], dx[kLanes], step_x[kLanes], step_y0[kLanes], spin_y[kLanes];
-    double px[kLanes] = {}, py[kLanes] = {}, sx[kLanes] = {}, sy[kLanes] = {};
-    int held[kLanes] = {};
-    for (int l = 0; l < kLanes; ++l) {
-      y[l] = -b + (j0 + l + 0.5) * dy;
-      ey[l] = l < lanes ? 1.0 - (y[l] / b) * (y[l] / b) : 0.0;
-      ay[l] = a * std::sqrt(std::max(0.0, ey[l]));
-      dx[l] = 2.0 * ay[l] / o.elements;
-      step_x[l] = (c.xi / l1 - c.phi * y[l] / l3) * dx[l];
-      step_y0[l] = (c.eta / l2) * dx[l];
-      spin_y[l] = c.phi / l3 * dx[l];
-    }
-    for (int i = 0; i < o.elements; ++i) {
-      for (int l = 0; l < kLanes; ++l) {
-        // from the leading edge x = a_y backwards; the traction is taken at
-        // the element's trailing end
-        const double x = ay[l] - (i + 1) * dx[l], xm = ay[l] - (i + 0.5) * dx[l];
-        px[l] -= step_x[l];
-        py[l] -= step_y0[l] + spin_y[l] * xm;
-        const double bound = mu_p * std::max(0.0, ey[l] - x * x * inv_a2);
-        const double mag2 = px[l] * px[l] + py[l] * py[l];
-        const bool slipped = mag2 > bound * bound;
-        if (slipped) {
-          const double s = bound / std::sqrt(mag2);
-          px[l] *= s;
-          py[l] *= s;
-        } else {
-          ++held[l];
-        }
-        if (l < lanes) visit((j0 + l) * o.elements + i, x, y[l], px[l], py[l], slipped);
-        sx[l] += px[l];
-        sy[l] += py[l];
-      }
-    }
-    for (int l = 0; l < lanes; ++l) {
-      f.fx += sx[l] * dx[l] * dy;
-      f.fy += sy[l] * dx[l] * dy;
-      stick += held[l];
-      if (stick_area != nullptr) *stick_area += held[l] * dx[l] * dy;
-    }
-  }
-  f.adhesion_fraction = static_cast<double>(stick) / (o.strips * o.elements);
-  return f;
+  contact_detail::StripFlexibility s;
+  s.l1 = 8.0 * a / (3.0 * k.c11 * G);
+  s.l2 = 8.0 * a / (3.0 * k.c22 * G);
+  s.l3 = std::numbers::pi * a * std::sqrt(a / b) / (4.0 * G * k.c23);
+  s.mu_p = p.friction * (2.0 * p.normal_force / (std::numbers::pi * a * b));
+  s.inv_x2 = 1.0 / (a * a);
+  s.dy = 2.0 * b / o.strips;
+  const auto ellipse = [&](int j, double* y, double* e, double* ay) {
+    *y = -b + (j + 0.5) * s.dy;
+    *e = 1.0 - (*y / b) * (*y / b);
+    *ay = a * std::sqrt(std::max(0.0, *e));
+  };
+  return contact_detail::FastsimOverStrips(o.strips, o.elements, s, c, ellipse, visit, stick_area);
 }
 
 }  // namespace

@@ -1,0 +1,185 @@
+#include "flange/runtime/contact/kik_piotrowski.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "fastsim_strips.h"
+#include "flange/runtime/contact/kalker_coefficients.h"
+
+namespace flange::runtime {
+namespace {
+
+void CheckCurve(const SeparationCurve& c) {
+  if (c.y.size() != c.h.size() || c.y.size() < 2)
+    throw std::invalid_argument("Kik-Piotrowski: the separation curve needs >= 2 (y, h) samples of equal count");
+  for (std::size_t i = 1; i < c.y.size(); ++i)
+    if (!(c.y[i] > c.y[i - 1])) throw std::invalid_argument("Kik-Piotrowski: the separation curve's y must ascend");
+}
+
+void CheckOptions(const KikPiotrowskiOptions& o) {
+  if (!(o.interpenetration_factor > 0.0 && o.interpenetration_factor <= 1.0))
+    throw std::invalid_argument("Kik-Piotrowski: the interpenetration factor must lie in (0, 1]");
+  if (o.strips < 1 || o.strips > kKikPiotrowskiMaxStrips)
+    throw std::invalid_argument("Kik-Piotrowski: strips must lie in [1, 64]");
+  if (o.elements < 1) throw std::invalid_argument("Kik-Piotrowski: elements must be >= 1");
+}
+
+// h at y, linear between samples (held beyond the ends' segments' lines)
+double SeparationAt(const SeparationCurve& c, double y) {
+  const auto it = std::upper_bound(c.y.begin(), c.y.end(), y);
+  const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - c.y.begin()), 1, c.y.size() - 1);
+  const double t = (y - c.y[i - 1]) / (c.y[i] - c.y[i - 1]);
+  return c.h[i - 1] + t * (c.h[i] - c.h[i - 1]);
+}
+
+// Where the overlap level - (h - h0) falls to zero going from y0 in
+// direction dir (+1, -1): linear between samples; the curve's end (and
+// *clipped) where it never does.
+double PatchEnd(const SeparationCurve& c, double y0, double h0, double level, int dir, bool* clipped) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(c.y.size());
+  std::ptrdiff_t i = std::upper_bound(c.y.begin(), c.y.end(), y0) - c.y.begin();
+  if (dir < 0) --i;
+  while (i >= 0 && i < n && c.y[static_cast<std::size_t>(i)] == y0) i += dir;
+  double y_prev = y0, g_prev = level;
+  for (; i >= 0 && i < n; i += dir) {
+    const double y = c.y[static_cast<std::size_t>(i)], g = level - (c.h[static_cast<std::size_t>(i)] - h0);
+    if (g <= 0.0) return y_prev + (y - y_prev) * g_prev / (g_prev - g);
+    y_prev = y;
+    g_prev = g;
+  }
+  *clipped = true;
+  return y_prev;
+}
+
+// K(k) - E(k) from the complementary modulus k' = sqrt(1 - k^2) (AGM with
+// the c sequence: K - E = K sum 2^(n-1) c_n^2), exact to rounding near k = 1
+double KMinusE(double kc) {
+  double a = 1.0, b = kc, c = std::sqrt(std::max(0.0, 1.0 - kc * kc));
+  double sum = 0.5 * c * c, p = 0.5;
+  for (int i = 0; i < 40 && std::abs(c) > 1e-17; ++i) {
+    const double an = 0.5 * (a + b);
+    c = 0.5 * (a - b);
+    b = std::sqrt(a * b);
+    a = an;
+    p *= 2.0;
+    sum += p * c * c;
+  }
+  return std::numbers::pi / (2.0 * a) * sum;
+}
+
+// int_0^t ln(1/u) du
+double LogIntegral(double t) { return t > 0.0 ? t * (1.0 - std::log(t)) : 0.0; }
+
+}  // namespace
+
+int InterpenetrationRegions(const SeparationCurve& sep, double approach, std::span<InterpenetrationRegion> out) {
+  CheckCurve(sep);
+  if (!(approach > 0.0)) return 0;
+  const std::size_t n = sep.y.size();
+  const double h_min = *std::min_element(sep.h.begin(), sep.h.end()), level = h_min + approach;
+  int count = 0;
+  for (std::size_t i = 0; i < n;) {
+    if (!(sep.h[i] < level)) {
+      ++i;
+      continue;
+    }
+    std::size_t deepest = i;
+    for (; i < n && sep.h[i] < level; ++i)
+      if (sep.h[i] < sep.h[deepest]) deepest = i;
+    InterpenetrationRegion r;
+    r.y0 = sep.y[deepest];
+    double h0 = sep.h[deepest];
+    if (deepest > 0 && deepest + 1 < n) {
+      // the vertex of the parabola through the three samples
+      const double y1 = sep.y[deepest - 1], y2 = sep.y[deepest], y3 = sep.y[deepest + 1];
+      const double h1 = sep.h[deepest - 1], h2 = sep.h[deepest], h3 = sep.h[deepest + 1];
+      const double d1 = (h2 - h1) / (y2 - y1), d2 = (h3 - h2) / (y3 - y2), curv = (d2 - d1) / (y3 - y1);
+      if (curv > 0.0) {
+        r.y0 = std::clamp(0.5 * (y1 + y2) - d1 / (2.0 * curv), y1, y3);
+        h0 = SeparationAt(sep, r.y0);
+      }
+    }
+    r.approach = level - h0;
+    if (static_cast<std::size_t>(count) < out.size()) out[static_cast<std::size_t>(count)] = r;
+    ++count;
+  }
+  return count;
+}
+
+KikPiotrowskiPatch KikPiotrowskiNormal(const SeparationCurve& sep, double y0, double approach, double a_longitudinal,
+                                       const Material& material, const KikPiotrowskiOptions& o) {
+  CheckCurve(sep);
+  CheckOptions(o);
+  if (!(a_longitudinal > 0.0)) throw std::invalid_argument("Kik-Piotrowski: the longitudinal curvature must be > 0");
+  if (!(y0 >= sep.y.front() && y0 <= sep.y.back()))
+    throw std::invalid_argument("Kik-Piotrowski: the deepest point lies outside the separation curve");
+  KikPiotrowskiPatch p;
+  p.y0 = p.y_lo = p.y_hi = y0;
+  p.approach = approach;
+  if (!(approach > 0.0)) return p;
+  const double h0 = SeparationAt(sep, y0), level = o.interpenetration_factor * approach;
+  p.y_lo = PatchEnd(sep, y0, h0, level, -1, &p.clipped);
+  p.y_hi = PatchEnd(sep, y0, h0, level, +1, &p.clipped);
+  if (!(p.y_hi > p.y_lo)) return p;
+  p.strips = o.strips;
+  const double dy = p.width() / o.strips, x0 = std::sqrt(level / a_longitudinal);
+  // I1's singular part 2 x0 ln(1/|y - y0|) is integrated exactly; the
+  // strips' midpoint rule takes the smooth rest
+  double i1 = 2.0 * x0 * (LogIntegral(p.y_hi - y0) + LogIntegral(y0 - p.y_lo)), i2 = 0.0;
+  for (int j = 0; j < o.strips; ++j) {
+    const std::size_t js = static_cast<std::size_t>(j);
+    const double y = p.y_lo + (j + 0.5) * dy, g = level - (SeparationAt(sep, y) - h0);
+    const double xl = g > 0.0 ? std::sqrt(g / a_longitudinal) : 0.0, e = std::abs(y - y0);
+    p.y[js] = y;
+    p.half_length[js] = xl;
+    p.area += 2.0 * xl * dy;
+    i2 += 0.5 * std::numbers::pi * xl * xl * dy;
+    double inner;  // the x integral less its singular part
+    if (e < 1e-12 * x0) {
+      inner = 2.0 * xl * (std::log(4.0 * xl) - 1.0);  // its limit at e = 0 (xl = x0 there)
+    } else {
+      const double r = std::hypot(xl, e);
+      inner = 2.0 * r * KMinusE(e / r) - 2.0 * x0 * std::log(1.0 / e);
+    }
+    i1 += inner * dy;
+  }
+  const double nu = material.poisson;
+  p.normal_force = std::numbers::pi * material.young * approach / (2.0 * (1.0 - nu * nu)) * i2 / i1;
+  p.max_pressure = p.normal_force * x0 / i2;
+  p.b_equivalent = 0.5 * p.width();
+  p.a_equivalent = p.area / (std::numbers::pi * p.b_equivalent);
+  return p;
+}
+
+CreepForce KikPiotrowskiCreep(const KikPiotrowskiPatch& p, double friction, const Creepage& c, const Material& material,
+                              const KikPiotrowskiOptions& o) {
+  CheckOptions(o);
+  if (!(friction >= 0.0)) throw std::invalid_argument("Kik-Piotrowski: friction must be >= 0");
+  if (p.strips < 1 || !(p.normal_force > 0.0) || !(p.area > 0.0)) return {};
+  const double dy = p.width() / p.strips;
+  // the simplified theory's parabolic pressure q (x_l^2 - x^2), scaled to N
+  double cubes = 0.0;
+  for (int j = 0; j < p.strips; ++j) cubes += std::pow(p.half_length[static_cast<std::size_t>(j)], 3);
+  const double q = p.normal_force / (4.0 / 3.0 * cubes * dy);
+  const double a = p.a_equivalent, b = p.b_equivalent, G = material.shear();
+  const KalkerCoefficients k = Kalker(a / b, material.poisson);
+  contact_detail::StripFlexibility s;
+  s.l1 = 8.0 * a / (3.0 * k.c11 * G);
+  s.l2 = 8.0 * a / (3.0 * k.c22 * G);
+  s.l3 = std::numbers::pi * a * std::sqrt(a / b) / (4.0 * G * k.c23);
+  s.mu_p = friction * q;
+  s.inv_x2 = 1.0;
+  s.dy = dy;
+  const auto strip = [&](int j, double* y, double* e, double* ay) {
+    const double xl = p.half_length[static_cast<std::size_t>(j)];
+    *y = p.y[static_cast<std::size_t>(j)] - p.y0;
+    *e = xl * xl;
+    *ay = xl;
+  };
+  return contact_detail::FastsimOverStrips(p.strips, o.elements, s, c, strip,
+                                           [](int, double, double, double, double, bool) {});
+}
+
+}  // namespace flange::runtime
