@@ -35,6 +35,7 @@ add_library(flange_contact
   src/contact/conicity.cc
   src/contact/fit.cc
   src/contact/table.cc
+  src/contact/multipoint.cc
   src/contact/simplified_table.cc
   src/contact/roller_table.cc
   src/contact/penetration.cc)

@@ -7,7 +7,7 @@ add_library(flange_runtime
   src/contact/contact_table.cc src/contact/creep_case.cc src/contact/creep_force.cc src/contact/creep_sweep.cc src/contact/friction.cc
   src/contact/hertz.cc src/contact/kalker_coefficients.cc src/contact/table_range.cc
   src/contact/wheel_rail_contact.cc src/contact/inertial_rail_contact.cc src/contact/contact_wrench.cc
-  src/contact/wheel_variables.cc src/contact/kik_piotrowski.cc
+  src/contact/wheel_variables.cc src/contact/kik_piotrowski.cc src/contact/multipoint_contact.cc
   src/track/rack_sections.cc src/track/rail_friction.cc src/track/rail_irregularities.cc src/track/rail_motion.cc src/track/rail_stiffness.cc
   src/track/rail_tables.cc src/track/track_geometry.cc src/track/track_stiffness.cc
   src/vehicle/coupling.cc src/vehicle/element_loads.cc src/vehicle/expression.cc src/vehicle/force_elements.cc

@@ -37,7 +37,7 @@ foreach(topic profiles contact run figures creep assess stability scan conventio
 endforeach()
 flange_add_test(contact_test
   SOURCES profiles/contact/nearest_test.cc profiles/contact/conicity_test.cc profiles/contact/pair_test.cc
-          profiles/contact/table_test.cc profiles/contact/simplified_table_test.cc profiles/contact/penetration_test.cc profiles/contact/roller_table_test.cc
+          profiles/contact/table_test.cc profiles/contact/simplified_table_test.cc profiles/contact/penetration_test.cc profiles/contact/multipoint_test.cc profiles/contact/roller_table_test.cc
   LIBS flange::contact flange::runtime)
 target_include_directories(contact_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 flange_add_test(runtime_test
@@ -53,7 +53,7 @@ flange_add_test(wheelset_dynamics_test
   SOURCES runtime/vehicle/wheelset_dynamics_test.cc runtime/vehicle/roller_rig_test.cc
   LIBS flange::runtime flange::contact)
 flange_add_test(wheel_rail_contact_test
-  SOURCES runtime/contact/wheel_rail_contact_test.cc runtime/contact/inertial_rail_contact_test.cc runtime/contact/roller_contact_test.cc
+  SOURCES runtime/contact/wheel_rail_contact_test.cc runtime/contact/inertial_rail_contact_test.cc runtime/contact/roller_contact_test.cc runtime/contact/multipoint_contact_test.cc
   LIBS flange::runtime flange::contact)
 flange_add_test(scenario_test
   SOURCES runtime/run/scenario_test.cc runtime/run/scenario_rails_test.cc runtime/run/scenario_rail_motion_test.cc runtime/run/scenario_initial_test.cc runtime/run/results_file_test.cc runtime/run/state_file_test.cc

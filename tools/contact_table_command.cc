@@ -45,6 +45,24 @@ ContactTableCommand::ContactTableCommand(CLI::App& parent) {
                    "radius at its origin (mm); the patch takes the roller's curvature along the rolling direction")
       ->transform(LengthIn("mm"))
       ->check(Within(50.0, 5000.0));
+  app_->add_option("--multipoint", grid_.multipoint.points,
+                   "also store up to N potential contact points per entry with their profiles' separation along "
+                   "each point's normal (§1.3.2), for the inertial rail's multi-point contact")
+      ->check(Within(1.0, kMultipointMaxPoints));
+  app_->add_option("--multipoint-gap", grid_.multipoint.gap_max_mm,
+                   "leave out points further than this above the lowest (mm)")
+      ->transform(LengthIn("mm"))
+      ->capture_default_str()
+      ->check(Within(0.01, 10.0));
+  app_->add_option("--multipoint-width", grid_.multipoint.half_width_mm,
+                   "the separation's offsets along each point's tangent run over +- this (mm)")
+      ->transform(LengthIn("mm"))
+      ->capture_default_str()
+      ->check(Within(1.0, 50.0));
+  app_->add_option("--multipoint-step", grid_.multipoint.step_mm, "and this apart (mm)")
+      ->transform(LengthIn("mm"))
+      ->capture_default_str()
+      ->check(Within(0.05, 5.0));
   app_->add_option("--rail-at", rail_at_,
                    "S:PROFILE, repeated: both rails' profile from S m along the track on (rail profiles changing "
                    "along the track; -o is then the rail-tables file, .toml, with a table per profile beside it)");
@@ -89,8 +107,12 @@ int ContactTableCommand::Run() {
   if (!rail_at_.empty() || !left_rail_at_.empty() || !right_rail_at_.empty()) {
     if (roller_radius_mm_ > 0.0)
       throw std::invalid_argument("--roller-radius: a roller rig's rollers keep their profile (no --rail-at)");
+    if (grid_.multipoint.points > 0)
+      throw std::invalid_argument("--multipoint: the rail tables along the track are two-point tables (no --rail-at)");
     return RunRailTables();
   }
+  if (roller_radius_mm_ > 0.0 && grid_.multipoint.points > 0)
+    throw std::invalid_argument("--multipoint: not for a roller rig's table (--roller-radius)");
   const contact::WheelsetSetup setup = geometry_.Setup();
   const auto t0 = std::chrono::steady_clock::now();
   int last = -1;
@@ -132,6 +154,9 @@ int ContactTableCommand::Run() {
   std::cout << geometry_.Describe(setup) << "\n";
   std::cout << "  grid: " << l.dy_m.size() << " offsets x " << l.dalpha_rad.size() << " rolls per side, built in "
             << Fmt(secs, 2) << " s\n";
+  if (l.multipoint.points > 0)
+    std::cout << "  multi-point: up to " << l.multipoint.points << " potential points per entry, separations over +-"
+              << Fmt(l.multipoint.s_m.back() * 1e3, 1) << " mm\n";
   if (table.roller_radius_m > 0.0)
     std::cout << "  roller rig: rollers of radius " << Fmt(table.roller_radius_m * 1e3, 1)
               << " mm at the rail profile's origin\n";

@@ -51,6 +51,45 @@ std::vector<double> Grid(const h5::Reader& r, const std::string& file, const std
   return d.values;
 }
 
+void WriteMultipoint(h5::Writer& w, const std::string& base, const ContactMultipoint& m, std::size_t na,
+                     std::size_t ny) {
+  const auto& info = ContactFields();
+  const std::size_t k = static_cast<std::size_t>(m.points), ns = m.s_m.size();
+  w.WriteDataset(base + "/s", m.s_m, "m", "offsets along each potential point's tangent");
+  w.WriteDataset(base + "/count", m.count, {na, ny}, "1", "potential contact points at the grid entry");
+  for (int f = 0; f < kContactFieldCount; ++f)
+    w.WriteDataset(base + "/" + info[static_cast<std::size_t>(f)].name, m.field[static_cast<std::size_t>(f)],
+                   {na, ny, k}, info[static_cast<std::size_t>(f)].units, info[static_cast<std::size_t>(f)].description);
+  w.WriteDataset(base + "/separation", m.separation, {na, ny, k, ns}, "m",
+                 "separation of the undeformed profiles along the point's normal at the offsets s, the wheel at the "
+                 "point's touching height");
+  w.SetAttribute(base, "points", static_cast<double>(m.points));
+}
+
+ContactMultipoint ReadMultipoint(const h5::Reader& r, const std::string& file, const std::string& base, std::size_t na,
+                                 std::size_t ny) {
+  ContactMultipoint m;
+  const double points = r.ReadNumberAttribute(base, "points");
+  if (!(points >= 1.0 && points <= kMultipointMaxPoints && points == std::floor(points)))
+    throw InputError(file, "attribute " + base + "/points",
+                     "expected a whole number of points from 1 to " + std::to_string(kMultipointMaxPoints));
+  m.points = static_cast<int>(points);
+  const std::size_t k = static_cast<std::size_t>(m.points);
+  m.s_m = Grid(r, file, base + "/s", 2);
+  if (m.s_m.size() > static_cast<std::size_t>(kMultipointMaxOffsets))
+    throw InputError(file, "dataset " + base + "/s",
+                     "expected at most " + std::to_string(kMultipointMaxOffsets) + " offsets");
+  m.count = Expect(r, file, base + "/count", {na, ny});
+  for (double c : m.count)
+    if (!(c >= 0.0 && c <= points && c == std::floor(c)))
+      throw InputError(file, "dataset " + base + "/count", "expected whole counts from 0 to " + std::to_string(k));
+  for (int f = 0; f < kContactFieldCount; ++f)
+    m.field[static_cast<std::size_t>(f)] =
+        Expect(r, file, base + "/" + ContactFields()[static_cast<std::size_t>(f)].name, {na, ny, k});
+  m.separation = Expect(r, file, base + "/separation", {na, ny, k, m.s_m.size()});
+  return m;
+}
+
 }  // namespace
 
 const std::array<ContactFieldInfo, kContactFieldCount>& ContactFields() {
@@ -84,6 +123,7 @@ void WriteContactTable(const std::filesystem::path& path, const ContactTableData
     w.WriteDataset(base + "/has_two_point", side.has_two_point, "1", "1 where the pair reaches two-point contact");
     WriteSlot(w, base + "/tread", side.tread, na, ny);
     WriteSlot(w, base + "/flange", side.flange, na, ny);
+    if (side.multipoint.points > 0) WriteMultipoint(w, base + "/multipoint", side.multipoint, na, ny);
     WriteProfileDataset(w, base + "/wheel_profile", side.wheel);
     WriteProfileDataset(w, base + "/rail_profile", side.rail);
     w.SetAttribute(base, "inclination_rad", side.inclination_rad);
@@ -130,6 +170,7 @@ ContactTableData ReadContactTable(const std::filesystem::path& path) {
             Expect(r, file, sb + "/" + ContactFields()[static_cast<std::size_t>(f)].name, {na, ny});
       slot->valid = Expect(r, file, sb + "/valid", {na, ny});
     }
+    if (r.HasObject(base + "/multipoint")) side.multipoint = ReadMultipoint(r, file, base + "/multipoint", na, ny);
     side.wheel = ReadProfileDataset(r, file, base + "/wheel_profile", ProfileKind::kWheel);
     side.rail = ReadProfileDataset(r, file, base + "/rail_profile", ProfileKind::kRail);
     side.inclination_rad = r.ReadNumberAttribute(base, "inclination_rad");

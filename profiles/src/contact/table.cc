@@ -19,27 +19,35 @@ bool TableGrid::IsValid(std::string* error) const {
   if (!(dy_step_mm >= 0.005 && dy_step_mm <= 1.0)) return fail("dy step must be in [0.005, 1] mm");
   if ((dy_max_mm - dy_min_mm) / dy_step_mm > 20000) return fail("dy grid too fine (more than 20000 steps)");
   if (!(dalpha_max_rad > 0.0 && dalpha_max_rad <= 0.1)) return fail("dalpha max must be in (0, 0.1] rad");
+  if (!multipoint.IsValid(error)) return false;
   if (dalpha_count < 1 || dalpha_count > 201 || dalpha_count % 2 == 0)
     return fail("dalpha count must be odd, 1 to 201");
   return true;
 }
 
+std::array<double, kContactFieldCount> PointFields(const ContactPoint& p, double lowest_mm, double r0_mm) {
+  std::array<double, kContactFieldCount> f{};
+  const double r = r0_mm - p.z_wheel;
+  f[kYRail] = p.y_rail * 1e-3;
+  f[kZRail] = p.z_rail * 1e-3;
+  f[kYWheel] = p.y_wheel * 1e-3;
+  f[kZWheel] = p.z_wheel * 1e-3;
+  f[kAngle] = p.angle;
+  f[kRollingRadius] = r * 1e-3;
+  f[kCurvatureWheel] = p.curvature_wheel * 1e3;
+  f[kCurvatureRail] = p.curvature_rail * 1e3;
+  f[kCurvatureRolling] = std::cos(p.angle) / (r * 1e-3);
+  f[kWheelHeight] = -p.delta_z * 1e-3;
+  f[kGap] = (p.delta_z - lowest_mm) * 1e-3;
+  f[kOverswing] = r * 1e-3 * std::tan(p.angle);
+  return f;
+}
+
 namespace {
 
 void Store(ContactSlot& slot, std::size_t k, const ContactPoint& p, double lowest, double r0_mm) {
-  const double r = r0_mm - p.z_wheel;
-  slot.field[kYRail][k] = p.y_rail * 1e-3;
-  slot.field[kZRail][k] = p.z_rail * 1e-3;
-  slot.field[kYWheel][k] = p.y_wheel * 1e-3;
-  slot.field[kZWheel][k] = p.z_wheel * 1e-3;
-  slot.field[kAngle][k] = p.angle;
-  slot.field[kRollingRadius][k] = r * 1e-3;
-  slot.field[kCurvatureWheel][k] = p.curvature_wheel * 1e3;
-  slot.field[kCurvatureRail][k] = p.curvature_rail * 1e3;
-  slot.field[kCurvatureRolling][k] = std::cos(p.angle) / (r * 1e-3);
-  slot.field[kWheelHeight][k] = -p.delta_z * 1e-3;
-  slot.field[kGap][k] = (p.delta_z - lowest) * 1e-3;
-  slot.field[kOverswing][k] = r * 1e-3 * std::tan(p.angle);
+  const std::array<double, kContactFieldCount> f = PointFields(p, lowest, r0_mm);
+  for (std::size_t i = 0; i < f.size(); ++i) slot.field[i][k] = f[i];
   slot.valid[k] = 1.0;
 }
 
@@ -86,6 +94,7 @@ ContactTableSide BuildSide(Side s, const WheelsetSetup& setup, const ContactCrit
   }
   out.dy_star_m.assign(na, out.dy_m.front());
   out.has_two_point.assign(na, 0.0);
+  InitMultipoint(grid.multipoint, na, n, &out.multipoint);
   const double r0_mm = setup.r0_m * 1e3;
   const std::string side_name = SideName(s);
   // flange tip (the wheel's lowest point) over the rail head: derailed
@@ -131,6 +140,7 @@ ContactTableSide BuildSide(Side s, const WheelsetSetup& setup, const ContactCrit
       for (const ContactPoint& c : steps[k]) lowest = std::min(lowest, c.delta_z);
       if (t.tread[k] >= 0) Store(out.tread, idx, steps[k][static_cast<std::size_t>(t.tread[k])], lowest, r0_mm);
       if (t.flange[k] >= 0) Store(out.flange, idx, steps[k][static_cast<std::size_t>(t.flange[k])], lowest, r0_mm);
+      StoreMultipoint(np, grid.multipoint, r0_mm, idx, out.dy_m[n - 1 - k] * 1e3, da, steps[k], &out.multipoint);
     }
     if (t.jump > 0) {
       const std::size_t b = static_cast<std::size_t>(t.jump - 1), a = static_cast<std::size_t>(t.jump);

@@ -3,31 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "table_cell.h"
+
 namespace flange::runtime {
 namespace {
-
-// cell index and fraction of x on an increasing grid, clamped
-std::size_t Cell(const std::vector<double>& g, double x, double* t, bool* clamped) {
-  if (g.size() == 1) {
-    *t = 0.0;
-    return 0;
-  }
-  if (x <= g.front() || x >= g.back()) {
-    if (x < g.front() || x > g.back()) *clamped = true;
-    const bool lo = x <= g.front();
-    *t = lo ? 0.0 : 1.0;
-    return lo ? 0 : g.size() - 2;
-  }
-  // g[i] <= x < g[i + 1], from the index of a uniform grid (exact for one),
-  // walked to the right cell otherwise
-  const std::size_t n = g.size();
-  std::size_t i =
-      std::min(static_cast<std::size_t>((x - g.front()) / (g.back() - g.front()) * static_cast<double>(n - 1)), n - 2);
-  while (i > 0 && g[i] > x) --i;
-  while (i + 2 < n && g[i + 1] <= x) ++i;
-  *t = (x - g[i]) / (g[i + 1] - g[i]);
-  return i;
-}
 
 // Linear blend of entries a and b of a slot with weight t on b; where they
 // differ on the rail by more than `limit` (a jump between them) or one is
@@ -113,9 +92,9 @@ ContactLookup ContactTable::Lookup(WheelSide side, double dy_m, double dalpha_ra
   if (same_cell) {
     tb = (dy_m - c.dy_lo) / (c.dy_hi - c.dy_lo);  // as Cell computes it inside the grid
   } else {
-    const std::size_t i = Cell(s.dy_m, dy_m, &tb, &out.clamped);
+    const std::size_t i = contact_detail::Cell(s.dy_m, dy_m, &tb, &out.clamped);
     c.clamped_dalpha = false;
-    const std::size_t j = Cell(s.dalpha_rad, dalpha_rad, &c.ta, &c.clamped_dalpha);
+    const std::size_t j = contact_detail::Cell(s.dalpha_rad, dalpha_rad, &c.ta, &c.clamped_dalpha);
     const std::size_t ny = s.dy_m.size();
     const std::size_t j1 = s.dalpha_rad.size() > 1 ? j + 1 : j;
     c.two_rows = j1 != j;
@@ -177,7 +156,7 @@ bool ContactTable::CriticalOffset(WheelSide side, double dalpha_rad, double* dy_
   const ContactTableSide& s = data_.side[static_cast<std::size_t>(side)];
   double t = 0.0;
   bool clamped = false;
-  const std::size_t j = Cell(s.dalpha_rad, dalpha_rad, &t, &clamped);
+  const std::size_t j = contact_detail::Cell(s.dalpha_rad, dalpha_rad, &t, &clamped);
   const std::size_t j1 = s.dalpha_rad.size() > 1 ? j + 1 : j;
   if (s.has_two_point[j] < 0.5 || s.has_two_point[j1] < 0.5) return false;
   *dy_star_m = (1 - t) * s.dy_star_m[j] + t * s.dy_star_m[j1];

@@ -57,7 +57,9 @@ CreepForce FastsimStrips(const PatchInput& p, const Creepage& c, const FastsimOp
     *e = 1.0 - (*y / b) * (*y / b);
     *ay = a * std::sqrt(std::max(0.0, *e));
   };
-  return contact_detail::FastsimOverStrips(o.strips, o.elements, s, c, ellipse, visit, stick_area);
+  const contact_detail::StripForce f =
+      contact_detail::FastsimOverStrips(o.strips, o.elements, s, {c.xi, c.eta, c.phi}, ellipse, visit, stick_area);
+  return {f.fx, f.fy, f.adhesion_fraction};
 }
 
 }  // namespace

@@ -12,9 +12,17 @@
 #include <algorithm>
 #include <cmath>
 
-#include "flange/runtime/contact/creep_force.h"
-
 namespace flange::runtime::contact_detail {
+
+// The strips' sums: forces on the wheel (N) and the share of sticking elements.
+struct StripForce {
+  double fx = 0, fy = 0, adhesion_fraction = 1;
+};
+
+// The rigid slip's creepages: xi, eta (1) and spin phi (1/m).
+struct StripCreepage {
+  double xi = 0, eta = 0, phi = 0;
+};
 
 struct StripFlexibility {
   double l1 = 0, l2 = 0, l3 = 0;  // m/Pa: Kalker's simplified theory, L1 (xi), L2 (eta), L3 (phi)
@@ -30,10 +38,10 @@ struct StripFlexibility {
 // keeps its element order, so the forces do not depend on the blocking.
 // stick_area (optional) receives the sticking elements' area (m^2).
 template <class Strip, class Visit>
-CreepForce FastsimOverStrips(int strips, int elements, const StripFlexibility& s, const Creepage& c, Strip&& strip,
+StripForce FastsimOverStrips(int strips, int elements, const StripFlexibility& s, const StripCreepage& c, Strip&& strip,
                              Visit&& visit, double* stick_area = nullptr) {
   constexpr int kLanes = 5;
-  CreepForce f;
+  StripForce f;
   int stick = 0;
   for (int j0 = 0; j0 < strips; j0 += kLanes) {
     // per lane (strip j0 + l): the per-element steps

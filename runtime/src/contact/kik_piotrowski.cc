@@ -26,28 +26,50 @@ void CheckOptions(const KikPiotrowskiOptions& o) {
   if (o.elements < 1) throw std::invalid_argument("Kik-Piotrowski: elements must be >= 1");
 }
 
-// h at y, linear between samples (held beyond the ends' segments' lines)
+// h at y: cubic Hermite between samples with three-point slopes
+// (Catmull-Rom on an even grid), third order where linear interpolation
+// is second (a 0.5 mm grid over a 13 mm gauge corner would err by 4 % of
+// a typical overlap); linear on the end segments' outer sides.
 double SeparationAt(const SeparationCurve& c, double y) {
+  const std::size_t n = c.y.size();
   const auto it = std::upper_bound(c.y.begin(), c.y.end(), y);
-  const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - c.y.begin()), 1, c.y.size() - 1);
-  const double t = (y - c.y[i - 1]) / (c.y[i] - c.y[i - 1]);
-  return c.h[i - 1] + t * (c.h[i] - c.h[i - 1]);
+  const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - c.y.begin()), 1, n - 1);
+  const double y0 = c.y[i - 1], y1 = c.y[i], h0 = c.h[i - 1], h1 = c.h[i], d = y1 - y0;
+  const double t = (y - y0) / d;
+  if (t < 0.0 || t > 1.0) return h0 + t * (h1 - h0);
+  // slopes at the ends of the segment, one-sided at the curve's ends
+  const auto slope = [&](std::size_t k) {
+    if (k == 0) return (c.h[1] - c.h[0]) / (c.y[1] - c.y[0]);
+    if (k + 1 == n) return (c.h[k] - c.h[k - 1]) / (c.y[k] - c.y[k - 1]);
+    const double dl = c.y[k] - c.y[k - 1], dr = c.y[k + 1] - c.y[k];
+    const double sl = (c.h[k] - c.h[k - 1]) / dl, sr = (c.h[k + 1] - c.h[k]) / dr;
+    return (sl * dr + sr * dl) / (dl + dr);
+  };
+  const double m0 = slope(i - 1) * d, m1 = slope(i) * d, t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * h0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * h1 + (t3 - t2) * m1;
 }
 
 // Where the overlap level - (h - h0) falls to zero going from y0 in
-// direction dir (+1, -1): linear between samples; the curve's end (and
+// direction dir (+1, -1), on the interpolant; the curve's end (and
 // *clipped) where it never does.
 double PatchEnd(const SeparationCurve& c, double y0, double h0, double level, int dir, bool* clipped) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(c.y.size());
   std::ptrdiff_t i = std::upper_bound(c.y.begin(), c.y.end(), y0) - c.y.begin();
   if (dir < 0) --i;
   while (i >= 0 && i < n && c.y[static_cast<std::size_t>(i)] == y0) i += dir;
-  double y_prev = y0, g_prev = level;
+  double y_prev = y0;
   for (; i >= 0 && i < n; i += dir) {
     const double y = c.y[static_cast<std::size_t>(i)], g = level - (c.h[static_cast<std::size_t>(i)] - h0);
-    if (g <= 0.0) return y_prev + (y - y_prev) * g_prev / (g_prev - g);
+    if (g <= 0.0) {
+      // the crossing of the interpolant in [y_prev, y] (bisection)
+      double a = y_prev, b = y;
+      for (int k = 0; k < 30; ++k) {
+        const double m = 0.5 * (a + b);
+        (level - (SeparationAt(c, m) - h0) > 0.0 ? a : b) = m;
+      }
+      return 0.5 * (a + b);
+    }
     y_prev = y;
-    g_prev = g;
   }
   *clipped = true;
   return y_prev;
@@ -178,8 +200,9 @@ CreepForce KikPiotrowskiCreep(const KikPiotrowskiPatch& p, double friction, cons
     *e = xl * xl;
     *ay = xl;
   };
-  return contact_detail::FastsimOverStrips(p.strips, o.elements, s, c, strip,
-                                           [](int, double, double, double, double, bool) {});
+  const contact_detail::StripForce f = contact_detail::FastsimOverStrips(
+      p.strips, o.elements, s, {c.xi, c.eta, c.phi}, strip, [](int, double, double, double, double, bool) {});
+  return {f.fx, f.fy, f.adhesion_fraction};
 }
 
 }  // namespace flange::runtime

@@ -14,6 +14,18 @@
 //   /<side>/wheel_profile  [n, 2] mm     the profiles the table was built from
 //   /<side>/rail_profile   [n, 2] mm
 //   <side> attrs inclination_rad, scr_scw_m, wheel_name, rail_name
+//   /<side>/multipoint/...  optional (`flange contact-table --multipoint`), the
+//                          potential contact points of §1.3.2 at each grid entry:
+//     s                    [n_s] m      offsets along each point's tangent (toward +y at angle 0)
+//     count                [n_da, n_dy] 1  points at the entry (<= the group's attr points)
+//     <field>              [n_da, n_dy, points]  ContactFields() of each point,
+//                                        numbered from the field side; unused slots
+//                                        repeat the entry's last point
+//     separation           [n_da, n_dy, points, n_s] m  the undeformed profiles'
+//                                        separation along the point's normal at the
+//                                        offsets s, with the wheel at the point's own
+//                                        touching height; kMultipointFar beyond
+//                                        where a profile turns away or ends
 // Side is "left" or "right". Every dataset has `units` and `description`.
 #pragma once
 #include <array>
@@ -63,6 +75,21 @@ struct ContactSlot {
   std::vector<double> valid;                                  // [n_da x n_dy], 0 / 1
 };
 
+// The separation written where a profile turns away from a point's
+// tangent or ends (m): beyond any approach.
+inline constexpr double kMultipointFar = 0.01;
+// At most this many points per entry and offsets per separation.
+inline constexpr int kMultipointMaxPoints = 8;
+inline constexpr int kMultipointMaxOffsets = 257;
+
+struct ContactMultipoint {
+  int points = 0;                                             // points per entry; 0: the table has none
+  std::vector<double> s_m;                                    // [n_s], increasing
+  std::vector<double> count;                                  // [n_da x n_dy]
+  std::array<std::vector<double>, kContactFieldCount> field;  // each [n_da x n_dy x points]
+  std::vector<double> separation;                             // [n_da x n_dy x points x n_s]
+};
+
 struct ContactTableSide {
   std::vector<double> dy_m;        // [n_dy], increasing
   std::vector<double> dalpha_rad;  // [n_da], increasing
@@ -74,6 +101,7 @@ struct ContactTableSide {
   double scr_scw_m = 0;
   ProfileData wheel;  // mm
   ProfileData rail;   // mm
+  ContactMultipoint multipoint;
 };
 
 struct ContactTableData {

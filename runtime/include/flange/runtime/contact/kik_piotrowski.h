@@ -41,7 +41,7 @@
 namespace flange::runtime {
 
 // The separation curve h(y), sampled: y ascending (m), h (m), same length >= 2;
-// between samples linear.
+// between samples a cubic Hermite with three-point slopes.
 struct SeparationCurve {
   std::span<const double> y, h;
 };
