@@ -4,7 +4,10 @@
 // --sweep xi_y=0:0.01:101` runs it (bench/README.md).
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
 #include "flange/runtime/contact/creep_case.h"
+#include "flange/runtime/contact/kik_piotrowski.h"
 
 namespace {
 
@@ -37,6 +40,36 @@ void FastsimSpinMoment(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(FastsimMoment(p, {5e-4, 1e-3, 0.2}));
 }
 BENCHMARK(FastsimSpinMoment)->Unit(benchmark::kMicrosecond);
+
+// Kik and Piotrowski's patch on the same contact's quadratic gap (B = 1/(2
+// 0.3 m), A = 1/(2 0.46 m)) at the approach that carries about 80 kN: the
+// normal problem at the runtime's 16 strips and the library's 24, and
+// FASTSIM over the patch at 10 x 20 (as the Hertz patch's FASTSIM above)
+struct KpCase {
+  std::vector<double> y, h;
+  KpCase() {
+    for (int i = -400; i <= 400; ++i) {
+      y.push_back(i * 0.05e-3);
+      h.push_back(y.back() * y.back() / 0.6);
+    }
+  }
+};
+
+void KikPiotrowskiNormalProblem(benchmark::State& state) {
+  const KpCase k;
+  KikPiotrowskiOptions o;
+  o.strips = static_cast<int>(state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(KikPiotrowskiNormal({k.y, k.h}, 0.0, 1.1e-4, 1.0 / 0.92, {}, o).normal_force);
+}
+BENCHMARK(KikPiotrowskiNormalProblem)->Arg(16)->Arg(24)->Unit(benchmark::kMicrosecond);
+
+void KikPiotrowskiFastsim(benchmark::State& state) {
+  const KpCase k;
+  const KikPiotrowskiPatch p = KikPiotrowskiNormal({k.y, k.h}, 0.0, 1.1e-4, 1.0 / 0.92);
+  for (auto _ : state) benchmark::DoNotOptimize(KikPiotrowskiCreep(p, 0.3, {5e-4, 1e-3, 0.2}));
+}
+BENCHMARK(KikPiotrowskiFastsim)->Unit(benchmark::kMicrosecond);
 
 void Sweep101AllModels(benchmark::State& state) {
   const std::vector<CreepModel> models = ParseCreepModels("kalker,fastsim,polach,mueller,minov");

@@ -62,7 +62,7 @@ flange_add_test(scenario_test
 target_compile_definitions(scenario_test PRIVATE FLANGE_CLI="$<TARGET_FILE:flange>")
 add_dependencies(scenario_test flange)
 flange_add_test(vehicle_test
-  SOURCES runtime/vehicle/vehicle_test.cc runtime/vehicle/run_conditions_test.cc runtime/vehicle/vehicle_track_test.cc runtime/vehicle/vehicle_tables_test.cc runtime/vehicle/vehicle_friction_test.cc runtime/vehicle/vehicle_bushing_test.cc runtime/vehicle/vehicle_rails_test.cc runtime/vehicle/vehicle_inertial_rail_test.cc runtime/vehicle/brakes_test.cc runtime/vehicle/traction_test.cc runtime/vehicle/vehicle_model_test.cc runtime/vehicle/vehicle_file_test.cc runtime/vehicle/element_outputs_test.cc runtime/vehicle/joint_system_test.cc
+  SOURCES runtime/vehicle/vehicle_test.cc runtime/vehicle/run_conditions_test.cc runtime/vehicle/vehicle_track_test.cc runtime/vehicle/vehicle_tables_test.cc runtime/vehicle/vehicle_friction_test.cc runtime/vehicle/vehicle_bushing_test.cc runtime/vehicle/vehicle_rails_test.cc runtime/vehicle/vehicle_inertial_rail_test.cc runtime/vehicle/vehicle_multipoint_test.cc runtime/vehicle/brakes_test.cc runtime/vehicle/traction_test.cc runtime/vehicle/vehicle_model_test.cc runtime/vehicle/vehicle_file_test.cc runtime/vehicle/element_outputs_test.cc runtime/vehicle/joint_system_test.cc
   LIBS flange::runtime flange::contact)
 
 flange_add_test(no_allocation_test

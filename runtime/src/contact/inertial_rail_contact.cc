@@ -4,6 +4,7 @@
 // creep forces.
 #include <cmath>
 
+#include "flange/runtime/contact/multipoint_contact.h"
 #include "flange/runtime/contact/wheel_rail_contact.h"
 #include "rail_state.h"
 
@@ -50,7 +51,11 @@ void WheelRailContact::Contacts(const WheelsetMotion& motion, const RailBodies& 
     RailState st;
     Tables(m, side, &st);
     OnRoller(m, side, &height, &height_rate, &st);
-    Look(side, dy, -sign * m.roll - theta, &st);
+    if (s_.normal_model == NormalModel::kKikPiotrowski) {
+      MultipointPatches(side, dy, -sign * m.roll - theta, height + w - dy * theta, &st);
+    } else {
+      Look(side, dy, -sign * m.roll - theta, &st);
+    }
     // the table's contact angles are over the rail's seat: the head's
     // outward tilt turns each normal outward by theta in the track frame
     for (std::size_t k = 0; k < 2 && theta != 0.0; ++k) {
@@ -62,7 +67,7 @@ void WheelRailContact::Contacts(const WheelsetMotion& motion, const RailBodies& 
     // the deflections from the supports' base, as the results give them
     st.u = u - sign * motion.rail_y[si];
     st.dz = w + motion.rail_z[si];
-    for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t k = 0; k < 2 && !st.kik_piotrowski; ++k) {
       const ContactCandidate& c = k == 0 ? st.look.tread : st.look.flange;
       st.normal[k] = st.approach[k] = st.hertz[k] = 0.0;
       if (!c.valid) continue;
@@ -75,6 +80,44 @@ void WheelRailContact::Contacts(const WheelsetMotion& motion, const RailBodies& 
     std::array<ContactResult, 2>& wheel = (*out)[si];
     Finish(m, axle, side, st, &wheel, damping);
     for (ContactResult& r : wheel) r.height = height + w;
+  }
+}
+
+void WheelRailContact::MultipointPatches(int side, double dy, double dalpha, double height, RailState* st) const {
+  MultipointLookup look;
+  std::array<MultipointPatch, kMultipointMaxPoints> patch;
+  LookupMultipoint(*st->table, static_cast<WheelSide>(side), dy + st->shift, dalpha, &look);
+  int n = MultipointNormal(look, height, s_.material, s_.kik_piotrowski, patch);
+  // two slots: the two patches carrying most, from the field side
+  while (n > 2) {
+    int least = 0;
+    for (int i = 1; i < n; ++i)
+      if (patch[static_cast<std::size_t>(i)].normal_force < patch[static_cast<std::size_t>(least)].normal_force)
+        least = i;
+    for (int i = least; i + 1 < n; ++i) patch[static_cast<std::size_t>(i)] = patch[static_cast<std::size_t>(i + 1)];
+    --n;
+  }
+  st->kik_piotrowski = true;
+  st->look = {};
+  st->look.clamped = look.clamped;
+  for (std::size_t k = 0; k < 2; ++k) {
+    st->normal[k] = st->approach[k] = st->hertz[k] = 0.0;
+    ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
+    if (static_cast<int>(k) >= n) continue;
+    const MultipointPatch& p = patch[k];
+    c.value = look.point[static_cast<std::size_t>(p.point)].value;
+    c.valid = true;
+    st->cos_angle[k] = std::cos(c[kAngle]);
+    st->sin_angle[k] = std::sin(c[kAngle]);
+    st->normal[k] = p.normal_force;
+    st->approach[k] = p.approach;
+    // N = K delta^(3/2) locally, for the separating contact's damping
+    st->hertz[k] = p.normal_force / (p.approach * std::sqrt(p.approach));
+    st->kp[k] = p.patch;
+    // the equivalent ellipse, as Finish scales the reference patch by (N / N_ref)^(1/3)
+    const double scale = std::cbrt(p.normal_force / kReferenceLoad);
+    st->patch_a[k] = p.patch.a_equivalent / scale;
+    st->patch_b[k] = p.patch.b_equivalent / scale;
   }
 }
 

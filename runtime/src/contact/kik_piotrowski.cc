@@ -24,16 +24,17 @@ void CheckOptions(const KikPiotrowskiOptions& o) {
   if (o.strips < 1 || o.strips > kKikPiotrowskiMaxStrips)
     throw std::invalid_argument("Kik-Piotrowski: strips must lie in [1, 64]");
   if (o.elements < 1) throw std::invalid_argument("Kik-Piotrowski: elements must be >= 1");
+  if (o.creep_strips < 0 || o.creep_strips > kKikPiotrowskiMaxStrips)
+    throw std::invalid_argument("Kik-Piotrowski: creep strips must lie in [0, 64]");
 }
 
 // h at y: cubic Hermite between samples with three-point slopes
 // (Catmull-Rom on an even grid), third order where linear interpolation
 // is second (a 0.5 mm grid over a 13 mm gauge corner would err by 4 % of
 // a typical overlap); linear on the end segments' outer sides.
-double SeparationAt(const SeparationCurve& c, double y) {
+// on segment [i - 1, i] (1 <= i < n)
+double SeparationOn(const SeparationCurve& c, std::size_t i, double y) {
   const std::size_t n = c.y.size();
-  const auto it = std::upper_bound(c.y.begin(), c.y.end(), y);
-  const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - c.y.begin()), 1, n - 1);
   const double y0 = c.y[i - 1], y1 = c.y[i], h0 = c.h[i - 1], h1 = c.h[i], d = y1 - y0;
   const double t = (y - y0) / d;
   if (t < 0.0 || t > 1.0) return h0 + t * (h1 - h0);
@@ -49,6 +50,14 @@ double SeparationAt(const SeparationCurve& c, double y) {
   return (2 * t3 - 3 * t2 + 1) * h0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * h1 + (t3 - t2) * m1;
 }
 
+// the segment holding y: [i - 1, i], clamped to the curve's
+std::size_t SegmentOf(const SeparationCurve& c, double y) {
+  const auto it = std::upper_bound(c.y.begin(), c.y.end(), y);
+  return std::clamp<std::size_t>(static_cast<std::size_t>(it - c.y.begin()), 1, c.y.size() - 1);
+}
+
+double SeparationAt(const SeparationCurve& c, double y) { return SeparationOn(c, SegmentOf(c, y), y); }
+
 // Where the overlap level - (h - h0) falls to zero going from y0 in
 // direction dir (+1, -1), on the interpolant; the curve's end (and
 // *clipped) where it never does.
@@ -61,13 +70,28 @@ double PatchEnd(const SeparationCurve& c, double y0, double h0, double level, in
   for (; i >= 0 && i < n; i += dir) {
     const double y = c.y[static_cast<std::size_t>(i)], g = level - (c.h[static_cast<std::size_t>(i)] - h0);
     if (g <= 0.0) {
-      // the crossing of the interpolant in [y_prev, y] (bisection)
-      double a = y_prev, b = y;
-      for (int k = 0; k < 30; ++k) {
-        const double m = 0.5 * (a + b);
-        (level - (SeparationAt(c, m) - h0) > 0.0 ? a : b) = m;
+      // the crossing of the interpolant in [y_prev, y]: regula falsi with
+      // the Illinois halving, to 1 nm (the segment's own cubic)
+      const std::size_t seg = static_cast<std::size_t>(dir > 0 ? i : i + 1);
+      double a = y_prev, b = y, ga = level - (SeparationOn(c, seg, a) - h0),
+             gb = level - (SeparationOn(c, seg, b) - h0);
+      int side = 0;
+      for (int k = 0; k < 40 && std::abs(b - a) > 1e-9; ++k) {
+        const double m = (a * gb - b * ga) / (gb - ga), gm = level - (SeparationOn(c, seg, m) - h0);
+        if ((gm > 0.0) == (ga > 0.0)) {
+          a = m;
+          ga = gm;
+          if (side == -1) gb *= 0.5;
+          side = -1;
+        } else {
+          b = m;
+          gb = gm;
+          if (side == 1) ga *= 0.5;
+          side = 1;
+        }
+        if (gm == 0.0) return m;
       }
-      return 0.5 * (a + b);
+      return ga * ga < gb * gb ? a : b;
     }
     y_prev = y;
   }
@@ -150,9 +174,12 @@ KikPiotrowskiPatch KikPiotrowskiNormal(const SeparationCurve& sep, double y0, do
   // I1's singular part 2 x0 ln(1/|y - y0|) is integrated exactly; the
   // strips' midpoint rule takes the smooth rest
   double i1 = 2.0 * x0 * (LogIntegral(p.y_hi - y0) + LogIntegral(y0 - p.y_lo)), i2 = 0.0;
+  std::size_t seg = SegmentOf(sep, p.y_lo);
   for (int j = 0; j < o.strips; ++j) {
     const std::size_t js = static_cast<std::size_t>(j);
-    const double y = p.y_lo + (j + 0.5) * dy, g = level - (SeparationAt(sep, y) - h0);
+    const double y = p.y_lo + (j + 0.5) * dy;
+    while (seg + 1 < sep.y.size() && sep.y[seg] <= y) ++seg;
+    const double g = level - (SeparationOn(sep, seg, y) - h0);
     const double xl = g > 0.0 ? std::sqrt(g / a_longitudinal) : 0.0, e = std::abs(y - y0);
     p.y[js] = y;
     p.half_length[js] = xl;
@@ -162,7 +189,7 @@ KikPiotrowskiPatch KikPiotrowskiNormal(const SeparationCurve& sep, double y0, do
     if (e < 1e-12 * x0) {
       inner = 2.0 * xl * (std::log(4.0 * xl) - 1.0);  // its limit at e = 0 (xl = x0 there)
     } else {
-      const double r = std::hypot(xl, e);
+      const double r = std::sqrt(xl * xl + e * e);
       inner = 2.0 * r * KMinusE(e / r) - 2.0 * x0 * std::log(1.0 / e);
     }
     i1 += inner * dy;
@@ -180,10 +207,38 @@ CreepForce KikPiotrowskiCreep(const KikPiotrowskiPatch& p, double friction, cons
   CheckOptions(o);
   if (!(friction >= 0.0)) throw std::invalid_argument("Kik-Piotrowski: friction must be >= 0");
   if (p.strips < 1 || !(p.normal_force > 0.0) || !(p.area > 0.0)) return {};
-  const double dy = p.width() / p.strips;
+  // FASTSIM's strips: the patch's own, or creep_strips evenly across it
+  // with x_l^2 (g / A, smooth to the patch's ends, where it is 0 unless
+  // clipped) linear between the patch's strip centres
+  const int m = o.creep_strips > 0 ? o.creep_strips : p.strips;
+  const double dy = p.width() / m, dp = p.width() / p.strips;
+  std::array<double, kKikPiotrowskiMaxStrips> xl2;
+  for (int i = 0; i < m; ++i) {
+    const std::size_t is = static_cast<std::size_t>(i);
+    if (m == p.strips) {
+      xl2[is] = p.half_length[is] * p.half_length[is];
+      continue;
+    }
+    const double u = (i + 0.5) * dy / dp - 0.5;  // in patch strip centres
+    const int j = static_cast<int>(std::floor(u));
+    const auto at = [&](int k) {
+      if (k < 0) return p.clipped ? p.half_length[0] * p.half_length[0] : 0.0;
+      if (k >= p.strips) {
+        const std::size_t last = static_cast<std::size_t>(p.strips - 1);
+        return p.clipped ? p.half_length[last] * p.half_length[last] : 0.0;
+      }
+      return p.half_length[static_cast<std::size_t>(k)] * p.half_length[static_cast<std::size_t>(k)];
+    };
+    // the ends lie half a patch strip beyond the first and last centres
+    const double t = u - j;
+    const double lo = j < 0 ? 0.5 : 0.0;  // from the end (at -0.5) to the first centre
+    const double hi = j + 1 >= p.strips ? 0.5 : 1.0;
+    const double f = std::clamp((t - lo) / (hi - lo), 0.0, 1.0);
+    xl2[is] = std::max(0.0, (1.0 - f) * at(j) + f * at(j + 1));
+  }
   // the simplified theory's parabolic pressure q (x_l^2 - x^2), scaled to N
   double cubes = 0.0;
-  for (int j = 0; j < p.strips; ++j) cubes += std::pow(p.half_length[static_cast<std::size_t>(j)], 3);
+  for (int i = 0; i < m; ++i) cubes += xl2[static_cast<std::size_t>(i)] * std::sqrt(xl2[static_cast<std::size_t>(i)]);
   const double q = p.normal_force / (4.0 / 3.0 * cubes * dy);
   const double a = p.a_equivalent, b = p.b_equivalent, G = material.shear();
   const KalkerCoefficients k = Kalker(a / b, material.poisson);
@@ -194,14 +249,13 @@ CreepForce KikPiotrowskiCreep(const KikPiotrowskiPatch& p, double friction, cons
   s.mu_p = friction * q;
   s.inv_x2 = 1.0;
   s.dy = dy;
-  const auto strip = [&](int j, double* y, double* e, double* ay) {
-    const double xl = p.half_length[static_cast<std::size_t>(j)];
-    *y = p.y[static_cast<std::size_t>(j)] - p.y0;
-    *e = xl * xl;
-    *ay = xl;
+  const auto strip = [&](int i, double* y, double* e, double* ay) {
+    *y = p.y_lo + (i + 0.5) * dy - p.y0;
+    *e = xl2[static_cast<std::size_t>(i)];
+    *ay = std::sqrt(*e);
   };
   const contact_detail::StripForce f = contact_detail::FastsimOverStrips(
-      p.strips, o.elements, s, {c.xi, c.eta, c.phi}, strip, [](int, double, double, double, double, bool) {});
+      m, o.elements, s, {c.xi, c.eta, c.phi}, strip, [](int, double, double, double, double, bool) {});
   return {f.fx, f.fy, f.adhesion_fraction};
 }
 

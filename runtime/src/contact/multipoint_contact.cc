@@ -22,38 +22,46 @@ bool LookupMultipoint(const ContactTable& table, WheelSide side, double dy_m, do
   const std::array<double, 4> w = {(1 - tb) * (1 - ta), tb * (1 - ta), (1 - tb) * ta, tb * ta};
   const std::size_t k = static_cast<std::size_t>(m.points), ns = m.s_m.size();
   out->s = m.s_m;
-  const int count = static_cast<int>(m.count[entry[0]]);
-  bool blend = count > 0;
-  for (std::size_t c = 1; c < 4 && blend; ++c)
-    if (w[c] > 0.0 && static_cast<int>(m.count[entry[c]]) != count) blend = false;
-  for (std::size_t p = 0; blend && p < static_cast<std::size_t>(count); ++p)
-    for (std::size_t c = 1; c < 4; ++c)
-      if (w[c] > 0.0 && std::abs(m.field[kYRail][entry[c] * k + p] - m.field[kYRail][entry[0] * k + p]) > jump_limit_m)
-        blend = false;
-  out->blended = blend;
-  if (!blend) {
-    // the nearest entry alone
-    const std::size_t c = static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin());
-    const std::size_t e = entry[c];
-    out->count = static_cast<int>(m.count[e]);
-    for (std::size_t p = 0; p < static_cast<std::size_t>(out->count); ++p) {
-      MultipointCandidate& q = out->point[p];
-      for (std::size_t f = 0; f < kContactFieldCount; ++f) q.value[f] = m.field[f][e * k + p];
-      std::copy_n(m.separation.begin() + static_cast<std::ptrdiff_t>((e * k + p) * ns), ns, q.separation.begin());
+  // the heaviest corner's points, each blended with its match (the
+  // nearest on the rail within the jump limit) in the other corners; a
+  // corner without a match leaves the blend and the rest take its weight.
+  // A point missing in the heaviest corner lies beyond the gap limit there.
+  const std::size_t ref = static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin());
+  out->count = static_cast<int>(m.count[entry[ref]]);
+  out->blended = true;
+  for (std::size_t p = 0; p < static_cast<std::size_t>(out->count); ++p) {
+    const double y_ref = m.field[kYRail][entry[ref] * k + p];
+    std::array<std::size_t, 4> at{};
+    std::array<double, 4> weight{};
+    double total = 0.0;
+    for (std::size_t c = 0; c < 4; ++c) {
+      if (!(w[c] > 0.0)) continue;
+      std::size_t best = 0;
+      double gap = 1e300;
+      for (std::size_t q = 0; q < static_cast<std::size_t>(m.count[entry[c]]); ++q) {
+        const double d = std::abs(m.field[kYRail][entry[c] * k + q] - y_ref);
+        if (d < gap) {
+          gap = d;
+          best = q;
+        }
+      }
+      if (!(gap <= jump_limit_m)) {
+        out->blended = false;
+        continue;
+      }
+      at[c] = entry[c] * k + best;
+      weight[c] = w[c];
+      total += w[c];
     }
-    return true;
-  }
-  out->count = count;
-  for (std::size_t p = 0; p < static_cast<std::size_t>(count); ++p) {
     MultipointCandidate& q = out->point[p];
     q.value.fill(0.0);
     std::fill_n(q.separation.begin(), ns, 0.0);
     for (std::size_t c = 0; c < 4; ++c) {
-      if (w[c] == 0.0) continue;
-      const std::size_t at = entry[c] * k + p;
-      for (std::size_t f = 0; f < kContactFieldCount; ++f) q.value[f] += w[c] * m.field[f][at];
-      const double* h = m.separation.data() + at * ns;
-      for (std::size_t n = 0; n < ns; ++n) q.separation[n] += w[c] * h[n];
+      if (weight[c] == 0.0) continue;
+      const double wc = weight[c] / total;
+      for (std::size_t f = 0; f < kContactFieldCount; ++f) q.value[f] += wc * m.field[f][at[c]];
+      const double* h = m.separation.data() + at[c] * ns;
+      for (std::size_t n = 0; n < ns; ++n) q.separation[n] += wc * h[n];
     }
   }
   return true;

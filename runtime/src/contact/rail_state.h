@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "flange/runtime/contact/contact_table.h"
+#include "flange/runtime/contact/kik_piotrowski.h"
 
 namespace flange::runtime {
 
@@ -33,6 +34,9 @@ struct RailState {
   std::array<double, 2> normal{}, approach{};  // N, m
   double outward = 0.0;                        // the wheel's load on the rail toward its outside, N
   double pitch = 0.0;                          // rad: on a roller, the contact frame's turn about y
+  // the Kik-Piotrowski patches of the candidates (NormalModel::kKikPiotrowski)
+  bool kik_piotrowski = false;
+  std::array<KikPiotrowskiPatch, 2> kp;
 };
 
 }  // namespace contact_detail

@@ -25,6 +25,17 @@ WheelRailContact::WheelRailContact(const ContactTable& table, const ContactSetti
   half_running_ = 0.5 * table.data().running_circles_m;
   r0_ = table.data().r0_m;
   roller_ = table.data().roller_radius_m;
+  kp_creep_ = s.kik_piotrowski;
+  kp_creep_.elements = s.fastsim.elements;
+  kp_creep_.creep_strips = std::min(s.fastsim.strips, kKikPiotrowskiMaxStrips);
+  if (s.normal_model == NormalModel::kKikPiotrowski) {
+    if (s.rail_model != RailModel::kInertial)
+      throw std::invalid_argument("Kik-Piotrowski patches need the inertial rail (contact.rail = \"inertial\")");
+    if (table.data().side[0].multipoint.points == 0 || table.data().side[1].multipoint.points == 0)
+      throw std::invalid_argument(
+          "Kik-Piotrowski patches need a table with multi-point data (flange contact-table --multipoint N)");
+    if (roller_ > 0.0) throw std::invalid_argument("Kik-Piotrowski patches: not on a roller rig");
+  }
 }
 
 void WheelRailContact::OnRoller(const WheelsetMotion& m, int side, double* height, double* height_rate,
@@ -299,7 +310,10 @@ void WheelRailContact::Finish(const WheelsetMotion& m, const Axle& ax, int side,
     in.friction = r.friction = law.At(beta, std::sqrt(r.xi * r.xi + r.eta * r.eta) * vref);  // (creepages: no overflow)
     in.material = s_.material;
     const Creepage cr{r.xi, r.eta, r.spin};
-    const CreepForce f = ModelCreepForce(s_.creep_model, in, cr, models_, vref);
+    // Kik and Piotrowski's patch: FASTSIM over its strips, the other models on its equivalent ellipse
+    const CreepForce f = st.kik_piotrowski && s_.creep_model == CreepModel::kFastsim
+                             ? KikPiotrowskiCreep(st.kp[k], in.friction, cr, s_.material, kp_creep_)
+                             : ModelCreepForce(s_.creep_model, in, cr, models_, vref);
     r.fx = f.fx;
     r.fy = f.fy;
   }

@@ -135,6 +135,18 @@ VehicleModel BuildVehicleModel(const Scenario& s, const WheelsetTables& tables) 
                          "vehicle.rail_profile in the scenario to run it on this one)");
   if (const std::string why = tables.Mismatch(model); !why.empty())
     throw InputError(s.file.string(), "contact.wheelset_tables", why);
+  if (s.contact.normal_model == NormalModel::kKikPiotrowski) {
+    if (s.contact.rail_model != RailModel::kInertial)
+      throw InputError(s.file.string(), "contact.normal", "\"kik-piotrowski\" needs contact.rail = \"inertial\"");
+    if (!s.rail_tables.empty() || !s.wheelset_tables.empty())
+      throw InputError(
+          s.file.string(), "contact.normal",
+          "\"kik-piotrowski\" takes the run's one table (no track.rail_tables or contact.wheelset_tables)");
+    if (table.data().side[0].multipoint.points == 0 || table.data().side[1].multipoint.points == 0)
+      throw InputError(s.table.string(), "contact.normal",
+                       "\"kik-piotrowski\" needs multi-point data in the table: build it with flange contact-table "
+                       "--multipoint N");
+  }
   return model;
 }
 

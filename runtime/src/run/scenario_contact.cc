@@ -111,6 +111,14 @@ void ReadContactSection(Table c, const ScenarioPaths& paths, Scenario* s) {
   k.rail_model = c.Enum("rail", k.rail_model, {{"massless", RailModel::kMassless}, {"inertial", RailModel::kInertial}});
   ReadRailBodies(c, &k);
   k.contact_damping_ratio = c.NumberIn("contact_damping_ratio", k.contact_damping_ratio, 0.0, 2.0);
+  // the normal problem: Hertz, or Kik and Piotrowski's patches from a
+  // multi-point table (inertial rail, §1.3.2)
+  k.normal_model = c.Enum("normal", k.normal_model,
+                          {{"hertz", NormalModel::kHertz}, {"kik-piotrowski", NormalModel::kKikPiotrowski}});
+  k.kik_piotrowski.interpenetration_factor =
+      c.NumberIn("interpenetration_factor", k.kik_piotrowski.interpenetration_factor, 0.05, 1.0);
+  k.kik_piotrowski.strips =
+      static_cast<int>(c.Integer("kik_piotrowski_strips", k.kik_piotrowski.strips, 1, kKikPiotrowskiMaxStrips));
   k.rail_outer_passes = static_cast<int>(c.Integer("rail_outer_passes", k.rail_outer_passes, 1, 64));
   k.jacobian_outer_passes = static_cast<int>(c.Integer("jacobian_outer_passes", k.jacobian_outer_passes, 1, 64));
   k.fastsim.strips = static_cast<int>(c.Integer("fastsim_strips", k.fastsim.strips, 1, 1000));

@@ -103,10 +103,12 @@ TEST(KikPiotrowski, TheForceGrowsAsTheApproachToTheThreeHalves) {
 }
 
 TEST(KikPiotrowski, FastsimOverItsStripsIsFastsimOnTheEllipse) {
-  // On a quadratic gap the strips are FASTSIM's own (evenly across [-b, b],
-  // half lengths a sqrt(1 - y^2/b^2)), so the two agree but for the
-  // equivalent ellipse's a (the strips' area over pi b, 0.2 % short at 24
-  // strips) and the pressure's scale from the same sum.
+  // On a quadratic gap the patch's strips are FASTSIM's own (evenly across
+  // [-b, b], half lengths a sqrt(1 - y^2/b^2)), so the two agree but for
+  // the equivalent ellipse's a (the strips' area over pi b, 0.2 % short at
+  // 24 strips) and the pressure's scale from the same sum. Resampled to 10
+  // strips (the default, x_l^2 linear between the 24) it is FASTSIM's
+  // 10 x 20 within the resampling's error.
   const Curve c = Sample([](double y) { return 1.7 * y * y; });
   const KikPiotrowskiPatch p = KikPiotrowskiNormal(c.view(), 0.0, 80e-6, kLongitudinal);
   PatchInput e;
@@ -115,13 +117,17 @@ TEST(KikPiotrowski, FastsimOverItsStripsIsFastsimOnTheEllipse) {
   e.normal_force = p.normal_force;
   e.friction = 0.3;
   EXPECT_NEAR(p.a_equivalent / e.a, 1.0, 3e-3);
+  KikPiotrowskiOptions own;
+  own.creep_strips = 0;
   for (const Creepage& k : {Creepage{1e-3, 0, 0}, Creepage{0, -2e-3, 0}, Creepage{5e-4, 1e-3, 0.5}}) {
-    const CreepForce kp = KikPiotrowskiCreep(p, 0.3, k);
-    const CreepForce fs = Fastsim(e, k, {24, 20});
     const double scale = 0.3 * p.normal_force;
+    const CreepForce kp = KikPiotrowskiCreep(p, 0.3, k, {}, own), fs = Fastsim(e, k, {24, 20});
     EXPECT_NEAR(kp.fx / scale, fs.fx / scale, 5e-3);
     EXPECT_NEAR(kp.fy / scale, fs.fy / scale, 5e-3);
     EXPECT_NEAR(kp.adhesion_fraction, fs.adhesion_fraction, 0.02);
+    const CreepForce kp10 = KikPiotrowskiCreep(p, 0.3, k), fs10 = Fastsim(e, k, {10, 20});
+    EXPECT_NEAR(kp10.fx / scale, fs10.fx / scale, 1e-2);
+    EXPECT_NEAR(kp10.fy / scale, fs10.fy / scale, 1e-2);
   }
 }
 
@@ -143,6 +149,7 @@ TEST(KikPiotrowski, InAdhesionItTendsToKalkersLinearTheory) {
   KikPiotrowskiOptions o;
   o.strips = 64;
   o.elements = 80;
+  o.creep_strips = 0;  // FASTSIM over the patch's own 64 strips
   const double i = std::tgamma(0.25) * std::tgamma(1.5) / std::tgamma(1.75) / std::numbers::pi;  // 2 I / pi
   const double quartic_shape = (16.0 / 5.0) / (8.0 / 3.0 * i * i);
   struct Case {
@@ -169,6 +176,7 @@ TEST(KikPiotrowski, InSlidingItReachesTheFrictionLimit) {
   KikPiotrowskiOptions o;
   o.strips = 64;
   o.elements = 80;
+  o.creep_strips = 0;  // FASTSIM over the patch's own 64 strips
   for (const Curve& c : {Sample([](double y) { return 1.7 * y * y; }), Quartic()}) {
     const KikPiotrowskiPatch p = KikPiotrowskiNormal(c.view(), 0.0, 80e-6, kLongitudinal, {}, o);
     const CreepForce f = KikPiotrowskiCreep(p, 0.3, {0.05, 0.02, 0.0}, {}, o);
@@ -239,6 +247,9 @@ TEST(KikPiotrowski, RejectsMalformedInput) {
   EXPECT_THROW(KikPiotrowskiNormal(c.view(), 1.0, 1e-5, kLongitudinal), std::invalid_argument);
   EXPECT_THROW(KikPiotrowskiNormal(c.view(), 0.0, 1e-5, kLongitudinal, {}, Options(0.0)), std::invalid_argument);
   EXPECT_THROW(KikPiotrowskiNormal(c.view(), 0.0, 1e-5, kLongitudinal, {}, Options(0.5, 65)), std::invalid_argument);
+  KikPiotrowskiOptions o;
+  o.creep_strips = 65;
+  EXPECT_THROW(KikPiotrowskiCreep({}, 0.3, {}, {}, o), std::invalid_argument);
 }
 
 }  // namespace

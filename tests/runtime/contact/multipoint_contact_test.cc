@@ -15,6 +15,7 @@
 #include "flange/contact/table.h"
 #include "flange/runtime/contact/hertz.h"
 #include "profiles/contact/fixtures.h"
+#include "runtime/runtime_table.h"
 
 namespace flange::runtime {
 namespace {
@@ -67,17 +68,7 @@ ContactTable MultipointOnly(const contact::SideSetup& s) {
   return ContactTable(t);
 }
 
-const ContactTable& S1002Table() {
-  static const ContactTable t = [] {
-    contact::TableGrid g;
-    g.dalpha_count = 3;
-    g.dalpha_max_rad = 0.01;
-    g.multipoint.points = 3;
-    return ContactTable(
-        contact::BuildContactTable(contact::testing::Pair("s1002", "60e1", std::atan(1.0 / 40.0)), {}, g));
-  }();
-  return t;
-}
+const ContactTable& S1002Table() { return testing::S1002On60E1MultipointRuntimeTable(); }
 
 TEST(MultipointContact, AFlatWheelOnTheCrownIsTheMethodsHertzianPatch) {
   // A cylinder over 60E1's 300 mm crown: a Hertzian gap (B/A = 1.53) while
@@ -125,7 +116,8 @@ TEST(MultipointContact, OnS1002sTreadOnePatch) {
 TEST(MultipointContact, InTwoPointContactTheTreadAndTheGaugeCorner) {
   const ContactTableSide& side = S1002Table().data().side[0];
   MultipointLookup look;
-  ASSERT_TRUE(LookupMultipoint(S1002Table(), WheelSide::kLeft, side.dy_star_m[1] - 0.2e-3, 0.0, &look));
+  ASSERT_TRUE(LookupMultipoint(S1002Table(), WheelSide::kLeft, side.dy_star_m[side.dalpha_rad.size() / 2] - 0.2e-3, 0.0,
+                               &look));
   std::array<MultipointPatch, 8> p;
   double height;
   const int n = Loaded(look, kLoad, &p, &height);

@@ -57,6 +57,26 @@ TEST(Scenario, TheInertialRailRunsSavesItsBodiesAndIsChosenByKey) {
   EXPECT_NE(RunErrorOf(massless).find("internal states"), std::string::npos);
 }
 
+TEST(Scenario, KikPiotrowskisPatchesNeedTheInertialRailAndMultipointData) {
+  // contact.normal = "kik-piotrowski" (vehicle_multipoint_test.cc runs it):
+  // the spellings, and one line naming the key for each missing condition
+  EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.normal=kalker"})
+                .find("contact.normal: expected one of hertz, kik-piotrowski, got 'kalker'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ScenarioFile(""), {"contact.interpenetration_factor=0"}).find("contact.interpenetration_factor"),
+            std::string::npos);
+  const std::string vehicle = "[vehicle]\ntype = \"manchester-vehicle1\"\n[run]\nspeed = 20\nduration = 0.01\n";
+  const Scenario massless = ReadScenario(ScenarioFile(vehicle), {"contact.normal=kik-piotrowski"});
+  EXPECT_EQ(massless.contact.normal_model, NormalModel::kKikPiotrowski);
+  EXPECT_NE(RunErrorOf(massless).find("contact.normal: \"kik-piotrowski\" needs contact.rail = \"inertial\""),
+            std::string::npos)
+      << RunErrorOf(massless);
+  const Scenario two_point =
+      ReadScenario(ScenarioFile(vehicle), {"contact.normal=kik-piotrowski", "contact.rail=inertial"});
+  EXPECT_NE(RunErrorOf(two_point).find("flange contact-table --multipoint N"), std::string::npos)
+      << RunErrorOf(two_point);
+}
+
 TEST(Scenario, TheInertialRailsBodiesHaveTheirOwnTolerances) {
   // solver.atol_rail and atol_rail_rate reach the rail bodies' states and
   // no other; by default the smaller of atol and 1e-8 m, of atol_rate and

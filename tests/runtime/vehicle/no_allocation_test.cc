@@ -22,6 +22,7 @@
 #include "flange/runtime/vehicle/vehicle.h"
 #include "flange/runtime/vehicle/wheelset_dynamics.h"
 #include "profiles/contact/fixtures.h"
+#include "runtime/runtime_table.h"
 
 #if !defined(__SANITIZE_ADDRESS__)
 #define FLANGE_COUNT_MALLOC 1
@@ -123,10 +124,12 @@ struct Everything {
   VehicleModel model;
   RunConditions conditions;
   TrackInput track;
-  explicit Everything(CreepModel creep, RailModel rail = RailModel::kMassless) {
+  explicit Everything(CreepModel creep, RailModel rail = RailModel::kMassless,
+                      NormalModel normal = NormalModel::kHertz) {
     ContactSettings s;
     s.creep_model = creep;
     s.rail_model = rail;
+    s.normal_model = normal;
     model = ManchesterVehicle1();
     conditions = RunConditions::AtSpeed(30.0, s);
     conditions.controller.gain = 1e5;
@@ -205,20 +208,26 @@ struct Everything {
   }
 };
 
+// The heap allocations of 100 right-hand sides and one Jacobian of v,
+// front wheelset 10 mm off centre.
+int AllocationsOfRhsAndJacobian(const VehicleDynamics& v) {
+  std::vector<double> x = v.InitialState(), xdot(x.size());
+  x[StateLayout::Index(3, Coordinate::kY, true)] = 0.01;
+  const std::size_t n = x.size();
+  std::vector<double> inc(n, 1e-7), jac(n * n), work(3 * n);
+  const NoHeap guard;
+  for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
+  v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
+  return static_cast<int>(guard.allocations());
+}
+
 TEST(NoAllocation, RightHandSideAndJacobianOfEveryElementAndCreepModel) {
   for (CreepModel m : {CreepModel::kLinearKalker, CreepModel::kFastsim, CreepModel::kPolach, CreepModel::kMueller,
                        CreepModel::kMinov}) {
     const Everything e(m);
     const VehicleDynamics v(e.model, e.conditions, Table(), e.track);
     ASSERT_GT(e.model.InternalStates(), 2);  // the series damper and the twist are in the state
-    std::vector<double> x = v.InitialState(), xdot(x.size());
-    x[StateLayout::Index(3, Coordinate::kY, true)] = 0.01;
-    const std::size_t n = x.size();
-    std::vector<double> inc(n, 1e-7), jac(n * n), work(3 * n);
-    const NoHeap guard;
-    for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
-    v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
-    EXPECT_EQ(guard.allocations(), 0) << "creep model " << static_cast<int>(m);
+    EXPECT_EQ(AllocationsOfRhsAndJacobian(v), 0) << "creep model " << static_cast<int>(m);
   }
 }
 
@@ -330,15 +339,14 @@ TEST(NoAllocation, RightHandSideAndJacobianOnTheInertialRail) {
     const Everything e(m, RailModel::kInertial);
     const VehicleDynamics v(e.model, e.conditions, Table(), e.track);
     ASSERT_EQ(v.StateSize(), e.model.StateSize() + 4 * v.RailStates());
-    std::vector<double> x = v.InitialState(), xdot(x.size());
-    x[StateLayout::Index(3, Coordinate::kY, true)] = 0.01;
-    const std::size_t n = x.size();
-    std::vector<double> inc(n, 1e-7), jac(n * n), work(3 * n);
-    const NoHeap guard;
-    for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
-    v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
-    EXPECT_EQ(guard.allocations(), 0) << "creep model " << static_cast<int>(m);
+    EXPECT_EQ(AllocationsOfRhsAndJacobian(v), 0) << "creep model " << static_cast<int>(m);
   }
+}
+
+TEST(NoAllocation, RightHandSideAndJacobianOnKikPiotrowskisPatches) {
+  const Everything e(CreepModel::kFastsim, RailModel::kInertial, NormalModel::kKikPiotrowski);
+  const VehicleDynamics v(e.model, e.conditions, testing::S1002On60E1MultipointRuntimeTable(), e.track);
+  EXPECT_EQ(AllocationsOfRhsAndJacobian(v), 0);
 }
 
 TEST(NoAllocation, IntegratorStepsOfEveryNewtonLayoutAndMethod) {

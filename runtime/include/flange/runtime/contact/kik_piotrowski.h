@@ -24,8 +24,9 @@
 // e = 0 is integrated in closed form. With k_delta = 1/2 on a gap of equal
 // curvatures this is Hertz's circle exactly.
 //
-// Tangential problem. FASTSIM over the patch's own strips (the authors'
-// modification for non-elliptic patches): the flexibilities of Kalker's
+// Tangential problem. FASTSIM over the patch's strips (the authors'
+// modification for non-elliptic patches; creep_strips of them, 10 as
+// FASTSIM's default, x_l^2 resampled from the normal problem's): the flexibilities of Kalker's
 // simplified theory from the equivalent ellipse (b_e the patch's half width,
 // a_e = area / (pi b_e)), the traction bound mu times the simplified
 // theory's parabolic pressure in each strip, q (x_l(y)^2 - x^2), scaled to N.
@@ -52,6 +53,7 @@ struct KikPiotrowskiOptions {
   double interpenetration_factor = 0.55;  // k_delta
   int strips = 24;                        // across the patch (1..kKikPiotrowskiMaxStrips)
   int elements = 20;                      // along each strip, FASTSIM
+  int creep_strips = 10;                  // FASTSIM's strips across the patch (0: the patch's own)
 };
 
 struct KikPiotrowskiPatch {
@@ -59,15 +61,18 @@ struct KikPiotrowskiPatch {
   double y0 = 0;    // the deepest point (m)
   double y_lo = 0;  // the patch's lateral ends (m)
   double y_hi = 0;
-  bool clipped = false;                                       // the patch reached an end of the sampled curve there
-  std::array<double, kKikPiotrowskiMaxStrips> y{};            // strip centres (m)
-  std::array<double, kKikPiotrowskiMaxStrips> half_length{};  // x_l at them (m)
-  double approach = 0;                                        // delta (m)
-  double normal_force = 0;                                    // N
-  double max_pressure = 0;                                    // p0 at (0, y0) (Pa)
-  double area = 0;                                            // m^2
-  double a_equivalent = 0;                                    // the equivalent ellipse (m): along the rolling direction
-  double b_equivalent = 0;                                    //                             and across it
+  bool clipped = false;  // the patch reached an end of the sampled curve there
+  // the first `strips` entries: strip centres (m) and x_l at them (m)
+  // (the rest uninitialised by construction: the patch is on the stack in
+  // every evaluation)
+  std::array<double, kKikPiotrowskiMaxStrips> y;
+  std::array<double, kKikPiotrowskiMaxStrips> half_length;
+  double approach = 0;      // delta (m)
+  double normal_force = 0;  // N
+  double max_pressure = 0;  // p0 at (0, y0) (Pa)
+  double area = 0;          // m^2
+  double a_equivalent = 0;  // the equivalent ellipse (m): along the rolling direction
+  double b_equivalent = 0;  //                             and across it
   double width() const { return y_hi - y_lo; }
 };
 

@@ -5,9 +5,10 @@
 // profiles' interpenetration reaches (kik_piotrowski.h).
 //
 // Lookup: bilinear in (dy, dalpha) over the four table entries around the
-// wheel, point by point, where the four hold the same number of points
-// and each point stays within the jump limit on the rail; the nearest
-// entry otherwise (a point appearing, vanishing or jumping in the cell).
+// wheel, point by point: the heaviest entry's points, each with its match
+// in the others (the nearest on the rail within the jump limit); an entry
+// without a match leaves that point's blend (a point appearing at the
+// gap limit, or jumping), and the others take its weight.
 //
 // Normal problem: a point touches at its tabulated wheel height; the
 // wheel lower by d (m) approaches it by d cos(angle) along its normal,
@@ -32,13 +33,15 @@ namespace flange::runtime {
 
 struct MultipointCandidate {
   std::array<double, kContactFieldCount> value{};
-  std::array<double, kMultipointMaxOffsets> separation{};  // h at the table's offsets (m)
+  // h at the table's offsets (m); only the table's n_s set (left
+  // uninitialised by construction: a lookup fills what it uses)
+  std::array<double, kMultipointMaxOffsets> separation;
   double operator[](ContactField f) const { return value[static_cast<std::size_t>(f)]; }
 };
 
 struct MultipointLookup {
   int count = 0;              // the potential points, from the field side
-  bool blended = false;       // interpolated (false: the nearest entry)
+  bool blended = false;       // every point matched in every entry around
   bool clamped = false;       // (dy, dalpha) lay outside the grid
   std::span<const double> s;  // the table's offsets (m)
   std::array<MultipointCandidate, kMultipointMaxPoints> point;

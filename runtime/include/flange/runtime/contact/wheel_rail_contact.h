@@ -25,6 +25,7 @@
 #include "flange/runtime/contact/contact_table.h"
 #include "flange/runtime/contact/creep_force.h"
 #include "flange/runtime/contact/friction.h"
+#include "flange/runtime/contact/kik_piotrowski.h"
 
 namespace flange::runtime {
 
@@ -33,6 +34,11 @@ namespace flange::runtime {
 // their own states, lateral and vertical, on a bushing to the track bed
 // (§1.1.3.2 Table 1.1, §1.3.2).
 enum class RailModel { kMassless, kInertial };
+
+// The normal problem (§1.3.2): Hertz on the table's two candidates, or on
+// the inertial rail the multi-point table's Kik-Piotrowski patches
+// (multipoint_contact.h), at most two per wheel (the two carrying most).
+enum class NormalModel { kHertz, kKikPiotrowski };
 
 // An inertial rail body's degrees of freedom (ContactSettings::rail_dofs):
 // lateral (outward), vertical (down), roll (the head tilting outward about
@@ -67,6 +73,12 @@ struct ContactSettings {
   std::array<bool, kRailDofs> rail_dofs{true, true, false};
   // damping ratio zeta of the normal contact's damping N_d (§1.3.2), inertial rail
   double contact_damping_ratio = 0.1;
+  NormalModel normal_model = NormalModel::kHertz;
+  // k_delta and the strips of the Kik-Piotrowski patches (16 across the
+  // patch: the normal force within 0.5 % of the converged on Hertzian gaps,
+  // a third of the cost of 24); FASTSIM over them takes fastsim's strips
+  // and elements
+  KikPiotrowskiOptions kik_piotrowski{0.55, 16, 20, 10};
   // the rail's support under each wheel (defaults of Figure 1.174): the
   // massless rail's springs, the inertial rail body's bushing (cz, dissz,
   // cy, dissy of Table 1.1)
@@ -255,6 +267,10 @@ class WheelRailContact {
   void Look(int side, double dy, double dalpha, RailState* st) const;
   // The wheel's tables and their shifts over its rail here (rail_tables.h).
   void Tables(const WheelsetMotion& m, int side, RailState* st) const;
+  // On the inertial rail with Kik-Piotrowski patches: st's candidates,
+  // normal forces and patches from the multi-point table at offset dy, roll
+  // dalpha and the wheel's height over the rail (the table's frame, m).
+  void MultipointPatches(int side, double dy, double dalpha, double height, RailState* st) const;
   // On a roller rig: the wheel centre at `height` over the table's nominal
   // and x ahead of its roller's axis touches the roller along the line of
   // centres, where it stands hypot(H, x) - H0 over the nominal (H = H0 +
@@ -263,7 +279,8 @@ class WheelRailContact {
 
   const ContactTable& table_;
   ContactSettings s_;
-  CreepModelOptions models_;  // s_'s creep-model settings as ModelCreepForce takes them
+  CreepModelOptions models_;       // s_'s creep-model settings as ModelCreepForce takes them
+  KikPiotrowskiOptions kp_creep_;  // s_'s Kik-Piotrowski options with FASTSIM's elements
   double half_running_ = 0, r0_ = 0;
   double roller_ = 0;  // the rollers' radius R (m), 0 on track
 };

@@ -1,0 +1,77 @@
+// Tests for Kik and Piotrowski's patches in the vehicle model (§1.3.2,
+// contact.normal = "kik-piotrowski" on the inertial rail): Vehicle 1 at
+// rest on them carries the same wheel loads as on Hertz's patches (the
+// vehicle's weight does not depend on the patch model) and deflects each
+// rail body by Q / c_z; the model is refused without the inertial rail or
+// without multi-point data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "flange/contact/table.h"
+#include "flange/runtime/integrator/integrator.h"
+#include "flange/runtime/vehicle/manchester_vehicle1.h"
+#include "flange/runtime/vehicle/vehicle.h"
+#include "profiles/contact/fixtures.h"
+#include "runtime/runtime_table.h"
+
+namespace flange::runtime {
+namespace {
+
+const ContactTable& MultipointTable() { return testing::S1002On60E1MultipointRuntimeTable(); }
+
+ContactSettings Settings(NormalModel normal) {
+  ContactSettings c;
+  c.rail_model = RailModel::kInertial;
+  c.normal_model = normal;
+  c.creep_model = CreepModel::kFastsim;
+  return c;
+}
+
+// the wheel loads Q [wheelset][side] after `duration` at rest, and the rail bodies' vertical deflections
+void AtRest(const ContactSettings& c, const ContactTable& table, double duration,
+            std::array<std::array<double, 2>, 4>* q, std::array<std::array<double, 2>, 4>* w) {
+  const VehicleDynamics v(ManchesterVehicle1(), RunConditions::AtSpeed(0.0, c), table);
+  std::vector<double> x = v.InitialState();
+  Integrator in(
+      x.size(), [&](double t, const double* s, double* d) { return v.Rhs(t, s, d); }, v.SolverOptions({}, 1e-5), 0.0,
+      x.data());
+  ASSERT_TRUE(in.Advance(duration, x.data())) << in.error();
+  for (int k = 0; k < 4; ++k) {
+    WheelsetContacts wc;
+    v.Contacts(duration, x.data(), k, &wc);
+    std::array<double, 2> y{};
+    WheelRailContact::WheelForces(wc, &(*q)[static_cast<std::size_t>(k)], &y);
+    for (int side = 0; side < 2; ++side)
+      (*w)[static_cast<std::size_t>(k)][static_cast<std::size_t>(side)] =
+          x[static_cast<std::size_t>(v.RailState(static_cast<std::size_t>(k), side, 1))];
+  }
+}
+
+TEST(MultipointVehicle, AtRestItCarriesHertzsWheelLoadsAndDeflectsTheRailsByThem) {
+  // the loads are the vehicle's statics: within 0.2 % of Hertz's (what is
+  // left of the settling after 1 s, and the creep forces' vertical share);
+  // each rail body at Q / c_z within 0.5 % as on Hertz's patches
+  std::array<std::array<double, 2>, 4> qk{}, wk{}, qh{}, wh{};
+  AtRest(Settings(NormalModel::kKikPiotrowski), MultipointTable(), 1.0, &qk, &wk);
+  AtRest(Settings(NormalModel::kHertz), MultipointTable(), 1.0, &qh, &wh);
+  const ContactSettings c = Settings(NormalModel::kKikPiotrowski);
+  for (std::size_t k = 0; k < 4; ++k)
+    for (std::size_t s = 0; s < 2; ++s) {
+      EXPECT_NEAR(qk[k][s] / qh[k][s], 1.0, 2e-3) << k << " " << s;
+      EXPECT_NEAR(wk[k][s] / (qk[k][s] / c.rail_vertical_stiffness), 1.0, 5e-3) << k << " " << s;
+    }
+}
+
+TEST(MultipointVehicle, RefusedWithoutTheInertialRailOrMultipointData) {
+  ContactSettings c = Settings(NormalModel::kKikPiotrowski);
+  c.rail_model = RailModel::kMassless;
+  EXPECT_THROW(WheelRailContact(MultipointTable(), c), std::invalid_argument);
+  EXPECT_THROW(WheelRailContact(testing::S1002On60E1RuntimeTable(), Settings(NormalModel::kKikPiotrowski)),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flange::runtime
