@@ -97,14 +97,24 @@ void WheelRailContact::MultipointPatches(int side, double dy, double dalpha, dou
     for (int i = least; i + 1 < n; ++i) patch[static_cast<std::size_t>(i)] = patch[static_cast<std::size_t>(i + 1)];
     --n;
   }
+  // a patch alone takes the slot of the two-point table's candidate nearer
+  // it on the rail, so that a flange alone is recorded (and leads by its
+  // overswing) as the flange
+  std::array<int, 2> slot = {0, 1};
+  if (n == 1) {
+    const ContactLookup two = st->table->Lookup(static_cast<WheelSide>(side), dy + st->shift, dalpha);
+    const double y = look.point[static_cast<std::size_t>(patch[0].point)][kYRail];
+    if (two.tread.valid && two.flange.valid && std::abs(y - two.flange[kYRail]) < std::abs(y - two.tread[kYRail]))
+      slot = {-1, 0};
+  }
   st->kik_piotrowski = true;
   st->look = {};
   st->look.clamped = look.clamped;
   for (std::size_t k = 0; k < 2; ++k) {
     st->normal[k] = st->approach[k] = st->hertz[k] = 0.0;
     ContactCandidate& c = k == 0 ? st->look.tread : st->look.flange;
-    if (static_cast<int>(k) >= n) continue;
-    const MultipointPatch& p = patch[k];
+    if (slot[k] < 0 || slot[k] >= n) continue;
+    const MultipointPatch& p = patch[static_cast<std::size_t>(slot[k])];
     c.value = look.point[static_cast<std::size_t>(p.point)].value;
     c.valid = true;
     st->cos_angle[k] = std::cos(c[kAngle]);
