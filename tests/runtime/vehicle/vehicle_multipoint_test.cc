@@ -2,8 +2,9 @@
 // contact.normal = "kik-piotrowski" on the inertial rail): Vehicle 1 at
 // rest on them carries the same wheel loads as on Hertz's patches (the
 // vehicle's weight does not depend on the patch model) and deflects each
-// rail body by Q / c_z; the model is refused without the inertial rail or
-// without multi-point data.
+// rail body by Q / c_z; a flange touching alone is recorded as the flange;
+// the model is refused without the inertial rail or without multi-point
+// data.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "flange/contact/table.h"
+#include "flange/runtime/contact/multipoint_contact.h"
 #include "flange/runtime/integrator/integrator.h"
 #include "flange/runtime/vehicle/manchester_vehicle1.h"
 #include "flange/runtime/vehicle/vehicle.h"
@@ -63,6 +65,31 @@ TEST(MultipointVehicle, AtRestItCarriesHertzsWheelLoadsAndDeflectsTheRailsByThem
       EXPECT_NEAR(qk[k][s] / qh[k][s], 1.0, 2e-3) << k << " " << s;
       EXPECT_NEAR(wk[k][s] / (qk[k][s] / c.rail_vertical_stiffness), 1.0, 5e-3) << k << " " << s;
     }
+}
+
+TEST(MultipointVehicle, AFlangeAloneIsRecordedAsTheFlange) {
+  // The left wheel 0.5 mm past its two-point position, lowered 30 um onto
+  // the gauge corner, which alone touches there (its tread 0.1 mm above):
+  // the patch goes to the flange slot, as the two-point model puts it.
+  const ContactTable& t = MultipointTable();
+  const ContactTableSide& side = t.data().side[0];
+  const WheelRailContact w(t, Settings(NormalModel::kKikPiotrowski));
+  const double dy = side.dy_star_m[side.dalpha_rad.size() / 2] - 0.5e-3;
+  MultipointLookup look;
+  ASSERT_TRUE(LookupMultipoint(t, WheelSide::kLeft, dy, 0.0, &look));
+  double top = -1e300;
+  for (int i = 0; i < look.count; ++i) top = std::max(top, look.point[static_cast<std::size_t>(i)][kWheelHeight]);
+  WheelsetMotion m;
+  m.y = side.scr_scw_m - dy;
+  m.z = top - 30e-6;
+  m.vx = 20.0;
+  m.omega = m.vx / w.r0();
+  WheelsetContacts out;
+  w.Contacts(m, RailBodies{}, 1000.0, &out);
+  EXPECT_FALSE(out[0][0].active);
+  ASSERT_TRUE(out[0][1].active);
+  EXPECT_GT(out[0][1].angle, 0.25);
+  EXPECT_GT(out[0][1].normal, 0.0);
 }
 
 TEST(MultipointVehicle, RefusedWithoutTheInertialRailOrMultipointData) {
