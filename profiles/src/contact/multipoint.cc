@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "flange/contact/table.h"
-#include "flange/formats/text_fields.h"
 
 namespace flange::contact {
 
