@@ -21,10 +21,12 @@ double EllipticK(double k) {
   return std::numbers::pi / (2.0 * a);
 }
 
-double EllipticE(double k) {
-  // E(k) = K(k) (1 - sum 2^(n-1) c_n^2), c_0 = k (AGM with the c sequence)
-  double a = 1.0, b = std::sqrt(1.0 - k * k), c = k;
-  double sum = 0.5 * c * c, p = 0.5;
+namespace {
+
+// The AGM from (1, b) with the c sequence from c_0 = c: returns
+// sum 2^(n-1) c_n^2 and leaves the mean in *a (K = pi / (2 a)).
+double AgmSum(double b, double c, double* a_out) {
+  double a = 1.0, sum = 0.5 * c * c, p = 0.5;
   for (int i = 0; i < 40 && std::abs(c) > 1e-17; ++i) {
     const double an = 0.5 * (a + b);
     c = 0.5 * (a - b);
@@ -33,7 +35,24 @@ double EllipticE(double k) {
     p *= 2.0;
     sum += p * c * c;
   }
+  *a_out = a;
+  return sum;
+}
+
+}  // namespace
+
+double EllipticE(double k) {
+  // E(k) = K(k) (1 - sum 2^(n-1) c_n^2), c_0 = k
+  double a;
+  const double sum = AgmSum(std::sqrt(1.0 - k * k), k, &a);
   return std::numbers::pi / (2.0 * a) * (1.0 - sum);
+}
+
+double EllipticKMinusE(double kc) {
+  // K - E = K sum 2^(n-1) c_n^2, the AGM started from k' itself
+  double a;
+  const double sum = AgmSum(kc, std::sqrt(std::max(0.0, 1.0 - kc * kc)), &a);
+  return std::numbers::pi / (2.0 * a) * sum;
 }
 
 namespace {

@@ -99,22 +99,6 @@ double PatchEnd(const SeparationCurve& c, double y0, double h0, double level, in
   return y_prev;
 }
 
-// K(k) - E(k) from the complementary modulus k' = sqrt(1 - k^2) (AGM with
-// the c sequence: K - E = K sum 2^(n-1) c_n^2), exact to rounding near k = 1
-double KMinusE(double kc) {
-  double a = 1.0, b = kc, c = std::sqrt(std::max(0.0, 1.0 - kc * kc));
-  double sum = 0.5 * c * c, p = 0.5;
-  for (int i = 0; i < 40 && std::abs(c) > 1e-17; ++i) {
-    const double an = 0.5 * (a + b);
-    c = 0.5 * (a - b);
-    b = std::sqrt(a * b);
-    a = an;
-    p *= 2.0;
-    sum += p * c * c;
-  }
-  return std::numbers::pi / (2.0 * a) * sum;
-}
-
 // int_0^t ln(1/u) du
 double LogIntegral(double t) { return t > 0.0 ? t * (1.0 - std::log(t)) : 0.0; }
 
@@ -190,7 +174,7 @@ KikPiotrowskiPatch KikPiotrowskiNormal(const SeparationCurve& sep, double y0, do
       inner = 2.0 * xl * (std::log(4.0 * xl) - 1.0);  // its limit at e = 0 (xl = x0 there)
     } else {
       const double r = std::sqrt(xl * xl + e * e);
-      inner = 2.0 * r * KMinusE(e / r) - 2.0 * x0 * std::log(1.0 / e);
+      inner = 2.0 * r * EllipticKMinusE(e / r) - 2.0 * x0 * std::log(1.0 / e);
     }
     i1 += inner * dy;
   }

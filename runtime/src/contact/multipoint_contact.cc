@@ -72,12 +72,11 @@ namespace {
 // The sample index of the ridge of point i's separation between it (s = 0)
 // and point j: the largest h between them, j's place taken along i's
 // tangent from the rail points (SCR); the curve's end where j is no
-// point (-1 or count).
-std::size_t Ridge(const MultipointLookup& look, int i, int j) {
+// point (-1 or count). zero: the index of s = 0.
+std::size_t Ridge(const MultipointLookup& look, std::size_t zero, int i, int j) {
   const std::span<const double> s = look.s;
   const MultipointCandidate& a = look.point[static_cast<std::size_t>(i)];
   const std::size_t n = s.size();
-  const std::size_t zero = static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), 0.0) - s.begin());
   if (j < 0 || j >= look.count) return j < i ? 0 : n - 1;
   const MultipointCandidate& b = look.point[static_cast<std::size_t>(j)];
   const double along = (b[kYRail] - a[kYRail]) * std::cos(a[kAngle]) + (b[kZRail] - a[kZRail]) * std::sin(a[kAngle]);
@@ -98,6 +97,8 @@ std::size_t Ridge(const MultipointLookup& look, int i, int j) {
 int MultipointNormal(const MultipointLookup& lookup, double height, const Material& material,
                      const KikPiotrowskiOptions& options, std::span<MultipointPatch> out) {
   const int count = lookup.count;
+  const std::size_t zero =
+      static_cast<std::size_t>(std::lower_bound(lookup.s.begin(), lookup.s.end(), 0.0) - lookup.s.begin());
   std::array<double, kMultipointMaxPoints> approach{};
   for (int i = 0; i < count; ++i) {
     const MultipointCandidate& c = lookup.point[static_cast<std::size_t>(i)];
@@ -110,9 +111,7 @@ int MultipointNormal(const MultipointLookup& lookup, double height, const Materi
   for (int i = 0; i + 1 < count; ++i) {
     const int deep = approach[static_cast<std::size_t>(i)] >= approach[static_cast<std::size_t>(i + 1)] ? i : i + 1;
     const MultipointCandidate& c = lookup.point[static_cast<std::size_t>(deep)];
-    const std::size_t ridge = Ridge(lookup, deep, deep == i ? i + 1 : i);
-    const std::size_t zero =
-        static_cast<std::size_t>(std::lower_bound(lookup.s.begin(), lookup.s.end(), 0.0) - lookup.s.begin());
+    const std::size_t ridge = Ridge(lookup, zero, deep, deep == i ? i + 1 : i);
     merged[static_cast<std::size_t>(i)] = options.interpenetration_factor * approach[static_cast<std::size_t>(deep)] >
                                           c.separation[ridge] - c.separation[zero];
   }
@@ -132,7 +131,7 @@ int MultipointNormal(const MultipointLookup& lookup, double height, const Materi
     p.angle = c[kAngle];
     p.approach = approach[static_cast<std::size_t>(i)];
     if (!(p.approach > 0.0)) continue;
-    const std::size_t lo = Ridge(lookup, i, lo_side), hi = Ridge(lookup, i, hi_side);
+    const std::size_t lo = Ridge(lookup, zero, i, lo_side), hi = Ridge(lookup, zero, i, hi_side);
     if (!(hi > lo)) continue;
     const SeparationCurve curve{lookup.s.subspan(lo, hi - lo + 1),
                                 std::span<const double>(c.separation.data() + lo, hi - lo + 1)};

@@ -18,6 +18,9 @@ namespace flange::runtime {
 // [0, 1), by the arithmetic-geometric mean (exact to rounding).
 double EllipticK(double k);
 double EllipticE(double k);
+// K(k) - E(k) from the complementary modulus k' = sqrt(1 - k^2) in [0, 1]:
+// exact to rounding near k = 1, where K grows without bound.
+double EllipticKMinusE(double complementary);
 
 struct Material {
   double young = 2.1e11;  // Pa (both bodies)
