@@ -3,7 +3,7 @@
 # (layer rules: docs/design.md).
 add_library(flange_runtime
   src/common/curve.cc
-  src/integrator/integrator.cc src/integrator/block_matrix.cc src/integrator/kinematic_solver.cc
+  src/integrator/integrator.cc src/integrator/block_matrix.cc src/integrator/partitioned_integrator.cc src/integrator/kinematic_solver.cc
   src/contact/contact_table.cc src/contact/creep_case.cc src/contact/creep_force.cc src/contact/creep_sweep.cc src/contact/friction.cc
   src/contact/hertz.cc src/contact/kalker_coefficients.cc src/contact/table_range.cc
   src/contact/wheel_rail_contact.cc src/contact/inertial_rail_contact.cc src/contact/contact_wrench.cc
@@ -12,7 +12,7 @@ add_library(flange_runtime
   src/track/rail_tables.cc src/track/track_geometry.cc src/track/track_stiffness.cc
   src/vehicle/coupling.cc src/vehicle/element_loads.cc src/vehicle/expression.cc src/vehicle/force_elements.cc
   src/vehicle/manchester_vehicle1.cc src/vehicle/run_conditions.cc src/vehicle/sensor.cc src/vehicle/speed_profile.cc
-  src/vehicle/vehicle.cc src/vehicle/vehicle_motion.cc src/vehicle/brakes.cc src/vehicle/traction.cc src/vehicle/vehicle_axle_loads.cc src/vehicle/vehicle_block_jacobian.cc src/vehicle/vehicle_rest.cc src/vehicle/vehicle_inertial_rails.cc src/vehicle/vehicle_file.cc src/vehicle/vehicle_file_drives.cc
+  src/vehicle/vehicle.cc src/vehicle/vehicle_motion.cc src/vehicle/brakes.cc src/vehicle/traction.cc src/vehicle/vehicle_axle_loads.cc src/vehicle/vehicle_block_jacobian.cc src/vehicle/vehicle_members.cc src/vehicle/vehicle_rest.cc src/vehicle/vehicle_inertial_rails.cc src/vehicle/vehicle_file.cc src/vehicle/vehicle_file_drives.cc
   src/vehicle/vehicle_layout.cc
   src/vehicle/gear.cc src/vehicle/joint_system.cc src/vehicle/vehicle_outputs.cc src/vehicle/vehicle_model.cc src/vehicle/wheel_form.cc src/vehicle/wheelset_dynamics.cc
   src/run/element_recorder.cc src/run/in_train_forces.cc src/run/recorder.cc src/run/results_file.cc src/run/results_layout.cc src/run/run_scenario.cc src/run/run_setup.cc src/run/run_conditions_setup.cc

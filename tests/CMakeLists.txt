@@ -42,12 +42,12 @@ flange_add_test(contact_test
 target_include_directories(contact_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 flange_add_test(runtime_test
   SOURCES runtime/contact/contact_table_test.cc runtime/contact/hertz_test.cc runtime/contact/creep_force_test.cc runtime/contact/kik_piotrowski_test.cc runtime/contact/creep_case_test.cc runtime/contact/creep_sweep_test.cc runtime/vehicle/sensor_test.cc runtime/contact/friction_test.cc runtime/vehicle/expression_test.cc
-          runtime/track/track_geometry_test.cc runtime/track/rail_irregularities_test.cc runtime/track/rail_motion_test.cc runtime/track/rack_sections_test.cc runtime/track/track_stiffness_test.cc runtime/integrator/integrator_test.cc runtime/integrator/block_matrix_test.cc
+          runtime/track/track_geometry_test.cc runtime/track/rail_irregularities_test.cc runtime/track/rail_motion_test.cc runtime/track/rack_sections_test.cc runtime/track/track_stiffness_test.cc runtime/integrator/integrator_test.cc runtime/integrator/block_matrix_test.cc runtime/integrator/partitioned_integrator_test.cc
           runtime/contact/wheel_variables_test.cc runtime/vehicle/speed_profile_test.cc
           runtime/vehicle/force_elements_test.cc runtime/vehicle/wheel_form_test.cc runtime/run/simulation_loop_test.cc
   LIBS flange::runtime)
-# the block matrix is internal to the integrator
-target_include_directories(runtime_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
+# the block matrix is internal to the integrator; the closed forms are the tests' own
+target_include_directories(runtime_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src ${CMAKE_CURRENT_SOURCE_DIR})
 flange_add_test(tracks_test
   SOURCES tracks/geometry_test.cc tracks/layout_file_test.cc tracks/irregularity_test.cc tracks/layout_fuzz_test.cc
   LIBS flange::tracks)

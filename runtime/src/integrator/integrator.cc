@@ -33,6 +33,7 @@ struct Integrator::Impl {
   RhsFunction rhs;
   JacobianFunction jacobian;
   N_Vector ewt = nullptr;         // error weights, for the increments
+  N_Vector dky = nullptr;         // Derivative's, made at its first call
   std::vector<double> inc, work;  // increments (n) and the model's scratch (3n)
   std::vector<double> full;       // banded: the model's Jacobian, dense (n x n)
   // the SUNDIALS handles are released here, so that also a constructor
@@ -50,6 +51,7 @@ struct Integrator::Impl {
     if (y) N_VDestroy(y);
     if (atol) N_VDestroy(atol);
     if (ewt) N_VDestroy(ewt);
+    if (dky) N_VDestroy(dky);
     if (ctx) SUNContext_Free(&ctx);
   }
 };
@@ -254,6 +256,35 @@ bool Integrator::Advance(double t_out, double* x) {
     std::free(name);
     return false;
   }
+  return true;
+}
+
+bool Integrator::Step(double t_toward) {
+  Impl& m = *impl_;
+  double t = 0.0;
+  const int flag = m.explicit_rk ? ERKStepEvolve(m.mem, t_toward, m.y, &t, ARK_ONE_STEP)
+                                 : CVode(m.mem, t_toward, m.y, &t, CV_ONE_STEP);
+  if (flag >= 0) return true;
+  char* name = m.explicit_rk ? ERKStepGetReturnFlagName(flag) : CVodeGetReturnFlagName(flag);  // malloc'd
+  error_ = std::string(m.explicit_rk ? "ERKStep" : "CVODE") + " stopped at t = " + std::to_string(t) +
+           " s: " + (name ? name : "?");
+  std::free(name);
+  return false;
+}
+
+double Integrator::Time() const {
+  double t = 0.0;
+  if (impl_->explicit_rk) ERKStepGetCurrentTime(impl_->mem, &t);
+  else CVodeGetCurrentTime(impl_->mem, &t);
+  return t;
+}
+
+bool Integrator::Interpolate(double t, int k, double* out) const {
+  Impl& m = *impl_;
+  if (!m.dky) m.dky = N_VNew_Serial(static_cast<sunindextype>(m.n), m.ctx);
+  const int flag = m.explicit_rk ? ERKStepGetDky(m.mem, t, k, m.dky) : CVodeGetDky(m.mem, t, k, m.dky);
+  if (flag < 0) return false;
+  std::copy(N_VGetArrayPointer(m.dky), N_VGetArrayPointer(m.dky) + m.n, out);
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include "flange/formats/error.h"
 #include "flange/formats/text_fields.h"
 #include "flange/runtime/contact/table_range.h"
+#include "flange/runtime/integrator/partitioned_integrator.h"
 #include "flange/runtime/run/run_setup.h"
 #include "flange/runtime/run/state_file.h"
 #include "in_train_forces.h"
@@ -27,13 +28,52 @@ void CheckRunSetUp(const Scenario& s, const std::filesystem::path& results) {
   const ResultsFile file(results, s, setup);  // not finished: its file is removed
 }
 
+namespace {
+
+// one integrator, or one per vehicle of a train (solver.partition), each
+// vehicle reading the states of those its couplings join it to
+std::unique_ptr<Stepper> NewStepper(const Scenario& s, const RunSetup& setup) {
+  const VehicleDynamics& v = *setup.dynamics;
+  if (!s.partition_vehicles)
+    return std::make_unique<Integrator>(
+        setup.x0.size(), [&v](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup.solver, 0.0,
+        setup.x0.data());
+  const VehicleModel& m = v.model();
+  Partition partition;
+  partition.parts = v.VehicleColumnGroups().rows;
+  partition.reads.resize(m.members.size());
+  for (const TrainMember& member : m.members) partition.names.push_back(member.name);
+  auto member_of = [&m](int body) {
+    for (std::size_t k = 0; k < m.members.size(); ++k)
+      if (body >= m.members[k].first_body && body < m.members[k].first_body + m.members[k].bodies)
+        return static_cast<int>(k);
+    return -1;
+  };
+  for (const Coupling& c : m.couplings) {
+    const int a = member_of(c.body_a), b = member_of(c.body_b);
+    if (a < 0 || b < 0 || a == b) continue;
+    partition.reads[static_cast<std::size_t>(a)].push_back(b);
+    partition.reads[static_cast<std::size_t>(b)].push_back(a);
+  }
+  PartJacobianFunction jacobian = [&v, parts = partition.parts](std::size_t p, double t, const double* x,
+                                                                const double* inc, double* jac, double* work) {
+    return v.MemberJacobian(static_cast<int>(p), parts[p], t, x, inc, jac, work);
+  };
+  return std::make_unique<PartitionedIntegrator>(
+      setup.x0.size(), std::move(partition),
+      [&v](std::size_t p, double t, const double* x, double* d) { return v.MemberRhs(static_cast<int>(p), t, x, d); },
+      std::move(jacobian), setup.solver, 0.0, setup.x0.data());
+}
+
+}  // namespace
+
 RunSummary RunScenario(const Scenario& s, const std::filesystem::path& results, const ProgressFunction& progress) {
   CheckRunOutputs(s, results);
   const RunSetup setup = SetUpRun(s);
   const VehicleDynamics& v = *setup.dynamics;
   std::vector<double> x = setup.x0;
-  Integrator in(
-      x.size(), [&](double t, const double* a, double* d) { return v.Rhs(t, a, d); }, setup.solver, 0.0, x.data());
+  const std::unique_ptr<Stepper> stepper = NewStepper(s, setup);
+  Stepper& in = *stepper;
   ResultsFile file(results, s, setup);
   InTrainForces in_train(v);
   const bool keep_in_train = !s.in_train_forces.empty();

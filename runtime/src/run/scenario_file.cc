@@ -282,6 +282,10 @@ void ReadSolver(Table t, Scenario* s) {
   if (s->vehicle_blocks && s->vehicle != VehicleKind::kTrain)
     t.Fail("jacobian", "solver.jacobian = \"per-vehicle\" is for a train ([[train]])");
   if (s->vehicle_blocks) o.layout = IntegratorOptions::kBlockDiagonal;
+  // a train's vehicles on their own integrators unless asked otherwise
+  s->partition_vehicles = t.Enum("partition", s->vehicle == VehicleKind::kTrain, {{"none", false}, {"vehicles", true}});
+  if (s->partition_vehicles && s->vehicle != VehicleKind::kTrain)
+    t.Fail("partition", "solver.partition = \"vehicles\" is for a train ([[train]])");
   o.jacobian_every = static_cast<long>(t.Integer("jacobian_every", o.jacobian_every, 1, 1000000));
   o.max_order = static_cast<int>(t.Integer("max_order", 0, 0, o.method == IntegratorOptions::kAdams ? 12 : 5));
   o.stability_limit_detection = t.Bool("stability_limit_detection", o.stability_limit_detection);

@@ -29,7 +29,7 @@ std::vector<double> OutputTimes(double duration, double output_step) {
   return t;
 }
 
-void RunLoop(double duration, double output_step, Integrator& in, double* x, const std::function<void(double)>& record,
+void RunLoop(double duration, double output_step, Stepper& in, double* x, const std::function<void(double)>& record,
              const std::function<Stop(double)>& check, const SpeedProfile& frame, const ProgressFunction& progress,
              RunSummary* sum) {
   const auto start = std::chrono::steady_clock::now();

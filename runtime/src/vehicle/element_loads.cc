@@ -185,6 +185,7 @@ double ElementLoads::SourceForce(const ForceSource& s) const {
 void ElementLoads::Linear(ElementStates* elements) {
   for (std::size_t k = 0; k < model_.elements.size(); ++k) {
     const LinearElement& e = model_.elements[k];
+    if (Skips(e.body_a, e.body_b)) continue;
     const Relative r = Between(e.body_a, e.body_b, e.point);
     Vec3 f, m;
     LinearWrench(e, r, &f, &m);
@@ -203,6 +204,7 @@ void ElementLoads::Linear(ElementStates* elements) {
 void ElementLoads::Stops(ElementStates* elements) {
   for (std::size_t k = 0; k < model_.stops.size(); ++k) {
     const BumpStop& s = model_.stops[k];
+    if (Skips(s.body_a, s.body_b)) continue;
     ElementState* out = elements != nullptr ? &elements->stops[k] : nullptr;
     const Relative r = Between(s.body_a, s.body_b, s.point);
     Vec3 f = Vec3::Zero();
@@ -217,6 +219,10 @@ void ElementLoads::Frictions(double* xdot, ElementStates* elements) {
   int slider_state = kBodyStates * static_cast<int>(model_.bodies.size()) + model_.SeriesDampers();
   for (std::size_t k = 0; k < model_.frictions.size(); ++k) {
     const FrictionElement& fr = model_.frictions[k];
+    if (Skips(fr.body_a, fr.body_b)) {
+      if (fr.elastic()) slider_state += fr.Axes();
+      continue;
+    }
     const Relative r = Between(fr.body_a, fr.body_b, fr.point);
     const double limit = fr.Limit(SourceForce(fr.normal));
     const int axes[2] = {fr.axis, fr.axis2};
@@ -250,6 +256,10 @@ void ElementLoads::Bipolars(double* xdot, ElementStates* elements) {
   int series_state = kBodyStates * static_cast<int>(model_.bodies.size());
   for (std::size_t k = 0; k < model_.bipolars.size(); ++k) {
     const BipolarElement& e = model_.bipolars[k];
+    if (Skips(e.body_a, e.body_b)) {
+      if (e.series()) ++series_state;
+      continue;
+    }
     const Line l = LineOf(e.body_a, e.point_a, e.body_b, e.point_b);
     double tension = e.preload + e.force_of_extension.At(l.extension), branch = 0.0;
     if (e.series()) {
@@ -288,6 +298,7 @@ ElementLoads::Vec3 ElementLoads::InBodyAxes(int i, const Vec3& fi) const {
 void ElementLoads::Couplings(ElementStates* elements) {
   for (std::size_t k = 0; k < model_.couplings.size(); ++k) {
     const Coupling& c = model_.couplings[k];
+    if (Skips(c.body_a, c.body_b)) continue;
     const Line l = LineOf(c.body_a, c.point_a, c.body_b, c.point_b);
     const Coupling::Forces f = c.At(l.extension, l.rate);
     Apply(c.body_b, c.point_b, l.ob, -f.tension * l.dir, Vec3::Zero());
@@ -311,6 +322,7 @@ void ElementLoads::Couplings(ElementStates* elements) {
 void ElementLoads::Gears(ElementStates* elements) {
   for (std::size_t k = 0; k < model_.gears.size(); ++k) {
     const Gear& g = model_.gears[k];
+    if (Skips(g.body_a, g.body_b)) continue;
     const Vec3 p = g.Point(), line = g.Line();
     // the teeth's approach along the line of action: the bodies' motion at
     // the pitch point (their spins aside), then each spin turning its teeth

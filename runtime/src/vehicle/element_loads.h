@@ -27,6 +27,8 @@ class ElementLoads {
   ElementLoads(const VehicleModel& model, const TrackGeometry& track, const RackSections& rack, double station,
                double v, const double* x, const double* s_body, Vec3* force, Vec3* moment);
 
+  // Only the elements on a body in [first, end) (one vehicle of a train)
+  void Only(int first, int end) { first_ = first, end_ = end; }
   // Adds every element's load; xdot receives the series dampers' and the
   // friction sliders' rates, elements (may be null) each element's state.
   void Add(double* xdot, ElementStates* elements);
@@ -44,6 +46,8 @@ class ElementLoads {
     double extension, rate;  // m, m/s
   };
 
+  // an element between a and b left out by Only
+  bool Skips(int a, int b) const { return end_ >= 0 && !((a >= first_ && a < end_) || (b >= first_ && b < end_)); }
   const BodyDef& Body(int i) const;
   FrameOffset Offset(int i, const Vec3& p) const;  // the frame at p seen from body i's
   // a force f and moment m (element frame, on body i at p) into body i's frame
@@ -83,6 +87,7 @@ class ElementLoads {
   const double* s_body_;
   Vec3* force_;
   Vec3* moment_;
+  int first_ = 0, end_ = -1;  // Only's bodies (end_ < 0: all)
 };
 
 }  // namespace flange::runtime

@@ -202,9 +202,11 @@ int VehicleDynamics::Jacobian(double t, const double* x, const double*, const do
   return 0;
 }
 
-int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, double* xdot,
-                              ElementStates* elements) const {
+int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, double* xdot, ElementStates* elements,
+                              BodyRange only) const {
   const int n = static_cast<int>(model_.bodies.size());
+  // one vehicle of a train: its bodies' rows alone (the others' loads zero)
+  const int first = only.end < 0 ? 0 : only.first, end = only.end < 0 ? n : only.end;
   const SpeedProfile::Point frame = conditions_.frame.At(t);
   const double v = frame.v, g = model_.gravity;
   const TrackGeometry& track = track_.geometry;
@@ -219,7 +221,11 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     joints_.Expand(track, s_body, track_.start + frame.s, v, x, work_.expanded.data(), StateSize());
     x = work_.expanded.data();
   }
-  for (int i = 0; i < n; ++i) {
+  if (only.end >= 0) {
+    std::fill(force, force + n, Vec3::Zero());
+    std::fill(moment, moment + n, Vec3::Zero());
+  }
+  for (int i = first; i < end; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
     under[i] = track.At(s_body[i] + x[StateLayout::Index(i, Coordinate::kX)]);
     const TrackPoint& p = under[i];
@@ -238,7 +244,9 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     moment[conditions_.controller.body] += ControlArm().cross(f);
   }
   // the force elements (element_loads.h)
-  ElementLoads(model_, track, track_.rack, track_.start + frame.s, v, x, s_body, force, moment).Add(xdot, elements);
+  ElementLoads loads(model_, track, track_.rack, track_.start + frame.s, v, x, s_body, force, moment);
+  if (only.end >= 0) loads.Only(first, end);
+  loads.Add(xdot, elements);
   for (const ExternalForce& e : conditions_.external) AddBodyForce(x, e.body, e.point, e.At(t, frame.s));
   for (const StaticLoad& l : model_.loads) AddBodyForce(x, l.body, l.point, l.force);
   AddBrakeLoads(t, v, x);
@@ -247,7 +255,7 @@ int VehicleDynamics::Evaluate(double t, const double* x, const Wrench* contact, 
     force[w] += contact[w].force;
     moment[w] += contact[w].moment;
   }
-  for (int i = 0; i < n; ++i) {
+  for (int i = first; i < end; ++i) {
     const BodyDef& b = model_.bodies[static_cast<std::size_t>(i)];
     const BodyView<const double> q = StateLayout::Body(x, static_cast<std::size_t>(i));
     const BodyView<double> d = StateLayout::Body(xdot, static_cast<std::size_t>(i));

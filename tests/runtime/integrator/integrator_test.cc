@@ -10,17 +10,10 @@
 #include <cstdio>
 #include <string>
 
+#include "runtime/integrator/oscillators.h"
+
 namespace flange::runtime {
 namespace {
-
-// two uncoupled damped oscillators, states [x1, x2, v1, v2]:
-// x'' + 2 zeta w x' + w^2 x = 0, x(0) = 1, x'(0) = 0
-constexpr double kW[2] = {40.0, 3.0}, kZeta[2] = {0.05, 0.3};
-
-double Exact(int k, double t) {
-  const double w = kW[k], z = kZeta[k], wd = w * std::sqrt(1.0 - z * z);
-  return std::exp(-z * w * t) * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
-}
 
 // a system of two displacements and their rates [x1, x2, v1, v2] from x0
 // over 2 s: the largest |x_k - exact(k, t)| at the 10 ms outputs
@@ -143,35 +136,13 @@ TEST(Integrator, BandedAndBlockDiagonalMatricesOfUncoupledOscillatorsAreExact) {
                 0.02 * static_cast<double>(sd.nonlinear_iterations));
 }
 
-// two unit masses on springs k and dampers c to the ground, joined by a
-// spring kc and a damper cc, x1(0) = 1: the modes x1 +- x2 are
-// x'' + 2 zeta w x' + w^2 x = 0 with w^2 = k, 2 zeta w = c (in phase) and
-// w^2 = k + 2 kc, 2 zeta w = c + 2 cc (opposed, overdamped here)
-constexpr double kK = 100.0, kC = 2.0, kKc = 2500.0, kCc = 200.0;
-double ChainExact(int mass, double t) {
-  auto mode = [&](double w2, double damping) {
-    const double w = std::sqrt(w2), z = damping / (2.0 * w);
-    if (z < 1.0) {
-      const double wd = w * std::sqrt(1.0 - z * z);
-      return std::exp(-z * w * t) * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
-    }
-    const double r1 = -z * w + w * std::sqrt(z * z - 1.0), r2 = -z * w - w * std::sqrt(z * z - 1.0);
-    return (r2 * std::exp(r1 * t) - r1 * std::exp(r2 * t)) / (r2 - r1);
-  };
-  const double in_phase = mode(kK, kC), opposed = mode(kK + 2.0 * kKc, kC + 2.0 * kCc);
-  return mass == 0 ? 0.5 * (in_phase + opposed) : 0.5 * (in_phase - opposed);
-}
-
 double ChainWorstError(const IntegratorOptions& o, IntegratorStats* stats) {
   return WorstErrorOf(
       [](double, const double* s, double* d) {
-        d[0] = s[2];
-        d[1] = s[3];
-        d[2] = -kK * s[0] - kKc * (s[0] - s[1]) - kC * s[2] - kCc * (s[2] - s[3]);
-        d[3] = -kK * s[1] - kKc * (s[1] - s[0]) - kC * s[3] - kCc * (s[3] - s[2]);
+        ChainRhs(s, d);
         return 0;
       },
-      {1.0, 0.0, 0.0, 0.0}, ChainExact, o, stats);
+      {1.0, 0.0, 0.0, 0.0}, [](int k, double t) { return ChainExact(k, t); }, o, stats);
 }
 
 TEST(Integrator, BlockDiagonalMatrixLeavesTheCouplingToNewton) {
@@ -223,10 +194,7 @@ TEST(Integrator, BlockDiagonalMatrixWithTheModelsJacobianIsTheDenseOnesSolution)
       for (int i = 0; i < 4; ++i) work[i] = x[i];
       work[j] += inc[j];
       double f[4];
-      f[0] = work[2];
-      f[1] = work[3];
-      f[2] = -kK * work[0] - kKc * (work[0] - work[1]) - kC * work[2] - kCc * (work[2] - work[3]);
-      f[3] = -kK * work[1] - kKc * (work[1] - work[0]) - kC * work[3] - kCc * (work[3] - work[2]);
+      ChainRhs(work, f);
       for (int i = 0; i < 4; ++i) jac[j * 4 + i] = (f[i] - fx[i]) / inc[j];
     }
     return 0;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -417,6 +418,89 @@ TEST(Train, PerVehicleJacobianIsThePlainOnesBlocksToTheBit) {
       }
     }
   EXPECT_GT(coupled, 0u);  // the couplings do reach the neighbours' rows
+}
+
+TEST(Train, OnItsVehiclesOwnSolversItFollowsTheOneSystemRun) {
+  // a train's default: each coach on its own solver (solver.partition =
+  // "vehicles", partitioned_integrator.h). Through a buffer impact (car3
+  // 0.5 m/s faster, the couplings' tensions reaching 69 and 92 kN) it
+  // follows the one system's run at the same tight tolerances (rtol 1e-7):
+  // the car bodies laterally to 0.01 um, along the track to 1 um and
+  // 0.02 mm/s, the tensions to 5e-5 of their largest (measured 2.3e-10 m,
+  // 1.3e-7 m, 3.9e-6 m/s and 0.33 N), each coach at its own steps (298
+  // each against the one system's 293)
+  Train t;
+  t.speeds = {40.0, 40.0, 40.5};
+  t.run = "[run]\nspeed = 40.0\nduration = 0.5\noutput_step = 0.005\n";
+  const fs::path parts = Folder() / "parts.h5", one = Folder() / "one.h5";
+  const Scenario s = ReadScenario(Write(t, "parts"), {});
+  EXPECT_TRUE(s.partition_vehicles);
+  const RunSummary p = RunScenario(s, parts);
+  ASSERT_TRUE(p.ok) << p.status;
+  t.solver += "partition = \"none\"\n";
+  const RunSummary o = RunScenario(ReadScenario(Write(t, "one"), {}), one);
+  ASSERT_TRUE(o.ok) << o.status;
+  auto largest_difference = [&](const std::string& path, double* largest) {
+    const std::vector<double> a = Series(parts, path), b = Series(one, path);
+    double d = 0.0;
+    *largest = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      d = std::max(d, std::abs(a[i] - b[i]));
+      *largest = std::max(*largest, std::abs(b[i]));
+    }
+    return d;
+  };
+  double peak = 0.0;
+  for (const char* c : {"car1", "car2", "car3"}) {
+    const std::string body = std::string("/bodies/") + c + "_car_body/";
+    const double dy = largest_difference(body + "y", &peak), dx = largest_difference(body + "x", &peak),
+                 dv = largest_difference(body + "x_rate", &peak);
+    EXPECT_LT(dy, 1e-8) << c;
+    EXPECT_LT(dx, 1e-6) << c;
+    EXPECT_LT(dv, 2e-5) << c;
+    std::printf("%s: car body y %.2e m, x %.2e m, x rate %.2e m/s apart\n", c, dy, dx, dv);
+  }
+  for (const char* c : {"car1_car2", "car2_car3"}) {
+    const double d = largest_difference(std::string("/elements/") + c + "/tension", &peak);
+    EXPECT_LT(d, 5e-5 * peak) << c;
+    std::printf("%s: tension %.3g N apart, of %.3g N\n", c, d, peak);
+  }
+  std::printf("steps: %ld on the coaches' own solvers, %ld on one system\n", p.stats.steps, o.stats.steps);
+  EXPECT_GT(peak, 5e4);  // the impact reached the last coupling
+}
+
+TEST(Train, OneCoachAloneIsItsRowsOfTheWholeTrainToTheBit) {
+  // the partitioned integration evaluates each coach alone (its wheelsets'
+  // contacts, the elements on its bodies, the couplings reading the
+  // neighbours' states): the same sums in the same order as the whole
+  // train's, so its rows and its Jacobian block are the whole train's exactly
+  Train t;
+  t.coaches = 4;
+  t.speeds = {40.0, 40.0, 40.5, 40.0};
+  t.track = "[track]\nstart = 90.0\n";
+  const RunSetup setup = SetUpRun(ReadScenario(Write(t, "members"), {}));
+  const VehicleDynamics& v = *setup.dynamics;
+  std::vector<double> x = StateAt(setup, 0.05);
+  ASSERT_FALSE(x.empty());
+  const std::size_t n = x.size();
+  std::vector<double> whole(n), alone(n), inc(n), work(3 * n), grouped(n * n);
+  ASSERT_EQ(v.Rhs(0.05, x.data(), whole.data()), 0);
+  for (std::size_t i = 0; i < n; ++i) inc[i] = 1e-7 * std::max(1e-3, std::abs(x[i]));
+  const VehicleDynamics::ColumnGroups g = v.VehicleColumnGroups();
+  ASSERT_EQ(v.VehicleBlockJacobian(g, 0.05, x.data(), inc.data(), grouped.data(), work.data()), 0);
+  for (std::size_t m = 0; m < g.rows.size(); ++m) {
+    const std::vector<int>& rows = g.rows[m];
+    std::fill(alone.begin(), alone.end(), std::nan(""));
+    ASSERT_EQ(v.MemberRhs(static_cast<int>(m), 0.05, x.data(), alone.data()), 0);
+    for (int i : rows) ASSERT_EQ(alone[static_cast<std::size_t>(i)], whole[static_cast<std::size_t>(i)]) << i;
+    std::vector<double> block(rows.size() * rows.size());
+    ASSERT_EQ(v.MemberJacobian(static_cast<int>(m), rows, 0.05, x.data(), inc.data(), block.data(), work.data()), 0);
+    for (std::size_t c = 0; c < rows.size(); ++c)
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        ASSERT_EQ(block[c * rows.size() + r],
+                  grouped[static_cast<std::size_t>(rows[c]) * n + static_cast<std::size_t>(rows[r])])
+            << "coach " << m << " row " << rows[r] << " column " << rows[c];
+  }
 }
 
 }  // namespace

@@ -234,7 +234,8 @@ TEST(NoAllocation, RightHandSideAndJacobianOfEveryElementAndCreepModel) {
 TEST(NoAllocation, RightHandSideAndJacobiansOfATrain) {
   // two Vehicle 1 coaches joined by buffers and a tightened draw gear with
   // friction: the couplings in the right-hand side, the plain Jacobian and
-  // the per-vehicle one (its column groups made before)
+  // the per-vehicle one (its column groups made before), and each coach's
+  // rows and block alone
   Scenario s;
   s.train = {{"a", VehicleKind::kManchesterVehicle1, {}, {}, 0.0, {}, {}},
              {"b", VehicleKind::kManchesterVehicle1, {}, {}, 26.0, {}, {}}};
@@ -260,6 +261,11 @@ TEST(NoAllocation, RightHandSideAndJacobiansOfATrain) {
   for (int i = 0; i < 100; ++i) v.Rhs(0.01 * i, x.data(), xdot.data());
   v.Jacobian(0.5, x.data(), xdot.data(), inc.data(), jac.data(), work.data());
   v.VehicleBlockJacobian(groups, 0.5, x.data(), inc.data(), jac.data(), work.data());
+  // each coach alone, as the partitioned integration evaluates it
+  for (int m = 0; m < 2; ++m) {
+    v.MemberRhs(m, 0.5, x.data(), xdot.data());
+    v.MemberJacobian(m, groups.rows[static_cast<std::size_t>(m)], 0.5, x.data(), inc.data(), jac.data(), work.data());
+  }
   EXPECT_EQ(guard.allocations(), 0);
 }
 

@@ -86,18 +86,35 @@ struct IntegratorStats {
   double last_step = 0;
 };
 
-class Integrator {
+// What a run steps from output to output: one integrator, or one per
+// vehicle of a train (partitioned_integrator.h).
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // Advances to t_out; x receives the state. Returns false with a message
+  // in error() when the solver fails (the state then is the last good one).
+  virtual bool Advance(double t_out, double* x) = 0;
+  virtual const std::string& error() const = 0;
+  virtual IntegratorStats Stats() const = 0;
+};
+
+class Integrator : public Stepper {
  public:
   Integrator(std::size_t n, RhsFunction rhs, const IntegratorOptions& options, double t0, const double* x0);
-  ~Integrator();
+  ~Integrator() override;
   Integrator(const Integrator&) = delete;
   Integrator& operator=(const Integrator&) = delete;
 
-  // Advances to t_out; x receives the state. Returns false with a message
-  // in error() when CVODE fails (the state then is the last good one).
-  bool Advance(double t_out, double* x);
-  const std::string& error() const { return error_; }
-  IntegratorStats Stats() const;
+  bool Advance(double t_out, double* x) override;
+  const std::string& error() const override { return error_; }
+  IntegratorStats Stats() const override;
+  // One step of the solver's own, toward t_toward (which it may pass);
+  // false with a message in error() when it fails.
+  bool Step(double t_toward);
+  double Time() const;  // where the last step ended (s)
+  // The k-th derivative (0: the state) at t of the solver's interpolating
+  // polynomial, t within its last step (k up to its order); false outside.
+  bool Interpolate(double t, int k, double* out) const;
 
   struct Impl;  // CVODE handles (integrator.cc)
 

@@ -234,6 +234,9 @@ struct Scenario {
   // = "per-vehicle", a train's default): the couplings are left to the
   // Newton iteration, so the cost grows with the number of vehicles
   bool vehicle_blocks = false;
+  // a train's vehicles each on its own integrator, at its own steps
+  // (solver.partition = "vehicles"; partitioned_integrator.h)
+  bool partition_vehicles = false;
   double atol_rate = 1e-9;  // absolute tolerance on velocities (default atol)
   // the inertial rail's bodies' absolute tolerances (m or rad, and per s;
   // default the smaller of atol and kRailAtol, of atol_rate and kRailAtolRate)

@@ -37,7 +37,7 @@ std::vector<double> OutputTimes(double duration, double output_step);
 // time and solver statistics. Stops early on solver failure, on a check's
 // verdict, or when RequestStop() was called (status "interrupted ...",
 // interrupted = true). progress, when given, sees every output and the end.
-void RunLoop(double duration, double output_step, Integrator& integrator, double* x,
+void RunLoop(double duration, double output_step, Stepper& integrator, double* x,
              const std::function<void(double)>& record, const std::function<Stop(double)>& check,
              const SpeedProfile& frame, const ProgressFunction& progress, RunSummary* summary);
 

@@ -38,6 +38,12 @@ struct RailTolerances {
   double displacement = 0.0, rate = 0.0;
 };
 
+// the bodies [first, end) of one vehicle of a train (end < 0: every body)
+struct BodyRange {
+  int first = 0, end = -1;
+  bool Has(int i) const { return end < 0 || (i >= first && i < end); }
+};
+
 class VehicleDynamics {
  public:
   // `model` under `conditions` (run_conditions.h: the frame's speed, the
@@ -127,6 +133,18 @@ class VehicleDynamics {
   ColumnGroups VehicleColumnGroups() const;
   int VehicleBlockJacobian(const ColumnGroups& g, double t, const double* x, const double* inc, double* jac,
                            double* work) const;
+  // A train's vehicle m (model().members[m]) alone, for an integration
+  // partitioned by vehicle (partitioned_integrator.h): its rows of Rhs, from
+  // the contacts of its own wheelsets and the elements on its own bodies (a
+  // coupling reads the neighbour's state in x); the other vehicles' rows of
+  // xdot are left as they were. Never allocates.
+  int MemberRhs(int m, double t, const double* x, double* xdot) const;
+  // Its Jacobian block: rows and columns `states` (its states,
+  // VehicleColumnGroups().rows[m]), jac column-major |states| x |states| in
+  // that order, increments inc and x over the whole state; work holds 3
+  // StateSize() doubles. Its entries are VehicleBlockJacobian's to the bit.
+  int MemberJacobian(int m, const std::vector<int>& states, double t, const double* x, const double* inc, double* jac,
+                     double* work) const;
   // At rest: every wheelset compressing its rails for its static share,
   // placed on the rails as the irregularities shift them at t = 0; the
   // other bodies lowered by the wheelsets' mean compression.
@@ -253,9 +271,12 @@ class VehicleDynamics {
   // contact force and moment on wheelset body w (about its centre, its track frame)
   // with `passes` outer passes of the rail deflection
   void ContactWrench(double t, const double* x, int w, int passes, Wrench* out, WheelsetContacts* keep = nullptr) const;
+  BodyRange MemberBodies(int m) const;
   // f(x) with the wheelsets' contact wrenches given (indexed by body)
-  // (and, when `elements` is given, the force elements' states)
-  int Evaluate(double t, const double* x, const Wrench* contact, double* xdot, ElementStates* elements = nullptr) const;
+  // (and, when `elements` is given, the force elements' states); with
+  // `only`, the rows of those bodies (and of their elements' states) alone
+  int Evaluate(double t, const double* x, const Wrench* contact, double* xdot, ElementStates* elements = nullptr,
+               BodyRange only = {}) const;
   // the contact of wheelset body w
   const WheelRailContact& ContactOf(int w) const {
     return contacts_[static_cast<std::size_t>(wheelset_of_[static_cast<std::size_t>(w)])];
