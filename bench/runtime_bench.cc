@@ -354,7 +354,9 @@ BENCHMARK(FreightWagonScenarioRun)->Unit(benchmark::kMillisecond)->Iterations(1)
 // coupled by tightened screw couplings (runtime/scenarios/
 // train_curve_r1200.toml's), coasting at 50 m/s on ERRI high track for 5 s,
 // FASTSIM; one coach alone (a train of one) beside 3 and 10 (target: 10
-// coaches at most 12x one per simulated second).
+// coaches at most 12x one per simulated second). Each coach on its own
+// solver, a train's default (solver.partition = "vehicles"); the steps
+// printed are every coach's together.
 std::string TrainScenario(int coaches, const std::filesystem::path& dir) {
   const std::string vehicle = std::string(FLANGE_SOURCE_DIR) + "/runtime/vehicles/manchester_vehicle1.toml";
   std::string t;
@@ -388,7 +390,7 @@ void TrainScenarioRun(benchmark::State& state) {
       if (coaches == 1) one = r.wall;
       std::printf(
           "train of %2d coaches, ERRI high, 50 m/s, 5 s: %s, %.2f s run (%.1fx real time; %.2f s with the "
-          "set-up), %.2fx one coach (%.2fx per coach), %ld steps\n",
+          "set-up), %.2fx one coach (%.2fx per coach), %ld steps (every coach's)\n",
           coaches, r.status.c_str(), r.wall, r.simulated / r.wall, total, r.wall / one, r.wall / one / coaches,
           r.stats.steps);
       state.counters["run_" + std::to_string(coaches) + "_s"] = r.wall;

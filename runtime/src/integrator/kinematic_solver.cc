@@ -18,6 +18,11 @@ struct Block {
   Eigen::MatrixXd s;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd r, x;  // right-hand side and solution (apart: an in-place solve allocates)
+  // the Newton matrix's velocity rows at the displacement columns, copied
+  // at each setup row by row: a solve reads them contiguously, not across
+  // n columns of the whole matrix (a train's ten solvers' matrices do not
+  // stay in cache between their solves)
+  std::vector<double> rows_at_displacements;
 };
 
 struct Content {
@@ -51,22 +56,27 @@ int Setup(SUNLinearSolver ls, SUNMatrix m) {
       }
     }
     b.lu.compute(b.s);
+    const std::size_t d = b.displacement.size();
+    for (int i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < d; ++k)
+        b.rows_at_displacements[static_cast<std::size_t>(i) * d + k] =
+            M(b.reduced[static_cast<std::size_t>(i)], b.displacement[k]);
   }
   return 0;
 }
 
-int Solve(SUNLinearSolver ls, SUNMatrix m, N_Vector x, N_Vector bv, sunrealtype) {
+int Solve(SUNLinearSolver ls, SUNMatrix, N_Vector x, N_Vector bv, sunrealtype) {
   Content& c = *Of(ls);
-  const double* a = MatrixColumns(m);
-  const std::size_t n_all = static_cast<std::size_t>(c.n);
   const double* bd = N_VGetArrayPointer(bv);
   double* xd = N_VGetArrayPointer(x);
   for (Block& b : c.blocks) {
     const int n = static_cast<int>(b.reduced.size());
+    const std::size_t d = b.displacement.size();
     for (int i = 0; i < n; ++i) {
       const int vi = b.reduced[static_cast<std::size_t>(i)];
+      const double* row = b.rows_at_displacements.data() + static_cast<std::size_t>(i) * d;
       double r = bd[vi];
-      for (int p : b.displacement) r -= a[static_cast<std::size_t>(p) * n_all + vi] * bd[p];
+      for (std::size_t k = 0; k < d; ++k) r -= row[k] * bd[b.displacement[k]];
       b.r(i) = r;
     }
     b.x = b.lu.solve(b.r);
@@ -131,6 +141,7 @@ SUNLinearSolver NewKinematicSolver(const std::vector<int>& velocity_of, const st
     b.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(r);
     b.r.resize(r);
     b.x.resize(r);
+    b.rows_at_displacements.assign(b.reduced.size() * b.displacement.size(), 0.0);
   }
   SUNLinearSolver ls = SUNLinSolNewEmpty(ctx);
   ls->content = c;

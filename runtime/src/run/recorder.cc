@@ -19,6 +19,9 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
   const WheelVariables v = EvaluateWheel(w, side_, vref, limits_);
   if (dt > 0.0) work_ += 0.5 * (v.wear_power + last_power_) * dt;
   last_power_ = v.wear_power;
+  const std::size_t row = rows_.size();
+  rows_.resize(row + kRow);
+  double* out = rows_.data() + row;
   const double values[kChannelCount] = {v.q,
                                         v.y,
                                         v.fx,
@@ -36,7 +39,7 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
                                         v.lift_factor,
                                         v.safety_combined,
                                         v.adhesion_use};
-  for (int k = 0; k < kChannelCount; ++k) channel_[static_cast<std::size_t>(k)].push_back(values[k]);
+  std::copy(values, values + kChannelCount, out);
   for (std::size_t k = 0; k < 2; ++k) {
     const ContactResult& r = w[k];
     const ContactVariables cv = EvaluateContact(r, vref, settings_->shear_yield);
@@ -66,7 +69,7 @@ void WheelRecorder::Record(const WheelsetContacts& c, double vref, double dt, do
                                                   pz.adhesion_area,
                                                   pz.traction_max,
                                                   r.arm_x};
-    for (int f = 0; f < kContactChannelCount; ++f) contact_[k][static_cast<std::size_t>(f)].push_back(cvalues[f]);
+    std::copy(cvalues, cvalues + kContactChannelCount, out + kChannelCount + k * kContactChannelCount);
   }
   sum->max_q = std::max(sum->max_q, v.q);
   sum->max_y = std::max(sum->max_y, std::abs(v.y));
@@ -171,13 +174,13 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
     o.grade.push_back(p.grade);
     o.vertical_curvature.push_back(p.vertical_curvature);
     o.yaw.push_back(x[StateLayout::Index(w, Coordinate::kYaw)]);
-    const double nl = o.wheel[0].nadal().back(), nr = o.wheel[1].nadal().back();
+    const double nl = o.wheel[0].nadal(), nr = o.wheel[1].nadal();
     // judged against the flanging wheel's flange (the one pushing its rail harder)
     o.weinstock.push_back(Weinstock(nl, nr, o.limits[nl >= nr ? 0 : 1]));
-    const double ql = o.wheel[0].q().back(), qr = o.wheel[1].q().back();
+    const double ql = o.wheel[0].q(), qr = o.wheel[1].q();
     o.load_ratio.push_back(ql + qr > 0.0 ? (ql - qr) / (ql + qr) : 0.0);
-    o.track_shift.push_back(o.wheel[0].y().back() - o.wheel[1].y().back());
-    const double ul = o.wheel[0].rail_lateral().back(), ur = o.wheel[1].rail_lateral().back();
+    o.track_shift.push_back(o.wheel[0].y() - o.wheel[1].y());
+    const double ul = o.wheel[0].rail_lateral(), ur = o.wheel[1].rail_lateral();
     o.gauge_widening.push_back(r.y[0] - r.y[1] + ul + ur);
     // frame force H (§1.4.3.1.5): what the wheelset's suspension passes to
     // its frame laterally, from the wheelset's own balance in its track

@@ -27,10 +27,11 @@ class WheelRecorder {
   void Record(const WheelsetContacts& c, double vref, double dt, double distance, RunSummary* sum);
   // appends what was recorded since the last flush and forgets it; base ends with '/'
   void Flush(h5::Writer& out, const std::string& base);
-  const std::vector<double>& nadal() const { return channel_[kNadal]; }
-  const std::vector<double>& q() const { return channel_[kQ]; }
-  const std::vector<double>& y() const { return channel_[kY]; }
-  const std::vector<double>& rail_lateral() const { return channel_[kRailLateral]; }
+  // the last record's Nadal quotient, Q, Y and rail lateral force
+  double nadal() const { return Last(kNadal); }
+  double q() const { return Last(kQ); }
+  double y() const { return Last(kY); }
+  double rail_lateral() const { return Last(kRailLateral); }
   // the patch summaries (adhesion_area, traction_max: FASTSIM once more
   // per contact and record) computed only when `out` keeps one of this
   // wheel's under base (ends with '/'); otherwise they record 0
@@ -92,8 +93,16 @@ class WheelRecorder {
   const ContactSettings* settings_;
   double work_ = 0.0, last_power_ = 0.0;
   bool summaries_ = true;
-  std::array<std::vector<double>, kChannelCount> channel_;
-  std::array<std::array<std::vector<double>, kContactChannelCount>, 2> contact_;  // [tread, flange]
+  // the records since the last flush, one row each: the wheel's channels,
+  // then the tread's and the flange's contact channels (a row per record
+  // writes one stretch of memory; a vector per channel touched 67 cache
+  // lines a record, which a train's hundreds of wheels pushed out of cache)
+  static constexpr std::size_t kRow = kChannelCount + 2 * kContactChannelCount;
+  std::vector<double> rows_;
+  std::vector<double> column_;  // one channel's records, for the flush
+  double Last(int channel) const { return rows_[rows_.size() - kRow + static_cast<std::size_t>(channel)]; }
+  // channel c's records since the last flush into column_ (c: an index into a row)
+  const std::vector<double>& Column(std::size_t c);
 };
 
 // A vehicle run: bodies, wheelsets with their wheels, vehicle variables.

@@ -9,22 +9,25 @@ namespace flange::runtime {
 static_assert(WheelRecorder::kChannelCount == h5::kWheelVariables, "one schema entry per wheel channel");
 static_assert(WheelRecorder::kContactChannelCount == h5::kContactVariables, "one schema entry per contact channel");
 
+const std::vector<double>& WheelRecorder::Column(std::size_t c) {
+  const std::size_t records = rows_.size() / kRow;
+  column_.resize(records);
+  for (std::size_t r = 0; r < records; ++r) column_[r] = rows_[r * kRow + c];
+  return column_;
+}
+
 void WheelRecorder::Flush(h5::Writer& out, const std::string& base) {
-  for (int k = 0; k < kChannelCount; ++k)
-    out.Append(base + h5::kWheelVariable[static_cast<std::size_t>(k)].name, channel_[static_cast<std::size_t>(k)],
-               h5::kWheelVariable[static_cast<std::size_t>(k)].units,
-               h5::kWheelVariable[static_cast<std::size_t>(k)].description);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kChannelCount); ++k)
+    out.Append(base + h5::kWheelVariable[k].name, Column(k), h5::kWheelVariable[k].units,
+               h5::kWheelVariable[k].description);
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string group = base + (k == 0 ? "tread/" : "flange/");
     const std::string which = k == 0 ? "running-surface contact: " : "flange contact: ";
-    for (int f = 0; f < kContactChannelCount; ++f)
-      out.Append(group + h5::kContactVariable[static_cast<std::size_t>(f)].name,
-                 contact_[k][static_cast<std::size_t>(f)], h5::kContactVariable[static_cast<std::size_t>(f)].units,
-                 which + h5::kContactVariable[static_cast<std::size_t>(f)].description);
+    for (std::size_t f = 0; f < static_cast<std::size_t>(kContactChannelCount); ++f)
+      out.Append(group + h5::kContactVariable[f].name, Column(kChannelCount + k * kContactChannelCount + f),
+                 h5::kContactVariable[f].units, which + h5::kContactVariable[f].description);
   }
-  for (std::vector<double>& c : channel_) c.clear();
-  for (auto& contact : contact_)
-    for (std::vector<double>& c : contact) c.clear();
+  rows_.clear();
 }
 
 void WheelRecorder::SummariseOnlyIfKept(const h5::Writer& out, const std::string& base) {
