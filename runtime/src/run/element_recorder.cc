@@ -54,7 +54,6 @@ ElementRecorder::ElementRecorder(const VehicleDynamics& v) : v_(v) {
     e->channels.push_back(name);
     e->units.push_back(units);
     e->descriptions.push_back(description);
-    e->values.emplace_back();
   };
   const std::string on_b = " on body b, track axes at the element";
   for (const LinearElement& l : m.elements) {
@@ -150,85 +149,98 @@ ElementRecorder::ElementRecorder(const VehicleDynamics& v) : v_(v) {
   }
 }
 
+double* ElementRecorder::NewRow(Element* e) {
+  const std::size_t at = e->rows.size();
+  e->rows.resize(at + e->channels.size());
+  return e->rows.data() + at;
+}
+
 void ElementRecorder::Record(double t, const double* x) {
   const VehicleModel& m = v_.model();
   v_.Elements(t, x, &states_);
   std::size_t k = 0;
   for (const ElementState& s : states_.linear) {
     Element& e = elements_[k++];
+    double* row = NewRow(&e);
     for (int a = 0; a < 3; ++a) {
-      e.values[static_cast<std::size_t>(a)].push_back(s.force(a));
-      e.values[static_cast<std::size_t>(3 + a)].push_back(s.moment(a));
-      e.values[static_cast<std::size_t>(6 + a)].push_back(s.deflection(a));
-      e.values[static_cast<std::size_t>(9 + a)].push_back(s.rate(a));
+      row[static_cast<std::size_t>(a)] = s.force(a);
+      row[static_cast<std::size_t>(3 + a)] = s.moment(a);
+      row[static_cast<std::size_t>(6 + a)] = s.deflection(a);
+      row[static_cast<std::size_t>(9 + a)] = s.rate(a);
     }
     e.vertical.push_back(s.force.z());
   }
   for (std::size_t i = 0; i < states_.stops.size(); ++i) {
     const ElementState& s = states_.stops[i];
     Element& e = elements_[k++];
+    double* row = NewRow(&e);
     const int axis = m.stops[i].axis;
-    e.values[0].push_back(s.force(axis));
-    e.values[1].push_back(s.deflection(axis));
-    e.values[2].push_back(s.rate(axis));
-    e.values[3].push_back(s.contact ? 1.0 : 0.0);
+    row[0] = s.force(axis);
+    row[1] = s.deflection(axis);
+    row[2] = s.rate(axis);
+    row[3] = s.contact ? 1.0 : 0.0;
     e.vertical.push_back(s.force.z());
   }
   for (std::size_t i = 0; i < states_.bipolars.size(); ++i) {
     const ElementState& s = states_.bipolars[i];
     Element& e = elements_[k++];
-    e.values[0].push_back(s.tension);
-    e.values[1].push_back(s.deflection.x());
-    e.values[2].push_back(s.rate.x());
-    for (int a = 0; a < 3; ++a) e.values[static_cast<std::size_t>(3 + a)].push_back(s.force(a));
+    double* row = NewRow(&e);
+    row[0] = s.tension;
+    row[1] = s.deflection.x();
+    row[2] = s.rate.x();
+    for (int a = 0; a < 3; ++a) row[static_cast<std::size_t>(3 + a)] = s.force(a);
     if (m.bipolars[i].series()) {
-      e.values[6].push_back(s.series_force);
-      e.values[7].push_back(s.damper_force);
+      row[6] = s.series_force;
+      row[7] = s.damper_force;
     }
     e.vertical.push_back(s.force.z());
   }
   for (std::size_t i = 0; i < states_.frictions.size(); ++i) {
     const ElementState& s = states_.frictions[i];
     Element& e = elements_[k++];
+    double* row = NewRow(&e);
     const int axis = m.frictions[i].axis;
-    e.values[0].push_back(s.force(axis));
-    e.values[1].push_back(s.deflection(axis));
-    e.values[2].push_back(s.rate(axis));
-    e.values[3].push_back(s.limit);
+    row[0] = s.force(axis);
+    row[1] = s.deflection(axis);
+    row[2] = s.rate(axis);
+    row[3] = s.limit;
     if (const int second = m.frictions[i].axis2; second >= 0) {
-      e.values[4].push_back(s.force(second));
-      e.values[5].push_back(s.deflection(second));
-      e.values[6].push_back(s.rate(second));
+      row[4] = s.force(second);
+      row[5] = s.deflection(second);
+      row[6] = s.rate(second);
     }
     e.vertical.push_back(s.force.z());
   }
   for (const ElementState& s : states_.couplings) {
     Element& e = elements_[k++];
+    double* row = NewRow(&e);
     const double scalars[6] = {s.tension, s.buffer, s.draw, s.friction, s.deflection.x(), s.rate.x()};
-    for (std::size_t c = 0; c < 6; ++c) e.values[c].push_back(scalars[c]);
+    for (std::size_t c = 0; c < 6; ++c) row[c] = scalars[c];
     for (int a = 0; a < 3; ++a) {
-      e.values[static_cast<std::size_t>(6 + a)].push_back(s.on_a_body(a));
-      e.values[static_cast<std::size_t>(9 + a)].push_back(s.on_b_body(a));
+      row[static_cast<std::size_t>(6 + a)] = s.on_a_body(a);
+      row[static_cast<std::size_t>(9 + a)] = s.on_b_body(a);
     }
     e.vertical.push_back(s.force.z());
   }
   for (const ElementState& s : states_.gears) {
     Element& e = elements_[k++];
-    e.values[0].push_back(s.tension);
-    e.values[1].push_back(s.deflection.x());
-    e.values[2].push_back(s.rate.x());
-    e.values[3].push_back(s.contact ? 1.0 : 0.0);
-    for (int a = 0; a < 3; ++a) e.values[static_cast<std::size_t>(4 + a)].push_back(s.force(a));
-    if (e.values.size() > 7) e.values[7].push_back(s.engagement);
+    double* row = NewRow(&e);
+    row[0] = s.tension;
+    row[1] = s.deflection.x();
+    row[2] = s.rate.x();
+    row[3] = s.contact ? 1.0 : 0.0;
+    for (int a = 0; a < 3; ++a) row[static_cast<std::size_t>(4 + a)] = s.force(a);
+    if (e.channels.size() > 7) row[7] = s.engagement;
     e.vertical.push_back(s.force.z());
   }
   for (const ElementState& s : states_.joints) {
     Element& e = elements_[k++];
-    e.values[0].push_back(s.deflection.x());
-    e.values[1].push_back(s.rate.x());
+    double* row = NewRow(&e);
+    row[0] = s.deflection.x();
+    row[1] = s.rate.x();
     for (int a = 0; a < 3; ++a) {
-      e.values[static_cast<std::size_t>(2 + a)].push_back(s.force(a));
-      e.values[static_cast<std::size_t>(5 + a)].push_back(s.moment(a));
+      row[static_cast<std::size_t>(2 + a)] = s.force(a);
+      row[static_cast<std::size_t>(5 + a)] = s.moment(a);
     }
     e.vertical.push_back(s.force.z());
   }
@@ -243,9 +255,11 @@ void ElementRecorder::Flush(h5::Writer& out, std::size_t records) {
   };
   std::map<std::string, Stage> stages;
   for (const Element& e : elements_) {
-    for (std::size_t c = 0; c < e.channels.size(); ++c)
-      out.Append(e.group + "/" + e.channels[c], e.values[c], e.units[c],
+    for (std::size_t c = 0; c < e.channels.size(); ++c) {
+      ColumnOf(e.rows, e.channels.size(), c, &column_);
+      out.Append(e.group + "/" + e.channels[c], column_, e.units[c],
                  e.descriptions[c] + " (" + e.kind + " '" + e.name + "')");
+    }
     if (!described_) {
       out.SetAttribute(e.group, "name", e.name);
       out.SetAttribute(e.group, "kind", e.kind);
@@ -287,7 +301,7 @@ void ElementRecorder::Flush(h5::Writer& out, std::size_t records) {
   }
   described_ = true;
   for (Element& e : elements_) {
-    for (std::vector<double>& v : e.values) v.clear();
+    e.rows.clear();
     e.vertical.clear();
   }
 }

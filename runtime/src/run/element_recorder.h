@@ -15,6 +15,9 @@
 
 namespace flange::runtime {
 
+// column c of the records in `rows` (row_size values a record) into *out
+void ColumnOf(const std::vector<double>& rows, std::size_t row_size, std::size_t c, std::vector<double>* out);
+
 class ElementRecorder {
  public:
   explicit ElementRecorder(const VehicleDynamics& v);
@@ -28,14 +31,16 @@ class ElementRecorder {
     int body_a = -1, body_b = 0;
     double static_vertical = 0;  // N on b at the nominal position
     std::vector<std::string> channels, units, descriptions;
-    std::vector<std::vector<double>> values;  // per channel, per output step
-    std::vector<double> vertical;             // force on b along z, per output step
+    std::vector<double> rows;      // per output step, its channels (a row per record, as WheelRecorder's)
+    std::vector<double> vertical;  // force on b along z, per output step
   };
   const std::vector<Element>& elements() const { return elements_; }
 
  private:
+  double* NewRow(Element* e);  // the next record's row of e's channels
   const VehicleDynamics& v_;
   ElementStates states_;
+  std::vector<double> column_;  // one channel's records, for the flush
   std::vector<Element>
       elements_;  // linear, bump stops, bipolars, frictions, couplings, gears, joints, in the model's order
   std::vector<std::string> load_groups_;   // the dead loads' groups

@@ -83,7 +83,6 @@ VehicleRecorder::VehicleRecorder(const VehicleDynamics& v, const std::vector<std
       expanded_(static_cast<std::size_t>(v.StateSize())),
       contacts_(ws_.size()),
       external_(v.conditions().external.size()),
-      body_(v.model().bodies.size()),
       sensor_(v.model().sensors.size()),
       elements_(v) {
   for (std::size_t k = 0; k < ws_.size(); ++k) {
@@ -108,12 +107,15 @@ void VehicleRecorder::Record(double t, const double* x, RunSummary* sum) {
   control_.push_back(v_.ControlForce(x));
   v_.Rhs(t, x, xdot_.data(), contacts_.data());
   elements_.Record(t, x);
-  for (std::size_t i = 0; i < m.bodies.size(); ++i)
+  const std::size_t row = body_rows_.size();
+  body_rows_.resize(row + kBodyChannels * m.bodies.size());
+  for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+    double* out = body_rows_.data() + row + kBodyChannels * i;
     for (std::size_t k = 0; k < StateLayout::kPerBody; ++k) {
-      body_[i][k].push_back(x[StateLayout::kPerBody * i + k]);
-      if (k >= StateLayout::kCoordinates)
-        body_[i][k + StateLayout::kCoordinates].push_back(xdot_[StateLayout::kPerBody * i + k]);
+      out[k] = x[StateLayout::kPerBody * i + k];
+      if (k >= StateLayout::kCoordinates) out[k + StateLayout::kCoordinates] = xdot_[StateLayout::kPerBody * i + k];
     }
+  }
   const SpeedProfile::Point frame = v_.profile().At(t);
   for (std::size_t j = 0; j < m.sensors.size(); ++j) {
     const SensorDef& sd = m.sensors[j];

@@ -152,8 +152,11 @@ class VehicleRecorder {
   std::size_t records_ = 0;                          // output times recorded so far
   std::vector<WheelsetContacts> contacts_;
   std::vector<std::array<std::vector<double>, 3>> external_;  // per external force, body axes
-  std::vector<std::array<std::vector<double>, 18>> body_;     // 6 displacements, 6 rates, 6 accelerations
-  std::vector<std::array<std::vector<double>, 9>> sensor_;    // displacement, acceleration, accelerometer (x y z each)
+  // per record, per body its 6 displacements, 6 rates and 6 accelerations
+  // (a row per record, as WheelRecorder's)
+  static constexpr std::size_t kBodyChannels = 18;
+  std::vector<double> body_rows_, column_;
+  std::vector<std::array<std::vector<double>, 9>> sensor_;  // displacement, acceleration, accelerometer (x y z each)
   std::vector<WheelsetOut> wheelsets_;
   ElementRecorder elements_;
   double last_t_ = 0.0;

@@ -9,10 +9,14 @@ namespace flange::runtime {
 static_assert(WheelRecorder::kChannelCount == h5::kWheelVariables, "one schema entry per wheel channel");
 static_assert(WheelRecorder::kContactChannelCount == h5::kContactVariables, "one schema entry per contact channel");
 
+void ColumnOf(const std::vector<double>& rows, std::size_t row_size, std::size_t c, std::vector<double>* out) {
+  const std::size_t records = row_size == 0 ? 0 : rows.size() / row_size;
+  out->resize(records);
+  for (std::size_t r = 0; r < records; ++r) (*out)[r] = rows[r * row_size + c];
+}
+
 const std::vector<double>& WheelRecorder::Column(std::size_t c) {
-  const std::size_t records = rows_.size() / kRow;
-  column_.resize(records);
-  for (std::size_t r = 0; r < records; ++r) column_[r] = rows_[r * kRow + c];
+  ColumnOf(rows_, kRow, c, &column_);
   return column_;
 }
 
@@ -169,9 +173,13 @@ void VehicleRecorder::Flush(h5::Writer& out) {
     for (std::size_t k = 0; k < 6; ++k) {
       const h5::Variable& c = h5::kBodyCoordinate[k];
       const std::string u = c.units, name = c.name, desc = c.description;
-      out.Append(base + name, body_[i][k], u, desc + of);
-      out.Append(base + name + "_rate", body_[i][k + 6], u + "/s", "rate of " + desc + of);
-      out.Append(base + name + "_acceleration", body_[i][k + 12], u + "/s^2", "second derivative of " + desc + of);
+      const std::size_t row = kBodyChannels * m.bodies.size(), at = kBodyChannels * i + k;
+      ColumnOf(body_rows_, row, at, &column_);
+      out.Append(base + name, column_, u, desc + of);
+      ColumnOf(body_rows_, row, at + 6, &column_);
+      out.Append(base + name + "_rate", column_, u + "/s", "rate of " + desc + of);
+      ColumnOf(body_rows_, row, at + 12, &column_);
+      out.Append(base + name + "_acceleration", column_, u + "/s^2", "second derivative of " + desc + of);
     }
     // where the body sits nominally (vehicle frame), for renders
     const std::string group = base.substr(0, base.size() - 1);
@@ -216,8 +224,7 @@ void VehicleRecorder::Flush(h5::Writer& out) {
     v->clear();
   for (auto& e : external_)
     for (std::vector<double>& c : e) c.clear();
-  for (auto& b : body_)
-    for (std::vector<double>& c : b) c.clear();
+  body_rows_.clear();
   for (auto& sn : sensor_)
     for (std::vector<double>& c : sn) c.clear();
   for (WheelsetOut& o : wheelsets_) {
