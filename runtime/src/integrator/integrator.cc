@@ -104,16 +104,20 @@ void Check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed (flag " + std::to_string(flag) + ")");
 }
 
-// steps per solver call; the mean step of a call's steps below which the
-// step counts as collapsed (1e-9 s: a wheelset at 50 m/s moving 50 nm a step)
-constexpr long kStepChunk = 2000;
-constexpr double kCollapsedStep = 1e-9;
-
 // the solvers' messages stay off stderr: a chunk's end is no error, and a
 // real failure comes back as a flag that Advance names in one line
 void QuietSolver(int, const char*, const char*, char*, void*) {}
 
 }  // namespace
+
+std::string CollapsedStepMessage(double t, double mean_step) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "the solver's step collapsed at t = %.6g s: %ld steps of %.3g s on average (below %.0e s); a "
+                "body too light or an element too stiff for the run? (check the masses, inertias and stiffnesses)",
+                t, kStepChunk, mean_step, kCollapsedStep);
+  return buf;
+}
 
 bool IntegratorOptions::IsValid(std::size_t n, std::string* why) const {
   const auto fail = [why](std::string w) {
@@ -238,12 +242,7 @@ bool Integrator::Advance(double t_out, double* x) {
     const double mean = (t - t_before) / static_cast<double>(kStepChunk);
     if (mean < kCollapsedStep) {
       for (std::size_t i = 0; i < impl_->n; ++i) x[i] = N_VGetArrayPointer(impl_->y)[i];
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "the solver's step collapsed at t = %.6g s: %ld steps of %.3g s on average (below %.0e s); a "
-                    "body too light or an element too stiff for the run? (check the masses, inertias and stiffnesses)",
-                    t, kStepChunk, mean, kCollapsedStep);
-      error_ = buf;
+      error_ = CollapsedStepMessage(t, mean);
       return false;
     }
     if (taken >= impl_->max_steps) break;

@@ -10,7 +10,9 @@ struct PartitionedIntegrator::Part {
   double t = 0.0;               // where its last step ended
   std::vector<double> x, rate;  // its state and rate there
   std::vector<int> velocity;    // per state: its velocity's place in the part, or -1
-  std::vector<double> buffer;   // an interpolated state
+  long chunk_steps = 0;         // steps since chunk_start (the collapse check)
+  double chunk_start = 0.0;
+  std::vector<double> buffer;  // an interpolated state
   std::unique_ptr<Integrator> in;
 };
 
@@ -82,7 +84,7 @@ PartitionedIntegrator::PartitionedIntegrator(std::size_t n, Partition partition,
     auto part = std::make_unique<Part>();
     part->states = std::move(parts[p]);
     const std::vector<int>& states = part->states;
-    part->t = t0;
+    part->t = part->chunk_start = t0;
     part->x.resize(states.size());
     part->buffer.resize(states.size());
     for (std::size_t k = 0; k < states.size(); ++k) part->x[k] = x0[states[k]];
@@ -150,18 +152,27 @@ bool PartitionedIntegrator::Advance(double t_out, double* x) {
       if (parts_[q]->t < parts_[p]->t) p = q;
     Part& part = *parts_[p];
     if (part.t >= t_out) break;
-    const std::string name = names_.empty() ? "part " + std::to_string(p + 1) : names_[p];
+    auto name = [&] { return names_.empty() ? "part " + std::to_string(p + 1) : names_[p]; };
     if (++taken[p] > max_steps_) {
-      error_ = name + ": more than " + std::to_string(max_steps_) + " steps to t = " + std::to_string(t_out) + " s";
+      error_ = name() + ": more than " + std::to_string(max_steps_) + " steps to t = " + std::to_string(t_out) + " s";
       return false;
     }
     if (!part.in->Step(t_out)) {
-      error_ = name + ": " + part.in->error();
+      error_ = name() + ": " + part.in->error();
       return false;
     }
     part.t = part.in->Time();
+    if (++part.chunk_steps == kStepChunk) {
+      const double mean = (part.t - part.chunk_start) / static_cast<double>(kStepChunk);
+      if (mean < kCollapsedStep) {
+        error_ = name() + ": " + CollapsedStepMessage(part.t, mean);
+        return false;
+      }
+      part.chunk_steps = 0;
+      part.chunk_start = part.t;
+    }
     if (!part.in->Interpolate(part.t, 0, part.x.data()) || !part.in->Interpolate(part.t, 1, part.rate.data())) {
-      error_ = name + ": no interpolation at t = " + std::to_string(part.t) + " s";
+      error_ = name() + ": no interpolation at t = " + std::to_string(part.t) + " s";
       return false;
     }
   }

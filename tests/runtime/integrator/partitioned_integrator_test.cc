@@ -95,9 +95,10 @@ TEST(PartitionedIntegrator, AChainOnTwoSolversMeetsItsClosedForm) {
   // strongly (kc 100, cc 2; modes at 10 and 17.3 rad/s), each mass on its
   // own solver reading the other's interpolated or extrapolated motion:
   // the coupling is here the very motion the steps resolve, the partition's
-  // worst case, so it takes about four times one solver's steps and its
-  // error is tens of times larger (measured 5.7e-5 against 3.7e-6 at rtol
-  // 1e-6, 4.7e-6 against 5.7e-8 at 1e-8), but it converges with the
+  // worst case, so it takes four to eight times one solver's steps and its
+  // error is 15 to 80 times larger (measured 5.7e-5 in 1 207 steps against
+  // 3.7e-6 in 310 at rtol 1e-6, 4.7e-6 in 5 284 against 5.7e-8 in 687 at
+  // 1e-8), but it converges with the
   // tolerance. (A train's couplings move at 1-3 Hz beside the 2-3 ms steps
   // its wheels' contacts take: there a coach takes about its own steps.)
   const ChainRun loose = Chain(100.0, 2.0, 1e-6), tight = Chain(100.0, 2.0, 1e-8);
@@ -109,9 +110,10 @@ TEST(PartitionedIntegrator, AChainOnTwoSolversMeetsItsClosedForm) {
 TEST(PartitionedIntegrator, AStiffCouplingCostsStepsAndAccuracyButConverges) {
   // joined 25 and 100 times as stiffly as to the ground (kc 2500, cc 200:
   // cc h / m near 1 at the steps one solver takes): stable, converging,
-  // but with fourteen times the steps and a hundred times the error
+  // but with 14 to 38 times the steps and 170 to 210 times the error
   // (measured 4.0e-4 in 4 896 steps against 2.3e-6 in 344 at rtol 1e-6;
-  // 1.5e-5 against 7.3e-8 at 1e-8), in the masses' common motion: two
+  // 1.5e-5 in 22 793 against 7.3e-8 in 598 at 1e-8), in the masses'
+  // common motion: two
   // halves of one vehicle are no parts to integrate apart
   const ChainRun loose = Chain(kKc, kCc, 1e-6), tight = Chain(kKc, kCc, 1e-8);
   EXPECT_LT(loose.parts_error, 1e-3);
@@ -193,6 +195,29 @@ TEST(PartitionedIntegrator, AFailingPartIsNamed) {
   EXPECT_TRUE(in.Advance(0.4, x.data()));
   EXPECT_FALSE(in.Advance(1.0, x.data()));
   EXPECT_NE(in.error().find("rear: CVODE stopped"), std::string::npos) << in.error();
+}
+
+TEST(PartitionedIntegrator, ACollapsedStepStopsWithOneLine) {
+  // a 1e11 rad/s oscillator in one part (as integrator_test.cc's): the part
+  // stops after its first chunk of steps, named, not after max_steps
+  IntegratorOptions o;
+  o.method = IntegratorOptions::kExplicit;
+  o.rtol = 1e-6;
+  o.atol = 1e-9;
+  constexpr double w = 1e11;
+  const std::array<double, 4> x0 = {1e-6, 0.0, 0.0, 0.0};
+  const PartRhsFunction rows = PartRows([](const double* s, double* d) {
+    d[0] = s[2];
+    d[2] = -w * w * s[0];
+    d[1] = s[3];
+    d[3] = -s[1];
+  });
+  PartitionedIntegrator in(4, TwoMasses(), rows, nullptr, o, 0.0, x0.data());
+  std::array<double, 4> x = x0;
+  EXPECT_FALSE(in.Advance(0.01, x.data()));
+  EXPECT_NE(in.error().find("front: the solver's step collapsed at t = "), std::string::npos) << in.error();
+  EXPECT_EQ(in.error().find('\n'), std::string::npos);
+  EXPECT_LE(in.PartStats(0).steps, kStepChunk + 1);
 }
 
 }  // namespace

@@ -369,8 +369,8 @@ TEST(Train, ScenarioRefusesWhatDoesNotMakeATrain) {
 }
 
 TEST(Train, NewtonMatrixHasOneBlockPerCoach) {
-  // solver.jacobian = "per-vehicle", a train's default: every state of a
-  // coach in its coach's block
+  // solver.jacobian = "per-vehicle", the default of a train on one
+  // solver: every state of a coach in its coach's block
   Train t;
   const Scenario s = ReadScenario(Write(t, "blocks"), {});
   EXPECT_TRUE(s.vehicle_blocks);

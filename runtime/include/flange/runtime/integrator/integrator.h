@@ -86,6 +86,14 @@ struct IntegratorStats {
   double last_step = 0;
 };
 
+// A solver's steps are taken in chunks of kStepChunk: a chunk whose mean
+// step is below kCollapsedStep (a wheelset at 50 m/s moving 50 nm a step)
+// ends the run with CollapsedStepMessage's one line instead of crawling on
+// for the rest of max_steps (a body of a milligram did).
+inline constexpr long kStepChunk = 2000;
+inline constexpr double kCollapsedStep = 1e-9;
+std::string CollapsedStepMessage(double t, double mean_step);
+
 // What a run steps from output to output: one integrator, or one per
 // vehicle of a train (partitioned_integrator.h).
 class Stepper {

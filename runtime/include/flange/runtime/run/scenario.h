@@ -231,8 +231,9 @@ struct Scenario {
   // [solver]
   IntegratorOptions solver;
   // the Newton matrix in one block per vehicle of a train (solver.jacobian
-  // = "per-vehicle", a train's default): the couplings are left to the
-  // Newton iteration, so the cost grows with the number of vehicles
+  // = "per-vehicle", the default of a train on one solver): the couplings
+  // are left to the Newton iteration, so the cost grows with the number of
+  // vehicles
   bool vehicle_blocks = false;
   // a train's vehicles each on its own integrator, at its own steps
   // (solver.partition = "vehicles"; partitioned_integrator.h)
