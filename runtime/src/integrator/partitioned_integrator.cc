@@ -114,6 +114,7 @@ PartitionedIntegrator::PartitionedIntegrator(std::size_t n, Partition partition,
         po, t0, part->x.data());
     parts_.push_back(std::move(part));
   }
+  taken_.assign(parts_.size(), 0);
 }
 
 PartitionedIntegrator::~PartitionedIntegrator() = default;
@@ -144,7 +145,7 @@ void PartitionedIntegrator::Assemble(std::size_t p, double t, const double* x_p)
 }
 
 bool PartitionedIntegrator::Advance(double t_out, double* x) {
-  std::vector<long> taken(parts_.size(), 0);
+  std::fill(taken_.begin(), taken_.end(), 0);
   for (;;) {
     // the part furthest behind takes its next step
     std::size_t p = 0;
@@ -153,7 +154,7 @@ bool PartitionedIntegrator::Advance(double t_out, double* x) {
     Part& part = *parts_[p];
     if (part.t >= t_out) break;
     auto name = [&] { return names_.empty() ? "part " + std::to_string(p + 1) : names_[p]; };
-    if (++taken[p] > max_steps_) {
+    if (++taken_[p] > max_steps_) {
       error_ = name() + ": more than " + std::to_string(max_steps_) + " steps to t = " + std::to_string(t_out) + " s";
       return false;
     }

@@ -44,10 +44,8 @@ std::unique_ptr<Stepper> NewStepper(const Scenario& s, const RunSetup& setup) {
   partition.reads.resize(m.members.size());
   for (const TrainMember& member : m.members) partition.names.push_back(member.name);
   auto member_of = [&m](int body) {
-    for (std::size_t k = 0; k < m.members.size(); ++k)
-      if (body >= m.members[k].first_body && body < m.members[k].first_body + m.members[k].bodies)
-        return static_cast<int>(k);
-    return -1;
+    const TrainMember* t = MemberOf(m, body);
+    return t != nullptr ? static_cast<int>(t - m.members.data()) : -1;
   };
   for (const Coupling& c : m.couplings) {
     const int a = member_of(c.body_a), b = member_of(c.body_b);

@@ -177,25 +177,33 @@ int VehicleDynamics::Rhs(double t, const double* x, double* xdot, WheelsetContac
 
 int VehicleDynamics::Jacobian(double t, const double* x, const double*, const double* inc, double* jac,
                               double* work) const {
+  return QuotientJacobian({}, nullptr, static_cast<std::size_t>(StateSize()), t, x, inc, jac, work);
+}
+
+int VehicleDynamics::QuotientJacobian(BodyRange only, const int* states, std::size_t count, double t, const double* x,
+                                      const double* inc, double* jac, double* work) const {
   const std::size_t size = static_cast<std::size_t>(StateSize());
+  auto state = [&](std::size_t k) { return states != nullptr ? static_cast<std::size_t>(states[k]) : k; };
   // the contacts with the Jacobian's (fewer) outer passes, and f(x) with
   // them as the base of every quotient
   const int passes = conditions_.contact.jacobian_outer_passes;
   Wrench* contact = work_.jacobian_contact.data();
-  for (int w : wheelsets_) ContactWrench(t, x, w, passes, &contact[w]);
+  for (int w : wheelsets_)
+    if (only.Has(w)) ContactWrench(t, x, w, passes, &contact[w]);
   double* xp = work;
   double* fp = work + size;
   double* f0 = work + 2 * size;
-  if (const int flag = Evaluate(t, x, contact, f0); flag != 0) return flag;
+  if (const int flag = Evaluate(t, x, contact, f0, nullptr, only); flag != 0) return flag;
   std::copy(x, x + size, xp);
-  for (std::size_t j = 0; j < size; ++j) {
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t j = state(c);
     bool moves_contacts = false;
     const int b = ColumnBody(j, &moves_contacts);
     const Wrench kept = b >= 0 ? contact[b] : Wrench{};
     xp[j] = x[j] + inc[j];
     if (moves_contacts) ContactWrench(t, xp, b, passes, &contact[b]);
-    if (const int flag = Evaluate(t, xp, contact, fp); flag != 0) return flag;
-    for (std::size_t i = 0; i < size; ++i) jac[j * size + i] = (fp[i] - f0[i]) / inc[j];
+    if (const int flag = Evaluate(t, xp, contact, fp, nullptr, only); flag != 0) return flag;
+    for (std::size_t r = 0; r < count; ++r) jac[c * count + r] = (fp[state(r)] - f0[state(r)]) / inc[j];
     if (b >= 0) contact[b] = kept;
     xp[j] = x[j];
   }

@@ -279,11 +279,8 @@ TEST(Integrator, OptionsNameWhatIsWrong) {
 // that kind), so the first chunk of 2000 steps shows a mean step far below
 // 1e-9 s and Advance stops there
 TEST(Integrator, ACollapsedStepStopsWithOneLine) {
-  IntegratorOptions o;
-  o.method = IntegratorOptions::kExplicit;
-  o.rtol = 1e-6;
-  o.atol = 1e-9;
-  constexpr double w = 1e11;
+  const IntegratorOptions o = CollapsingOptions();
+  constexpr double w = kStiffW;
   std::array<double, 2> x = {1e-6, 0.0};
   Integrator in(
       2,

@@ -3,6 +3,8 @@
 #pragma once
 #include <cmath>
 
+#include "flange/runtime/integrator/integrator.h"
+
 namespace flange::runtime {
 
 // two uncoupled damped oscillators, states [x1, x2, v1, v2]:
@@ -12,6 +14,17 @@ constexpr double kW[2] = {40.0, 3.0}, kZeta[2] = {0.05, 0.3};
 inline double Exact(int k, double t) {
   const double w = kW[k], z = kZeta[k], wd = w * std::sqrt(1.0 - z * z);
   return std::exp(-z * w * t) * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
+}
+
+// an explicit solver's options under which a 1e11 rad/s oscillator
+// (kStiffW) collapses the step: for the collapsed-step tests
+constexpr double kStiffW = 1e11;
+inline IntegratorOptions CollapsingOptions() {
+  IntegratorOptions o;
+  o.method = IntegratorOptions::kExplicit;
+  o.rtol = 1e-6;
+  o.atol = 1e-9;
+  return o;
 }
 
 // two unit masses on springs k and dampers c to the ground, joined by a

@@ -200,11 +200,8 @@ TEST(PartitionedIntegrator, AFailingPartIsNamed) {
 TEST(PartitionedIntegrator, ACollapsedStepStopsWithOneLine) {
   // a 1e11 rad/s oscillator in one part (as integrator_test.cc's): the part
   // stops after its first chunk of steps, named, not after max_steps
-  IntegratorOptions o;
-  o.method = IntegratorOptions::kExplicit;
-  o.rtol = 1e-6;
-  o.atol = 1e-9;
-  constexpr double w = 1e11;
+  const IntegratorOptions o = CollapsingOptions();
+  constexpr double w = kStiffW;
   const std::array<double, 4> x0 = {1e-6, 0.0, 0.0, 0.0};
   const PartRhsFunction rows = PartRows([](const double* s, double* d) {
     d[0] = s[2];

@@ -85,6 +85,25 @@ double BufferCurve(double c) {
   return c <= 0.105 ? 2e6 * c : 2.1e5 + (4.0e6 - 2.1e5) / 0.01 * (c - 0.105);
 }
 
+// four coaches in a buffer impact (the third 0.5 m/s faster): the set-up,
+// the state at 0.05 s (empty when the solver stops) and increments for
+// difference quotients there
+struct Impact {
+  explicit Impact(const std::string& name) : setup(SetUpRun(ReadScenario(Write(Four(), name), {}))) {
+    x = StateAt(setup, 0.05);
+    for (double xi : x) inc.push_back(1e-7 * std::max(1e-3, std::abs(xi)));
+  }
+  static Train Four() {
+    Train t;
+    t.coaches = 4;
+    t.speeds = {40.0, 40.0, 40.5, 40.0};
+    t.track = "[track]\nstart = 90.0\n";
+    return t;
+  }
+  RunSetup setup;
+  std::vector<double> x, inc;
+};
+
 TEST(Train, EachCouplingsForcesOnItsTwoCoachesBalance) {
   // Newton's third law: with a buffer impact under way (car3 0.5 m/s
   // faster), the couplings' share of every body's force, m (a - a without
@@ -392,17 +411,13 @@ TEST(Train, PerVehicleJacobianIsThePlainOnesBlocksToTheBit) {
   // columns of coaches two apart together, and each coach's rows do not
   // depend on the other coach's states, so its block entries are the plain
   // column-by-column Jacobian's exactly; outside the blocks it holds zeros
-  Train t;
-  t.coaches = 4;
-  t.speeds = {40.0, 40.0, 40.5, 40.0};
-  t.track = "[track]\nstart = 90.0\n";
-  const RunSetup setup = SetUpRun(ReadScenario(Write(t, "jacobian"), {}));
-  const VehicleDynamics& v = *setup.dynamics;
-  std::vector<double> x = StateAt(setup, 0.05);
+  const Impact impact("jacobian");
+  const VehicleDynamics& v = *impact.setup.dynamics;
+  const std::vector<double>& x = impact.x;
   ASSERT_FALSE(x.empty());
   const std::size_t n = x.size();
-  std::vector<double> inc(n), work(3 * n), plain(n * n), grouped(n * n, 1.0);
-  for (std::size_t i = 0; i < n; ++i) inc[i] = 1e-7 * std::max(1e-3, std::abs(x[i]));
+  const std::vector<double>& inc = impact.inc;
+  std::vector<double> work(3 * n), plain(n * n), grouped(n * n, 1.0);
   ASSERT_EQ(v.Jacobian(0.05, x.data(), nullptr, inc.data(), plain.data(), work.data()), 0);
   const VehicleDynamics::ColumnGroups g = v.VehicleColumnGroups();
   EXPECT_EQ(g.columns.size(), 2 * g.rows[0].size());  // two evaluations per column of one coach
@@ -474,18 +489,14 @@ TEST(Train, OneCoachAloneIsItsRowsOfTheWholeTrainToTheBit) {
   // contacts, the elements on its bodies, the couplings reading the
   // neighbours' states): the same sums in the same order as the whole
   // train's, so its rows and its Jacobian block are the whole train's exactly
-  Train t;
-  t.coaches = 4;
-  t.speeds = {40.0, 40.0, 40.5, 40.0};
-  t.track = "[track]\nstart = 90.0\n";
-  const RunSetup setup = SetUpRun(ReadScenario(Write(t, "members"), {}));
-  const VehicleDynamics& v = *setup.dynamics;
-  std::vector<double> x = StateAt(setup, 0.05);
+  const Impact impact("members");
+  const VehicleDynamics& v = *impact.setup.dynamics;
+  const std::vector<double>& x = impact.x;
   ASSERT_FALSE(x.empty());
   const std::size_t n = x.size();
-  std::vector<double> whole(n), alone(n), inc(n), work(3 * n), grouped(n * n);
+  const std::vector<double>& inc = impact.inc;
+  std::vector<double> whole(n), alone(n), work(3 * n), grouped(n * n);
   ASSERT_EQ(v.Rhs(0.05, x.data(), whole.data()), 0);
-  for (std::size_t i = 0; i < n; ++i) inc[i] = 1e-7 * std::max(1e-3, std::abs(x[i]));
   const VehicleDynamics::ColumnGroups g = v.VehicleColumnGroups();
   ASSERT_EQ(v.VehicleBlockJacobian(g, 0.05, x.data(), inc.data(), grouped.data(), work.data()), 0);
   for (std::size_t m = 0; m < g.rows.size(); ++m) {

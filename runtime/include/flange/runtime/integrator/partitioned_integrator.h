@@ -86,6 +86,7 @@ class PartitionedIntegrator : public Stepper {
   PartRhsFunction rhs_;
   PartJacobianFunction jacobian_;
   long max_steps_;
+  std::vector<long> taken_;                                         // per part, steps in the current Advance
   std::vector<double> whole_, whole_dot_, whole_inc_, whole_work_;  // scratch over the whole state
   std::string error_;
 };

@@ -272,6 +272,11 @@ class VehicleDynamics {
   // with `passes` outer passes of the rail deflection
   void ContactWrench(double t, const double* x, int w, int passes, Wrench* out, WheelsetContacts* keep = nullptr) const;
   BodyRange MemberBodies(int m) const;
+  // Jacobian and MemberJacobian: the rows and columns `states` (count of
+  // them; null: every state, in order) of the bodies `only`, column-major
+  // count x count, each column moving its own body's contacts alone
+  int QuotientJacobian(BodyRange only, const int* states, std::size_t count, double t, const double* x,
+                       const double* inc, double* jac, double* work) const;
   // f(x) with the wheelsets' contact wrenches given (indexed by body)
   // (and, when `elements` is given, the force elements' states); with
   // `only`, the rows of those bodies (and of their elements' states) alone
